@@ -157,7 +157,11 @@ void run(const char* type, int bands, bool quick, std::vector<Row>& rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  if (argc > 2 || (argc == 2 && std::strcmp(argv[1], "--quick") != 0)) {
+    std::fprintf(stderr, "usage: bench_rotate [--quick]  (got '%s')\n", argv[argc - 1]);
+    return 2;
+  }
+  const bool quick = argc == 2;
   std::vector<Row> rows;
   for (int bands = 3; bands <= 8; ++bands) {
     run<float>("float", bands, quick, rows);

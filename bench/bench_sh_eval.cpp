@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -33,7 +35,11 @@ static double ns_per_direction(int bands, std::size_t n, int reps) {
 
 int main(int argc, char** argv) {
   const std::size_t n = std::size_t(1) << 20;
-  const int reps = argc > 1 ? std::atoi(argv[1]) : 7;
+  int reps = 7;
+  if (argc > 2 || (argc == 2 && ((reps = std::atoi(argv[1])) < 1 || std::strspn(argv[1], "0123456789") != std::strlen(argv[1])))) {
+    std::fprintf(stderr, "usage: bench_sh_eval [REPETITIONS]  (a positive integer, default 7; got '%s')\n", argv[1]);
+    return 2;
+  }
   std::printf("{\"benchmark\": \"sh_eval_cpp\", \"directions\": %zu, \"repetitions\": %d, \"results\": [", n, reps);
   for (int bands = 2; bands <= 8; ++bands) {
     std::printf("%s{\"bands\": %d, \"float_ns\": %.3f, \"double_ns\": %.3f}", bands > 2 ? ", " : "", bands,

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import jinja2
+import jinja2.meta
 
 from . import __version__
 from .ir import IRKernel, cse_kernel, output_components
@@ -72,11 +73,23 @@ def _environment() -> jinja2.Environment:
     )
 
 
-def _inputs_hash(spec_text: str, template_names: list[str], options: Options) -> str:
+def _with_includes(env: jinja2.Environment, names) -> set:
+    """The templates `names` and every template they include, transitively."""
+    seen, pending = set(), list(names)
+    while pending:
+        name = pending.pop()
+        if name not in seen:
+            seen.add(name)
+            source = env.loader.get_source(env, name)[0]
+            pending += [n for n in jinja2.meta.find_referenced_templates(env.parse(source)) if n]
+    return seen
+
+
+def _inputs_hash(env: jinja2.Environment, spec_text: str, template_names: list[str], options: Options) -> str:
     h = hashlib.sha256()
     h.update(f"cgaprt-gen {__version__}\nmax_bands={options.max_bands}\n".encode())
     h.update(spec_text.encode())
-    for name in sorted(set(template_names) | {"stamp.j2"}):
+    for name in sorted(_with_includes(env, set(template_names) | {"stamp.j2"})):
         h.update((TEMPLATE_DIR / name).read_bytes())
     return "sha256:" + h.hexdigest()[:16]
 
@@ -95,7 +108,7 @@ def compile_spec(spec_path: Path, display: str, options: Options) -> CompiledSpe
     t0 = time.perf_counter()
     env = _environment()
     artifacts = [a for a in artifacts if a.path.split("/")[0] in _lang_dirs(options.langs)]
-    stamp_hash = _inputs_hash(text, [a.template for a in artifacts], options)
+    stamp_hash = _inputs_hash(env, text, [a.template for a in artifacts], options)
     options_text = "" if options.max_bands == DEFAULT_MAX_BANDS else f" --bands {options.max_bands}"
     for a in artifacts:
         comment = "//"

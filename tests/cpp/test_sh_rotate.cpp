@@ -116,8 +116,10 @@ TEST_P(ExactRotation, GroupLaws) {
   EXPECT_LT(max_diff(rotation_of(bands, false, {3 * q1[0], 3 * q1[1], 3 * q1[2], 3 * q1[3]}), D1), 1e-13);
 }
 
-TEST_P(ExactRotation, BatchedAndMultiChannelEqualSingleAndFloatIsAccurate) {
-  const int bands = GetParam(), n2 = bands * bands, sets = 37, channels = 3;
+// The batched kernels (float and double; every channel path: fused 1 and 3, staged 2, one by one 5)
+// equal the single-set kernel.
+void expect_batched_equal_single(int bands, int channels) {
+  const int n2 = bands * bands, sets = 37;
   std::mt19937_64 rng(200 + bands);
   std::normal_distribution<double> g;
   std::vector<double> q(4 * sets), in(sets * n2 * channels), out(in.size()), one(n2 * channels);
@@ -132,22 +134,26 @@ TEST_P(ExactRotation, BatchedAndMultiChannelEqualSingleAndFloatIsAccurate) {
   for (int r = 0; r < sets; ++r) {
     cgaprt::kernels::sh_rotate<double>(bands, true, q.data() + 4 * r, in.data() + r * n2 * channels, one.data(), channels);
     for (int k = 0; k < n2 * channels; ++k) {
-      EXPECT_NEAR(out[r * n2 * channels + k], one[k], 1e-14);
-      EXPECT_NEAR(outf[r * n2 * channels + k], one[k], 2e-5 * (1 + std::abs(one[k])));
+      ASSERT_NEAR(out[r * n2 * channels + k], one[k], 1e-14) << "channels=" << channels;
+      ASSERT_NEAR(outf[r * n2 * channels + k], one[k], 2e-5 * (1 + std::abs(one[k]))) << "channels=" << channels;
     }
   }
 }
 
-// Every batched layout and path (one channel: fused loop; several: staged rotor part; the short tail
-// block; structure-of-arrays with a padded leading dimension) equals the single-set kernel, for the
-// exact and the paper's kernels in both conventions.
+TEST_P(ExactRotation, BatchedAndMultiChannelEqualSingleAndFloatIsAccurate) {
+  for (int channels : {1, 2, 3, 5}) expect_batched_equal_single(GetParam(), channels);
+}
+
+// Every batched layout and path (1 and 3 channels: fused loop; 2: staged rotor part; 5: one channel
+// at a time; the short tail block; structure-of-arrays with a padded leading dimension) equals the
+// single-set kernel, for the exact and the paper's kernels in both conventions.
 template <class Single, class Many, class Soa>
 void expect_batched_paths_equal_single(int bands, Single single, Many many, Soa soa) {
   const int n2 = bands * bands, sets = 37, ld = 41;
   std::mt19937_64 rng(300 + bands);
   std::normal_distribution<double> g;
   for (bool cs : {false, true})
-    for (int channels : {1, 3}) {
+    for (int channels : {1, 2, 3, 5}) {
       const int per = n2 * channels;
       std::vector<double> q(4 * sets), in(sets * per), out(in.size()), one(per);
       std::vector<double> q_soa(4 * ld), in_soa(per * ld), out_soa(per * ld);
