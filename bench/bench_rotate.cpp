@@ -118,19 +118,22 @@ void run(const char* type, int bands, bool quick, std::vector<Row>& rows) {
           sink();
         }, sets, repeats, min_s); });
     // (a) with the sets stored structure-of-arrays ([coef][channel][set], rotors [4][set]): no transposes.
-    std::vector<T> q_soa(4 * sets), in_soa(per * sets), out_soa(per * sets);
+    // The leading dimension is padded: with ld = 1024 sets every coefficient row starts at the same 4 KB
+    // offset and the loads and stores of one set alias in L1, which doubles the time here.
+    const std::size_t ld = sets + 16;
+    std::vector<T> q_soa(4 * ld), in_soa(per * ld), out_soa(per * ld);
     for (std::size_t s = 0; s < sets; ++s) {
-      for (int c = 0; c < 4; ++c) q_soa[c * sets + s] = q[4 * s + c];
-      for (std::size_t e = 0; e < per; ++e) in_soa[e * sets + s] = in[per * s + e];
+      for (int c = 0; c < 4; ++c) q_soa[c * ld + s] = q[4 * s + c];
+      for (std::size_t e = 0; e < per; ++e) in_soa[e * ld + s] = in[per * s + e];
     }
     auto sink_soa = [&] { g_sink += double(out_soa[0]) + double(out_soa[out_soa.size() - 1]); };
     add("exact_batch_a_soa", [&] { return ns_per_item([&] {
-          cgaprt::kernels::sh_rotate_soa<T>(bands, false, sets, sets, q_soa.data(), in_soa.data(), out_soa.data(),
+          cgaprt::kernels::sh_rotate_soa<T>(bands, false, sets, ld, q_soa.data(), in_soa.data(), out_soa.data(),
                                             channels);
           sink_soa();
         }, sets, repeats, min_s); });
     add("paper_batch_a_soa", [&] { return ns_per_item([&] {
-          cgaprt::kernels::sh_rotate_paper_soa<T>(bands, false, sets, sets, q_soa.data(), in_soa.data(),
+          cgaprt::kernels::sh_rotate_paper_soa<T>(bands, false, sets, ld, q_soa.data(), in_soa.data(),
                                                   out_soa.data(), channels);
           sink_soa();
         }, sets, repeats, min_s); });
@@ -170,7 +173,7 @@ int main(int argc, char** argv) {
   std::printf("{\n  \"benchmark\": \"sh_rotate\",\n");
   std::printf("  \"unit\": \"ns per rotation (one coefficient set of bands^2 x channels values), single thread, minimum of 9 runs\",\n");
   std::printf("  \"notes\": \"batch_a: one rotor per set, 1024 sets; batch_b: one rotor for 1024 sets, matrix build "
-              "included; *_soa: sets stored [coef][channel][set], rotors [4][set]; *_matrix_build: one packed matrix; random unit rotors; cs_phase=false\",\n");
+              "included; *_soa: sets stored [coef][channel][set], rotors [4][set], leading dimension 1024 + 16; *_matrix_build: one packed matrix; random unit rotors; cs_phase=false\",\n");
   std::printf("  \"paper_table3_ns\": {\"rotation_matrices\": {\"3\": 9.7, \"4\": 16.1, \"5\": 31.2, \"6\": 49.8}, "
               "\"rotor_method\": {\"3\": 2.2, \"4\": 3.2, \"5\": 5.0, \"6\": 6.1}},\n");
   std::printf("  \"results\": [\n");

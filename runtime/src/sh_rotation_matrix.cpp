@@ -87,7 +87,7 @@ inline void apply_blocks_any(int bands, const T* packed, const T* in, T* out, in
 // (set, channel) pairs, multiply by the blocks with the lanes innermost (vectorises across sets
 // whatever the band), transpose back. The whole tile is read before it is written, so in == out is
 // fine. Tiles: bands^2 * kTileSets * channels values each (24 KB for 8 bands, RGB, double).
-constexpr std::size_t kTileSets = 16;  // also the generated *_many kernels' block of rotors (B = 16)
+constexpr std::size_t kTileSets = 16;
 
 // C > 0: channel count known at compile time (1, 3), so a tile row (16 C lanes) is a fixed number of
 // vector registers and the accumulator stays in registers; C = 0: `channels` at run time.
@@ -251,7 +251,7 @@ void sh_rotate_batch(RotationMethod method, int bands, bool cs_phase, std::size_
                      T* out, int channels, int threads) {
   check_args(method, bands, channels, "sh_rotate_batch");
   const std::size_t per_set = static_cast<std::size_t>(bands) * bands * channels;
-  // exact / paper: the generated batch entries, which transpose blocks of 16 rotors into
+  // exact / paper: the generated batch entries, which transpose blocks of 8 rotors into
   // structure-of-arrays form so the rotor-dependent part vectorises across rotors.
   auto body = [&](std::size_t begin, std::size_t end) {
     const std::size_t count = end - begin;
