@@ -1,7 +1,8 @@
 // File: bench/bench_rotate.cpp
 // Purpose: SH rotation cost, ns per rotation (and per channel), bands 3..8, float and double, single
 // thread: exact kernel (single calls, batched path (a) one rotor per set, batched path (b) one rotor
-// for many sets through the packed matrix; *_soa: path (a) on sets stored structure-of-arrays), the
+// for many sets, by the one-rotor kernel and through the packed matrix; *_soa: path (a) on sets
+// stored structure-of-arrays), the
 // paper's method (single, batched, structure-of-arrays), and the Ivanic-Ruedenberg baseline.
 // Prints JSON on stdout. Usage: bench_rotate [--quick]
 #include <algorithm>
@@ -96,14 +97,20 @@ void run(const char* type, int bands, bool quick, std::vector<Row>& rows) {
                                   channels, 1);
           sink();
         }, sets, repeats, min_s); });
-    std::vector<T> packed(cgaprt::sh_rotation_packed_size(bands));
-    // (b): the matrix is built once per call and applied to all sets; the build is included.
+    // (b), one rotor for all sets: the generated one-rotor kernel (what sh_rotate_sets runs), and the
+    // packed matrix built once per call (included) and applied to all sets.
     add("exact_batch_b", [&] { return ns_per_item([&] {
+          cgaprt::sh_rotate_sets(cgaprt::RotationMethod::exact, bands, false, 1, q.data(), sets, in.data(), out.data(),
+                                 channels, 1);
+          sink();
+        }, sets, repeats, min_s); });
+    std::vector<T> packed(cgaprt::sh_rotation_packed_size(bands));
+    add("exact_matrix_b", [&] { return ns_per_item([&] {
           cgaprt::sh_rotation_matrix(cgaprt::RotationMethod::exact, bands, false, q.data(), packed.data());
           cgaprt::apply_sh_rotation_matrix(bands, packed.data(), sets, in.data(), out.data(), channels, 1);
           sink();
         }, sets, repeats, min_s); });
-    add("exact_batch_b_apply_only", [&] { return ns_per_item([&] {
+    add("exact_matrix_b_apply_only", [&] { return ns_per_item([&] {
           cgaprt::apply_sh_rotation_matrix(bands, packed.data(), sets, in.data(), out.data(), channels, 1);
           sink();
         }, sets, repeats, min_s); });
@@ -172,7 +179,7 @@ int main(int argc, char** argv) {
   }
   std::printf("{\n  \"benchmark\": \"sh_rotate\",\n");
   std::printf("  \"unit\": \"ns per rotation (one coefficient set of bands^2 x channels values), single thread, minimum of 9 runs\",\n");
-  std::printf("  \"notes\": \"batch_a: one rotor per set, 1024 sets; batch_b: one rotor for 1024 sets, matrix build "
+  std::printf("  \"notes\": \"batch_a: one rotor per set, 1024 sets; batch_b: one rotor for 1024 sets (generated one-rotor kernel); matrix_b: the same through the packed matrix, build "
               "included; *_soa: sets stored [coef][channel][set], rotors [4][set], leading dimension 1024 + 16; *_matrix_build: one packed matrix; random unit rotors; cs_phase=false\",\n");
   std::printf("  \"paper_table3_ns\": {\"rotation_matrices\": {\"3\": 9.7, \"4\": 16.1, \"5\": 31.2, \"6\": 49.8}, "
               "\"rotor_method\": {\"3\": 2.2, \"4\": 3.2, \"5\": 5.0, \"6\": 6.1}},\n");

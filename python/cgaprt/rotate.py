@@ -76,9 +76,9 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
         True if with it.
     threads: worker threads for large batches (0 = all cores); results do not depend on it.
 
-    One rotor for many sets (at least 2 n^2 of them, where building the matrix pays) builds the
-    block-diagonal matrix once and applies it to every set; otherwise the batched kernel runs per
-    set. Either way the loop is in C++.
+    One rotor for many sets runs the rotor part once and the per-channel part for every set (for
+    "ivanic": builds the block-diagonal matrix once, from 2 n^2 sets); one rotor per set runs the
+    batched kernel. Either way the loop is in C++.
     Returns a new array of the same shape and dtype as coeffs.
     """
     method = _check_method(method)

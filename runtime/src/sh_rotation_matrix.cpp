@@ -45,128 +45,76 @@ void rotate_one(RotationMethod method, int bands, bool cs_phase, const T q[4], c
   }
 }
 
-// out = D in for one set, D packed; in and out must not alias. C > 0: channel count known at compile
-// time (1 and 3, the common cases, so the inner loops unroll); C = 0: `channels` at run time.
-template <class T, int C>
-inline void apply_blocks(int bands, const T* packed, const T* in, T* out, int channels) {
-  const std::size_t c = C > 0 ? static_cast<std::size_t>(C) : static_cast<std::size_t>(channels);
-  for (std::size_t k = 0; k < c; ++k) out[k] = packed[0] * in[k];  // band 0
+// Path (b) on up to 8 sets (one staging block of the generated kernels): transpose them into
+// [coef * channel][set] with the kernels' staging transposes, multiply by the blocks with the 8 sets
+// as one vector, transpose back. The block is read whole before it is written, so in == out is
+// fine; a short block (rows < 8) computes its sets exactly as a full one does.
+template <class T, int C>  // C > 0: channel count known at compile time (1, 3), accumulators in registers
+void apply_rows(int bands, const T* packed, std::size_t rows, const T* in, T* out, int channels, T (*tin)[8],
+                T (*tout)[8]) {
+  using kernels::staging::kRows;
+  static_assert(kRows == 8, "tin/tout rows are 8 sets wide");
+  // GCC/Clang vector extension: one row of 8 sets (AVX: one float or two double registers). Written
+  // explicitly because the auto-vectoriser, given a fixed-length inner loop, vectorised the j loop
+  // instead (gathers; 3-4x slower for one channel).
+  typedef T vec __attribute__((vector_size(kRows * sizeof(T))));
+  const int c = C > 0 ? C : channels, count = bands * bands * c;
+  auto row = [&](int r) {
+    vec v;
+    std::memcpy(&v, tin[r], sizeof v);
+    return v;
+  };
+  kernels::staging::load_rows(in, std::size_t(count), rows, count, tin);
+  for (int k = 0; k < c; ++k) {
+    const vec v = packed[0] * row(k);  // band 0
+    std::memcpy(tout[k], &v, sizeof v);
+  }
   for (int l = 1; l < bands; ++l) {
-    const int size = 2 * l + 1;
+    const int size = 2 * l + 1, base = l * l;
     const T* block = packed + sh_rotation_block_offset(l);
-    const T* src = in + static_cast<std::size_t>(l * l) * c;
-    T* dst = out + static_cast<std::size_t>(l * l) * c;
     for (int i = 0; i < size; ++i) {
-      const T* row = block + i * size;
-      T acc[C > 0 ? C : 1] = {};
       if constexpr (C > 0) {
-        for (int j = 0; j < size; ++j)
-          for (int k = 0; k < C; ++k) acc[k] += row[j] * src[j * C + k];
-        for (int k = 0; k < C; ++k) dst[i * C + k] = acc[k];
-      } else {
-        T* row_out = dst + i * c;
-        for (std::size_t k = 0; k < c; ++k) row_out[k] = 0;
+        vec acc[C] = {};
         for (int j = 0; j < size; ++j) {
-          const T d = row[j];
-          const T* col_in = src + j * c;
-          for (std::size_t k = 0; k < c; ++k) row_out[k] += d * col_in[k];
+          const T d = block[i * size + j];
+          for (int k = 0; k < C; ++k) acc[k] += d * row((base + j) * C + k);
+        }
+        for (int k = 0; k < C; ++k) std::memcpy(tout[(base + i) * C + k], &acc[k], sizeof acc[k]);
+      } else {
+        for (int k = 0; k < c; ++k) {
+          vec acc{};
+          for (int j = 0; j < size; ++j) acc += block[i * size + j] * row((base + j) * c + k);
+          std::memcpy(tout[(base + i) * c + k], &acc, sizeof acc);
         }
       }
     }
   }
+  kernels::staging::store_rows(tout, count, out, std::size_t(count), rows);
 }
 
 template <class T>
-inline void apply_blocks_any(int bands, const T* packed, const T* in, T* out, int channels) {
-  if (channels == 1) apply_blocks<T, 1>(bands, packed, in, out, 1);
-  else if (channels == 3) apply_blocks<T, 3>(bands, packed, in, out, 3);
-  else apply_blocks<T, 0>(bands, packed, in, out, channels);
-}
-
-// Path (b) on kTileSets sets at once: transpose them into a tile [coef][lane] whose lanes are the
-// (set, channel) pairs, multiply by the blocks with the lanes innermost (vectorises across sets
-// whatever the band), transpose back. The whole tile is read before it is written, so in == out is
-// fine. Tiles: bands^2 * kTileSets * channels values each (24 KB for 8 bands, RGB, double).
-constexpr std::size_t kTileSets = 16;
-
-// C > 0: channel count known at compile time (1, 3), so a tile row (16 C lanes) is a fixed number of
-// vector registers and the accumulator stays in registers; C = 0: `channels` at run time.
-template <class T, int C>
-void apply_tile(int bands, const T* packed, const T* in, T* out, int channels, T* __restrict tin,
-                T* __restrict tout) {
-  const std::size_t n2 = static_cast<std::size_t>(bands) * bands;
-  const std::size_t c = C > 0 ? static_cast<std::size_t>(C) : static_cast<std::size_t>(channels);
-  const std::size_t lanes = kTileSets * c, per_set = n2 * c;
-  for (std::size_t s = 0; s < kTileSets; ++s)
-    for (std::size_t j = 0; j < n2; ++j)
-      for (std::size_t k = 0; k < c; ++k) tin[j * lanes + s * c + k] = in[s * per_set + j * c + k];
-  for (std::size_t w = 0; w < lanes; ++w) tout[w] = packed[0] * tin[w];
-  for (int l = 1; l < bands; ++l) {
-    const int size = 2 * l + 1;
-    const T* block = packed + sh_rotation_block_offset(l);
-    const std::size_t base = static_cast<std::size_t>(l) * l;
-    for (int i = 0; i < size; ++i) {
-      const T* row = block + i * size;
-      if constexpr (C > 0) {
-        // GCC/Clang vector extension, 32-byte vectors (AVX; two SSE ops without it): a tile row is
-        // kTileSets * C lanes = kRow vectors. Written explicitly because the auto-vectoriser, given a
-        // fixed-length inner loop, vectorised the j loop instead (gathers; 3-4x slower for one channel).
-        typedef T vec __attribute__((vector_size(32)));
-        constexpr int kRow = static_cast<int>(kTileSets * C * sizeof(T) / 32);
-        static_assert(kTileSets * C * sizeof(T) % 32 == 0, "tile rows must be whole vectors");
-        vec acc[kRow];
-        for (int r = 0; r < kRow; ++r) acc[r] = vec{};
-        for (int j = 0; j < size; ++j) {
-          const T d = row[j];
-          const T* x = tin + (base + j) * lanes;
-          for (int r = 0; r < kRow; ++r) {
-            vec v;
-            std::memcpy(&v, x + r * (32 / sizeof(T)), sizeof v);
-            acc[r] += d * v;
-          }
-        }
-        std::memcpy(tout + (base + i) * lanes, acc, sizeof acc);
-      } else {
-        T* o = tout + (base + i) * lanes;
-        for (std::size_t w = 0; w < lanes; ++w) o[w] = 0;
-        for (int j = 0; j < size; ++j) {
-          const T d = row[j];
-          const T* x = tin + (base + j) * lanes;
-          for (std::size_t w = 0; w < lanes; ++w) o[w] += d * x[w];
-        }
-      }
-    }
-  }
-  for (std::size_t s = 0; s < kTileSets; ++s)
-    for (std::size_t j = 0; j < n2; ++j)
-      for (std::size_t k = 0; k < c; ++k) out[s * per_set + j * c + k] = tout[j * lanes + s * c + k];
-}
-
-template <class T>
-void apply_tile_any(int bands, const T* packed, const T* in, T* out, int channels, std::vector<T>& tin,
-                    std::vector<T>& tout) {
-  const std::size_t size = static_cast<std::size_t>(bands) * bands * kTileSets * channels;
-  if (tin.size() < size) {
-    tin.resize(size);
-    tout.resize(size);
-  }
-  if (channels == 1) apply_tile<T, 1>(bands, packed, in, out, 1, tin.data(), tout.data());
-  else if (channels == 3) apply_tile<T, 3>(bands, packed, in, out, 3, tin.data(), tout.data());
-  else apply_tile<T, 0>(bands, packed, in, out, channels, tin.data(), tout.data());
+void apply_rows_any(int bands, const T* packed, std::size_t rows, const T* in, T* out, int channels, T (*tin)[8],
+                    T (*tout)[8]) {
+  if (channels == 1) apply_rows<T, 1>(bands, packed, rows, in, out, 1, tin, tout);
+  else if (channels == 3) apply_rows<T, 3>(bands, packed, rows, in, out, 3, tin, tout);
+  else apply_rows<T, 0>(bands, packed, rows, in, out, channels, tin, tout);
 }
 
 // Runs body(begin, end) over [0, sets) on `threads` threads (0 = default) with chunk boundaries at
-// multiples of kTileSets, so the batch kernels' 16-set blocks and scalar tails fall on the same sets
-// whatever the thread count: results are bitwise independent of `threads`.
+// multiples of kChunkSets, so the kernels' 8-set blocks fall on the same sets whatever the thread
+// count: results are bitwise independent of `threads`.
+constexpr std::size_t kChunkSets = 16;
+static_assert(kChunkSets % kernels::staging::kRows == 0, "chunks must hold whole staging blocks");
+
 template <class Body>
 void for_set_blocks(std::size_t sets, int threads, std::size_t min_parallel, const Body& body) {
   if (threads == 1 || sets < min_parallel) {
     body(std::size_t{0}, sets);
     return;
   }
-  const std::size_t blocks = (sets + kTileSets - 1) / kTileSets;
+  const std::size_t blocks = (sets + kChunkSets - 1) / kChunkSets;
   parallel_for(blocks, threads == 0 ? default_thread_count() : threads,
-               [&](std::size_t b0, std::size_t b1, int) { body(b0 * kTileSets, std::min(sets, b1 * kTileSets)); });
+               [&](std::size_t b0, std::size_t b1, int) { body(b0 * kChunkSets, std::min(sets, b1 * kChunkSets)); });
 }
 
 }  // namespace
@@ -228,20 +176,11 @@ void apply_sh_rotation_matrix(int bands, const T* packed, std::size_t sets, cons
   check_args(RotationMethod::ivanic, bands, channels, "apply_sh_rotation_matrix");
   const std::size_t per_set = static_cast<std::size_t>(bands) * bands * channels;
   auto body = [&](std::size_t begin, std::size_t end) {
-    std::vector<T> tile_in, tile_out;
-    std::size_t s = begin;
-    for (; s + kTileSets <= end; s += kTileSets)
-      apply_tile_any(bands, packed, in + s * per_set, out + s * per_set, channels, tile_in, tile_out);
-    std::vector<T> scratch(per_set);
-    for (; s < end; ++s) {  // the last < kTileSets sets, one at a time
-      const T* src = in + s * per_set;
-      T* dst = out + s * per_set;
-      if (src == dst) {
-        std::memcpy(scratch.data(), src, per_set * sizeof(T));
-        src = scratch.data();
-      }
-      apply_blocks_any(bands, packed, src, dst, channels);
-    }
+    using kernels::staging::kRows;
+    std::vector<T> tin(per_set * kRows), tout(per_set * kRows);
+    for (std::size_t s = begin; s < end; s += kRows)
+      apply_rows_any(bands, packed, std::min(kRows, end - s), in + s * per_set, out + s * per_set, channels,
+                 reinterpret_cast<T(*)[kRows]>(tin.data()), reinterpret_cast<T(*)[kRows]>(tout.data()));
   };
   for_set_blocks(sets, threads, 1024, body);  // small batches are not worth a thread start
 }
@@ -281,6 +220,15 @@ void sh_rotate_sets(RotationMethod method, int bands, bool cs_phase, std::size_t
   if (rotors != 1 && rotors != sets)
     throw std::invalid_argument("sh_rotate_sets: got " + std::to_string(rotors) + " rotors for " +
                                 std::to_string(sets) + " coefficient sets (need 1 or one per set)");
+  if (rotors == 1 && method != RotationMethod::ivanic) {  // the generated one-rotor kernels: rotor part once
+    const std::size_t per_set = static_cast<std::size_t>(bands) * bands * channels;
+    auto body = [&](std::size_t begin, std::size_t end) {
+      auto kernel = method == RotationMethod::exact ? kernels::sh_rotate_one_rotor<T> : kernels::sh_rotate_paper_one_rotor<T>;
+      kernel(bands, cs_phase, end - begin, q, in + per_set * begin, out + per_set * begin, channels);
+    };
+    for_set_blocks(sets, threads, 256, body);
+    return;
+  }
   if (rotors == 1 && sets >= matrix_path_min_sets(bands)) {
     std::vector<T> packed(sh_rotation_packed_size(bands));
     sh_rotation_matrix(method, bands, cs_phase, q, packed.data());

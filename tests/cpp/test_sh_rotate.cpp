@@ -183,6 +183,34 @@ TEST_P(ExactRotation, EveryBatchedLayoutEqualsSingle) {
                                     k::sh_rotate_paper_soa<double>);
 }
 
+// One rotor for many sets (path (b)'s generated kernel): every set equals the single-set kernel, for
+// every channel path (1 and 3 vectorised, others one set at a time) and the short tail block.
+template <class Single, class OneRotor>
+void expect_one_rotor_equals_single(int bands, Single single, OneRotor one_rotor) {
+  const int n2 = bands * bands, sets = 37;
+  std::mt19937_64 rng(400 + bands);
+  std::normal_distribution<double> g;
+  const Quat q = random_rotor(rng);
+  for (bool cs : {false, true})
+    for (int channels : {1, 2, 3, 5}) {
+      const int per = n2 * channels;
+      std::vector<double> in(sets * per), out(in.size()), one(per);
+      for (double& v : in) v = g(rng);
+      one_rotor(bands, cs, sets, q.data(), in.data(), out.data(), channels);
+      for (int r = 0; r < sets; ++r) {
+        single(bands, cs, q.data(), in.data() + r * per, one.data(), channels);
+        for (int e = 0; e < per; ++e)
+          ASSERT_NEAR(out[r * per + e], one[e], 1e-13) << "cs=" << cs << " channels=" << channels << " set " << r;
+      }
+    }
+}
+
+TEST_P(ExactRotation, OneRotorForManySetsEqualsSingle) {
+  namespace k = cgaprt::kernels;
+  expect_one_rotor_equals_single(GetParam(), k::sh_rotate<double>, k::sh_rotate_one_rotor<double>);
+  expect_one_rotor_equals_single(GetParam(), k::sh_rotate_paper<double>, k::sh_rotate_paper_one_rotor<double>);
+}
+
 INSTANTIATE_TEST_SUITE_P(Bands, ExactRotation, ::testing::Range(1, cgaprt::kernels::max_bands + 1));
 
 TEST(PaperRotation, ReproducesTable2AndIsNotARotation) {

@@ -58,8 +58,8 @@ std::vector<T> sh_rotation_matrix(RotationMethod method, int bands, bool cs_phas
   return packed;
 }
 
-// Path (b), one rotor for many sets: applies packed blocks to `sets` consecutive sets
-// ([set][coef][channel]); memory-bound. threads: 0 = default_thread_count(), 1 = calling thread.
+// One rotor for many sets through its matrix: applies packed blocks to `sets` consecutive sets
+// ([set][coef][channel]), 8 at a time as vectors. threads: 0 = default_thread_count(), 1 = calling thread.
 // in == out is allowed (each set is read fully before it is written).
 template <class T>
 void apply_sh_rotation_matrix(int bands, const T* packed, std::size_t sets, const T* in, T* out, int channels,
@@ -72,9 +72,11 @@ void sh_rotate_batch(RotationMethod method, int bands, bool cs_phase, std::size_
                      T* out, int channels, int threads = 1);
 
 // Either path, chosen for the caller: `rotors` is 1 (the same rotor for every set) or `sets`.
-// One rotor for at least matrix_path_min_sets(bands) sets takes path (b) (building the packed
-// matrix costs about bands^2 single-channel rotations, so fewer sets are faster through path (a)
-// with the rotor repeated); otherwise path (a).
+// One rotor, exact or paper: the generated one-rotor kernels (kernels::sh_rotate_one_rotor: the
+// rotor part once, the per-channel part vectorised across sets), 1.5-2x faster here than applying
+// the packed matrix (bench/bench_rotate.cpp: exact_batch_b against exact_matrix_b). One rotor,
+// ivanic: the packed matrix for at least matrix_path_min_sets(bands) sets (building it costs about
+// bands^2 single-channel rotations), path (a) with the rotor repeated below that. Otherwise path (a).
 std::size_t matrix_path_min_sets(int bands);
 template <class T>
 void sh_rotate_sets(RotationMethod method, int bands, bool cs_phase, std::size_t rotors, const T* q, std::size_t sets,
