@@ -21,6 +21,7 @@ def rotation(r: dict) -> str:
         ns[(row["method"], row["type"], row["channels"], row["bands"])] = row["ns_per_rotation_per_channel"]
     cols = [("exact_single", "exact, single"), ("exact_batch_a", "exact (a) batched"),
             ("exact_batch_a_soa", "exact (a) SoA"), ("exact_batch_b", "exact (b) one rotor, 1024 sets"),
+            ("exact_matrix_b", "exact (b) packed matrix"),
             ("paper_single", "paper, single"), ("paper_batch_a", "paper batched"), ("paper_batch_a_soa", "paper SoA"),
             ("ivanic_single", "Ivanic")]
     out = []

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2fa722b27ba4759b
+// inputs-hash: sha256:657425f94bc811db
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The GLSL snippet sh_eval.glsl as a C++ string, for engines that compile shaders at run time.
 #pragma once
@@ -7,7 +7,7 @@
 namespace cgaprt::glsl {
 
 inline constexpr const char* sh_eval = R"cgaprt_glsl(// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2fa722b27ba4759b
+// inputs-hash: sha256:657425f94bc811db
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2fa722b27ba4759b
+// inputs-hash: sha256:657425f94bc811db
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The paper's band-1 CGA-SH values (specs/sh_eval.cga).
 #pragma once

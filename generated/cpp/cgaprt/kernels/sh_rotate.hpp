@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:99baebee64f8fed4
+// inputs-hash: sha256:6231d5108caaa6ce
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor q = (w, x, y, z) is
@@ -15,7 +15,7 @@
 
 // Staging transposes of the batched kernels (templates/cpp_staging.hpp.j2): 8 rows of a row-major
 // array (one coefficient set or direction per row) to and from [column][row] blocks the compiler
-// vectorises across rows. Included by every kernel header that batches; guarded so several can be
+// vectorises across rows. Included by the rotation kernel headers; guarded so both can be
 // included together.
 #ifndef CGAPRT_KERNELS_STAGING
 #define CGAPRT_KERNELS_STAGING

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:d307a378ca15bc01
+// inputs-hash: sha256:6aba8b712157dc19
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor q = (w, x, y, z) is
@@ -15,7 +15,7 @@
 
 // Staging transposes of the batched kernels (templates/cpp_staging.hpp.j2): 8 rows of a row-major
 // array (one coefficient set or direction per row) to and from [column][row] blocks the compiler
-// vectorises across rows. Included by every kernel header that batches; guarded so several can be
+// vectorises across rows. Included by the rotation kernel headers; guarded so both can be
 // included together.
 #ifndef CGAPRT_KERNELS_STAGING
 #define CGAPRT_KERNELS_STAGING
