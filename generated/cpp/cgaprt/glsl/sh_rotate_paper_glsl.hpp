@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:c45193d79576bdfb
+// inputs-hash: sha256:6df44e659851db4b
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The GLSL snippet sh_rotate_paper.glsl as a C++ string, for engines that compile shaders at run time.
 #pragma once
@@ -7,7 +7,7 @@
 namespace cgaprt::glsl {
 
 inline constexpr const char* sh_rotate_paper = R"cgaprt_glsl(// generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:c45193d79576bdfb
+// inputs-hash: sha256:6df44e659851db4b
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:7459f8f9664123fd
+// inputs-hash: sha256:728dbb6be94ba869
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor q = (w, x, y, z) is
@@ -212,7 +212,7 @@ inline void sh_rotate_1_many(std::size_t n, const T* q, const T* in, T* out, int
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(1) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_1<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -275,7 +275,7 @@ inline void sh_rotate_1_one_rotor(std::size_t n, const T* q, const T* in, T* out
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(1) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_1<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -439,7 +439,7 @@ inline void sh_rotate_2_many(std::size_t n, const T* q, const T* in, T* out, int
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(4) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_2<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -649,7 +649,7 @@ inline void sh_rotate_2_one_rotor(std::size_t n, const T* q, const T* in, T* out
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(4) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_2<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -1041,7 +1041,7 @@ inline void sh_rotate_3_many(std::size_t n, const T* q, const T* in, T* out, int
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(9) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_3<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -1401,7 +1401,7 @@ inline void sh_rotate_3_one_rotor(std::size_t n, const T* q, const T* in, T* out
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(9) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_3<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -2102,7 +2102,7 @@ inline void sh_rotate_4_many(std::size_t n, const T* q, const T* in, T* out, int
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(16) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_4<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -2785,7 +2785,7 @@ inline void sh_rotate_4_one_rotor(std::size_t n, const T* q, const T* in, T* out
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(16) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_4<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -4024,7 +4024,7 @@ inline void sh_rotate_5_many(std::size_t n, const T* q, const T* in, T* out, int
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(25) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_5<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -5037,7 +5037,7 @@ inline void sh_rotate_5_one_rotor(std::size_t n, const T* q, const T* in, T* out
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(25) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_5<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -6872,7 +6872,7 @@ inline void sh_rotate_6_many(std::size_t n, const T* q, const T* in, T* out, int
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(36) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_6<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -8285,7 +8285,7 @@ inline void sh_rotate_6_one_rotor(std::size_t n, const T* q, const T* in, T* out
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(36) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_6<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -10842,7 +10842,7 @@ inline void sh_rotate_7_many(std::size_t n, const T* q, const T* in, T* out, int
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(49) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_7<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -12725,7 +12725,7 @@ inline void sh_rotate_7_one_rotor(std::size_t n, const T* q, const T* in, T* out
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(49) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_7<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -16130,7 +16130,7 @@ inline void sh_rotate_8_many(std::size_t n, const T* q, const T* in, T* out, int
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(64) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_8<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -18553,7 +18553,7 @@ inline void sh_rotate_8_one_rotor(std::size_t n, const T* q, const T* in, T* out
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(64) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_8<T, CsPhase>(q, in + s * stride, out + s * stride, channels);

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:c45193d79576bdfb
+// inputs-hash: sha256:6df44e659851db4b
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor q = (w, x, y, z) is
@@ -212,7 +212,7 @@ inline void sh_rotate_paper_1_many(std::size_t n, const T* q, const T* in, T* ou
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(1) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_1<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -275,7 +275,7 @@ inline void sh_rotate_paper_1_one_rotor(std::size_t n, const T* q, const T* in, 
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(1) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_1<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -438,7 +438,7 @@ inline void sh_rotate_paper_2_many(std::size_t n, const T* q, const T* in, T* ou
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(4) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_2<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -633,7 +633,7 @@ inline void sh_rotate_paper_2_one_rotor(std::size_t n, const T* q, const T* in, 
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(4) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_2<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -1018,7 +1018,7 @@ inline void sh_rotate_paper_3_many(std::size_t n, const T* q, const T* in, T* ou
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(9) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_3<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -1376,7 +1376,7 @@ inline void sh_rotate_paper_3_one_rotor(std::size_t n, const T* q, const T* in, 
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(9) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_3<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -2061,7 +2061,7 @@ inline void sh_rotate_paper_4_many(std::size_t n, const T* q, const T* in, T* ou
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(16) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_4<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -2673,7 +2673,7 @@ inline void sh_rotate_paper_4_one_rotor(std::size_t n, const T* q, const T* in, 
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(16) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_4<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -3817,7 +3817,7 @@ inline void sh_rotate_paper_5_many(std::size_t n, const T* q, const T* in, T* ou
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(25) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_5<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -4792,7 +4792,7 @@ inline void sh_rotate_paper_5_one_rotor(std::size_t n, const T* q, const T* in, 
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(25) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_5<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -6584,7 +6584,7 @@ inline void sh_rotate_paper_6_many(std::size_t n, const T* q, const T* in, T* ou
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(36) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_6<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -8049,7 +8049,7 @@ inline void sh_rotate_paper_6_one_rotor(std::size_t n, const T* q, const T* in, 
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(36) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_6<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -10708,7 +10708,7 @@ inline void sh_rotate_paper_7_many(std::size_t n, const T* q, const T* in, T* ou
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(49) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_7<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -12808,7 +12808,7 @@ inline void sh_rotate_paper_7_one_rotor(std::size_t n, const T* q, const T* in, 
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(49) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_7<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
@@ -16583,7 +16583,7 @@ inline void sh_rotate_paper_8_many(std::size_t n, const T* q, const T* in, T* ou
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(64) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_8<T, CsPhase>(q + 4 * s, in + s * stride, out + s * stride, channels);
@@ -19481,7 +19481,7 @@ inline void sh_rotate_paper_8_one_rotor(std::size_t n, const T* q, const T* in, 
   constexpr T odd = CsPhase ? T(-1) : T(1);
   (void)odd;
   constexpr std::size_t B = staging::kRows;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more channels go set by set
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
   const std::size_t stride = std::size_t(64) * std::size_t(channels);
   if (channels > kMaxStagedChannels) {
     for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_8<T, CsPhase>(q, in + s * stride, out + s * stride, channels);
