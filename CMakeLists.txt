@@ -7,6 +7,17 @@ option(CGAPRT_BUILD_PYTHON "Build the pybind11 extension cgaprt._core" OFF)
 option(CGAPRT_BUILD_TESTS "Build GoogleTest tests (ctest)" ${PROJECT_IS_TOP_LEVEL})
 option(CGAPRT_BUILD_BENCH "Build the C++ benchmark binaries" ${PROJECT_IS_TOP_LEVEL})
 option(CGAPRT_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+# Kernels for 1..CGAPRT_BANDS bands (the committed generated/ holds 8; another value regenerates
+# into the build tree). The environment variable of the same name sets the default (pip install).
+if(DEFINED ENV{CGAPRT_BANDS} AND NOT "$ENV{CGAPRT_BANDS}" STREQUAL "")
+  set(_bands_default $ENV{CGAPRT_BANDS})
+else()
+  set(_bands_default 8)
+endif()
+set(CGAPRT_BANDS ${_bands_default} CACHE STRING "SH band counts 1..N to generate and build")
+if(NOT CGAPRT_BANDS MATCHES "^[0-9]+$" OR CGAPRT_BANDS LESS 1 OR CGAPRT_BANDS GREATER 32)
+  message(FATAL_ERROR "cgaprt: CGAPRT_BANDS='${CGAPRT_BANDS}' must be an integer in 1..32")
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -19,10 +19,12 @@ from pathlib import Path
 
 from . import __version__
 from .backends import BACKENDS
-from .pipeline import DEFAULT_MAX_BANDS, Options, compile_spec
+from .pipeline import DEFAULT_MAX_BANDS, Options, compile_spec, compile_support
 from .spec_parser import SpecError
 
 GENERATED = Path("generated")
+_UMASK = os.umask(0)
+os.umask(_UMASK)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -41,16 +43,19 @@ def _parser() -> argparse.ArgumentParser:
 
 def _compile_all(specs, options: Options, verbose: bool) -> dict[str, str]:
     files: dict[str, str] = {}
+    umbrellas: list[str] = []
     for spec in specs:
         display = os.path.relpath(spec) if not spec.is_absolute() else str(spec)
         t0 = time.perf_counter()
         result = compile_spec(spec, display, options)
         files.update(result.files)
+        umbrellas += result.umbrellas
         if verbose:
             stages = ", ".join(f"{k} {v:.2f}s" for k, v in result.timings.items())
             print(f"{display}: {time.perf_counter() - t0:.2f}s ({stages})", file=sys.stderr)
             for name, flops in result.flops.items():
                 print(f"  {name}: {flops} operations", file=sys.stderr)
+    files.update(compile_support(umbrellas, options))
     return files
 
 
@@ -62,6 +67,7 @@ def _write_atomically(out: Path, files: dict[str, str]) -> None:
         fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
             f.write(text)
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp creates 0600; outputs get the usual mode
         os.replace(tmp, target)
 
 
@@ -100,7 +106,7 @@ def main(argv=None) -> int:
     if args.bands < 1 or args.bands > 32:
         print(f"cgaprt-gen: error: --bands {args.bands}: expected 1..32", file=sys.stderr)
         return 2
-    options = Options(max_bands=args.bands, langs=langs)
+    options = Options(max_bands=args.bands, langs=langs, out=str(args.out) if args.out else "generated")
     try:
         if args.check:
             return _check(Options(), args.verbose)

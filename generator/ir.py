@@ -27,8 +27,51 @@ class IRKernel:
 
     def flops(self) -> int:
         """Operation count of the straight-line code (adds, muls, divs, calls), for reports."""
-        # Constant sub-expressions are folded into one literal when printed, so count them as numbers.
-        return int(sum(sp.count_ops(sp.N(e, 6)) for _, e in self.temps + self.outputs))
+        return sum(count_ops(e) for _, e in self.temps + self.outputs)
+
+
+@dataclass
+class Artifact:
+    """One file a family wants written: path relative to --out, template name, context.
+    `umbrella`: the family's top-level header, included by cgaprt/cgaprt.hpp."""
+
+    path: str
+    template: str
+    context: dict
+    umbrella: bool = False
+
+
+def count_ops(e) -> int:
+    """Arithmetic operations of an IR expression as the backends emit it: + - * / between terms,
+    sqrt, max/min, selects; constant sub-expressions count as one literal (the printers fold them),
+    a coefficient of -1 as a subtraction, x^n as n - 1 multiplications."""
+    if not e.free_symbols or e.is_Symbol:
+        return 0
+    if e.is_Add:
+        const, rest = e.as_independent(*e.free_symbols, as_Add=True)
+        terms = sp.Add.make_args(rest)
+        return len(terms) - 1 + (const != 0) + sum(count_ops(-t if t.as_coeff_Mul()[0] < 0 else t) for t in terms)
+    if e.is_Mul:
+        const, rest = e.as_independent(*e.free_symbols, as_Add=False)
+        factors = sp.Mul.make_args(rest)
+        num = [f for f in factors if not (f.is_Pow and f.exp.is_number and f.exp < 0)]
+        den = [sp.Pow(f.base, -f.exp) for f in factors if f not in num]
+        scaled = const.is_number and abs(const) != 1
+        n = max(len(num) + scaled, 1) - 1 + len(den)
+        return n + sum(count_ops(f) for f in num + den)
+    if e.is_Pow:
+        if e.exp == sp.Rational(1, 2):
+            return 1 + count_ops(e.base)
+        if e.exp == -sp.Rational(1, 2):
+            return 2 + count_ops(e.base)
+        if e.exp.is_Integer:
+            return abs(int(e.exp)) - 1 + int(bool(e.exp < 0)) + count_ops(e.base)
+    if isinstance(e, (sp.Max, sp.Min)):
+        return len(e.args) - 1 + sum(count_ops(a) for a in e.args)
+    if isinstance(e, sp.Piecewise):
+        (a, cond), (b, _) = e.args
+        return 1 + count_ops(a) + count_ops(b) + count_ops(cond.lhs) + count_ops(cond.rhs)
+    return 1 + sum(count_ops(a) for a in e.args)
 
 
 def _collect_linear(expr, symbols):

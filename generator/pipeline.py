@@ -14,36 +14,30 @@ import jinja2
 import jinja2.meta
 
 from . import __version__
-from .ir import IRKernel, cse_kernel, output_components
-from .simplify import simplify_outputs
+from .families import family_for
 from .spec_eval import Expanded, expand_spec
 from .spec_parser import parse_spec
 
 PACKAGE_ROOT = Path(__file__).resolve().parent.parent  # the repository, or site-packages/cgaprt
 TEMPLATE_DIR = PACKAGE_ROOT / "templates"
 SPEC_DIR = PACKAGE_ROOT / "specs"
+GENERATOR_DIR = Path(__file__).resolve().parent
 DEFAULT_MAX_BANDS = 8  # committed kernels: n = 1..8 bands
+DEFAULT_OUT = "generated"
 
 
 @dataclass
 class Options:
     max_bands: int = DEFAULT_MAX_BANDS
     langs: tuple = ("cpp", "glsl")
-
-
-@dataclass
-class Artifact:
-    """One file a family wants written: path relative to --out, template name, context."""
-
-    path: str
-    template: str
-    context: dict
+    out: str = DEFAULT_OUT  # as given on the command line; recorded in the stamps
 
 
 @dataclass
 class CompiledSpec:
     spec: str  # path as given (relative to the repo root for committed specs)
     files: dict = field(default_factory=dict)  # relative path -> text
+    umbrellas: list = field(default_factory=list)  # top-level headers, for cgaprt/cgaprt.hpp
     timings: dict = field(default_factory=dict)  # stage -> seconds
     flops: dict = field(default_factory=dict)  # kernel -> operation count
 
@@ -51,16 +45,6 @@ class CompiledSpec:
 def load_and_expand(spec_path: Path, display: str) -> tuple[str, Expanded]:
     text = spec_path.read_text(encoding="utf-8")
     return text, expand_spec(parse_spec(text, display))
-
-
-def plain_kernel(expanded: Expanded, name: str, doc: list[str]) -> IRKernel:
-    """The default family: one kernel whose outputs are the spec's (simplified) outputs."""
-    from .ir import IRInput
-
-    simplified = simplify_outputs(expanded.outputs, expanded.unit_vectors())
-    outputs = [c for n, mv in simplified.items() for c in output_components(n, mv)]
-    inputs = [IRInput(d.name, d.kind, d.symbols) for d in expanded.inputs]
-    return cse_kernel(name, doc, inputs, outputs)
 
 
 def _environment() -> jinja2.Environment:
@@ -85,18 +69,37 @@ def _with_includes(env: jinja2.Environment, names) -> set:
     return seen
 
 
-def _inputs_hash(env: jinja2.Environment, spec_text: str, template_names: list[str], options: Options) -> str:
+def _inputs_hash(env: jinja2.Environment, spec_text: str, template_names, options: Options) -> str:
+    """Everything a generated file depends on: the spec, the templates it renders (with their
+    includes), the options and the generator's own sources."""
     h = hashlib.sha256()
     h.update(f"cgaprt-gen {__version__}\nmax_bands={options.max_bands}\n".encode())
     h.update(spec_text.encode())
     for name in sorted(_with_includes(env, set(template_names) | {"stamp.j2"})):
         h.update((TEMPLATE_DIR / name).read_bytes())
+    for path in sorted(GENERATOR_DIR.rglob("*.py")):
+        h.update(path.relative_to(GENERATOR_DIR).as_posix().encode())
+        h.update(path.read_bytes())
     return "sha256:" + h.hexdigest()[:16]
 
 
-def compile_spec(spec_path: Path, display: str, options: Options) -> CompiledSpec:
-    from .families import family_for
+def _regenerate_line(sources: str, options: Options) -> str:
+    bands = "" if options.max_bands == DEFAULT_MAX_BANDS else f" --bands {options.max_bands}"
+    return f"cgaprt-gen {sources} --out {options.out}{bands}"
 
+
+def _render(env, artifacts, source: str, stamp_hash: str, regenerate: str) -> dict:
+    files = {}
+    for a in artifacts:
+        ctx = dict(a.context, source=source, version=__version__, inputs_hash=stamp_hash, comment="//",
+                   regenerate=regenerate)
+        if "glsl_template" in ctx:  # the GLSL text itself, embedded as a C++ raw string
+            ctx["glsl_text"] = env.get_template(ctx["glsl_template"]).render(dict(ctx, **ctx["glsl_context"]))
+        files[a.path] = env.get_template(a.template).render(ctx)
+    return files
+
+
+def compile_spec(spec_path: Path, display: str, options: Options) -> CompiledSpec:
     result = CompiledSpec(display)
     t0 = time.perf_counter()
     text, expanded = load_and_expand(spec_path, display)
@@ -107,25 +110,36 @@ def compile_spec(spec_path: Path, display: str, options: Options) -> CompiledSpe
     result.flops = {k.name: k.flops() for k in kernels}
     t0 = time.perf_counter()
     env = _environment()
-    artifacts = [a for a in artifacts if a.path.split("/")[0] in _lang_dirs(options.langs)]
+    artifacts = [a for a in artifacts if _lang_of(a.path) in options.langs]
     stamp_hash = _inputs_hash(env, text, [a.template for a in artifacts], options)
-    options_text = "" if options.max_bands == DEFAULT_MAX_BANDS else f" --bands {options.max_bands}"
-    for a in artifacts:
-        comment = "//"
-        ctx = dict(a.context, spec=display, version=__version__, inputs_hash=stamp_hash, comment=comment,
-                   options=options_text)
-        if "glsl_template" in ctx:  # the GLSL text itself, embedded as a C++ raw string
-            ctx["glsl_text"] = env.get_template(ctx["glsl_template"]).render(dict(ctx, **ctx["glsl_context"]))
-        result.files[a.path] = env.get_template(a.template).render(ctx)
+    result.files = _render(env, artifacts, display, stamp_hash, _regenerate_line(display, options))
+    result.umbrellas = [a.path for a in artifacts if a.umbrella and _lang_of(a.path) == "cpp"]
     result.timings["render"] = time.perf_counter() - t0
     return result
 
 
-def _lang_dirs(langs) -> set:
-    dirs = set()
-    if "cpp" in langs:
-        dirs.add("cpp")
-    if "glsl" in langs:
-        dirs |= {"glsl", "cpp"}  # the raw-string headers of GLSL live under cpp/
-    return dirs
+SUPPORT = {  # shared by every generated C++ header, written whenever C++ is
+    "cpp/cgaprt/kernels/detail/common.hpp": "cpp_common.hpp.j2",
+    "cpp/cgaprt/kernels/detail/staging.hpp": "cpp_staging.hpp.j2",
+}
 
+
+def compile_support(umbrellas: list, options: Options) -> dict:
+    """The shared C++ support headers and cgaprt/cgaprt.hpp, which includes every family's
+    top-level header (`umbrellas`, paths under cpp/)."""
+    from .backends import cpp
+    from .ir import Artifact
+
+    if "cpp" not in options.langs:
+        return {}
+    includes = sorted(p.removeprefix("cpp/") for p in umbrellas)
+    artifacts = [Artifact(path, template, {"batch_lanes": cpp.BATCH_LANES}) for path, template in SUPPORT.items()]
+    artifacts.append(Artifact("cpp/cgaprt/cgaprt.hpp", "cpp_everything.hpp.j2", {"includes": includes}))
+    env = _environment()
+    stamp_hash = _inputs_hash(env, "\n".join(includes), [a.template for a in artifacts], options)
+    return _render(env, artifacts, "the cgaprt-gen templates", stamp_hash, _regenerate_line("SPEC...", options))
+
+
+def _lang_of(path: str) -> str:
+    """glsl/ holds the GLSL snippets; everything under cpp/ is C++ (the GLSL raw-string headers too)."""
+    return path.split("/")[0]

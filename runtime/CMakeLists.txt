@@ -1,11 +1,41 @@
 # File: runtime/CMakeLists.txt
-# Purpose: cgaprt::runtime, the hand-written C++ (projection, image input, rotation baselines, PRT bake).
+# Purpose: the hand-written C++ in two libraries:
+#   cgaprt::rotation  rotation paths (batched, packed matrix, Ivanic) and the generated rotation kernels
+#                     compiled once, one translation unit per family, band count and scalar type;
+#                     needs only the kernels and threads (no Embree, GLM or OpenEXR);
+#   cgaprt::runtime   projection, image input, irradiance, the Embree PRT bake (links cgaprt::rotation).
+find_package(Threads REQUIRED)
+# -fno-math-errno: sqrt with errno blocks loop vectorisation (GENERATOR-NOTES.md, pitfall 2).
+set(_cgaprt_opt -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
+
+# kernel_instances.cpp.in holds the explicit instantiations of one (family, band count, type).
+set(_instances)
+foreach(_family sh_rotate sh_rotate_paper)
+  foreach(_bands RANGE 1 ${CGAPRT_BANDS})
+    foreach(_type float double)
+      set(CGAPRT_INSTANCE_HEADER "${_family}${_bands}")
+      string(TOUPPER "${_family}_${_bands}" CGAPRT_INSTANCE_MACRO)
+      set(CGAPRT_INSTANCE_TYPE ${_type})
+      set(_src ${CMAKE_CURRENT_BINARY_DIR}/instances/${_family}${_bands}_${_type}.cpp)
+      configure_file(src/kernel_instances.cpp.in ${_src} @ONLY)
+      list(APPEND _instances ${_src})
+    endforeach()
+  endforeach()
+endforeach()
+
+add_library(cgaprt_rotation STATIC src/sh_rotation_matrix.cpp src/ivanic.cpp src/parallel.cpp ${_instances})
+add_library(cgaprt::rotation ALIAS cgaprt_rotation)
+set_target_properties(cgaprt_rotation PROPERTIES EXPORT_NAME rotation)
+target_include_directories(cgaprt_rotation PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(cgaprt_rotation PUBLIC cgaprt::kernels Threads::Threads)
+target_compile_options(cgaprt_rotation PRIVATE ${_cgaprt_opt})
+
 find_package(embree 3 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
-find_package(Threads REQUIRED)
-
-file(GLOB _runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(_runtime_sources src/envmap.cpp src/image_io.cpp src/irradiance.cpp src/mesh.cpp src/projection.cpp
+    src/prt_bake.cpp src/prt_scene.cpp src/prt_shade.cpp src/sphere_samples.cpp)
 add_library(cgaprt_runtime STATIC ${_runtime_sources})
 add_library(cgaprt::runtime ALIAS cgaprt_runtime)
 set_target_properties(cgaprt_runtime PROPERTIES EXPORT_NAME runtime)
@@ -13,7 +43,6 @@ target_include_directories(cgaprt_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # stb_image is header-only in Debian's libstb-dev (/usr/include/stb).
 target_include_directories(cgaprt_runtime PRIVATE /usr/include/stb)
-target_link_libraries(cgaprt_runtime PUBLIC cgaprt::kernels glm::glm Threads::Threads
+target_link_libraries(cgaprt_runtime PUBLIC cgaprt::rotation cgaprt::kernels glm::glm Threads::Threads
                                      PRIVATE embree OpenEXR::OpenEXR)
-# -fno-math-errno: sqrt with errno blocks loop vectorisation (GENERATOR-NOTES.md, pitfall 2).
-target_compile_options(cgaprt_runtime PRIVATE -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
+target_compile_options(cgaprt_runtime PRIVATE ${_cgaprt_opt})

@@ -1,13 +1,29 @@
 #!/bin/sh
 # Install cgaprt on Debian 12 from a clone: system packages (apt-packages.txt), then a virtual
-# environment .venv with the package and its test dependencies. Safe to run again.
+# environment .venv with the package and its test dependencies. Safe to run again. Prints one line
+# per step and its elapsed time; the pip step (downloads, then a C++ build of a few minutes on two
+# cores) shows pip's own progress.
 set -eu
 cd "$(dirname "$0")/.."
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+t0=$(date +%s)
+step() { ts=$(date +%s); echo "== [install] $*"; }
+done_step() { echo "   done in $(( $(date +%s) - ts )) s"; }
+
+step "apt: system packages of apt-packages.txt"
 $SUDO apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $(grep -v '^#' apt-packages.txt) >/dev/null
+done_step
+
+step "venv: .venv with an up-to-date pip"
 [ -x .venv/bin/python ] || python3 -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
-.venv/bin/python -m pip install -q ".[test]"
-echo "cgaprt installed in $(pwd)/.venv"
+done_step
+
+step "pip: build and install cgaprt with its test extras (C++ build on $(nproc) cores)"
+CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
+  .venv/bin/python -m pip install ".[test]"
+done_step
+
+echo "cgaprt installed in $(pwd)/.venv in $(( $(date +%s) - t0 )) s"

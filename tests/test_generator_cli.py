@@ -80,8 +80,26 @@ def test_cli_generates_plain_kernel_files(tmp_path):
 
 def test_generate_more_bands_for_users(tmp_path):
     assert main([str(REPO / "specs" / "sh_eval.cga"), "--out", str(tmp_path), "--bands", "12", "--lang", "cpp"]) == 0
-    header = (tmp_path / "cpp" / "cgaprt" / "kernels" / "sh_eval.hpp").read_text()
-    assert "inline constexpr int max_bands = 12;" in header and "sh_eval_12" in header
+    kernels = tmp_path / "cpp" / "cgaprt" / "kernels"
+    assert "constexpr int max_bands = 12;" in (kernels / "sh_eval.hpp").read_text()
+    assert '#include "cgaprt/kernels/sh_eval12.hpp"' in (kernels / "sh_eval.hpp").read_text()
+    header = (kernels / "sh_eval12.hpp").read_text()
+    assert "sh_eval_12" in header and f"regenerate: cgaprt-gen {REPO / 'specs' / 'sh_eval.cga'} --out {tmp_path} --bands 12" in header
+    assert (kernels / "detail" / "common.hpp").is_file() and (tmp_path / "cpp" / "cgaprt" / "cgaprt.hpp").is_file()
+
+
+def test_lang_glsl_writes_only_glsl(tmp_path):
+    assert main([str(REPO / "specs" / "sh_rotate.cga"), "--out", str(tmp_path), "--bands", "3", "--lang", "glsl"]) == 0
+    assert sorted(p.relative_to(tmp_path).as_posix() for p in tmp_path.rglob("*") if p.is_file()) == ["glsl/sh_rotate.glsl"]
+
+
+def test_generated_sizes_stay_lean():
+    """Engines include these headers in every build: the committed set stays small, one band
+    count's header a few tens of kilobytes (issue H's budget)."""
+    files = [p for p in (REPO / "generated").rglob("*") if p.is_file() and p.suffix in (".hpp", ".glsl")]
+    assert sum(p.stat().st_size for p in files) <= 1_200_000
+    assert max(p.stat().st_size for p in files) <= 300_000
+    assert (REPO / "generated" / "cpp" / "cgaprt" / "kernels" / "sh_rotate3.hpp").stat().st_size <= 60_000
 
 
 def test_committed_generated_code_is_fresh():

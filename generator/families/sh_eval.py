@@ -20,10 +20,9 @@ from __future__ import annotations
 import sympy as sp
 
 from ..backends import cpp, glsl
-from ..ir import IRInput, IRKernel
-from ..pipeline import Artifact, plain_kernel
+from ..ir import Artifact, IRInput, IRKernel
 from ..spec_parser import Pos
-from .plain import kernel_files
+from .plain import kernel_files, plain_kernel
 
 
 def band1_coordinates(expanded):
@@ -87,7 +86,7 @@ def sh_kernel(bands: int, x, y, z, inputs, prefix: str = "") -> IRKernel:
                 outputs[l * (l + 1) - m] = F[l] * S[m]
     doc = [f"Real orthonormal SH of {bands} band(s) at the unit direction (x, y, z): out[l(l+1)+m], {bands * bands} values.",
            "z-up; no Condon-Shortley phase (cs=true: odd m negated)."]
-    return IRKernel(f"sh_eval_{bands}", doc, inputs, temps, [(f"out[{i}]", e) for i, e in enumerate(outputs)])
+    return IRKernel(f"sh_eval_{bands}", doc, inputs, temps, [(f"y{i}", e) for i, e in enumerate(outputs)])
 
 
 def build(expanded, stem: str, options):
@@ -98,19 +97,20 @@ def build(expanded, stem: str, options):
     inputs = [IRInput("dir", "unit vector", [sx, sy, sz])]
     kernels = [sh_kernel(n, sx, sy, sz, inputs) for n in range(1, options.max_bands + 1)]
     odd = [[i for i in range(n * n) if (i - (int(i ** 0.5)) * (int(i ** 0.5) + 1)) % 2] for n in range(1, options.max_bands + 1)]
-    cpp_ctx = {"purpose": "Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).",
-               "max_bands": options.max_bands, "batch_lanes": cpp.BATCH_LANES,
-               "kernels": [dict(cpp.kernel_context(k), bands=n, odd=odd[n - 1])
-                           for n, k in enumerate(kernels, start=1)]}
+    purpose = "Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py)."
+    cpp_kernels = [dict(cpp.kernel_context(k), bands=n, odd=odd[n - 1]) for n, k in enumerate(kernels, start=1)]
     glsl_kernels = [dict(glsl.kernel_context(k), bands=n, odd=odd[n - 1]) for n, k in enumerate(kernels, start=1)]
     glsl_ctx = {"purpose": "Real spherical harmonics (specs/sh_eval.cga).", "guard": "CGAPRT_SH_EVAL_GLSL",
                 "kernels": glsl_kernels}
+    files += [Artifact(f"cpp/cgaprt/kernels/sh_eval{k['bands']}.hpp", "cpp_sh_eval_band.hpp.j2",
+                       {"purpose": purpose, "k": k, "batch_lanes": cpp.BATCH_LANES}) for k in cpp_kernels]
     files += [
-        Artifact("cpp/cgaprt/kernels/sh_eval.hpp", "cpp_sh_eval.hpp.j2", cpp_ctx),
+        Artifact("cpp/cgaprt/kernels/sh_eval.hpp", "cpp_sh_eval.hpp.j2",
+                 {"purpose": purpose, "max_bands": options.max_bands, "kernels": cpp_kernels}, umbrella=True),
         Artifact("glsl/sh_eval.glsl", "glsl_sh_eval.glsl.j2", glsl_ctx),
         Artifact("cpp/cgaprt/glsl/sh_eval_glsl.hpp", "glsl_raw_string.hpp.j2",
                  {"glsl_file": "sh_eval.glsl", "variable": "sh_eval", "glsl_template": "glsl_sh_eval.glsl.j2",
-                  "glsl_context": glsl_ctx}),
+                  "glsl_context": glsl_ctx}, umbrella=True),
     ]
     return files, [band1] + kernels
 

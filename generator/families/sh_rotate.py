@@ -17,7 +17,8 @@ zero-pruned. Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; pitfall 3) a branch-f
 e^{i alpha} = A^2/|A|^2 or B^2/|B|^2 and e^{i gamma} = 1, which is exact there because only
 alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
 Measured alternatives are recorded in the README (rotation strategy table).
-CS phase: D_cs = C D C with C = diag((-1)^m), i.e. odd-m loads and stores are negated.
+CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):
+the same kernel on the rotor (w, -x, -y, z) (checked bitwise against negating odd-m loads and stores).
 """
 from __future__ import annotations
 
@@ -27,7 +28,7 @@ import numpy as np
 import sympy as sp
 
 from ..backends import cpp, glsl
-from ..pipeline import Artifact
+from ..ir import Artifact, count_ops
 from ..simplify import simplify_outputs
 from .sh_eval import numeric_sh
 
@@ -47,6 +48,9 @@ class RotationIR:
     setup: list = field(default_factory=list)
     body: list = field(default_factory=list)
     outputs: list = field(default_factory=list)
+    # The Condon-Shortley variant C D C as the rotor (w, -x, -y, z) (a rotation: C = D(half turn about
+    # z)); False where the map is diagonal and C D C = D (the paper's method).
+    cs_flips_xy: bool = True
 
     def exports(self) -> list:
         """Setup symbols the body uses (what a batched kernel keeps per rotor)."""
@@ -58,22 +62,16 @@ class RotationIR:
         return [s for s, _ in self.setup if s in used]
 
     def body_flops(self) -> int:
-        return sum(printed_ops(e) for _, e in self.body) + sum(printed_ops(e) for e in self.outputs)
+        return sum(count_ops(e) for _, e in self.body) + sum(count_ops(e) for e in self.outputs)
 
     def setup_flops(self) -> int:
-        return sum(printed_ops(e) for _, e in self.setup)
+        return sum(count_ops(e) for _, e in self.setup)
 
     def flops(self) -> int:
         return self.setup_flops() + self.body_flops()
 
     def odd(self) -> list:
         return [i for i in range(self.bands * self.bands) if (i - _l(i) * (_l(i) + 1)) % 2]
-
-
-def printed_ops(expr) -> int:
-    """Arithmetic operations (+ - * /, sqrt, max, selects) of an expression as the backends print it."""
-    text = cpp.PRINTER(expr)
-    return sum(text.count(op) for op in (" + ", " - ", " * ", " / ", "sqrt(", "max(", " ? ")) + text.startswith("-")
 
 
 def _l(i: int) -> int:
@@ -170,6 +168,20 @@ def cse_setup(setup: list) -> list:
     for i, e in zip(plain, reduced):
         out[i] = (setup[i][0], e)
     return _topological(list(temps) + out)
+
+
+def live_setup(setup: list, body: list, outputs: list) -> list:
+    """The setup entries the body and outputs need, directly or through other entries (no unused
+    temporaries in the generated code: engines build with -Wall -Wextra -Werror)."""
+    need = set()
+    for e in [e for _, e in body] + list(outputs):
+        need |= e.free_symbols
+    keep = []
+    for sym, e in reversed(setup):
+        if sym in need:
+            keep.append((sym, e))
+            need |= e.free_symbols
+    return keep[::-1]
 
 
 def _topological(items: list) -> list:
@@ -272,7 +284,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
             v = _matvec(B, X[l].T, v)
             v = _z_rotate(B, v, l, alpha)
             outputs += v
-    setup = cse_setup(B.setup)
+    setup = live_setup(cse_setup(B.setup), B.body, outputs)
     doc = [f"Exact rotation of {bands} band(s) ({bands * bands} coefficients) by the rotor q = (w, x, y, z):",
            "rotates the function, g(s) = f(R^-1 s). q need not be unit (normalised by |q|^2)."]
     if bands >= 3:
@@ -281,31 +293,42 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs)
 
 
-def contexts(irs, prefix: str) -> tuple[dict, dict]:
+MAX_STAGED_CHANNELS = 4  # batched shapes stage RGB(A) sets whole; more channels go set by set
+
+
+def contexts(irs) -> tuple[list, list]:
     """Template contexts of a list of RotationIR for the C++ and GLSL backends."""
     def ctx(ir, printer):
+        used = set().union(*[e.free_symbols for _, e in ir.setup])
         return {
             "name": ir.name, "bands": ir.bands, "nc": ir.bands * ir.bands, "doc": ir.doc,
+            "rotor_params": [f"T {s.name}" if s in used else "T" for s in ir.rotor],
+            "rotor_unpack": [(s.name, f"q[{i}]") for i, s in enumerate(ir.rotor) if s in used],
             "setup": [(s.name, printer(e)) for s, e in ir.setup],
             "exports": [s.name for s in ir.exports()],
             "body": [(s.name, printer(e)) for s, e in ir.body],
             "outputs": [printer(e) for e in ir.outputs],
             "odd": ir.odd(), "setup_flops": ir.setup_flops(), "body_flops": ir.body_flops(),
+            "cs_flips_xy": ir.cs_flips_xy and bool(ir.exports()),  # band 1 alone is the identity
         }
     return [ctx(ir, cpp.PRINTER) for ir in irs], [ctx(ir, glsl.PRINTER) for ir in irs]
 
 
 def rotation_files(stem: str, irs, purpose: str, max_bands: int, api: str) -> list:
-    cpp_k, glsl_k = contexts(irs, stem)
+    """Per band count one C++ header with every shape (stem + N), the dispatching umbrella header,
+    the GLSL snippet and the GLSL as a C++ string."""
+    cpp_k, glsl_k = contexts(irs)
     glsl_ctx = {"purpose": purpose, "guard": f"CGAPRT_{stem.upper()}_GLSL", "kernels": glsl_k, "api": api}
-    return [
+    bands = [Artifact(f"cpp/cgaprt/kernels/{stem}{k['bands']}.hpp", "cpp_sh_rotate_band.hpp.j2",
+                      {"purpose": purpose, "k": k, "batch_lanes": cpp.BATCH_LANES,
+                       "max_staged_channels": MAX_STAGED_CHANNELS}) for k in cpp_k]
+    return bands + [
         Artifact(f"cpp/cgaprt/kernels/{stem}.hpp", "cpp_sh_rotate.hpp.j2",
-                 {"purpose": purpose, "kernels": cpp_k, "max_bands": max_bands, "api": api,
-                  "batch_lanes": cpp.BATCH_LANES}),
+                 {"purpose": purpose, "kernels": cpp_k, "max_bands": max_bands, "api": api}, umbrella=True),
         Artifact(f"glsl/{stem}.glsl", "glsl_sh_rotate.glsl.j2", glsl_ctx),
         Artifact(f"cpp/cgaprt/glsl/{stem}_glsl.hpp", "glsl_raw_string.hpp.j2",
                  {"glsl_file": f"{stem}.glsl", "variable": stem, "glsl_template": "glsl_sh_rotate.glsl.j2",
-                  "glsl_context": glsl_ctx}),
+                  "glsl_context": glsl_ctx}, umbrella=True),
     ]
 
 

@@ -19,7 +19,7 @@ import sympy as sp
 
 from ..simplify import simplify_outputs
 from .sh_eval import needed_temps, numeric_sh, sh_kernel
-from .sh_rotate import RotationIR, _Builder, rotation_files
+from .sh_rotate import RotationIR, _Builder, live_setup, rotation_files
 
 
 def _argmax_meridian(Y, i: int, phi: float) -> np.ndarray:
@@ -90,7 +90,9 @@ def paper_ir(bands: int, expanded) -> RotationIR:
             outputs.append(B.b(ratio * coeffs[i]))
     doc = [f"The paper's method for {bands} band(s): c'_i = d_i c_i, d_i = Y_i(R p_i) / Y_i(p_i).",
            "NOT a rotation (NOTES.md); shipped to reproduce the paper's Table 2 and to measure against exact."]
-    return RotationIR(f"sh_rotate_paper_{bands}", bands, doc, list(R), coeffs, B.setup, B.body, outputs)
+    setup = live_setup(B.setup, B.body, outputs)
+    return RotationIR(f"sh_rotate_paper_{bands}", bands, doc, list(R), coeffs, setup, B.body, outputs,
+                      cs_flips_xy=False)
 
 
 def build(expanded, stem: str, options):

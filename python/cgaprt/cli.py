@@ -96,8 +96,12 @@ def _bands_arg(text: str) -> int:
         b = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"--bands must be an integer, got {text!r}") from None
-    if not 1 <= b <= 16:
-        raise argparse.ArgumentTypeError(f"--bands must be between 1 and 16, got {b}")
+    from . import MAX_BANDS
+
+    if not 1 <= b <= MAX_BANDS:
+        raise argparse.ArgumentTypeError(
+            f"--bands must be between 1 and {MAX_BANDS}, got {b} (this build's kernels; "
+            f"reinstall with CGAPRT_BANDS={max(b, 1)} pip install . for more)")
     return b
 
 

@@ -1,5 +1,8 @@
 // File: runtime/src/sh_rotation_matrix.cpp
 // Purpose: packed SH rotation matrices and the batched rotation paths (see sh_rotation_matrix.hpp).
+// The generated kernels are compiled once, in the per-band instance translation units
+// (runtime/src/kernel_instances.cpp.in); this file only calls them.
+#define CGAPRT_EXTERN_KERNELS
 #include "cgaprt/sh_rotation_matrix.hpp"
 
 #include <algorithm>

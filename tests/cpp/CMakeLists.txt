@@ -4,7 +4,9 @@ find_package(GTest REQUIRED)
 file(GLOB _test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(cgaprt_tests ${_test_sources})
 target_link_libraries(cgaprt_tests PRIVATE cgaprt::runtime GTest::gtest_main)
-# The kernels' vector paths (AVX staging transposes) as the runtime and bindings compile them.
+# The rotation kernels as the library compiled them (cgaprt::rotation's instance translation units),
+# with their vector paths (AVX staging transposes) from -march=native.
+target_compile_definitions(cgaprt_tests PRIVATE CGAPRT_EXTERN_KERNELS)
 target_compile_options(cgaprt_tests PRIVATE $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
 include(GoogleTest)
 gtest_discover_tests(cgaprt_tests)

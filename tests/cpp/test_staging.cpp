@@ -4,7 +4,7 @@
 // and no write outside the rows and columns asked for.
 #include <gtest/gtest.h>
 
-#include <cgaprt/kernels/sh_rotate.hpp>
+#include <cgaprt/kernels/detail/staging.hpp>
 
 #include <cstdio>
 #include <vector>

@@ -1,13 +1,14 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:657425f94bc811db
+// inputs-hash: sha256:ff545a76ef2a1197
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The GLSL snippet sh_band1.glsl as a C++ string, for engines that compile shaders at run time.
 #pragma once
 
-namespace cgaprt::glsl {
+namespace cgaprt {
+namespace glsl {
 
-inline constexpr const char* sh_band1 = R"cgaprt_glsl(// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:657425f94bc811db
+constexpr const char* sh_band1 = R"cgaprt_glsl(// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:ff545a76ef2a1197
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The paper's band-1 CGA-SH values (specs/sh_eval.cga).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
@@ -29,4 +30,5 @@ void cgaprt_sh_band1(vec3 s, out float y1m1, out float y10, out float y11) {
 #endif  // CGAPRT_SH_BAND1_GLSL
 )cgaprt_glsl";
 
-}  // namespace cgaprt::glsl
+}  // namespace glsl
+}  // namespace cgaprt

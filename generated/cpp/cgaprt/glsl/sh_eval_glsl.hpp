@@ -1,13 +1,14 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:657425f94bc811db
+// inputs-hash: sha256:ff545a76ef2a1197
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The GLSL snippet sh_eval.glsl as a C++ string, for engines that compile shaders at run time.
 #pragma once
 
-namespace cgaprt::glsl {
+namespace cgaprt {
+namespace glsl {
 
-inline constexpr const char* sh_eval = R"cgaprt_glsl(// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:657425f94bc811db
+constexpr const char* sh_eval = R"cgaprt_glsl(// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:ff545a76ef2a1197
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
@@ -25,10 +26,7 @@ void cgaprt_sh1(vec3 dir, out float sh[1]) {
 }
 
 void cgaprt_sh1_cs(vec3 dir, out float sh[1]) {
-  float x = dir.x;
-  float y = dir.y;
-  float z = dir.z;
-  sh[0] = 0.28209479177387814;
+  cgaprt_sh1(dir, sh);
 }
 
 // PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
@@ -49,14 +47,9 @@ void cgaprt_sh2(vec3 dir, out float sh[4]) {
 }
 
 void cgaprt_sh2_cs(vec3 dir, out float sh[4]) {
-  float x = dir.x;
-  float y = dir.y;
-  float z = dir.z;
-  float p1_0 = 0.4886025119029199 * z;
-  sh[0] = 0.28209479177387814;
-  sh[1] = -(0.4886025119029199 * y);
-  sh[2] = p1_0;
-  sh[3] = -(0.4886025119029199 * x);
+  cgaprt_sh2(dir, sh);
+  sh[1] = -sh[1];
+  sh[3] = -sh[3];
 }
 
 // PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
@@ -86,23 +79,11 @@ void cgaprt_sh3(vec3 dir, out float sh[9]) {
 }
 
 void cgaprt_sh3_cs(vec3 dir, out float sh[9]) {
-  float x = dir.x;
-  float y = dir.y;
-  float z = dir.z;
-  float c2 = (x * x) - (y * y);
-  float s2 = 2.0 * x * y;
-  float p1_0 = 0.4886025119029199 * z;
-  float p2_0 = (1.9364916731037085 * p1_0 * z) - 0.31539156525252;
-  float p2_1 = 1.0925484305920792 * z;
-  sh[0] = 0.28209479177387814;
-  sh[1] = -(0.4886025119029199 * y);
-  sh[2] = p1_0;
-  sh[3] = -(0.4886025119029199 * x);
-  sh[4] = 0.5462742152960396 * s2;
-  sh[5] = -(p2_1 * y);
-  sh[6] = p2_0;
-  sh[7] = -(p2_1 * x);
-  sh[8] = 0.5462742152960396 * c2;
+  cgaprt_sh3(dir, sh);
+  sh[1] = -sh[1];
+  sh[3] = -sh[3];
+  sh[5] = -sh[5];
+  sh[7] = -sh[7];
 }
 
 // PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
@@ -144,35 +125,15 @@ void cgaprt_sh4(vec3 dir, out float sh[16]) {
 }
 
 void cgaprt_sh4_cs(vec3 dir, out float sh[16]) {
-  float x = dir.x;
-  float y = dir.y;
-  float z = dir.z;
-  float c2 = (x * x) - (y * y);
-  float s2 = 2.0 * x * y;
-  float c3 = (c2 * x) - (s2 * y);
-  float s3 = (c2 * y) + (s2 * x);
-  float p1_0 = 0.4886025119029199 * z;
-  float p2_0 = (1.9364916731037085 * p1_0 * z) - 0.31539156525252;
-  float p3_0 = -(1.0183501544346312 * p1_0) + (1.9720265943665387 * p2_0 * z);
-  float p2_1 = 1.0925484305920792 * z;
-  float p3_1 = (2.091650066335189 * p2_1 * z) - 0.4570457994644657;
-  float p3_2 = 1.4453057213202771 * z;
-  sh[0] = 0.28209479177387814;
-  sh[1] = -(0.4886025119029199 * y);
-  sh[2] = p1_0;
-  sh[3] = -(0.4886025119029199 * x);
-  sh[4] = 0.5462742152960396 * s2;
-  sh[5] = -(p2_1 * y);
-  sh[6] = p2_0;
-  sh[7] = -(p2_1 * x);
-  sh[8] = 0.5462742152960396 * c2;
-  sh[9] = -(0.5900435899266435 * s3);
-  sh[10] = p3_2 * s2;
-  sh[11] = -(p3_1 * y);
-  sh[12] = p3_0;
-  sh[13] = -(p3_1 * x);
-  sh[14] = c2 * p3_2;
-  sh[15] = -(0.5900435899266435 * c3);
+  cgaprt_sh4(dir, sh);
+  sh[1] = -sh[1];
+  sh[3] = -sh[3];
+  sh[5] = -sh[5];
+  sh[7] = -sh[7];
+  sh[9] = -sh[9];
+  sh[11] = -sh[11];
+  sh[13] = -sh[13];
+  sh[15] = -sh[15];
 }
 
 // PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
@@ -229,50 +190,19 @@ void cgaprt_sh5(vec3 dir, out float sh[25]) {
 }
 
 void cgaprt_sh5_cs(vec3 dir, out float sh[25]) {
-  float x = dir.x;
-  float y = dir.y;
-  float z = dir.z;
-  float c2 = (x * x) - (y * y);
-  float s2 = 2.0 * x * y;
-  float c3 = (c2 * x) - (s2 * y);
-  float s3 = (c2 * y) + (s2 * x);
-  float c4 = (c3 * x) - (s3 * y);
-  float s4 = (c3 * y) + (s3 * x);
-  float p1_0 = 0.4886025119029199 * z;
-  float p2_0 = (1.9364916731037085 * p1_0 * z) - 0.31539156525252;
-  float p3_0 = -(1.0183501544346312 * p1_0) + (1.9720265943665387 * p2_0 * z);
-  float p4_0 = -(1.0062305898749053 * p2_0) + (1.984313483298443 * p3_0 * z);
-  float p2_1 = 1.0925484305920792 * z;
-  float p3_1 = (2.091650066335189 * p2_1 * z) - 0.4570457994644657;
-  float p4_1 = -(0.9797958971132712 * p2_1) + (2.04939015319192 * p3_1 * z);
-  float p3_2 = 1.4453057213202771 * z;
-  float p4_2 = (2.29128784747792 * p3_2 * z) - 0.47308734787878;
-  float p4_3 = 1.7701307697799304 * z;
-  sh[0] = 0.28209479177387814;
-  sh[1] = -(0.4886025119029199 * y);
-  sh[2] = p1_0;
-  sh[3] = -(0.4886025119029199 * x);
-  sh[4] = 0.5462742152960396 * s2;
-  sh[5] = -(p2_1 * y);
-  sh[6] = p2_0;
-  sh[7] = -(p2_1 * x);
-  sh[8] = 0.5462742152960396 * c2;
-  sh[9] = -(0.5900435899266435 * s3);
-  sh[10] = p3_2 * s2;
-  sh[11] = -(p3_1 * y);
-  sh[12] = p3_0;
-  sh[13] = -(p3_1 * x);
-  sh[14] = c2 * p3_2;
-  sh[15] = -(0.5900435899266435 * c3);
-  sh[16] = 0.6258357354491761 * s4;
-  sh[17] = -(p4_3 * s3);
-  sh[18] = p4_2 * s2;
-  sh[19] = -(p4_1 * y);
-  sh[20] = p4_0;
-  sh[21] = -(p4_1 * x);
-  sh[22] = c2 * p4_2;
-  sh[23] = -(c3 * p4_3);
-  sh[24] = 0.6258357354491761 * c4;
+  cgaprt_sh5(dir, sh);
+  sh[1] = -sh[1];
+  sh[3] = -sh[3];
+  sh[5] = -sh[5];
+  sh[7] = -sh[7];
+  sh[9] = -sh[9];
+  sh[11] = -sh[11];
+  sh[13] = -sh[13];
+  sh[15] = -sh[15];
+  sh[17] = -sh[17];
+  sh[19] = -sh[19];
+  sh[21] = -sh[21];
+  sh[23] = -sh[23];
 }
 
 // PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
@@ -347,68 +277,25 @@ void cgaprt_sh6(vec3 dir, out float sh[36]) {
 }
 
 void cgaprt_sh6_cs(vec3 dir, out float sh[36]) {
-  float x = dir.x;
-  float y = dir.y;
-  float z = dir.z;
-  float c2 = (x * x) - (y * y);
-  float s2 = 2.0 * x * y;
-  float c3 = (c2 * x) - (s2 * y);
-  float s3 = (c2 * y) + (s2 * x);
-  float c4 = (c3 * x) - (s3 * y);
-  float s4 = (c3 * y) + (s3 * x);
-  float c5 = (c4 * x) - (s4 * y);
-  float s5 = (c4 * y) + (s4 * x);
-  float p1_0 = 0.4886025119029199 * z;
-  float p2_0 = (1.9364916731037085 * p1_0 * z) - 0.31539156525252;
-  float p3_0 = -(1.0183501544346312 * p1_0) + (1.9720265943665387 * p2_0 * z);
-  float p4_0 = -(1.0062305898749053 * p2_0) + (1.984313483298443 * p3_0 * z);
-  float p5_0 = -(1.002853072844814 * p3_0) + (1.98997487421324 * p4_0 * z);
-  float p2_1 = 1.0925484305920792 * z;
-  float p3_1 = (2.091650066335189 * p2_1 * z) - 0.4570457994644657;
-  float p4_1 = -(0.9797958971132712 * p2_1) + (2.04939015319192 * p3_1 * z);
-  float p5_1 = -(0.9910312089651149 * p3_1) + (2.03100960115899 * p4_1 * z);
-  float p3_2 = 1.4453057213202771 * z;
-  float p4_2 = (2.29128784747792 * p3_2 * z) - 0.47308734787878;
-  float p5_2 = -(0.9476070829586857 * p3_2) + (2.1712405933672376 * p4_2 * z);
-  float p4_3 = 1.7701307697799304 * z;
-  float p5_3 = (2.48746859276655 * p4_3 * z) - 0.4892382994352504;
-  float p5_4 = 2.075662314881041 * z;
-  sh[0] = 0.28209479177387814;
-  sh[1] = -(0.4886025119029199 * y);
-  sh[2] = p1_0;
-  sh[3] = -(0.4886025119029199 * x);
-  sh[4] = 0.5462742152960396 * s2;
-  sh[5] = -(p2_1 * y);
-  sh[6] = p2_0;
-  sh[7] = -(p2_1 * x);
-  sh[8] = 0.5462742152960396 * c2;
-  sh[9] = -(0.5900435899266435 * s3);
-  sh[10] = p3_2 * s2;
-  sh[11] = -(p3_1 * y);
-  sh[12] = p3_0;
-  sh[13] = -(p3_1 * x);
-  sh[14] = c2 * p3_2;
-  sh[15] = -(0.5900435899266435 * c3);
-  sh[16] = 0.6258357354491761 * s4;
-  sh[17] = -(p4_3 * s3);
-  sh[18] = p4_2 * s2;
-  sh[19] = -(p4_1 * y);
-  sh[20] = p4_0;
-  sh[21] = -(p4_1 * x);
-  sh[22] = c2 * p4_2;
-  sh[23] = -(c3 * p4_3);
-  sh[24] = 0.6258357354491761 * c4;
-  sh[25] = -(0.6563820568401701 * s5);
-  sh[26] = p5_4 * s4;
-  sh[27] = -(p5_3 * s3);
-  sh[28] = p5_2 * s2;
-  sh[29] = -(p5_1 * y);
-  sh[30] = p5_0;
-  sh[31] = -(p5_1 * x);
-  sh[32] = c2 * p5_2;
-  sh[33] = -(c3 * p5_3);
-  sh[34] = c4 * p5_4;
-  sh[35] = -(0.6563820568401701 * c5);
+  cgaprt_sh6(dir, sh);
+  sh[1] = -sh[1];
+  sh[3] = -sh[3];
+  sh[5] = -sh[5];
+  sh[7] = -sh[7];
+  sh[9] = -sh[9];
+  sh[11] = -sh[11];
+  sh[13] = -sh[13];
+  sh[15] = -sh[15];
+  sh[17] = -sh[17];
+  sh[19] = -sh[19];
+  sh[21] = -sh[21];
+  sh[23] = -sh[23];
+  sh[25] = -sh[25];
+  sh[27] = -sh[27];
+  sh[29] = -sh[29];
+  sh[31] = -sh[31];
+  sh[33] = -sh[33];
+  sh[35] = -sh[35];
 }
 
 // PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
@@ -504,89 +391,31 @@ void cgaprt_sh7(vec3 dir, out float sh[49]) {
 }
 
 void cgaprt_sh7_cs(vec3 dir, out float sh[49]) {
-  float x = dir.x;
-  float y = dir.y;
-  float z = dir.z;
-  float c2 = (x * x) - (y * y);
-  float s2 = 2.0 * x * y;
-  float c3 = (c2 * x) - (s2 * y);
-  float s3 = (c2 * y) + (s2 * x);
-  float c4 = (c3 * x) - (s3 * y);
-  float s4 = (c3 * y) + (s3 * x);
-  float c5 = (c4 * x) - (s4 * y);
-  float s5 = (c4 * y) + (s4 * x);
-  float c6 = (c5 * x) - (s5 * y);
-  float s6 = (c5 * y) + (s5 * x);
-  float p1_0 = 0.4886025119029199 * z;
-  float p2_0 = (1.9364916731037085 * p1_0 * z) - 0.31539156525252;
-  float p3_0 = -(1.0183501544346312 * p1_0) + (1.9720265943665387 * p2_0 * z);
-  float p4_0 = -(1.0062305898749053 * p2_0) + (1.984313483298443 * p3_0 * z);
-  float p5_0 = -(1.002853072844814 * p3_0) + (1.98997487421324 * p4_0 * z);
-  float p6_0 = -(1.0015420209622192 * p4_0) + (1.9930434571835662 * p5_0 * z);
-  float p2_1 = 1.0925484305920792 * z;
-  float p3_1 = (2.091650066335189 * p2_1 * z) - 0.4570457994644657;
-  float p4_1 = -(0.9797958971132712 * p2_1) + (2.04939015319192 * p3_1 * z);
-  float p5_1 = -(0.9910312089651149 * p3_1) + (2.03100960115899 * p4_1 * z);
-  float p6_1 = -(0.9952267030562386 * p4_1) + (2.0213149892370277 * p5_1 * z);
-  float p3_2 = 1.4453057213202771 * z;
-  float p4_2 = (2.29128784747792 * p3_2 * z) - 0.47308734787878;
-  float p5_2 = -(0.9476070829586857 * p3_2) + (2.1712405933672376 * p4_2 * z);
-  float p6_2 = -(0.9736101204623269 * p4_2) + (2.1139418156609704 * p5_2 * z);
-  float p4_3 = 1.7701307697799304 * z;
-  float p5_3 = (2.48746859276655 * p4_3 * z) - 0.4892382994352504;
-  float p6_3 = -(0.9251848886516145 * p4_3) + (2.3013683530231086 * p5_3 * z);
-  float p5_4 = 2.075662314881041 * z;
-  float p6_4 = (2.6739483914241875 * p5_4 * z) - 0.5045649007287242;
-  float p6_5 = 2.366619162231752 * z;
-  sh[0] = 0.28209479177387814;
-  sh[1] = -(0.4886025119029199 * y);
-  sh[2] = p1_0;
-  sh[3] = -(0.4886025119029199 * x);
-  sh[4] = 0.5462742152960396 * s2;
-  sh[5] = -(p2_1 * y);
-  sh[6] = p2_0;
-  sh[7] = -(p2_1 * x);
-  sh[8] = 0.5462742152960396 * c2;
-  sh[9] = -(0.5900435899266435 * s3);
-  sh[10] = p3_2 * s2;
-  sh[11] = -(p3_1 * y);
-  sh[12] = p3_0;
-  sh[13] = -(p3_1 * x);
-  sh[14] = c2 * p3_2;
-  sh[15] = -(0.5900435899266435 * c3);
-  sh[16] = 0.6258357354491761 * s4;
-  sh[17] = -(p4_3 * s3);
-  sh[18] = p4_2 * s2;
-  sh[19] = -(p4_1 * y);
-  sh[20] = p4_0;
-  sh[21] = -(p4_1 * x);
-  sh[22] = c2 * p4_2;
-  sh[23] = -(c3 * p4_3);
-  sh[24] = 0.6258357354491761 * c4;
-  sh[25] = -(0.6563820568401701 * s5);
-  sh[26] = p5_4 * s4;
-  sh[27] = -(p5_3 * s3);
-  sh[28] = p5_2 * s2;
-  sh[29] = -(p5_1 * y);
-  sh[30] = p5_0;
-  sh[31] = -(p5_1 * x);
-  sh[32] = c2 * p5_2;
-  sh[33] = -(c3 * p5_3);
-  sh[34] = c4 * p5_4;
-  sh[35] = -(0.6563820568401701 * c5);
-  sh[36] = 0.6831841051919143 * s6;
-  sh[37] = -(p6_5 * s5);
-  sh[38] = p6_4 * s4;
-  sh[39] = -(p6_3 * s3);
-  sh[40] = p6_2 * s2;
-  sh[41] = -(p6_1 * y);
-  sh[42] = p6_0;
-  sh[43] = -(p6_1 * x);
-  sh[44] = c2 * p6_2;
-  sh[45] = -(c3 * p6_3);
-  sh[46] = c4 * p6_4;
-  sh[47] = -(c5 * p6_5);
-  sh[48] = 0.6831841051919143 * c6;
+  cgaprt_sh7(dir, sh);
+  sh[1] = -sh[1];
+  sh[3] = -sh[3];
+  sh[5] = -sh[5];
+  sh[7] = -sh[7];
+  sh[9] = -sh[9];
+  sh[11] = -sh[11];
+  sh[13] = -sh[13];
+  sh[15] = -sh[15];
+  sh[17] = -sh[17];
+  sh[19] = -sh[19];
+  sh[21] = -sh[21];
+  sh[23] = -sh[23];
+  sh[25] = -sh[25];
+  sh[27] = -sh[27];
+  sh[29] = -sh[29];
+  sh[31] = -sh[31];
+  sh[33] = -sh[33];
+  sh[35] = -sh[35];
+  sh[37] = -sh[37];
+  sh[39] = -sh[39];
+  sh[41] = -sh[41];
+  sh[43] = -sh[43];
+  sh[45] = -sh[45];
+  sh[47] = -sh[47];
 }
 
 // PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
@@ -706,113 +535,39 @@ void cgaprt_sh8(vec3 dir, out float sh[64]) {
 }
 
 void cgaprt_sh8_cs(vec3 dir, out float sh[64]) {
-  float x = dir.x;
-  float y = dir.y;
-  float z = dir.z;
-  float c2 = (x * x) - (y * y);
-  float s2 = 2.0 * x * y;
-  float c3 = (c2 * x) - (s2 * y);
-  float s3 = (c2 * y) + (s2 * x);
-  float c4 = (c3 * x) - (s3 * y);
-  float s4 = (c3 * y) + (s3 * x);
-  float c5 = (c4 * x) - (s4 * y);
-  float s5 = (c4 * y) + (s4 * x);
-  float c6 = (c5 * x) - (s5 * y);
-  float s6 = (c5 * y) + (s5 * x);
-  float c7 = (c6 * x) - (s6 * y);
-  float s7 = (c6 * y) + (s6 * x);
-  float p1_0 = 0.4886025119029199 * z;
-  float p2_0 = (1.9364916731037085 * p1_0 * z) - 0.31539156525252;
-  float p3_0 = -(1.0183501544346312 * p1_0) + (1.9720265943665387 * p2_0 * z);
-  float p4_0 = -(1.0062305898749053 * p2_0) + (1.984313483298443 * p3_0 * z);
-  float p5_0 = -(1.002853072844814 * p3_0) + (1.98997487421324 * p4_0 * z);
-  float p6_0 = -(1.0015420209622192 * p4_0) + (1.9930434571835662 * p5_0 * z);
-  float p7_0 = -(1.000927213921958 * p5_0) + (1.9948914348241344 * p6_0 * z);
-  float p2_1 = 1.0925484305920792 * z;
-  float p3_1 = (2.091650066335189 * p2_1 * z) - 0.4570457994644657;
-  float p4_1 = -(0.9797958971132712 * p2_1) + (2.04939015319192 * p3_1 * z);
-  float p5_1 = -(0.9910312089651149 * p3_1) + (2.03100960115899 * p4_1 * z);
-  float p6_1 = -(0.9952267030562386 * p4_1) + (2.0213149892370277 * p5_1 * z);
-  float p7_1 = -(0.9971550440218321 * p5_1) + (2.0155644370746373 * p6_1 * z);
-  float p3_2 = 1.4453057213202771 * z;
-  float p4_2 = (2.29128784747792 * p3_2 * z) - 0.47308734787878;
-  float p5_2 = -(0.9476070829586857 * p3_2) + (2.1712405933672376 * p4_2 * z);
-  float p6_2 = -(0.9736101204623269 * p4_2) + (2.1139418156609704 * p5_2 * z);
-  float p7_2 = -(0.9847319278346619 * p5_2) + (2.0816659994661326 * p6_2 * z);
-  float p4_3 = 1.7701307697799304 * z;
-  float p5_3 = (2.48746859276655 * p4_3 * z) - 0.4892382994352504;
-  float p6_3 = -(0.9251848886516145 * p4_3) + (2.3013683530231086 * p5_3 * z);
-  float p7_3 = -(0.959403223600247 * p5_3) + (2.207940216581962 * p6_3 * z);
-  float p5_4 = 2.075662314881041 * z;
-  float p6_4 = (2.6739483914241875 * p5_4 * z) - 0.5045649007287242;
-  float p7_4 = -(0.9090909090909091 * p5_4) + (2.4308621740219887 * p6_4 * z);
-  float p6_5 = 2.366619162231752 * z;
-  float p7_5 = (2.850438562747845 * p6_5 * z) - 0.5189155787202603;
-  float p7_6 = 2.6459606618019 * z;
-  sh[0] = 0.28209479177387814;
-  sh[1] = -(0.4886025119029199 * y);
-  sh[2] = p1_0;
-  sh[3] = -(0.4886025119029199 * x);
-  sh[4] = 0.5462742152960396 * s2;
-  sh[5] = -(p2_1 * y);
-  sh[6] = p2_0;
-  sh[7] = -(p2_1 * x);
-  sh[8] = 0.5462742152960396 * c2;
-  sh[9] = -(0.5900435899266435 * s3);
-  sh[10] = p3_2 * s2;
-  sh[11] = -(p3_1 * y);
-  sh[12] = p3_0;
-  sh[13] = -(p3_1 * x);
-  sh[14] = c2 * p3_2;
-  sh[15] = -(0.5900435899266435 * c3);
-  sh[16] = 0.6258357354491761 * s4;
-  sh[17] = -(p4_3 * s3);
-  sh[18] = p4_2 * s2;
-  sh[19] = -(p4_1 * y);
-  sh[20] = p4_0;
-  sh[21] = -(p4_1 * x);
-  sh[22] = c2 * p4_2;
-  sh[23] = -(c3 * p4_3);
-  sh[24] = 0.6258357354491761 * c4;
-  sh[25] = -(0.6563820568401701 * s5);
-  sh[26] = p5_4 * s4;
-  sh[27] = -(p5_3 * s3);
-  sh[28] = p5_2 * s2;
-  sh[29] = -(p5_1 * y);
-  sh[30] = p5_0;
-  sh[31] = -(p5_1 * x);
-  sh[32] = c2 * p5_2;
-  sh[33] = -(c3 * p5_3);
-  sh[34] = c4 * p5_4;
-  sh[35] = -(0.6563820568401701 * c5);
-  sh[36] = 0.6831841051919143 * s6;
-  sh[37] = -(p6_5 * s5);
-  sh[38] = p6_4 * s4;
-  sh[39] = -(p6_3 * s3);
-  sh[40] = p6_2 * s2;
-  sh[41] = -(p6_1 * y);
-  sh[42] = p6_0;
-  sh[43] = -(p6_1 * x);
-  sh[44] = c2 * p6_2;
-  sh[45] = -(c3 * p6_3);
-  sh[46] = c4 * p6_4;
-  sh[47] = -(c5 * p6_5);
-  sh[48] = 0.6831841051919143 * c6;
-  sh[49] = -(0.7071627325245962 * s7);
-  sh[50] = p7_6 * s6;
-  sh[51] = -(p7_5 * s5);
-  sh[52] = p7_4 * s4;
-  sh[53] = -(p7_3 * s3);
-  sh[54] = p7_2 * s2;
-  sh[55] = -(p7_1 * y);
-  sh[56] = p7_0;
-  sh[57] = -(p7_1 * x);
-  sh[58] = c2 * p7_2;
-  sh[59] = -(c3 * p7_3);
-  sh[60] = c4 * p7_4;
-  sh[61] = -(c5 * p7_5);
-  sh[62] = c6 * p7_6;
-  sh[63] = -(0.7071627325245962 * c7);
+  cgaprt_sh8(dir, sh);
+  sh[1] = -sh[1];
+  sh[3] = -sh[3];
+  sh[5] = -sh[5];
+  sh[7] = -sh[7];
+  sh[9] = -sh[9];
+  sh[11] = -sh[11];
+  sh[13] = -sh[13];
+  sh[15] = -sh[15];
+  sh[17] = -sh[17];
+  sh[19] = -sh[19];
+  sh[21] = -sh[21];
+  sh[23] = -sh[23];
+  sh[25] = -sh[25];
+  sh[27] = -sh[27];
+  sh[29] = -sh[29];
+  sh[31] = -sh[31];
+  sh[33] = -sh[33];
+  sh[35] = -sh[35];
+  sh[37] = -sh[37];
+  sh[39] = -sh[39];
+  sh[41] = -sh[41];
+  sh[43] = -sh[43];
+  sh[45] = -sh[45];
+  sh[47] = -sh[47];
+  sh[49] = -sh[49];
+  sh[51] = -sh[51];
+  sh[53] = -sh[53];
+  sh[55] = -sh[55];
+  sh[57] = -sh[57];
+  sh[59] = -sh[59];
+  sh[61] = -sh[61];
+  sh[63] = -sh[63];
 }
 
 // PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
@@ -824,4 +579,5 @@ vec3 cgaprt_prt_shade8(float t[64], vec3 light[64]) {
 #endif  // CGAPRT_SH_EVAL_GLSL
 )cgaprt_glsl";
 
-}  // namespace cgaprt::glsl
+}  // namespace glsl
+}  // namespace cgaprt

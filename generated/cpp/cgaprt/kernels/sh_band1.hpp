@@ -1,12 +1,13 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:657425f94bc811db
+// inputs-hash: sha256:ff545a76ef2a1197
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The paper's band-1 CGA-SH values (specs/sh_eval.cga).
 #pragma once
 #include <algorithm>
 #include <cmath>
 
-namespace cgaprt::kernels {
+namespace cgaprt {
+namespace kernels {
 
 // Band-1 CGA-SH values (the paper's Section 3.1, specs/sh_eval.cga): y1m1, y10, y11 =
 // Y_1^-1, Y_1^0, Y_1^1 at the unit direction s; no Condon-Shortley phase; z-up.
@@ -19,4 +20,5 @@ inline void sh_band1(T s_x, T s_y, T s_z, T& y1m1, T& y10, T& y11) {
   y11 = t0 * s_x;
 }
 
-}  // namespace cgaprt::kernels
+}  // namespace kernels
+}  // namespace cgaprt

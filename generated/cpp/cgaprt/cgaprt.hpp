@@ -1,0 +1,16 @@
+// generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:de2733b17b95884f
+// regenerate: cgaprt-gen SPEC... --out generated
+// Every generated kernel family (all band counts, run-time dispatch) and every GLSL snippet as a
+// C++ string. For one family or one band count include its own header instead (README: "Which
+// header").
+#pragma once
+
+#include "cgaprt/glsl/sh_band1_glsl.hpp"
+#include "cgaprt/glsl/sh_eval_glsl.hpp"
+#include "cgaprt/glsl/sh_rotate_glsl.hpp"
+#include "cgaprt/glsl/sh_rotate_paper_glsl.hpp"
+#include "cgaprt/kernels/sh_band1.hpp"
+#include "cgaprt/kernels/sh_eval.hpp"
+#include "cgaprt/kernels/sh_rotate.hpp"
+#include "cgaprt/kernels/sh_rotate_paper.hpp"

@@ -1,0 +1,68 @@
+// generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:de2733b17b95884f
+// regenerate: cgaprt-gen SPEC... --out generated
+// What every generated kernel header shares: per-compiler loop and inlining hints, and the
+// accessors through which one kernel body reads and writes coefficients in every memory layout.
+// Valid C++14; no warnings under -Wall -Wextra -Wpedantic -Wshadow (g++, clang++).
+#pragma once
+#include <cstddef>
+
+// The loop below has no loop-carried dependences through memory (stage arrays, distinct rows).
+#if defined(__clang__)
+#define CGAPRT_IVDEP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define CGAPRT_IVDEP _Pragma("GCC ivdep")
+#elif defined(_MSC_VER)
+#define CGAPRT_IVDEP __pragma(loop(ivdep))
+#else
+#define CGAPRT_IVDEP
+#endif
+
+// The per-band bodies are written once and inlined into every shape (single set, batched, one
+// rotor, structure-of-arrays), where the compiler vectorises them across sets; they are too large
+// for the inliner's own heuristics, so inlining is forced.
+#if defined(__GNUC__) || defined(__clang__)
+#define CGAPRT_KERNEL_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define CGAPRT_KERNEL_INLINE __forceinline
+#else
+#define CGAPRT_KERNEL_INLINE inline
+#endif
+
+namespace cgaprt {
+namespace kernels {
+namespace detail {
+
+constexpr std::size_t kBlock = 8;  // sets per structure-of-arrays block (generator/backends/cpp.py)
+
+// Element k of one channel in a flat array: p[k * Stride] (Stride = 0: the stride is a run-time value s).
+template <class V, std::size_t Stride = 0>
+struct Strided {
+  V* p;
+  V& operator[](std::size_t k) const { return p[k * Stride]; }
+};
+template <class V>
+struct Strided<V, 0> {
+  V* p;
+  std::size_t s;
+  V& operator[](std::size_t k) const { return p[k * s]; }
+};
+
+// Element k of set j in a staged block [column][set]: rows[k * Channels][j] (Channels = 0: run-time c).
+template <class V, std::size_t Channels = 0>
+struct Staged {
+  V (*rows)[kBlock];
+  std::size_t j;
+  V& operator[](std::size_t k) const { return rows[k * Channels][j]; }
+};
+template <class V>
+struct Staged<V, 0> {
+  V (*rows)[kBlock];
+  std::size_t j;
+  std::size_t c;
+  V& operator[](std::size_t k) const { return rows[k * c][j]; }
+};
+
+}  // namespace detail
+}  // namespace kernels
+}  // namespace cgaprt

@@ -1,0 +1,123 @@
+// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:ff545a76ef2a1197
+// regenerate: cgaprt-gen specs/sh_eval.cga --out generated
+// Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
+// 6 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
+// unit vector. CsPhase = false: no Condon-Shortley phase (Y_1^-1 = +0.4886 y; the CGA construction,
+// three.js, sphericart); CsPhase = true: with it (odd m negated; DirectXMath, the paper's Table 2).
+#pragma once
+#include <algorithm>
+#include <cstddef>
+
+#include "cgaprt/kernels/detail/common.hpp"
+
+namespace cgaprt {
+namespace kernels {
+
+// Real orthonormal SH of 6 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 36 values.
+// z-up; no Condon-Shortley phase (cs=true: odd m negated).
+// Straight-line code: 94 operations. Coefficient i is written to out[i * Stride].
+template <class T, bool CsPhase = false, std::size_t Stride = 1>
+inline void sh_eval_6(T x, T y, T z, T* out) {
+  (void)x; (void)y; (void)z;
+  constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
+  (void)odd;
+  const T c2 = (x * x) - (y * y);
+  const T s2 = T(2.0) * x * y;
+  const T c3 = (c2 * x) - (s2 * y);
+  const T s3 = (c2 * y) + (s2 * x);
+  const T c4 = (c3 * x) - (s3 * y);
+  const T s4 = (c3 * y) + (s3 * x);
+  const T c5 = (c4 * x) - (s4 * y);
+  const T s5 = (c4 * y) + (s4 * x);
+  const T p1_0 = T(0.4886025119029199) * z;
+  const T p2_0 = (T(1.9364916731037085) * p1_0 * z) - T(0.31539156525252);
+  const T p3_0 = -(T(1.0183501544346312) * p1_0) + (T(1.9720265943665387) * p2_0 * z);
+  const T p4_0 = -(T(1.0062305898749053) * p2_0) + (T(1.984313483298443) * p3_0 * z);
+  const T p5_0 = -(T(1.002853072844814) * p3_0) + (T(1.98997487421324) * p4_0 * z);
+  const T p2_1 = T(1.0925484305920792) * z;
+  const T p3_1 = (T(2.091650066335189) * p2_1 * z) - T(0.4570457994644657);
+  const T p4_1 = -(T(0.9797958971132712) * p2_1) + (T(2.04939015319192) * p3_1 * z);
+  const T p5_1 = -(T(0.9910312089651149) * p3_1) + (T(2.03100960115899) * p4_1 * z);
+  const T p3_2 = T(1.4453057213202771) * z;
+  const T p4_2 = (T(2.29128784747792) * p3_2 * z) - T(0.47308734787878);
+  const T p5_2 = -(T(0.9476070829586857) * p3_2) + (T(2.1712405933672376) * p4_2 * z);
+  const T p4_3 = T(1.7701307697799304) * z;
+  const T p5_3 = (T(2.48746859276655) * p4_3 * z) - T(0.4892382994352504);
+  const T p5_4 = T(2.075662314881041) * z;
+  out[0 * Stride] = T(0.28209479177387814);
+  out[1 * Stride] = odd * (T(0.4886025119029199) * y);
+  out[2 * Stride] = p1_0;
+  out[3 * Stride] = odd * (T(0.4886025119029199) * x);
+  out[4 * Stride] = T(0.5462742152960396) * s2;
+  out[5 * Stride] = odd * (p2_1 * y);
+  out[6 * Stride] = p2_0;
+  out[7 * Stride] = odd * (p2_1 * x);
+  out[8 * Stride] = T(0.5462742152960396) * c2;
+  out[9 * Stride] = odd * (T(0.5900435899266435) * s3);
+  out[10 * Stride] = p3_2 * s2;
+  out[11 * Stride] = odd * (p3_1 * y);
+  out[12 * Stride] = p3_0;
+  out[13 * Stride] = odd * (p3_1 * x);
+  out[14 * Stride] = c2 * p3_2;
+  out[15 * Stride] = odd * (T(0.5900435899266435) * c3);
+  out[16 * Stride] = T(0.6258357354491761) * s4;
+  out[17 * Stride] = odd * (p4_3 * s3);
+  out[18 * Stride] = p4_2 * s2;
+  out[19 * Stride] = odd * (p4_1 * y);
+  out[20 * Stride] = p4_0;
+  out[21 * Stride] = odd * (p4_1 * x);
+  out[22 * Stride] = c2 * p4_2;
+  out[23 * Stride] = odd * (c3 * p4_3);
+  out[24 * Stride] = T(0.6258357354491761) * c4;
+  out[25 * Stride] = odd * (T(0.6563820568401701) * s5);
+  out[26 * Stride] = p5_4 * s4;
+  out[27 * Stride] = odd * (p5_3 * s3);
+  out[28 * Stride] = p5_2 * s2;
+  out[29 * Stride] = odd * (p5_1 * y);
+  out[30 * Stride] = p5_0;
+  out[31 * Stride] = odd * (p5_1 * x);
+  out[32 * Stride] = c2 * p5_2;
+  out[33 * Stride] = odd * (c3 * p5_3);
+  out[34 * Stride] = c4 * p5_4;
+  out[35 * Stride] = odd * (T(0.6563820568401701) * c5);
+}
+
+// Batched over directions read through load(i, x, y, z); out is row-major [n][36]. Blocks of
+// 8 directions are evaluated into a [coefficient][direction] stage so the loop vectorises, then
+// stored coefficient-outer (full blocks), which gcc vectorises too.
+template <class T, bool CsPhase, class Load>
+inline void sh_eval_blocks_6(std::size_t n, Load load, T* __restrict out) {
+  constexpr std::size_t B = 8, NC = 36;
+  for (std::size_t i0 = 0; i0 < n; i0 += B) {
+    const std::size_t nb = std::min(B, n - i0);
+    T xs[B], ys[B], zs[B], stage[NC][B];
+    for (std::size_t j = 0; j < B; ++j) load(i0 + std::min(j, nb - 1), xs[j], ys[j], zs[j]);
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < B; ++j) sh_eval_6<T, CsPhase, B>(xs[j], ys[j], zs[j], &stage[0][j]);
+    if (nb == B) {
+      for (std::size_t k = 0; k < NC; ++k)
+        for (std::size_t j = 0; j < B; ++j) out[(i0 + j) * NC + k] = stage[k][j];
+    } else {
+      for (std::size_t j = 0; j < nb; ++j)
+        for (std::size_t k = 0; k < NC; ++k) out[(i0 + j) * NC + k] = stage[k][j];
+    }
+  }
+}
+
+// Batched over structure-of-arrays directions x[i], y[i], z[i]; out row-major [n][36].
+template <class T, bool CsPhase = false>
+inline void sh_eval_batch_6(std::size_t n, const T* __restrict x, const T* __restrict y,
+                                  const T* __restrict z, T* __restrict out) {
+  sh_eval_blocks_6<T, CsPhase>(n, [=](std::size_t i, T& a, T& b, T& c) { a = x[i], b = y[i], c = z[i]; }, out);
+}
+
+// Batched over interleaved directions xyz[3 i + 0..2] (numpy (n, 3)); out row-major [n][36].
+template <class T, bool CsPhase = false>
+inline void sh_eval_batch_aos_6(std::size_t n, const T* __restrict xyz, T* __restrict out) {
+  sh_eval_blocks_6<T, CsPhase>(
+      n, [=](std::size_t i, T& a, T& b, T& c) { a = xyz[3 * i], b = xyz[3 * i + 1], c = xyz[3 * i + 2]; }, out);
+}
+
+}  // namespace kernels
+}  // namespace cgaprt

@@ -1,0 +1,168 @@
+// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:ff545a76ef2a1197
+// regenerate: cgaprt-gen specs/sh_eval.cga --out generated
+// Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
+// 8 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
+// unit vector. CsPhase = false: no Condon-Shortley phase (Y_1^-1 = +0.4886 y; the CGA construction,
+// three.js, sphericart); CsPhase = true: with it (odd m negated; DirectXMath, the paper's Table 2).
+#pragma once
+#include <algorithm>
+#include <cstddef>
+
+#include "cgaprt/kernels/detail/common.hpp"
+
+namespace cgaprt {
+namespace kernels {
+
+// Real orthonormal SH of 8 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 64 values.
+// z-up; no Condon-Shortley phase (cs=true: odd m negated).
+// Straight-line code: 176 operations. Coefficient i is written to out[i * Stride].
+template <class T, bool CsPhase = false, std::size_t Stride = 1>
+inline void sh_eval_8(T x, T y, T z, T* out) {
+  (void)x; (void)y; (void)z;
+  constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
+  (void)odd;
+  const T c2 = (x * x) - (y * y);
+  const T s2 = T(2.0) * x * y;
+  const T c3 = (c2 * x) - (s2 * y);
+  const T s3 = (c2 * y) + (s2 * x);
+  const T c4 = (c3 * x) - (s3 * y);
+  const T s4 = (c3 * y) + (s3 * x);
+  const T c5 = (c4 * x) - (s4 * y);
+  const T s5 = (c4 * y) + (s4 * x);
+  const T c6 = (c5 * x) - (s5 * y);
+  const T s6 = (c5 * y) + (s5 * x);
+  const T c7 = (c6 * x) - (s6 * y);
+  const T s7 = (c6 * y) + (s6 * x);
+  const T p1_0 = T(0.4886025119029199) * z;
+  const T p2_0 = (T(1.9364916731037085) * p1_0 * z) - T(0.31539156525252);
+  const T p3_0 = -(T(1.0183501544346312) * p1_0) + (T(1.9720265943665387) * p2_0 * z);
+  const T p4_0 = -(T(1.0062305898749053) * p2_0) + (T(1.984313483298443) * p3_0 * z);
+  const T p5_0 = -(T(1.002853072844814) * p3_0) + (T(1.98997487421324) * p4_0 * z);
+  const T p6_0 = -(T(1.0015420209622192) * p4_0) + (T(1.9930434571835662) * p5_0 * z);
+  const T p7_0 = -(T(1.000927213921958) * p5_0) + (T(1.9948914348241344) * p6_0 * z);
+  const T p2_1 = T(1.0925484305920792) * z;
+  const T p3_1 = (T(2.091650066335189) * p2_1 * z) - T(0.4570457994644657);
+  const T p4_1 = -(T(0.9797958971132712) * p2_1) + (T(2.04939015319192) * p3_1 * z);
+  const T p5_1 = -(T(0.9910312089651149) * p3_1) + (T(2.03100960115899) * p4_1 * z);
+  const T p6_1 = -(T(0.9952267030562386) * p4_1) + (T(2.0213149892370277) * p5_1 * z);
+  const T p7_1 = -(T(0.9971550440218321) * p5_1) + (T(2.0155644370746373) * p6_1 * z);
+  const T p3_2 = T(1.4453057213202771) * z;
+  const T p4_2 = (T(2.29128784747792) * p3_2 * z) - T(0.47308734787878);
+  const T p5_2 = -(T(0.9476070829586857) * p3_2) + (T(2.1712405933672376) * p4_2 * z);
+  const T p6_2 = -(T(0.9736101204623269) * p4_2) + (T(2.1139418156609704) * p5_2 * z);
+  const T p7_2 = -(T(0.9847319278346619) * p5_2) + (T(2.0816659994661326) * p6_2 * z);
+  const T p4_3 = T(1.7701307697799304) * z;
+  const T p5_3 = (T(2.48746859276655) * p4_3 * z) - T(0.4892382994352504);
+  const T p6_3 = -(T(0.9251848886516145) * p4_3) + (T(2.3013683530231086) * p5_3 * z);
+  const T p7_3 = -(T(0.959403223600247) * p5_3) + (T(2.207940216581962) * p6_3 * z);
+  const T p5_4 = T(2.075662314881041) * z;
+  const T p6_4 = (T(2.6739483914241875) * p5_4 * z) - T(0.5045649007287242);
+  const T p7_4 = -(T(0.9090909090909091) * p5_4) + (T(2.4308621740219887) * p6_4 * z);
+  const T p6_5 = T(2.366619162231752) * z;
+  const T p7_5 = (T(2.850438562747845) * p6_5 * z) - T(0.5189155787202603);
+  const T p7_6 = T(2.6459606618019) * z;
+  out[0 * Stride] = T(0.28209479177387814);
+  out[1 * Stride] = odd * (T(0.4886025119029199) * y);
+  out[2 * Stride] = p1_0;
+  out[3 * Stride] = odd * (T(0.4886025119029199) * x);
+  out[4 * Stride] = T(0.5462742152960396) * s2;
+  out[5 * Stride] = odd * (p2_1 * y);
+  out[6 * Stride] = p2_0;
+  out[7 * Stride] = odd * (p2_1 * x);
+  out[8 * Stride] = T(0.5462742152960396) * c2;
+  out[9 * Stride] = odd * (T(0.5900435899266435) * s3);
+  out[10 * Stride] = p3_2 * s2;
+  out[11 * Stride] = odd * (p3_1 * y);
+  out[12 * Stride] = p3_0;
+  out[13 * Stride] = odd * (p3_1 * x);
+  out[14 * Stride] = c2 * p3_2;
+  out[15 * Stride] = odd * (T(0.5900435899266435) * c3);
+  out[16 * Stride] = T(0.6258357354491761) * s4;
+  out[17 * Stride] = odd * (p4_3 * s3);
+  out[18 * Stride] = p4_2 * s2;
+  out[19 * Stride] = odd * (p4_1 * y);
+  out[20 * Stride] = p4_0;
+  out[21 * Stride] = odd * (p4_1 * x);
+  out[22 * Stride] = c2 * p4_2;
+  out[23 * Stride] = odd * (c3 * p4_3);
+  out[24 * Stride] = T(0.6258357354491761) * c4;
+  out[25 * Stride] = odd * (T(0.6563820568401701) * s5);
+  out[26 * Stride] = p5_4 * s4;
+  out[27 * Stride] = odd * (p5_3 * s3);
+  out[28 * Stride] = p5_2 * s2;
+  out[29 * Stride] = odd * (p5_1 * y);
+  out[30 * Stride] = p5_0;
+  out[31 * Stride] = odd * (p5_1 * x);
+  out[32 * Stride] = c2 * p5_2;
+  out[33 * Stride] = odd * (c3 * p5_3);
+  out[34 * Stride] = c4 * p5_4;
+  out[35 * Stride] = odd * (T(0.6563820568401701) * c5);
+  out[36 * Stride] = T(0.6831841051919143) * s6;
+  out[37 * Stride] = odd * (p6_5 * s5);
+  out[38 * Stride] = p6_4 * s4;
+  out[39 * Stride] = odd * (p6_3 * s3);
+  out[40 * Stride] = p6_2 * s2;
+  out[41 * Stride] = odd * (p6_1 * y);
+  out[42 * Stride] = p6_0;
+  out[43 * Stride] = odd * (p6_1 * x);
+  out[44 * Stride] = c2 * p6_2;
+  out[45 * Stride] = odd * (c3 * p6_3);
+  out[46 * Stride] = c4 * p6_4;
+  out[47 * Stride] = odd * (c5 * p6_5);
+  out[48 * Stride] = T(0.6831841051919143) * c6;
+  out[49 * Stride] = odd * (T(0.7071627325245962) * s7);
+  out[50 * Stride] = p7_6 * s6;
+  out[51 * Stride] = odd * (p7_5 * s5);
+  out[52 * Stride] = p7_4 * s4;
+  out[53 * Stride] = odd * (p7_3 * s3);
+  out[54 * Stride] = p7_2 * s2;
+  out[55 * Stride] = odd * (p7_1 * y);
+  out[56 * Stride] = p7_0;
+  out[57 * Stride] = odd * (p7_1 * x);
+  out[58 * Stride] = c2 * p7_2;
+  out[59 * Stride] = odd * (c3 * p7_3);
+  out[60 * Stride] = c4 * p7_4;
+  out[61 * Stride] = odd * (c5 * p7_5);
+  out[62 * Stride] = c6 * p7_6;
+  out[63 * Stride] = odd * (T(0.7071627325245962) * c7);
+}
+
+// Batched over directions read through load(i, x, y, z); out is row-major [n][64]. Blocks of
+// 8 directions are evaluated into a [coefficient][direction] stage so the loop vectorises, then
+// stored coefficient-outer (full blocks), which gcc vectorises too.
+template <class T, bool CsPhase, class Load>
+inline void sh_eval_blocks_8(std::size_t n, Load load, T* __restrict out) {
+  constexpr std::size_t B = 8, NC = 64;
+  for (std::size_t i0 = 0; i0 < n; i0 += B) {
+    const std::size_t nb = std::min(B, n - i0);
+    T xs[B], ys[B], zs[B], stage[NC][B];
+    for (std::size_t j = 0; j < B; ++j) load(i0 + std::min(j, nb - 1), xs[j], ys[j], zs[j]);
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < B; ++j) sh_eval_8<T, CsPhase, B>(xs[j], ys[j], zs[j], &stage[0][j]);
+    if (nb == B) {
+      for (std::size_t k = 0; k < NC; ++k)
+        for (std::size_t j = 0; j < B; ++j) out[(i0 + j) * NC + k] = stage[k][j];
+    } else {
+      for (std::size_t j = 0; j < nb; ++j)
+        for (std::size_t k = 0; k < NC; ++k) out[(i0 + j) * NC + k] = stage[k][j];
+    }
+  }
+}
+
+// Batched over structure-of-arrays directions x[i], y[i], z[i]; out row-major [n][64].
+template <class T, bool CsPhase = false>
+inline void sh_eval_batch_8(std::size_t n, const T* __restrict x, const T* __restrict y,
+                                  const T* __restrict z, T* __restrict out) {
+  sh_eval_blocks_8<T, CsPhase>(n, [=](std::size_t i, T& a, T& b, T& c) { a = x[i], b = y[i], c = z[i]; }, out);
+}
+
+// Batched over interleaved directions xyz[3 i + 0..2] (numpy (n, 3)); out row-major [n][64].
+template <class T, bool CsPhase = false>
+inline void sh_eval_batch_aos_8(std::size_t n, const T* __restrict xyz, T* __restrict out) {
+  sh_eval_blocks_8<T, CsPhase>(
+      n, [=](std::size_t i, T& a, T& b, T& c) { a = xyz[3 * i], b = xyz[3 * i + 1], c = xyz[3 * i + 2]; }, out);
+}
+
+}  // namespace kernels
+}  // namespace cgaprt

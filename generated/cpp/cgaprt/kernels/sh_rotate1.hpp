@@ -1,0 +1,226 @@
+// generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:2d7ac12c406381b0
+// regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
+// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
+// 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
+// q = (w, x, y, z) is R = w - x e23 - y e31 - z e12 (the quaternion; the paper's [a, b, c, d]); the
+// function is rotated, g(s) = f(R^-1 s). Coefficients are [coef][channel]; in may equal out.
+// CsPhase = false: no Condon-Shortley phase; true: with it (odd m negated in and out).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "cgaprt/kernels/detail/common.hpp"
+#include "cgaprt/kernels/detail/staging.hpp"
+
+namespace cgaprt {
+namespace kernels {
+namespace detail {
+
+// What the per-channel part needs from the rotor (0 values, computed once per rotor).
+template <class T>
+struct sh_rotate_1_rotor {
+};
+
+// The rotor part: 0 operations.
+template <class T>
+CGAPRT_KERNEL_INLINE sh_rotate_1_rotor<T> sh_rotate_1_setup(T, T, T, T) {
+  return sh_rotate_1_rotor<T>{};
+}
+
+// The per-channel part, written once for every shape: 0 operations. Reads in[0..1) and
+// writes out[0..1) through accessors (detail/common.hpp), all reads before any write.
+template <class T, class In, class Out>
+CGAPRT_KERNEL_INLINE void sh_rotate_1_apply(const sh_rotate_1_rotor<T>&, In in, Out out) {
+  const T c0 = in[0];
+  out[0] = c0;
+}
+
+// The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
+// a diagonal d (cs is accepted for a uniform API).
+// One set, q = [4], in/out [1][channels].
+template <class T>
+void sh_rotate_1_single(const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)cs;
+
+  const sh_rotate_1_rotor<T> r = sh_rotate_1_setup<T>(q[0], q[1], q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t ch = 0; ch < c; ++ch)
+    sh_rotate_1_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+}
+
+// Many sets, one rotor each (q is [n][4], in/out [n][1][channels]): blocks of 8 rotors
+// transposed to structure-of-arrays form (staging::load_rows) so the compiler vectorises across
+// rotors. One channel and RGB: rotor and coefficient work in one loop; 2 or 4 channels: the rotor
+// part once per block, staged, then each channel; more: set by set.
+template <class T>
+void sh_rotate_1_many(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)cs;
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(1) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_1_single<T>(q + 4 * s, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
+      T stage_in[1 * 3][B], stage_out[1 * 3][B];
+      const int count = 1 * channels;
+      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      if (channels == 1) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_1_rotor<T> r = {};
+          sh_rotate_1_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        }
+      } else {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_1_rotor<T> r = {};
+          sh_rotate_1_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_1_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_1_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+        }
+      }
+      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      continue;
+    }
+    T stage_in[1 * kMaxStagedChannels][B], stage_out[1 * kMaxStagedChannels][B];
+    const int count = 1 * channels;  // whole sets in, whole sets out; column K * channels + ch
+    const std::size_t c = std::size_t(channels);
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j) {
+        const sh_rotate_1_rotor<T> r = {};
+        sh_rotate_1_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets, ONE rotor for all (path (b): a scene's probes, SH-coloured splats; q is [4], in/out
+// [n][1][channels]): the rotor part runs once, then only the per-channel part, vectorised across
+// blocks of 8 sets (staged as in _many).
+template <class T>
+void sh_rotate_1_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(1) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_1_single<T>(q, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  (void)cs;
+  const sh_rotate_1_rotor<T> r = sh_rotate_1_setup<T>(q[0], q[1], q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_in[1 * kMaxStagedChannels][B], stage_out[1 * kMaxStagedChannels][B];
+    const int count = 1 * channels;  // column K * channels + ch; the rotor part is loop-invariant
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    if (channels == 1) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j)
+        sh_rotate_1_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+    } else if (channels == 3) {
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_1_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+      }
+    } else {
+      for (std::size_t ch = 0; ch < c; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_1_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets stored structure-of-arrays (what probe grids and GPU buffers hold): element (set j,
+// coefficient k, channel c) at in[(k * channels + c) * ld + j], rotor component i of set j at
+// q[i * ld + j] (i = w, x, y, z); ld >= n. No transposes: loads and stores are contiguous. Pad ld
+// (e.g. n + 16) when ld * sizeof(T) would be a multiple of 4096: rows 4 KB apart alias in L1 (2x slower).
+template <class T>
+void sh_rotate_1_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)cs;
+  (void)q;
+  const std::size_t c = std::size_t(channels), cld = c * ld;
+  if (channels == 1) {
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_1_rotor<T> r = {};
+      sh_rotate_1_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+    }
+    return;
+  }
+  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_1_rotor<T> r = {};
+      sh_rotate_1_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_1_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_1_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+    }
+    return;
+  }
+  constexpr std::size_t B = kBlock;
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      const T* ci = in + ch * ld + r0;
+      T* co = out + ch * ld + r0;
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < nb; ++j) {
+        const sh_rotate_1_rotor<T> r = {};
+        sh_rotate_1_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+      }
+    }
+  }
+}
+
+}  // namespace detail
+
+// Exact rotation of 1 band(s) (1 coefficients) by the rotor q = (w, x, y, z):
+// rotates the function, g(s) = f(R^-1 s). q need not be unit (normalised by |q|^2).
+// The shapes (layouts as documented on detail::sh_rotate_1_single, _many, _one_rotor, _soa above). CsPhase:
+// coefficients with the Condon-Shortley phase (odd m negated) in and out.
+template <class T, bool CsPhase = false>
+inline void sh_rotate_1(const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_1_single<T>(q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_1_many(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_1_many<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_1_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_1_one_rotor<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_1_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_1_soa<T>(n, ld, q, in, out, channels, CsPhase);
+}
+
+// Explicit instantiations of every shape for one scalar type. CMake's cgaprt::rotation compiles
+// them, one translation unit per family, band count and type; a translation unit that defines
+// CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
+#define CGAPRT_SH_ROTATE_1_INSTANCES(EXTERN, T) \
+  EXTERN template void detail::sh_rotate_1_single<T>(const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_1_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_1_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_1_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);
+#if defined(CGAPRT_EXTERN_KERNELS)
+CGAPRT_SH_ROTATE_1_INSTANCES(extern, float)
+CGAPRT_SH_ROTATE_1_INSTANCES(extern, double)
+#endif
+
+}  // namespace kernels
+}  // namespace cgaprt

@@ -1,0 +1,570 @@
+// generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:2d7ac12c406381b0
+// regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
+// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
+// 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
+// q = (w, x, y, z) is R = w - x e23 - y e31 - z e12 (the quaternion; the paper's [a, b, c, d]); the
+// function is rotated, g(s) = f(R^-1 s). Coefficients are [coef][channel]; in may equal out.
+// CsPhase = false: no Condon-Shortley phase; true: with it (odd m negated in and out).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "cgaprt/kernels/detail/common.hpp"
+#include "cgaprt/kernels/detail/staging.hpp"
+
+namespace cgaprt {
+namespace kernels {
+namespace detail {
+
+// What the per-channel part needs from the rotor (33 values, computed once per rotor).
+template <class T>
+struct sh_rotate_5_rotor {
+  T d1_00;
+  T d1_01;
+  T d1_02;
+  T d1_10;
+  T d1_11;
+  T d1_12;
+  T d1_20;
+  T d1_21;
+  T d1_22;
+  T cb;
+  T sb;
+  T ca;
+  T sa;
+  T cg;
+  T sg;
+  T ac2;
+  T as2;
+  T ac3;
+  T as3;
+  T ac4;
+  T as4;
+  T bc2;
+  T bs2;
+  T bc3;
+  T bs3;
+  T bc4;
+  T bs4;
+  T gc2;
+  T gs2;
+  T gc3;
+  T gs3;
+  T gc4;
+  T gs4;
+};
+
+// The rotor part: 149 operations.
+template <class T>
+CGAPRT_KERNEL_INLINE sh_rotate_5_rotor<T> sh_rotate_5_setup(T R_w, T R_x, T R_y, T R_z) {
+  const T k0 = (R_w * R_w);
+  const T k1 = (R_z * R_z);
+  const T k2 = k0 + k1;
+  const T k3 = (R_x * R_x);
+  const T k4 = (R_y * R_y);
+  const T k5 = k3 + k4;
+  const T k6 = -k3;
+  const T k7 = k0 - k1;
+  const T k8 = T(2.0) * R_w;
+  const T k9 = R_x * k8;
+  const T k10 = R_z * k8;
+  const T k11 = T(2.0) * R_y;
+  const T k12 = -k4;
+  const T k13 = R_y * k8;
+  const T n2 = k2 + k5;
+  const T a2 = k2;
+  const T b2 = k5;
+  const T ab2 = a2 * b2;
+  const T sqrt_ab = std::sqrt(std::max(ab2, T(1e-30) * (n2 * n2)));
+  const T inv_n2_ab = T(1.0) / (n2 * sqrt_ab);
+  const T inv_n2 = inv_n2_ab * sqrt_ab;
+  const T inv_ab = inv_n2_ab * n2;
+  const T d1_00 = inv_n2 * (k4 + k6 + k7);
+  const T d1_01 = inv_n2 * (-k9 + (T(2.0) * R_y * R_z));
+  const T d1_02 = inv_n2 * (k10 + (R_x * k11));
+  const T d1_10 = inv_n2 * (k9 + (R_z * k11));
+  const T d1_11 = inv_n2 * (k12 + k2 + k6);
+  const T d1_12 = inv_n2 * (-k13 + (T(2.0) * R_x * R_z));
+  const T d1_20 = inv_n2 * (-k10 + (T(2.0) * R_x * R_y));
+  const T d1_21 = inv_n2 * (k13 + (T(2.0) * R_x * R_z));
+  const T d1_22 = inv_n2 * (k12 + k3 + k7);
+  const T locked = (ab2 <= T(1e-30) * (n2 * n2) ? T(1.0) : T(0.0));
+  const T cb = inv_n2 * (a2 - b2);
+  const T sb = T(2.0) * ab2 * inv_ab * inv_n2;
+  const T a_dom = (a2 >= b2 ? T(1.0) : T(0.0));
+  const T fa_re = (a_dom > T(0.5) ? inv_n2 * ((R_w * R_w) - (R_z * R_z)) : inv_n2 * (-(R_x * R_x) + (R_y * R_y)));
+  const T fa_im = (a_dom > T(0.5) ? T(2.0) * R_w * R_z * inv_n2 : -T(2.0) * R_x * R_y * inv_n2);
+  const T ca = (locked > T(0.5) ? fa_re : inv_ab * ((R_w * R_y) + (R_x * R_z)));
+  const T sa = (locked > T(0.5) ? fa_im : inv_ab * (-(R_w * R_x) + (R_y * R_z)));
+  const T cg = (locked > T(0.5) ? T(1.0) : inv_ab * ((R_w * R_y) - (R_x * R_z)));
+  const T sg = (locked > T(0.5) ? T(0.0) : inv_ab * ((R_w * R_x) + (R_y * R_z)));
+  const T ac2 = (ca * ca) - (sa * sa);
+  const T as2 = T(2.0) * ca * sa;
+  const T ac3 = (ac2 * ca) - (as2 * sa);
+  const T as3 = (ac2 * sa) + (as2 * ca);
+  const T ac4 = (ac3 * ca) - (as3 * sa);
+  const T as4 = (ac3 * sa) + (as3 * ca);
+  const T bc2 = (cb * cb) - (sb * sb);
+  const T bs2 = T(2.0) * cb * sb;
+  const T bc3 = (bc2 * cb) - (bs2 * sb);
+  const T bs3 = (bc2 * sb) + (bs2 * cb);
+  const T bc4 = (bc3 * cb) - (bs3 * sb);
+  const T bs4 = (bc3 * sb) + (bs3 * cb);
+  const T gc2 = (cg * cg) - (sg * sg);
+  const T gs2 = T(2.0) * cg * sg;
+  const T gc3 = (cg * gc2) - (gs2 * sg);
+  const T gs3 = (cg * gs2) + (gc2 * sg);
+  const T gc4 = (cg * gc3) - (gs3 * sg);
+  const T gs4 = (cg * gs3) + (gc3 * sg);
+  return sh_rotate_5_rotor<T>{d1_00, d1_01, d1_02, d1_10, d1_11, d1_12, d1_20, d1_21, d1_22, cb, sb, ca, sa, cg, sg, ac2, as2, ac3, as3, ac4, as4, bc2, bs2, bc3, bs3, bc4, bs4, gc2, gs2, gc3, gs3, gc4, gs4};
+}
+
+// The per-channel part, written once for every shape: 291 operations. Reads in[0..25) and
+// writes out[0..25) through accessors (detail/common.hpp), all reads before any write.
+template <class T, class In, class Out>
+CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(const sh_rotate_5_rotor<T>& r, In in, Out out) {
+  const T d1_00 = r.d1_00;
+  const T d1_01 = r.d1_01;
+  const T d1_02 = r.d1_02;
+  const T d1_10 = r.d1_10;
+  const T d1_11 = r.d1_11;
+  const T d1_12 = r.d1_12;
+  const T d1_20 = r.d1_20;
+  const T d1_21 = r.d1_21;
+  const T d1_22 = r.d1_22;
+  const T cb = r.cb;
+  const T sb = r.sb;
+  const T ca = r.ca;
+  const T sa = r.sa;
+  const T cg = r.cg;
+  const T sg = r.sg;
+  const T ac2 = r.ac2;
+  const T as2 = r.as2;
+  const T ac3 = r.ac3;
+  const T as3 = r.as3;
+  const T ac4 = r.ac4;
+  const T as4 = r.as4;
+  const T bc2 = r.bc2;
+  const T bs2 = r.bs2;
+  const T bc3 = r.bc3;
+  const T bs3 = r.bs3;
+  const T bc4 = r.bc4;
+  const T bs4 = r.bs4;
+  const T gc2 = r.gc2;
+  const T gs2 = r.gs2;
+  const T gc3 = r.gc3;
+  const T gs3 = r.gs3;
+  const T gc4 = r.gc4;
+  const T gs4 = r.gs4;
+  const T c0 = in[0];
+  const T c1 = in[1];
+  const T c2 = in[2];
+  const T c3 = in[3];
+  const T c4 = in[4];
+  const T c5 = in[5];
+  const T c6 = in[6];
+  const T c7 = in[7];
+  const T c8 = in[8];
+  const T c9 = in[9];
+  const T c10 = in[10];
+  const T c11 = in[11];
+  const T c12 = in[12];
+  const T c13 = in[13];
+  const T c14 = in[14];
+  const T c15 = in[15];
+  const T c16 = in[16];
+  const T c17 = in[17];
+  const T c18 = in[18];
+  const T c19 = in[19];
+  const T c20 = in[20];
+  const T c21 = in[21];
+  const T c22 = in[22];
+  const T c23 = in[23];
+  const T c24 = in[24];
+  const T v0 = (c1 * d1_00) + (c2 * d1_01) + (c3 * d1_02);
+  const T v1 = (c1 * d1_10) + (c2 * d1_11) + (c3 * d1_12);
+  const T v2 = (c1 * d1_20) + (c2 * d1_21) + (c3 * d1_22);
+  const T v3 = -(c5 * sg) + (c7 * cg);
+  const T v4 = (c5 * cg) + (c7 * sg);
+  const T v5 = -(c4 * gs2) + (c8 * gc2);
+  const T v6 = (c4 * gc2) + (c8 * gs2);
+  const T v7 = -(T(0.5) * c6) - (T(0.8660254037844392) * v5);
+  const T v8 = -(T(0.8660254037844383) * c6) + (T(0.5) * v5);
+  const T v9 = (cb * v6) + (sb * v4);
+  const T v10 = -(cb * v4) + (sb * v6);
+  const T v11 = (bc2 * v8) + (bs2 * v3);
+  const T v12 = -(bc2 * v3) + (bs2 * v8);
+  const T v13 = -(T(0.8660254037844383) * v11) - (T(0.5) * v7);
+  const T v14 = (T(0.5) * v11) - (T(0.8660254037844392) * v7);
+  const T v15 = -(ca * v12) + (sa * v10);
+  const T v16 = -(ca * v10) - (sa * v12);
+  const T v17 = (ac2 * v14) - (as2 * v9);
+  const T v18 = (ac2 * v9) + (as2 * v14);
+  const T v19 = -(c11 * sg) + (c13 * cg);
+  const T v20 = (c11 * cg) + (c13 * sg);
+  const T v21 = -(c10 * gs2) + (c14 * gc2);
+  const T v22 = (c10 * gc2) + (c14 * gs2);
+  const T v23 = (c15 * gc3) - (c9 * gs3);
+  const T v24 = (c15 * gs3) + (c9 * gc3);
+  const T v25 = (T(0.7905694150420954) * c12) - (T(0.6123724356957952) * v21);
+  const T v26 = (T(0.6123724356957946) * c12) + (T(0.790569415042095) * v21);
+  const T v27 = -(T(0.6123724356957946) * v20) - (T(0.7905694150420943) * v24);
+  const T v28 = -(T(0.25) * v19) - (T(0.9682458365518543) * v23);
+  const T v29 = -(T(0.7905694150420949) * v20) + (T(0.6123724356957944) * v24);
+  const T v30 = -(T(0.9682458365518531) * v19) + (T(0.25) * v23);
+  const T v31 = (cb * v28) - (sb * v26);
+  const T v32 = (cb * v26) + (sb * v28);
+  const T v33 = (bc2 * v29) + (bs2 * v22);
+  const T v34 = -(bc2 * v22) + (bs2 * v29);
+  const T v35 = (bc3 * v30) - (bs3 * v25);
+  const T v36 = (bc3 * v25) + (bs3 * v30);
+  const T v37 = -(T(0.7905694150420943) * v27) + (T(0.6123724356957944) * v33);
+  const T v38 = -(T(0.6123724356957946) * v27) - (T(0.7905694150420949) * v33);
+  const T v39 = (T(0.6123724356957946) * v32) + (T(0.7905694150420954) * v36);
+  const T v40 = -(T(0.25) * v31) - (T(0.9682458365518531) * v35);
+  const T v41 = (T(0.790569415042095) * v32) - (T(0.6123724356957952) * v36);
+  const T v42 = -(T(0.9682458365518543) * v31) + (T(0.25) * v35);
+  const T v43 = (ca * v40) - (sa * v38);
+  const T v44 = (ca * v38) + (sa * v40);
+  const T v45 = (ac2 * v41) + (as2 * v34);
+  const T v46 = -(ac2 * v34) + (as2 * v41);
+  const T v47 = (ac3 * v42) - (as3 * v37);
+  const T v48 = (ac3 * v37) + (as3 * v42);
+  const T v49 = -(c19 * sg) + (c21 * cg);
+  const T v50 = (c19 * cg) + (c21 * sg);
+  const T v51 = -(c18 * gs2) + (c22 * gc2);
+  const T v52 = (c18 * gc2) + (c22 * gs2);
+  const T v53 = -(c17 * gs3) + (c23 * gc3);
+  const T v54 = (c17 * gc3) + (c23 * gs3);
+  const T v55 = -(c16 * gs4) + (c24 * gc4);
+  const T v56 = (c16 * gc4) + (c24 * gs4);
+  const T v57 = (T(0.9354143466934852) * v49) - (T(0.353553390593274) * v53);
+  const T v58 = (T(0.6614378277661481) * v50) - (T(0.75) * v54);
+  const T v59 = (T(0.35355339059327384) * v49) + (T(0.9354143466934863) * v53);
+  const T v60 = (T(0.75) * v50) + (T(0.6614378277661473) * v54);
+  const T v61 = (T(0.375) * c20) + (T(0.5590169943749482) * v51) + (T(0.7395099728874533) * v55);
+  const T v62 = -(T(0.3535533905932736) * v52) - (T(0.9354143466934848) * v56);
+  const T v63 = (T(0.5590169943749479) * c20) + (T(0.5) * v51) - (T(0.661437827766148) * v55);
+  const T v64 = -(T(0.935414346693484) * v52) + (T(0.35355339059327334) * v56);
+  const T v65 = (T(0.7395099728874523) * c20) - (T(0.6614378277661467) * v51) + (T(0.125) * v55);
+  const T v66 = (cb * v62) - (sb * v60);
+  const T v67 = (cb * v60) + (sb * v62);
+  const T v68 = (bc2 * v63) - (bs2 * v59);
+  const T v69 = (bc2 * v59) + (bs2 * v63);
+  const T v70 = (bc3 * v64) - (bs3 * v58);
+  const T v71 = (bc3 * v58) + (bs3 * v64);
+  const T v72 = (bc4 * v65) - (bs4 * v57);
+  const T v73 = (bc4 * v57) + (bs4 * v65);
+  const T v74 = -(T(0.9354143466934848) * v66) + (T(0.35355339059327334) * v70);
+  const T v75 = (T(0.6614378277661473) * v67) - (T(0.75) * v71);
+  const T v76 = -(T(0.3535533905932736) * v66) - (T(0.935414346693484) * v70);
+  const T v77 = (T(0.75) * v67) + (T(0.6614378277661481) * v71);
+  const T v78 = (T(0.375) * v61) + (T(0.5590169943749479) * v68) + (T(0.7395099728874523) * v72);
+  const T v79 = (T(0.35355339059327384) * v69) + (T(0.9354143466934852) * v73);
+  const T v80 = (T(0.5590169943749482) * v61) + (T(0.5) * v68) - (T(0.6614378277661467) * v72);
+  const T v81 = (T(0.9354143466934863) * v69) - (T(0.353553390593274) * v73);
+  const T v82 = (T(0.7395099728874533) * v61) - (T(0.661437827766148) * v68) + (T(0.125) * v72);
+  const T v83 = (ca * v79) - (sa * v77);
+  const T v84 = (ca * v77) + (sa * v79);
+  const T v85 = (ac2 * v80) - (as2 * v76);
+  const T v86 = (ac2 * v76) + (as2 * v80);
+  const T v87 = (ac3 * v81) - (as3 * v75);
+  const T v88 = (ac3 * v75) + (as3 * v81);
+  const T v89 = (ac4 * v82) - (as4 * v74);
+  const T v90 = (ac4 * v74) + (as4 * v82);
+  out[0] = c0;
+  out[1] = v0;
+  out[2] = v1;
+  out[3] = v2;
+  out[4] = v18;
+  out[5] = v16;
+  out[6] = v13;
+  out[7] = v15;
+  out[8] = v17;
+  out[9] = v48;
+  out[10] = v46;
+  out[11] = v44;
+  out[12] = v39;
+  out[13] = v43;
+  out[14] = v45;
+  out[15] = v47;
+  out[16] = v90;
+  out[17] = v88;
+  out[18] = v86;
+  out[19] = v84;
+  out[20] = v78;
+  out[21] = v83;
+  out[22] = v85;
+  out[23] = v87;
+  out[24] = v89;
+}
+
+// The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
+// half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
+// conventions; cs only flips two rotor components (sx).
+// One set, q = [4], in/out [25][channels].
+template <class T>
+void sh_rotate_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
+  const T sx = cs ? T(-1) : T(1);
+
+  const sh_rotate_5_rotor<T> r = sh_rotate_5_setup<T>(q[0], sx * q[1], sx * q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t ch = 0; ch < c; ++ch)
+    sh_rotate_5_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+}
+
+// Many sets, one rotor each (q is [n][4], in/out [n][25][channels]): blocks of 8 rotors
+// transposed to structure-of-arrays form (staging::load_rows) so the compiler vectorises across
+// rotors. One channel and RGB: rotor and coefficient work in one loop; 2 or 4 channels: the rotor
+// part once per block, staged, then each channel; more: set by set.
+template <class T>
+void sh_rotate_5_many(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  const T sx = cs ? T(-1) : T(1);
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(25) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_5_single<T>(q + 4 * s, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_q[4][B];
+    staging::load_rows(q + 4 * r0, 4, nb, 4, stage_q);
+    if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
+      T stage_in[25 * 3][B], stage_out[25 * 3][B];
+      const int count = 25 * channels;
+      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      if (channels == 1) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_5_rotor<T> r = sh_rotate_5_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
+          sh_rotate_5_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        }
+      } else {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_5_rotor<T> r = sh_rotate_5_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
+          sh_rotate_5_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_5_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_5_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+        }
+      }
+      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      continue;
+    }
+    T stage_rotor[33][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < B; ++j) {
+      const sh_rotate_5_rotor<T> r = sh_rotate_5_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
+      stage_rotor[0][j] = r.d1_00;
+      stage_rotor[1][j] = r.d1_01;
+      stage_rotor[2][j] = r.d1_02;
+      stage_rotor[3][j] = r.d1_10;
+      stage_rotor[4][j] = r.d1_11;
+      stage_rotor[5][j] = r.d1_12;
+      stage_rotor[6][j] = r.d1_20;
+      stage_rotor[7][j] = r.d1_21;
+      stage_rotor[8][j] = r.d1_22;
+      stage_rotor[9][j] = r.cb;
+      stage_rotor[10][j] = r.sb;
+      stage_rotor[11][j] = r.ca;
+      stage_rotor[12][j] = r.sa;
+      stage_rotor[13][j] = r.cg;
+      stage_rotor[14][j] = r.sg;
+      stage_rotor[15][j] = r.ac2;
+      stage_rotor[16][j] = r.as2;
+      stage_rotor[17][j] = r.ac3;
+      stage_rotor[18][j] = r.as3;
+      stage_rotor[19][j] = r.ac4;
+      stage_rotor[20][j] = r.as4;
+      stage_rotor[21][j] = r.bc2;
+      stage_rotor[22][j] = r.bs2;
+      stage_rotor[23][j] = r.bc3;
+      stage_rotor[24][j] = r.bs3;
+      stage_rotor[25][j] = r.bc4;
+      stage_rotor[26][j] = r.bs4;
+      stage_rotor[27][j] = r.gc2;
+      stage_rotor[28][j] = r.gs2;
+      stage_rotor[29][j] = r.gc3;
+      stage_rotor[30][j] = r.gs3;
+      stage_rotor[31][j] = r.gc4;
+      stage_rotor[32][j] = r.gs4;
+    }
+    T stage_in[25 * kMaxStagedChannels][B], stage_out[25 * kMaxStagedChannels][B];
+    const int count = 25 * channels;  // whole sets in, whole sets out; column K * channels + ch
+    const std::size_t c = std::size_t(channels);
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j) {
+        const sh_rotate_5_rotor<T> r = sh_rotate_5_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j]};
+        sh_rotate_5_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets, ONE rotor for all (path (b): a scene's probes, SH-coloured splats; q is [4], in/out
+// [n][25][channels]): the rotor part runs once, then only the per-channel part, vectorised across
+// blocks of 8 sets (staged as in _many).
+template <class T>
+void sh_rotate_5_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(25) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_5_single<T>(q, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  const T sx = cs ? T(-1) : T(1);
+  const sh_rotate_5_rotor<T> r = sh_rotate_5_setup<T>(q[0], sx * q[1], sx * q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_in[25 * kMaxStagedChannels][B], stage_out[25 * kMaxStagedChannels][B];
+    const int count = 25 * channels;  // column K * channels + ch; the rotor part is loop-invariant
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    if (channels == 1) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j)
+        sh_rotate_5_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+    } else if (channels == 3) {
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_5_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+      }
+    } else {
+      for (std::size_t ch = 0; ch < c; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_5_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets stored structure-of-arrays (what probe grids and GPU buffers hold): element (set j,
+// coefficient k, channel c) at in[(k * channels + c) * ld + j], rotor component i of set j at
+// q[i * ld + j] (i = w, x, y, z); ld >= n. No transposes: loads and stores are contiguous. Pad ld
+// (e.g. n + 16) when ld * sizeof(T) would be a multiple of 4096: rows 4 KB apart alias in L1 (2x slower).
+template <class T>
+void sh_rotate_5_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
+  const T sx = cs ? T(-1) : T(1);
+  const std::size_t c = std::size_t(channels), cld = c * ld;
+  if (channels == 1) {
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_5_rotor<T> r = sh_rotate_5_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j]);
+      sh_rotate_5_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+    }
+    return;
+  }
+  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_5_rotor<T> r = sh_rotate_5_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j]);
+      sh_rotate_5_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_5_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_5_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+    }
+    return;
+  }
+  constexpr std::size_t B = kBlock;
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_rotor[33][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < nb; ++j) {
+      const std::size_t s = r0 + j;
+      const sh_rotate_5_rotor<T> r = sh_rotate_5_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s]);
+      stage_rotor[0][j] = r.d1_00;
+      stage_rotor[1][j] = r.d1_01;
+      stage_rotor[2][j] = r.d1_02;
+      stage_rotor[3][j] = r.d1_10;
+      stage_rotor[4][j] = r.d1_11;
+      stage_rotor[5][j] = r.d1_12;
+      stage_rotor[6][j] = r.d1_20;
+      stage_rotor[7][j] = r.d1_21;
+      stage_rotor[8][j] = r.d1_22;
+      stage_rotor[9][j] = r.cb;
+      stage_rotor[10][j] = r.sb;
+      stage_rotor[11][j] = r.ca;
+      stage_rotor[12][j] = r.sa;
+      stage_rotor[13][j] = r.cg;
+      stage_rotor[14][j] = r.sg;
+      stage_rotor[15][j] = r.ac2;
+      stage_rotor[16][j] = r.as2;
+      stage_rotor[17][j] = r.ac3;
+      stage_rotor[18][j] = r.as3;
+      stage_rotor[19][j] = r.ac4;
+      stage_rotor[20][j] = r.as4;
+      stage_rotor[21][j] = r.bc2;
+      stage_rotor[22][j] = r.bs2;
+      stage_rotor[23][j] = r.bc3;
+      stage_rotor[24][j] = r.bs3;
+      stage_rotor[25][j] = r.bc4;
+      stage_rotor[26][j] = r.bs4;
+      stage_rotor[27][j] = r.gc2;
+      stage_rotor[28][j] = r.gs2;
+      stage_rotor[29][j] = r.gc3;
+      stage_rotor[30][j] = r.gs3;
+      stage_rotor[31][j] = r.gc4;
+      stage_rotor[32][j] = r.gs4;
+    }
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      const T* ci = in + ch * ld + r0;
+      T* co = out + ch * ld + r0;
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < nb; ++j) {
+        const sh_rotate_5_rotor<T> r = sh_rotate_5_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j]};
+        sh_rotate_5_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+      }
+    }
+  }
+}
+
+}  // namespace detail
+
+// Exact rotation of 5 band(s) (25 coefficients) by the rotor q = (w, x, y, z):
+// rotates the function, g(s) = f(R^-1 s). q need not be unit (normalised by |q|^2).
+// Band 1: the rotor sandwich; bands l >= 2: zyz factorisation from the rotor.
+// The shapes (layouts as documented on detail::sh_rotate_5_single, _many, _one_rotor, _soa above). CsPhase:
+// coefficients with the Condon-Shortley phase (odd m negated) in and out.
+template <class T, bool CsPhase = false>
+inline void sh_rotate_5(const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_5_single<T>(q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_5_many(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_5_many<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_5_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_5_one_rotor<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_5_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_5_soa<T>(n, ld, q, in, out, channels, CsPhase);
+}
+
+// Explicit instantiations of every shape for one scalar type. CMake's cgaprt::rotation compiles
+// them, one translation unit per family, band count and type; a translation unit that defines
+// CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
+#define CGAPRT_SH_ROTATE_5_INSTANCES(EXTERN, T) \
+  EXTERN template void detail::sh_rotate_5_single<T>(const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_5_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_5_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_5_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);
+#if defined(CGAPRT_EXTERN_KERNELS)
+CGAPRT_SH_ROTATE_5_INSTANCES(extern, float)
+CGAPRT_SH_ROTATE_5_INSTANCES(extern, double)
+#endif
+
+}  // namespace kernels
+}  // namespace cgaprt

@@ -1,0 +1,924 @@
+// generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:2d7ac12c406381b0
+// regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
+// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
+// 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
+// q = (w, x, y, z) is R = w - x e23 - y e31 - z e12 (the quaternion; the paper's [a, b, c, d]); the
+// function is rotated, g(s) = f(R^-1 s). Coefficients are [coef][channel]; in may equal out.
+// CsPhase = false: no Condon-Shortley phase; true: with it (odd m negated in and out).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "cgaprt/kernels/detail/common.hpp"
+#include "cgaprt/kernels/detail/staging.hpp"
+
+namespace cgaprt {
+namespace kernels {
+namespace detail {
+
+// What the per-channel part needs from the rotor (51 values, computed once per rotor).
+template <class T>
+struct sh_rotate_8_rotor {
+  T d1_00;
+  T d1_01;
+  T d1_02;
+  T d1_10;
+  T d1_11;
+  T d1_12;
+  T d1_20;
+  T d1_21;
+  T d1_22;
+  T cb;
+  T sb;
+  T ca;
+  T sa;
+  T cg;
+  T sg;
+  T ac2;
+  T as2;
+  T ac3;
+  T as3;
+  T ac4;
+  T as4;
+  T ac5;
+  T as5;
+  T ac6;
+  T as6;
+  T ac7;
+  T as7;
+  T bc2;
+  T bs2;
+  T bc3;
+  T bs3;
+  T bc4;
+  T bs4;
+  T bc5;
+  T bs5;
+  T bc6;
+  T bs6;
+  T bc7;
+  T bs7;
+  T gc2;
+  T gs2;
+  T gc3;
+  T gs3;
+  T gc4;
+  T gs4;
+  T gc5;
+  T gs5;
+  T gc6;
+  T gs6;
+  T gc7;
+  T gs7;
+};
+
+// The rotor part: 203 operations.
+template <class T>
+CGAPRT_KERNEL_INLINE sh_rotate_8_rotor<T> sh_rotate_8_setup(T R_w, T R_x, T R_y, T R_z) {
+  const T k0 = (R_w * R_w);
+  const T k1 = (R_z * R_z);
+  const T k2 = k0 + k1;
+  const T k3 = (R_x * R_x);
+  const T k4 = (R_y * R_y);
+  const T k5 = k3 + k4;
+  const T k6 = -k3;
+  const T k7 = k0 - k1;
+  const T k8 = T(2.0) * R_w;
+  const T k9 = R_x * k8;
+  const T k10 = R_z * k8;
+  const T k11 = T(2.0) * R_y;
+  const T k12 = -k4;
+  const T k13 = R_y * k8;
+  const T n2 = k2 + k5;
+  const T a2 = k2;
+  const T b2 = k5;
+  const T ab2 = a2 * b2;
+  const T sqrt_ab = std::sqrt(std::max(ab2, T(1e-30) * (n2 * n2)));
+  const T inv_n2_ab = T(1.0) / (n2 * sqrt_ab);
+  const T inv_n2 = inv_n2_ab * sqrt_ab;
+  const T inv_ab = inv_n2_ab * n2;
+  const T d1_00 = inv_n2 * (k4 + k6 + k7);
+  const T d1_01 = inv_n2 * (-k9 + (T(2.0) * R_y * R_z));
+  const T d1_02 = inv_n2 * (k10 + (R_x * k11));
+  const T d1_10 = inv_n2 * (k9 + (R_z * k11));
+  const T d1_11 = inv_n2 * (k12 + k2 + k6);
+  const T d1_12 = inv_n2 * (-k13 + (T(2.0) * R_x * R_z));
+  const T d1_20 = inv_n2 * (-k10 + (T(2.0) * R_x * R_y));
+  const T d1_21 = inv_n2 * (k13 + (T(2.0) * R_x * R_z));
+  const T d1_22 = inv_n2 * (k12 + k3 + k7);
+  const T locked = (ab2 <= T(1e-30) * (n2 * n2) ? T(1.0) : T(0.0));
+  const T cb = inv_n2 * (a2 - b2);
+  const T sb = T(2.0) * ab2 * inv_ab * inv_n2;
+  const T a_dom = (a2 >= b2 ? T(1.0) : T(0.0));
+  const T fa_re = (a_dom > T(0.5) ? inv_n2 * ((R_w * R_w) - (R_z * R_z)) : inv_n2 * (-(R_x * R_x) + (R_y * R_y)));
+  const T fa_im = (a_dom > T(0.5) ? T(2.0) * R_w * R_z * inv_n2 : -T(2.0) * R_x * R_y * inv_n2);
+  const T ca = (locked > T(0.5) ? fa_re : inv_ab * ((R_w * R_y) + (R_x * R_z)));
+  const T sa = (locked > T(0.5) ? fa_im : inv_ab * (-(R_w * R_x) + (R_y * R_z)));
+  const T cg = (locked > T(0.5) ? T(1.0) : inv_ab * ((R_w * R_y) - (R_x * R_z)));
+  const T sg = (locked > T(0.5) ? T(0.0) : inv_ab * ((R_w * R_x) + (R_y * R_z)));
+  const T ac2 = (ca * ca) - (sa * sa);
+  const T as2 = T(2.0) * ca * sa;
+  const T ac3 = (ac2 * ca) - (as2 * sa);
+  const T as3 = (ac2 * sa) + (as2 * ca);
+  const T ac4 = (ac3 * ca) - (as3 * sa);
+  const T as4 = (ac3 * sa) + (as3 * ca);
+  const T ac5 = (ac4 * ca) - (as4 * sa);
+  const T as5 = (ac4 * sa) + (as4 * ca);
+  const T ac6 = (ac5 * ca) - (as5 * sa);
+  const T as6 = (ac5 * sa) + (as5 * ca);
+  const T ac7 = (ac6 * ca) - (as6 * sa);
+  const T as7 = (ac6 * sa) + (as6 * ca);
+  const T bc2 = (cb * cb) - (sb * sb);
+  const T bs2 = T(2.0) * cb * sb;
+  const T bc3 = (bc2 * cb) - (bs2 * sb);
+  const T bs3 = (bc2 * sb) + (bs2 * cb);
+  const T bc4 = (bc3 * cb) - (bs3 * sb);
+  const T bs4 = (bc3 * sb) + (bs3 * cb);
+  const T bc5 = (bc4 * cb) - (bs4 * sb);
+  const T bs5 = (bc4 * sb) + (bs4 * cb);
+  const T bc6 = (bc5 * cb) - (bs5 * sb);
+  const T bs6 = (bc5 * sb) + (bs5 * cb);
+  const T bc7 = (bc6 * cb) - (bs6 * sb);
+  const T bs7 = (bc6 * sb) + (bs6 * cb);
+  const T gc2 = (cg * cg) - (sg * sg);
+  const T gs2 = T(2.0) * cg * sg;
+  const T gc3 = (cg * gc2) - (gs2 * sg);
+  const T gs3 = (cg * gs2) + (gc2 * sg);
+  const T gc4 = (cg * gc3) - (gs3 * sg);
+  const T gs4 = (cg * gs3) + (gc3 * sg);
+  const T gc5 = (cg * gc4) - (gs4 * sg);
+  const T gs5 = (cg * gs4) + (gc4 * sg);
+  const T gc6 = (cg * gc5) - (gs5 * sg);
+  const T gs6 = (cg * gs5) + (gc5 * sg);
+  const T gc7 = (cg * gc6) - (gs6 * sg);
+  const T gs7 = (cg * gs6) + (gc6 * sg);
+  return sh_rotate_8_rotor<T>{d1_00, d1_01, d1_02, d1_10, d1_11, d1_12, d1_20, d1_21, d1_22, cb, sb, ca, sa, cg, sg, ac2, as2, ac3, as3, ac4, as4, ac5, as5, ac6, as6, ac7, as7, bc2, bs2, bc3, bs3, bc4, bs4, bc5, bs5, bc6, bs6, bc7, bs7, gc2, gs2, gc3, gs3, gc4, gs4, gc5, gs5, gc6, gs6, gc7, gs7};
+}
+
+// The per-channel part, written once for every shape: 1061 operations. Reads in[0..64) and
+// writes out[0..64) through accessors (detail/common.hpp), all reads before any write.
+template <class T, class In, class Out>
+CGAPRT_KERNEL_INLINE void sh_rotate_8_apply(const sh_rotate_8_rotor<T>& r, In in, Out out) {
+  const T d1_00 = r.d1_00;
+  const T d1_01 = r.d1_01;
+  const T d1_02 = r.d1_02;
+  const T d1_10 = r.d1_10;
+  const T d1_11 = r.d1_11;
+  const T d1_12 = r.d1_12;
+  const T d1_20 = r.d1_20;
+  const T d1_21 = r.d1_21;
+  const T d1_22 = r.d1_22;
+  const T cb = r.cb;
+  const T sb = r.sb;
+  const T ca = r.ca;
+  const T sa = r.sa;
+  const T cg = r.cg;
+  const T sg = r.sg;
+  const T ac2 = r.ac2;
+  const T as2 = r.as2;
+  const T ac3 = r.ac3;
+  const T as3 = r.as3;
+  const T ac4 = r.ac4;
+  const T as4 = r.as4;
+  const T ac5 = r.ac5;
+  const T as5 = r.as5;
+  const T ac6 = r.ac6;
+  const T as6 = r.as6;
+  const T ac7 = r.ac7;
+  const T as7 = r.as7;
+  const T bc2 = r.bc2;
+  const T bs2 = r.bs2;
+  const T bc3 = r.bc3;
+  const T bs3 = r.bs3;
+  const T bc4 = r.bc4;
+  const T bs4 = r.bs4;
+  const T bc5 = r.bc5;
+  const T bs5 = r.bs5;
+  const T bc6 = r.bc6;
+  const T bs6 = r.bs6;
+  const T bc7 = r.bc7;
+  const T bs7 = r.bs7;
+  const T gc2 = r.gc2;
+  const T gs2 = r.gs2;
+  const T gc3 = r.gc3;
+  const T gs3 = r.gs3;
+  const T gc4 = r.gc4;
+  const T gs4 = r.gs4;
+  const T gc5 = r.gc5;
+  const T gs5 = r.gs5;
+  const T gc6 = r.gc6;
+  const T gs6 = r.gs6;
+  const T gc7 = r.gc7;
+  const T gs7 = r.gs7;
+  const T c0 = in[0];
+  const T c1 = in[1];
+  const T c2 = in[2];
+  const T c3 = in[3];
+  const T c4 = in[4];
+  const T c5 = in[5];
+  const T c6 = in[6];
+  const T c7 = in[7];
+  const T c8 = in[8];
+  const T c9 = in[9];
+  const T c10 = in[10];
+  const T c11 = in[11];
+  const T c12 = in[12];
+  const T c13 = in[13];
+  const T c14 = in[14];
+  const T c15 = in[15];
+  const T c16 = in[16];
+  const T c17 = in[17];
+  const T c18 = in[18];
+  const T c19 = in[19];
+  const T c20 = in[20];
+  const T c21 = in[21];
+  const T c22 = in[22];
+  const T c23 = in[23];
+  const T c24 = in[24];
+  const T c25 = in[25];
+  const T c26 = in[26];
+  const T c27 = in[27];
+  const T c28 = in[28];
+  const T c29 = in[29];
+  const T c30 = in[30];
+  const T c31 = in[31];
+  const T c32 = in[32];
+  const T c33 = in[33];
+  const T c34 = in[34];
+  const T c35 = in[35];
+  const T c36 = in[36];
+  const T c37 = in[37];
+  const T c38 = in[38];
+  const T c39 = in[39];
+  const T c40 = in[40];
+  const T c41 = in[41];
+  const T c42 = in[42];
+  const T c43 = in[43];
+  const T c44 = in[44];
+  const T c45 = in[45];
+  const T c46 = in[46];
+  const T c47 = in[47];
+  const T c48 = in[48];
+  const T c49 = in[49];
+  const T c50 = in[50];
+  const T c51 = in[51];
+  const T c52 = in[52];
+  const T c53 = in[53];
+  const T c54 = in[54];
+  const T c55 = in[55];
+  const T c56 = in[56];
+  const T c57 = in[57];
+  const T c58 = in[58];
+  const T c59 = in[59];
+  const T c60 = in[60];
+  const T c61 = in[61];
+  const T c62 = in[62];
+  const T c63 = in[63];
+  const T v0 = (c1 * d1_00) + (c2 * d1_01) + (c3 * d1_02);
+  const T v1 = (c1 * d1_10) + (c2 * d1_11) + (c3 * d1_12);
+  const T v2 = (c1 * d1_20) + (c2 * d1_21) + (c3 * d1_22);
+  const T v3 = -(c5 * sg) + (c7 * cg);
+  const T v4 = (c5 * cg) + (c7 * sg);
+  const T v5 = -(c4 * gs2) + (c8 * gc2);
+  const T v6 = (c4 * gc2) + (c8 * gs2);
+  const T v7 = -(T(0.5) * c6) - (T(0.8660254037844389) * v5);
+  const T v8 = -(T(0.8660254037844393) * c6) + (T(0.5) * v5);
+  const T v9 = (cb * v6) + (sb * v4);
+  const T v10 = -(cb * v4) + (sb * v6);
+  const T v11 = (bc2 * v8) + (bs2 * v3);
+  const T v12 = -(bc2 * v3) + (bs2 * v8);
+  const T v13 = -(T(0.8660254037844393) * v11) - (T(0.5) * v7);
+  const T v14 = (T(0.5) * v11) - (T(0.8660254037844389) * v7);
+  const T v15 = -(ca * v12) + (sa * v10);
+  const T v16 = -(ca * v10) - (sa * v12);
+  const T v17 = (ac2 * v14) - (as2 * v9);
+  const T v18 = (ac2 * v9) + (as2 * v14);
+  const T v19 = -(c11 * sg) + (c13 * cg);
+  const T v20 = (c11 * cg) + (c13 * sg);
+  const T v21 = -(c10 * gs2) + (c14 * gc2);
+  const T v22 = (c10 * gc2) + (c14 * gs2);
+  const T v23 = (c15 * gc3) - (c9 * gs3);
+  const T v24 = (c15 * gs3) + (c9 * gc3);
+  const T v25 = (T(0.7905694150420954) * c12) - (T(0.6123724356957951) * v21);
+  const T v26 = (T(0.6123724356957945) * c12) + (T(0.790569415042094) * v21);
+  const T v27 = -(T(0.6123724356957942) * v20) - (T(0.7905694150420958) * v24);
+  const T v28 = -(T(0.25) * v19) - (T(0.9682458365518547) * v23);
+  const T v29 = -(T(0.7905694150420951) * v20) + (T(0.6123724356957952) * v24);
+  const T v30 = -(T(0.9682458365518549) * v19) + (T(0.25) * v23);
+  const T v31 = (cb * v28) - (sb * v26);
+  const T v32 = (cb * v26) + (sb * v28);
+  const T v33 = (bc2 * v29) + (bs2 * v22);
+  const T v34 = -(bc2 * v22) + (bs2 * v29);
+  const T v35 = (bc3 * v30) - (bs3 * v25);
+  const T v36 = (bc3 * v25) + (bs3 * v30);
+  const T v37 = -(T(0.7905694150420958) * v27) + (T(0.6123724356957952) * v33);
+  const T v38 = -(T(0.6123724356957942) * v27) - (T(0.7905694150420951) * v33);
+  const T v39 = (T(0.6123724356957945) * v32) + (T(0.7905694150420954) * v36);
+  const T v40 = -(T(0.25) * v31) - (T(0.9682458365518549) * v35);
+  const T v41 = (T(0.790569415042094) * v32) - (T(0.6123724356957951) * v36);
+  const T v42 = -(T(0.9682458365518547) * v31) + (T(0.25) * v35);
+  const T v43 = (ca * v40) - (sa * v38);
+  const T v44 = (ca * v38) + (sa * v40);
+  const T v45 = (ac2 * v41) + (as2 * v34);
+  const T v46 = -(ac2 * v34) + (as2 * v41);
+  const T v47 = (ac3 * v42) - (as3 * v37);
+  const T v48 = (ac3 * v37) + (as3 * v42);
+  const T v49 = -(c19 * sg) + (c21 * cg);
+  const T v50 = (c19 * cg) + (c21 * sg);
+  const T v51 = -(c18 * gs2) + (c22 * gc2);
+  const T v52 = (c18 * gc2) + (c22 * gs2);
+  const T v53 = -(c17 * gs3) + (c23 * gc3);
+  const T v54 = (c17 * gc3) + (c23 * gs3);
+  const T v55 = -(c16 * gs4) + (c24 * gc4);
+  const T v56 = (c16 * gc4) + (c24 * gs4);
+  const T v57 = (T(0.935414346693485) * v49) - (T(0.35355339059327373) * v53);
+  const T v58 = (T(0.6614378277661478) * v50) - (T(0.75) * v54);
+  const T v59 = (T(0.3535533905932735) * v49) + (T(0.9354143466934848) * v53);
+  const T v60 = (T(0.75) * v50) + (T(0.6614378277661472) * v54);
+  const T v61 = (T(0.375) * c20) + (T(0.5590169943749475) * v51) + (T(0.7395099728874528) * v55);
+  const T v62 = -(T(0.3535533905932735) * v52) - (T(0.9354143466934858) * v56);
+  const T v63 = (T(0.559016994374947) * c20) + (T(0.5) * v51) - (T(0.6614378277661472) * v55);
+  const T v64 = -(T(0.9354143466934859) * v52) + (T(0.3535533905932736) * v56);
+  const T v65 = (T(0.739509972887452) * c20) - (T(0.6614378277661485) * v51) + (T(0.125) * v55);
+  const T v66 = (cb * v62) - (sb * v60);
+  const T v67 = (cb * v60) + (sb * v62);
+  const T v68 = (bc2 * v63) - (bs2 * v59);
+  const T v69 = (bc2 * v59) + (bs2 * v63);
+  const T v70 = (bc3 * v64) - (bs3 * v58);
+  const T v71 = (bc3 * v58) + (bs3 * v64);
+  const T v72 = (bc4 * v65) - (bs4 * v57);
+  const T v73 = (bc4 * v57) + (bs4 * v65);
+  const T v74 = -(T(0.9354143466934858) * v66) + (T(0.3535533905932736) * v70);
+  const T v75 = (T(0.6614378277661472) * v67) - (T(0.75) * v71);
+  const T v76 = -(T(0.3535533905932735) * v66) - (T(0.9354143466934859) * v70);
+  const T v77 = (T(0.75) * v67) + (T(0.6614378277661478) * v71);
+  const T v78 = (T(0.375) * v61) + (T(0.559016994374947) * v68) + (T(0.739509972887452) * v72);
+  const T v79 = (T(0.3535533905932735) * v69) + (T(0.935414346693485) * v73);
+  const T v80 = (T(0.5590169943749475) * v61) + (T(0.5) * v68) - (T(0.6614378277661485) * v72);
+  const T v81 = (T(0.9354143466934848) * v69) - (T(0.35355339059327373) * v73);
+  const T v82 = (T(0.7395099728874528) * v61) - (T(0.6614378277661472) * v68) + (T(0.125) * v72);
+  const T v83 = (ca * v79) - (sa * v77);
+  const T v84 = (ca * v77) + (sa * v79);
+  const T v85 = (ac2 * v80) - (as2 * v76);
+  const T v86 = (ac2 * v76) + (as2 * v80);
+  const T v87 = (ac3 * v81) - (as3 * v75);
+  const T v88 = (ac3 * v75) + (as3 * v81);
+  const T v89 = (ac4 * v82) - (as4 * v74);
+  const T v90 = (ac4 * v74) + (as4 * v82);
+  const T v91 = -(c29 * sg) + (c31 * cg);
+  const T v92 = (c29 * cg) + (c31 * sg);
+  const T v93 = -(c28 * gs2) + (c32 * gc2);
+  const T v94 = (c28 * gc2) + (c32 * gs2);
+  const T v95 = -(c27 * gs3) + (c33 * gc3);
+  const T v96 = (c27 * gc3) + (c33 * gs3);
+  const T v97 = -(c26 * gs4) + (c34 * gc4);
+  const T v98 = (c26 * gc4) + (c34 * gs4);
+  const T v99 = -(c25 * gs5) + (c35 * gc5);
+  const T v100 = (c25 * gc5) + (c35 * gs5);
+  const T v101 = -(T(0.7015607600201146) * c30) + (T(0.6846531968814578) * v93) - (T(0.19764235376052366) * v97);
+  const T v102 = (T(0.8660254037844388) * v94) - (T(0.5) * v98);
+  const T v103 = -(T(0.5229125165837973) * c30) - (T(0.30618621784789746) * v93) + (T(0.7954951288348658) * v97);
+  const T v104 = (T(0.5) * v94) + (T(0.8660254037844389) * v98);
+  const T v105 = -(T(0.4841229182759268) * c30) - (T(0.6614378277661479) * v93) - (T(0.5728219618694799) * v97);
+  const T v106 = (T(0.7015607600201145) * v100) + (T(0.48412291827592735) * v92) + (T(0.5229125165837977) * v96);
+  const T v107 = (T(0.125) * v91) + (T(0.4050462936504915) * v95) + (T(0.9057110466368403) * v99);
+  const T v108 = -(T(0.684653196881459) * v100) + (T(0.6614378277661475) * v92) + (T(0.3061862178478971) * v96);
+  const T v109 = (T(0.4050462936504911) * v91) + (T(0.8125) * v95) - (T(0.4192627457812104) * v99);
+  const T v110 = (T(0.19764235376052391) * v100) + (T(0.5728219618694798) * v92) - (T(0.7954951288348668) * v96);
+  const T v111 = (T(0.9057110466368404) * v91) - (T(0.41926274578121087) * v95) + (T(0.0625) * v99);
+  const T v112 = (cb * v107) - (sb * v105);
+  const T v113 = (cb * v105) + (sb * v107);
+  const T v114 = (bc2 * v108) - (bs2 * v104);
+  const T v115 = (bc2 * v104) + (bs2 * v108);
+  const T v116 = (bc3 * v109) - (bs3 * v103);
+  const T v117 = (bc3 * v103) + (bs3 * v109);
+  const T v118 = (bc4 * v110) - (bs4 * v102);
+  const T v119 = (bc4 * v102) + (bs4 * v110);
+  const T v120 = (bc5 * v111) - (bs5 * v101);
+  const T v121 = (bc5 * v101) + (bs5 * v111);
+  const T v122 = (T(0.7015607600201145) * v106) - (T(0.684653196881459) * v114) + (T(0.19764235376052391) * v118);
+  const T v123 = (T(0.8660254037844389) * v115) - (T(0.5) * v119);
+  const T v124 = (T(0.5229125165837977) * v106) + (T(0.3061862178478971) * v114) - (T(0.7954951288348668) * v118);
+  const T v125 = (T(0.5) * v115) + (T(0.8660254037844388) * v119);
+  const T v126 = (T(0.48412291827592735) * v106) + (T(0.6614378277661475) * v114) + (T(0.5728219618694798) * v118);
+  const T v127 = -(T(0.4841229182759268) * v113) - (T(0.5229125165837973) * v117) - (T(0.7015607600201146) * v121);
+  const T v128 = (T(0.125) * v112) + (T(0.4050462936504911) * v116) + (T(0.9057110466368404) * v120);
+  const T v129 = -(T(0.6614378277661479) * v113) - (T(0.30618621784789746) * v117) + (T(0.6846531968814578) * v121);
+  const T v130 = (T(0.4050462936504915) * v112) + (T(0.8125) * v116) - (T(0.41926274578121087) * v120);
+  const T v131 = -(T(0.5728219618694799) * v113) + (T(0.7954951288348658) * v117) - (T(0.19764235376052366) * v121);
+  const T v132 = (T(0.9057110466368403) * v112) - (T(0.4192627457812104) * v116) + (T(0.0625) * v120);
+  const T v133 = (ca * v128) - (sa * v126);
+  const T v134 = (ca * v126) + (sa * v128);
+  const T v135 = (ac2 * v129) - (as2 * v125);
+  const T v136 = (ac2 * v125) + (as2 * v129);
+  const T v137 = (ac3 * v130) - (as3 * v124);
+  const T v138 = (ac3 * v124) + (as3 * v130);
+  const T v139 = (ac4 * v131) - (as4 * v123);
+  const T v140 = (ac4 * v123) + (as4 * v131);
+  const T v141 = (ac5 * v132) - (as5 * v122);
+  const T v142 = (ac5 * v122) + (as5 * v132);
+  const T v143 = -(c41 * sg) + (c43 * cg);
+  const T v144 = (c41 * cg) + (c43 * sg);
+  const T v145 = -(c40 * gs2) + (c44 * gc2);
+  const T v146 = (c40 * gc2) + (c44 * gs2);
+  const T v147 = -(c39 * gs3) + (c45 * gc3);
+  const T v148 = (c39 * gc3) + (c45 * gs3);
+  const T v149 = -(c38 * gs4) + (c46 * gc4);
+  const T v150 = (c38 * gc4) + (c46 * gs4);
+  const T v151 = -(c37 * gs5) + (c47 * gc5);
+  const T v152 = (c37 * gc5) + (c47 * gs5);
+  const T v153 = -(c36 * gs6) + (c48 * gc6);
+  const T v154 = (c36 * gc6) + (c48 * gs6);
+  const T v155 = -(T(0.8794529549668932) * v143) + (T(0.4635124054434792) * v147) - (T(0.10825317547305471) * v151);
+  const T v156 = -(T(0.5077524002897477) * v144) + (T(0.8028270361665715) * v148) - (T(0.3125) * v152);
+  const T v157 = -(T(0.4330127018922192) * v143) - (T(0.6846531968814576) * v147) + (T(0.5863019699779286) * v151);
+  const T v158 = -(T(0.5929270612815711) * v144) - (T(0.0625) * v148) + (T(0.8028270361665704) * v152);
+  const T v159 = -(T(0.19764235376052355) * v143) - (T(0.5625) * v147) - (T(0.8028270361665701) * v151);
+  const T v160 = -(T(0.625) * v144) - (T(0.5929270612815711) * v148) - (T(0.5077524002897479) * v152);
+  const T v161 = -(T(0.3125) * c42) - (T(0.4528555233184204) * v145) - (T(0.4960783708246108) * v149) - (T(0.6716932893813963) * v153);
+  const T v162 = (T(0.1976423537605238) * v146) + (T(0.43301270189221946) * v150) + (T(0.879452954966893) * v154);
+  const T v163 = -(T(0.45285552331841983) * c42) - (T(0.53125) * v145) - (T(0.17116329922036438) * v149) + (T(0.695268608165219) * v153);
+  const T v164 = (T(0.5625) * v146) + (T(0.6846531968814576) * v150) - (T(0.46351240544347905) * v154);
+  const T v165 = -(T(0.4960783708246108) * c42) - (T(0.1711632992203644) * v145) + (T(0.8125) * v149) - (T(0.25387620014487394) * v153);
+  const T v166 = (T(0.8028270361665711) * v146) - (T(0.5863019699779298) * v150) + (T(0.10825317547305478) * v154);
+  const T v167 = -(T(0.6716932893813964) * c42) + (T(0.6952686081652186) * v145) - (T(0.2538762001448734) * v149) + (T(0.03125) * v153);
+  const T v168 = (cb * v162) - (sb * v160);
+  const T v169 = (cb * v160) + (sb * v162);
+  const T v170 = (bc2 * v163) - (bs2 * v159);
+  const T v171 = (bc2 * v159) + (bs2 * v163);
+  const T v172 = (bc3 * v164) - (bs3 * v158);
+  const T v173 = (bc3 * v158) + (bs3 * v164);
+  const T v174 = (bc4 * v165) - (bs4 * v157);
+  const T v175 = (bc4 * v157) + (bs4 * v165);
+  const T v176 = (bc5 * v166) - (bs5 * v156);
+  const T v177 = (bc5 * v156) + (bs5 * v166);
+  const T v178 = (bc6 * v167) - (bs6 * v155);
+  const T v179 = (bc6 * v155) + (bs6 * v167);
+  const T v180 = (T(0.879452954966893) * v168) - (T(0.46351240544347905) * v172) + (T(0.10825317547305478) * v176);
+  const T v181 = -(T(0.5077524002897479) * v169) + (T(0.8028270361665704) * v173) - (T(0.3125) * v177);
+  const T v182 = (T(0.43301270189221946) * v168) + (T(0.6846531968814576) * v172) - (T(0.5863019699779298) * v176);
+  const T v183 = -(T(0.5929270612815711) * v169) - (T(0.0625) * v173) + (T(0.8028270361665715) * v177);
+  const T v184 = (T(0.1976423537605238) * v168) + (T(0.5625) * v172) + (T(0.8028270361665711) * v176);
+  const T v185 = -(T(0.625) * v169) - (T(0.5929270612815711) * v173) - (T(0.5077524002897477) * v177);
+  const T v186 = -(T(0.3125) * v161) - (T(0.45285552331841983) * v170) - (T(0.4960783708246108) * v174) - (T(0.6716932893813964) * v178);
+  const T v187 = -(T(0.19764235376052355) * v171) - (T(0.4330127018922192) * v175) - (T(0.8794529549668932) * v179);
+  const T v188 = -(T(0.4528555233184204) * v161) - (T(0.53125) * v170) - (T(0.1711632992203644) * v174) + (T(0.6952686081652186) * v178);
+  const T v189 = -(T(0.5625) * v171) - (T(0.6846531968814576) * v175) + (T(0.4635124054434792) * v179);
+  const T v190 = -(T(0.4960783708246108) * v161) - (T(0.17116329922036438) * v170) + (T(0.8125) * v174) - (T(0.2538762001448734) * v178);
+  const T v191 = -(T(0.8028270361665701) * v171) + (T(0.5863019699779286) * v175) - (T(0.10825317547305471) * v179);
+  const T v192 = -(T(0.6716932893813963) * v161) + (T(0.695268608165219) * v170) - (T(0.25387620014487394) * v174) + (T(0.03125) * v178);
+  const T v193 = (ca * v187) - (sa * v185);
+  const T v194 = (ca * v185) + (sa * v187);
+  const T v195 = (ac2 * v188) - (as2 * v184);
+  const T v196 = (ac2 * v184) + (as2 * v188);
+  const T v197 = (ac3 * v189) - (as3 * v183);
+  const T v198 = (ac3 * v183) + (as3 * v189);
+  const T v199 = (ac4 * v190) - (as4 * v182);
+  const T v200 = (ac4 * v182) + (as4 * v190);
+  const T v201 = (ac5 * v191) - (as5 * v181);
+  const T v202 = (ac5 * v181) + (as5 * v191);
+  const T v203 = (ac6 * v192) - (as6 * v180);
+  const T v204 = (ac6 * v180) + (as6 * v192);
+  const T v205 = -(c55 * sg) + (c57 * cg);
+  const T v206 = (c55 * cg) + (c57 * sg);
+  const T v207 = -(c54 * gs2) + (c58 * gc2);
+  const T v208 = (c54 * gc2) + (c58 * gs2);
+  const T v209 = -(c53 * gs3) + (c59 * gc3);
+  const T v210 = (c53 * gc3) + (c59 * gs3);
+  const T v211 = -(c52 * gs4) + (c60 * gc4);
+  const T v212 = (c52 * gc4) + (c60 * gs4);
+  const T v213 = -(c51 * gs5) + (c61 * gc5);
+  const T v214 = (c51 * gc5) + (c61 * gs5);
+  const T v215 = -(c50 * gs6) + (c62 * gc6);
+  const T v216 = (c50 * gc6) + (c62 * gs6);
+  const T v217 = -(c49 * gs7) + (c63 * gc7);
+  const T v218 = (c49 * gc7) + (c63 * gs7);
+  const T v219 = (T(0.6472598492877492) * c56) - (T(0.6991205412874096) * v207) + (T(0.2981060004427959) * v211) - (T(0.0584633966683428) * v215);
+  const T v220 = -(T(0.7473912964438374) * v208) + (T(0.6373774391990987) * v212) - (T(0.1875) * v216);
+  const T v221 = (T(0.47495887979908297) * c56) + (T(0.07328774624724103) * v207) - (T(0.78125) * v211) + (T(0.39836089949943587) * v215);
+  const T v222 = -(T(0.5863019699779277) * v208) - (T(0.5) * v212) + (T(0.6373774391990978) * v216);
+  const T v223 = (T(0.4296164714021097) * c56) + (T(0.41984465132951243) * v207) - (T(0.10364452469860631) * v211) - (T(0.7927281808728639) * v215);
+  const T v224 = -(T(0.3125) * v208) - (T(0.5863019699779293) * v212) - (T(0.7473912964438368) * v216);
+  const T v225 = (T(0.4133986423538426) * c56) + (T(0.5740991584648081) * v207) + (T(0.5385527481129406) * v211) + (T(0.45768182862115075) * v215);
+  const T v226 = -(T(0.41339864235384205) * v206) - (T(0.42961647140210957) * v210) - (T(0.4749588797990831) * v214) - (T(0.64725984928775) * v218);
+  const T v227 = -(T(0.078125) * v205) - (T(0.24356964481437363) * v209) - (T(0.44879395676078354) * v213) - (T(0.8562442974262668) * v217);
+  const T v228 = -(T(0.5740991584648075) * v206) - (T(0.4198446513295125) * v210) - (T(0.07328774624724108) * v214) + (T(0.6991205412874089) * v218);
+  const T v229 = -(T(0.2435696448143733) * v205) - (T(0.609375) * v209) - (T(0.5700448858423346) * v213) + (T(0.49435287561113694) * v217);
+  const T v230 = -(T(0.5385527481129413) * v206) + (T(0.10364452469860647) * v210) + (T(0.78125) * v214) - (T(0.2981060004427959) * v218);
+  const T v231 = -(T(0.44879395676078354) * v205) - (T(0.5700448858423346) * v209) + (T(0.671875) * v213) - (T(0.1490530002213977) * v217);
+  const T v232 = -(T(0.45768182862115075) * v206) + (T(0.7927281808728638) * v210) - (T(0.39836089949943687) * v214) + (T(0.058463396668342896) * v218);
+  const T v233 = -(T(0.8562442974262664) * v205) + (T(0.49435287561113767) * v209) - (T(0.1490530002213978) * v213) + (T(0.015625) * v217);
+  const T v234 = (cb * v227) - (sb * v225);
+  const T v235 = (cb * v225) + (sb * v227);
+  const T v236 = (bc2 * v228) - (bs2 * v224);
+  const T v237 = (bc2 * v224) + (bs2 * v228);
+  const T v238 = (bc3 * v229) - (bs3 * v223);
+  const T v239 = (bc3 * v223) + (bs3 * v229);
+  const T v240 = (bc4 * v230) - (bs4 * v222);
+  const T v241 = (bc4 * v222) + (bs4 * v230);
+  const T v242 = (bc5 * v231) - (bs5 * v221);
+  const T v243 = (bc5 * v221) + (bs5 * v231);
+  const T v244 = (bc6 * v232) - (bs6 * v220);
+  const T v245 = (bc6 * v220) + (bs6 * v232);
+  const T v246 = (bc7 * v233) - (bs7 * v219);
+  const T v247 = (bc7 * v219) + (bs7 * v233);
+  const T v248 = -(T(0.64725984928775) * v226) + (T(0.6991205412874089) * v236) - (T(0.2981060004427959) * v240) + (T(0.058463396668342896) * v244);
+  const T v249 = -(T(0.7473912964438368) * v237) + (T(0.6373774391990978) * v241) - (T(0.1875) * v245);
+  const T v250 = -(T(0.4749588797990831) * v226) - (T(0.07328774624724108) * v236) + (T(0.78125) * v240) - (T(0.39836089949943687) * v244);
+  const T v251 = -(T(0.5863019699779293) * v237) - (T(0.5) * v241) + (T(0.6373774391990987) * v245);
+  const T v252 = -(T(0.42961647140210957) * v226) - (T(0.4198446513295125) * v236) + (T(0.10364452469860647) * v240) + (T(0.7927281808728638) * v244);
+  const T v253 = -(T(0.3125) * v237) - (T(0.5863019699779277) * v241) - (T(0.7473912964438374) * v245);
+  const T v254 = -(T(0.41339864235384205) * v226) - (T(0.5740991584648075) * v236) - (T(0.5385527481129413) * v240) - (T(0.45768182862115075) * v244);
+  const T v255 = (T(0.4133986423538426) * v235) + (T(0.4296164714021097) * v239) + (T(0.47495887979908297) * v243) + (T(0.6472598492877492) * v247);
+  const T v256 = -(T(0.078125) * v234) - (T(0.2435696448143733) * v238) - (T(0.44879395676078354) * v242) - (T(0.8562442974262664) * v246);
+  const T v257 = (T(0.5740991584648081) * v235) + (T(0.41984465132951243) * v239) + (T(0.07328774624724103) * v243) - (T(0.6991205412874096) * v247);
+  const T v258 = -(T(0.24356964481437363) * v234) - (T(0.609375) * v238) - (T(0.5700448858423346) * v242) + (T(0.49435287561113767) * v246);
+  const T v259 = (T(0.5385527481129406) * v235) - (T(0.10364452469860631) * v239) - (T(0.78125) * v243) + (T(0.2981060004427959) * v247);
+  const T v260 = -(T(0.44879395676078354) * v234) - (T(0.5700448858423346) * v238) + (T(0.671875) * v242) - (T(0.1490530002213978) * v246);
+  const T v261 = (T(0.45768182862115075) * v235) - (T(0.7927281808728639) * v239) + (T(0.39836089949943587) * v243) - (T(0.0584633966683428) * v247);
+  const T v262 = -(T(0.8562442974262668) * v234) + (T(0.49435287561113694) * v238) - (T(0.1490530002213977) * v242) + (T(0.015625) * v246);
+  const T v263 = (ca * v256) - (sa * v254);
+  const T v264 = (ca * v254) + (sa * v256);
+  const T v265 = (ac2 * v257) - (as2 * v253);
+  const T v266 = (ac2 * v253) + (as2 * v257);
+  const T v267 = (ac3 * v258) - (as3 * v252);
+  const T v268 = (ac3 * v252) + (as3 * v258);
+  const T v269 = (ac4 * v259) - (as4 * v251);
+  const T v270 = (ac4 * v251) + (as4 * v259);
+  const T v271 = (ac5 * v260) - (as5 * v250);
+  const T v272 = (ac5 * v250) + (as5 * v260);
+  const T v273 = (ac6 * v261) - (as6 * v249);
+  const T v274 = (ac6 * v249) + (as6 * v261);
+  const T v275 = (ac7 * v262) - (as7 * v248);
+  const T v276 = (ac7 * v248) + (as7 * v262);
+  out[0] = c0;
+  out[1] = v0;
+  out[2] = v1;
+  out[3] = v2;
+  out[4] = v18;
+  out[5] = v16;
+  out[6] = v13;
+  out[7] = v15;
+  out[8] = v17;
+  out[9] = v48;
+  out[10] = v46;
+  out[11] = v44;
+  out[12] = v39;
+  out[13] = v43;
+  out[14] = v45;
+  out[15] = v47;
+  out[16] = v90;
+  out[17] = v88;
+  out[18] = v86;
+  out[19] = v84;
+  out[20] = v78;
+  out[21] = v83;
+  out[22] = v85;
+  out[23] = v87;
+  out[24] = v89;
+  out[25] = v142;
+  out[26] = v140;
+  out[27] = v138;
+  out[28] = v136;
+  out[29] = v134;
+  out[30] = v127;
+  out[31] = v133;
+  out[32] = v135;
+  out[33] = v137;
+  out[34] = v139;
+  out[35] = v141;
+  out[36] = v204;
+  out[37] = v202;
+  out[38] = v200;
+  out[39] = v198;
+  out[40] = v196;
+  out[41] = v194;
+  out[42] = v186;
+  out[43] = v193;
+  out[44] = v195;
+  out[45] = v197;
+  out[46] = v199;
+  out[47] = v201;
+  out[48] = v203;
+  out[49] = v276;
+  out[50] = v274;
+  out[51] = v272;
+  out[52] = v270;
+  out[53] = v268;
+  out[54] = v266;
+  out[55] = v264;
+  out[56] = v255;
+  out[57] = v263;
+  out[58] = v265;
+  out[59] = v267;
+  out[60] = v269;
+  out[61] = v271;
+  out[62] = v273;
+  out[63] = v275;
+}
+
+// The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
+// half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
+// conventions; cs only flips two rotor components (sx).
+// One set, q = [4], in/out [64][channels].
+template <class T>
+void sh_rotate_8_single(const T* q, const T* in, T* out, int channels, bool cs) {
+  const T sx = cs ? T(-1) : T(1);
+
+  const sh_rotate_8_rotor<T> r = sh_rotate_8_setup<T>(q[0], sx * q[1], sx * q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t ch = 0; ch < c; ++ch)
+    sh_rotate_8_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+}
+
+// Many sets, one rotor each (q is [n][4], in/out [n][64][channels]): blocks of 8 rotors
+// transposed to structure-of-arrays form (staging::load_rows) so the compiler vectorises across
+// rotors. One channel and RGB: rotor and coefficient work in one loop; 2 or 4 channels: the rotor
+// part once per block, staged, then each channel; more: set by set.
+template <class T>
+void sh_rotate_8_many(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  const T sx = cs ? T(-1) : T(1);
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(64) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_8_single<T>(q + 4 * s, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_q[4][B];
+    staging::load_rows(q + 4 * r0, 4, nb, 4, stage_q);
+    if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
+      T stage_in[64 * 3][B], stage_out[64 * 3][B];
+      const int count = 64 * channels;
+      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      if (channels == 1) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_8_rotor<T> r = sh_rotate_8_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
+          sh_rotate_8_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        }
+      } else {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_8_rotor<T> r = sh_rotate_8_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
+          sh_rotate_8_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_8_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_8_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+        }
+      }
+      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      continue;
+    }
+    T stage_rotor[51][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < B; ++j) {
+      const sh_rotate_8_rotor<T> r = sh_rotate_8_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
+      stage_rotor[0][j] = r.d1_00;
+      stage_rotor[1][j] = r.d1_01;
+      stage_rotor[2][j] = r.d1_02;
+      stage_rotor[3][j] = r.d1_10;
+      stage_rotor[4][j] = r.d1_11;
+      stage_rotor[5][j] = r.d1_12;
+      stage_rotor[6][j] = r.d1_20;
+      stage_rotor[7][j] = r.d1_21;
+      stage_rotor[8][j] = r.d1_22;
+      stage_rotor[9][j] = r.cb;
+      stage_rotor[10][j] = r.sb;
+      stage_rotor[11][j] = r.ca;
+      stage_rotor[12][j] = r.sa;
+      stage_rotor[13][j] = r.cg;
+      stage_rotor[14][j] = r.sg;
+      stage_rotor[15][j] = r.ac2;
+      stage_rotor[16][j] = r.as2;
+      stage_rotor[17][j] = r.ac3;
+      stage_rotor[18][j] = r.as3;
+      stage_rotor[19][j] = r.ac4;
+      stage_rotor[20][j] = r.as4;
+      stage_rotor[21][j] = r.ac5;
+      stage_rotor[22][j] = r.as5;
+      stage_rotor[23][j] = r.ac6;
+      stage_rotor[24][j] = r.as6;
+      stage_rotor[25][j] = r.ac7;
+      stage_rotor[26][j] = r.as7;
+      stage_rotor[27][j] = r.bc2;
+      stage_rotor[28][j] = r.bs2;
+      stage_rotor[29][j] = r.bc3;
+      stage_rotor[30][j] = r.bs3;
+      stage_rotor[31][j] = r.bc4;
+      stage_rotor[32][j] = r.bs4;
+      stage_rotor[33][j] = r.bc5;
+      stage_rotor[34][j] = r.bs5;
+      stage_rotor[35][j] = r.bc6;
+      stage_rotor[36][j] = r.bs6;
+      stage_rotor[37][j] = r.bc7;
+      stage_rotor[38][j] = r.bs7;
+      stage_rotor[39][j] = r.gc2;
+      stage_rotor[40][j] = r.gs2;
+      stage_rotor[41][j] = r.gc3;
+      stage_rotor[42][j] = r.gs3;
+      stage_rotor[43][j] = r.gc4;
+      stage_rotor[44][j] = r.gs4;
+      stage_rotor[45][j] = r.gc5;
+      stage_rotor[46][j] = r.gs5;
+      stage_rotor[47][j] = r.gc6;
+      stage_rotor[48][j] = r.gs6;
+      stage_rotor[49][j] = r.gc7;
+      stage_rotor[50][j] = r.gs7;
+    }
+    T stage_in[64 * kMaxStagedChannels][B], stage_out[64 * kMaxStagedChannels][B];
+    const int count = 64 * channels;  // whole sets in, whole sets out; column K * channels + ch
+    const std::size_t c = std::size_t(channels);
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j) {
+        const sh_rotate_8_rotor<T> r = sh_rotate_8_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j], stage_rotor[33][j], stage_rotor[34][j], stage_rotor[35][j], stage_rotor[36][j], stage_rotor[37][j], stage_rotor[38][j], stage_rotor[39][j], stage_rotor[40][j], stage_rotor[41][j], stage_rotor[42][j], stage_rotor[43][j], stage_rotor[44][j], stage_rotor[45][j], stage_rotor[46][j], stage_rotor[47][j], stage_rotor[48][j], stage_rotor[49][j], stage_rotor[50][j]};
+        sh_rotate_8_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets, ONE rotor for all (path (b): a scene's probes, SH-coloured splats; q is [4], in/out
+// [n][64][channels]): the rotor part runs once, then only the per-channel part, vectorised across
+// blocks of 8 sets (staged as in _many).
+template <class T>
+void sh_rotate_8_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(64) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_8_single<T>(q, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  const T sx = cs ? T(-1) : T(1);
+  const sh_rotate_8_rotor<T> r = sh_rotate_8_setup<T>(q[0], sx * q[1], sx * q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_in[64 * kMaxStagedChannels][B], stage_out[64 * kMaxStagedChannels][B];
+    const int count = 64 * channels;  // column K * channels + ch; the rotor part is loop-invariant
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    if (channels == 1) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j)
+        sh_rotate_8_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+    } else if (channels == 3) {
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_8_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+      }
+    } else {
+      for (std::size_t ch = 0; ch < c; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_8_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets stored structure-of-arrays (what probe grids and GPU buffers hold): element (set j,
+// coefficient k, channel c) at in[(k * channels + c) * ld + j], rotor component i of set j at
+// q[i * ld + j] (i = w, x, y, z); ld >= n. No transposes: loads and stores are contiguous. Pad ld
+// (e.g. n + 16) when ld * sizeof(T) would be a multiple of 4096: rows 4 KB apart alias in L1 (2x slower).
+template <class T>
+void sh_rotate_8_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
+  const T sx = cs ? T(-1) : T(1);
+  const std::size_t c = std::size_t(channels), cld = c * ld;
+  if (channels == 1) {
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_8_rotor<T> r = sh_rotate_8_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j]);
+      sh_rotate_8_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+    }
+    return;
+  }
+  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_8_rotor<T> r = sh_rotate_8_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j]);
+      sh_rotate_8_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_8_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_8_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+    }
+    return;
+  }
+  constexpr std::size_t B = kBlock;
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_rotor[51][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < nb; ++j) {
+      const std::size_t s = r0 + j;
+      const sh_rotate_8_rotor<T> r = sh_rotate_8_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s]);
+      stage_rotor[0][j] = r.d1_00;
+      stage_rotor[1][j] = r.d1_01;
+      stage_rotor[2][j] = r.d1_02;
+      stage_rotor[3][j] = r.d1_10;
+      stage_rotor[4][j] = r.d1_11;
+      stage_rotor[5][j] = r.d1_12;
+      stage_rotor[6][j] = r.d1_20;
+      stage_rotor[7][j] = r.d1_21;
+      stage_rotor[8][j] = r.d1_22;
+      stage_rotor[9][j] = r.cb;
+      stage_rotor[10][j] = r.sb;
+      stage_rotor[11][j] = r.ca;
+      stage_rotor[12][j] = r.sa;
+      stage_rotor[13][j] = r.cg;
+      stage_rotor[14][j] = r.sg;
+      stage_rotor[15][j] = r.ac2;
+      stage_rotor[16][j] = r.as2;
+      stage_rotor[17][j] = r.ac3;
+      stage_rotor[18][j] = r.as3;
+      stage_rotor[19][j] = r.ac4;
+      stage_rotor[20][j] = r.as4;
+      stage_rotor[21][j] = r.ac5;
+      stage_rotor[22][j] = r.as5;
+      stage_rotor[23][j] = r.ac6;
+      stage_rotor[24][j] = r.as6;
+      stage_rotor[25][j] = r.ac7;
+      stage_rotor[26][j] = r.as7;
+      stage_rotor[27][j] = r.bc2;
+      stage_rotor[28][j] = r.bs2;
+      stage_rotor[29][j] = r.bc3;
+      stage_rotor[30][j] = r.bs3;
+      stage_rotor[31][j] = r.bc4;
+      stage_rotor[32][j] = r.bs4;
+      stage_rotor[33][j] = r.bc5;
+      stage_rotor[34][j] = r.bs5;
+      stage_rotor[35][j] = r.bc6;
+      stage_rotor[36][j] = r.bs6;
+      stage_rotor[37][j] = r.bc7;
+      stage_rotor[38][j] = r.bs7;
+      stage_rotor[39][j] = r.gc2;
+      stage_rotor[40][j] = r.gs2;
+      stage_rotor[41][j] = r.gc3;
+      stage_rotor[42][j] = r.gs3;
+      stage_rotor[43][j] = r.gc4;
+      stage_rotor[44][j] = r.gs4;
+      stage_rotor[45][j] = r.gc5;
+      stage_rotor[46][j] = r.gs5;
+      stage_rotor[47][j] = r.gc6;
+      stage_rotor[48][j] = r.gs6;
+      stage_rotor[49][j] = r.gc7;
+      stage_rotor[50][j] = r.gs7;
+    }
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      const T* ci = in + ch * ld + r0;
+      T* co = out + ch * ld + r0;
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < nb; ++j) {
+        const sh_rotate_8_rotor<T> r = sh_rotate_8_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j], stage_rotor[33][j], stage_rotor[34][j], stage_rotor[35][j], stage_rotor[36][j], stage_rotor[37][j], stage_rotor[38][j], stage_rotor[39][j], stage_rotor[40][j], stage_rotor[41][j], stage_rotor[42][j], stage_rotor[43][j], stage_rotor[44][j], stage_rotor[45][j], stage_rotor[46][j], stage_rotor[47][j], stage_rotor[48][j], stage_rotor[49][j], stage_rotor[50][j]};
+        sh_rotate_8_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+      }
+    }
+  }
+}
+
+}  // namespace detail
+
+// Exact rotation of 8 band(s) (64 coefficients) by the rotor q = (w, x, y, z):
+// rotates the function, g(s) = f(R^-1 s). q need not be unit (normalised by |q|^2).
+// Band 1: the rotor sandwich; bands l >= 2: zyz factorisation from the rotor.
+// The shapes (layouts as documented on detail::sh_rotate_8_single, _many, _one_rotor, _soa above). CsPhase:
+// coefficients with the Condon-Shortley phase (odd m negated) in and out.
+template <class T, bool CsPhase = false>
+inline void sh_rotate_8(const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_8_single<T>(q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_8_many(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_8_many<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_8_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_8_one_rotor<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_8_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_8_soa<T>(n, ld, q, in, out, channels, CsPhase);
+}
+
+// Explicit instantiations of every shape for one scalar type. CMake's cgaprt::rotation compiles
+// them, one translation unit per family, band count and type; a translation unit that defines
+// CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
+#define CGAPRT_SH_ROTATE_8_INSTANCES(EXTERN, T) \
+  EXTERN template void detail::sh_rotate_8_single<T>(const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_8_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_8_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_8_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);
+#if defined(CGAPRT_EXTERN_KERNELS)
+CGAPRT_SH_ROTATE_8_INSTANCES(extern, float)
+CGAPRT_SH_ROTATE_8_INSTANCES(extern, double)
+#endif
+
+}  // namespace kernels
+}  // namespace cgaprt

@@ -1,0 +1,272 @@
+// generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:a42125df93a80d24
+// regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
+// The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
+// 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
+// q = (w, x, y, z) is R = w - x e23 - y e31 - z e12 (the quaternion; the paper's [a, b, c, d]); the
+// function is rotated, g(s) = f(R^-1 s). Coefficients are [coef][channel]; in may equal out.
+// CsPhase = false: no Condon-Shortley phase; true: with it (odd m negated in and out).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "cgaprt/kernels/detail/common.hpp"
+#include "cgaprt/kernels/detail/staging.hpp"
+
+namespace cgaprt {
+namespace kernels {
+namespace detail {
+
+// What the per-channel part needs from the rotor (3 values, computed once per rotor).
+template <class T>
+struct sh_rotate_paper_2_rotor {
+  T d1;
+  T d2;
+  T d3;
+};
+
+// The rotor part: 55 operations.
+template <class T>
+CGAPRT_KERNEL_INLINE sh_rotate_paper_2_rotor<T> sh_rotate_paper_2_setup(T R_w, T R_x, T R_y, T R_z) {
+  const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
+  const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
+  const T m02 = inv_n2 * ((T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+  const T m11 = inv_n2 * ((R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z));
+  const T m12 = inv_n2 * (-(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+  const T m22 = inv_n2 * ((R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z));
+  const T r1_y = (T(1.0) * m11) + (T(1.05367120086277e-08) * m12);
+  const T d1 = T(1.0) * r1_y;
+  const T r2_z = T(1.0) * m22;
+  const T y2_p1_0 = T(0.4886025119029199) * r2_z;
+  const T d2 = T(2.046653415892977) * y2_p1_0;
+  const T r3_x = (T(1.0) * m00) + (T(1.05367120086277e-08) * m02);
+  const T d3 = T(1.0) * r3_x;
+  return sh_rotate_paper_2_rotor<T>{d1, d2, d3};
+}
+
+// The per-channel part, written once for every shape: 3 operations. Reads in[0..4) and
+// writes out[0..4) through accessors (detail/common.hpp), all reads before any write.
+template <class T, class In, class Out>
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_2_apply(const sh_rotate_paper_2_rotor<T>& r, In in, Out out) {
+  const T d1 = r.d1;
+  const T d2 = r.d2;
+  const T d3 = r.d3;
+  const T c0 = in[0];
+  const T c1 = in[1];
+  const T c2 = in[2];
+  const T c3 = in[3];
+  const T v0 = c1 * d1;
+  const T v1 = c2 * d2;
+  const T v2 = c3 * d3;
+  out[0] = c0;
+  out[1] = v0;
+  out[2] = v1;
+  out[3] = v2;
+}
+
+// The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
+// a diagonal d (cs is accepted for a uniform API).
+// One set, q = [4], in/out [4][channels].
+template <class T>
+void sh_rotate_paper_2_single(const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)cs;
+
+  const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[0], q[1], q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t ch = 0; ch < c; ++ch)
+    sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+}
+
+// Many sets, one rotor each (q is [n][4], in/out [n][4][channels]): blocks of 8 rotors
+// transposed to structure-of-arrays form (staging::load_rows) so the compiler vectorises across
+// rotors. One channel and RGB: rotor and coefficient work in one loop; 2 or 4 channels: the rotor
+// part once per block, staged, then each channel; more: set by set.
+template <class T>
+void sh_rotate_paper_2_many(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)cs;
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(4) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_2_single<T>(q + 4 * s, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_q[4][B];
+    staging::load_rows(q + 4 * r0, 4, nb, 4, stage_q);
+    if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
+      T stage_in[4 * 3][B], stage_out[4 * 3][B];
+      const int count = 4 * channels;
+      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      if (channels == 1) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
+          sh_rotate_paper_2_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        }
+      } else {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
+          sh_rotate_paper_2_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_paper_2_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_paper_2_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+        }
+      }
+      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      continue;
+    }
+    T stage_rotor[3][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < B; ++j) {
+      const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
+      stage_rotor[0][j] = r.d1;
+      stage_rotor[1][j] = r.d2;
+      stage_rotor[2][j] = r.d3;
+    }
+    T stage_in[4 * kMaxStagedChannels][B], stage_out[4 * kMaxStagedChannels][B];
+    const int count = 4 * channels;  // whole sets in, whole sets out; column K * channels + ch
+    const std::size_t c = std::size_t(channels);
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j) {
+        const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j]};
+        sh_rotate_paper_2_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets, ONE rotor for all (path (b): a scene's probes, SH-coloured splats; q is [4], in/out
+// [n][4][channels]): the rotor part runs once, then only the per-channel part, vectorised across
+// blocks of 8 sets (staged as in _many).
+template <class T>
+void sh_rotate_paper_2_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(4) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_2_single<T>(q, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  (void)cs;
+  const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[0], q[1], q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_in[4 * kMaxStagedChannels][B], stage_out[4 * kMaxStagedChannels][B];
+    const int count = 4 * channels;  // column K * channels + ch; the rotor part is loop-invariant
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    if (channels == 1) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j)
+        sh_rotate_paper_2_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+    } else if (channels == 3) {
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_paper_2_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+      }
+    } else {
+      for (std::size_t ch = 0; ch < c; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_paper_2_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets stored structure-of-arrays (what probe grids and GPU buffers hold): element (set j,
+// coefficient k, channel c) at in[(k * channels + c) * ld + j], rotor component i of set j at
+// q[i * ld + j] (i = w, x, y, z); ld >= n. No transposes: loads and stores are contiguous. Pad ld
+// (e.g. n + 16) when ld * sizeof(T) would be a multiple of 4096: rows 4 KB apart alias in L1 (2x slower).
+template <class T>
+void sh_rotate_paper_2_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)cs;
+  const std::size_t c = std::size_t(channels), cld = c * ld;
+  if (channels == 1) {
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
+      sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+    }
+    return;
+  }
+  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
+      sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+    }
+    return;
+  }
+  constexpr std::size_t B = kBlock;
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_rotor[3][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < nb; ++j) {
+      const std::size_t s = r0 + j;
+      const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s]);
+      stage_rotor[0][j] = r.d1;
+      stage_rotor[1][j] = r.d2;
+      stage_rotor[2][j] = r.d3;
+    }
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      const T* ci = in + ch * ld + r0;
+      T* co = out + ch * ld + r0;
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < nb; ++j) {
+        const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j]};
+        sh_rotate_paper_2_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+      }
+    }
+  }
+}
+
+}  // namespace detail
+
+// The paper's method for 2 band(s): c'_i = d_i c_i, d_i = Y_i(R p_i) / Y_i(p_i).
+// NOT a rotation (NOTES.md); shipped to reproduce the paper's Table 2 and to measure against exact.
+// The shapes (layouts as documented on detail::sh_rotate_paper_2_single, _many, _one_rotor, _soa above). CsPhase:
+// coefficients with the Condon-Shortley phase (odd m negated) in and out.
+template <class T, bool CsPhase = false>
+inline void sh_rotate_paper_2(const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_paper_2_single<T>(q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_paper_2_many(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_paper_2_many<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_paper_2_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_paper_2_one_rotor<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_paper_2_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_paper_2_soa<T>(n, ld, q, in, out, channels, CsPhase);
+}
+
+// Explicit instantiations of every shape for one scalar type. CMake's cgaprt::rotation compiles
+// them, one translation unit per family, band count and type; a translation unit that defines
+// CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
+#define CGAPRT_SH_ROTATE_PAPER_2_INSTANCES(EXTERN, T) \
+  EXTERN template void detail::sh_rotate_paper_2_single<T>(const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_paper_2_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_paper_2_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_paper_2_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);
+#if defined(CGAPRT_EXTERN_KERNELS)
+CGAPRT_SH_ROTATE_PAPER_2_INSTANCES(extern, float)
+CGAPRT_SH_ROTATE_PAPER_2_INSTANCES(extern, double)
+#endif
+
+}  // namespace kernels
+}  // namespace cgaprt

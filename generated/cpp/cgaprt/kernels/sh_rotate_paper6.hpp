@@ -1,0 +1,718 @@
+// generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:a42125df93a80d24
+// regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
+// The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
+// 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
+// q = (w, x, y, z) is R = w - x e23 - y e31 - z e12 (the quaternion; the paper's [a, b, c, d]); the
+// function is rotated, g(s) = f(R^-1 s). Coefficients are [coef][channel]; in may equal out.
+// CsPhase = false: no Condon-Shortley phase; true: with it (odd m negated in and out).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "cgaprt/kernels/detail/common.hpp"
+#include "cgaprt/kernels/detail/staging.hpp"
+
+namespace cgaprt {
+namespace kernels {
+namespace detail {
+
+// What the per-channel part needs from the rotor (35 values, computed once per rotor).
+template <class T>
+struct sh_rotate_paper_6_rotor {
+  T d1;
+  T d2;
+  T d3;
+  T d4;
+  T d5;
+  T d6;
+  T d7;
+  T d8;
+  T d9;
+  T d10;
+  T d11;
+  T d12;
+  T d13;
+  T d14;
+  T d15;
+  T d16;
+  T d17;
+  T d18;
+  T d19;
+  T d20;
+  T d21;
+  T d22;
+  T d23;
+  T d24;
+  T d25;
+  T d26;
+  T d27;
+  T d28;
+  T d29;
+  T d30;
+  T d31;
+  T d32;
+  T d33;
+  T d34;
+  T d35;
+};
+
+// The rotor part: 683 operations.
+template <class T>
+CGAPRT_KERNEL_INLINE sh_rotate_paper_6_rotor<T> sh_rotate_paper_6_setup(T R_w, T R_x, T R_y, T R_z) {
+  const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
+  const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
+  const T m01 = inv_n2 * (-(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+  const T m02 = inv_n2 * ((T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+  const T m10 = inv_n2 * ((T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+  const T m11 = inv_n2 * ((R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z));
+  const T m12 = inv_n2 * (-(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+  const T m20 = inv_n2 * (-(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+  const T m21 = inv_n2 * ((T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+  const T m22 = inv_n2 * ((R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z));
+  const T r1_y = (T(1.0) * m11) + (T(1.05367120086277e-08) * m12);
+  const T d1 = T(1.0) * r1_y;
+  const T r2_z = T(1.0) * m22;
+  const T y2_p1_0 = T(0.4886025119029199) * r2_z;
+  const T d2 = T(2.046653415892977) * y2_p1_0;
+  const T r3_x = (T(1.0) * m00) + (T(1.05367120086277e-08) * m02);
+  const T d3 = T(1.0) * r3_x;
+  const T r4_x = (T(0.7071067811865476) * m00) + (T(0.7071067811865475) * m01) + (T(1.05367120086277e-08) * m02);
+  const T r4_y = (T(0.7071067811865476) * m10) + (T(0.7071067811865475) * m11) + (T(1.05367120086277e-08) * m12);
+  const T y4_s2 = T(2.0) * r4_x * r4_y;
+  const T d4 = T(0.9999999999999999) * y4_s2;
+  const T r5_y = (T(0.7071067779919928) * m11) + (T(0.7071067843811022) * m12);
+  const T r5_z = (T(0.7071067779919928) * m21) + (T(0.7071067843811022) * m22);
+  const T y5_p2_1 = T(1.0925484305920792) * r5_z;
+  const T d5 = T(1.8305824657275374) * y5_p2_1 * r5_y;
+  const T r6_z = T(1.0) * m22;
+  const T y6_p1_0 = T(0.4886025119029199) * r6_z;
+  const T y6_p2_0 = (T(1.9364916731037085) * y6_p1_0 * r6_z) - T(0.31539156525252);
+  const T d6 = T(1.5853309190424045) * y6_p2_0;
+  const T r7_x = (T(0.7071067779919928) * m00) + (T(0.7071067843811022) * m02);
+  const T r7_z = (T(0.7071067779919928) * m20) + (T(0.7071067843811022) * m22);
+  const T y7_p2_1 = T(1.0925484305920792) * r7_z;
+  const T d7 = T(1.8305824657275374) * y7_p2_1 * r7_x;
+  const T r8_x = (T(1.0) * m00) + (T(1.05367120086277e-08) * m02);
+  const T r8_y = (T(1.0) * m10) + (T(1.05367120086277e-08) * m12);
+  const T y8_c2 = (r8_x * r8_x) - (r8_y * r8_y);
+  const T d8 = T(0.9999999999999999) * y8_c2;
+  const T r9_x = (T(0.8660254037844387) * m00) + (T(0.49999999999999994) * m01) + (T(1.05367120086277e-08) * m02);
+  const T r9_y = (T(0.8660254037844387) * m10) + (T(0.49999999999999994) * m11) + (T(1.05367120086277e-08) * m12);
+  const T y9_c2 = (r9_x * r9_x) - (r9_y * r9_y);
+  const T y9_s2 = T(2.0) * r9_x * r9_y;
+  const T y9_s3 = (y9_s2 * r9_x) + (y9_c2 * r9_y);
+  const T d9 = T(1.0) * y9_s3;
+  const T r10_x = (T(0.5773502702557053) * m00) + (T(0.5773502702557052) * m01) + (T(0.577350267057467) * m02);
+  const T r10_y = (T(0.5773502702557053) * m10) + (T(0.5773502702557052) * m11) + (T(0.577350267057467) * m12);
+  const T r10_z = (T(0.5773502702557053) * m20) + (T(0.5773502702557052) * m21) + (T(0.577350267057467) * m22);
+  const T y10_s2 = T(2.0) * r10_x * r10_y;
+  const T y10_p3_2 = T(1.4453057213202771) * r10_z;
+  const T d10 = T(1.7975962960832883) * y10_p3_2 * y10_s2;
+  const T r11_y = (T(0.5163977729137021) * m11) + (T(0.8563488425459385) * m12);
+  const T r11_z = (T(0.5163977729137021) * m21) + (T(0.8563488425459385) * m22);
+  const T y11_p2_1 = T(1.0925484305920792) * r11_z;
+  const T y11_p3_1 = (T(2.091650066335189) * y11_p2_1 * r11_z) - T(0.4570457994644657);
+  const T d11 = T(1.5888656634953933) * y11_p3_1 * r11_y;
+  const T r12_z = T(1.0) * m22;
+  const T y12_p1_0 = T(0.4886025119029199) * r12_z;
+  const T y12_p2_0 = (T(1.9364916731037085) * y12_p1_0 * r12_z) - T(0.31539156525252);
+  const T y12_p3_0 = -(T(1.0183501544346312) * y12_p1_0) + (T(1.9720265943665387) * y12_p2_0 * r12_z);
+  const T d12 = T(1.3398491713813576) * y12_p3_0;
+  const T r13_x = (T(0.5163977729137021) * m00) + (T(0.8563488425459385) * m02);
+  const T r13_z = (T(0.5163977729137021) * m20) + (T(0.8563488425459385) * m22);
+  const T y13_p2_1 = T(1.0925484305920792) * r13_z;
+  const T y13_p3_1 = (T(2.091650066335189) * y13_p2_1 * r13_z) - T(0.4570457994644657);
+  const T d13 = T(1.5888656634953933) * y13_p3_1 * r13_x;
+  const T r14_x = (T(0.8164965837426785) * m00) + (T(0.5773502652086818) * m02);
+  const T r14_y = (T(0.8164965837426785) * m10) + (T(0.5773502652086818) * m12);
+  const T r14_z = (T(0.8164965837426785) * m20) + (T(0.5773502652086818) * m22);
+  const T y14_c2 = (r14_x * r14_x) - (r14_y * r14_y);
+  const T y14_p3_2 = T(1.4453057213202771) * r14_z;
+  const T d14 = T(1.7975962960832883) * y14_c2 * y14_p3_2;
+  const T r15_x = (T(1.0) * m00) + (T(1.05367120086277e-08) * m02);
+  const T r15_y = (T(1.0) * m10) + (T(1.05367120086277e-08) * m12);
+  const T y15_c2 = (r15_x * r15_x) - (r15_y * r15_y);
+  const T y15_s2 = T(2.0) * r15_x * r15_y;
+  const T y15_c3 = (y15_c2 * r15_x) - (y15_s2 * r15_y);
+  const T d15 = T(1.0) * y15_c3;
+  const T r16_x = (T(0.9238795325112867) * m00) + (T(0.3826834323650898) * m01) + (T(1.05367120086277e-08) * m02);
+  const T r16_y = (T(0.9238795325112867) * m10) + (T(0.3826834323650898) * m11) + (T(1.05367120086277e-08) * m12);
+  const T y16_c2 = (r16_x * r16_x) - (r16_y * r16_y);
+  const T y16_s2 = T(2.0) * r16_x * r16_y;
+  const T y16_c3 = (y16_c2 * r16_x) - (y16_s2 * r16_y);
+  const T y16_s3 = (y16_s2 * r16_x) + (y16_c2 * r16_y);
+  const T y16_s4 = (y16_s3 * r16_x) + (y16_c3 * r16_y);
+  const T d16 = T(0.9999999999999999) * y16_s4;
+  const T r17_x = (T(0.7500000017473365) * m00) + (T(0.43301270290104443) * m01) + (T(0.4999999965053271) * m02);
+  const T r17_y = (T(0.7500000017473365) * m10) + (T(0.43301270290104443) * m11) + (T(0.4999999965053271) * m12);
+  const T r17_z = (T(0.7500000017473365) * m20) + (T(0.43301270290104443) * m21) + (T(0.4999999965053271) * m22);
+  const T y17_c2 = (r17_x * r17_x) - (r17_y * r17_y);
+  const T y17_s2 = T(2.0) * r17_x * r17_y;
+  const T y17_s3 = (y17_s2 * r17_x) + (y17_c2 * r17_y);
+  const T y17_p4_3 = T(1.7701307697799304) * r17_z;
+  const T d17 = T(1.7395333092033771) * y17_p4_3 * y17_s3;
+  const T r18_x = (T(0.4629100490558762) * m00) + (T(0.46291004905587607) * m01) + (T(0.7559289470354821) * m02);
+  const T r18_y = (T(0.4629100490558762) * m10) + (T(0.46291004905587607) * m11) + (T(0.7559289470354821) * m12);
+  const T r18_z = (T(0.4629100490558762) * m20) + (T(0.46291004905587607) * m21) + (T(0.7559289470354821) * m22);
+  const T y18_s2 = T(2.0) * r18_x * r18_y;
+  const T y18_p3_2 = T(1.4453057213202771) * r18_z;
+  const T y18_p4_2 = (T(2.29128784747792) * y18_p3_2 * r18_z) - T(0.47308734787878);
+  const T d18 = T(1.6440468790069382) * y18_p4_2 * y18_s2;
+  const T r19_y = (T(0.4047876942268218) * m11) + (T(0.9144106968985725) * m12);
+  const T r19_z = (T(0.4047876942268218) * m21) + (T(0.9144106968985725) * m22);
+  const T y19_p2_1 = T(1.0925484305920792) * r19_z;
+  const T y19_p3_1 = (T(2.091650066335189) * y19_p2_1 * r19_z) - T(0.4570457994644657);
+  const T y19_p4_1 = -(T(0.9797958971132712) * y19_p2_1) + (T(2.04939015319192) * y19_p3_1 * r19_z);
+  const T d19 = T(1.4153666750345641) * y19_p4_1 * r19_y;
+  const T r20_z = T(1.0) * m22;
+  const T y20_p1_0 = T(0.4886025119029199) * r20_z;
+  const T y20_p2_0 = (T(1.9364916731037085) * y20_p1_0 * r20_z) - T(0.31539156525252);
+  const T y20_p3_0 = -(T(1.0183501544346312) * y20_p1_0) + (T(1.9720265943665387) * y20_p2_0 * r20_z);
+  const T y20_p4_0 = -(T(1.0062305898749053) * y20_p2_0) + (T(1.984313483298443) * y20_p3_0 * r20_z);
+  const T d20 = T(1.1816359006036772) * y20_p4_0;
+  const T r21_x = (T(0.4047876942268218) * m00) + (T(0.9144106968985725) * m02);
+  const T r21_z = (T(0.4047876942268218) * m20) + (T(0.9144106968985725) * m22);
+  const T y21_p2_1 = T(1.0925484305920792) * r21_z;
+  const T y21_p3_1 = (T(2.091650066335189) * y21_p2_1 * r21_z) - T(0.4570457994644657);
+  const T y21_p4_1 = -(T(0.9797958971132712) * y21_p2_1) + (T(2.04939015319192) * y21_p3_1 * r21_z);
+  const T d21 = T(1.4153666750345641) * y21_p4_1 * r21_x;
+  const T r22_x = (T(0.6546536704173517) * m00) + (T(0.7559289462701435) * m02);
+  const T r22_y = (T(0.6546536704173517) * m10) + (T(0.7559289462701435) * m12);
+  const T r22_z = (T(0.6546536704173517) * m20) + (T(0.7559289462701435) * m22);
+  const T y22_c2 = (r22_x * r22_x) - (r22_y * r22_y);
+  const T y22_p3_2 = T(1.4453057213202771) * r22_z;
+  const T y22_p4_2 = (T(2.29128784747792) * y22_p3_2 * r22_z) - T(0.47308734787878);
+  const T d22 = T(1.6440468790069382) * y22_c2 * y22_p4_2;
+  const T r23_x = (T(0.8660254042983425) * m00) + (T(0.4999999991098924) * m02);
+  const T r23_y = (T(0.8660254042983425) * m10) + (T(0.4999999991098924) * m12);
+  const T r23_z = (T(0.8660254042983425) * m20) + (T(0.4999999991098924) * m22);
+  const T y23_c2 = (r23_x * r23_x) - (r23_y * r23_y);
+  const T y23_s2 = T(2.0) * r23_x * r23_y;
+  const T y23_c3 = (y23_c2 * r23_x) - (y23_s2 * r23_y);
+  const T y23_p4_3 = T(1.7701307697799304) * r23_z;
+  const T d23 = T(1.7395333092033771) * y23_c3 * y23_p4_3;
+  const T r24_x = (T(1.0) * m00) + (T(1.05367120086277e-08) * m02);
+  const T r24_y = (T(1.0) * m10) + (T(1.05367120086277e-08) * m12);
+  const T y24_c2 = (r24_x * r24_x) - (r24_y * r24_y);
+  const T y24_s2 = T(2.0) * r24_x * r24_y;
+  const T y24_c3 = (y24_c2 * r24_x) - (y24_s2 * r24_y);
+  const T y24_s3 = (y24_s2 * r24_x) + (y24_c2 * r24_y);
+  const T y24_c4 = (y24_c3 * r24_x) - (y24_s3 * r24_y);
+  const T d24 = T(0.9999999999999999) * y24_c4;
+  const T r25_x = (T(0.9510565162951535) * m00) + (T(0.3090169943749474) * m01) + (T(1.05367120086277e-08) * m02);
+  const T r25_y = (T(0.9510565162951535) * m10) + (T(0.3090169943749474) * m11) + (T(1.05367120086277e-08) * m12);
+  const T y25_c2 = (r25_x * r25_x) - (r25_y * r25_y);
+  const T y25_s2 = T(2.0) * r25_x * r25_y;
+  const T y25_c3 = (y25_c2 * r25_x) - (y25_s2 * r25_y);
+  const T y25_s3 = (y25_s2 * r25_x) + (y25_c2 * r25_y);
+  const T y25_c4 = (y25_c3 * r25_x) - (y25_s3 * r25_y);
+  const T y25_s4 = (y25_s3 * r25_x) + (y25_c3 * r25_y);
+  const T y25_s5 = (y25_s4 * r25_x) + (y25_c4 * r25_y);
+  const T d25 = T(1.0000000000000002) * y25_s5;
+  const T r26_x = (T(0.8263429739353202) * m00) + (T(0.3422824669757266) * m01) + (T(0.4472135979917665) * m02);
+  const T r26_y = (T(0.8263429739353202) * m10) + (T(0.3422824669757266) * m11) + (T(0.4472135979917665) * m12);
+  const T r26_z = (T(0.8263429739353202) * m20) + (T(0.3422824669757266) * m21) + (T(0.4472135979917665) * m22);
+  const T y26_c2 = (r26_x * r26_x) - (r26_y * r26_y);
+  const T y26_s2 = T(2.0) * r26_x * r26_y;
+  const T y26_c3 = (y26_c2 * r26_x) - (y26_s2 * r26_y);
+  const T y26_s3 = (y26_s2 * r26_x) + (y26_c2 * r26_y);
+  const T y26_s4 = (y26_s3 * r26_x) + (y26_c3 * r26_y);
+  const T y26_p5_4 = T(2.075662314881041) * r26_z;
+  const T d26 = T(1.6832488549774811) * y26_p5_4 * y26_s4;
+  const T r27_x = (T(0.6324555259716924) * m00) + (T(0.3651483681702229) * m01) + (T(0.683130058547048) * m02);
+  const T r27_y = (T(0.6324555259716924) * m10) + (T(0.3651483681702229) * m11) + (T(0.683130058547048) * m12);
+  const T r27_z = (T(0.6324555259716924) * m20) + (T(0.3651483681702229) * m21) + (T(0.683130058547048) * m22);
+  const T y27_c2 = (r27_x * r27_x) - (r27_y * r27_y);
+  const T y27_s2 = T(2.0) * r27_x * r27_y;
+  const T y27_s3 = (y27_s2 * r27_x) + (y27_c2 * r27_y);
+  const T y27_p4_3 = T(1.7701307697799304) * r27_z;
+  const T y27_p5_3 = (T(2.48746859276655) * y27_p4_3 * r27_z) - T(0.4892382994352504);
+  const T d27 = T(1.6399533029642646) * y27_p5_3 * y27_s3;
+  const T r28_x = (T(0.3837283868138066) * m00) + (T(0.38372838681380655) * m01) + (T(0.8399434804238599) * m02);
+  const T r28_y = (T(0.3837283868138066) * m10) + (T(0.38372838681380655) * m11) + (T(0.8399434804238599) * m12);
+  const T r28_z = (T(0.3837283868138066) * m20) + (T(0.38372838681380655) * m21) + (T(0.8399434804238599) * m22);
+  const T y28_s2 = T(2.0) * r28_x * r28_y;
+  const T y28_p3_2 = T(1.4453057213202771) * r28_z;
+  const T y28_p4_2 = (T(2.29128784747792) * y28_p3_2 * r28_z) - T(0.47308734787878);
+  const T y28_p5_2 = -(T(0.9476070829586857) * y28_p3_2) + (T(2.1712405933672376) * y28_p4_2 * r28_z);
+  const T d28 = T(1.5107110141679774) * y28_p5_2 * y28_s2;
+  const T r29_y = (T(0.3324172899350949) * m11) + (T(0.9431324113570729) * m12);
+  const T r29_z = (T(0.3324172899350949) * m21) + (T(0.9431324113570729) * m22);
+  const T y29_p2_1 = T(1.0925484305920792) * r29_z;
+  const T y29_p3_1 = (T(2.091650066335189) * y29_p2_1 * r29_z) - T(0.4570457994644657);
+  const T y29_p4_1 = -(T(0.9797958971132712) * y29_p2_1) + (T(2.04939015319192) * y29_p3_1 * r29_z);
+  const T y29_p5_1 = -(T(0.9910312089651149) * y29_p3_1) + (T(2.03100960115899) * y29_p4_1 * r29_z);
+  const T d29 = T(1.2865269045435543) * y29_p5_1 * r29_y;
+  const T r30_z = T(1.0) * m22;
+  const T y30_p1_0 = T(0.4886025119029199) * r30_z;
+  const T y30_p2_0 = (T(1.9364916731037085) * y30_p1_0 * r30_z) - T(0.31539156525252);
+  const T y30_p3_0 = -(T(1.0183501544346312) * y30_p1_0) + (T(1.9720265943665387) * y30_p2_0 * r30_z);
+  const T y30_p4_0 = -(T(1.0062305898749053) * y30_p2_0) + (T(1.984313483298443) * y30_p3_0 * r30_z);
+  const T y30_p5_0 = -(T(1.002853072844814) * y30_p3_0) + (T(1.98997487421324) * y30_p4_0 * r30_z);
+  const T d30 = T(1.068829887577114) * y30_p5_0;
+  const T r31_x = (T(0.3324172899350949) * m00) + (T(0.9431324113570729) * m02);
+  const T r31_z = (T(0.3324172899350949) * m20) + (T(0.9431324113570729) * m22);
+  const T y31_p2_1 = T(1.0925484305920792) * r31_z;
+  const T y31_p3_1 = (T(2.091650066335189) * y31_p2_1 * r31_z) - T(0.4570457994644657);
+  const T y31_p4_1 = -(T(0.9797958971132712) * y31_p2_1) + (T(2.04939015319192) * y31_p3_1 * r31_z);
+  const T y31_p5_1 = -(T(0.9910312089651149) * y31_p3_1) + (T(2.03100960115899) * y31_p4_1 * r31_z);
+  const T d31 = T(1.2865269045435543) * y31_p5_1 * r31_x;
+  const T r32_x = (T(0.5426738888589835) * m00) + (T(0.8399434804501239) * m02);
+  const T r32_y = (T(0.5426738888589835) * m10) + (T(0.8399434804501239) * m12);
+  const T r32_z = (T(0.5426738888589835) * m20) + (T(0.8399434804501239) * m22);
+  const T y32_c2 = (r32_x * r32_x) - (r32_y * r32_y);
+  const T y32_p3_2 = T(1.4453057213202771) * r32_z;
+  const T y32_p4_2 = (T(2.29128784747792) * y32_p3_2 * r32_z) - T(0.47308734787878);
+  const T y32_p5_2 = -(T(0.9476070829586857) * y32_p3_2) + (T(2.1712405933672376) * y32_p4_2 * r32_z);
+  const T d32 = T(1.5107110141679767) * y32_c2 * y32_p5_2;
+  const T r33_x = (T(0.7302967378743553) * m00) + (T(0.6831300569072299) * m02);
+  const T r33_y = (T(0.7302967378743553) * m10) + (T(0.6831300569072299) * m12);
+  const T r33_z = (T(0.7302967378743553) * m20) + (T(0.6831300569072299) * m22);
+  const T y33_c2 = (r33_x * r33_x) - (r33_y * r33_y);
+  const T y33_s2 = T(2.0) * r33_x * r33_y;
+  const T y33_c3 = (y33_c2 * r33_x) - (y33_s2 * r33_y);
+  const T y33_p4_3 = T(1.7701307697799304) * r33_z;
+  const T y33_p5_3 = (T(2.48746859276655) * y33_p4_3 * r33_z) - T(0.4892382994352504);
+  const T d33 = T(1.6399533029642634) * y33_c3 * y33_p5_3;
+  const T r34_x = (T(0.8944271885902162) * m00) + (T(0.4472136003193572) * m02);
+  const T r34_y = (T(0.8944271885902162) * m10) + (T(0.4472136003193572) * m12);
+  const T r34_z = (T(0.8944271885902162) * m20) + (T(0.4472136003193572) * m22);
+  const T y34_c2 = (r34_x * r34_x) - (r34_y * r34_y);
+  const T y34_s2 = T(2.0) * r34_x * r34_y;
+  const T y34_c3 = (y34_c2 * r34_x) - (y34_s2 * r34_y);
+  const T y34_s3 = (y34_s2 * r34_x) + (y34_c2 * r34_y);
+  const T y34_c4 = (y34_c3 * r34_x) - (y34_s3 * r34_y);
+  const T y34_p5_4 = T(2.075662314881041) * r34_z;
+  const T d34 = T(1.683248854977482) * y34_c4 * y34_p5_4;
+  const T r35_x = (T(1.0) * m00) + (T(1.05367120086277e-08) * m02);
+  const T r35_y = (T(1.0) * m10) + (T(1.05367120086277e-08) * m12);
+  const T y35_c2 = (r35_x * r35_x) - (r35_y * r35_y);
+  const T y35_s2 = T(2.0) * r35_x * r35_y;
+  const T y35_c3 = (y35_c2 * r35_x) - (y35_s2 * r35_y);
+  const T y35_s3 = (y35_s2 * r35_x) + (y35_c2 * r35_y);
+  const T y35_c4 = (y35_c3 * r35_x) - (y35_s3 * r35_y);
+  const T y35_s4 = (y35_s3 * r35_x) + (y35_c3 * r35_y);
+  const T y35_c5 = (y35_c4 * r35_x) - (y35_s4 * r35_y);
+  const T d35 = T(0.9999999999999999) * y35_c5;
+  return sh_rotate_paper_6_rotor<T>{d1, d2, d3, d4, d5, d6, d7, d8, d9, d10, d11, d12, d13, d14, d15, d16, d17, d18, d19, d20, d21, d22, d23, d24, d25, d26, d27, d28, d29, d30, d31, d32, d33, d34, d35};
+}
+
+// The per-channel part, written once for every shape: 35 operations. Reads in[0..36) and
+// writes out[0..36) through accessors (detail/common.hpp), all reads before any write.
+template <class T, class In, class Out>
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_6_apply(const sh_rotate_paper_6_rotor<T>& r, In in, Out out) {
+  const T d1 = r.d1;
+  const T d2 = r.d2;
+  const T d3 = r.d3;
+  const T d4 = r.d4;
+  const T d5 = r.d5;
+  const T d6 = r.d6;
+  const T d7 = r.d7;
+  const T d8 = r.d8;
+  const T d9 = r.d9;
+  const T d10 = r.d10;
+  const T d11 = r.d11;
+  const T d12 = r.d12;
+  const T d13 = r.d13;
+  const T d14 = r.d14;
+  const T d15 = r.d15;
+  const T d16 = r.d16;
+  const T d17 = r.d17;
+  const T d18 = r.d18;
+  const T d19 = r.d19;
+  const T d20 = r.d20;
+  const T d21 = r.d21;
+  const T d22 = r.d22;
+  const T d23 = r.d23;
+  const T d24 = r.d24;
+  const T d25 = r.d25;
+  const T d26 = r.d26;
+  const T d27 = r.d27;
+  const T d28 = r.d28;
+  const T d29 = r.d29;
+  const T d30 = r.d30;
+  const T d31 = r.d31;
+  const T d32 = r.d32;
+  const T d33 = r.d33;
+  const T d34 = r.d34;
+  const T d35 = r.d35;
+  const T c0 = in[0];
+  const T c1 = in[1];
+  const T c2 = in[2];
+  const T c3 = in[3];
+  const T c4 = in[4];
+  const T c5 = in[5];
+  const T c6 = in[6];
+  const T c7 = in[7];
+  const T c8 = in[8];
+  const T c9 = in[9];
+  const T c10 = in[10];
+  const T c11 = in[11];
+  const T c12 = in[12];
+  const T c13 = in[13];
+  const T c14 = in[14];
+  const T c15 = in[15];
+  const T c16 = in[16];
+  const T c17 = in[17];
+  const T c18 = in[18];
+  const T c19 = in[19];
+  const T c20 = in[20];
+  const T c21 = in[21];
+  const T c22 = in[22];
+  const T c23 = in[23];
+  const T c24 = in[24];
+  const T c25 = in[25];
+  const T c26 = in[26];
+  const T c27 = in[27];
+  const T c28 = in[28];
+  const T c29 = in[29];
+  const T c30 = in[30];
+  const T c31 = in[31];
+  const T c32 = in[32];
+  const T c33 = in[33];
+  const T c34 = in[34];
+  const T c35 = in[35];
+  const T v0 = c1 * d1;
+  const T v1 = c2 * d2;
+  const T v2 = c3 * d3;
+  const T v3 = c4 * d4;
+  const T v4 = c5 * d5;
+  const T v5 = c6 * d6;
+  const T v6 = c7 * d7;
+  const T v7 = c8 * d8;
+  const T v8 = c9 * d9;
+  const T v9 = c10 * d10;
+  const T v10 = c11 * d11;
+  const T v11 = c12 * d12;
+  const T v12 = c13 * d13;
+  const T v13 = c14 * d14;
+  const T v14 = c15 * d15;
+  const T v15 = c16 * d16;
+  const T v16 = c17 * d17;
+  const T v17 = c18 * d18;
+  const T v18 = c19 * d19;
+  const T v19 = c20 * d20;
+  const T v20 = c21 * d21;
+  const T v21 = c22 * d22;
+  const T v22 = c23 * d23;
+  const T v23 = c24 * d24;
+  const T v24 = c25 * d25;
+  const T v25 = c26 * d26;
+  const T v26 = c27 * d27;
+  const T v27 = c28 * d28;
+  const T v28 = c29 * d29;
+  const T v29 = c30 * d30;
+  const T v30 = c31 * d31;
+  const T v31 = c32 * d32;
+  const T v32 = c33 * d33;
+  const T v33 = c34 * d34;
+  const T v34 = c35 * d35;
+  out[0] = c0;
+  out[1] = v0;
+  out[2] = v1;
+  out[3] = v2;
+  out[4] = v3;
+  out[5] = v4;
+  out[6] = v5;
+  out[7] = v6;
+  out[8] = v7;
+  out[9] = v8;
+  out[10] = v9;
+  out[11] = v10;
+  out[12] = v11;
+  out[13] = v12;
+  out[14] = v13;
+  out[15] = v14;
+  out[16] = v15;
+  out[17] = v16;
+  out[18] = v17;
+  out[19] = v18;
+  out[20] = v19;
+  out[21] = v20;
+  out[22] = v21;
+  out[23] = v22;
+  out[24] = v23;
+  out[25] = v24;
+  out[26] = v25;
+  out[27] = v26;
+  out[28] = v27;
+  out[29] = v28;
+  out[30] = v29;
+  out[31] = v30;
+  out[32] = v31;
+  out[33] = v32;
+  out[34] = v33;
+  out[35] = v34;
+}
+
+// The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
+// a diagonal d (cs is accepted for a uniform API).
+// One set, q = [4], in/out [36][channels].
+template <class T>
+void sh_rotate_paper_6_single(const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)cs;
+
+  const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_setup<T>(q[0], q[1], q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t ch = 0; ch < c; ++ch)
+    sh_rotate_paper_6_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+}
+
+// Many sets, one rotor each (q is [n][4], in/out [n][36][channels]): blocks of 8 rotors
+// transposed to structure-of-arrays form (staging::load_rows) so the compiler vectorises across
+// rotors. One channel and RGB: rotor and coefficient work in one loop; 2 or 4 channels: the rotor
+// part once per block, staged, then each channel; more: set by set.
+template <class T>
+void sh_rotate_paper_6_many(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)cs;
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(36) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_6_single<T>(q + 4 * s, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_q[4][B];
+    staging::load_rows(q + 4 * r0, 4, nb, 4, stage_q);
+    if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
+      T stage_in[36 * 3][B], stage_out[36 * 3][B];
+      const int count = 36 * channels;
+      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      if (channels == 1) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
+          sh_rotate_paper_6_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        }
+      } else {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
+          sh_rotate_paper_6_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_paper_6_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_paper_6_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+        }
+      }
+      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      continue;
+    }
+    T stage_rotor[35][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < B; ++j) {
+      const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
+      stage_rotor[0][j] = r.d1;
+      stage_rotor[1][j] = r.d2;
+      stage_rotor[2][j] = r.d3;
+      stage_rotor[3][j] = r.d4;
+      stage_rotor[4][j] = r.d5;
+      stage_rotor[5][j] = r.d6;
+      stage_rotor[6][j] = r.d7;
+      stage_rotor[7][j] = r.d8;
+      stage_rotor[8][j] = r.d9;
+      stage_rotor[9][j] = r.d10;
+      stage_rotor[10][j] = r.d11;
+      stage_rotor[11][j] = r.d12;
+      stage_rotor[12][j] = r.d13;
+      stage_rotor[13][j] = r.d14;
+      stage_rotor[14][j] = r.d15;
+      stage_rotor[15][j] = r.d16;
+      stage_rotor[16][j] = r.d17;
+      stage_rotor[17][j] = r.d18;
+      stage_rotor[18][j] = r.d19;
+      stage_rotor[19][j] = r.d20;
+      stage_rotor[20][j] = r.d21;
+      stage_rotor[21][j] = r.d22;
+      stage_rotor[22][j] = r.d23;
+      stage_rotor[23][j] = r.d24;
+      stage_rotor[24][j] = r.d25;
+      stage_rotor[25][j] = r.d26;
+      stage_rotor[26][j] = r.d27;
+      stage_rotor[27][j] = r.d28;
+      stage_rotor[28][j] = r.d29;
+      stage_rotor[29][j] = r.d30;
+      stage_rotor[30][j] = r.d31;
+      stage_rotor[31][j] = r.d32;
+      stage_rotor[32][j] = r.d33;
+      stage_rotor[33][j] = r.d34;
+      stage_rotor[34][j] = r.d35;
+    }
+    T stage_in[36 * kMaxStagedChannels][B], stage_out[36 * kMaxStagedChannels][B];
+    const int count = 36 * channels;  // whole sets in, whole sets out; column K * channels + ch
+    const std::size_t c = std::size_t(channels);
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j) {
+        const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j], stage_rotor[33][j], stage_rotor[34][j]};
+        sh_rotate_paper_6_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets, ONE rotor for all (path (b): a scene's probes, SH-coloured splats; q is [4], in/out
+// [n][36][channels]): the rotor part runs once, then only the per-channel part, vectorised across
+// blocks of 8 sets (staged as in _many).
+template <class T>
+void sh_rotate_paper_6_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
+  constexpr std::size_t B = kBlock;
+  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
+  const std::size_t stride = std::size_t(36) * std::size_t(channels);
+  if (channels > kMaxStagedChannels) {
+    for (std::size_t s = 0; s < n; ++s) sh_rotate_paper_6_single<T>(q, in + s * stride, out + s * stride, channels, cs);
+    return;
+  }
+  (void)cs;
+  const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_setup<T>(q[0], q[1], q[2], q[3]);
+  const std::size_t c = std::size_t(channels);
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_in[36 * kMaxStagedChannels][B], stage_out[36 * kMaxStagedChannels][B];
+    const int count = 36 * channels;  // column K * channels + ch; the rotor part is loop-invariant
+    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+    if (channels == 1) {
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j)
+        sh_rotate_paper_6_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+    } else if (channels == 3) {
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_paper_6_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+      }
+    } else {
+      for (std::size_t ch = 0; ch < c; ++ch) {
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j)
+          sh_rotate_paper_6_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+      }
+    }
+    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+  }
+}
+
+// Many sets stored structure-of-arrays (what probe grids and GPU buffers hold): element (set j,
+// coefficient k, channel c) at in[(k * channels + c) * ld + j], rotor component i of set j at
+// q[i * ld + j] (i = w, x, y, z); ld >= n. No transposes: loads and stores are contiguous. Pad ld
+// (e.g. n + 16) when ld * sizeof(T) would be a multiple of 4096: rows 4 KB apart alias in L1 (2x slower).
+template <class T>
+void sh_rotate_paper_6_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)cs;
+  const std::size_t c = std::size_t(channels), cld = c * ld;
+  if (channels == 1) {
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
+      sh_rotate_paper_6_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+    }
+    return;
+  }
+  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
+      sh_rotate_paper_6_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_paper_6_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_paper_6_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+    }
+    return;
+  }
+  constexpr std::size_t B = kBlock;
+  for (std::size_t r0 = 0; r0 < n; r0 += B) {
+    const std::size_t nb = std::min(B, n - r0);
+    T stage_rotor[35][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < nb; ++j) {
+      const std::size_t s = r0 + j;
+      const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s]);
+      stage_rotor[0][j] = r.d1;
+      stage_rotor[1][j] = r.d2;
+      stage_rotor[2][j] = r.d3;
+      stage_rotor[3][j] = r.d4;
+      stage_rotor[4][j] = r.d5;
+      stage_rotor[5][j] = r.d6;
+      stage_rotor[6][j] = r.d7;
+      stage_rotor[7][j] = r.d8;
+      stage_rotor[8][j] = r.d9;
+      stage_rotor[9][j] = r.d10;
+      stage_rotor[10][j] = r.d11;
+      stage_rotor[11][j] = r.d12;
+      stage_rotor[12][j] = r.d13;
+      stage_rotor[13][j] = r.d14;
+      stage_rotor[14][j] = r.d15;
+      stage_rotor[15][j] = r.d16;
+      stage_rotor[16][j] = r.d17;
+      stage_rotor[17][j] = r.d18;
+      stage_rotor[18][j] = r.d19;
+      stage_rotor[19][j] = r.d20;
+      stage_rotor[20][j] = r.d21;
+      stage_rotor[21][j] = r.d22;
+      stage_rotor[22][j] = r.d23;
+      stage_rotor[23][j] = r.d24;
+      stage_rotor[24][j] = r.d25;
+      stage_rotor[25][j] = r.d26;
+      stage_rotor[26][j] = r.d27;
+      stage_rotor[27][j] = r.d28;
+      stage_rotor[28][j] = r.d29;
+      stage_rotor[29][j] = r.d30;
+      stage_rotor[30][j] = r.d31;
+      stage_rotor[31][j] = r.d32;
+      stage_rotor[32][j] = r.d33;
+      stage_rotor[33][j] = r.d34;
+      stage_rotor[34][j] = r.d35;
+    }
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      const T* ci = in + ch * ld + r0;
+      T* co = out + ch * ld + r0;
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < nb; ++j) {
+        const sh_rotate_paper_6_rotor<T> r = sh_rotate_paper_6_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j], stage_rotor[33][j], stage_rotor[34][j]};
+        sh_rotate_paper_6_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+      }
+    }
+  }
+}
+
+}  // namespace detail
+
+// The paper's method for 6 band(s): c'_i = d_i c_i, d_i = Y_i(R p_i) / Y_i(p_i).
+// NOT a rotation (NOTES.md); shipped to reproduce the paper's Table 2 and to measure against exact.
+// The shapes (layouts as documented on detail::sh_rotate_paper_6_single, _many, _one_rotor, _soa above). CsPhase:
+// coefficients with the Condon-Shortley phase (odd m negated) in and out.
+template <class T, bool CsPhase = false>
+inline void sh_rotate_paper_6(const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_paper_6_single<T>(q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_paper_6_many(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_paper_6_many<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_paper_6_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_paper_6_one_rotor<T>(n, q, in, out, channels, CsPhase);
+}
+template <class T, bool CsPhase = false>
+inline void sh_rotate_paper_6_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels) {
+  detail::sh_rotate_paper_6_soa<T>(n, ld, q, in, out, channels, CsPhase);
+}
+
+// Explicit instantiations of every shape for one scalar type. CMake's cgaprt::rotation compiles
+// them, one translation unit per family, band count and type; a translation unit that defines
+// CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
+#define CGAPRT_SH_ROTATE_PAPER_6_INSTANCES(EXTERN, T) \
+  EXTERN template void detail::sh_rotate_paper_6_single<T>(const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_paper_6_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_paper_6_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
+  EXTERN template void detail::sh_rotate_paper_6_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);
+#if defined(CGAPRT_EXTERN_KERNELS)
+CGAPRT_SH_ROTATE_PAPER_6_INSTANCES(extern, float)
+CGAPRT_SH_ROTATE_PAPER_6_INSTANCES(extern, double)
+#endif
+
+}  // namespace kernels
+}  // namespace cgaprt
