@@ -83,6 +83,22 @@ def _inputs_hash(env: jinja2.Environment, spec_text: str, template_names, option
     return "sha256:" + h.hexdigest()[:16]
 
 
+GLSL_CHUNK = 16000  # characters per C++ string literal (MSVC's limit is 16,380)
+
+
+def split_lines(text: str, limit: int) -> list[str]:
+    """`text` in consecutive pieces of at most `limit` characters, each ending at a line end."""
+    pieces, current = [], ""
+    for line in text.splitlines(keepends=True):
+        if len(line) > limit:
+            raise ValueError(f"a generated line of {len(line)} characters exceeds the {limit}-character piece limit")
+        if len(current) + len(line) > limit:
+            pieces.append(current)
+            current = ""
+        current += line
+    return pieces + [current] if current else pieces
+
+
 def _regenerate_line(sources: str, options: Options) -> str:
     bands = "" if options.max_bands == DEFAULT_MAX_BANDS else f" --bands {options.max_bands}"
     return f"cgaprt-gen {sources} --out {options.out}{bands}"
@@ -93,8 +109,9 @@ def _render(env, artifacts, source: str, stamp_hash: str, regenerate: str) -> di
     for a in artifacts:
         ctx = dict(a.context, source=source, version=__version__, inputs_hash=stamp_hash, comment="//",
                    regenerate=regenerate)
-        if "glsl_template" in ctx:  # the GLSL text itself, embedded as a C++ raw string
-            ctx["glsl_text"] = env.get_template(ctx["glsl_template"]).render(dict(ctx, **ctx["glsl_context"]))
+        if "glsl_template" in ctx:  # the GLSL text itself, embedded as C++ raw strings
+            text = env.get_template(ctx["glsl_template"]).render(dict(ctx, **ctx["glsl_context"]))
+            ctx["glsl_chunks"], ctx["chunk_limit"] = split_lines(text, GLSL_CHUNK), GLSL_CHUNK
         files[a.path] = env.get_template(a.template).render(ctx)
     return files
 

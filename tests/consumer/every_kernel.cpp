@@ -44,6 +44,7 @@ double every_kernel() {
   float y11 = 0, y10 = 0, y1m1 = 0;
   k::sh_band1<float>(0.0f, 1.0f, 0.0f, y1m1, y10, y11);
   return sum + double(y1m1 + y10 + y11) +
-         double(std::strlen(cgaprt::glsl::sh_eval) + std::strlen(cgaprt::glsl::sh_rotate) +
-                std::strlen(cgaprt::glsl::sh_rotate_paper) + std::strlen(cgaprt::glsl::sh_band1));
+         double(cgaprt::glsl::sh_eval().size() + cgaprt::glsl::sh_rotate().size() +
+                cgaprt::glsl::sh_rotate_paper().size() + cgaprt::glsl::sh_band1().size() +
+                std::strlen(cgaprt::glsl::sh_rotate_pieces[cgaprt::glsl::sh_rotate_piece_count - 1]));
 }

@@ -1,14 +1,21 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ff545a76ef2a1197
+// inputs-hash: sha256:46a8f64e073928ea
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
-// The GLSL snippet sh_eval.glsl as a C++ string, for engines that compile shaders at run time.
+// The GLSL snippet sh_eval.glsl as C++ strings, for engines that compile shaders at run time. The
+// text is split at line ends into 2 piece(s) of at most 16000 characters (compilers need
+// not accept longer literals; MSVC does not): pass sh_eval_pieces to
+// glShaderSource(shader, sh_eval_piece_count, sh_eval_pieces, nullptr) after your #version
+// piece, or take the joined text from sh_eval().
 #pragma once
+#include <cstddef>
+#include <string>
 
 namespace cgaprt {
 namespace glsl {
 
-constexpr const char* sh_eval = R"cgaprt_glsl(// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ff545a76ef2a1197
+constexpr const char* sh_eval_pieces[] = {
+    R"cgaprt_glsl(// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:46a8f64e073928ea
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
@@ -421,7 +428,8 @@ void cgaprt_sh7_cs(vec3 dir, out float sh[49]) {
 // PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
 // albedo and 1/pi already inside the transfer vector t; t and light in the same SH convention.
 vec3 cgaprt_prt_shade7(float t[49], vec3 light[49]) {
-  return t[0] * light[0]      + t[1] * light[1]      + t[2] * light[2]      + t[3] * light[3]      + t[4] * light[4]      + t[5] * light[5]      + t[6] * light[6]      + t[7] * light[7]      + t[8] * light[8]      + t[9] * light[9]      + t[10] * light[10]      + t[11] * light[11]      + t[12] * light[12]      + t[13] * light[13]      + t[14] * light[14]      + t[15] * light[15]      + t[16] * light[16]      + t[17] * light[17]      + t[18] * light[18]      + t[19] * light[19]      + t[20] * light[20]      + t[21] * light[21]      + t[22] * light[22]      + t[23] * light[23]      + t[24] * light[24]      + t[25] * light[25]      + t[26] * light[26]      + t[27] * light[27]      + t[28] * light[28]      + t[29] * light[29]      + t[30] * light[30]      + t[31] * light[31]      + t[32] * light[32]      + t[33] * light[33]      + t[34] * light[34]      + t[35] * light[35]      + t[36] * light[36]      + t[37] * light[37]      + t[38] * light[38]      + t[39] * light[39]      + t[40] * light[40]      + t[41] * light[41]      + t[42] * light[42]      + t[43] * light[43]      + t[44] * light[44]      + t[45] * light[45]      + t[46] * light[46]      + t[47] * light[47]      + t[48] * light[48];
+)cgaprt_glsl",
+    R"cgaprt_glsl(  return t[0] * light[0]      + t[1] * light[1]      + t[2] * light[2]      + t[3] * light[3]      + t[4] * light[4]      + t[5] * light[5]      + t[6] * light[6]      + t[7] * light[7]      + t[8] * light[8]      + t[9] * light[9]      + t[10] * light[10]      + t[11] * light[11]      + t[12] * light[12]      + t[13] * light[13]      + t[14] * light[14]      + t[15] * light[15]      + t[16] * light[16]      + t[17] * light[17]      + t[18] * light[18]      + t[19] * light[19]      + t[20] * light[20]      + t[21] * light[21]      + t[22] * light[22]      + t[23] * light[23]      + t[24] * light[24]      + t[25] * light[25]      + t[26] * light[26]      + t[27] * light[27]      + t[28] * light[28]      + t[29] * light[29]      + t[30] * light[30]      + t[31] * light[31]      + t[32] * light[32]      + t[33] * light[33]      + t[34] * light[34]      + t[35] * light[35]      + t[36] * light[36]      + t[37] * light[37]      + t[38] * light[38]      + t[39] * light[39]      + t[40] * light[40]      + t[41] * light[41]      + t[42] * light[42]      + t[43] * light[43]      + t[44] * light[44]      + t[45] * light[45]      + t[46] * light[46]      + t[47] * light[47]      + t[48] * light[48];
 }
 
 void cgaprt_sh8(vec3 dir, out float sh[64]) {
@@ -577,7 +585,18 @@ vec3 cgaprt_prt_shade8(float t[64], vec3 light[64]) {
 }
 
 #endif  // CGAPRT_SH_EVAL_GLSL
-)cgaprt_glsl";
+)cgaprt_glsl",
+};
+constexpr std::size_t sh_eval_piece_count = 2;
+
+inline const std::string& sh_eval() {
+  static const std::string text = [] {
+    std::string s;
+    for (const char* piece : sh_eval_pieces) s += piece;
+    return s;
+  }();
+  return text;
+}
 
 }  // namespace glsl
 }  // namespace cgaprt

@@ -1,14 +1,21 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2d7ac12c406381b0
+// inputs-hash: sha256:3da91fbe3c7d1613
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
-// The GLSL snippet sh_rotate.glsl as a C++ string, for engines that compile shaders at run time.
+// The GLSL snippet sh_rotate.glsl as C++ strings, for engines that compile shaders at run time. The
+// text is split at line ends into 5 piece(s) of at most 16000 characters (compilers need
+// not accept longer literals; MSVC does not): pass sh_rotate_pieces to
+// glShaderSource(shader, sh_rotate_piece_count, sh_rotate_pieces, nullptr) after your #version
+// piece, or take the joined text from sh_rotate().
 #pragma once
+#include <cstddef>
+#include <string>
 
 namespace cgaprt {
 namespace glsl {
 
-constexpr const char* sh_rotate = R"cgaprt_glsl(// generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2d7ac12c406381b0
+constexpr const char* sh_rotate_pieces[] = {
+    R"cgaprt_glsl(// generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:3da91fbe3c7d1613
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
@@ -438,7 +445,8 @@ void cgaprt_sh_rotate5(vec4 q, float c[25], out float r[25]) {
   float v48 = (ac3 * v37) + (as3 * v42);
   float v49 = -(c19 * sg) + (c21 * cg);
   float v50 = (c19 * cg) + (c21 * sg);
-  float v51 = -(c18 * gs2) + (c22 * gc2);
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float v51 = -(c18 * gs2) + (c22 * gc2);
   float v52 = (c18 * gc2) + (c22 * gs2);
   float v53 = -(c17 * gs3) + (c23 * gc3);
   float v54 = (c17 * gc3) + (c23 * gs3);
@@ -834,7 +842,8 @@ void cgaprt_sh_rotate7(vec4 q, float c[49], out float r[49]) {
   float d1_02 = inv_n2 * (k10 + (R_x * k11));
   float d1_10 = inv_n2 * (k9 + (R_z * k11));
   float d1_11 = inv_n2 * (k12 + k2 + k6);
-  float d1_12 = inv_n2 * (-k13 + (2.0 * R_x * R_z));
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float d1_12 = inv_n2 * (-k13 + (2.0 * R_x * R_z));
   float d1_20 = inv_n2 * (-k10 + (2.0 * R_x * R_y));
   float d1_21 = inv_n2 * (k13 + (2.0 * R_x * R_z));
   float d1_22 = inv_n2 * (k12 + k3 + k7);
@@ -1177,7 +1186,8 @@ void cgaprt_sh_rotate7(vec4 q, float c[49], out float r[49]) {
   r[42] = v186;
   r[43] = v193;
   r[44] = v195;
-  r[45] = v197;
+)cgaprt_glsl",
+    R"cgaprt_glsl(  r[45] = v197;
   r[46] = v199;
   r[47] = v201;
   r[48] = v203;
@@ -1521,7 +1531,8 @@ void cgaprt_sh_rotate8(vec4 q, float c[64], out float r[64]) {
   float v184 = (0.1976423537605238 * v168) + (0.5625 * v172) + (0.8028270361665711 * v176);
   float v185 = -(0.625 * v169) - (0.5929270612815711 * v173) - (0.5077524002897477 * v177);
   float v186 = -(0.3125 * v161) - (0.45285552331841983 * v170) - (0.4960783708246108 * v174) - (0.6716932893813964 * v178);
-  float v187 = -(0.19764235376052355 * v171) - (0.4330127018922192 * v175) - (0.8794529549668932 * v179);
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float v187 = -(0.19764235376052355 * v171) - (0.4330127018922192 * v175) - (0.8794529549668932 * v179);
   float v188 = -(0.4528555233184204 * v161) - (0.53125 * v170) - (0.1711632992203644 * v174) + (0.6952686081652186 * v178);
   float v189 = -(0.5625 * v171) - (0.6846531968814576 * v175) + (0.4635124054434792 * v179);
   float v190 = -(0.4960783708246108 * v161) - (0.17116329922036438 * v170) + (0.8125 * v174) - (0.2538762001448734 * v178);
@@ -1683,7 +1694,18 @@ void cgaprt_sh_rotate8_cs(vec4 q, float c[64], out float r[64]) {
 }
 
 #endif  // CGAPRT_SH_ROTATE_GLSL
-)cgaprt_glsl";
+)cgaprt_glsl",
+};
+constexpr std::size_t sh_rotate_piece_count = 5;
+
+inline const std::string& sh_rotate() {
+  static const std::string text = [] {
+    std::string s;
+    for (const char* piece : sh_rotate_pieces) s += piece;
+    return s;
+  }();
+  return text;
+}
 
 }  // namespace glsl
 }  // namespace cgaprt

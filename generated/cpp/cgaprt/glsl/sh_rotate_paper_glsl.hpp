@@ -1,14 +1,21 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a42125df93a80d24
+// inputs-hash: sha256:27fbd272372985e4
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
-// The GLSL snippet sh_rotate_paper.glsl as a C++ string, for engines that compile shaders at run time.
+// The GLSL snippet sh_rotate_paper.glsl as C++ strings, for engines that compile shaders at run time. The
+// text is split at line ends into 7 piece(s) of at most 16000 characters (compilers need
+// not accept longer literals; MSVC does not): pass sh_rotate_paper_pieces to
+// glShaderSource(shader, sh_rotate_paper_piece_count, sh_rotate_paper_pieces, nullptr) after your #version
+// piece, or take the joined text from sh_rotate_paper().
 #pragma once
+#include <cstddef>
+#include <string>
 
 namespace cgaprt {
 namespace glsl {
 
-constexpr const char* sh_rotate_paper = R"cgaprt_glsl(// generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a42125df93a80d24
+constexpr const char* sh_rotate_paper_pieces[] = {
+    R"cgaprt_glsl(// generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:27fbd272372985e4
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
@@ -357,7 +364,8 @@ void cgaprt_sh_rotate_paper5(vec4 q, float c[25], out float r[25]) {
   float d15 = 1.0 * y15_c3;
   float r16_x = (0.9238795325112867 * m00) + (0.3826834323650898 * m01) + (1.05367120086277e-08 * m02);
   float r16_y = (0.9238795325112867 * m10) + (0.3826834323650898 * m11) + (1.05367120086277e-08 * m12);
-  float y16_c2 = (r16_x * r16_x) - (r16_y * r16_y);
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float y16_c2 = (r16_x * r16_x) - (r16_y * r16_y);
   float y16_s2 = 2.0 * r16_x * r16_y;
   float y16_c3 = (y16_c2 * r16_x) - (y16_s2 * r16_y);
   float y16_s3 = (y16_s2 * r16_x) + (y16_c2 * r16_y);
@@ -668,7 +676,8 @@ void cgaprt_sh_rotate_paper6(vec4 q, float c[36], out float r[36]) {
   float r27_x = (0.6324555259716924 * m00) + (0.3651483681702229 * m01) + (0.683130058547048 * m02);
   float r27_y = (0.6324555259716924 * m10) + (0.3651483681702229 * m11) + (0.683130058547048 * m12);
   float r27_z = (0.6324555259716924 * m20) + (0.3651483681702229 * m21) + (0.683130058547048 * m22);
-  float y27_c2 = (r27_x * r27_x) - (r27_y * r27_y);
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float y27_c2 = (r27_x * r27_x) - (r27_y * r27_y);
   float y27_s2 = 2.0 * r27_x * r27_y;
   float y27_s3 = (y27_s2 * r27_x) + (y27_c2 * r27_y);
   float y27_p4_3 = 1.7701307697799304 * r27_z;
@@ -1001,7 +1010,8 @@ void cgaprt_sh_rotate_paper7(vec4 q, float c[49], out float r[49]) {
   float d24 = 0.9999999999999999 * y24_c4;
   float r25_x = (0.9510565162951535 * m00) + (0.3090169943749474 * m01) + (1.05367120086277e-08 * m02);
   float r25_y = (0.9510565162951535 * m10) + (0.3090169943749474 * m11) + (1.05367120086277e-08 * m12);
-  float y25_c2 = (r25_x * r25_x) - (r25_y * r25_y);
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float y25_c2 = (r25_x * r25_x) - (r25_y * r25_y);
   float y25_s2 = 2.0 * r25_x * r25_y;
   float y25_c3 = (y25_c2 * r25_x) - (y25_s2 * r25_y);
   float y25_s3 = (y25_s2 * r25_x) + (y25_c2 * r25_y);
@@ -1287,7 +1297,8 @@ void cgaprt_sh_rotate_paper7(vec4 q, float c[49], out float r[49]) {
   float v9 = c10 * d10;
   float v10 = c11 * d11;
   float v11 = c12 * d12;
-  float v12 = c13 * d13;
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float v12 = c13 * d13;
   float v13 = c14 * d14;
   float v14 = c15 * d15;
   float v15 = c16 * d16;
@@ -1602,7 +1613,8 @@ void cgaprt_sh_rotate_paper8(vec4 q, float c[64], out float r[64]) {
   float r34_x = (0.8944271885902162 * m00) + (0.4472136003193572 * m02);
   float r34_y = (0.8944271885902162 * m10) + (0.4472136003193572 * m12);
   float r34_z = (0.8944271885902162 * m20) + (0.4472136003193572 * m22);
-  float y34_c2 = (r34_x * r34_x) - (r34_y * r34_y);
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float y34_c2 = (r34_x * r34_x) - (r34_y * r34_y);
   float y34_s2 = 2.0 * r34_x * r34_y;
   float y34_c3 = (y34_c2 * r34_x) - (y34_s2 * r34_y);
   float y34_s3 = (y34_s2 * r34_x) + (y34_c2 * r34_y);
@@ -1843,7 +1855,8 @@ void cgaprt_sh_rotate_paper8(vec4 q, float c[64], out float r[64]) {
   float y56_p6_0 = -(1.0015420209622192 * y56_p4_0) + (1.9930434571835662 * y56_p5_0 * r56_z);
   float y56_p7_0 = -(1.000927213921958 * y56_p5_0) + (1.9948914348241344 * y56_p6_0 * r56_z);
   float d56 = 0.9152912328637695 * y56_p7_0;
-  float r57_x = (0.24458377626037436 * m00) + (0.9696281639836042 * m02);
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float r57_x = (0.24458377626037436 * m00) + (0.9696281639836042 * m02);
   float r57_z = (0.24458377626037436 * m20) + (0.9696281639836042 * m22);
   float y57_p2_1 = 1.0925484305920792 * r57_z;
   float y57_p3_1 = (2.091650066335189 * y57_p2_1 * r57_z) - 0.4570457994644657;
@@ -2125,7 +2138,18 @@ void cgaprt_sh_rotate_paper8_cs(vec4 q, float c[64], out float r[64]) {
 }
 
 #endif  // CGAPRT_SH_ROTATE_PAPER_GLSL
-)cgaprt_glsl";
+)cgaprt_glsl",
+};
+constexpr std::size_t sh_rotate_paper_piece_count = 7;
+
+inline const std::string& sh_rotate_paper() {
+  static const std::string text = [] {
+    std::string s;
+    for (const char* piece : sh_rotate_paper_pieces) s += piece;
+    return s;
+  }();
+  return text;
+}
 
 }  // namespace glsl
 }  // namespace cgaprt

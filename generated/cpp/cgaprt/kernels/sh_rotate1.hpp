@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2d7ac12c406381b0
+// inputs-hash: sha256:3da91fbe3c7d1613
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -18,21 +18,15 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// What the per-channel part needs from the rotor (0 values, computed once per rotor).
+// The rotor part: 0 operations; its 0 results are what the per-channel part needs.
 template <class T>
-struct sh_rotate_1_rotor {
-};
-
-// The rotor part: 0 operations.
-template <class T>
-CGAPRT_KERNEL_INLINE sh_rotate_1_rotor<T> sh_rotate_1_setup(T, T, T, T) {
-  return sh_rotate_1_rotor<T>{};
+CGAPRT_KERNEL_INLINE void sh_rotate_1_setup(T, T, T, T) {
 }
 
 // The per-channel part, written once for every shape: 0 operations. Reads in[0..1) and
 // writes out[0..1) through accessors (detail/common.hpp), all reads before any write.
 template <class T, class In, class Out>
-CGAPRT_KERNEL_INLINE void sh_rotate_1_apply(const sh_rotate_1_rotor<T>&, In in, Out out) {
+CGAPRT_KERNEL_INLINE void sh_rotate_1_apply(In in, Out out) {
   const T c0 = in[0];
   out[0] = c0;
 }
@@ -42,12 +36,12 @@ CGAPRT_KERNEL_INLINE void sh_rotate_1_apply(const sh_rotate_1_rotor<T>&, In in, 
 // One set, q = [4], in/out [1][channels].
 template <class T>
 void sh_rotate_1_single(const T* q, const T* in, T* out, int channels, bool cs) {
+  (void)q;
   (void)cs;
 
-  const sh_rotate_1_rotor<T> r = sh_rotate_1_setup<T>(q[0], q[1], q[2], q[3]);
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
-    sh_rotate_1_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+    sh_rotate_1_apply<T>(Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
 }
 
 // Many sets, one rotor each (q is [n][4], in/out [n][1][channels]): blocks of 8 rotors
@@ -73,16 +67,14 @@ void sh_rotate_1_many(std::size_t n, const T* q, const T* in, T* out, int channe
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_1_rotor<T> r = {};
-          sh_rotate_1_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+          sh_rotate_1_apply<T>(Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
         }
       } else {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_1_rotor<T> r = {};
-          sh_rotate_1_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
-          sh_rotate_1_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
-          sh_rotate_1_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+          sh_rotate_1_apply<T>(Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_1_apply<T>(Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_1_apply<T>(Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
       staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -95,8 +87,7 @@ void sh_rotate_1_many(std::size_t n, const T* q, const T* in, T* out, int channe
     for (std::size_t ch = 0; ch < c; ++ch) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j) {
-        const sh_rotate_1_rotor<T> r = {};
-        sh_rotate_1_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+        sh_rotate_1_apply<T>(Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -116,7 +107,6 @@ void sh_rotate_1_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
     return;
   }
   (void)cs;
-  const sh_rotate_1_rotor<T> r = sh_rotate_1_setup<T>(q[0], q[1], q[2], q[3]);
   const std::size_t c = std::size_t(channels);
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
@@ -126,18 +116,18 @@ void sh_rotate_1_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
     if (channels == 1) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j)
-        sh_rotate_1_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        sh_rotate_1_apply<T>(Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
     } else if (channels == 3) {
       for (std::size_t ch = 0; ch < 3; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_1_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+          sh_rotate_1_apply<T>(Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
       }
     } else {
       for (std::size_t ch = 0; ch < c; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_1_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+          sh_rotate_1_apply<T>(Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -156,18 +146,16 @@ void sh_rotate_1_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* 
   if (channels == 1) {
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_1_rotor<T> r = {};
-      sh_rotate_1_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+      sh_rotate_1_apply<T>(Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
     }
     return;
   }
   if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_1_rotor<T> r = {};
-      sh_rotate_1_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_1_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_1_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+      sh_rotate_1_apply<T>(Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_1_apply<T>(Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_1_apply<T>(Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
     }
     return;
   }
@@ -179,8 +167,7 @@ void sh_rotate_1_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* 
       T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < nb; ++j) {
-        const sh_rotate_1_rotor<T> r = {};
-        sh_rotate_1_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+        sh_rotate_1_apply<T>(Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
   }

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2d7ac12c406381b0
+// inputs-hash: sha256:3da91fbe3c7d1613
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 3 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -18,23 +18,9 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// What the per-channel part needs from the rotor (9 values, computed once per rotor).
+// The rotor part: 45 operations; its 9 results are what the per-channel part needs.
 template <class T>
-struct sh_rotate_3_rotor {
-  T d1_00;
-  T d1_01;
-  T d1_02;
-  T d1_10;
-  T d1_11;
-  T d1_12;
-  T d1_20;
-  T d1_21;
-  T d1_22;
-};
-
-// The rotor part: 45 operations.
-template <class T>
-CGAPRT_KERNEL_INLINE sh_rotate_3_rotor<T> sh_rotate_3_setup(T R_w, T R_x, T R_y, T R_z) {
+CGAPRT_KERNEL_INLINE void sh_rotate_3_setup(T R_w, T R_x, T R_y, T R_z, T& d1_00_out, T& d1_01_out, T& d1_02_out, T& d1_10_out, T& d1_11_out, T& d1_12_out, T& d1_20_out, T& d1_21_out, T& d1_22_out) {
   const T k0 = (R_x * R_x);
   const T k1 = (R_z * R_z);
   const T k2 = (R_w * R_w);
@@ -59,22 +45,21 @@ CGAPRT_KERNEL_INLINE sh_rotate_3_rotor<T> sh_rotate_3_setup(T R_w, T R_x, T R_y,
   const T d1_20 = inv_n2 * (-k9 + (T(2.0) * R_x * R_y));
   const T d1_21 = inv_n2 * (k12 + (T(2.0) * R_x * R_z));
   const T d1_22 = inv_n2 * (k0 + k11 + k6);
-  return sh_rotate_3_rotor<T>{d1_00, d1_01, d1_02, d1_10, d1_11, d1_12, d1_20, d1_21, d1_22};
+  d1_00_out = d1_00;
+  d1_01_out = d1_01;
+  d1_02_out = d1_02;
+  d1_10_out = d1_10;
+  d1_11_out = d1_11;
+  d1_12_out = d1_12;
+  d1_20_out = d1_20;
+  d1_21_out = d1_21;
+  d1_22_out = d1_22;
 }
 
 // The per-channel part, written once for every shape: 95 operations. Reads in[0..9) and
 // writes out[0..9) through accessors (detail/common.hpp), all reads before any write.
 template <class T, class In, class Out>
-CGAPRT_KERNEL_INLINE void sh_rotate_3_apply(const sh_rotate_3_rotor<T>& r, In in, Out out) {
-  const T d1_00 = r.d1_00;
-  const T d1_01 = r.d1_01;
-  const T d1_02 = r.d1_02;
-  const T d1_10 = r.d1_10;
-  const T d1_11 = r.d1_11;
-  const T d1_12 = r.d1_12;
-  const T d1_20 = r.d1_20;
-  const T d1_21 = r.d1_21;
-  const T d1_22 = r.d1_22;
+CGAPRT_KERNEL_INLINE void sh_rotate_3_apply(T d1_00, T d1_01, T d1_02, T d1_10, T d1_11, T d1_12, T d1_20, T d1_21, T d1_22, In in, Out out) {
   const T c0 = in[0];
   const T c1 = in[1];
   const T c2 = in[2];
@@ -120,16 +105,16 @@ CGAPRT_KERNEL_INLINE void sh_rotate_3_apply(const sh_rotate_3_rotor<T>& r, In in
 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
-// conventions; cs only flips two rotor components (sx).
+// conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
 // One set, q = [4], in/out [9][channels].
 template <class T>
 void sh_rotate_3_single(const T* q, const T* in, T* out, int channels, bool cs) {
-  const T sx = cs ? T(-1) : T(1);
 
-  const sh_rotate_3_rotor<T> r = sh_rotate_3_setup<T>(q[0], sx * q[1], sx * q[2], q[3]);
+  T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+  sh_rotate_3_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
-    sh_rotate_3_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+    sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
 }
 
 // Many sets, one rotor each (q is [n][4], in/out [n][9][channels]): blocks of 8 rotors
@@ -157,16 +142,18 @@ void sh_rotate_3_many(std::size_t n, const T* q, const T* in, T* out, int channe
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_3_rotor<T> r = sh_rotate_3_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
-          sh_rotate_3_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+          T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+          sh_rotate_3_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
+          sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
         }
       } else {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_3_rotor<T> r = sh_rotate_3_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
-          sh_rotate_3_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
-          sh_rotate_3_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
-          sh_rotate_3_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+          T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+          sh_rotate_3_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
+          sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
       staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -175,16 +162,17 @@ void sh_rotate_3_many(std::size_t n, const T* q, const T* in, T* out, int channe
     T stage_rotor[9][B];
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < B; ++j) {
-      const sh_rotate_3_rotor<T> r = sh_rotate_3_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
-      stage_rotor[0][j] = r.d1_00;
-      stage_rotor[1][j] = r.d1_01;
-      stage_rotor[2][j] = r.d1_02;
-      stage_rotor[3][j] = r.d1_10;
-      stage_rotor[4][j] = r.d1_11;
-      stage_rotor[5][j] = r.d1_12;
-      stage_rotor[6][j] = r.d1_20;
-      stage_rotor[7][j] = r.d1_21;
-      stage_rotor[8][j] = r.d1_22;
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+      sh_rotate_3_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
+      stage_rotor[0][j] = e_d1_00;
+      stage_rotor[1][j] = e_d1_01;
+      stage_rotor[2][j] = e_d1_02;
+      stage_rotor[3][j] = e_d1_10;
+      stage_rotor[4][j] = e_d1_11;
+      stage_rotor[5][j] = e_d1_12;
+      stage_rotor[6][j] = e_d1_20;
+      stage_rotor[7][j] = e_d1_21;
+      stage_rotor[8][j] = e_d1_22;
     }
     T stage_in[9 * kMaxStagedChannels][B], stage_out[9 * kMaxStagedChannels][B];
     const int count = 9 * channels;  // whole sets in, whole sets out; column K * channels + ch
@@ -193,8 +181,8 @@ void sh_rotate_3_many(std::size_t n, const T* q, const T* in, T* out, int channe
     for (std::size_t ch = 0; ch < c; ++ch) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j) {
-        const sh_rotate_3_rotor<T> r = sh_rotate_3_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j]};
-        sh_rotate_3_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+        T e_d1_00 = stage_rotor[0][j], e_d1_01 = stage_rotor[1][j], e_d1_02 = stage_rotor[2][j], e_d1_10 = stage_rotor[3][j], e_d1_11 = stage_rotor[4][j], e_d1_12 = stage_rotor[5][j], e_d1_20 = stage_rotor[6][j], e_d1_21 = stage_rotor[7][j], e_d1_22 = stage_rotor[8][j];
+        sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -213,8 +201,8 @@ void sh_rotate_3_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
     for (std::size_t s = 0; s < n; ++s) sh_rotate_3_single<T>(q, in + s * stride, out + s * stride, channels, cs);
     return;
   }
-  const T sx = cs ? T(-1) : T(1);
-  const sh_rotate_3_rotor<T> r = sh_rotate_3_setup<T>(q[0], sx * q[1], sx * q[2], q[3]);
+  T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+  sh_rotate_3_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
   const std::size_t c = std::size_t(channels);
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
@@ -224,18 +212,18 @@ void sh_rotate_3_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
     if (channels == 1) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j)
-        sh_rotate_3_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
     } else if (channels == 3) {
       for (std::size_t ch = 0; ch < 3; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_3_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+          sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
       }
     } else {
       for (std::size_t ch = 0; ch < c; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_3_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+          sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -253,18 +241,20 @@ void sh_rotate_3_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* 
   if (channels == 1) {
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_3_rotor<T> r = sh_rotate_3_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_3_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+      sh_rotate_3_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
+      sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
     }
     return;
   }
   if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_3_rotor<T> r = sh_rotate_3_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_3_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_3_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_3_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+      sh_rotate_3_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
+      sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
     }
     return;
   }
@@ -275,24 +265,25 @@ void sh_rotate_3_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* 
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < nb; ++j) {
       const std::size_t s = r0 + j;
-      const sh_rotate_3_rotor<T> r = sh_rotate_3_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s]);
-      stage_rotor[0][j] = r.d1_00;
-      stage_rotor[1][j] = r.d1_01;
-      stage_rotor[2][j] = r.d1_02;
-      stage_rotor[3][j] = r.d1_10;
-      stage_rotor[4][j] = r.d1_11;
-      stage_rotor[5][j] = r.d1_12;
-      stage_rotor[6][j] = r.d1_20;
-      stage_rotor[7][j] = r.d1_21;
-      stage_rotor[8][j] = r.d1_22;
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+      sh_rotate_3_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
+      stage_rotor[0][j] = e_d1_00;
+      stage_rotor[1][j] = e_d1_01;
+      stage_rotor[2][j] = e_d1_02;
+      stage_rotor[3][j] = e_d1_10;
+      stage_rotor[4][j] = e_d1_11;
+      stage_rotor[5][j] = e_d1_12;
+      stage_rotor[6][j] = e_d1_20;
+      stage_rotor[7][j] = e_d1_21;
+      stage_rotor[8][j] = e_d1_22;
     }
     for (std::size_t ch = 0; ch < c; ++ch) {
       const T* ci = in + ch * ld + r0;
       T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < nb; ++j) {
-        const sh_rotate_3_rotor<T> r = sh_rotate_3_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j]};
-        sh_rotate_3_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+        T e_d1_00 = stage_rotor[0][j], e_d1_01 = stage_rotor[1][j], e_d1_02 = stage_rotor[2][j], e_d1_10 = stage_rotor[3][j], e_d1_11 = stage_rotor[4][j], e_d1_12 = stage_rotor[5][j], e_d1_20 = stage_rotor[6][j], e_d1_21 = stage_rotor[7][j], e_d1_22 = stage_rotor[8][j];
+        sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
   }

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2d7ac12c406381b0
+// inputs-hash: sha256:3da91fbe3c7d1613
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 7 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -18,59 +18,9 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// What the per-channel part needs from the rotor (45 values, computed once per rotor).
+// The rotor part: 185 operations; its 45 results are what the per-channel part needs.
 template <class T>
-struct sh_rotate_7_rotor {
-  T d1_00;
-  T d1_01;
-  T d1_02;
-  T d1_10;
-  T d1_11;
-  T d1_12;
-  T d1_20;
-  T d1_21;
-  T d1_22;
-  T cb;
-  T sb;
-  T ca;
-  T sa;
-  T cg;
-  T sg;
-  T ac2;
-  T as2;
-  T ac3;
-  T as3;
-  T ac4;
-  T as4;
-  T ac5;
-  T as5;
-  T ac6;
-  T as6;
-  T bc2;
-  T bs2;
-  T bc3;
-  T bs3;
-  T bc4;
-  T bs4;
-  T bc5;
-  T bs5;
-  T bc6;
-  T bs6;
-  T gc2;
-  T gs2;
-  T gc3;
-  T gs3;
-  T gc4;
-  T gs4;
-  T gc5;
-  T gs5;
-  T gc6;
-  T gs6;
-};
-
-// The rotor part: 185 operations.
-template <class T>
-CGAPRT_KERNEL_INLINE sh_rotate_7_rotor<T> sh_rotate_7_setup(T R_w, T R_x, T R_y, T R_z) {
+CGAPRT_KERNEL_INLINE void sh_rotate_7_setup(T R_w, T R_x, T R_y, T R_z, T& d1_00_out, T& d1_01_out, T& d1_02_out, T& d1_10_out, T& d1_11_out, T& d1_12_out, T& d1_20_out, T& d1_21_out, T& d1_22_out, T& cb_out, T& sb_out, T& ca_out, T& sa_out, T& cg_out, T& sg_out, T& ac2_out, T& as2_out, T& ac3_out, T& as3_out, T& ac4_out, T& as4_out, T& ac5_out, T& as5_out, T& ac6_out, T& as6_out, T& bc2_out, T& bs2_out, T& bc3_out, T& bs3_out, T& bc4_out, T& bs4_out, T& bc5_out, T& bs5_out, T& bc6_out, T& bs6_out, T& gc2_out, T& gs2_out, T& gc3_out, T& gs3_out, T& gc4_out, T& gs4_out, T& gc5_out, T& gs5_out, T& gc6_out, T& gs6_out) {
   const T k0 = (R_w * R_w);
   const T k1 = (R_z * R_z);
   const T k2 = k0 + k1;
@@ -142,58 +92,57 @@ CGAPRT_KERNEL_INLINE sh_rotate_7_rotor<T> sh_rotate_7_setup(T R_w, T R_x, T R_y,
   const T gs5 = (cg * gs4) + (gc4 * sg);
   const T gc6 = (cg * gc5) - (gs5 * sg);
   const T gs6 = (cg * gs5) + (gc5 * sg);
-  return sh_rotate_7_rotor<T>{d1_00, d1_01, d1_02, d1_10, d1_11, d1_12, d1_20, d1_21, d1_22, cb, sb, ca, sa, cg, sg, ac2, as2, ac3, as3, ac4, as4, ac5, as5, ac6, as6, bc2, bs2, bc3, bs3, bc4, bs4, bc5, bs5, bc6, bs6, gc2, gs2, gc3, gs3, gc4, gs4, gc5, gs5, gc6, gs6};
+  d1_00_out = d1_00;
+  d1_01_out = d1_01;
+  d1_02_out = d1_02;
+  d1_10_out = d1_10;
+  d1_11_out = d1_11;
+  d1_12_out = d1_12;
+  d1_20_out = d1_20;
+  d1_21_out = d1_21;
+  d1_22_out = d1_22;
+  cb_out = cb;
+  sb_out = sb;
+  ca_out = ca;
+  sa_out = sa;
+  cg_out = cg;
+  sg_out = sg;
+  ac2_out = ac2;
+  as2_out = as2;
+  ac3_out = ac3;
+  as3_out = as3;
+  ac4_out = ac4;
+  as4_out = as4;
+  ac5_out = ac5;
+  as5_out = as5;
+  ac6_out = ac6;
+  as6_out = as6;
+  bc2_out = bc2;
+  bs2_out = bs2;
+  bc3_out = bc3;
+  bs3_out = bs3;
+  bc4_out = bc4;
+  bs4_out = bs4;
+  bc5_out = bc5;
+  bs5_out = bs5;
+  bc6_out = bc6;
+  bs6_out = bs6;
+  gc2_out = gc2;
+  gs2_out = gs2;
+  gc3_out = gc3;
+  gs3_out = gs3;
+  gc4_out = gc4;
+  gs4_out = gs4;
+  gc5_out = gc5;
+  gs5_out = gs5;
+  gc6_out = gc6;
+  gs6_out = gs6;
 }
 
 // The per-channel part, written once for every shape: 737 operations. Reads in[0..49) and
 // writes out[0..49) through accessors (detail/common.hpp), all reads before any write.
 template <class T, class In, class Out>
-CGAPRT_KERNEL_INLINE void sh_rotate_7_apply(const sh_rotate_7_rotor<T>& r, In in, Out out) {
-  const T d1_00 = r.d1_00;
-  const T d1_01 = r.d1_01;
-  const T d1_02 = r.d1_02;
-  const T d1_10 = r.d1_10;
-  const T d1_11 = r.d1_11;
-  const T d1_12 = r.d1_12;
-  const T d1_20 = r.d1_20;
-  const T d1_21 = r.d1_21;
-  const T d1_22 = r.d1_22;
-  const T cb = r.cb;
-  const T sb = r.sb;
-  const T ca = r.ca;
-  const T sa = r.sa;
-  const T cg = r.cg;
-  const T sg = r.sg;
-  const T ac2 = r.ac2;
-  const T as2 = r.as2;
-  const T ac3 = r.ac3;
-  const T as3 = r.as3;
-  const T ac4 = r.ac4;
-  const T as4 = r.as4;
-  const T ac5 = r.ac5;
-  const T as5 = r.as5;
-  const T ac6 = r.ac6;
-  const T as6 = r.as6;
-  const T bc2 = r.bc2;
-  const T bs2 = r.bs2;
-  const T bc3 = r.bc3;
-  const T bs3 = r.bs3;
-  const T bc4 = r.bc4;
-  const T bs4 = r.bs4;
-  const T bc5 = r.bc5;
-  const T bs5 = r.bs5;
-  const T bc6 = r.bc6;
-  const T bs6 = r.bs6;
-  const T gc2 = r.gc2;
-  const T gs2 = r.gs2;
-  const T gc3 = r.gc3;
-  const T gs3 = r.gs3;
-  const T gc4 = r.gc4;
-  const T gs4 = r.gs4;
-  const T gc5 = r.gc5;
-  const T gs5 = r.gs5;
-  const T gc6 = r.gc6;
-  const T gs6 = r.gs6;
+CGAPRT_KERNEL_INLINE void sh_rotate_7_apply(T d1_00, T d1_01, T d1_02, T d1_10, T d1_11, T d1_12, T d1_20, T d1_21, T d1_22, T cb, T sb, T ca, T sa, T cg, T sg, T ac2, T as2, T ac3, T as3, T ac4, T as4, T ac5, T as5, T ac6, T as6, T bc2, T bs2, T bc3, T bs3, T bc4, T bs4, T bc5, T bs5, T bc6, T bs6, T gc2, T gs2, T gc3, T gs3, T gc4, T gs4, T gc5, T gs5, T gc6, T gs6, In in, Out out) {
   const T c0 = in[0];
   const T c1 = in[1];
   const T c2 = in[2];
@@ -501,16 +450,16 @@ CGAPRT_KERNEL_INLINE void sh_rotate_7_apply(const sh_rotate_7_rotor<T>& r, In in
 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
-// conventions; cs only flips two rotor components (sx).
+// conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
 // One set, q = [4], in/out [49][channels].
 template <class T>
 void sh_rotate_7_single(const T* q, const T* in, T* out, int channels, bool cs) {
-  const T sx = cs ? T(-1) : T(1);
 
-  const sh_rotate_7_rotor<T> r = sh_rotate_7_setup<T>(q[0], sx * q[1], sx * q[2], q[3]);
+  T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6;
+  sh_rotate_7_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6);
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
-    sh_rotate_7_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+    sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
 }
 
 // Many sets, one rotor each (q is [n][4], in/out [n][49][channels]): blocks of 8 rotors
@@ -538,16 +487,18 @@ void sh_rotate_7_many(std::size_t n, const T* q, const T* in, T* out, int channe
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_7_rotor<T> r = sh_rotate_7_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
-          sh_rotate_7_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+          T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6;
+          sh_rotate_7_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6);
+          sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
         }
       } else {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_7_rotor<T> r = sh_rotate_7_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
-          sh_rotate_7_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
-          sh_rotate_7_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
-          sh_rotate_7_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+          T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6;
+          sh_rotate_7_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6);
+          sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
       staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -556,52 +507,53 @@ void sh_rotate_7_many(std::size_t n, const T* q, const T* in, T* out, int channe
     T stage_rotor[45][B];
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < B; ++j) {
-      const sh_rotate_7_rotor<T> r = sh_rotate_7_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j]);
-      stage_rotor[0][j] = r.d1_00;
-      stage_rotor[1][j] = r.d1_01;
-      stage_rotor[2][j] = r.d1_02;
-      stage_rotor[3][j] = r.d1_10;
-      stage_rotor[4][j] = r.d1_11;
-      stage_rotor[5][j] = r.d1_12;
-      stage_rotor[6][j] = r.d1_20;
-      stage_rotor[7][j] = r.d1_21;
-      stage_rotor[8][j] = r.d1_22;
-      stage_rotor[9][j] = r.cb;
-      stage_rotor[10][j] = r.sb;
-      stage_rotor[11][j] = r.ca;
-      stage_rotor[12][j] = r.sa;
-      stage_rotor[13][j] = r.cg;
-      stage_rotor[14][j] = r.sg;
-      stage_rotor[15][j] = r.ac2;
-      stage_rotor[16][j] = r.as2;
-      stage_rotor[17][j] = r.ac3;
-      stage_rotor[18][j] = r.as3;
-      stage_rotor[19][j] = r.ac4;
-      stage_rotor[20][j] = r.as4;
-      stage_rotor[21][j] = r.ac5;
-      stage_rotor[22][j] = r.as5;
-      stage_rotor[23][j] = r.ac6;
-      stage_rotor[24][j] = r.as6;
-      stage_rotor[25][j] = r.bc2;
-      stage_rotor[26][j] = r.bs2;
-      stage_rotor[27][j] = r.bc3;
-      stage_rotor[28][j] = r.bs3;
-      stage_rotor[29][j] = r.bc4;
-      stage_rotor[30][j] = r.bs4;
-      stage_rotor[31][j] = r.bc5;
-      stage_rotor[32][j] = r.bs5;
-      stage_rotor[33][j] = r.bc6;
-      stage_rotor[34][j] = r.bs6;
-      stage_rotor[35][j] = r.gc2;
-      stage_rotor[36][j] = r.gs2;
-      stage_rotor[37][j] = r.gc3;
-      stage_rotor[38][j] = r.gs3;
-      stage_rotor[39][j] = r.gc4;
-      stage_rotor[40][j] = r.gs4;
-      stage_rotor[41][j] = r.gc5;
-      stage_rotor[42][j] = r.gs5;
-      stage_rotor[43][j] = r.gc6;
-      stage_rotor[44][j] = r.gs6;
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6;
+      sh_rotate_7_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6);
+      stage_rotor[0][j] = e_d1_00;
+      stage_rotor[1][j] = e_d1_01;
+      stage_rotor[2][j] = e_d1_02;
+      stage_rotor[3][j] = e_d1_10;
+      stage_rotor[4][j] = e_d1_11;
+      stage_rotor[5][j] = e_d1_12;
+      stage_rotor[6][j] = e_d1_20;
+      stage_rotor[7][j] = e_d1_21;
+      stage_rotor[8][j] = e_d1_22;
+      stage_rotor[9][j] = e_cb;
+      stage_rotor[10][j] = e_sb;
+      stage_rotor[11][j] = e_ca;
+      stage_rotor[12][j] = e_sa;
+      stage_rotor[13][j] = e_cg;
+      stage_rotor[14][j] = e_sg;
+      stage_rotor[15][j] = e_ac2;
+      stage_rotor[16][j] = e_as2;
+      stage_rotor[17][j] = e_ac3;
+      stage_rotor[18][j] = e_as3;
+      stage_rotor[19][j] = e_ac4;
+      stage_rotor[20][j] = e_as4;
+      stage_rotor[21][j] = e_ac5;
+      stage_rotor[22][j] = e_as5;
+      stage_rotor[23][j] = e_ac6;
+      stage_rotor[24][j] = e_as6;
+      stage_rotor[25][j] = e_bc2;
+      stage_rotor[26][j] = e_bs2;
+      stage_rotor[27][j] = e_bc3;
+      stage_rotor[28][j] = e_bs3;
+      stage_rotor[29][j] = e_bc4;
+      stage_rotor[30][j] = e_bs4;
+      stage_rotor[31][j] = e_bc5;
+      stage_rotor[32][j] = e_bs5;
+      stage_rotor[33][j] = e_bc6;
+      stage_rotor[34][j] = e_bs6;
+      stage_rotor[35][j] = e_gc2;
+      stage_rotor[36][j] = e_gs2;
+      stage_rotor[37][j] = e_gc3;
+      stage_rotor[38][j] = e_gs3;
+      stage_rotor[39][j] = e_gc4;
+      stage_rotor[40][j] = e_gs4;
+      stage_rotor[41][j] = e_gc5;
+      stage_rotor[42][j] = e_gs5;
+      stage_rotor[43][j] = e_gc6;
+      stage_rotor[44][j] = e_gs6;
     }
     T stage_in[49 * kMaxStagedChannels][B], stage_out[49 * kMaxStagedChannels][B];
     const int count = 49 * channels;  // whole sets in, whole sets out; column K * channels + ch
@@ -610,8 +562,8 @@ void sh_rotate_7_many(std::size_t n, const T* q, const T* in, T* out, int channe
     for (std::size_t ch = 0; ch < c; ++ch) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j) {
-        const sh_rotate_7_rotor<T> r = sh_rotate_7_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j], stage_rotor[33][j], stage_rotor[34][j], stage_rotor[35][j], stage_rotor[36][j], stage_rotor[37][j], stage_rotor[38][j], stage_rotor[39][j], stage_rotor[40][j], stage_rotor[41][j], stage_rotor[42][j], stage_rotor[43][j], stage_rotor[44][j]};
-        sh_rotate_7_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+        T e_d1_00 = stage_rotor[0][j], e_d1_01 = stage_rotor[1][j], e_d1_02 = stage_rotor[2][j], e_d1_10 = stage_rotor[3][j], e_d1_11 = stage_rotor[4][j], e_d1_12 = stage_rotor[5][j], e_d1_20 = stage_rotor[6][j], e_d1_21 = stage_rotor[7][j], e_d1_22 = stage_rotor[8][j], e_cb = stage_rotor[9][j], e_sb = stage_rotor[10][j], e_ca = stage_rotor[11][j], e_sa = stage_rotor[12][j], e_cg = stage_rotor[13][j], e_sg = stage_rotor[14][j], e_ac2 = stage_rotor[15][j], e_as2 = stage_rotor[16][j], e_ac3 = stage_rotor[17][j], e_as3 = stage_rotor[18][j], e_ac4 = stage_rotor[19][j], e_as4 = stage_rotor[20][j], e_ac5 = stage_rotor[21][j], e_as5 = stage_rotor[22][j], e_ac6 = stage_rotor[23][j], e_as6 = stage_rotor[24][j], e_bc2 = stage_rotor[25][j], e_bs2 = stage_rotor[26][j], e_bc3 = stage_rotor[27][j], e_bs3 = stage_rotor[28][j], e_bc4 = stage_rotor[29][j], e_bs4 = stage_rotor[30][j], e_bc5 = stage_rotor[31][j], e_bs5 = stage_rotor[32][j], e_bc6 = stage_rotor[33][j], e_bs6 = stage_rotor[34][j], e_gc2 = stage_rotor[35][j], e_gs2 = stage_rotor[36][j], e_gc3 = stage_rotor[37][j], e_gs3 = stage_rotor[38][j], e_gc4 = stage_rotor[39][j], e_gs4 = stage_rotor[40][j], e_gc5 = stage_rotor[41][j], e_gs5 = stage_rotor[42][j], e_gc6 = stage_rotor[43][j], e_gs6 = stage_rotor[44][j];
+        sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -630,8 +582,8 @@ void sh_rotate_7_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
     for (std::size_t s = 0; s < n; ++s) sh_rotate_7_single<T>(q, in + s * stride, out + s * stride, channels, cs);
     return;
   }
-  const T sx = cs ? T(-1) : T(1);
-  const sh_rotate_7_rotor<T> r = sh_rotate_7_setup<T>(q[0], sx * q[1], sx * q[2], q[3]);
+  T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6;
+  sh_rotate_7_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6);
   const std::size_t c = std::size_t(channels);
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
@@ -641,18 +593,18 @@ void sh_rotate_7_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
     if (channels == 1) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j)
-        sh_rotate_7_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
     } else if (channels == 3) {
       for (std::size_t ch = 0; ch < 3; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_7_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+          sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
       }
     } else {
       for (std::size_t ch = 0; ch < c; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_7_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+          sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -670,18 +622,20 @@ void sh_rotate_7_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* 
   if (channels == 1) {
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_7_rotor<T> r = sh_rotate_7_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_7_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6;
+      sh_rotate_7_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6);
+      sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
     }
     return;
   }
   if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_7_rotor<T> r = sh_rotate_7_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_7_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_7_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_7_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6;
+      sh_rotate_7_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6);
+      sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
     }
     return;
   }
@@ -692,60 +646,61 @@ void sh_rotate_7_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* 
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < nb; ++j) {
       const std::size_t s = r0 + j;
-      const sh_rotate_7_rotor<T> r = sh_rotate_7_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s]);
-      stage_rotor[0][j] = r.d1_00;
-      stage_rotor[1][j] = r.d1_01;
-      stage_rotor[2][j] = r.d1_02;
-      stage_rotor[3][j] = r.d1_10;
-      stage_rotor[4][j] = r.d1_11;
-      stage_rotor[5][j] = r.d1_12;
-      stage_rotor[6][j] = r.d1_20;
-      stage_rotor[7][j] = r.d1_21;
-      stage_rotor[8][j] = r.d1_22;
-      stage_rotor[9][j] = r.cb;
-      stage_rotor[10][j] = r.sb;
-      stage_rotor[11][j] = r.ca;
-      stage_rotor[12][j] = r.sa;
-      stage_rotor[13][j] = r.cg;
-      stage_rotor[14][j] = r.sg;
-      stage_rotor[15][j] = r.ac2;
-      stage_rotor[16][j] = r.as2;
-      stage_rotor[17][j] = r.ac3;
-      stage_rotor[18][j] = r.as3;
-      stage_rotor[19][j] = r.ac4;
-      stage_rotor[20][j] = r.as4;
-      stage_rotor[21][j] = r.ac5;
-      stage_rotor[22][j] = r.as5;
-      stage_rotor[23][j] = r.ac6;
-      stage_rotor[24][j] = r.as6;
-      stage_rotor[25][j] = r.bc2;
-      stage_rotor[26][j] = r.bs2;
-      stage_rotor[27][j] = r.bc3;
-      stage_rotor[28][j] = r.bs3;
-      stage_rotor[29][j] = r.bc4;
-      stage_rotor[30][j] = r.bs4;
-      stage_rotor[31][j] = r.bc5;
-      stage_rotor[32][j] = r.bs5;
-      stage_rotor[33][j] = r.bc6;
-      stage_rotor[34][j] = r.bs6;
-      stage_rotor[35][j] = r.gc2;
-      stage_rotor[36][j] = r.gs2;
-      stage_rotor[37][j] = r.gc3;
-      stage_rotor[38][j] = r.gs3;
-      stage_rotor[39][j] = r.gc4;
-      stage_rotor[40][j] = r.gs4;
-      stage_rotor[41][j] = r.gc5;
-      stage_rotor[42][j] = r.gs5;
-      stage_rotor[43][j] = r.gc6;
-      stage_rotor[44][j] = r.gs6;
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6;
+      sh_rotate_7_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6);
+      stage_rotor[0][j] = e_d1_00;
+      stage_rotor[1][j] = e_d1_01;
+      stage_rotor[2][j] = e_d1_02;
+      stage_rotor[3][j] = e_d1_10;
+      stage_rotor[4][j] = e_d1_11;
+      stage_rotor[5][j] = e_d1_12;
+      stage_rotor[6][j] = e_d1_20;
+      stage_rotor[7][j] = e_d1_21;
+      stage_rotor[8][j] = e_d1_22;
+      stage_rotor[9][j] = e_cb;
+      stage_rotor[10][j] = e_sb;
+      stage_rotor[11][j] = e_ca;
+      stage_rotor[12][j] = e_sa;
+      stage_rotor[13][j] = e_cg;
+      stage_rotor[14][j] = e_sg;
+      stage_rotor[15][j] = e_ac2;
+      stage_rotor[16][j] = e_as2;
+      stage_rotor[17][j] = e_ac3;
+      stage_rotor[18][j] = e_as3;
+      stage_rotor[19][j] = e_ac4;
+      stage_rotor[20][j] = e_as4;
+      stage_rotor[21][j] = e_ac5;
+      stage_rotor[22][j] = e_as5;
+      stage_rotor[23][j] = e_ac6;
+      stage_rotor[24][j] = e_as6;
+      stage_rotor[25][j] = e_bc2;
+      stage_rotor[26][j] = e_bs2;
+      stage_rotor[27][j] = e_bc3;
+      stage_rotor[28][j] = e_bs3;
+      stage_rotor[29][j] = e_bc4;
+      stage_rotor[30][j] = e_bs4;
+      stage_rotor[31][j] = e_bc5;
+      stage_rotor[32][j] = e_bs5;
+      stage_rotor[33][j] = e_bc6;
+      stage_rotor[34][j] = e_bs6;
+      stage_rotor[35][j] = e_gc2;
+      stage_rotor[36][j] = e_gs2;
+      stage_rotor[37][j] = e_gc3;
+      stage_rotor[38][j] = e_gs3;
+      stage_rotor[39][j] = e_gc4;
+      stage_rotor[40][j] = e_gs4;
+      stage_rotor[41][j] = e_gc5;
+      stage_rotor[42][j] = e_gs5;
+      stage_rotor[43][j] = e_gc6;
+      stage_rotor[44][j] = e_gs6;
     }
     for (std::size_t ch = 0; ch < c; ++ch) {
       const T* ci = in + ch * ld + r0;
       T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < nb; ++j) {
-        const sh_rotate_7_rotor<T> r = sh_rotate_7_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j], stage_rotor[33][j], stage_rotor[34][j], stage_rotor[35][j], stage_rotor[36][j], stage_rotor[37][j], stage_rotor[38][j], stage_rotor[39][j], stage_rotor[40][j], stage_rotor[41][j], stage_rotor[42][j], stage_rotor[43][j], stage_rotor[44][j]};
-        sh_rotate_7_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+        T e_d1_00 = stage_rotor[0][j], e_d1_01 = stage_rotor[1][j], e_d1_02 = stage_rotor[2][j], e_d1_10 = stage_rotor[3][j], e_d1_11 = stage_rotor[4][j], e_d1_12 = stage_rotor[5][j], e_d1_20 = stage_rotor[6][j], e_d1_21 = stage_rotor[7][j], e_d1_22 = stage_rotor[8][j], e_cb = stage_rotor[9][j], e_sb = stage_rotor[10][j], e_ca = stage_rotor[11][j], e_sa = stage_rotor[12][j], e_cg = stage_rotor[13][j], e_sg = stage_rotor[14][j], e_ac2 = stage_rotor[15][j], e_as2 = stage_rotor[16][j], e_ac3 = stage_rotor[17][j], e_as3 = stage_rotor[18][j], e_ac4 = stage_rotor[19][j], e_as4 = stage_rotor[20][j], e_ac5 = stage_rotor[21][j], e_as5 = stage_rotor[22][j], e_ac6 = stage_rotor[23][j], e_as6 = stage_rotor[24][j], e_bc2 = stage_rotor[25][j], e_bs2 = stage_rotor[26][j], e_bc3 = stage_rotor[27][j], e_bs3 = stage_rotor[28][j], e_bc4 = stage_rotor[29][j], e_bs4 = stage_rotor[30][j], e_bc5 = stage_rotor[31][j], e_bs5 = stage_rotor[32][j], e_bc6 = stage_rotor[33][j], e_bs6 = stage_rotor[34][j], e_gc2 = stage_rotor[35][j], e_gs2 = stage_rotor[36][j], e_gc3 = stage_rotor[37][j], e_gs3 = stage_rotor[38][j], e_gc4 = stage_rotor[39][j], e_gs4 = stage_rotor[40][j], e_gc5 = stage_rotor[41][j], e_gs5 = stage_rotor[42][j], e_gc6 = stage_rotor[43][j], e_gs6 = stage_rotor[44][j];
+        sh_rotate_7_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
   }

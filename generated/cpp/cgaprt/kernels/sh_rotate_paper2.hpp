@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a42125df93a80d24
+// inputs-hash: sha256:27fbd272372985e4
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -18,17 +18,9 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// What the per-channel part needs from the rotor (3 values, computed once per rotor).
+// The rotor part: 55 operations; its 3 results are what the per-channel part needs.
 template <class T>
-struct sh_rotate_paper_2_rotor {
-  T d1;
-  T d2;
-  T d3;
-};
-
-// The rotor part: 55 operations.
-template <class T>
-CGAPRT_KERNEL_INLINE sh_rotate_paper_2_rotor<T> sh_rotate_paper_2_setup(T R_w, T R_x, T R_y, T R_z) {
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_2_setup(T R_w, T R_x, T R_y, T R_z, T& d1_out, T& d2_out, T& d3_out) {
   const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
   const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
   const T m02 = inv_n2 * ((T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
@@ -42,16 +34,15 @@ CGAPRT_KERNEL_INLINE sh_rotate_paper_2_rotor<T> sh_rotate_paper_2_setup(T R_w, T
   const T d2 = T(2.046653415892977) * y2_p1_0;
   const T r3_x = (T(1.0) * m00) + (T(1.05367120086277e-08) * m02);
   const T d3 = T(1.0) * r3_x;
-  return sh_rotate_paper_2_rotor<T>{d1, d2, d3};
+  d1_out = d1;
+  d2_out = d2;
+  d3_out = d3;
 }
 
 // The per-channel part, written once for every shape: 3 operations. Reads in[0..4) and
 // writes out[0..4) through accessors (detail/common.hpp), all reads before any write.
 template <class T, class In, class Out>
-CGAPRT_KERNEL_INLINE void sh_rotate_paper_2_apply(const sh_rotate_paper_2_rotor<T>& r, In in, Out out) {
-  const T d1 = r.d1;
-  const T d2 = r.d2;
-  const T d3 = r.d3;
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_2_apply(T d1, T d2, T d3, In in, Out out) {
   const T c0 = in[0];
   const T c1 = in[1];
   const T c2 = in[2];
@@ -72,10 +63,11 @@ template <class T>
 void sh_rotate_paper_2_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
-  const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[0], q[1], q[2], q[3]);
+  T e_d1, e_d2, e_d3;
+  sh_rotate_paper_2_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3);
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
-    sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+    sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
 }
 
 // Many sets, one rotor each (q is [n][4], in/out [n][4][channels]): blocks of 8 rotors
@@ -103,16 +95,18 @@ void sh_rotate_paper_2_many(std::size_t n, const T* q, const T* in, T* out, int 
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-          sh_rotate_paper_2_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+          T e_d1, e_d2, e_d3;
+          sh_rotate_paper_2_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3);
+          sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
         }
       } else {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-          sh_rotate_paper_2_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
-          sh_rotate_paper_2_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
-          sh_rotate_paper_2_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+          T e_d1, e_d2, e_d3;
+          sh_rotate_paper_2_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3);
+          sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
       staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -121,10 +115,11 @@ void sh_rotate_paper_2_many(std::size_t n, const T* q, const T* in, T* out, int 
     T stage_rotor[3][B];
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < B; ++j) {
-      const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-      stage_rotor[0][j] = r.d1;
-      stage_rotor[1][j] = r.d2;
-      stage_rotor[2][j] = r.d3;
+      T e_d1, e_d2, e_d3;
+      sh_rotate_paper_2_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
     }
     T stage_in[4 * kMaxStagedChannels][B], stage_out[4 * kMaxStagedChannels][B];
     const int count = 4 * channels;  // whole sets in, whole sets out; column K * channels + ch
@@ -133,8 +128,8 @@ void sh_rotate_paper_2_many(std::size_t n, const T* q, const T* in, T* out, int 
     for (std::size_t ch = 0; ch < c; ++ch) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j) {
-        const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j]};
-        sh_rotate_paper_2_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j];
+        sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -154,7 +149,8 @@ void sh_rotate_paper_2_one_rotor(std::size_t n, const T* q, const T* in, T* out,
     return;
   }
   (void)cs;
-  const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[0], q[1], q[2], q[3]);
+  T e_d1, e_d2, e_d3;
+  sh_rotate_paper_2_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3);
   const std::size_t c = std::size_t(channels);
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
@@ -164,18 +160,18 @@ void sh_rotate_paper_2_one_rotor(std::size_t n, const T* q, const T* in, T* out,
     if (channels == 1) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j)
-        sh_rotate_paper_2_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
     } else if (channels == 3) {
       for (std::size_t ch = 0; ch < 3; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_paper_2_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+          sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
       }
     } else {
       for (std::size_t ch = 0; ch < c; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_paper_2_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+          sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -193,18 +189,20 @@ void sh_rotate_paper_2_soa(std::size_t n, std::size_t ld, const T* q, const T* i
   if (channels == 1) {
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+      T e_d1, e_d2, e_d3;
+      sh_rotate_paper_2_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3);
+      sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
     }
     return;
   }
   if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_paper_2_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+      T e_d1, e_d2, e_d3;
+      sh_rotate_paper_2_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3);
+      sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
     }
     return;
   }
@@ -215,18 +213,19 @@ void sh_rotate_paper_2_soa(std::size_t n, std::size_t ld, const T* q, const T* i
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < nb; ++j) {
       const std::size_t s = r0 + j;
-      const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s]);
-      stage_rotor[0][j] = r.d1;
-      stage_rotor[1][j] = r.d2;
-      stage_rotor[2][j] = r.d3;
+      T e_d1, e_d2, e_d3;
+      sh_rotate_paper_2_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s], e_d1, e_d2, e_d3);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
     }
     for (std::size_t ch = 0; ch < c; ++ch) {
       const T* ci = in + ch * ld + r0;
       T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < nb; ++j) {
-        const sh_rotate_paper_2_rotor<T> r = sh_rotate_paper_2_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j]};
-        sh_rotate_paper_2_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j];
+        sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
   }

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a42125df93a80d24
+// inputs-hash: sha256:27fbd272372985e4
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 3 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -18,22 +18,9 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// What the per-channel part needs from the rotor (8 values, computed once per rotor).
+// The rotor part: 126 operations; its 8 results are what the per-channel part needs.
 template <class T>
-struct sh_rotate_paper_3_rotor {
-  T d1;
-  T d2;
-  T d3;
-  T d4;
-  T d5;
-  T d6;
-  T d7;
-  T d8;
-};
-
-// The rotor part: 126 operations.
-template <class T>
-CGAPRT_KERNEL_INLINE sh_rotate_paper_3_rotor<T> sh_rotate_paper_3_setup(T R_w, T R_x, T R_y, T R_z) {
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_3_setup(T R_w, T R_x, T R_y, T R_z, T& d1_out, T& d2_out, T& d3_out, T& d4_out, T& d5_out, T& d6_out, T& d7_out, T& d8_out) {
   const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
   const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
   const T m01 = inv_n2 * (-(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
@@ -71,21 +58,20 @@ CGAPRT_KERNEL_INLINE sh_rotate_paper_3_rotor<T> sh_rotate_paper_3_setup(T R_w, T
   const T r8_y = (T(1.0) * m10) + (T(1.05367120086277e-08) * m12);
   const T y8_c2 = (r8_x * r8_x) - (r8_y * r8_y);
   const T d8 = T(0.9999999999999999) * y8_c2;
-  return sh_rotate_paper_3_rotor<T>{d1, d2, d3, d4, d5, d6, d7, d8};
+  d1_out = d1;
+  d2_out = d2;
+  d3_out = d3;
+  d4_out = d4;
+  d5_out = d5;
+  d6_out = d6;
+  d7_out = d7;
+  d8_out = d8;
 }
 
 // The per-channel part, written once for every shape: 8 operations. Reads in[0..9) and
 // writes out[0..9) through accessors (detail/common.hpp), all reads before any write.
 template <class T, class In, class Out>
-CGAPRT_KERNEL_INLINE void sh_rotate_paper_3_apply(const sh_rotate_paper_3_rotor<T>& r, In in, Out out) {
-  const T d1 = r.d1;
-  const T d2 = r.d2;
-  const T d3 = r.d3;
-  const T d4 = r.d4;
-  const T d5 = r.d5;
-  const T d6 = r.d6;
-  const T d7 = r.d7;
-  const T d8 = r.d8;
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_3_apply(T d1, T d2, T d3, T d4, T d5, T d6, T d7, T d8, In in, Out out) {
   const T c0 = in[0];
   const T c1 = in[1];
   const T c2 = in[2];
@@ -121,10 +107,11 @@ template <class T>
 void sh_rotate_paper_3_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
-  const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_setup<T>(q[0], q[1], q[2], q[3]);
+  T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8;
+  sh_rotate_paper_3_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8);
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
-    sh_rotate_paper_3_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+    sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
 }
 
 // Many sets, one rotor each (q is [n][4], in/out [n][9][channels]): blocks of 8 rotors
@@ -152,16 +139,18 @@ void sh_rotate_paper_3_many(std::size_t n, const T* q, const T* in, T* out, int 
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-          sh_rotate_paper_3_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+          T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8;
+          sh_rotate_paper_3_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8);
+          sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
         }
       } else {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-          sh_rotate_paper_3_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
-          sh_rotate_paper_3_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
-          sh_rotate_paper_3_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+          T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8;
+          sh_rotate_paper_3_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8);
+          sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
       staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -170,15 +159,16 @@ void sh_rotate_paper_3_many(std::size_t n, const T* q, const T* in, T* out, int 
     T stage_rotor[8][B];
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < B; ++j) {
-      const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-      stage_rotor[0][j] = r.d1;
-      stage_rotor[1][j] = r.d2;
-      stage_rotor[2][j] = r.d3;
-      stage_rotor[3][j] = r.d4;
-      stage_rotor[4][j] = r.d5;
-      stage_rotor[5][j] = r.d6;
-      stage_rotor[6][j] = r.d7;
-      stage_rotor[7][j] = r.d8;
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8;
+      sh_rotate_paper_3_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
+      stage_rotor[3][j] = e_d4;
+      stage_rotor[4][j] = e_d5;
+      stage_rotor[5][j] = e_d6;
+      stage_rotor[6][j] = e_d7;
+      stage_rotor[7][j] = e_d8;
     }
     T stage_in[9 * kMaxStagedChannels][B], stage_out[9 * kMaxStagedChannels][B];
     const int count = 9 * channels;  // whole sets in, whole sets out; column K * channels + ch
@@ -187,8 +177,8 @@ void sh_rotate_paper_3_many(std::size_t n, const T* q, const T* in, T* out, int 
     for (std::size_t ch = 0; ch < c; ++ch) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j) {
-        const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j]};
-        sh_rotate_paper_3_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j], e_d4 = stage_rotor[3][j], e_d5 = stage_rotor[4][j], e_d6 = stage_rotor[5][j], e_d7 = stage_rotor[6][j], e_d8 = stage_rotor[7][j];
+        sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -208,7 +198,8 @@ void sh_rotate_paper_3_one_rotor(std::size_t n, const T* q, const T* in, T* out,
     return;
   }
   (void)cs;
-  const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_setup<T>(q[0], q[1], q[2], q[3]);
+  T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8;
+  sh_rotate_paper_3_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8);
   const std::size_t c = std::size_t(channels);
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
@@ -218,18 +209,18 @@ void sh_rotate_paper_3_one_rotor(std::size_t n, const T* q, const T* in, T* out,
     if (channels == 1) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j)
-        sh_rotate_paper_3_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
     } else if (channels == 3) {
       for (std::size_t ch = 0; ch < 3; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_paper_3_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+          sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
       }
     } else {
       for (std::size_t ch = 0; ch < c; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_paper_3_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+          sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -247,18 +238,20 @@ void sh_rotate_paper_3_soa(std::size_t n, std::size_t ld, const T* q, const T* i
   if (channels == 1) {
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_paper_3_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8;
+      sh_rotate_paper_3_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8);
+      sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
     }
     return;
   }
   if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_paper_3_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_paper_3_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_paper_3_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8;
+      sh_rotate_paper_3_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8);
+      sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
     }
     return;
   }
@@ -269,23 +262,24 @@ void sh_rotate_paper_3_soa(std::size_t n, std::size_t ld, const T* q, const T* i
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < nb; ++j) {
       const std::size_t s = r0 + j;
-      const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s]);
-      stage_rotor[0][j] = r.d1;
-      stage_rotor[1][j] = r.d2;
-      stage_rotor[2][j] = r.d3;
-      stage_rotor[3][j] = r.d4;
-      stage_rotor[4][j] = r.d5;
-      stage_rotor[5][j] = r.d6;
-      stage_rotor[6][j] = r.d7;
-      stage_rotor[7][j] = r.d8;
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8;
+      sh_rotate_paper_3_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
+      stage_rotor[3][j] = e_d4;
+      stage_rotor[4][j] = e_d5;
+      stage_rotor[5][j] = e_d6;
+      stage_rotor[6][j] = e_d7;
+      stage_rotor[7][j] = e_d8;
     }
     for (std::size_t ch = 0; ch < c; ++ch) {
       const T* ci = in + ch * ld + r0;
       T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < nb; ++j) {
-        const sh_rotate_paper_3_rotor<T> r = sh_rotate_paper_3_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j]};
-        sh_rotate_paper_3_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j], e_d4 = stage_rotor[3][j], e_d5 = stage_rotor[4][j], e_d6 = stage_rotor[5][j], e_d7 = stage_rotor[6][j], e_d8 = stage_rotor[7][j];
+        sh_rotate_paper_3_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
   }

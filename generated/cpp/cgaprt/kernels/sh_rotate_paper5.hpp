@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a42125df93a80d24
+// inputs-hash: sha256:27fbd272372985e4
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -18,38 +18,9 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// What the per-channel part needs from the rotor (24 values, computed once per rotor).
+// The rotor part: 408 operations; its 24 results are what the per-channel part needs.
 template <class T>
-struct sh_rotate_paper_5_rotor {
-  T d1;
-  T d2;
-  T d3;
-  T d4;
-  T d5;
-  T d6;
-  T d7;
-  T d8;
-  T d9;
-  T d10;
-  T d11;
-  T d12;
-  T d13;
-  T d14;
-  T d15;
-  T d16;
-  T d17;
-  T d18;
-  T d19;
-  T d20;
-  T d21;
-  T d22;
-  T d23;
-  T d24;
-};
-
-// The rotor part: 408 operations.
-template <class T>
-CGAPRT_KERNEL_INLINE sh_rotate_paper_5_rotor<T> sh_rotate_paper_5_setup(T R_w, T R_x, T R_y, T R_z) {
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_5_setup(T R_w, T R_x, T R_y, T R_z, T& d1_out, T& d2_out, T& d3_out, T& d4_out, T& d5_out, T& d6_out, T& d7_out, T& d8_out, T& d9_out, T& d10_out, T& d11_out, T& d12_out, T& d13_out, T& d14_out, T& d15_out, T& d16_out, T& d17_out, T& d18_out, T& d19_out, T& d20_out, T& d21_out, T& d22_out, T& d23_out, T& d24_out) {
   const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
   const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
   const T m01 = inv_n2 * (-(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
@@ -190,37 +161,36 @@ CGAPRT_KERNEL_INLINE sh_rotate_paper_5_rotor<T> sh_rotate_paper_5_setup(T R_w, T
   const T y24_s3 = (y24_s2 * r24_x) + (y24_c2 * r24_y);
   const T y24_c4 = (y24_c3 * r24_x) - (y24_s3 * r24_y);
   const T d24 = T(0.9999999999999999) * y24_c4;
-  return sh_rotate_paper_5_rotor<T>{d1, d2, d3, d4, d5, d6, d7, d8, d9, d10, d11, d12, d13, d14, d15, d16, d17, d18, d19, d20, d21, d22, d23, d24};
+  d1_out = d1;
+  d2_out = d2;
+  d3_out = d3;
+  d4_out = d4;
+  d5_out = d5;
+  d6_out = d6;
+  d7_out = d7;
+  d8_out = d8;
+  d9_out = d9;
+  d10_out = d10;
+  d11_out = d11;
+  d12_out = d12;
+  d13_out = d13;
+  d14_out = d14;
+  d15_out = d15;
+  d16_out = d16;
+  d17_out = d17;
+  d18_out = d18;
+  d19_out = d19;
+  d20_out = d20;
+  d21_out = d21;
+  d22_out = d22;
+  d23_out = d23;
+  d24_out = d24;
 }
 
 // The per-channel part, written once for every shape: 24 operations. Reads in[0..25) and
 // writes out[0..25) through accessors (detail/common.hpp), all reads before any write.
 template <class T, class In, class Out>
-CGAPRT_KERNEL_INLINE void sh_rotate_paper_5_apply(const sh_rotate_paper_5_rotor<T>& r, In in, Out out) {
-  const T d1 = r.d1;
-  const T d2 = r.d2;
-  const T d3 = r.d3;
-  const T d4 = r.d4;
-  const T d5 = r.d5;
-  const T d6 = r.d6;
-  const T d7 = r.d7;
-  const T d8 = r.d8;
-  const T d9 = r.d9;
-  const T d10 = r.d10;
-  const T d11 = r.d11;
-  const T d12 = r.d12;
-  const T d13 = r.d13;
-  const T d14 = r.d14;
-  const T d15 = r.d15;
-  const T d16 = r.d16;
-  const T d17 = r.d17;
-  const T d18 = r.d18;
-  const T d19 = r.d19;
-  const T d20 = r.d20;
-  const T d21 = r.d21;
-  const T d22 = r.d22;
-  const T d23 = r.d23;
-  const T d24 = r.d24;
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_5_apply(T d1, T d2, T d3, T d4, T d5, T d6, T d7, T d8, T d9, T d10, T d11, T d12, T d13, T d14, T d15, T d16, T d17, T d18, T d19, T d20, T d21, T d22, T d23, T d24, In in, Out out) {
   const T c0 = in[0];
   const T c1 = in[1];
   const T c2 = in[2];
@@ -304,10 +274,11 @@ template <class T>
 void sh_rotate_paper_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
-  const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_setup<T>(q[0], q[1], q[2], q[3]);
+  T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
+  sh_rotate_paper_5_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
-    sh_rotate_paper_5_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+    sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
 }
 
 // Many sets, one rotor each (q is [n][4], in/out [n][25][channels]): blocks of 8 rotors
@@ -335,16 +306,18 @@ void sh_rotate_paper_5_many(std::size_t n, const T* q, const T* in, T* out, int 
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-          sh_rotate_paper_5_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+          T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
+          sh_rotate_paper_5_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
+          sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
         }
       } else {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-          sh_rotate_paper_5_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
-          sh_rotate_paper_5_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
-          sh_rotate_paper_5_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+          T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
+          sh_rotate_paper_5_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
+          sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
       staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -353,31 +326,32 @@ void sh_rotate_paper_5_many(std::size_t n, const T* q, const T* in, T* out, int 
     T stage_rotor[24][B];
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < B; ++j) {
-      const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-      stage_rotor[0][j] = r.d1;
-      stage_rotor[1][j] = r.d2;
-      stage_rotor[2][j] = r.d3;
-      stage_rotor[3][j] = r.d4;
-      stage_rotor[4][j] = r.d5;
-      stage_rotor[5][j] = r.d6;
-      stage_rotor[6][j] = r.d7;
-      stage_rotor[7][j] = r.d8;
-      stage_rotor[8][j] = r.d9;
-      stage_rotor[9][j] = r.d10;
-      stage_rotor[10][j] = r.d11;
-      stage_rotor[11][j] = r.d12;
-      stage_rotor[12][j] = r.d13;
-      stage_rotor[13][j] = r.d14;
-      stage_rotor[14][j] = r.d15;
-      stage_rotor[15][j] = r.d16;
-      stage_rotor[16][j] = r.d17;
-      stage_rotor[17][j] = r.d18;
-      stage_rotor[18][j] = r.d19;
-      stage_rotor[19][j] = r.d20;
-      stage_rotor[20][j] = r.d21;
-      stage_rotor[21][j] = r.d22;
-      stage_rotor[22][j] = r.d23;
-      stage_rotor[23][j] = r.d24;
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
+      sh_rotate_paper_5_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
+      stage_rotor[3][j] = e_d4;
+      stage_rotor[4][j] = e_d5;
+      stage_rotor[5][j] = e_d6;
+      stage_rotor[6][j] = e_d7;
+      stage_rotor[7][j] = e_d8;
+      stage_rotor[8][j] = e_d9;
+      stage_rotor[9][j] = e_d10;
+      stage_rotor[10][j] = e_d11;
+      stage_rotor[11][j] = e_d12;
+      stage_rotor[12][j] = e_d13;
+      stage_rotor[13][j] = e_d14;
+      stage_rotor[14][j] = e_d15;
+      stage_rotor[15][j] = e_d16;
+      stage_rotor[16][j] = e_d17;
+      stage_rotor[17][j] = e_d18;
+      stage_rotor[18][j] = e_d19;
+      stage_rotor[19][j] = e_d20;
+      stage_rotor[20][j] = e_d21;
+      stage_rotor[21][j] = e_d22;
+      stage_rotor[22][j] = e_d23;
+      stage_rotor[23][j] = e_d24;
     }
     T stage_in[25 * kMaxStagedChannels][B], stage_out[25 * kMaxStagedChannels][B];
     const int count = 25 * channels;  // whole sets in, whole sets out; column K * channels + ch
@@ -386,8 +360,8 @@ void sh_rotate_paper_5_many(std::size_t n, const T* q, const T* in, T* out, int 
     for (std::size_t ch = 0; ch < c; ++ch) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j) {
-        const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j]};
-        sh_rotate_paper_5_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j], e_d4 = stage_rotor[3][j], e_d5 = stage_rotor[4][j], e_d6 = stage_rotor[5][j], e_d7 = stage_rotor[6][j], e_d8 = stage_rotor[7][j], e_d9 = stage_rotor[8][j], e_d10 = stage_rotor[9][j], e_d11 = stage_rotor[10][j], e_d12 = stage_rotor[11][j], e_d13 = stage_rotor[12][j], e_d14 = stage_rotor[13][j], e_d15 = stage_rotor[14][j], e_d16 = stage_rotor[15][j], e_d17 = stage_rotor[16][j], e_d18 = stage_rotor[17][j], e_d19 = stage_rotor[18][j], e_d20 = stage_rotor[19][j], e_d21 = stage_rotor[20][j], e_d22 = stage_rotor[21][j], e_d23 = stage_rotor[22][j], e_d24 = stage_rotor[23][j];
+        sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -407,7 +381,8 @@ void sh_rotate_paper_5_one_rotor(std::size_t n, const T* q, const T* in, T* out,
     return;
   }
   (void)cs;
-  const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_setup<T>(q[0], q[1], q[2], q[3]);
+  T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
+  sh_rotate_paper_5_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
   const std::size_t c = std::size_t(channels);
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
@@ -417,18 +392,18 @@ void sh_rotate_paper_5_one_rotor(std::size_t n, const T* q, const T* in, T* out,
     if (channels == 1) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j)
-        sh_rotate_paper_5_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
     } else if (channels == 3) {
       for (std::size_t ch = 0; ch < 3; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_paper_5_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+          sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
       }
     } else {
       for (std::size_t ch = 0; ch < c; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_paper_5_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+          sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -446,18 +421,20 @@ void sh_rotate_paper_5_soa(std::size_t n, std::size_t ld, const T* q, const T* i
   if (channels == 1) {
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_paper_5_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
+      sh_rotate_paper_5_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
+      sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
     }
     return;
   }
   if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_paper_5_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_paper_5_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_paper_5_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
+      sh_rotate_paper_5_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
+      sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
     }
     return;
   }
@@ -468,39 +445,40 @@ void sh_rotate_paper_5_soa(std::size_t n, std::size_t ld, const T* q, const T* i
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < nb; ++j) {
       const std::size_t s = r0 + j;
-      const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s]);
-      stage_rotor[0][j] = r.d1;
-      stage_rotor[1][j] = r.d2;
-      stage_rotor[2][j] = r.d3;
-      stage_rotor[3][j] = r.d4;
-      stage_rotor[4][j] = r.d5;
-      stage_rotor[5][j] = r.d6;
-      stage_rotor[6][j] = r.d7;
-      stage_rotor[7][j] = r.d8;
-      stage_rotor[8][j] = r.d9;
-      stage_rotor[9][j] = r.d10;
-      stage_rotor[10][j] = r.d11;
-      stage_rotor[11][j] = r.d12;
-      stage_rotor[12][j] = r.d13;
-      stage_rotor[13][j] = r.d14;
-      stage_rotor[14][j] = r.d15;
-      stage_rotor[15][j] = r.d16;
-      stage_rotor[16][j] = r.d17;
-      stage_rotor[17][j] = r.d18;
-      stage_rotor[18][j] = r.d19;
-      stage_rotor[19][j] = r.d20;
-      stage_rotor[20][j] = r.d21;
-      stage_rotor[21][j] = r.d22;
-      stage_rotor[22][j] = r.d23;
-      stage_rotor[23][j] = r.d24;
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
+      sh_rotate_paper_5_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
+      stage_rotor[3][j] = e_d4;
+      stage_rotor[4][j] = e_d5;
+      stage_rotor[5][j] = e_d6;
+      stage_rotor[6][j] = e_d7;
+      stage_rotor[7][j] = e_d8;
+      stage_rotor[8][j] = e_d9;
+      stage_rotor[9][j] = e_d10;
+      stage_rotor[10][j] = e_d11;
+      stage_rotor[11][j] = e_d12;
+      stage_rotor[12][j] = e_d13;
+      stage_rotor[13][j] = e_d14;
+      stage_rotor[14][j] = e_d15;
+      stage_rotor[15][j] = e_d16;
+      stage_rotor[16][j] = e_d17;
+      stage_rotor[17][j] = e_d18;
+      stage_rotor[18][j] = e_d19;
+      stage_rotor[19][j] = e_d20;
+      stage_rotor[20][j] = e_d21;
+      stage_rotor[21][j] = e_d22;
+      stage_rotor[22][j] = e_d23;
+      stage_rotor[23][j] = e_d24;
     }
     for (std::size_t ch = 0; ch < c; ++ch) {
       const T* ci = in + ch * ld + r0;
       T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < nb; ++j) {
-        const sh_rotate_paper_5_rotor<T> r = sh_rotate_paper_5_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j]};
-        sh_rotate_paper_5_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j], e_d4 = stage_rotor[3][j], e_d5 = stage_rotor[4][j], e_d6 = stage_rotor[5][j], e_d7 = stage_rotor[6][j], e_d8 = stage_rotor[7][j], e_d9 = stage_rotor[8][j], e_d10 = stage_rotor[9][j], e_d11 = stage_rotor[10][j], e_d12 = stage_rotor[11][j], e_d13 = stage_rotor[12][j], e_d14 = stage_rotor[13][j], e_d15 = stage_rotor[14][j], e_d16 = stage_rotor[15][j], e_d17 = stage_rotor[16][j], e_d18 = stage_rotor[17][j], e_d19 = stage_rotor[18][j], e_d20 = stage_rotor[19][j], e_d21 = stage_rotor[20][j], e_d22 = stage_rotor[21][j], e_d23 = stage_rotor[22][j], e_d24 = stage_rotor[23][j];
+        sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
   }

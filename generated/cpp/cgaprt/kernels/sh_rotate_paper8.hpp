@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a42125df93a80d24
+// inputs-hash: sha256:27fbd272372985e4
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -18,77 +18,9 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// What the per-channel part needs from the rotor (63 values, computed once per rotor).
+// The rotor part: 1601 operations; its 63 results are what the per-channel part needs.
 template <class T>
-struct sh_rotate_paper_8_rotor {
-  T d1;
-  T d2;
-  T d3;
-  T d4;
-  T d5;
-  T d6;
-  T d7;
-  T d8;
-  T d9;
-  T d10;
-  T d11;
-  T d12;
-  T d13;
-  T d14;
-  T d15;
-  T d16;
-  T d17;
-  T d18;
-  T d19;
-  T d20;
-  T d21;
-  T d22;
-  T d23;
-  T d24;
-  T d25;
-  T d26;
-  T d27;
-  T d28;
-  T d29;
-  T d30;
-  T d31;
-  T d32;
-  T d33;
-  T d34;
-  T d35;
-  T d36;
-  T d37;
-  T d38;
-  T d39;
-  T d40;
-  T d41;
-  T d42;
-  T d43;
-  T d44;
-  T d45;
-  T d46;
-  T d47;
-  T d48;
-  T d49;
-  T d50;
-  T d51;
-  T d52;
-  T d53;
-  T d54;
-  T d55;
-  T d56;
-  T d57;
-  T d58;
-  T d59;
-  T d60;
-  T d61;
-  T d62;
-  T d63;
-};
-
-// The rotor part: 1601 operations.
-template <class T>
-CGAPRT_KERNEL_INLINE sh_rotate_paper_8_rotor<T> sh_rotate_paper_8_setup(T R_w, T R_x, T R_y, T R_z) {
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_8_setup(T R_w, T R_x, T R_y, T R_z, T& d1_out, T& d2_out, T& d3_out, T& d4_out, T& d5_out, T& d6_out, T& d7_out, T& d8_out, T& d9_out, T& d10_out, T& d11_out, T& d12_out, T& d13_out, T& d14_out, T& d15_out, T& d16_out, T& d17_out, T& d18_out, T& d19_out, T& d20_out, T& d21_out, T& d22_out, T& d23_out, T& d24_out, T& d25_out, T& d26_out, T& d27_out, T& d28_out, T& d29_out, T& d30_out, T& d31_out, T& d32_out, T& d33_out, T& d34_out, T& d35_out, T& d36_out, T& d37_out, T& d38_out, T& d39_out, T& d40_out, T& d41_out, T& d42_out, T& d43_out, T& d44_out, T& d45_out, T& d46_out, T& d47_out, T& d48_out, T& d49_out, T& d50_out, T& d51_out, T& d52_out, T& d53_out, T& d54_out, T& d55_out, T& d56_out, T& d57_out, T& d58_out, T& d59_out, T& d60_out, T& d61_out, T& d62_out, T& d63_out) {
   const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
   const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
   const T m01 = inv_n2 * (-(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
@@ -631,76 +563,75 @@ CGAPRT_KERNEL_INLINE sh_rotate_paper_8_rotor<T> sh_rotate_paper_8_setup(T R_w, T
   const T y63_s6 = (y63_s5 * r63_x) + (y63_c5 * r63_y);
   const T y63_c7 = (y63_c6 * r63_x) - (y63_s6 * r63_y);
   const T d63 = T(0.9999999999999999) * y63_c7;
-  return sh_rotate_paper_8_rotor<T>{d1, d2, d3, d4, d5, d6, d7, d8, d9, d10, d11, d12, d13, d14, d15, d16, d17, d18, d19, d20, d21, d22, d23, d24, d25, d26, d27, d28, d29, d30, d31, d32, d33, d34, d35, d36, d37, d38, d39, d40, d41, d42, d43, d44, d45, d46, d47, d48, d49, d50, d51, d52, d53, d54, d55, d56, d57, d58, d59, d60, d61, d62, d63};
+  d1_out = d1;
+  d2_out = d2;
+  d3_out = d3;
+  d4_out = d4;
+  d5_out = d5;
+  d6_out = d6;
+  d7_out = d7;
+  d8_out = d8;
+  d9_out = d9;
+  d10_out = d10;
+  d11_out = d11;
+  d12_out = d12;
+  d13_out = d13;
+  d14_out = d14;
+  d15_out = d15;
+  d16_out = d16;
+  d17_out = d17;
+  d18_out = d18;
+  d19_out = d19;
+  d20_out = d20;
+  d21_out = d21;
+  d22_out = d22;
+  d23_out = d23;
+  d24_out = d24;
+  d25_out = d25;
+  d26_out = d26;
+  d27_out = d27;
+  d28_out = d28;
+  d29_out = d29;
+  d30_out = d30;
+  d31_out = d31;
+  d32_out = d32;
+  d33_out = d33;
+  d34_out = d34;
+  d35_out = d35;
+  d36_out = d36;
+  d37_out = d37;
+  d38_out = d38;
+  d39_out = d39;
+  d40_out = d40;
+  d41_out = d41;
+  d42_out = d42;
+  d43_out = d43;
+  d44_out = d44;
+  d45_out = d45;
+  d46_out = d46;
+  d47_out = d47;
+  d48_out = d48;
+  d49_out = d49;
+  d50_out = d50;
+  d51_out = d51;
+  d52_out = d52;
+  d53_out = d53;
+  d54_out = d54;
+  d55_out = d55;
+  d56_out = d56;
+  d57_out = d57;
+  d58_out = d58;
+  d59_out = d59;
+  d60_out = d60;
+  d61_out = d61;
+  d62_out = d62;
+  d63_out = d63;
 }
 
 // The per-channel part, written once for every shape: 63 operations. Reads in[0..64) and
 // writes out[0..64) through accessors (detail/common.hpp), all reads before any write.
 template <class T, class In, class Out>
-CGAPRT_KERNEL_INLINE void sh_rotate_paper_8_apply(const sh_rotate_paper_8_rotor<T>& r, In in, Out out) {
-  const T d1 = r.d1;
-  const T d2 = r.d2;
-  const T d3 = r.d3;
-  const T d4 = r.d4;
-  const T d5 = r.d5;
-  const T d6 = r.d6;
-  const T d7 = r.d7;
-  const T d8 = r.d8;
-  const T d9 = r.d9;
-  const T d10 = r.d10;
-  const T d11 = r.d11;
-  const T d12 = r.d12;
-  const T d13 = r.d13;
-  const T d14 = r.d14;
-  const T d15 = r.d15;
-  const T d16 = r.d16;
-  const T d17 = r.d17;
-  const T d18 = r.d18;
-  const T d19 = r.d19;
-  const T d20 = r.d20;
-  const T d21 = r.d21;
-  const T d22 = r.d22;
-  const T d23 = r.d23;
-  const T d24 = r.d24;
-  const T d25 = r.d25;
-  const T d26 = r.d26;
-  const T d27 = r.d27;
-  const T d28 = r.d28;
-  const T d29 = r.d29;
-  const T d30 = r.d30;
-  const T d31 = r.d31;
-  const T d32 = r.d32;
-  const T d33 = r.d33;
-  const T d34 = r.d34;
-  const T d35 = r.d35;
-  const T d36 = r.d36;
-  const T d37 = r.d37;
-  const T d38 = r.d38;
-  const T d39 = r.d39;
-  const T d40 = r.d40;
-  const T d41 = r.d41;
-  const T d42 = r.d42;
-  const T d43 = r.d43;
-  const T d44 = r.d44;
-  const T d45 = r.d45;
-  const T d46 = r.d46;
-  const T d47 = r.d47;
-  const T d48 = r.d48;
-  const T d49 = r.d49;
-  const T d50 = r.d50;
-  const T d51 = r.d51;
-  const T d52 = r.d52;
-  const T d53 = r.d53;
-  const T d54 = r.d54;
-  const T d55 = r.d55;
-  const T d56 = r.d56;
-  const T d57 = r.d57;
-  const T d58 = r.d58;
-  const T d59 = r.d59;
-  const T d60 = r.d60;
-  const T d61 = r.d61;
-  const T d62 = r.d62;
-  const T d63 = r.d63;
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_8_apply(T d1, T d2, T d3, T d4, T d5, T d6, T d7, T d8, T d9, T d10, T d11, T d12, T d13, T d14, T d15, T d16, T d17, T d18, T d19, T d20, T d21, T d22, T d23, T d24, T d25, T d26, T d27, T d28, T d29, T d30, T d31, T d32, T d33, T d34, T d35, T d36, T d37, T d38, T d39, T d40, T d41, T d42, T d43, T d44, T d45, T d46, T d47, T d48, T d49, T d50, T d51, T d52, T d53, T d54, T d55, T d56, T d57, T d58, T d59, T d60, T d61, T d62, T d63, In in, Out out) {
   const T c0 = in[0];
   const T c1 = in[1];
   const T c2 = in[2];
@@ -901,10 +832,11 @@ template <class T>
 void sh_rotate_paper_8_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
-  const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_setup<T>(q[0], q[1], q[2], q[3]);
+  T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+  sh_rotate_paper_8_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
-    sh_rotate_paper_8_apply<T>(r, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+    sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
 }
 
 // Many sets, one rotor each (q is [n][4], in/out [n][64][channels]): blocks of 8 rotors
@@ -932,16 +864,18 @@ void sh_rotate_paper_8_many(std::size_t n, const T* q, const T* in, T* out, int 
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-          sh_rotate_paper_8_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+          T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+          sh_rotate_paper_8_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
+          sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
         }
       } else {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-          sh_rotate_paper_8_apply<T>(r, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
-          sh_rotate_paper_8_apply<T>(r, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
-          sh_rotate_paper_8_apply<T>(r, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+          T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+          sh_rotate_paper_8_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
+          sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
       staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -950,70 +884,71 @@ void sh_rotate_paper_8_many(std::size_t n, const T* q, const T* in, T* out, int 
     T stage_rotor[63][B];
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < B; ++j) {
-      const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j]);
-      stage_rotor[0][j] = r.d1;
-      stage_rotor[1][j] = r.d2;
-      stage_rotor[2][j] = r.d3;
-      stage_rotor[3][j] = r.d4;
-      stage_rotor[4][j] = r.d5;
-      stage_rotor[5][j] = r.d6;
-      stage_rotor[6][j] = r.d7;
-      stage_rotor[7][j] = r.d8;
-      stage_rotor[8][j] = r.d9;
-      stage_rotor[9][j] = r.d10;
-      stage_rotor[10][j] = r.d11;
-      stage_rotor[11][j] = r.d12;
-      stage_rotor[12][j] = r.d13;
-      stage_rotor[13][j] = r.d14;
-      stage_rotor[14][j] = r.d15;
-      stage_rotor[15][j] = r.d16;
-      stage_rotor[16][j] = r.d17;
-      stage_rotor[17][j] = r.d18;
-      stage_rotor[18][j] = r.d19;
-      stage_rotor[19][j] = r.d20;
-      stage_rotor[20][j] = r.d21;
-      stage_rotor[21][j] = r.d22;
-      stage_rotor[22][j] = r.d23;
-      stage_rotor[23][j] = r.d24;
-      stage_rotor[24][j] = r.d25;
-      stage_rotor[25][j] = r.d26;
-      stage_rotor[26][j] = r.d27;
-      stage_rotor[27][j] = r.d28;
-      stage_rotor[28][j] = r.d29;
-      stage_rotor[29][j] = r.d30;
-      stage_rotor[30][j] = r.d31;
-      stage_rotor[31][j] = r.d32;
-      stage_rotor[32][j] = r.d33;
-      stage_rotor[33][j] = r.d34;
-      stage_rotor[34][j] = r.d35;
-      stage_rotor[35][j] = r.d36;
-      stage_rotor[36][j] = r.d37;
-      stage_rotor[37][j] = r.d38;
-      stage_rotor[38][j] = r.d39;
-      stage_rotor[39][j] = r.d40;
-      stage_rotor[40][j] = r.d41;
-      stage_rotor[41][j] = r.d42;
-      stage_rotor[42][j] = r.d43;
-      stage_rotor[43][j] = r.d44;
-      stage_rotor[44][j] = r.d45;
-      stage_rotor[45][j] = r.d46;
-      stage_rotor[46][j] = r.d47;
-      stage_rotor[47][j] = r.d48;
-      stage_rotor[48][j] = r.d49;
-      stage_rotor[49][j] = r.d50;
-      stage_rotor[50][j] = r.d51;
-      stage_rotor[51][j] = r.d52;
-      stage_rotor[52][j] = r.d53;
-      stage_rotor[53][j] = r.d54;
-      stage_rotor[54][j] = r.d55;
-      stage_rotor[55][j] = r.d56;
-      stage_rotor[56][j] = r.d57;
-      stage_rotor[57][j] = r.d58;
-      stage_rotor[58][j] = r.d59;
-      stage_rotor[59][j] = r.d60;
-      stage_rotor[60][j] = r.d61;
-      stage_rotor[61][j] = r.d62;
-      stage_rotor[62][j] = r.d63;
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+      sh_rotate_paper_8_setup<T>(stage_q[0][j], stage_q[1][j], stage_q[2][j], stage_q[3][j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
+      stage_rotor[3][j] = e_d4;
+      stage_rotor[4][j] = e_d5;
+      stage_rotor[5][j] = e_d6;
+      stage_rotor[6][j] = e_d7;
+      stage_rotor[7][j] = e_d8;
+      stage_rotor[8][j] = e_d9;
+      stage_rotor[9][j] = e_d10;
+      stage_rotor[10][j] = e_d11;
+      stage_rotor[11][j] = e_d12;
+      stage_rotor[12][j] = e_d13;
+      stage_rotor[13][j] = e_d14;
+      stage_rotor[14][j] = e_d15;
+      stage_rotor[15][j] = e_d16;
+      stage_rotor[16][j] = e_d17;
+      stage_rotor[17][j] = e_d18;
+      stage_rotor[18][j] = e_d19;
+      stage_rotor[19][j] = e_d20;
+      stage_rotor[20][j] = e_d21;
+      stage_rotor[21][j] = e_d22;
+      stage_rotor[22][j] = e_d23;
+      stage_rotor[23][j] = e_d24;
+      stage_rotor[24][j] = e_d25;
+      stage_rotor[25][j] = e_d26;
+      stage_rotor[26][j] = e_d27;
+      stage_rotor[27][j] = e_d28;
+      stage_rotor[28][j] = e_d29;
+      stage_rotor[29][j] = e_d30;
+      stage_rotor[30][j] = e_d31;
+      stage_rotor[31][j] = e_d32;
+      stage_rotor[32][j] = e_d33;
+      stage_rotor[33][j] = e_d34;
+      stage_rotor[34][j] = e_d35;
+      stage_rotor[35][j] = e_d36;
+      stage_rotor[36][j] = e_d37;
+      stage_rotor[37][j] = e_d38;
+      stage_rotor[38][j] = e_d39;
+      stage_rotor[39][j] = e_d40;
+      stage_rotor[40][j] = e_d41;
+      stage_rotor[41][j] = e_d42;
+      stage_rotor[42][j] = e_d43;
+      stage_rotor[43][j] = e_d44;
+      stage_rotor[44][j] = e_d45;
+      stage_rotor[45][j] = e_d46;
+      stage_rotor[46][j] = e_d47;
+      stage_rotor[47][j] = e_d48;
+      stage_rotor[48][j] = e_d49;
+      stage_rotor[49][j] = e_d50;
+      stage_rotor[50][j] = e_d51;
+      stage_rotor[51][j] = e_d52;
+      stage_rotor[52][j] = e_d53;
+      stage_rotor[53][j] = e_d54;
+      stage_rotor[54][j] = e_d55;
+      stage_rotor[55][j] = e_d56;
+      stage_rotor[56][j] = e_d57;
+      stage_rotor[57][j] = e_d58;
+      stage_rotor[58][j] = e_d59;
+      stage_rotor[59][j] = e_d60;
+      stage_rotor[60][j] = e_d61;
+      stage_rotor[61][j] = e_d62;
+      stage_rotor[62][j] = e_d63;
     }
     T stage_in[64 * kMaxStagedChannels][B], stage_out[64 * kMaxStagedChannels][B];
     const int count = 64 * channels;  // whole sets in, whole sets out; column K * channels + ch
@@ -1022,8 +957,8 @@ void sh_rotate_paper_8_many(std::size_t n, const T* q, const T* in, T* out, int 
     for (std::size_t ch = 0; ch < c; ++ch) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j) {
-        const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j], stage_rotor[33][j], stage_rotor[34][j], stage_rotor[35][j], stage_rotor[36][j], stage_rotor[37][j], stage_rotor[38][j], stage_rotor[39][j], stage_rotor[40][j], stage_rotor[41][j], stage_rotor[42][j], stage_rotor[43][j], stage_rotor[44][j], stage_rotor[45][j], stage_rotor[46][j], stage_rotor[47][j], stage_rotor[48][j], stage_rotor[49][j], stage_rotor[50][j], stage_rotor[51][j], stage_rotor[52][j], stage_rotor[53][j], stage_rotor[54][j], stage_rotor[55][j], stage_rotor[56][j], stage_rotor[57][j], stage_rotor[58][j], stage_rotor[59][j], stage_rotor[60][j], stage_rotor[61][j], stage_rotor[62][j]};
-        sh_rotate_paper_8_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j], e_d4 = stage_rotor[3][j], e_d5 = stage_rotor[4][j], e_d6 = stage_rotor[5][j], e_d7 = stage_rotor[6][j], e_d8 = stage_rotor[7][j], e_d9 = stage_rotor[8][j], e_d10 = stage_rotor[9][j], e_d11 = stage_rotor[10][j], e_d12 = stage_rotor[11][j], e_d13 = stage_rotor[12][j], e_d14 = stage_rotor[13][j], e_d15 = stage_rotor[14][j], e_d16 = stage_rotor[15][j], e_d17 = stage_rotor[16][j], e_d18 = stage_rotor[17][j], e_d19 = stage_rotor[18][j], e_d20 = stage_rotor[19][j], e_d21 = stage_rotor[20][j], e_d22 = stage_rotor[21][j], e_d23 = stage_rotor[22][j], e_d24 = stage_rotor[23][j], e_d25 = stage_rotor[24][j], e_d26 = stage_rotor[25][j], e_d27 = stage_rotor[26][j], e_d28 = stage_rotor[27][j], e_d29 = stage_rotor[28][j], e_d30 = stage_rotor[29][j], e_d31 = stage_rotor[30][j], e_d32 = stage_rotor[31][j], e_d33 = stage_rotor[32][j], e_d34 = stage_rotor[33][j], e_d35 = stage_rotor[34][j], e_d36 = stage_rotor[35][j], e_d37 = stage_rotor[36][j], e_d38 = stage_rotor[37][j], e_d39 = stage_rotor[38][j], e_d40 = stage_rotor[39][j], e_d41 = stage_rotor[40][j], e_d42 = stage_rotor[41][j], e_d43 = stage_rotor[42][j], e_d44 = stage_rotor[43][j], e_d45 = stage_rotor[44][j], e_d46 = stage_rotor[45][j], e_d47 = stage_rotor[46][j], e_d48 = stage_rotor[47][j], e_d49 = stage_rotor[48][j], e_d50 = stage_rotor[49][j], e_d51 = stage_rotor[50][j], e_d52 = stage_rotor[51][j], e_d53 = stage_rotor[52][j], e_d54 = stage_rotor[53][j], e_d55 = stage_rotor[54][j], e_d56 = stage_rotor[55][j], e_d57 = stage_rotor[56][j], e_d58 = stage_rotor[57][j], e_d59 = stage_rotor[58][j], e_d60 = stage_rotor[59][j], e_d61 = stage_rotor[60][j], e_d62 = stage_rotor[61][j], e_d63 = stage_rotor[62][j];
+        sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -1043,7 +978,8 @@ void sh_rotate_paper_8_one_rotor(std::size_t n, const T* q, const T* in, T* out,
     return;
   }
   (void)cs;
-  const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_setup<T>(q[0], q[1], q[2], q[3]);
+  T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+  sh_rotate_paper_8_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
   const std::size_t c = std::size_t(channels);
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
@@ -1053,18 +989,18 @@ void sh_rotate_paper_8_one_rotor(std::size_t n, const T* q, const T* in, T* out,
     if (channels == 1) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j)
-        sh_rotate_paper_8_apply<T>(r, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
     } else if (channels == 3) {
       for (std::size_t ch = 0; ch < 3; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_paper_8_apply<T>(r, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+          sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
       }
     } else {
       for (std::size_t ch = 0; ch < c; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_paper_8_apply<T>(r, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+          sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -1082,18 +1018,20 @@ void sh_rotate_paper_8_soa(std::size_t n, std::size_t ld, const T* q, const T* i
   if (channels == 1) {
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_paper_8_apply<T>(r, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+      sh_rotate_paper_8_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
+      sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
     }
     return;
   }
   if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j]);
-      sh_rotate_paper_8_apply<T>(r, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_paper_8_apply<T>(r, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_paper_8_apply<T>(r, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+      sh_rotate_paper_8_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
+      sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
     }
     return;
   }
@@ -1104,78 +1042,79 @@ void sh_rotate_paper_8_soa(std::size_t n, std::size_t ld, const T* q, const T* i
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < nb; ++j) {
       const std::size_t s = r0 + j;
-      const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s]);
-      stage_rotor[0][j] = r.d1;
-      stage_rotor[1][j] = r.d2;
-      stage_rotor[2][j] = r.d3;
-      stage_rotor[3][j] = r.d4;
-      stage_rotor[4][j] = r.d5;
-      stage_rotor[5][j] = r.d6;
-      stage_rotor[6][j] = r.d7;
-      stage_rotor[7][j] = r.d8;
-      stage_rotor[8][j] = r.d9;
-      stage_rotor[9][j] = r.d10;
-      stage_rotor[10][j] = r.d11;
-      stage_rotor[11][j] = r.d12;
-      stage_rotor[12][j] = r.d13;
-      stage_rotor[13][j] = r.d14;
-      stage_rotor[14][j] = r.d15;
-      stage_rotor[15][j] = r.d16;
-      stage_rotor[16][j] = r.d17;
-      stage_rotor[17][j] = r.d18;
-      stage_rotor[18][j] = r.d19;
-      stage_rotor[19][j] = r.d20;
-      stage_rotor[20][j] = r.d21;
-      stage_rotor[21][j] = r.d22;
-      stage_rotor[22][j] = r.d23;
-      stage_rotor[23][j] = r.d24;
-      stage_rotor[24][j] = r.d25;
-      stage_rotor[25][j] = r.d26;
-      stage_rotor[26][j] = r.d27;
-      stage_rotor[27][j] = r.d28;
-      stage_rotor[28][j] = r.d29;
-      stage_rotor[29][j] = r.d30;
-      stage_rotor[30][j] = r.d31;
-      stage_rotor[31][j] = r.d32;
-      stage_rotor[32][j] = r.d33;
-      stage_rotor[33][j] = r.d34;
-      stage_rotor[34][j] = r.d35;
-      stage_rotor[35][j] = r.d36;
-      stage_rotor[36][j] = r.d37;
-      stage_rotor[37][j] = r.d38;
-      stage_rotor[38][j] = r.d39;
-      stage_rotor[39][j] = r.d40;
-      stage_rotor[40][j] = r.d41;
-      stage_rotor[41][j] = r.d42;
-      stage_rotor[42][j] = r.d43;
-      stage_rotor[43][j] = r.d44;
-      stage_rotor[44][j] = r.d45;
-      stage_rotor[45][j] = r.d46;
-      stage_rotor[46][j] = r.d47;
-      stage_rotor[47][j] = r.d48;
-      stage_rotor[48][j] = r.d49;
-      stage_rotor[49][j] = r.d50;
-      stage_rotor[50][j] = r.d51;
-      stage_rotor[51][j] = r.d52;
-      stage_rotor[52][j] = r.d53;
-      stage_rotor[53][j] = r.d54;
-      stage_rotor[54][j] = r.d55;
-      stage_rotor[55][j] = r.d56;
-      stage_rotor[56][j] = r.d57;
-      stage_rotor[57][j] = r.d58;
-      stage_rotor[58][j] = r.d59;
-      stage_rotor[59][j] = r.d60;
-      stage_rotor[60][j] = r.d61;
-      stage_rotor[61][j] = r.d62;
-      stage_rotor[62][j] = r.d63;
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+      sh_rotate_paper_8_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
+      stage_rotor[3][j] = e_d4;
+      stage_rotor[4][j] = e_d5;
+      stage_rotor[5][j] = e_d6;
+      stage_rotor[6][j] = e_d7;
+      stage_rotor[7][j] = e_d8;
+      stage_rotor[8][j] = e_d9;
+      stage_rotor[9][j] = e_d10;
+      stage_rotor[10][j] = e_d11;
+      stage_rotor[11][j] = e_d12;
+      stage_rotor[12][j] = e_d13;
+      stage_rotor[13][j] = e_d14;
+      stage_rotor[14][j] = e_d15;
+      stage_rotor[15][j] = e_d16;
+      stage_rotor[16][j] = e_d17;
+      stage_rotor[17][j] = e_d18;
+      stage_rotor[18][j] = e_d19;
+      stage_rotor[19][j] = e_d20;
+      stage_rotor[20][j] = e_d21;
+      stage_rotor[21][j] = e_d22;
+      stage_rotor[22][j] = e_d23;
+      stage_rotor[23][j] = e_d24;
+      stage_rotor[24][j] = e_d25;
+      stage_rotor[25][j] = e_d26;
+      stage_rotor[26][j] = e_d27;
+      stage_rotor[27][j] = e_d28;
+      stage_rotor[28][j] = e_d29;
+      stage_rotor[29][j] = e_d30;
+      stage_rotor[30][j] = e_d31;
+      stage_rotor[31][j] = e_d32;
+      stage_rotor[32][j] = e_d33;
+      stage_rotor[33][j] = e_d34;
+      stage_rotor[34][j] = e_d35;
+      stage_rotor[35][j] = e_d36;
+      stage_rotor[36][j] = e_d37;
+      stage_rotor[37][j] = e_d38;
+      stage_rotor[38][j] = e_d39;
+      stage_rotor[39][j] = e_d40;
+      stage_rotor[40][j] = e_d41;
+      stage_rotor[41][j] = e_d42;
+      stage_rotor[42][j] = e_d43;
+      stage_rotor[43][j] = e_d44;
+      stage_rotor[44][j] = e_d45;
+      stage_rotor[45][j] = e_d46;
+      stage_rotor[46][j] = e_d47;
+      stage_rotor[47][j] = e_d48;
+      stage_rotor[48][j] = e_d49;
+      stage_rotor[49][j] = e_d50;
+      stage_rotor[50][j] = e_d51;
+      stage_rotor[51][j] = e_d52;
+      stage_rotor[52][j] = e_d53;
+      stage_rotor[53][j] = e_d54;
+      stage_rotor[54][j] = e_d55;
+      stage_rotor[55][j] = e_d56;
+      stage_rotor[56][j] = e_d57;
+      stage_rotor[57][j] = e_d58;
+      stage_rotor[58][j] = e_d59;
+      stage_rotor[59][j] = e_d60;
+      stage_rotor[60][j] = e_d61;
+      stage_rotor[61][j] = e_d62;
+      stage_rotor[62][j] = e_d63;
     }
     for (std::size_t ch = 0; ch < c; ++ch) {
       const T* ci = in + ch * ld + r0;
       T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < nb; ++j) {
-        const sh_rotate_paper_8_rotor<T> r = sh_rotate_paper_8_rotor<T>{stage_rotor[0][j], stage_rotor[1][j], stage_rotor[2][j], stage_rotor[3][j], stage_rotor[4][j], stage_rotor[5][j], stage_rotor[6][j], stage_rotor[7][j], stage_rotor[8][j], stage_rotor[9][j], stage_rotor[10][j], stage_rotor[11][j], stage_rotor[12][j], stage_rotor[13][j], stage_rotor[14][j], stage_rotor[15][j], stage_rotor[16][j], stage_rotor[17][j], stage_rotor[18][j], stage_rotor[19][j], stage_rotor[20][j], stage_rotor[21][j], stage_rotor[22][j], stage_rotor[23][j], stage_rotor[24][j], stage_rotor[25][j], stage_rotor[26][j], stage_rotor[27][j], stage_rotor[28][j], stage_rotor[29][j], stage_rotor[30][j], stage_rotor[31][j], stage_rotor[32][j], stage_rotor[33][j], stage_rotor[34][j], stage_rotor[35][j], stage_rotor[36][j], stage_rotor[37][j], stage_rotor[38][j], stage_rotor[39][j], stage_rotor[40][j], stage_rotor[41][j], stage_rotor[42][j], stage_rotor[43][j], stage_rotor[44][j], stage_rotor[45][j], stage_rotor[46][j], stage_rotor[47][j], stage_rotor[48][j], stage_rotor[49][j], stage_rotor[50][j], stage_rotor[51][j], stage_rotor[52][j], stage_rotor[53][j], stage_rotor[54][j], stage_rotor[55][j], stage_rotor[56][j], stage_rotor[57][j], stage_rotor[58][j], stage_rotor[59][j], stage_rotor[60][j], stage_rotor[61][j], stage_rotor[62][j]};
-        sh_rotate_paper_8_apply<T>(r, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j], e_d4 = stage_rotor[3][j], e_d5 = stage_rotor[4][j], e_d6 = stage_rotor[5][j], e_d7 = stage_rotor[6][j], e_d8 = stage_rotor[7][j], e_d9 = stage_rotor[8][j], e_d10 = stage_rotor[9][j], e_d11 = stage_rotor[10][j], e_d12 = stage_rotor[11][j], e_d13 = stage_rotor[12][j], e_d14 = stage_rotor[13][j], e_d15 = stage_rotor[14][j], e_d16 = stage_rotor[15][j], e_d17 = stage_rotor[16][j], e_d18 = stage_rotor[17][j], e_d19 = stage_rotor[18][j], e_d20 = stage_rotor[19][j], e_d21 = stage_rotor[20][j], e_d22 = stage_rotor[21][j], e_d23 = stage_rotor[22][j], e_d24 = stage_rotor[23][j], e_d25 = stage_rotor[24][j], e_d26 = stage_rotor[25][j], e_d27 = stage_rotor[26][j], e_d28 = stage_rotor[27][j], e_d29 = stage_rotor[28][j], e_d30 = stage_rotor[29][j], e_d31 = stage_rotor[30][j], e_d32 = stage_rotor[31][j], e_d33 = stage_rotor[32][j], e_d34 = stage_rotor[33][j], e_d35 = stage_rotor[34][j], e_d36 = stage_rotor[35][j], e_d37 = stage_rotor[36][j], e_d38 = stage_rotor[37][j], e_d39 = stage_rotor[38][j], e_d40 = stage_rotor[39][j], e_d41 = stage_rotor[40][j], e_d42 = stage_rotor[41][j], e_d43 = stage_rotor[42][j], e_d44 = stage_rotor[43][j], e_d45 = stage_rotor[44][j], e_d46 = stage_rotor[45][j], e_d47 = stage_rotor[46][j], e_d48 = stage_rotor[47][j], e_d49 = stage_rotor[48][j], e_d50 = stage_rotor[49][j], e_d51 = stage_rotor[50][j], e_d52 = stage_rotor[51][j], e_d53 = stage_rotor[52][j], e_d54 = stage_rotor[53][j], e_d55 = stage_rotor[54][j], e_d56 = stage_rotor[55][j], e_d57 = stage_rotor[56][j], e_d58 = stage_rotor[57][j], e_d59 = stage_rotor[58][j], e_d60 = stage_rotor[59][j], e_d61 = stage_rotor[60][j], e_d62 = stage_rotor[61][j], e_d63 = stage_rotor[62][j];
+        sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
   }

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:de2733b17b95884f
+// inputs-hash: sha256:64a46e34eeac1923
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -8,8 +8,10 @@
 #include <cstddef>
 
 // The loop below has no loop-carried dependences through memory (stage arrays, distinct rows).
+// clang: no hint. Its only equivalent, `loop vectorize(assume_safety)`, also forces vectorisation
+// and warns (-Wpass-failed) on the loops it then declines; the stage arrays are locals it can see.
 #if defined(__clang__)
-#define CGAPRT_IVDEP _Pragma("clang loop vectorize(assume_safety)")
+#define CGAPRT_IVDEP
 #elif defined(__GNUC__)
 #define CGAPRT_IVDEP _Pragma("GCC ivdep")
 #elif defined(_MSC_VER)
