@@ -3,7 +3,7 @@
 Both the symbolic engine (generator/multivector.py) and the numeric reference
 (cgaprt/reference.py) read these tables; nothing else defines the algebra.
 
-Basis (../shared/paper/NOTES.md, "Conventions (CGA)"):
+Basis (README.md, "Conventions" and "The paper, checked"):
     e1, e2, e3   Euclidean, square +1
     e+ (ep)      square +1
     e- (em)      square -1
@@ -90,5 +90,5 @@ def reverse_sign(blade: int) -> int:
     return -1 if (g * (g - 1) // 2) & 1 else 1
 
 
-# I^-1 = I / (I I): I I = -1 in G(4,1), so I^-1 = -I. Dual: X* = X I^-1 (NOTES.md).
+# I^-1 = I / (I I): I I = -1 in G(4,1), so I^-1 = -I. Dual: X* = X I^-1 (README: the paper, checked).
 PSEUDOSCALAR_SQUARE = GEOMETRIC_PRODUCT[PSEUDOSCALAR][PSEUDOSCALAR][0]

@@ -20,7 +20,7 @@ INPUT_COMPONENTS = {
     "scalar": ("",),
     "vector": ("x", "y", "z"),
     "unit vector": ("x", "y", "z"),
-    "rotor": ("w", "x", "y", "z"),  # R = w - x e23 - y e31 - z e12 (NOTES.md)
+    "rotor": ("w", "x", "y", "z"),  # R = w - x e23 - y e31 - z e12 (README: the paper, checked)
 }
 BASIS_WORDS = ("e1", "e2", "e3", "ep", "em", "e0", "einf")
 

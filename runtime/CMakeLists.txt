@@ -5,7 +5,7 @@
 #                     needs only the kernels and threads (no Embree, GLM or OpenEXR);
 #   cgaprt::runtime   projection, image input, irradiance, the Embree PRT bake (links cgaprt::rotation).
 find_package(Threads REQUIRED)
-# -fno-math-errno: sqrt with errno blocks loop vectorisation (GENERATOR-NOTES.md, pitfall 2).
+# -fno-math-errno: sqrt with errno blocks loop vectorisation (measured: without it the batched kernels do not vectorise).
 set(_cgaprt_opt -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
 
 # kernel_instances.cpp.in holds the explicit instantiations of one (family, band count, type).

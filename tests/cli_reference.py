@@ -82,7 +82,7 @@ def rotate_exact(coeffs, q, cs_phase=False):
 
 @functools.lru_cache(maxsize=None)
 def lobe_directions(bands):
-    """p_i per NOTES.md: azimuth 0 for m >= 0, pi/(2|m|) for m < 0, polar angle of the largest value."""
+    """p_i per the README's 'The paper, checked': azimuth 0 for m >= 0, pi/(2|m|) for m < 0, polar angle of the largest value."""
     theta = np.linspace(0, np.pi, 20001)
     out = np.zeros((bands * bands, 3))
     out.setflags(write=True)

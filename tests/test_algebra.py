@@ -28,7 +28,7 @@ def from_clifford(mv):
 
 def test_metric_and_null_basis():
     e0, einf = ref.NumericAlgebra.basis("e0"), ref.NumericAlgebra.basis("einf")
-    assert (e0 | einf).scalar_part() == pytest.approx(-1.0)  # e0 . einf = -1 (NOTES.md)
+    assert (e0 | einf).scalar_part() == pytest.approx(-1.0)  # e0 . einf = -1 (README: the paper, checked)
     assert np.allclose((e0 * e0).v, 0) and np.allclose((einf * einf).v, 0)
     assert [algebra.GEOMETRIC_PRODUCT[1 << k][1 << k][0] for k in range(5)] == [1, 1, 1, 1, -1]
 
@@ -130,7 +130,7 @@ def test_rotor_sandwich_rotates_like_a_quaternion():
 
 
 def test_point_pair_extraction_on_sphere_pairs():
-    """NOTES.md step 5: on S+ the extracted point is coord * s when coord > 0, else the origin."""
+    """the README's 'The paper, checked' step 5: on S+ the extracted point is coord * s when coord > 0, else the origin."""
     rng = np.random.default_rng(6)
     s = rng.standard_normal((500, 3))
     s /= np.linalg.norm(s, axis=1, keepdims=True)

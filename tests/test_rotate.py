@@ -118,13 +118,13 @@ def test_paper_method_reproduces_table_2():
     # The paper's Table 2: coefficients of its equation-29 light (Condon-Shortley phase convention),
     # "rotated" 190 deg about +y by its Section 3.3 method. That method is NOT a rotation: it scales
     # each coefficient by Y_i(R p_i) / Y_i(p_i) and never mixes coefficients within a band (see
-    # shared/paper/NOTES.md); reproducing the printed numbers shows the implementation is faithful.
+    # README.md ("The paper, checked")); reproducing the printed numbers shows the implementation is faithful.
     table_in = np.array([0.39809, -0.21072, 0.28598, 0.28165, -0.31430, -0.00145, 0.13110, 0.00041, 0.09321])
     table_out = np.array([0.39809, -0.21072, -0.28164, -0.27737, 0.309526, 0.001428, 0.12517, 0.00038, 0.09039])
     r = Rotor.from_axis_angle([0, 1, 0], np.radians(190))
     out = cgaprt.rotate(table_in, r, method="paper", cs_phase=True)
     np.testing.assert_allclose(out, table_out, atol=2e-5)
-    # ... and the exact rotation of the same input (NOTES.md) is quite different:
+    # ... and the exact rotation of the same input (README: the paper, checked) is quite different:
     exact = cgaprt.rotate(table_in, r, method="exact", cs_phase=True)
     np.testing.assert_allclose(
         exact, [0.39809, -0.21072, -0.33054, -0.22771, 0.30927, 0.05601, 0.12773, -0.02251, 0.09516], atol=2e-5)

@@ -2,7 +2,7 @@
 
 specs/sh_eval.cga gives Y_1^{-1,0,1} through the paper's sphere-line construction; after
 simplification each is sqrt(3/4pi) times a coordinate of s (checked here, or generation fails).
-Every higher band is a polynomial in those coordinates (NOTES.md), generated here from the
+Every higher band is a polynomial in those coordinates (README: the paper, checked), generated here from the
 associated-Legendre recurrences rather than typed from the paper's Table 1 (which has typos):
 
     Y_l^m  = N_l^|m| Q_l^|m|(z) * C_m(x, y)  (m > 0),   * S_|m|(x, y)  (m < 0),   m = 0: no factor
@@ -11,7 +11,7 @@ associated-Legendre recurrences rather than typed from the paper's Table 1 (whic
     Q_l^m = ((2l-1) z Q_{l-1}^m - (l+m-1) Q_{l-2}^m) / (l-m)       (|s| = 1 used to drop r^2)
     N_l^m = sqrt((2 - delta_m0) (2l+1)/(4pi) (l-m)!/(l+m)!)
 with the normalisation folded into the recurrence (F_l^m = N_l^m Q_l^m) so each coefficient costs
-about four operations (GENERATOR-NOTES.md: the recurrence beats expanded polynomials + CSE in
+about four operations (the README's strategy table: the recurrence beats expanded polynomials + CSE in
 flops and float accuracy). Convention: orthonormal, index l(l+1)+m, z-up, no Condon-Shortley phase;
 the CS variants negate odd m at the store.
 """

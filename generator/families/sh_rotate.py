@@ -6,7 +6,7 @@ rotation g(s) = f(M^T s) the band-1 coefficients transform as a vector, c1' = P 
 the permutation to SH order (y, z, x).
 
 Bands l >= 2 use the zyz factorisation computed from the rotor WITHOUT trigonometry
-(GENERATOR-NOTES.md strategy (c): the fewest operations for every band count, the fastest from
+(the README's strategy table strategy (c): the fewest operations for every band count, the fastest from
 n = 4, float-accurate):
     A = w + i z,  B = y - i x,   e^{i alpha} = A B / |A B|,   e^{i gamma} = A conj(B) / |A B|,
     cos beta = (|A|^2 - |B|^2) / |R|^2,   sin beta = 2 |A| |B| / |R|^2,

@@ -1,13 +1,13 @@
 """The sh_rotate_paper family: the paper's method (Section 3.3, equations 26-28), faithfully.
 
-It is NOT a rotation (NOTES.md): L'_i = d_i L_i with d_i = Y_i(R p_i) / Y_i(p_i), where p_i is
+It is NOT a rotation (README: the paper, checked): L'_i = d_i L_i with d_i = Y_i(R p_i) / Y_i(p_i), where p_i is
 the direction of basis function i's largest positive lobe. Per coefficient: the line through the
 origin and p_i is rotated by the rotor (specs/sh_rotate_paper.cga gives its direction, quadratic
 in the rotor), intersected with the basis function's CGA-SH entity — for band 1 the distance is the
 coordinate (specs/sh_eval.cga), for l >= 2 the SH polynomial of those band-1 values — and the
 coefficient is scaled by the ratio. The ratio does not depend on the sign convention.
 
-Lobe directions p_i (NOTES.md lists them for l <= 2; the same rule is used for every l):
+Lobe directions p_i (the README's 'The paper, checked' lists them for l <= 2; the same rule is used for every l):
 azimuth 0 for m > 0 and pi/(2|m|) for m < 0 (where cos(m phi) or sin(|m| phi) is 1), +z for m = 0,
 and the polar angle of the largest positive value of Y_l^m along that meridian, the one nearest
 +z when two are equal. This reproduces the paper's choices for l <= 2 exactly.
@@ -89,7 +89,7 @@ def paper_ir(bands: int, expanded) -> RotationIR:
             ratio = B.s(f"d{i}", k.outputs[i][1] * sp.Float(repr(float(1.0 / values_at_p[i, i]))))
             outputs.append(B.b(ratio * coeffs[i]))
     doc = [f"The paper's method for {bands} band(s): c'_i = d_i c_i, d_i = Y_i(R p_i) / Y_i(p_i).",
-           "NOT a rotation (NOTES.md); shipped to reproduce the paper's Table 2 and to measure against exact."]
+           "NOT a rotation (README: the paper, checked); shipped to reproduce the paper's Table 2 and to measure against exact."]
     setup = live_setup(B.setup, B.body, outputs)
     return RotationIR(f"sh_rotate_paper_{bands}", bands, doc, list(R), coeffs, setup, B.body, outputs,
                       cs_flips_xy=False)

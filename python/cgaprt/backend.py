@@ -160,7 +160,7 @@ def quat_mul(a: Sequence[float], b: Sequence[float]) -> np.ndarray:
 
 
 def rotor_from_axis_angle(axis: Sequence[float], degrees: float) -> np.ndarray:
-    """R = cos(t/2) - sin(t/2) n I3 (NOTES.md) = quaternion (cos t/2, sin t/2 n)."""
+    """R = cos(t/2) - sin(t/2) n I3 (README: the paper, checked) = quaternion (cos t/2, sin t/2 n)."""
     n = np.asarray(axis, dtype=np.float64)
     if n.shape != (3,) or not np.all(np.isfinite(n)) or not math.isfinite(degrees):
         raise ValueError("axis-angle needs a finite axis x,y,z and a finite angle in degrees")
@@ -173,7 +173,7 @@ def rotor_from_axis_angle(axis: Sequence[float], degrees: float) -> np.ndarray:
 
 def rotor_from_euler_xyz(a_deg: float, b_deg: float, c_deg: float) -> np.ndarray:
     """Extrinsic x-y-z Euler angles in degrees: rotate about fixed x by a, then y by b, then z by c
-    (the reading that reproduces the paper's printed Euler angles; NOTES.md)."""
+    (the reading that reproduces the paper's printed Euler angles; the README's 'The paper, checked')."""
     qx = rotor_from_axis_angle((1, 0, 0), a_deg)
     qy = rotor_from_axis_angle((0, 1, 0), b_deg)
     qz = rotor_from_axis_angle((0, 0, 1), c_deg)

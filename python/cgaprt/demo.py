@@ -73,7 +73,7 @@ def _report(c_cs, exact_cs, paper_cs, timings, stats, scene, samples, size) -> s
         "",
         f"Scene: built-in procedural ground plane, sphere, box and torus knot ({len(scene.vertices)} vertices, "
         f"{len(scene.faces)} triangles), shadowed diffuse PRT at {BANDS} bands, {samples} directions per vertex. "
-        "Light: the paper's equation 29 (corrected, NOTES.md): a disc around +z and a lobe near the horizon at "
+        "Light: the paper's equation 29 (corrected, the README's 'The paper, checked'): a disc around +z and a lobe near the horizon at "
         "azimuth 2.5 rad. Rotation: 190 deg about +y, rotor "
         f"(w, x, y, z) = ({', '.join(f'{v:.6f}' for v in stats['rotor'])}).",
         "",

@@ -5,7 +5,7 @@ import numpy as np
 
 
 def paper_light(dirs: np.ndarray) -> np.ndarray:
-    """The paper's test light (its equation 29, as corrected in ../shared/paper/NOTES.md):
+    """The paper's test light (its equation 29, as corrected in README.md ("The paper, checked")):
 
         light(theta, phi) = max(0, 5 cos(theta) - 4) + max(0, -4 sin(theta - pi) cos(phi - 2.5) - 3)
 

@@ -2,7 +2,7 @@
 Geometric Algebra"), transcribed for side-by-side comparison in the demo and `cgaprt reproduce`.
 
 Table 2 coefficients carry the Condon-Shortley phase (they are reproduced by projecting the light
-of equation 29 onto CS-phase real SH; ../shared/paper/NOTES.md). Rotors are printed [a, b, c, d]
+of equation 29 onto CS-phase real SH; README.md ("The paper, checked")). Rotors are printed [a, b, c, d]
 meaning R = a - b e23 - c e31 - d e12, i.e. the quaternion (w, x, y, z).
 """
 from __future__ import annotations
@@ -11,7 +11,7 @@ from __future__ import annotations
 # paper's method (equations 26-28).
 TABLE2_INPUT = (0.39809, -0.21072, 0.28598, 0.28165, -0.31430, -0.00145, 0.13110, 0.00041, 0.09321)
 TABLE2_ROTATED_Y190 = (0.39809, -0.21072, -0.28164, -0.27737, 0.309526, 0.001428, 0.12517, 0.00038, 0.09039)
-# Not printed in the paper: the exact rotation of TABLE2_INPUT (NOTES.md), for reference.
+# Not printed in the paper: the exact rotation of TABLE2_INPUT (README: the paper, checked), for reference.
 NOTES_EXACT_Y190 = (0.39809, -0.21072, -0.33054, -0.22771, 0.30927, 0.05601, 0.12773, -0.02251, 0.09516)
 
 # Table 3: average time in milliseconds per rotation of a light's coefficients, two datasets per

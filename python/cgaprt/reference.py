@@ -160,7 +160,7 @@ class NumericAlgebra:
 
     @staticmethod
     def sqrt_clamped(s):
-        return np.sqrt(np.maximum(s, 0.0))  # equation 16's clamp (NOTES.md)
+        return np.sqrt(np.maximum(s, 0.0))  # equation 16's clamp (README: the paper, checked)
 
     @staticmethod
     def abs(s):

@@ -11,7 +11,7 @@ Methods:
 - ``"exact"``: the generated rotor kernel (a true rotation; orthogonal, a group representation).
 - ``"paper"``: the paper's Section 3.3 method, faithfully. It is NOT a rotation (it scales each
   coefficient by Y_i(R p_i) / Y_i(p_i) and never mixes coefficients within a band; see
-  shared/paper/NOTES.md). Kept only to reproduce and measure the paper.
+  README.md ("The paper, checked")). Kept only to reproduce and measure the paper.
 - ``"ivanic"``: the Ivanic-Ruedenberg recurrence in the runtime (baseline, any band count).
 """
 from __future__ import annotations

@@ -2,7 +2,7 @@
 and after a rotor (matplotlib 3D, PNG).
 
 - band1_spheres.png: for m = -1, 0, +1 the two spheres of radius 1/2 through the origin centred at
-  +-a/2 with a = e2, e3, e1 (IPNS S+- = +-a/2 + e0; NOTES.md). A line through the origin along a
+  +-a/2 with a = e2, e3, e1 (IPNS S+- = +-a/2 + e0; the README's 'The paper, checked'). A line through the origin along a
   unit direction s meets S+ again at (a.s) s when a.s > 0 (S- otherwise), so the signed distance
   from the origin is a.s = Y_1^m / sqrt(3/4pi) (no Condon-Shortley phase). Drawn: the basis line
   p_i (black), the rotated line R p_i (green) and its intersection point, labelled with the
@@ -12,7 +12,7 @@ and after a rotor (matplotlib 3D, PNG).
 - lobes_after.png: the rotated basis functions Y_i(R^-1 s) with the rotated lines R p_i: what an
   exact rotation does to each lobe (the paper's method keeps the lobe shapes and only rescales).
 
-p_i (NOTES.md lists them for l <= 2): azimuth 0 for m >= 0 and pi/(2|m|) for m < 0, polar angle
+p_i (the README's 'The paper, checked' lists them for l <= 2): azimuth 0 for m >= 0 and pi/(2|m|) for m < 0, polar angle
 of the largest value of Y_i on that meridian (found numerically on a fine grid; for m = 0 that is
 +z). The default rotor is the paper's Table 2 rotation, 190 deg about +y.
 """

@@ -13,7 +13,7 @@
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-// The paper's light (equation 29 as corrected in NOTES.md), z-up.
+// The paper's light (equation 29 as corrected in the README ("The paper, checked")), z-up.
 void paper_light(std::size_t n, const double* x, const double* y, const double* z, double* out) {
   for (std::size_t i = 0; i < n; ++i) {
     const double theta = std::acos(std::clamp(z[i], -1.0, 1.0)), phi = std::atan2(y[i], x[i]);

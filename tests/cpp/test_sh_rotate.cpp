@@ -215,7 +215,7 @@ INSTANTIATE_TEST_SUITE_P(Bands, ExactRotation, ::testing::Range(1, cgaprt::kerne
 
 TEST(PaperRotation, ReproducesTable2AndIsNotARotation) {
   // The paper's Table 2 (Condon-Shortley phase), 190 degrees about +y. The paper's method scales each
-  // coefficient by Y_i(R p_i)/Y_i(p_i): NOT a rotation (NOTES.md) — this test only pins the reproduction.
+  // coefficient by Y_i(R p_i)/Y_i(p_i): NOT a rotation (the README ("The paper, checked")) — this test only pins the reproduction.
   const double in[9] = {0.39809, -0.21072, 0.28598, 0.28165, -0.31430, -0.00145, 0.13110, 0.00041, 0.09321};
   const double printed[9] = {0.39809, -0.21072, -0.28164, -0.27737, 0.309526, 0.001428, 0.12517, 0.00038, 0.09039};
   const double half = 190.0 * M_PI / 360.0;
@@ -223,7 +223,7 @@ TEST(PaperRotation, ReproducesTable2AndIsNotARotation) {
   double out[9];
   cgaprt::kernels::sh_rotate_paper<double>(3, true, q, in, out, 1);
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(out[i], printed[i], 2e-5) << "coefficient " << i;
-  // The exact rotation of the same input differs (NOTES.md gives it).
+  // The exact rotation of the same input differs (the README ("The paper, checked") gives it).
   const double exact_want[9] = {0.39809, -0.21072, -0.33054, -0.22771, 0.30927, 0.05601, 0.12773, -0.02251, 0.09516};
   cgaprt::kernels::sh_rotate<double>(3, true, q, in, out, 1);
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(out[i], exact_want[i], 1e-5) << "coefficient " << i;

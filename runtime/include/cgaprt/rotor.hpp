@@ -1,7 +1,7 @@
 // File: runtime/include/cgaprt/rotor.hpp
 // Purpose: the rotor type every rotation API of cgaprt takes (header-only, float or double).
 //
-// Convention (shared/paper/NOTES.md, CONVENTIONS.md "Rotors"):
+// Convention (README.md, "Conventions" and "The paper, checked"):
 //   components (w, x, y, z) mean the even multivector R = w - x e23 - y e31 - z e12 of G(3)
 //   (the same rotor in G(4,1)), applied to a vector as v' = R v ~R. With that reading the rotor
 //   IS the unit quaternion w + x i + y j + z k (i = -e23, j = -e31, k = -e12 is an algebra

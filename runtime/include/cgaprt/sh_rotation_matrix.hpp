@@ -31,7 +31,7 @@ constexpr std::size_t sh_rotation_packed_size(int bands) { return sh_rotation_bl
 
 // exact: the generated kernel cgaprt::kernels::sh_rotate (a true rotation; the default).
 // paper: cgaprt::kernels::sh_rotate_paper, the paper's Section 3.3 method. NOT a rotation: it scales
-//        each coefficient and never mixes coefficients within a band (shared/paper/NOTES.md); kept
+//        each coefficient and never mixes coefficients within a band (README.md ("The paper, checked")); kept
 //        to reproduce and measure the paper.
 // ivanic: the Ivanic-Ruedenberg recurrence (ivanic.hpp), runtime baseline for any band count.
 enum class RotationMethod { exact, paper, ivanic };

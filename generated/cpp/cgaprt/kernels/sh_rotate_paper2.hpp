@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:27fbd272372985e4
+// inputs-hash: sha256:67967cf97872d5cc
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -234,7 +234,7 @@ void sh_rotate_paper_2_soa(std::size_t n, std::size_t ld, const T* q, const T* i
 }  // namespace detail
 
 // The paper's method for 2 band(s): c'_i = d_i c_i, d_i = Y_i(R p_i) / Y_i(p_i).
-// NOT a rotation (NOTES.md); shipped to reproduce the paper's Table 2 and to measure against exact.
+// NOT a rotation (README: the paper, checked); shipped to reproduce the paper's Table 2 and to measure against exact.
 // The shapes (layouts as documented on detail::sh_rotate_paper_2_single, _many, _one_rotor, _soa above). CsPhase:
 // coefficients with the Condon-Shortley phase (odd m negated) in and out.
 template <class T, bool CsPhase = false>
