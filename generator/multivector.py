@@ -1,7 +1,7 @@
 """Symbolic multivectors of G(4,1) over sympy, sparse by blade (tables from algebra.py).
 
 A Multivector maps blade bitmaps to sympy expressions; products expand and drop zero blades as
-they go, so an expression is "expanded whole" (STYLE.md: kingdon) before simplification.
+they go, so an expression is "expanded whole" before simplification.
 """
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The compiler facade: one small function per stage (STYLE.md: Gaalop).
+"""The compiler facade: one small function per stage (as Gaalop's).
 
     parse_spec -> expand_spec -> simplify_outputs -> (family) -> cse_kernel -> IR
                -> backend.kernel_context -> render (jinja2, StrictUndefined) -> stamped files

@@ -21,8 +21,8 @@ marked (required) are required on reading:
       "rotation": {"rotor_wxyz": [w, x, y, z], "method": "exact"}   optional: applied rotations, in order
     }
 
-The rotor is (w, x, y, z) meaning R = w - x e23 - y e31 - z e12 (the quaternion; see
-../shared/CONVENTIONS.md), and rotations rotate the function: g(s) = f(R^-1 s).
+The rotor is (w, x, y, z) meaning R = w - x e23 - y e31 - z e12 (the quaternion; see the
+README's "Conventions"), and rotations rotate the function: g(s) = f(R^-1 s).
 Only index_order "l(l+1)+m" and up_axis "z" are accepted on reading (they are the only ones
 cgaprt writes); a file in another convention gets a clear error instead of silently wrong light.
 """
