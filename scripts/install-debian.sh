@@ -1,6 +1,7 @@
 #!/bin/sh
 # Install cgaprt on Debian 12 from a clone: system packages (apt-packages.txt), then a virtual
-# environment .venv with the package and its test dependencies. Safe to run again. Prints one line
+# environment .venv with the package and its test dependencies, and the pinned JavaScript tools of
+# web/ (npm ci). Safe to run again. Prints one line
 # per step and its elapsed time; the pip step (downloads, then a C++ build of a few minutes on two
 # cores) shows pip's own progress.
 set -eu
@@ -24,6 +25,13 @@ done_step
 step "pip: build and install cgaprt with its test extras (C++ build on $(nproc) cores)"
 CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
   .venv/bin/python -m pip install ".[test]"
+done_step
+
+step "npm: the pinned JavaScript tools in web/ (three.js, glTF-Validator; package-lock.json)"
+if ! command -v npm >/dev/null 2>&1; then
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq nodejs npm >/dev/null
+fi
+(cd web && npm ci --no-audit --no-fund)
 done_step
 
 echo "cgaprt installed in $(pwd)/.venv in $(( $(date +%s) - t0 )) s"

@@ -22,3 +22,5 @@ from .io_json import Coefficients, read_coefficients, write_coefficients  # noqa
 from .render import render_colors, render_prt, save_png, to_display  # noqa: E402,F401
 from .rotor import Rotor  # noqa: E402,F401
 from .rotate import ROTATION_METHODS, rotate, sh_rotation_matrix  # noqa: E402,F401
+from .gltf import export_gltf, read_gltf  # noqa: E402,F401
+from .engine_formats import from_format, to_format  # noqa: E402,F401

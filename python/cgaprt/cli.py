@@ -259,6 +259,49 @@ def cmd_render(args) -> None:
     print(f"wrote {out} ({args.size[0]}x{args.size[1]})")
 
 
+def cmd_export(args) -> None:
+    from . import gltf
+    from .io_json import Coefficients, read_coefficients
+    from .mesh import Mesh
+
+    out = _check_output(args.output, [".glb", ".gltf"])
+    m = _load_mesh(args.mesh)
+    mesh = Mesh(vertices=np.asarray(m.vertices, np.float32), faces=np.asarray(m.faces, np.int64),
+                normals=None if m.normals is None else np.asarray(m.normals, np.float32), source=args.mesh)
+    import cgaprt
+
+    transfer = cgaprt.load_transfer(args.transfer)
+    light = None
+    if args.coeffs:
+        light = read_coefficients(args.coeffs)
+    elif args.env:
+        coeffs, source = _project_light(args.env, transfer.bands, args.layout, cs_phase=False)
+        light = Coefficients(coeffs, cs_phase=False, source=source)
+    gltf.export_gltf(out, mesh, transfer, light)
+    extra = f" + {out.with_suffix('.bin').name}" if out.suffix.lower() == ".gltf" else ""
+    print(f"wrote {out}{extra} ({transfer.vertex_count} vertices, {transfer.bands} bands, y-up"
+          f"{', with light' if light is not None else ''})")
+
+
+def cmd_convert(args) -> None:
+    import json
+
+    from . import atomic, engine_formats
+
+    out = _check_output(args.output, [".json"])
+    try:
+        with open(args.input, "rb") as fh:
+            doc = json.loads(fh.read().decode("utf-8"))
+    except FileNotFoundError:
+        raise FileNotFoundError(f"input {args.input!r} does not exist") from None
+    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
+        raise ValueError(f"input {args.input!r} is not valid JSON: {exc}") from None
+    src = args.from_format or engine_formats.detect_format(doc)
+    light = engine_formats.from_format(doc, src, what=f"input {args.input!r}")
+    atomic.write_text(out, json.dumps(engine_formats.to_format(light, args.to), indent=2) + "\n")
+    print(f"wrote {out} ({src} -> {args.to}, {light.bands} bands)")
+
+
 def cmd_visualize(args) -> None:
     from . import visualize
 
@@ -341,6 +384,30 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the mesh file's up axis; default and only allowed value: the one the transfer was baked with")
     p.add_argument("-o", "--output", required=True, metavar="OUT.png")
     p.set_defaults(func=cmd_render)
+
+    p = sub.add_parser("export", help="write a baked mesh, its transfer and a light as glTF 2.0 (.glb or .gltf + .bin)", epilog=EPILOG,
+                       description="glTF 2.0 for engines and viewers: positions, normals, indices, the transfer as custom "
+                                   "vertex attributes _PRT_T0, _PRT_T1, ... (4 coefficients each), conventions in extras; "
+                                   "converted to glTF's y-up frame exactly (layout: cgaprt/gltf.py and the README).")
+    p.add_argument("mesh", metavar="MESH", help="the mesh file the transfer was baked from (or builtin:demo)")
+    p.add_argument("--transfer", required=True, metavar="TRANSFER.npz")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--coeffs", metavar="COEFFS.json", help="light coefficient file to include")
+    g.add_argument("--env", metavar="ENV", help="environment image (projected at the transfer's band count), or builtin:paper")
+    p.add_argument("--layout", default=None, help="layout of --env (default: guessed)")
+    p.add_argument("-o", "--output", required=True, metavar="SCENE.glb")
+    p.set_defaults(func=cmd_export)
+
+    from .engine_formats import FORMATS
+
+    p = sub.add_parser("convert", help="convert SH light between cgaprt, three.js and WebXR conventions", epilog=EPILOG,
+                       description="Convert a light between formats (what each holds: cgaprt/engine_formats.py and the README). "
+                                   "three.js and WebXR are y-up with 3 bands; the frame change is exact.")
+    p.add_argument("input", metavar="IN.json")
+    p.add_argument("--to", required=True, choices=FORMATS)
+    p.add_argument("--from", dest="from_format", choices=FORMATS, default=None, help="input format (default: detected)")
+    p.add_argument("-o", "--output", required=True, metavar="OUT.json")
+    p.set_defaults(func=cmd_convert)
 
     p = sub.add_parser("visualize", help="draw the CGA-SH spheres, lobes and basis lines before/after a rotor (PNG)", epilog=EPILOG)
     p.add_argument("-o", "--output", required=True, metavar="DIR")

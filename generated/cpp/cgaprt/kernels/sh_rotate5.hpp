@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:b20e992414aafd5e
+// inputs-hash: sha256:fa94f40fe66cdd1c
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -209,7 +209,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
   const T v62 = -(T(0.3535533905932736) * v52) - (T(0.9354143466934848) * v56);
   const T v63 = (T(0.5590169943749479) * c20) + (T(0.5) * v51) - (T(0.661437827766148) * v55);
   const T v64 = -(T(0.935414346693484) * v52) + (T(0.35355339059327334) * v56);
-  const T v65 = (T(0.7395099728874523) * c20) - (T(0.6614378277661467) * v51) + (T(0.125) * v55);
+  const T v65 = (T(0.7395099728874518) * c20) - (T(0.661437827766147) * v51) + (T(0.125) * v55);
   const T v66 = (cb * v62) - (sb * v60);
   const T v67 = (cb * v60) + (sb * v62);
   const T v68 = (bc2 * v63) - (bs2 * v59);
@@ -222,9 +222,9 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
   const T v75 = (T(0.6614378277661473) * v67) - (T(0.75) * v71);
   const T v76 = -(T(0.3535533905932736) * v66) - (T(0.935414346693484) * v70);
   const T v77 = (T(0.75) * v67) + (T(0.6614378277661481) * v71);
-  const T v78 = (T(0.375) * v61) + (T(0.5590169943749479) * v68) + (T(0.7395099728874523) * v72);
+  const T v78 = (T(0.375) * v61) + (T(0.5590169943749479) * v68) + (T(0.7395099728874518) * v72);
   const T v79 = (T(0.35355339059327384) * v69) + (T(0.9354143466934852) * v73);
-  const T v80 = (T(0.5590169943749482) * v61) + (T(0.5) * v68) - (T(0.6614378277661467) * v72);
+  const T v80 = (T(0.5590169943749482) * v61) + (T(0.5) * v68) - (T(0.661437827766147) * v72);
   const T v81 = (T(0.9354143466934863) * v69) - (T(0.353553390593274) * v73);
   const T v82 = (T(0.7395099728874533) * v61) - (T(0.661437827766148) * v68) + (T(0.125) * v72);
   const T v83 = (ca * v79) - (sa * v77);
@@ -265,9 +265,10 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
-// One set, q = [4], in/out [25][channels].
+// One set, q = [4], in/out [25][channels]. Inline in every caller (not compiled in the library
+// like the batched shapes): an out-of-line call cost up to 22% at n = 3 in bench/.
 template <class T>
-void sh_rotate_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
+inline void sh_rotate_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
   T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4;
   sh_rotate_5_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4);
@@ -520,11 +521,10 @@ inline void sh_rotate_5_soa(std::size_t n, std::size_t ld, const T* q, const T* 
   detail::sh_rotate_5_soa<T>(n, ld, q, in, out, channels, CsPhase);
 }
 
-// Explicit instantiations of every shape for one scalar type. CMake's cgaprt::rotation compiles
+// Explicit instantiations of the batched shapes for one scalar type. CMake's cgaprt::rotation compiles
 // them, one translation unit per family, band count and type; a translation unit that defines
 // CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
 #define CGAPRT_SH_ROTATE_5_INSTANCES(EXTERN, T) \
-  EXTERN template void detail::sh_rotate_5_single<T>(const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_5_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_5_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_5_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:b20e992414aafd5e
+// inputs-hash: sha256:fa94f40fe66cdd1c
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 7 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -359,7 +359,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_7_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
   const T v164 = (T(0.5625) * v146) + (T(0.6846531968814578) * v150) - (T(0.4635124054434787) * v154);
   const T v165 = -(T(0.49607837082461054) * c42) - (T(0.1711632992203645) * v145) + (T(0.8125) * v149) - (T(0.2538762001448736) * v153);
   const T v166 = (T(0.8028270361665708) * v146) - (T(0.5863019699779289) * v150) + (T(0.10825317547305482) * v154);
-  const T v167 = -(T(0.6716932893813954) * c42) + (T(0.6952686081652181) * v145) - (T(0.25387620014487383) * v149) + (T(0.03125) * v153);
+  const T v167 = -(T(0.6716932893813963) * c42) + (T(0.6952686081652188) * v145) - (T(0.2538762001448739) * v149) + (T(0.03125) * v153);
   const T v168 = (cb * v162) - (sb * v160);
   const T v169 = (cb * v160) + (sb * v162);
   const T v170 = (bc2 * v163) - (bs2 * v159);
@@ -378,11 +378,11 @@ CGAPRT_KERNEL_INLINE void sh_rotate_7_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
   const T v183 = -(T(0.5929270612815712) * v169) - (T(0.0625) * v173) + (T(0.8028270361665717) * v177);
   const T v184 = (T(0.1976423537605237) * v168) + (T(0.5625) * v172) + (T(0.8028270361665708) * v176);
   const T v185 = -(T(0.625) * v169) - (T(0.592927061281571) * v173) - (T(0.5077524002897476) * v177);
-  const T v186 = -(T(0.3125) * v161) - (T(0.45285552331842016) * v170) - (T(0.49607837082461054) * v174) - (T(0.6716932893813954) * v178);
+  const T v186 = -(T(0.3125) * v161) - (T(0.45285552331842016) * v170) - (T(0.49607837082461054) * v174) - (T(0.6716932893813963) * v178);
   const T v187 = -(T(0.19764235376052386) * v171) - (T(0.4330127018922202) * v175) - (T(0.8794529549668939) * v179);
-  const T v188 = -(T(0.45285552331841983) * v161) - (T(0.53125) * v170) - (T(0.1711632992203645) * v174) + (T(0.6952686081652181) * v178);
+  const T v188 = -(T(0.45285552331841983) * v161) - (T(0.53125) * v170) - (T(0.1711632992203645) * v174) + (T(0.6952686081652188) * v178);
   const T v189 = -(T(0.5625) * v171) - (T(0.6846531968814588) * v175) + (T(0.4635124054434792) * v179);
-  const T v190 = -(T(0.49607837082461087) * v161) - (T(0.17116329922036438) * v170) + (T(0.8125) * v174) - (T(0.25387620014487383) * v178);
+  const T v190 = -(T(0.49607837082461087) * v161) - (T(0.17116329922036438) * v170) + (T(0.8125) * v174) - (T(0.2538762001448739) * v178);
   const T v191 = -(T(0.8028270361665703) * v171) + (T(0.5863019699779297) * v175) - (T(0.10825317547305492) * v179);
   const T v192 = -(T(0.6716932893813964) * v161) + (T(0.6952686081652186) * v170) - (T(0.2538762001448736) * v174) + (T(0.03125) * v178);
   const T v193 = (ca * v187) - (sa * v185);
@@ -451,9 +451,10 @@ CGAPRT_KERNEL_INLINE void sh_rotate_7_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
-// One set, q = [4], in/out [49][channels].
+// One set, q = [4], in/out [49][channels]. Inline in every caller (not compiled in the library
+// like the batched shapes): an out-of-line call cost up to 22% at n = 3 in bench/.
 template <class T>
-void sh_rotate_7_single(const T* q, const T* in, T* out, int channels, bool cs) {
+inline void sh_rotate_7_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
   T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6;
   sh_rotate_7_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6);
@@ -730,11 +731,10 @@ inline void sh_rotate_7_soa(std::size_t n, std::size_t ld, const T* q, const T* 
   detail::sh_rotate_7_soa<T>(n, ld, q, in, out, channels, CsPhase);
 }
 
-// Explicit instantiations of every shape for one scalar type. CMake's cgaprt::rotation compiles
+// Explicit instantiations of the batched shapes for one scalar type. CMake's cgaprt::rotation compiles
 // them, one translation unit per family, band count and type; a translation unit that defines
 // CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
 #define CGAPRT_SH_ROTATE_7_INSTANCES(EXTERN, T) \
-  EXTERN template void detail::sh_rotate_7_single<T>(const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_7_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_7_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_7_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);

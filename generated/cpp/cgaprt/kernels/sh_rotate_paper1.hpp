@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a5bc2d8889ad1d6b
+// inputs-hash: sha256:fbea75167b373d98
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -33,9 +33,10 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_1_apply(In in, Out out) {
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
-// One set, q = [4], in/out [1][channels].
+// One set, q = [4], in/out [1][channels]. Inline in every caller (not compiled in the library
+// like the batched shapes): an out-of-line call cost up to 22% at n = 3 in bench/.
 template <class T>
-void sh_rotate_paper_1_single(const T* q, const T* in, T* out, int channels, bool cs) {
+inline void sh_rotate_paper_1_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)q;
   (void)cs;
 
@@ -196,11 +197,10 @@ inline void sh_rotate_paper_1_soa(std::size_t n, std::size_t ld, const T* q, con
   detail::sh_rotate_paper_1_soa<T>(n, ld, q, in, out, channels, CsPhase);
 }
 
-// Explicit instantiations of every shape for one scalar type. CMake's cgaprt::rotation compiles
+// Explicit instantiations of the batched shapes for one scalar type. CMake's cgaprt::rotation compiles
 // them, one translation unit per family, band count and type; a translation unit that defines
 // CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
 #define CGAPRT_SH_ROTATE_PAPER_1_INSTANCES(EXTERN, T) \
-  EXTERN template void detail::sh_rotate_paper_1_single<T>(const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_paper_1_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_paper_1_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_paper_1_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);

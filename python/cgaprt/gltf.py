@@ -1,0 +1,286 @@
+"""glTF 2.0 export of baked PRT: the mesh, its transfer vectors as vertex attributes, the light.
+
+What an exported file holds (``.glb``, or ``.gltf`` with a ``.bin`` beside it):
+
+- one mesh, one triangle primitive: POSITION, NORMAL (unit length; computed area-weighted from
+  the faces where the file had none), indices (UNSIGNED_SHORT or UNSIGNED_INT);
+- the transfer T (V, n^2) as custom attributes ``_PRT_T0``, ``_PRT_T1``, ...: coefficient
+  i = l(l+1)+m is component i % 4 of ``_PRT_T{i // 4}``; every attribute is VEC4 FLOAT except the
+  last, which has the remaining 1-4 components (SCALAR, VEC2, VEC3 or VEC4): 3 bands = VEC4, VEC4,
+  SCALAR. Transfers are one channel (the albedo is a scalar or per-vertex grey inside T); a
+  3-channel transfer would be packed the same way per channel, suffixed ``_R``, ``_G``, ``_B``;
+  WebGL's 16 attribute slots hold up to 6 bands (9 attributes) beside POSITION and NORMAL;
+- ``meshes[0].extras.cgaprt``: the conventions (bands, cs_phase, basis and index order, frame,
+  what is folded into T: the albedo and the Lambert 1/pi, so radiance = T . L) and the bake's
+  record (mode, samples, bounces, the baked mesh's hash, the up axis it was baked with);
+- with a light: ``scenes[0].extras.cgaprt_light``, the radiance coefficients (n^2 x 3, no
+  Condon-Shortley phase) in the glTF frame; for n <= 3 they are exactly three.js's
+  ``LightProbe.sh.toArray()`` numbers (cgaprt/engine_formats.py).
+
+Frames: glTF is y-up. Bakes happen in cgaprt's z-up frame; positions and normals are written as
+(x, y, z) -> (x, z, -y) and the transfer and light by the exact SH rotation of that frame change
+(engine_formats.Y_UP_ROTOR), so T' . L' = T . L at every vertex. A mesh baked with ``--up y`` was
+rotated (x, y, z) -> (x, -z, y) into z-up before the bake; the export undoes it exactly, so its
+positions are the original file's.
+
+EXT_lights_image_based is not written: it requires prefiltered specular cube maps, and the one
+reader of it (Babylon.js) could not be run here to check its irradiance convention.
+"""
+from __future__ import annotations
+
+import json
+import os
+import struct
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import atomic
+from .conventions import bands_from_count
+from .engine_formats import Y_UP_MATRIX, to_y_up
+from .io_json import Coefficients
+from .mesh import Mesh, mesh_hash
+from .transfer import Transfer
+
+__all__ = ["export_gltf", "read_gltf", "vertex_normals", "PRT_ATTRIBUTE_PREFIX"]
+
+PRT_ATTRIBUTE_PREFIX = "_PRT_T"
+EXTRAS_FORMAT = "cgaprt-prt-gltf"
+EXTRAS_VERSION = 1
+
+_FLOAT, _USHORT, _UINT = 5126, 5123, 5125
+_ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
+_TYPES = {1: "SCALAR", 2: "VEC2", 3: "VEC3", 4: "VEC4"}
+_WIDTH = {v: k for k, v in _TYPES.items()}
+_COMPONENT = {_FLOAT: np.dtype("<f4"), _USHORT: np.dtype("<u2"), _UINT: np.dtype("<u4")}
+_GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
+
+
+def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, int]:
+    """Area-weighted vertex normals (V, 3) float64 and the number of vertices without one (no
+    non-degenerate face uses them); those get +z (+y once in the glTF frame) so every normal is unit."""
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    face_n = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])  # length = 2 * area
+    n = np.zeros_like(v)
+    for k in range(3):
+        np.add.at(n, f[:, k], face_n)
+    return _unit(n)
+
+
+def _unit(n: np.ndarray) -> tuple[np.ndarray, int]:
+    length = np.linalg.norm(n, axis=1)
+    bad = ~(length > 1e-30)
+    out = np.where(bad[:, None], np.array([0.0, 0.0, 1.0]), n / np.where(bad, 1.0, length)[:, None])
+    return out, int(bad.sum())
+
+
+class _Builder:
+    """Accumulates bufferViews and accessors over one binary buffer (4-byte aligned pieces)."""
+
+    def __init__(self) -> None:
+        self.blob = bytearray()
+        self.views: list[dict] = []
+        self.accessors: list[dict] = []
+
+    def add(self, data: np.ndarray, component: int, target: int, minmax: bool = False) -> int:
+        a = np.ascontiguousarray(data, dtype=_COMPONENT[component])
+        width = 1 if a.ndim == 1 else a.shape[1]
+        self.blob.extend(b"\0" * (-len(self.blob) % 4))
+        self.views.append({"buffer": 0, "byteOffset": len(self.blob), "byteLength": a.nbytes, "target": target})
+        self.blob.extend(a.tobytes())
+        acc = {"bufferView": len(self.views) - 1, "componentType": component, "count": int(a.shape[0]),
+               "type": _TYPES[width]}
+        if minmax:
+            cols = a.reshape(a.shape[0], width)
+            acc["min"] = [v.item() for v in cols.min(axis=0)]
+            acc["max"] = [v.item() for v in cols.max(axis=0)]
+        self.accessors.append(acc)
+        return len(self.accessors) - 1
+
+
+def _transfer_groups(t: np.ndarray) -> list[np.ndarray]:
+    """(V, n^2) -> the column groups of the _PRT_T attributes (4 wide, the last 1-4)."""
+    return [t[:, i:i + 4] if t.shape[1] - i > 1 else t[:, i] for i in range(0, t.shape[1], 4)]
+
+
+def _light_doc(light: Coefficients) -> dict:
+    rgb = to_y_up(light.in_convention(cs_phase=False))
+    return {"format": "cgaprt-sh-light", "version": 1, "bands": light.bands, "cs_phase": False,
+            "quantity": "radiance", "frame": "glTF (y-up)",
+            "index_order": "l(l+1)+m", "normalization": "orthonormal",
+            "coefficients": [[float(v) for v in row] for row in rgb], "source": light.source}
+
+
+def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None = None, name: str | None = None) -> Path:
+    """Write ``mesh`` with its baked ``transfer`` (and optionally the light) as glTF 2.0 (module
+    docstring). ``mesh`` is in the frame of its file; the transfer's ``mesh_up`` (z unless baked with
+    --up y) says how it was turned into the bake's z-up frame, and its mesh hash must match.
+    ``path`` ends in ``.glb`` (one binary file) or ``.gltf`` (JSON plus ``<stem>.bin``); written
+    atomically. Returns the path."""
+    path = Path(os.fspath(path))
+    suffix = path.suffix.lower()
+    if suffix not in (".glb", ".gltf"):
+        raise ValueError(f"{path}: output must end in .glb or .gltf")
+    if not isinstance(mesh, Mesh):
+        raise ValueError("mesh: expected a cgaprt.Mesh (cgaprt.load_mesh)")
+    if not isinstance(transfer, Transfer):
+        raise ValueError("transfer: expected a cgaprt.Transfer (cgaprt.load_transfer or bake(return_info=True))")
+    from .backend import to_z_up
+    from .assets import TriMesh
+
+    up = transfer.info.get("mesh_up", "z")
+    z_up = to_z_up(TriMesh(np.asarray(mesh.vertices, np.float64), mesh.faces, mesh.normals), up)
+    if z_up.vertices.shape[0] != transfer.vertex_count:
+        raise ValueError(f"transfer: baked for {transfer.vertex_count} vertices, the mesh has {z_up.vertices.shape[0]}")
+    h = mesh_hash(z_up.vertices, z_up.faces)
+    if h != transfer.info.get("mesh_hash"):
+        raise ValueError(f"transfer: mesh hash mismatch (transfer {str(transfer.info.get('mesh_hash'))[:19]}..., "
+                         f"mesh {h[:19]}... with up={up}): it was baked for another mesh")
+    if not np.all(np.isfinite(transfer.coeffs)):
+        raise ValueError("transfer: contains NaN or infinite values")
+    if light is not None and not isinstance(light, Coefficients):
+        raise ValueError("light: expected cgaprt.Coefficients (cgaprt.read_coefficients)")
+    bands = bands_from_count(transfer.coeffs.shape[1], "transfer")
+    if z_up.normals is not None:
+        normals, missing = _unit(np.asarray(z_up.normals, dtype=np.float64))
+        normal_source = "file"
+    else:
+        normals, missing = vertex_normals(z_up.vertices, z_up.faces)
+        normal_source = "computed (area-weighted)"
+
+    b = _Builder()
+    attributes = {
+        "POSITION": b.add(np.asarray(z_up.vertices, np.float64) @ Y_UP_MATRIX.T, _FLOAT, _ARRAY_BUFFER, minmax=True),
+        "NORMAL": b.add(normals @ Y_UP_MATRIX.T, _FLOAT, _ARRAY_BUFFER),
+    }
+    t_y = to_y_up(np.asarray(transfer.coeffs, dtype=np.float64))
+    prt_names = []
+    for k, group in enumerate(_transfer_groups(t_y)):
+        prt_names.append(f"{PRT_ATTRIBUTE_PREFIX}{k}")
+        attributes[prt_names[-1]] = b.add(group, _FLOAT, _ARRAY_BUFFER)
+    faces = np.asarray(z_up.faces, dtype=np.int64).reshape(-1)
+    index_type = _USHORT if z_up.vertices.shape[0] <= 65535 else _UINT
+    indices = b.add(faces, index_type, _ELEMENT_ARRAY_BUFFER)
+
+    info = transfer.info
+    extras = {
+        "format": EXTRAS_FORMAT, "version": EXTRAS_VERSION,
+        "bands": bands, "coefficients": bands * bands, "channels": 1,
+        "attributes": prt_names,
+        "packing": f"coefficient i = l(l+1)+m is component i % 4 of {PRT_ATTRIBUTE_PREFIX}{{i // 4}}",
+        "cs_phase": bool(transfer.cs_phase),
+        "sh_basis": "real orthonormal spherical harmonics (integral of Y_i Y_j = delta_ij), index l(l+1)+m",
+        "frame": "glTF (y-up); transfer rotated exactly from the bake's z-up frame by (x, y, z) -> (x, z, -y)",
+        "baked_up": up,
+        "shading": "outgoing radiance (per RGB channel) = dot(T, L), L the light's radiance SH coefficients in this frame",
+        "albedo_in_transfer": True, "inv_pi_in_transfer": True, "albedo": info.get("albedo"),
+        "mode": info.get("mode"), "samples": info.get("samples"), "bounces": info.get("bounces"),
+        "seed": info.get("seed"), "mesh_hash": info.get("mesh_hash"),
+        "source_mesh": os.path.basename(mesh.source) if mesh.source else None,
+        "normals": normal_source, "vertices_without_normal": missing,
+    }
+    scene: dict[str, Any] = {"nodes": [0]}
+    if light is not None:
+        scene["extras"] = {"cgaprt_light": _light_doc(light)}
+    mesh_name = name or (Path(mesh.source).stem if mesh.source else "mesh")
+    from . import __version__
+
+    doc: dict[str, Any] = {
+        "asset": {"version": "2.0", "generator": f"cgaprt {__version__}"},
+        "scene": 0,
+        "scenes": [scene],
+        "nodes": [{"mesh": 0, "name": mesh_name}],
+        "meshes": [{"name": mesh_name, "primitives": [{"attributes": attributes, "indices": indices, "mode": 4}],
+                    "extras": {"cgaprt": extras}}],
+        "accessors": b.accessors,
+        "bufferViews": b.views,
+        "buffers": [{"byteLength": len(b.blob)}],
+    }
+    if suffix == ".glb":
+        atomic.write_with(path, lambda tmp: tmp.write_bytes(_glb(doc, bytes(b.blob))))
+    else:
+        bin_path = path.with_suffix(".bin")
+        doc["buffers"][0]["uri"] = bin_path.name
+        atomic.write_with(bin_path, lambda tmp: tmp.write_bytes(bytes(b.blob)))
+        atomic.write_text(path, json.dumps(doc, indent=1) + "\n")
+    return path
+
+
+def _glb(doc: dict, blob: bytes) -> bytes:
+    js = json.dumps(doc, separators=(",", ":")).encode("utf-8")
+    js += b" " * (-len(js) % 4)
+    blob += b"\0" * (-len(blob) % 4)
+    total = 12 + 8 + len(js) + 8 + len(blob)
+    return (struct.pack("<III", _GLB_MAGIC, 2, total) + struct.pack("<II", len(js), _JSON_CHUNK) + js
+            + struct.pack("<II", len(blob), _BIN_CHUNK) + blob)
+
+
+def _load(path: Path) -> tuple[dict, bytes]:
+    data = path.read_bytes()
+    if data[:4] == struct.pack("<I", _GLB_MAGIC):
+        if len(data) < 20:
+            raise ValueError(f"{path}: truncated GLB header")
+        _, version, total = struct.unpack_from("<III", data, 0)
+        if version != 2 or total > len(data):
+            raise ValueError(f"{path}: GLB version {version} / length {total} (file {len(data)} bytes) is not a valid glTF 2.0 binary")
+        chunks, offset = {}, 12
+        while offset + 8 <= total:
+            length, kind = struct.unpack_from("<II", data, offset)
+            if offset + 8 + length > total:
+                raise ValueError(f"{path}: GLB chunk at byte {offset} runs past the end of the file")
+            chunks.setdefault(kind, data[offset + 8: offset + 8 + length])
+            offset += 8 + length
+        if _JSON_CHUNK not in chunks:
+            raise ValueError(f"{path}: GLB without a JSON chunk")
+        doc, blob = json.loads(chunks[_JSON_CHUNK].decode("utf-8")), chunks.get(_BIN_CHUNK, b"")
+    else:
+        doc = json.loads(data.decode("utf-8"))
+        uri = doc.get("buffers", [{}])[0].get("uri") if isinstance(doc, dict) else None
+        if not isinstance(uri, str) or uri.startswith("data:") or "/" in uri or "\\" in uri:
+            raise ValueError(f"{path}: expected buffer 0 to be a .bin file next to it")
+        blob = (path.parent / uri).read_bytes()
+    return doc, blob
+
+
+def _accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
+    acc = doc["accessors"][index]
+    view = doc["bufferViews"][acc["bufferView"]]
+    dtype = _COMPONENT[acc["componentType"]]
+    width = _WIDTH[acc["type"]]
+    start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
+    count = acc["count"] * width
+    if start + count * dtype.itemsize > len(blob) or "byteStride" in view:
+        raise ValueError(f"accessor {index}: outside the buffer or interleaved (not a cgaprt export)")
+    a = np.frombuffer(blob, dtype=dtype, count=count, offset=start)
+    return a.reshape(acc["count"], width) if width > 1 else a
+
+
+def read_gltf(path) -> dict:
+    """Read back a file written by export_gltf: ``positions`` (V, 3), ``normals`` (V, 3), ``faces``
+    (F, 3), ``transfer`` (V, n^2) in the glTF frame, ``info`` (the extras) and ``light`` (the
+    scene's cgaprt_light or None). ValueError naming the file when it is not such a file."""
+    path = Path(os.fspath(path))
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such glTF file")
+    try:
+        doc, blob = _load(path)
+        prim = doc["meshes"][0]["primitives"][0]
+        info = doc["meshes"][0]["extras"]["cgaprt"]
+        attrs = prim["attributes"]
+        groups = [_accessor(doc, blob, attrs[n]) for n in info["attributes"]]
+        transfer = np.column_stack([g.reshape(g.shape[0], -1) for g in groups])
+        out = {
+            "positions": _accessor(doc, blob, attrs["POSITION"]).astype(np.float64),
+            "normals": _accessor(doc, blob, attrs["NORMAL"]).astype(np.float64),
+            "faces": _accessor(doc, blob, prim["indices"]).astype(np.int64).reshape(-1, 3),
+            "transfer": transfer.astype(np.float64),
+            "info": info,
+            "light": doc["scenes"][doc.get("scene", 0)].get("extras", {}).get("cgaprt_light"),
+        }
+    except (KeyError, IndexError, TypeError, UnicodeDecodeError, json.JSONDecodeError, struct.error) as exc:
+        raise ValueError(f"{path}: not a glTF file written by cgaprt export ({type(exc).__name__}: {exc})") from None
+    if transfer.shape[1] != info.get("coefficients"):
+        raise ValueError(f"{path}: {transfer.shape[1]} transfer columns, the extras say {info.get('coefficients')}")
+    return out
