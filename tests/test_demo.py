@@ -45,7 +45,11 @@ def test_demo_writes_every_file(demo_run):
     out, result = demo_run
     names = sorted(p.name for p in out.iterdir())
     assert names == sorted(["contact_sheet.png", "difference.png", "rotated_exact.png", "rotated_paper.png", "unrotated.png",
-                            "light.json", "light_rotated_exact.json", "light_rotated_paper.json", "report.md"])
+                            "light.json", "light_rotated_exact.json", "light_rotated_paper.json", "report.md",
+                            "scene.glb", "transfer.npz"])
+    g = cgaprt.read_gltf(out / "scene.glb")  # the glTF hand-off: the same transfer, y-up, with the light
+    assert g["transfer"].shape == result["transfer"].shape if "transfer" in result else g["info"]["bands"] == 3
+    assert g["light"]["bands"] == 3
     for name in ("unrotated.png", "rotated_exact.png", "rotated_paper.png", "difference.png"):
         assert _png(out / name).shape == (SIZE[1], SIZE[0], 3)
     h, w, _ = _png(out / "contact_sheet.png").shape
@@ -114,7 +118,7 @@ def test_demo_command_line(tmp_path, capsys, api):  # noqa: F811
     rc = cli.main(["demo", "-o", str(tmp_path / "d"), "--size", "64x48", "--samples", "16", "--no-progress"])
     out = capsys.readouterr()
     assert rc == 0, out.err
-    assert (tmp_path / "d" / "report.md").is_file() and "wrote 9 files" in out.out
+    assert (tmp_path / "d" / "report.md").is_file() and "wrote 11 files" in out.out
 
 
 def test_demo_into_missing_parent_writes_nothing(tmp_path, capsys, api):  # noqa: F811

@@ -48,7 +48,7 @@ def test_round_trip_and_y_up_shading(baked, suffix):
     g = cgaprt.read_gltf(out)
     assert np.allclose(g["positions"], mesh.vertices @ Y_UP_MATRIX.T, atol=0)
     assert np.array_equal(g["faces"], mesh.faces)
-    assert np.allclose(np.linalg.norm(g["normals"], axis=1), 1, atol=1e-6)
+    assert np.allclose(np.linalg.norm(g["meshes"][0]["normals"], axis=1), 1, atol=1e-6)
     info = g["info"]
     assert info["bands"] == 3 and info["cs_phase"] is False and info["attributes"] == ["_PRT_T0", "_PRT_T1", "_PRT_T2"]
     assert info["mesh_hash"] == t.info["mesh_hash"] and info["baked_up"] == "z"
@@ -143,3 +143,72 @@ def test_read_gltf_refuses_other_files(tmp_path):
     (tmp_path / "b.gltf").write_text(json.dumps({"asset": {"version": "2.0"}}))
     with pytest.raises(ValueError, match="b.gltf"):
         cgaprt.read_gltf(tmp_path / "b.gltf")
+
+
+def _two_mesh_gltf(path):
+    """A y-up glTF scene of two meshes under transformed nodes: a ground slab and a box that floats
+    above it, rotated 30 degrees about y."""
+    import trimesh
+
+    ground = trimesh.creation.box(extents=(4.0, 0.1, 4.0)).subdivide().subdivide()
+    box = trimesh.creation.box(extents=(1.0, 1.0, 1.0))
+    scene = trimesh.Scene()
+    scene.add_geometry(ground, node_name="ground", geom_name="ground")
+    m = trimesh.transformations.rotation_matrix(np.radians(30), [0, 1, 0])
+    m[:3, 3] = (0.2, 1.0, -0.1)
+    scene.add_geometry(box, node_name="box", geom_name="box", transform=m)
+    scene.export(path, include_normals=True)
+
+
+def test_gltf_scene_bakes_as_one_scene_and_exports_the_same_nodes(tmp_path):
+    from test_bake import brute_force_shadowed
+
+    _two_mesh_gltf(tmp_path / "in.glb")
+    r = _cli("bake", tmp_path / "in.glb", "-o", tmp_path / "t.npz", "--mode", "shadowed", "--samples", "256",
+             "--seed", "7", "--no-progress")
+    assert r.returncode == 0, r.stderr
+    assert "2 meshes baked as one scene" in r.stdout and "up y" in r.stdout
+    mesh = cgaprt.load_mesh(tmp_path / "in.glb")
+    names = [p.name for p in mesh.parts]
+    assert sorted(names) == ["box", "ground"]
+    t = cgaprt.load_transfer(tmp_path / "t.npz")
+    assert [p["name"] for p in t.info["parts"]] == names and t.info["mesh_up"] == "y"
+
+    # the box shadows the ground (another mesh): brute-force rays at the most shadowed ground vertices
+    from cgaprt.backend import to_z_up
+    from cgaprt.assets import TriMesh
+
+    z = to_z_up(TriMesh(mesh.vertices.astype(np.float64), mesh.faces, mesh.normals.astype(np.float64)), "y")
+    unshadowed = cgaprt.bake(z.vertices, z.faces, z.normals, bands=3, mode="unshadowed", samples=256, seed=7,
+                             progress=False)
+    ground = mesh.parts[names.index("ground")]
+    loss = (unshadowed[:, 0] - t.coeffs[:, 0])[ground.vertex_start: ground.vertex_start + ground.vertex_count]
+    assert loss.max() > 0.1
+    pick = ground.vertex_start + np.argsort(loss)[-6:]
+    ref = brute_force_shadowed(z.vertices[pick], z.normals[pick], z.vertices, z.faces, 256, 7, t.info["ray_offset"], 3)
+    assert np.abs(t.coeffs[pick] - ref).max() < 1e-5
+
+    r = _cli("export", tmp_path / "in.glb", "--transfer", tmp_path / "t.npz", "-o", tmp_path / "out.glb")
+    assert r.returncode == 0, r.stderr
+    g = cgaprt.read_gltf(tmp_path / "out.glb")
+    assert [m["name"] for m in g["meshes"]] == names
+    assert np.allclose(g["positions"], mesh.vertices, atol=1e-5)  # world positions in the file's own frame
+    box_in = trimesh_node_matrix(tmp_path / "in.glb", "box")
+    assert np.allclose(g["meshes"][names.index("box")]["matrix"], box_in, atol=1e-6)
+    assert np.allclose(g["transfer"], cgaprt.engine_formats.to_y_up(t.coeffs.astype(np.float64)), atol=1e-6)
+    if node_tools.available() is None:
+        (report,) = node_tools.validate(tmp_path / "out.glb")
+        assert (report["errors"], report["warnings"]) == (0, 0), report["messages"]
+
+
+def trimesh_node_matrix(path, node):
+    import trimesh
+
+    return np.asarray(trimesh.load(path).graph[node][0])
+
+
+def test_malformed_gltf_input_is_one_line(tmp_path):
+    (tmp_path / "bad.glb").write_bytes(b"glTF\x02\x00\x00\x00" + b"\xff" * 40)
+    r = _cli("bake", tmp_path / "bad.glb", "-o", tmp_path / "t.npz", "--samples", "16", "--no-progress")
+    assert r.returncode == 1 and "bad.glb" in r.stderr and r.stderr.count("\n") == 1, r.stderr
+    assert not (tmp_path / "t.npz").exists()

@@ -11,7 +11,7 @@ __version__ = "0.1.0"
 MAX_BANDS = _core.max_bands  # band counts of the committed kernels: 1..MAX_BANDS
 from .conventions import cs_phase_signs, num_coeffs, sh_index  # noqa: E402
 from .sh import convert_convention, sh_eval  # noqa: E402
-from .mesh import Mesh, load_mesh, mesh_hash  # noqa: E402,F401
+from .mesh import Mesh, MeshPart, load_mesh, mesh_hash  # noqa: E402,F401
 from .transfer import Transfer, load_transfer, save_transfer  # noqa: E402,F401
 from .bake import BakeCancelled, bake  # noqa: E402,F401
 from .shading import shade  # noqa: E402,F401

@@ -97,13 +97,15 @@ def check_mesh(vertices: Any, faces: Any, normals: Any = None, what: str = "mesh
     return TriMesh(v, f.astype(np.int64), n)
 
 
-def load_mesh(path: str | os.PathLike) -> TriMesh:
-    """Read a mesh file (OBJ, PLY, PLY.gz, ...) through cgaprt.load_mesh and validate it."""
+def load_mesh(path: str | os.PathLike, with_parts: bool = False):
+    """Read a mesh file (OBJ, PLY, PLY.gz, glTF, ...) through cgaprt.load_mesh and validate it; with
+    ``with_parts`` also return the scene's cgaprt.MeshPart tuple (empty for a single mesh)."""
     p = os.fspath(path)
     if not os.path.isfile(p):
         raise FileNotFoundError(f"mesh file {p!r} does not exist")
     m = _api("load_mesh")(p)
-    return check_mesh(m.vertices, m.faces, getattr(m, "normals", None), f"mesh {p!r}")
+    tri = check_mesh(m.vertices, m.faces, getattr(m, "normals", None), f"mesh {p!r}")
+    return (tri, m.parts) if with_parts else tri
 
 
 def bake(mesh: TriMesh, bands: int, mode: str, samples: int, bounces: int = 1, albedo: float = 1.0, seed: int = 0,

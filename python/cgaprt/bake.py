@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
-from .mesh import as_mesh_arrays, mesh_hash
+from .mesh import Mesh, as_mesh_arrays, mesh_hash
 from .transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
 
 __all__ = ["bake", "BakeCancelled", "MODES"]
@@ -85,6 +85,7 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
     Returns the (V, n^2) float32 array, or with ``return_info=True`` a cgaprt.Transfer whose
     ``info`` dict holds the metadata written to transfer files (cgaprt.transfer).
     """
+    parts = vertices.parts if isinstance(vertices, Mesh) else ()
     v, f, n = as_mesh_arrays(vertices, faces, normals)
     if mode not in MODES:
         raise ValueError(f"mode: {mode!r} is not one of {MODES}")
@@ -150,6 +151,8 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
         "scene_build_seconds": float(stats["scene_build_seconds"]),
         "threads": int(stats["threads"]),
     }
+    if parts:  # a scene file: which rows belong to which mesh (cgaprt.MeshPart)
+        info["parts"] = [p.to_dict() for p in parts]
     result = Transfer(coeffs=coeffs, info=info, albedo=albedo_array)
     if output is not None:
         save_transfer(output, result)

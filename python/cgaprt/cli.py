@@ -167,17 +167,23 @@ def _check_output(path: str, suffixes: Sequence[str]) -> Path:
     return p
 
 
-def _load_mesh(spec: str):
+def _load_mesh(spec: str, with_parts: bool = False):
     from . import assets, backend
 
     if spec.startswith("builtin:"):
         name = spec.split(":", 1)[1]
         if name == "demo":
-            return assets.demo_scene()
-        if name == "sphere":
-            return assets.unit_sphere()
-        raise ValueError(f"unknown built-in mesh {spec!r} (known: builtin:demo, builtin:sphere)")
-    return backend.load_mesh(spec)
+            mesh = assets.demo_scene()
+        elif name == "sphere":
+            mesh = assets.unit_sphere()
+        else:
+            raise ValueError(f"unknown built-in mesh {spec!r} (known: builtin:demo, builtin:sphere)")
+        return (mesh, ()) if with_parts else mesh
+    return backend.load_mesh(spec, with_parts=with_parts)
+
+
+def _is_gltf(spec: str) -> bool:
+    return spec.lower().endswith((".glb", ".gltf", ".glb.gz", ".gltf.gz"))
 
 
 def _project_light(spec: str, bands: int, layout: str | None, cs_phase: bool) -> tuple[np.ndarray, str]:
@@ -206,12 +212,17 @@ def cmd_bake(args) -> None:
     from . import backend
 
     out = _check_output(args.output, [".npz"])
-    mesh = backend.to_z_up(_load_mesh(args.mesh), args.up)
+    up = args.up or ("y" if _is_gltf(args.mesh) else "z")  # glTF is y-up by its specification
+    file_mesh, parts = _load_mesh(args.mesh, with_parts=True)
+    mesh = backend.to_z_up(file_mesh, up)
     t = backend.bake(mesh, args.bands, args.mode, args.samples, bounces=args.bounces, albedo=args.albedo,
                      seed=args.seed, progress=not args.no_progress, return_info=True)
-    t.info["mesh_up"] = args.up  # render re-applies it (the mesh hash is of the rotated mesh)
+    t.info["mesh_up"] = up  # render and export re-apply it (the mesh hash is of the rotated mesh)
+    if parts:
+        t.info["parts"] = [p.to_dict() for p in parts]
     backend.save_transfer(out, t)
-    print(f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode})")
+    scene = f", {len(parts)} meshes baked as one scene" if len(parts) > 1 else ""
+    print(f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode}, up {up}{scene})")
 
 
 def cmd_rotate(args) -> None:
@@ -302,6 +313,17 @@ def cmd_convert(args) -> None:
     print(f"wrote {out} ({src} -> {args.to}, {light.bands} bands)")
 
 
+def cmd_view(args) -> None:
+    from .view import ViewerServer
+
+    server = ViewerServer(args.scene, env=args.env, port=args.port, size=args.size, exposure=None)
+    print(f"cgaprt viewer at {server.url} (Ctrl-C to stop)", flush=True)
+    try:
+        server.serve_forever(open_browser=not args.no_browser)
+    except KeyboardInterrupt:
+        print("stopped")
+
+
 def cmd_visualize(args) -> None:
     from . import visualize
 
@@ -344,7 +366,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_project)
 
     p = sub.add_parser("bake", help="bake per-vertex PRT transfer of a mesh (NPZ)", epilog=EPILOG,
-                       description="Precompute the diffuse transfer matrix (V, n^2) of a mesh (OBJ, PLY, PLY.gz, or builtin:demo).")
+                       description="Precompute the diffuse transfer matrix (V, n^2) of a mesh (OBJ, PLY, PLY.gz, STL, OFF, or builtin:demo) or of a glTF scene (.glb/.gltf: every mesh and node transform baked as one scene, so meshes shadow each other; the transfer records which rows belong to which mesh).")
     p.add_argument("mesh", metavar="MESH")
     p.add_argument("-o", "--output", required=True, metavar="TRANSFER.npz")
     p.add_argument("--bands", type=_bands_arg, default=3)
@@ -353,9 +375,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--bounces", type=_positive_int("--bounces"), default=1, help="interreflection bounces (interreflected mode)")
     p.add_argument("--albedo", type=float, default=1.0, help="diffuse albedo (default 1)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--up", choices=["z", "y"], default="z",
-                   help="the mesh file's up axis (default z); a y-up mesh is rotated into cgaprt's z-up light frame "
-                        "(+90 deg about x) before baking, and render does the same")
+    p.add_argument("--up", choices=["z", "y"], default=None,
+                   help="the mesh file's up axis (default: y for glTF, which is y-up by definition, z otherwise); a y-up "
+                        "mesh is rotated into cgaprt's z-up light frame (+90 deg about x) before baking, and render "
+                        "and export do the same")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_bake)
 
@@ -408,6 +431,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--from", dest="from_format", choices=FORMATS, default=None, help="input format (default: detected)")
     p.add_argument("-o", "--output", required=True, metavar="OUT.json")
     p.set_defaults(func=cmd_convert)
+
+    p = sub.add_parser("view", help="show a cgaprt .glb lit in real time in the browser (WebGL2, local server)", epilog=EPILOG,
+                       description="Serve a viewer page on 127.0.0.1 for a .glb written by cgaprt export (or cgaprt demo's scene.glb): "
+                                   "drag to rotate the light, turntable, exact vs paper rotation, exposure and tone map as cgaprt render.")
+    p.add_argument("scene", metavar="SCENE.glb")
+    p.add_argument("--env", metavar="ENV", default=None, help="environment image or builtin:paper (default: the light stored in the .glb)")
+    p.add_argument("--port", type=int, default=8123, help="port on 127.0.0.1 (default 8123; 0 = any free port)")
+    p.add_argument("--size", type=_size_arg, default=(960, 640), metavar="WxH", help="canvas size (default 960x640)")
+    p.add_argument("--no-browser", action="store_true", help="only print the URL")
+    p.set_defaults(func=cmd_view)
 
     p = sub.add_parser("visualize", help="draw the CGA-SH spheres, lobes and basis lines before/after a rotor (PNG)", epilog=EPILOG)
     p.add_argument("-o", "--output", required=True, metavar="DIR")

@@ -8,7 +8,8 @@ projected WITHOUT the Condon-Shortley phase, cgaprt's internal convention) and r
   3. the same rotor with the paper's method (equations 26-28, a per-coefficient scaling),
   4. |exact - paper| at the same exposure.
 Outputs (in DIR): unrotated.png, rotated_exact.png, rotated_paper.png, difference.png,
-contact_sheet.png, light*.json (coefficients) and report.md (coefficients in the layout of the
+contact_sheet.png, light*.json (coefficients), transfer.npz, scene.glb (the scene, its transfer and
+the light as glTF 2.0, cgaprt/gltf.py) and report.md (coefficients in the layout of the
 paper's Table 2 WITH the CS phase, so they compare with the printed numbers; timings).
 """
 from __future__ import annotations
@@ -22,7 +23,9 @@ import numpy as np
 
 from . import assets, atomic, backend, lights, paper_data, render
 from .conventions import cs_phase_signs, lm_of_index
+from .gltf import export_gltf
 from .io_json import Coefficients, write_coefficients
+from .mesh import Mesh
 
 BANDS = 3
 ROTATION_AXIS = (0.0, 1.0, 0.0)
@@ -167,7 +170,8 @@ def run(out_dir: str | os.PathLike, size=(640, 480), samples: int = 1024, progre
 
         step("bake")
         t = time.perf_counter()
-        transfer = backend.bake(scene, BANDS, "shadowed", samples, progress=progress)
+        baked = backend.bake(scene, BANDS, "shadowed", samples, progress=progress, return_info=True)
+        transfer = np.asarray(baked.coeffs)
         timings["bake"] = time.perf_counter() - t
         steps.update()
 
@@ -202,6 +206,10 @@ def run(out_dir: str | os.PathLike, size=(640, 480), samples: int = 1024, progre
         c_cs, exact_cs, paper_cs = (light[:, 0] * signs, exact[:, 0] * signs, paper[:, 0] * signs)
         src = "builtin:paper (the paper's equation 29, corrected)"
         write_coefficients(stage / "light.json", Coefficients(light, False, src))
+        backend.save_transfer(stage / "transfer.npz", baked)
+        mesh = Mesh(vertices=np.asarray(scene.vertices, np.float32), faces=np.asarray(scene.faces, np.int64),
+                    normals=None if scene.normals is None else np.asarray(scene.normals, np.float32), source="builtin:demo")
+        export_gltf(stage / "scene.glb", mesh, baked, Coefficients(light, False, src), name="demo")
         rot = [{"rotor_wxyz": [float(v) for v in q]}]
         write_coefficients(stage / "light_rotated_exact.json", Coefficients(exact, False, src, [dict(rot[0], method="exact")]))
         write_coefficients(stage / "light_rotated_paper.json", Coefficients(paper, False, src, [dict(rot[0], method="paper")]))

@@ -40,7 +40,7 @@ from . import atomic
 from .conventions import bands_from_count
 from .engine_formats import Y_UP_MATRIX, to_y_up
 from .io_json import Coefficients
-from .mesh import Mesh, mesh_hash
+from .mesh import Mesh, MeshPart, mesh_hash
 from .transfer import Transfer
 
 __all__ = ["export_gltf", "read_gltf", "vertex_normals", "PRT_ATTRIBUTE_PREFIX"]
@@ -57,8 +57,8 @@ _COMPONENT = {_FLOAT: np.dtype("<f4"), _USHORT: np.dtype("<u2"), _UINT: np.dtype
 _GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
 
 
-def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, int]:
-    """Area-weighted vertex normals (V, 3) float64 and the number of vertices without one (no
+def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Area-weighted vertex normals (V, 3) float64 and the mask of vertices without one (no
     non-degenerate face uses them); those get +z (+y once in the glTF frame) so every normal is unit."""
     v = np.asarray(vertices, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)
@@ -69,11 +69,11 @@ def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray,
     return _unit(n)
 
 
-def _unit(n: np.ndarray) -> tuple[np.ndarray, int]:
+def _unit(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     length = np.linalg.norm(n, axis=1)
     bad = ~(length > 1e-30)
     out = np.where(bad[:, None], np.array([0.0, 0.0, 1.0]), n / np.where(bad, 1.0, length)[:, None])
-    return out, int(bad.sum())
+    return out, bad
 
 
 class _Builder:
@@ -150,50 +150,74 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
         normals, missing = vertex_normals(z_up.vertices, z_up.faces)
         normal_source = "computed (area-weighted)"
 
-    b = _Builder()
-    attributes = {
-        "POSITION": b.add(np.asarray(z_up.vertices, np.float64) @ Y_UP_MATRIX.T, _FLOAT, _ARRAY_BUFFER, minmax=True),
-        "NORMAL": b.add(normals @ Y_UP_MATRIX.T, _FLOAT, _ARRAY_BUFFER),
-    }
-    t_y = to_y_up(np.asarray(transfer.coeffs, dtype=np.float64))
-    prt_names = []
-    for k, group in enumerate(_transfer_groups(t_y)):
-        prt_names.append(f"{PRT_ATTRIBUTE_PREFIX}{k}")
-        attributes[prt_names[-1]] = b.add(group, _FLOAT, _ARRAY_BUFFER)
-    faces = np.asarray(z_up.faces, dtype=np.int64).reshape(-1)
-    index_type = _USHORT if z_up.vertices.shape[0] <= 65535 else _UINT
-    indices = b.add(faces, index_type, _ELEMENT_ARRAY_BUFFER)
-
     info = transfer.info
     extras = {
         "format": EXTRAS_FORMAT, "version": EXTRAS_VERSION,
         "bands": bands, "coefficients": bands * bands, "channels": 1,
-        "attributes": prt_names,
+        "attributes": [f"{PRT_ATTRIBUTE_PREFIX}{k}" for k in range((bands * bands + 3) // 4)],
         "packing": f"coefficient i = l(l+1)+m is component i % 4 of {PRT_ATTRIBUTE_PREFIX}{{i // 4}}",
         "cs_phase": bool(transfer.cs_phase),
         "sh_basis": "real orthonormal spherical harmonics (integral of Y_i Y_j = delta_ij), index l(l+1)+m",
-        "frame": "glTF (y-up); transfer rotated exactly from the bake's z-up frame by (x, y, z) -> (x, z, -y)",
+        "frame": "glTF world (y-up), also for meshes under a transformed node; transfer rotated exactly from "
+                 "the bake's z-up frame by (x, y, z) -> (x, z, -y)",
         "baked_up": up,
         "shading": "outgoing radiance (per RGB channel) = dot(T, L), L the light's radiance SH coefficients in this frame",
         "albedo_in_transfer": True, "inv_pi_in_transfer": True, "albedo": info.get("albedo"),
         "mode": info.get("mode"), "samples": info.get("samples"), "bounces": info.get("bounces"),
         "seed": info.get("seed"), "mesh_hash": info.get("mesh_hash"),
         "source_mesh": os.path.basename(mesh.source) if mesh.source else None,
-        "normals": normal_source, "vertices_without_normal": missing,
+        "normals": normal_source,
     }
-    scene: dict[str, Any] = {"nodes": [0]}
+    # World frame of the file: y-up glTF world = Y_UP_MATRIX @ (bake's z-up frame).
+    world = np.asarray(z_up.vertices, np.float64) @ Y_UP_MATRIX.T
+    world_n = normals @ Y_UP_MATRIX.T
+    t_y = to_y_up(np.asarray(transfer.coeffs, dtype=np.float64))
+    # The file frame -> glTF world: Y_UP_MATRIX after the bake's up rotation (identity for --up y).
+    f4 = np.eye(4)
+    f4[:3, :3] = Y_UP_MATRIX @ _up_rotation(up)  # a rotation: its inverse is its transpose
+    parts = [MeshPart.from_dict(p) for p in info.get("parts", [])] or [
+        MeshPart(name or (Path(mesh.source).stem if mesh.source else "mesh"), 0, world.shape[0], 0,
+                 z_up.faces.shape[0], tuple(np.eye(4).reshape(-1)))]
+    faces_all = np.asarray(z_up.faces, dtype=np.int64)
+    b = _Builder()
+    nodes, meshes = [], []
+    for part in parts:
+        vs = slice(part.vertex_start, part.vertex_start + part.vertex_count)
+        fs = slice(part.face_start, part.face_start + part.face_count)
+        # Blender's way: the frame change goes into the vertices, and each node's matrix is
+        # conjugated by it (F M F^-1), so world = F (file world) and local = F (file local).
+        node_m = f4 @ np.array(part.matrix, dtype=np.float64).reshape(4, 4) @ f4.T
+        inv = np.linalg.inv(node_m)
+        local = world[vs] @ inv[:3, :3].T + inv[:3, 3]
+        local_n, _ = _unit(world_n[vs] @ node_m[:3, :3])  # normals map by the inverse transpose
+        attributes = {"POSITION": b.add(local, _FLOAT, _ARRAY_BUFFER, minmax=True),
+                      "NORMAL": b.add(local_n, _FLOAT, _ARRAY_BUFFER)}
+        for k, group in enumerate(_transfer_groups(t_y[vs])):
+            attributes[extras["attributes"][k]] = b.add(group, _FLOAT, _ARRAY_BUFFER)
+        part_faces = faces_all[fs] - part.vertex_start
+        if part_faces.size and (part_faces.min() < 0 or part_faces.max() >= part.vertex_count):
+            raise ValueError(f"transfer parts: faces of {part.name!r} use vertices outside its range")
+        index_type = _USHORT if part.vertex_count <= 65535 else _UINT
+        indices = b.add(part_faces.reshape(-1), index_type, _ELEMENT_ARRAY_BUFFER)
+        mesh_extras = dict(extras, vertices_without_normal=int(missing[vs].sum()),
+                           first_vertex=part.vertex_start)
+        meshes.append({"name": part.name, "primitives": [{"attributes": attributes, "indices": indices, "mode": 4}],
+                       "extras": {"cgaprt": mesh_extras}})
+        node: dict[str, Any] = {"mesh": len(meshes) - 1, "name": part.name}
+        if not np.allclose(node_m, np.eye(4), rtol=0, atol=1e-12):
+            node["matrix"] = [float(v) for v in node_m.T.reshape(-1)]  # glTF matrices are column-major
+        nodes.append(node)
+    scene: dict[str, Any] = {"nodes": list(range(len(nodes)))}
     if light is not None:
         scene["extras"] = {"cgaprt_light": _light_doc(light)}
-    mesh_name = name or (Path(mesh.source).stem if mesh.source else "mesh")
     from . import __version__
 
     doc: dict[str, Any] = {
         "asset": {"version": "2.0", "generator": f"cgaprt {__version__}"},
         "scene": 0,
         "scenes": [scene],
-        "nodes": [{"mesh": 0, "name": mesh_name}],
-        "meshes": [{"name": mesh_name, "primitives": [{"attributes": attributes, "indices": indices, "mode": 4}],
-                    "extras": {"cgaprt": extras}}],
+        "nodes": nodes,
+        "meshes": meshes,
         "accessors": b.accessors,
         "bufferViews": b.views,
         "buffers": [{"byteLength": len(b.blob)}],
@@ -206,6 +230,11 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
         atomic.write_with(bin_path, lambda tmp: tmp.write_bytes(bytes(b.blob)))
         atomic.write_text(path, json.dumps(doc, indent=1) + "\n")
     return path
+
+
+def _up_rotation(up: str) -> np.ndarray:
+    """The rotation the bake applied to the file's vertices (cgaprt.backend.to_z_up)."""
+    return np.eye(3) if up == "z" else np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 
 
 def _glb(doc: dict, blob: bytes) -> bytes:
@@ -258,29 +287,42 @@ def _accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
 
 
 def read_gltf(path) -> dict:
-    """Read back a file written by export_gltf: ``positions`` (V, 3), ``normals`` (V, 3), ``faces``
-    (F, 3), ``transfer`` (V, n^2) in the glTF frame, ``info`` (the extras) and ``light`` (the
-    scene's cgaprt_light or None). ValueError naming the file when it is not such a file."""
+    """Read back a file written by export_gltf. Returns ``meshes``, one dict per node (``name``,
+    ``matrix`` (4x4 world, row-major), local ``positions`` and ``normals``, ``faces``, ``transfer``
+    (V, n^2, glTF world frame), ``info`` (its extras)), and the scene concatenated in the node order:
+    world ``positions`` (V, 3), ``faces`` (F, 3), ``transfer``, ``info`` (the first mesh's) and
+    ``light`` (the scene's cgaprt_light or None). ValueError naming the file when it is not such a file."""
     path = Path(os.fspath(path))
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such glTF file")
     try:
         doc, blob = _load(path)
-        prim = doc["meshes"][0]["primitives"][0]
-        info = doc["meshes"][0]["extras"]["cgaprt"]
-        attrs = prim["attributes"]
-        groups = [_accessor(doc, blob, attrs[n]) for n in info["attributes"]]
-        transfer = np.column_stack([g.reshape(g.shape[0], -1) for g in groups])
-        out = {
-            "positions": _accessor(doc, blob, attrs["POSITION"]).astype(np.float64),
-            "normals": _accessor(doc, blob, attrs["NORMAL"]).astype(np.float64),
-            "faces": _accessor(doc, blob, prim["indices"]).astype(np.int64).reshape(-1, 3),
-            "transfer": transfer.astype(np.float64),
-            "info": info,
-            "light": doc["scenes"][doc.get("scene", 0)].get("extras", {}).get("cgaprt_light"),
-        }
-    except (KeyError, IndexError, TypeError, UnicodeDecodeError, json.JSONDecodeError, struct.error) as exc:
+        meshes = []
+        for node in doc["scenes"][doc.get("scene", 0)]["nodes"]:
+            nd = doc["nodes"][node]
+            m = doc["meshes"][nd["mesh"]]
+            prim, info = m["primitives"][0], m["extras"]["cgaprt"]
+            attrs = prim["attributes"]
+            groups = [_accessor(doc, blob, attrs[n]) for n in info["attributes"]]
+            transfer = np.column_stack([g.reshape(g.shape[0], -1) for g in groups]).astype(np.float64)
+            if transfer.shape[1] != info.get("coefficients"):
+                raise ValueError(f"{transfer.shape[1]} transfer columns, the extras say {info.get('coefficients')}")
+            matrix = np.array(nd.get("matrix", np.eye(4).reshape(-1)), dtype=np.float64).reshape(4, 4).T
+            meshes.append({"name": m.get("name"), "matrix": matrix, "info": info, "transfer": transfer,
+                           "positions": _accessor(doc, blob, attrs["POSITION"]).astype(np.float64),
+                           "normals": _accessor(doc, blob, attrs["NORMAL"]).astype(np.float64),
+                           "faces": _accessor(doc, blob, prim["indices"]).astype(np.int64).reshape(-1, 3)})
+        light = doc["scenes"][doc.get("scene", 0)].get("extras", {}).get("cgaprt_light")
+    except (KeyError, IndexError, TypeError, ValueError, UnicodeDecodeError, struct.error) as exc:
         raise ValueError(f"{path}: not a glTF file written by cgaprt export ({type(exc).__name__}: {exc})") from None
-    if transfer.shape[1] != info.get("coefficients"):
-        raise ValueError(f"{path}: {transfer.shape[1]} transfer columns, the extras say {info.get('coefficients')}")
-    return out
+    if not meshes:
+        raise ValueError(f"{path}: no meshes in the scene")
+    offsets = np.cumsum([0] + [len(m["positions"]) for m in meshes])
+    return {
+        "meshes": meshes,
+        "positions": np.concatenate([m["positions"] @ m["matrix"][:3, :3].T + m["matrix"][:3, 3] for m in meshes]),
+        "faces": np.concatenate([m["faces"] + o for m, o in zip(meshes, offsets)]),
+        "transfer": np.concatenate([m["transfer"] for m in meshes]),
+        "info": meshes[0]["info"],
+        "light": light,
+    }

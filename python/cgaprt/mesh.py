@@ -6,6 +6,11 @@ transfer of a bake is per vertex, in this vertex order, so loading never reorder
 vertices (trimesh's ``process=False``), except for STL files, which store every triangle with its
 own three corners and are merged (trimesh ``merge_vertices``) so that the surface is connected.
 
+Scenes (glTF with several meshes and node transforms, multi-object OBJ) are flattened into one
+mesh in world space, so that every part shadows the others in a bake; ``Mesh.parts`` records where
+each geometry instance went (its name, its vertex and face ranges and its node's world matrix), so
+a transfer can be split per mesh and ``export`` can write the nodes back.
+
 Vertex normals from the file are kept when trimesh reports them (OBJ ``vn``, PLY ``nx ny nz``,
 glTF ``NORMAL``); otherwise ``normals`` is None and the bake computes area-weighted normals.
 """
@@ -20,9 +25,32 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["Mesh", "load_mesh", "mesh_hash", "as_mesh_arrays"]
+__all__ = ["Mesh", "MeshPart", "load_mesh", "mesh_hash", "as_mesh_arrays"]
 
 _TRIMESH_TYPES = {"obj", "ply", "stl", "glb", "gltf", "off"}
+
+
+@dataclass(frozen=True)
+class MeshPart:
+    """One geometry instance of a scene file inside the flattened Mesh: vertices
+    [vertex_start, vertex_start + vertex_count) and faces [face_start, face_start + face_count);
+    ``matrix`` is its node's world transform (4x4, row-major, applied to the file's local vertices)."""
+
+    name: str
+    vertex_start: int
+    vertex_count: int
+    face_start: int
+    face_count: int
+    matrix: tuple  # 16 floats, row-major
+
+    def to_dict(self) -> dict:
+        return {"name": self.name, "vertex_start": self.vertex_start, "vertex_count": self.vertex_count,
+                "face_start": self.face_start, "face_count": self.face_count, "matrix": list(self.matrix)}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "MeshPart":
+        return cls(str(d["name"]), int(d["vertex_start"]), int(d["vertex_count"]), int(d["face_start"]),
+                   int(d["face_count"]), tuple(float(v) for v in d["matrix"]))
 
 
 @dataclass(frozen=True, eq=False)
@@ -33,6 +61,7 @@ class Mesh:
     faces: np.ndarray  # (F, 3) int64
     normals: np.ndarray | None = None  # (V, 3) float32 or None
     source: str | None = None  # the file it came from
+    parts: tuple = ()  # MeshPart per geometry instance of a scene file (empty for a single mesh)
 
     @property
     def vertex_count(self) -> int:
@@ -113,14 +142,14 @@ def _parts(loaded):
     import trimesh
 
     if isinstance(loaded, trimesh.Trimesh):
-        yield loaded, np.eye(4)
+        yield loaded, np.eye(4), None
         return
     if isinstance(loaded, trimesh.Scene):
         for node in loaded.graph.nodes_geometry:
             transform, geom_name = loaded.graph[node]
             geom = loaded.geometry[geom_name]
             if isinstance(geom, trimesh.Trimesh):
-                yield geom, np.asarray(transform, dtype=np.float64)
+                yield geom, np.asarray(transform, dtype=np.float64), str(node)
         return
 
 
@@ -141,9 +170,9 @@ def load_mesh(path) -> Mesh:
         loaded = trimesh.load(fh, file_type=file_type, process=False)
     except Exception as exc:  # trimesh raises many types; name the file
         raise ValueError(f"{path}: trimesh could not read it as {file_type}: {exc}") from exc
-    vs, fs, ns = [], [], []
-    offset = 0
-    for geom, transform in _parts(loaded):
+    vs, fs, ns, parts = [], [], [], []
+    offset = face_offset = 0
+    for geom, transform, name in _parts(loaded):
         if file_type == "stl":
             geom.merge_vertices()
         v = np.asarray(geom.vertices, dtype=np.float64)
@@ -156,7 +185,11 @@ def load_mesh(path) -> Mesh:
         vs.append(v)
         fs.append(np.asarray(geom.faces, dtype=np.int64) + offset)
         ns.append(n)
+        if name is not None:
+            parts.append(MeshPart(name, offset, len(v), face_offset, len(geom.faces),
+                                  tuple(float(x) for x in transform.reshape(-1))))
         offset += len(v)
+        face_offset += len(geom.faces)
     if not vs or offset == 0 or sum(len(f) for f in fs) == 0:
         raise ValueError(f"{path}: no triangles in the file")
     normals = None
@@ -167,4 +200,5 @@ def load_mesh(path) -> Mesh:
         faces=np.ascontiguousarray(np.concatenate(fs), dtype=np.int64),
         normals=normals,
         source=str(path),
+        parts=tuple(parts),
     )

@@ -26,13 +26,13 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from . import atomic
 from .conventions import bands_from_count
 from .mesh import Mesh, as_mesh_arrays, mesh_hash
 
@@ -77,23 +77,6 @@ class Transfer:
                 f"cs_phase={self.cs_phase}, samples={self.info.get('samples')})")
 
 
-def _atomic_write(path: Path, write) -> None:
-    directory = path.parent if str(path.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            write(fh)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-
-
 def save_transfer(path, transfer, info: dict | None = None) -> Path:
     """Writes a Transfer (or a (V, n^2) array plus an ``info`` dict with at least the required keys)
     to ``path`` atomically and returns the path. The name is used as given (no ``.npz`` appended)."""
@@ -121,7 +104,11 @@ def save_transfer(path, transfer, info: dict | None = None) -> Path:
     arrays = {"transfer": coeffs, "metadata": np.array(json.dumps(meta, sort_keys=True))}
     if albedo is not None:
         arrays["albedo"] = np.ascontiguousarray(albedo, dtype=np.float32)
-    _atomic_write(path, lambda fh: np.savez(fh, **arrays))
+    def write(tmp: Path) -> None:
+        with open(tmp, "wb") as fh:  # a file object: savez would append .npz to a bare path
+            np.savez(fh, **arrays)
+
+    atomic.write_with(path, write)
     return path
 
 
