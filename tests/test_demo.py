@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
+import cgaprt
 from cgaprt import cli, demo, lights, paper_data, render
 from cli_fixtures import api, requires_gl  # noqa: F401  (fixture)
 import cli_reference as ref
@@ -48,7 +49,7 @@ def test_demo_writes_every_file(demo_run):
                             "light.json", "light_rotated_exact.json", "light_rotated_paper.json", "report.md",
                             "scene.glb", "transfer.npz"])
     g = cgaprt.read_gltf(out / "scene.glb")  # the glTF hand-off: the same transfer, y-up, with the light
-    assert g["transfer"].shape == result["transfer"].shape if "transfer" in result else g["info"]["bands"] == 3
+    assert g["transfer"].shape == result["transfer"].shape
     assert g["light"]["bands"] == 3
     for name in ("unrotated.png", "rotated_exact.png", "rotated_paper.png", "difference.png"):
         assert _png(out / name).shape == (SIZE[1], SIZE[0], 3)
