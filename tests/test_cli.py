@@ -17,7 +17,7 @@ from cgaprt.io_json import read_coefficients
 from cli_fixtures import api, requires_gl  # noqa: F401  (fixture)
 import cli_reference as ref
 
-SUBCOMMANDS = ["project", "bake", "rotate", "render", "visualize", "demo", "reproduce"]
+SUBCOMMANDS = ["project", "bake", "rotate", "render", "export", "convert", "view", "visualize", "demo", "reproduce"]
 
 
 def run(capsys, *argv):

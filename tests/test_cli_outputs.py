@@ -44,6 +44,18 @@ def test_visualize_writes_the_figures(capsys, tmp_path):
     assert before.std() > 5 and before.shape == after.shape and np.abs(before - after).mean() > 0.5
 
 
+def test_visualize_refuses_a_png_name(capsys, tmp_path):
+    rc, out, err = run(capsys, "visualize", "-o", tmp_path / "cga.png")
+    assert rc == 1 and "writes three PNGs into a directory" in err and err.count("\n") == 1
+    assert not (tmp_path / "cga.png").exists()
+
+
+def test_sh_index_labels_print_as_plain_numbers():
+    from cgaprt.conventions import lm_of_index
+
+    assert f"{lm_of_index(np.int64(5))}" == "(2, -1)"  # the reproduce.png tick labels
+
+
 def test_reproduce_quick(capsys, tmp_path, api):  # noqa: F811
     rc, out, err = run(capsys, "reproduce", "-o", tmp_path / "r", "--quick", "--no-progress", "--data", tmp_path / "nodata")
     assert rc == 0, err
@@ -51,6 +63,10 @@ def test_reproduce_quick(capsys, tmp_path, api):  # noqa: F811
     text = (tmp_path / "r" / "reproduce.md").read_text()
     for table in ("Table 2", "Table 3", "Table 7", "Table 8", "Table 9", "Table 10"):
         assert table in text
+    import re
+
+    table7 = text.split("## Table 7", 1)[1].split("\n## ", 1)[0]
+    assert not re.search(r"(?<![\d.])-0(?![.\d])", table7), table7  # no "-0" rotor components
     summary = json.loads((tmp_path / "r" / "reproduce.json").read_text())
     np.testing.assert_allclose(summary["table2"]["paper"], [0.39809, -0.21072, -0.28164, -0.27737, 0.309526, 0.001428, 0.12517, 0.00038, 0.09039], atol=3e-3)
     assert summary["lights"][0].startswith("paper light")

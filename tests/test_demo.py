@@ -127,3 +127,20 @@ def test_demo_into_missing_parent_writes_nothing(tmp_path, capsys, api):  # noqa
     err = capsys.readouterr().err
     assert rc == 1 and err.count("\n") == 1 and err.startswith("cgaprt demo: error:")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_report_says_where_the_rotated_light_comes_from(demo_run):
+    """The report's sentence on the rotated picture is checked against the rotated light itself: the
+    brightest direction near the horizon of the exact-rotated SH light, seen from the demo camera."""
+    out, result = demo_run
+    el = np.radians(np.linspace(-20, 20, 21))
+    az = np.radians(np.arange(0, 360, 1.0))
+    A, E = np.meshgrid(az, el)
+    dirs = np.stack([np.cos(E) * np.cos(A), np.cos(E) * np.sin(A), np.sin(E)], axis=-1).reshape(-1, 3)
+    radiance = cgaprt.sh_eval(dirs, 3) @ result["exact"][:, 0]
+    peak = np.degrees(A.reshape(-1)[np.argmax(radiance)])
+    lobe = demo.rotated_lobe()
+    assert abs((peak - lobe["azimuth"] + 180) % 360 - 180) < 10
+    from_camera = abs((peak - demo.VIEW["azimuth_deg"] + 180) % 360 - 180)
+    report = (out / "report.md").read_text()
+    assert from_camera > 90 and "lit from behind" in report and "front" not in report

@@ -327,6 +327,8 @@ def cmd_view(args) -> None:
 def cmd_visualize(args) -> None:
     from . import visualize
 
+    if Path(args.output).suffix.lower() in (".png", ".jpg", ".svg", ".pdf"):
+        raise ValueError(f"-o {args.output!r}: visualize writes three PNGs into a directory; give a directory name (e.g. -o cga)")
     files = visualize.run(args.output, bands=args.bands, rotor=_rotor_of(args), method=args.method)
     print(f"wrote {len(files)} files to {args.output}")
 

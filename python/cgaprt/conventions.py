@@ -38,7 +38,8 @@ def bands_from_count(count: int, what: str = "coefficient array") -> int:
 
 
 def lm_of_index(i: int) -> tuple[int, int]:
-    """(l, m) of flat index i."""
+    """(l, m) of flat index i, as Python ints (also for numpy integers: they print as plain numbers)."""
+    i = int(i)
     l = math.isqrt(i)
     return l, i - l * (l + 1)
 

@@ -70,7 +70,19 @@ def _fmt(v) -> str:
     return " ".join(f"{round(float(x), 5) + 0.0:.5f}" for x in v)  # + 0.0: no "-0.00000"
 
 
+def rotated_lobe() -> dict:
+    """Where the exact rotation takes the paper light's horizon lobe (azimuth 2.5 rad, on the
+    equator; lights.paper_light), and its azimuth difference from the demo camera, in degrees."""
+    from .rotor import Rotor
+
+    d = Rotor.from_axis_angle(ROTATION_AXIS, np.radians(ROTATION_DEG)).apply([np.cos(2.5), np.sin(2.5), 0.0])
+    az = float(np.degrees(np.arctan2(d[1], d[0])))
+    delta = abs((az - VIEW["azimuth_deg"] + 180.0) % 360.0 - 180.0)
+    return {"azimuth": az, "elevation": float(np.degrees(np.arcsin(np.clip(d[2], -1, 1)))), "from_camera": delta}
+
+
 def _report(c_cs, exact_cs, paper_cs, timings, stats, scene, samples, size) -> str:
+    lobe = rotated_lobe()
     lines = [
         "# cgaprt demo",
         "",
@@ -119,8 +131,10 @@ def _report(c_cs, exact_cs, paper_cs, timings, stats, scene, samples, size) -> s
         "- **unrotated**: light from above (the disc around +z) and a lobe from the horizon at azimuth 143 deg; the sphere, "
         "box and knot cast soft shadows onto the ground and the knot shadows itself.",
         "- **rotated exact**: 190 deg about y turns the +z disc almost straight down (below the ground, which therefore "
-        "darkens) and brings the horizon lobe round to azimuth ~37 deg, just under the horizon: the objects are now lit "
-        "from the front/low side.",
+        f"darkens) and brings the horizon lobe round to azimuth {lobe['azimuth']:.0f} deg, {abs(lobe['elevation']):.0f} deg "
+        f"{'under' if lobe['elevation'] < 0 else 'over'} the horizon, {lobe['from_camera']:.0f} deg round from the camera "
+        f"(azimuth {VIEW['azimuth_deg']:.0f} deg): the objects are now lit from "
+        f"{'behind and low, and their shadows fall toward the viewer' if lobe['from_camera'] > 90 else 'the viewer side, low'}.",
         "- **rotated, paper's method**: the same rotor through equations 26-28. Band 1 keeps its direction only where a "
         "coefficient happens to be an eigenvector; the light direction and its band-2 shape come out wrong.",
         f"- **difference**: |exact - paper| x {DIFF_GAIN:g} at the same exposure (unscaled: max {stats['max_diff']:.3f}, "

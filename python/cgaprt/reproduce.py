@@ -190,7 +190,8 @@ def table7(light_sets: dict[str, np.ndarray]) -> tuple[list[str], dict]:
         q = backend.normalise_rotor(rotor)
         vals = [mse_percent(backend.rotate(light_sets[n], q, "paper"), backend.rotate(light_sets[n], q, "exact")) for n in names]
         out[str(rotor)] = vals
-        lines.append(f"| [{', '.join(f'{v:g}' for v in rotor)}] | {printed:g} | " + " | ".join(f"{v:.2f}" for v in vals) + " |")
+        # + 0.0: a printed -0 component reads as "0" (the rotor is the same)
+        lines.append(f"| [{', '.join(f'{v + 0.0:g}' for v in rotor)}] | {printed:g} | " + " | ".join(f"{v:.2f}" for v in vals) + " |")
     lines.append("")
     return lines, out
 
