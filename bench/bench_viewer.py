@@ -66,7 +66,7 @@ def measure(glb: Path, seconds: float, size, screenshot: Path | None = None) -> 
             t0 = time.perf_counter()
             time.sleep(seconds)
             f1 = page.evaluate("window.cgaprt.stats.frames")
-            frame_ms = page.evaluate("window.cgaprt.stats.frameMs")
+            rot_ms = page.evaluate("window.cgaprt.stats.rotationMs")
             if screenshot is not None:
                 page.evaluate("window.cgaprt.setSpin(false)")
                 page.evaluate("window.cgaprt.setRotor(0.906, 0.0, 0.423, 0.0)")
@@ -76,7 +76,7 @@ def measure(glb: Path, seconds: float, size, screenshot: Path | None = None) -> 
     finally:
         server.stop()
     fps = (f1 - f0) / (time.perf_counter() - t0)
-    return {"fps": round(fps, 2), "last_frame_ms": round(frame_ms, 2)}
+    return {"fps": round(fps, 2), "rotation_gpu_ms": rot_ms}  # None: the browser has no GPU timer queries
 
 
 def main() -> None:

@@ -4,7 +4,7 @@
 // Frames: everything is in the glTF world frame (y-up): the transfer attributes, the light and
 // every rotor. Rotors are (w, x, y, z) quaternions; rotating the light by q rotates the function,
 // g(s) = f(R^-1 s). An object turned by its rotor q_o is shaded with the light rotated by q_o^-1 q
-// (its baked transfer is in its rest frame), one rotation per vertex in the vertex shader.
+// (its baked transfer is in its rest frame): one rotation per object and frame, on the GPU.
 //
 // Pipeline (the same as `cgaprt render`, cgaprt/render.py): linear radiance into a 4x multisampled
 // RGBA32F target, resolved, then display = sRGB(tonemap(exposure * radiance)) composited over the
@@ -58,6 +58,30 @@ function parseGlb(buf) {
 }
 
 // --- shaders ---------------------------------------------------------------------------------------
+// The rotation pass: one fragment per (coefficient i, object o, channel ch) of an n^2 x 3*objects
+// float target; each runs the generated rotation on that object's rotor and keeps r[i]. That is
+// the batched "one rotor per set" case: the light is rotated once per object and frame, not per vertex.
+function rotationFragmentShader(snippets, bands, objects) {
+  const n2 = bands * bands;
+  return `#version 300 es
+precision highp float;
+precision highp int;
+${snippets.rotate}
+${snippets.rotate_paper}
+uniform vec4 u_rotors[${objects}];  // per object: the light's rotor in its frame (w, x, y, z)
+uniform int u_method;               // 0: exact rotation, 1: the paper's method
+uniform vec3 u_light[${n2}];
+out vec4 f_value;
+void main() {
+  int i = int(gl_FragCoord.x), row = int(gl_FragCoord.y), o = row / 3, ch = row - 3 * o;
+  float c[${n2}], r[${n2}];
+  for (int k = 0; k < ${n2}; ++k) c[k] = u_light[k][ch];
+  if (u_method == 0) cgaprt_sh_rotate${bands}(u_rotors[o], c, r); else cgaprt_sh_rotate_paper${bands}(u_rotors[o], c, r);
+  f_value = vec4(r[i], 0.0, 0.0, 1.0);
+}`;
+}
+
+// The PRT pass: T . L per vertex (cgaprt_prt_shadeN) with the object's rotated light.
 function prtVertexShader(snippets, bands, groups) {
   const n2 = bands * bands;
   const attrs = groups.map((g, k) => `in ${g === 1 ? 'float' : 'vec' + g} a_t${k};`).join('\n');
@@ -66,27 +90,21 @@ function prtVertexShader(snippets, bands, groups) {
   return `#version 300 es
 precision highp float;
 precision highp int;
-${snippets.rotate}
-${snippets.rotate_paper}
 ${snippets.sh_eval}
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
-uniform vec4 u_rotor;   // the light's rotor in this object's frame (w, x, y, z)
-uniform int u_method;   // 0: exact rotation, 1: the paper's method
-uniform vec3 u_light[${n2}];
+uniform int u_object;
+uniform highp sampler2D u_rotated;  // the rotation pass's output
 in vec3 a_position;
 ${attrs}
 out vec3 v_radiance;
 void main() {
   float t[${n2}];
   ${unpack}
-  float c[${n2}], r[${n2}];
   vec3 light[${n2}];
-  for (int ch = 0; ch < 3; ++ch) {
-    for (int i = 0; i < ${n2}; ++i) c[i] = u_light[i][ch];
-    if (u_method == 0) cgaprt_sh_rotate${bands}(u_rotor, c, r); else cgaprt_sh_rotate_paper${bands}(u_rotor, c, r);
-    for (int i = 0; i < ${n2}; ++i) light[i][ch] = r[i];
-  }
+  for (int i = 0; i < ${n2}; ++i)
+    light[i] = vec3(texelFetch(u_rotated, ivec2(i, 3 * u_object), 0).r, texelFetch(u_rotated, ivec2(i, 3 * u_object + 1), 0).r,
+                    texelFetch(u_rotated, ivec2(i, 3 * u_object + 2), 0).r);
   v_radiance = cgaprt_prt_shade${bands}(t, light);
   gl_Position = u_view_proj * u_model * vec4(a_position, 1.0);
 }`;
@@ -190,6 +208,7 @@ async function start() {
 
   const groups = objects[0].transfer.map((a) => a.size);
   const prt = compile(gl, prtVertexShader(snippets, bands, groups), PRT_FRAG);
+  const rot = compile(gl, QUAD_VERT, rotationFragmentShader(snippets, bands, objects.length));
   const disp = compile(gl, QUAD_VERT, displayFragmentShader(snippets, bands));
   for (const o of objects) {
     o.vao = gl.createVertexArray();
@@ -239,13 +258,23 @@ async function start() {
   const resolveFbo = gl.createFramebuffer();
   gl.bindFramebuffer(gl.FRAMEBUFFER, resolveFbo);
   gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
-  gl.bindVertexArray(gl.createVertexArray());  // the display pass draws from gl_VertexID only
+  const rotTex = gl.createTexture();  // n^2 x 3*objects rotated light coefficients
+  gl.bindTexture(gl.TEXTURE_2D, rotTex);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, n2, 3 * objects.length);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  const rotFbo = gl.createFramebuffer();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, rotFbo);
+  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, rotTex, 0);
 
   const state = { rotor: [1, 0, 0, 0], method: 0, exposure: config.exposure, tonemap: config.tonemap === 'reinhard' ? 1 : 0,
                   background: config.background === 'env' ? 1 : 0, spin: false, spinSpeed: 0.5 };
   const lightFlat = new Float32Array(config.light.flat());
   const viewProj = new Float32Array(config.view_proj), invViewProj = new Float32Array(config.inv_view_proj);
-  const stats = { frames: 0, fps: 0, frameMs: 0 };
+  const stats = { frames: 0, fps: 0, rotationMs: null };
+  // GPU time of the rotation pass, where the browser has timer queries
+  const timer = gl.getExtension('EXT_disjoint_timer_query_webgl2');
+  let query = null;
   let waiters = [];
 
   function modelMatrix(o) {  // T(c) R(q_o) T(-c) * node matrix, column-major
@@ -262,7 +291,23 @@ async function start() {
   }
 
   function draw() {
-    const t0 = performance.now();
+    if (timer && query && gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE)) {
+      if (!gl.getParameter(timer.GPU_DISJOINT_EXT)) stats.rotationMs = gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6;
+      gl.deleteQuery(query);
+      query = null;
+    }
+    const timing = timer && !query;
+    if (timing) { query = gl.createQuery(); gl.beginQuery(timer.TIME_ELAPSED_EXT, query); }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, rotFbo);
+    gl.viewport(0, 0, n2, 3 * objects.length);
+    gl.disable(gl.DEPTH_TEST);
+    gl.useProgram(rot.prog);
+    gl.bindVertexArray(null);
+    gl.uniform4fv(rot.uniforms.u_rotors, new Float32Array(objects.flatMap((o) => q.mul(q.inv(o.rotor), state.rotor))));
+    gl.uniform1i(rot.uniforms.u_method, state.method);
+    gl.uniform3fv(rot.uniforms.u_light, lightFlat);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    if (timing) gl.endQuery(timer.TIME_ELAPSED_EXT);
     gl.bindFramebuffer(gl.FRAMEBUFFER, msFbo);
     gl.viewport(0, 0, w, h);
     gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, 0]);
@@ -270,14 +315,15 @@ async function start() {
     gl.enable(gl.DEPTH_TEST);
     gl.useProgram(prt.prog);
     gl.uniformMatrix4fv(prt.uniforms.u_view_proj, false, viewProj);
-    gl.uniform1i(prt.uniforms.u_method, state.method);
-    gl.uniform3fv(prt.uniforms.u_light, lightFlat);
-    for (const o of objects) {
+    gl.activeTexture(gl.TEXTURE1);
+    gl.bindTexture(gl.TEXTURE_2D, rotTex);
+    gl.uniform1i(prt.uniforms.u_rotated, 1);
+    objects.forEach((o, i) => {
       gl.uniformMatrix4fv(prt.uniforms.u_model, false, modelMatrix(o));
-      gl.uniform4fv(prt.uniforms.u_rotor, q.mul(q.inv(o.rotor), state.rotor));
+      gl.uniform1i(prt.uniforms.u_object, i);
       gl.bindVertexArray(o.vao);
       gl.drawElements(gl.TRIANGLES, o.count, o.indexType, 0);
-    }
+    });
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, msFbo);
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, resolveFbo);
     gl.blitFramebuffer(0, 0, w, h, 0, 0, w, h, gl.COLOR_BUFFER_BIT, gl.NEAREST);
@@ -297,8 +343,6 @@ async function start() {
     gl.uniform4fv(u.u_env_rotor, state.rotor);
     gl.uniform3fv(u.u_light, lightFlat);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
-    gl.finish();  // so the frame time below is the GPU's too
-    stats.frameMs = performance.now() - t0;
     stats.frames += 1;
   }
 
@@ -340,8 +384,9 @@ async function start() {
     draw();
     if (++fpsFrames >= 10) { stats.fps = (1000 * fpsFrames) / (now - fpsT); fpsT = now; fpsFrames = 0; }
     ui('rotor').textContent = state.rotor.map((v) => v.toFixed(4)).join(', ');
-    ui('stats').textContent = `${stats.fps.toFixed(1)} fps, ${stats.frameMs.toFixed(2)} ms per frame (${objects.length} object(s), ` +
-      `${objects.reduce((s, o) => s + o.position.data.length / 3, 0)} vertices, one ${bands}-band rotation per vertex)`;
+    const rotMs = stats.rotationMs === null ? (timer ? 'measuring' : 'n/a (no GPU timer queries in this browser)') : `${stats.rotationMs.toFixed(3)} ms`;
+    ui('stats').textContent = `${stats.fps.toFixed(1)} fps; light rotation: ${rotMs} per frame on the GPU ` +
+      `(${objects.length} object(s) x 3 channels, ${bands} bands; ${objects.reduce((s, o) => s + o.position.data.length / 3, 0)} vertices)`;
     const ws = waiters;
     waiters = [];
     ws.forEach((f) => f());
