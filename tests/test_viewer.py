@@ -125,6 +125,7 @@ def test_frames_match_cgaprt_render(viewer, scene, env_rotor, object_rotors):
     got = page.grab()
     want = _reference(scene, env_rotor, object_rotors, exposure)
     mean, p99 = _close(got, want)
+    print(f"viewer vs render: mean {mean:.3f}/255, p99 {p99:.1f}/255")  # shown with pytest -rP
     assert mean <= 2 and p99 <= 8, (mean, p99)
     assert not messages, messages
 

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:fa94f40fe66cdd1c
+// inputs-hash: sha256:4dfd09f48c821df3
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -193,13 +193,25 @@ CGAPRT_KERNEL_INLINE void sh_rotate_4_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
-// One set, q = [4], in/out [16][channels]. Inline in every caller (not compiled in the library
-// like the batched shapes): an out-of-line call cost up to 22% at n = 3 in bench/.
+// One set, q = [4], in/out [16][channels]. Inline in every caller: at this size an out-of-line
+// call cost up to 22% (n = 3, bench/).
 template <class T>
 inline void sh_rotate_4_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
   T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3;
   sh_rotate_4_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3);
+  // The exact rotation: one channel and RGB with their strides as constants, so the compiler
+  // vectorises within the set (measured: n = 8 double, 1 channel, 390 ns with the run-time stride,
+  // 180 ns with it constant). The paper's diagonal map got slower that way (n = 5: 61 -> 291 ns).
+  if (channels == 1) {
+    sh_rotate_4_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3, Strided<const T>{in, 1}, Strided<T>{out, 1});
+    return;
+  }
+  if (channels == 3) {
+    for (std::size_t ch = 0; ch < 3; ++ch)
+      sh_rotate_4_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3, Strided<const T>{in + ch, 3}, Strided<T>{out + ch, 3});
+    return;
+  }
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
     sh_rotate_4_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
@@ -437,7 +449,7 @@ inline void sh_rotate_4_soa(std::size_t n, std::size_t ld, const T* q, const T* 
   detail::sh_rotate_4_soa<T>(n, ld, q, in, out, channels, CsPhase);
 }
 
-// Explicit instantiations of the batched shapes for one scalar type. CMake's cgaprt::rotation compiles
+// Explicit instantiations of the batched shapes (and, above 4 bands, the single set) for one scalar type. CMake's cgaprt::rotation compiles
 // them, one translation unit per family, band count and type; a translation unit that defines
 // CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
 #define CGAPRT_SH_ROTATE_4_INSTANCES(EXTERN, T) \

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:fbea75167b373d98
+// inputs-hash: sha256:ca287aa8cff0751f
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -269,10 +269,11 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_5_apply(T d1, T d2, T d3, T d4, T d5, 
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
-// One set, q = [4], in/out [25][channels]. Inline in every caller (not compiled in the library
-// like the batched shapes): an out-of-line call cost up to 22% at n = 3 in bench/.
+// One set, q = [4], in/out [25][channels]. Compiled once in the library (an extern instance, as
+// the batched shapes): inlined into a large caller it ran up to 2.2x slower than in a translation unit
+// of its own (bench/bench_rotate.cpp against a minimal caller); the call costs ~1% at this size.
 template <class T>
-inline void sh_rotate_paper_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
+void sh_rotate_paper_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
   T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
@@ -508,10 +509,11 @@ inline void sh_rotate_paper_5_soa(std::size_t n, std::size_t ld, const T* q, con
   detail::sh_rotate_paper_5_soa<T>(n, ld, q, in, out, channels, CsPhase);
 }
 
-// Explicit instantiations of the batched shapes for one scalar type. CMake's cgaprt::rotation compiles
+// Explicit instantiations of the batched shapes (and, above 4 bands, the single set) for one scalar type. CMake's cgaprt::rotation compiles
 // them, one translation unit per family, band count and type; a translation unit that defines
 // CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
 #define CGAPRT_SH_ROTATE_PAPER_5_INSTANCES(EXTERN, T) \
+  EXTERN template void detail::sh_rotate_paper_5_single<T>(const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_paper_5_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_paper_5_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_paper_5_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);
