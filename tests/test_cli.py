@@ -294,3 +294,14 @@ def test_bake_up_y_rotates_a_y_up_mesh_into_the_light_frame(capsys, tmp_path, ap
     assert_one_line_error(rc, err, "render")
     assert "--up y" in err
     only(tmp_path, "scene_yup.obj", "y.npz", "z.npz")
+
+
+def test_bake_reports_normals_and_degenerate_faces(capsys, tmp_path):
+    """A new user learns from the bake which vertices got no transfer and why."""
+    obj = tmp_path / "m.obj"
+    # a quad, and a degenerate face (a repeated index) whose third vertex no other face uses: no normal
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\nf 1 2 3\nf 1 3 4\nf 1 1 5\n")
+    rc, out, err = run(capsys, "bake", obj, "-o", tmp_path / "m.npz", "--samples", "16", "--no-progress")
+    assert rc == 0, err
+    assert "normals computed from the faces" in out
+    assert "1 vertex without a normal" in out and "1 degenerate face skipped" in out

@@ -223,6 +223,21 @@ def cmd_bake(args) -> None:
     backend.save_transfer(out, t)
     scene = f", {len(parts)} meshes baked as one scene" if len(parts) > 1 else ""
     print(f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode}, up {up}{scene})")
+    print(_bake_report(t.info))
+
+
+def _bake_report(info: dict) -> str:
+    """One line on what the bake did with the mesh's normals and faces (from the transfer's metadata)."""
+    normals = "normals from the file" if info.get("normals") == "given" else "normals computed from the faces (area-weighted)"
+    parts = [normals]
+    missing = int(info.get("vertices_without_normal", 0))
+    if missing:
+        parts.append(f"{missing} vertex{'es' if missing != 1 else ''} without a normal (no non-degenerate face, or a zero "
+                     "normal in the file) got zero transfer")
+    degenerate = int(info.get("degenerate_faces", 0))
+    if degenerate:
+        parts.append(f"{degenerate} degenerate face{'s' if degenerate != 1 else ''} skipped")
+    return "  " + "; ".join(parts)
 
 
 def cmd_rotate(args) -> None:
