@@ -414,3 +414,12 @@ def test_ctrl_c_cancels_the_bake(tmp_path):
     finally:
         timer.cancel()
     assert list(tmp_path.iterdir()) == []
+
+
+def test_non_finite_transfer_is_refused_and_not_written(tmp_path):
+    """Interreflection with an absurd albedo overflows: an error, and no file (it used to exit 0)."""
+    v, f, n = open_box(4)
+    with pytest.raises(ValueError, match="not finite.*nothing written"):
+        cgaprt.bake(v, f, n, bands=3, mode="interreflected", bounces=4, albedo=1e30, samples=64, progress=False,
+                    output=tmp_path / "t.npz")
+    assert not list(tmp_path.iterdir())

@@ -122,3 +122,16 @@ def test_shared_bunny_and_dragon():
     assert bunny.vertices.shape == (34835, 3) and bunny.faces.shape == (69666, 3)
     dragon = cgaprt.load_mesh(DATA / "dragon_vrip_res4.ply.gz")
     assert dragon.vertices.shape[0] > 1000 and dragon.faces.max() < dragon.vertices.shape[0]
+
+
+def test_truncated_ascii_ply_is_refused(tmp_path):
+    """trimesh reads a cut-off ASCII PLY without complaint; the header's counts catch it."""
+    import trimesh
+
+    trimesh.creation.icosphere(subdivisions=3).export(tmp_path / "full.ply", encoding="ascii")
+    data = (tmp_path / "full.ply").read_bytes()
+    assert cgaprt.load_mesh(tmp_path / "full.ply").vertex_count == 642
+    for cut in (0.5, 0.9):  # cut after a whole line, as a failed copy does
+        (tmp_path / "cut.ply").write_bytes(data[: data.rindex(b"\n", 0, int(len(data) * cut)) + 1])
+        with pytest.raises(ValueError, match="cut.ply: the header declares 642 vertices.*truncated or corrupt"):
+            cgaprt.load_mesh(tmp_path / "cut.ply")

@@ -118,6 +118,10 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
     finally:
         if bar is not None:
             bar.close()
+    if not np.all(np.isfinite(coeffs)):  # e.g. an albedo so large that the bounces overflow float32
+        bad = int(np.count_nonzero(~np.isfinite(coeffs).all(axis=1)))
+        raise ValueError(f"bake: the transfer of {bad} vertices is not finite (NaN or infinite; albedo={albedo_arg if albedo_array is None else 'per-vertex'}, "
+                         f"mode={mode}, bounces={bounces}): nothing written; an albedo above 1 makes interreflection diverge")
 
     if not return_info and output is None:
         return coeffs

@@ -153,6 +153,20 @@ def _parts(loaded):
         return
 
 
+def _check_ply_counts(path: Path, data: bytes, vertices: int, faces: int) -> None:
+    """A PLY header declares its element counts; trimesh reads a cut-off ASCII file without
+    complaint, so fewer vertices or faces than declared is refused here (truncated or corrupt)."""
+    end = data.find(b"end_header")
+    declared = {}
+    for line in data[: max(end, 0)].decode("ascii", "replace").splitlines():
+        words = line.split()
+        if len(words) == 3 and words[0] == "element" and words[2].isdigit():
+            declared[words[1]] = int(words[2])
+    if declared.get("vertex", vertices) != vertices or faces < declared.get("face", 0):
+        raise ValueError(f"{path}: the header declares {declared.get('vertex')} vertices and {declared.get('face', 0)} faces, "
+                         f"the file holds {vertices} and {faces}: truncated or corrupt")
+
+
 def load_mesh(path) -> Mesh:
     """Loads OBJ, PLY, STL, OFF, glTF/GLB (optionally gzipped, e.g. ``dragon.ply.gz``) as a Mesh.
 
@@ -190,6 +204,8 @@ def load_mesh(path) -> Mesh:
                                   tuple(float(x) for x in transform.reshape(-1))))
         offset += len(v)
         face_offset += len(geom.faces)
+    if file_type == "ply":  # before "no triangles": a cut-off file should say so
+        _check_ply_counts(path, fh.getvalue(), offset, face_offset)
     if not vs or offset == 0 or sum(len(f) for f in fs) == 0:
         raise ValueError(f"{path}: no triangles in the file")
     normals = None
