@@ -113,3 +113,22 @@ def test_save_plain_array_needs_metadata(tmp_path):
     with pytest.raises(ValueError, match="not a square"):
         cgaprt.save_transfer(tmp_path / "t.npz", np.zeros((3, 8), np.float32))
     assert list(tmp_path.iterdir()) == []
+
+
+def test_up_y_bake_loads_with_the_mesh_as_its_file_holds_it(tmp_path):
+    """`cgaprt bake --up y` then load_transfer(path, load_mesh(file)): the same mesh, not a hash mismatch."""
+    import subprocess
+    import sys
+
+    import trimesh
+
+    trimesh.creation.icosphere(subdivisions=1).export(tmp_path / "ball.obj")
+    r = subprocess.run([sys.executable, "-m", "cgaprt.cli", "bake", str(tmp_path / "ball.obj"), "-o", str(tmp_path / "b.npz"),
+                        "--up", "y", "--samples", "16", "--no-progress"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    mesh = cgaprt.load_mesh(tmp_path / "ball.obj")
+    t = cgaprt.load_transfer(tmp_path / "b.npz", mesh)
+    assert t.info["mesh_up"] == "y" and t.vertex_count == mesh.vertex_count
+    moved = cgaprt.Mesh(vertices=mesh.vertices + np.float32(0.5), faces=mesh.faces)
+    with pytest.raises(ValueError, match="mesh hash mismatch"):
+        cgaprt.load_transfer(tmp_path / "b.npz", moved)

@@ -65,8 +65,10 @@ def to_z_up(mesh: TriMesh, up: str) -> TriMesh:
     if up != "y":
         raise ValueError(f"up axis must be 'z' or 'y', got {up!r}")
 
+    from .conventions import z_up_from_y_up
+
     def rot(a):
-        return None if a is None else np.stack([a[:, 0], -a[:, 2], a[:, 1]], axis=1)
+        return None if a is None else z_up_from_y_up(a)
 
     return mesh._replace(vertices=rot(np.asarray(mesh.vertices)), normals=rot(None if mesh.normals is None
                                                                              else np.asarray(mesh.normals)))

@@ -17,6 +17,17 @@ import math
 import numpy as np
 
 
+# A y-up mesh (most OBJ, PLY and every glTF file) is turned into cgaprt's z-up frame by +90 degrees
+# about x: (x, y, z) -> (x, -z, y). `cgaprt bake --up y` does this before baking.
+Z_UP_FROM_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+
+
+def z_up_from_y_up(points: np.ndarray) -> np.ndarray:
+    """(N, 3) points or normals of a y-up mesh in the z-up frame (exact: a permutation and a sign)."""
+    a = np.asarray(points)
+    return np.stack([a[:, 0], -a[:, 2], a[:, 1]], axis=1)
+
+
 def sh_index(l: int, m: int) -> int:
     """Flat index of (l, m): l(l+1) + m."""
     if l < 0 or abs(m) > l:

@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 
 from . import atomic
-from .conventions import bands_from_count
+from .conventions import Z_UP_FROM_Y_UP, bands_from_count
 from .engine_formats import Y_UP_MATRIX, to_y_up
 from .io_json import Coefficients
 from .mesh import Mesh, MeshPart, mesh_hash
@@ -234,7 +234,7 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
 
 def _up_rotation(up: str) -> np.ndarray:
     """The rotation the bake applied to the file's vertices (cgaprt.backend.to_z_up)."""
-    return np.eye(3) if up == "z" else np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+    return np.eye(3) if up == "z" else Z_UP_FROM_Y_UP
 
 
 def _glb(doc: dict, blob: bytes) -> bytes:

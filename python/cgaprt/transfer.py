@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from . import atomic
-from .conventions import bands_from_count
+from .conventions import bands_from_count, z_up_from_y_up
 from .mesh import Mesh, as_mesh_arrays, mesh_hash
 
 __all__ = ["Transfer", "save_transfer", "load_transfer", "FORMAT_VERSION"]
@@ -114,7 +114,9 @@ def save_transfer(path, transfer, info: dict | None = None) -> Path:
 
 def load_transfer(path, mesh=None) -> Transfer:
     """Reads a transfer file. With ``mesh`` (a cgaprt.Mesh or a (vertices, faces) pair) the file's
-    vertex count and mesh hash must match it, otherwise ValueError says which and how."""
+    vertex count and mesh hash must match it, otherwise ValueError says which and how. For a bake
+    made with ``--up y`` (``mesh_up`` "y") the mesh may be given as its file holds it (y-up) or
+    already turned into the z-up frame."""
     path = Path(os.fspath(path))
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such transfer file")
@@ -154,6 +156,9 @@ def load_transfer(path, mesh=None) -> Transfer:
             raise ValueError(f"{path}: transfer was baked for {meta['vertex_count']} vertices, the mesh has "
                              f"{vertices.shape[0]}: it belongs to another mesh")
         h = mesh_hash(vertices, faces)
+        if h != meta["mesh_hash"] and meta.get("mesh_up", "z") == "y":
+            # `cgaprt bake --up y` hashed the mesh after turning it z-up: accept the file's own frame too
+            h = mesh_hash(z_up_from_y_up(vertices), faces)
         if h != meta["mesh_hash"]:
             raise ValueError(f"{path}: mesh hash mismatch (file {meta['mesh_hash'][:19]}..., mesh {h[:19]}...): "
                              "same vertex count but different geometry or faces; re-bake for this mesh")
