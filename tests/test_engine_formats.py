@@ -1,13 +1,12 @@
 """SH light in engine conventions (cgaprt/engine_formats.py), checked by three.js's own code under node
 and by the independent scipy SH reference."""
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import cgaprt
+from conftest import cli_process
 import node_tools
 from cgaprt.engine_formats import FORMATS, Y_UP_MATRIX, Y_UP_ROTOR, detect_format, from_format, from_y_up, to_format, to_y_up
 from cgaprt.io_json import Coefficients, write_coefficients
@@ -90,16 +89,12 @@ def test_three_js_evaluates_the_same_light(seed):
     assert np.abs(at - y_three @ three_light).max() <= 1e-12 * scale
 
 
-def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "cgaprt.cli", *map(str, args)], capture_output=True, text=True)
-
-
 def test_cli_convert_round_trip(tmp_path):
     c = _light(7)
     write_coefficients(tmp_path / "c.json", c)
-    assert _cli("convert", tmp_path / "c.json", "--to", "threejs", "-o", tmp_path / "probe.json").returncode == 0
-    assert _cli("convert", tmp_path / "probe.json", "--to", "webxr", "-o", tmp_path / "xr.json").returncode == 0
-    r = _cli("convert", tmp_path / "xr.json", "--to", "cgaprt", "-o", tmp_path / "back.json")
+    assert cli_process("convert", tmp_path / "c.json", "--to", "threejs", "-o", tmp_path / "probe.json").returncode == 0
+    assert cli_process("convert", tmp_path / "probe.json", "--to", "webxr", "-o", tmp_path / "xr.json").returncode == 0
+    r = cli_process("convert", tmp_path / "xr.json", "--to", "cgaprt", "-o", tmp_path / "back.json")
     assert r.returncode == 0, r.stderr
     back = cgaprt.read_coefficients(tmp_path / "back.json")
     assert np.allclose(back.coeffs, c.coeffs, atol=1e-6)  # the JSON keeps float64; WebXR arrays are floats
@@ -107,7 +102,7 @@ def test_cli_convert_round_trip(tmp_path):
 
 def test_cli_convert_refuses_four_bands(tmp_path):
     write_coefficients(tmp_path / "c4.json", _light(0, 4))
-    r = _cli("convert", tmp_path / "c4.json", "--to", "webxr", "-o", tmp_path / "xr.json")
+    r = cli_process("convert", tmp_path / "c4.json", "--to", "webxr", "-o", tmp_path / "xr.json")
     assert r.returncode == 1
     assert r.stderr.count("\n") == 1 and "holds 3 bands" in r.stderr
     assert not (tmp_path / "xr.json").exists()

@@ -1,13 +1,12 @@
 """glTF 2.0 export (cgaprt/gltf.py, `cgaprt export`): validated by the Khronos glTF-Validator, read by
 three.js's GLTFLoader, shaded the same in the y-up frame, and refusing bad input cleanly."""
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import cgaprt
+from conftest import cli_process
 import node_tools
 from cgaprt.engine_formats import Y_UP_MATRIX, to_format
 from cgaprt.io_json import Coefficients, write_coefficients
@@ -37,10 +36,6 @@ def baked(tmp_path_factory):
     return d, mesh, cgaprt.load_transfer(d / "t.npz"), light
 
 
-def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "cgaprt.cli", *map(str, args)], capture_output=True, text=True)
-
-
 @pytest.mark.parametrize("suffix", [".glb", ".gltf"])
 def test_round_trip_and_y_up_shading(baked, suffix):
     d, mesh, t, light = baked
@@ -66,9 +61,9 @@ def test_up_y_bake_round_trips_to_the_file_frame(tmp_path):
 
     tm = trimesh.creation.icosphere(subdivisions=2)
     tm.export(tmp_path / "ball.obj")
-    r = _cli("bake", tmp_path / "ball.obj", "-o", tmp_path / "b.npz", "--up", "y", "--samples", "64", "--no-progress")
+    r = cli_process("bake", tmp_path / "ball.obj", "-o", tmp_path / "b.npz", "--up", "y", "--samples", "64", "--no-progress")
     assert r.returncode == 0, r.stderr
-    r = _cli("export", tmp_path / "ball.obj", "--transfer", tmp_path / "b.npz", "-o", tmp_path / "b.glb")
+    r = cli_process("export", tmp_path / "ball.obj", "--transfer", tmp_path / "b.npz", "-o", tmp_path / "b.glb")
     assert r.returncode == 0, r.stderr
     g = cgaprt.read_gltf(tmp_path / "b.glb")
     assert np.array_equal(g["positions"].astype(np.float32), cgaprt.load_mesh(tmp_path / "ball.obj").vertices)
@@ -118,7 +113,7 @@ def test_validator_rejects_a_broken_file(baked, tmp_path):
 
 def test_cli_export_with_env_and_errors(baked, tmp_path):
     d, mesh, t, _ = baked
-    r = _cli("export", d / "scene.ply", "--transfer", d / "t.npz", "--env", "builtin:paper", "-o", tmp_path / "p.glb")
+    r = cli_process("export", d / "scene.ply", "--transfer", d / "t.npz", "--env", "builtin:paper", "-o", tmp_path / "p.glb")
     assert r.returncode == 0, r.stderr
     assert cgaprt.read_gltf(tmp_path / "p.glb")["light"]["bands"] == 3
     # a transfer that belongs to another mesh
@@ -131,7 +126,7 @@ def test_cli_export_with_env_and_errors(baked, tmp_path):
         (("export", d / "scene.ply", "--transfer", d / "light.json", "-o", tmp_path / "x.glb"), "not a readable .npz"),
     ]
     for args, msg in cases:
-        r = _cli(*args)
+        r = cli_process(*args)
         assert r.returncode != 0 and msg in r.stderr and r.stderr.count("\n") == 1, (args, r.stderr)
     assert not list(tmp_path.glob("x.*")) and not list(tmp_path.glob(".x.*"))
 
@@ -164,7 +159,7 @@ def test_gltf_scene_bakes_as_one_scene_and_exports_the_same_nodes(tmp_path):
     from test_bake import brute_force_shadowed
 
     _two_mesh_gltf(tmp_path / "in.glb")
-    r = _cli("bake", tmp_path / "in.glb", "-o", tmp_path / "t.npz", "--mode", "shadowed", "--samples", "256",
+    r = cli_process("bake", tmp_path / "in.glb", "-o", tmp_path / "t.npz", "--mode", "shadowed", "--samples", "256",
              "--seed", "7", "--no-progress")
     assert r.returncode == 0, r.stderr
     assert "2 meshes baked as one scene" in r.stdout and "up y" in r.stdout
@@ -188,7 +183,7 @@ def test_gltf_scene_bakes_as_one_scene_and_exports_the_same_nodes(tmp_path):
     ref = brute_force_shadowed(z.vertices[pick], z.normals[pick], z.vertices, z.faces, 256, 7, t.info["ray_offset"], 3)
     assert np.abs(t.coeffs[pick] - ref).max() < 1e-5
 
-    r = _cli("export", tmp_path / "in.glb", "--transfer", tmp_path / "t.npz", "-o", tmp_path / "out.glb")
+    r = cli_process("export", tmp_path / "in.glb", "--transfer", tmp_path / "t.npz", "-o", tmp_path / "out.glb")
     assert r.returncode == 0, r.stderr
     g = cgaprt.read_gltf(tmp_path / "out.glb")
     assert [m["name"] for m in g["meshes"]] == names
@@ -209,6 +204,6 @@ def trimesh_node_matrix(path, node):
 
 def test_malformed_gltf_input_is_one_line(tmp_path):
     (tmp_path / "bad.glb").write_bytes(b"glTF\x02\x00\x00\x00" + b"\xff" * 40)
-    r = _cli("bake", tmp_path / "bad.glb", "-o", tmp_path / "t.npz", "--samples", "16", "--no-progress")
+    r = cli_process("bake", tmp_path / "bad.glb", "-o", tmp_path / "t.npz", "--samples", "16", "--no-progress")
     assert r.returncode == 1 and "bad.glb" in r.stderr and r.stderr.count("\n") == 1, r.stderr
     assert not (tmp_path / "t.npz").exists()

@@ -117,14 +117,10 @@ def test_save_plain_array_needs_metadata(tmp_path):
 
 def test_up_y_bake_loads_with_the_mesh_as_its_file_holds_it(tmp_path):
     """`cgaprt bake --up y` then load_transfer(path, load_mesh(file)): the same mesh, not a hash mismatch."""
-    import subprocess
-    import sys
-
-    import trimesh
+    from conftest import cli_process
 
     trimesh.creation.icosphere(subdivisions=1).export(tmp_path / "ball.obj")
-    r = subprocess.run([sys.executable, "-m", "cgaprt.cli", "bake", str(tmp_path / "ball.obj"), "-o", str(tmp_path / "b.npz"),
-                        "--up", "y", "--samples", "16", "--no-progress"], capture_output=True, text=True)
+    r = cli_process("bake", tmp_path / "ball.obj", "-o", tmp_path / "b.npz", "--up", "y", "--samples", "16", "--no-progress")
     assert r.returncode == 0, r.stderr
     mesh = cgaprt.load_mesh(tmp_path / "ball.obj")
     t = cgaprt.load_transfer(tmp_path / "b.npz", mesh)

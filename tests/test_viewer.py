@@ -5,13 +5,12 @@ import base64
 import io
 import json
 import shutil
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 import cgaprt
+from conftest import cli_process
 from cgaprt import render
 from cgaprt.rotor import Rotor
 from cgaprt.view import ViewerServer
@@ -34,18 +33,14 @@ requires_browser = pytest.mark.skipif(CHROMIUM is None or _playwright() is None,
                                       reason="needs Debian's chromium and the playwright package (scripts/install-debian.sh)")
 
 
-def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "cgaprt.cli", *map(str, args)], capture_output=True, text=True)
-
-
 @pytest.fixture(scope="module")
 def scene(tmp_path_factory):
     from test_gltf_export import _two_mesh_gltf
 
     d = tmp_path_factory.mktemp("viewer")
     _two_mesh_gltf(d / "in.glb")
-    assert _cli("bake", d / "in.glb", "-o", d / "t.npz", "--samples", "128", "--no-progress").returncode == 0
-    r = _cli("export", d / "in.glb", "--transfer", d / "t.npz", "--env", "builtin:paper", "-o", d / "scene.glb")
+    assert cli_process("bake", d / "in.glb", "-o", d / "t.npz", "--samples", "128", "--no-progress").returncode == 0
+    r = cli_process("export", d / "in.glb", "--transfer", d / "t.npz", "--env", "builtin:paper", "-o", d / "scene.glb")
     assert r.returncode == 0, r.stderr
     return d / "scene.glb"
 
@@ -157,17 +152,17 @@ def test_drag_and_method_change_the_picture(viewer, scene):
 
 def test_bad_inputs_are_one_line(tmp_path, scene):
     (tmp_path / "bad.glb").write_bytes(b"not a glb")
-    r = _cli("view", tmp_path / "bad.glb", "--no-browser")
+    r = cli_process("view", tmp_path / "bad.glb", "--no-browser")
     assert r.returncode == 1 and "bad.glb" in r.stderr and r.stderr.count("\n") == 1, r.stderr
     import trimesh
 
     trimesh.creation.box().export(tmp_path / "plain.glb")  # a valid glTF without transfer attributes
-    r = _cli("view", tmp_path / "plain.glb", "--no-browser")
+    r = cli_process("view", tmp_path / "plain.glb", "--no-browser")
     assert r.returncode == 1 and "not a glTF file written by cgaprt export" in r.stderr, r.stderr
     busy = ViewerServer(scene, port=0)
     try:
         port = busy.url.rsplit(":", 1)[1].strip("/")
-        r = _cli("view", scene, "--no-browser", "--port", port)
+        r = cli_process("view", scene, "--no-browser", "--port", port)
         assert r.returncode == 1 and f"cannot listen on 127.0.0.1:{port}" in r.stderr and r.stderr.count("\n") == 1, r.stderr
     finally:
         busy.stop()

@@ -47,6 +47,24 @@ def project_function(f: Callable[[np.ndarray], np.ndarray], bands: int, cs_phase
     return as_rgb(_api("project_function")(f, int(bands), cs_phase=bool(cs_phase), **kw), "projected coefficients")
 
 
+# The paper's light has sharp edges: many quadrature directions keep its projection accurate to ~1e-5.
+PAPER_LIGHT_SAMPLES = 200_000
+
+
+def project_light(spec: str, bands: int, layout: str | None = None, cs_phase: bool = False) -> tuple[np.ndarray, str]:
+    """(n^2, 3) coefficients and a source text of a light named on the command line: an
+    environment image file, or builtin:paper (the paper's equation 29, corrected)."""
+    if spec.startswith("builtin:"):
+        name = spec.split(":", 1)[1]
+        if name != "paper":
+            raise ValueError(f"unknown built-in light {spec!r} (known: builtin:paper)")
+        from . import lights
+
+        return (project_function(lights.paper_light, bands, cs_phase=cs_phase, samples=PAPER_LIGHT_SAMPLES),
+                "builtin:paper (the paper's equation 29, corrected)")
+    return project_envmap(spec, bands, layout=layout, cs_phase=cs_phase), os.path.abspath(spec)
+
+
 def project_envmap(path: str | os.PathLike, bands: int, layout: str | None = None, cs_phase: bool = False) -> np.ndarray:
     """SH coefficients (n^2, 3) of an environment image file (HDR, EXR, PNG...)."""
     p = os.fspath(path)

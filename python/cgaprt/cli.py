@@ -28,8 +28,6 @@ EPILOG = (
 )
 
 
-# The paper's light has sharp edges: many quadrature directions keep its projection accurate to ~1e-5.
-PAPER_LIGHT_SAMPLES = 200_000
 
 
 class _Parser(argparse.ArgumentParser):
@@ -186,24 +184,14 @@ def _is_gltf(spec: str) -> bool:
     return spec.lower().endswith((".glb", ".gltf", ".glb.gz", ".gltf.gz"))
 
 
-def _project_light(spec: str, bands: int, layout: str | None, cs_phase: bool) -> tuple[np.ndarray, str]:
-    from . import backend, lights
-
-    if spec.startswith("builtin:"):
-        name = spec.split(":", 1)[1]
-        if name != "paper":
-            raise ValueError(f"unknown built-in light {spec!r} (known: builtin:paper)")
-        return backend.project_function(lights.paper_light, bands, cs_phase=cs_phase, samples=PAPER_LIGHT_SAMPLES), "builtin:paper (the paper's equation 29, corrected)"
-    return backend.project_envmap(spec, bands, layout=layout, cs_phase=cs_phase), os.path.abspath(spec)
-
-
 # --- subcommands ---------------------------------------------------------------------------------
 
 def cmd_project(args) -> None:
+    from . import backend
     from .io_json import Coefficients, write_coefficients
 
     out = _check_output(args.output, [".json"])
-    coeffs, source = _project_light(args.env, args.bands, args.layout, args.cs_phase)
+    coeffs, source = backend.project_light(args.env, args.bands, args.layout, args.cs_phase)
     write_coefficients(out, Coefficients(coeffs, cs_phase=args.cs_phase, source=source))
     print(f"wrote {out} ({args.bands} bands, cs_phase={str(args.cs_phase).lower()})")
 
@@ -275,7 +263,7 @@ def cmd_render(args) -> None:
             raise ValueError(f"coefficient file {args.coeffs!r} has {c.bands} bands but the transfer needs {bands}")
         light = c.in_convention(cs_phase=cs_phase)[: bands * bands]
     else:
-        light, _ = _project_light(args.env, bands, args.layout, cs_phase=cs_phase)
+        light, _ = backend.project_light(args.env, bands, args.layout, cs_phase=cs_phase)
     q = _rotor_of(args)
     if q is not None:
         light = backend.rotate(light, q, method=args.method, cs_phase=cs_phase)
@@ -286,7 +274,7 @@ def cmd_render(args) -> None:
 
 
 def cmd_export(args) -> None:
-    from . import gltf
+    from . import backend, gltf
     from .io_json import Coefficients, read_coefficients
     from .mesh import Mesh
 
@@ -301,7 +289,7 @@ def cmd_export(args) -> None:
     if args.coeffs:
         light = read_coefficients(args.coeffs)
     elif args.env:
-        coeffs, source = _project_light(args.env, transfer.bands, args.layout, cs_phase=False)
+        coeffs, source = backend.project_light(args.env, transfer.bands, args.layout, cs_phase=False)
         light = Coefficients(coeffs, cs_phase=False, source=source)
     gltf.export_gltf(out, mesh, transfer, light)
     extra = f" + {out.with_suffix('.bin').name}" if out.suffix.lower() == ".gltf" else ""

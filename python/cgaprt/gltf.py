@@ -43,7 +43,7 @@ from .io_json import Coefficients
 from .mesh import Mesh, MeshPart, mesh_hash
 from .transfer import Transfer
 
-__all__ = ["export_gltf", "read_gltf", "vertex_normals", "PRT_ATTRIBUTE_PREFIX"]
+__all__ = ["export_gltf", "read_gltf", "PRT_ATTRIBUTE_PREFIX"]
 
 PRT_ATTRIBUTE_PREFIX = "_PRT_T"
 EXTRAS_FORMAT = "cgaprt-prt-gltf"
@@ -57,19 +57,8 @@ _COMPONENT = {_FLOAT: np.dtype("<f4"), _USHORT: np.dtype("<u2"), _UINT: np.dtype
 _GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
 
 
-def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Area-weighted vertex normals (V, 3) float64 and the mask of vertices without one (no
-    non-degenerate face uses them); those get +z (+y once in the glTF frame) so every normal is unit."""
-    v = np.asarray(vertices, dtype=np.float64)
-    f = np.asarray(faces, dtype=np.int64)
-    face_n = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])  # length = 2 * area
-    n = np.zeros_like(v)
-    for k in range(3):
-        np.add.at(n, f[:, k], face_n)
-    return _unit(n)
-
-
 def _unit(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Unit rows, and the mask of zero rows (given +z, +y once in the glTF frame: glTF needs unit normals)."""
     length = np.linalg.norm(n, axis=1)
     bad = ~(length > 1e-30)
     out = np.where(bad[:, None], np.array([0.0, 0.0, 1.0]), n / np.where(bad, 1.0, length)[:, None])
@@ -143,12 +132,13 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
     if light is not None and not isinstance(light, Coefficients):
         raise ValueError("light: expected cgaprt.Coefficients (cgaprt.read_coefficients)")
     bands = bands_from_count(transfer.coeffs.shape[1], "transfer")
-    if z_up.normals is not None:
-        normals, missing = _unit(np.asarray(z_up.normals, dtype=np.float64))
-        normal_source = "file"
-    else:
-        normals, missing = vertex_normals(z_up.vertices, z_up.faces)
-        normal_source = "computed (area-weighted)"
+    # The normals the bake used: the runtime's own (the file's, else area-weighted from the faces).
+    from . import _core
+
+    prepared = _core.prepare_mesh(np.ascontiguousarray(z_up.vertices, np.float32), np.ascontiguousarray(z_up.faces, np.int64),
+                                  None if z_up.normals is None else np.ascontiguousarray(z_up.normals, np.float32))
+    normals, missing = _unit(np.asarray(prepared.normals, dtype=np.float64))  # vertices without one get +z
+    normal_source = "computed (area-weighted)" if prepared.normals_computed else "file"
 
     info = transfer.info
     extras = {

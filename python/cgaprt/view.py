@@ -60,15 +60,11 @@ def view_config(scene: dict, light: np.ndarray, size=DEFAULT_SIZE, view=DEFAULT_
 
 def _light_of(scene: dict, env: str | None, path: Path) -> np.ndarray:
     """(n^2, 3) light in the glTF frame: --env (projected), else the file's cgaprt_light."""
-    from . import backend, engine_formats, lights
+    from . import backend, engine_formats
 
     bands = int(scene["info"]["bands"])
     if env is not None:
-        if env == "builtin:paper":
-            z = backend.project_function(lights.paper_light, bands, samples=200_000)
-        else:
-            z = backend.project_envmap(env, bands)
-        return engine_formats.to_y_up(z)
+        return engine_formats.to_y_up(backend.project_light(env, bands)[0])
     doc = scene["light"]
     if doc is None:
         raise ValueError(f"{path}: holds no light (export it with --coeffs or --env), and no --env was given")
