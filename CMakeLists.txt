@@ -26,6 +26,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# Sanitisers for every target (CI's job: -DCGAPRT_SANITIZE=address,undefined); errors are fatal.
+set(CGAPRT_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
+if(CGAPRT_SANITIZE)
+  add_compile_options(-fsanitize=${CGAPRT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${CGAPRT_SANITIZE})
+endif()
+
 add_subdirectory(generated)
 add_subdirectory(runtime)
 if(CGAPRT_BUILD_PYTHON)

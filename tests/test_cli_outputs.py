@@ -56,8 +56,14 @@ def test_sh_index_labels_print_as_plain_numbers():
     assert f"{lm_of_index(np.int64(5))}" == "(2, -1)"  # the reproduce.png tick labels
 
 
-def test_reproduce_quick(capsys, tmp_path, api):  # noqa: F811
+def test_reproduce_refuses_a_data_folder_without_probes(capsys, tmp_path):
     rc, out, err = run(capsys, "reproduce", "-o", tmp_path / "r", "--quick", "--no-progress", "--data", tmp_path / "nodata")
+    assert rc != 0 and "nodata has no env/ folder" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "r").exists()
+
+
+def test_reproduce_quick(capsys, tmp_path, api):  # noqa: F811
+    rc, out, err = run(capsys, "reproduce", "-o", tmp_path / "r", "--quick", "--no-progress", "--builtin-lights")
     assert rc == 0, err
     assert sorted(os.listdir(tmp_path / "r")) == ["reproduce.json", "reproduce.md", "reproduce.png"]
     text = (tmp_path / "r" / "reproduce.md").read_text()

@@ -346,7 +346,8 @@ def cmd_demo(args) -> None:
 def cmd_reproduce(args) -> None:
     from . import reproduce
 
-    files = reproduce.run(args.output, data_dir=args.data, progress=not args.no_progress, quick=args.quick)
+    files = reproduce.run(args.output, data_dir=args.data, progress=not args.no_progress, quick=args.quick,
+                          builtin_lights=args.builtin_lights)
     print(f"wrote {len(files)} files to {args.output}")
 
 
@@ -463,6 +464,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("reproduce", help="regenerate the paper's Tables 2, 3 and 7-10 beside its printed numbers", epilog=EPILOG)
     p.add_argument("-o", "--output", required=True, metavar="DIR")
     p.add_argument("--data", default=None, metavar="DIR", help="folder with env/ light probes (default: $CGAPRT_DATA, else ../shared/data; built-in lights if absent)")
+    p.add_argument("--builtin-lights", action="store_true", help="use the three built-in lights even where light probes exist")
     p.add_argument("--quick", action="store_true", help="coarser angle steps and fewer timing repetitions")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=cmd_reproduce)

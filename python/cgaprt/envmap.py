@@ -43,7 +43,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from . import _core
+from . import _core, validate
 
 LAYOUTS = ("latlong", "angular_probe", "cube_faces", "cube_cross_horizontal", "cube_cross_vertical")
 
@@ -193,10 +193,9 @@ def project_envmap(image_or_path, bands: int, layout: str | None = None, cs_phas
         env = EnvMap(image_or_path, layout)
     else:
         env = load_envmap(image_or_path, layout)
-    k = 0 if subsamples is None else int(subsamples)
-    if subsamples is not None and k < 1:
-        raise ValueError(f"subsamples must be 1..8 Gauss-Legendre nodes per texel side, or None, got {subsamples}")
-    return _core._project_envmap(env.data, env.layout, int(bands), bool(cs_phase), k, int(threads))
+    bands, cs_phase, threads = validate.bands(bands), validate.flag("cs_phase", cs_phase), validate.threads(threads)
+    k = 0 if subsamples is None else validate.integer("subsamples", subsamples, 1, 8, " Gauss-Legendre nodes per texel side, or None")
+    return _core._project_envmap(env.data, env.layout, bands, cs_phase, k, threads)
 
 
 def envmap_texel_directions(layout: str, width: int, height: int,

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core
+from . import _core, validate
 from .conventions import bands_from_count
 
 WINDOWS = ("hanning", "lanczos")
@@ -28,17 +28,13 @@ WINDOWS = ("hanning", "lanczos")
 
 def cosine_lobe(bands: int) -> np.ndarray:
     """(bands,) float64: A_l for l = 0..bands-1 (module docstring)."""
-    bands = int(bands)
-    if bands < 1:
-        raise ValueError(f"bands must be >= 1, got {bands}")
+    bands = validate.integer("bands", bands, 1)
     return np.array([_core._cosine_lobe(l) for l in range(bands)])
 
 
 def sh_window(bands: int, window: str | None = "hanning", width: float | None = None) -> np.ndarray:
     """(bands,) float64 per-band window factors (1 everywhere for ``window=None``)."""
-    bands = int(bands)
-    if bands < 1:
-        raise ValueError(f"bands must be >= 1, got {bands}")
+    bands = validate.integer("bands", bands, 1)
     name = _window_name(window)
     return _core._sh_window(name, bands, _width(width))
 
@@ -101,5 +97,6 @@ def irradiance_at(normals, coeffs, window: str | None = None, cs_phase: bool = F
     c, scalar, bands = _as_coeff_matrix(coeffs)
     c = np.ascontiguousarray(c, dtype=nrm.dtype)
     flat = np.ascontiguousarray(nrm.reshape(-1, 3))
-    out = _core._irradiance_at(flat, c, bands, bool(cs_phase), _window_name(window), _width(window_width), int(threads))
+    out = _core._irradiance_at(flat, c, bands, validate.flag("cs_phase", cs_phase), _window_name(window), _width(window_width),
+                               validate.threads(threads))
     return out.reshape(lead) if scalar else out.reshape(lead + (c.shape[1],))

@@ -10,7 +10,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from . import _core
+from . import _core, validate
 
 METHODS = ("quadrature", "montecarlo")
 
@@ -53,6 +53,7 @@ def project_function(f: Callable[[np.ndarray], np.ndarray], bands: int, method: 
     """
     if not callable(f):
         raise TypeError(f"f must be callable, got {type(f).__name__}")
+    bands, cs_phase, threads = validate.bands(bands), validate.flag("cs_phase", cs_phase), validate.threads(threads)
     dirs, weights = sphere_samples(samples, method, seed)
     n = dirs.shape[0]
     values = np.asarray(f(dirs))
@@ -66,5 +67,5 @@ def project_function(f: Callable[[np.ndarray], np.ndarray], bands: int, method: 
     values = np.ascontiguousarray(values.reshape(n, -1))
     if values.shape[1] < 1:
         raise ValueError(f"f returned shape {values.shape}: no channels")
-    coeffs = _core._project_samples(dirs, weights, values, int(bands), bool(cs_phase), int(threads))
+    coeffs = _core._project_samples(dirs, weights, values, bands, cs_phase, threads)
     return coeffs[:, 0] if scalar else coeffs

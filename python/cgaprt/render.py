@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import atomic, shaders
+from . import atomic, shaders, validate
 
 
 class GLUnavailableError(RuntimeError):
@@ -157,6 +157,31 @@ def _check_size(size):
     return w, h
 
 
+def _framebuffers(ctx, w: int, h: int, samples: int, resources: list):
+    """The multisampled and the resolved RGBA32F framebuffers, or a ValueError naming the size."""
+    import moderngl
+
+    limit = int(ctx.info.get("GL_MAX_RENDERBUFFER_SIZE", 0) or 0)
+    if limit and max(w, h) > limit:
+        raise ValueError(f"image size {w}x{h}: this OpenGL renderer draws at most {limit}x{limit}")
+    validate.memory("image size", w * h * (20 * samples + 16), f"a {w}x{h} {samples}x multisampled float framebuffer")
+    try:
+        color_ms = ctx.renderbuffer((w, h), components=4, dtype="f4", samples=samples)
+        resources.append(color_ms)
+        depth_ms = ctx.depth_renderbuffer((w, h), samples=samples)
+        resources.append(depth_ms)
+        fbo_ms = ctx.framebuffer([color_ms], depth_ms)
+        resources.append(fbo_ms)
+        color = ctx.renderbuffer((w, h), components=4, dtype="f4")
+        resources.append(color)
+        fbo = ctx.framebuffer([color])
+        resources.append(fbo)
+    except moderngl.Error as exc:
+        raise ValueError(f"image size {w}x{h}: the OpenGL renderer could not allocate its framebuffer "
+                         f"({str(exc).splitlines()[0]}); use a smaller size") from None
+    return fbo_ms, fbo
+
+
 def _draw(program_src: tuple[str, str], vertices, faces, size, camera, storage: dict, attribs: dict, uniforms: dict):
     """Draw once and return the linear RGBA float32 image (H, W, 4), row 0 at the top."""
     ctx = gl_context()
@@ -187,12 +212,7 @@ def _draw(program_src: tuple[str, str], vertices, faces, size, camera, storage: 
         vao = ctx.vertex_array(prog, content, index_buffer=ibo, index_element_size=4)
         resources.append(vao)
         samples = min(4, ctx.max_samples)
-        color_ms = ctx.renderbuffer((w, h), components=4, dtype="f4", samples=samples)
-        depth_ms = ctx.depth_renderbuffer((w, h), samples=samples)
-        fbo_ms = ctx.framebuffer([color_ms], depth_ms)
-        color = ctx.renderbuffer((w, h), components=4, dtype="f4")
-        fbo = ctx.framebuffer([color])
-        resources += [color_ms, depth_ms, fbo_ms, color, fbo]
+        fbo_ms, fbo = _framebuffers(ctx, w, h, samples, resources)
         fbo_ms.use()
         ctx.viewport = (0, 0, w, h)
         ctx.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)

@@ -54,13 +54,10 @@ def _lights(data_dir: str | None, bands: int) -> dict[str, np.ndarray]:
     """name -> (n^2, 3) coefficients without the CS phase, at `bands` bands."""
     out: dict[str, np.ndarray] = {}
     if data_dir and os.path.isdir(os.path.join(data_dir, "env")):
-        import cgaprt
-
-        if hasattr(cgaprt, "project_envmap"):
-            for rel in PROBES:
-                path = os.path.join(data_dir, "env", rel)
-                if os.path.isfile(path):
-                    out[Path(rel).stem] = backend.project_envmap(path, bands)
+        for rel in PROBES:
+            path = os.path.join(data_dir, "env", rel)
+            if os.path.isfile(path):
+                out[Path(rel).stem] = backend.project_envmap(path, bands)
     if len(out) < 3:
         out["paper light (eq. 29)"] = backend.project_function(lights.paper_light, bands, samples=200_000)
         out["built-in sun and sky"] = backend.project_function(_sun_and_sky, bands, samples=200_000)
@@ -279,11 +276,15 @@ def default_data_dir() -> str:
     return os.environ.get("CGAPRT_DATA") or os.path.join(os.getcwd(), os.pardir, "shared", "data")
 
 
-def run(out_dir: str | os.PathLike, data_dir: str | None = None, progress: bool = True, quick: bool = False) -> list[str]:
+def run(out_dir: str | os.PathLike, data_dir: str | None = None, progress: bool = True, quick: bool = False,
+        builtin_lights: bool = False) -> list[str]:
     """Write reproduce.md, reproduce.png and reproduce.json into out_dir; returns their paths.
-    data_dir: real light probes (default: default_data_dir()); built-in lights where absent."""
+    data_dir: real light probes in data_dir/env (an error if it has none); default: default_data_dir()
+    when it has them, else the built-in lights. builtin_lights=True: the built-in lights only."""
     t0 = time.perf_counter()
-    data_dir = default_data_dir() if data_dir is None else data_dir
+    if data_dir is not None and not os.path.isdir(os.path.join(data_dir, "env")):
+        raise ValueError(f"data: {data_dir} has no env/ folder of light probes (omit it for the built-in lights)")
+    data_dir = None if builtin_lights else default_data_dir() if data_dir is None else data_dir
     with atomic.staged_directory(out_dir) as stage:
         l2, t2 = table2()
         l3, t3 = table3(quick, progress)

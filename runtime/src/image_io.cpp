@@ -37,8 +37,25 @@ namespace {
 
 using Bytes = std::vector<unsigned char>;
 
+// Header text quoted in a message may hold any byte; Python decodes messages as UTF-8, so bytes
+// outside printable ASCII are written as \xNN.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c >= 0x20 && c < 0x7f) {
+      out.push_back(char(c));
+    } else {
+      static const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out.push_back(hex[c >> 4]);
+      out.push_back(hex[c & 15]);
+    }
+  }
+  return out;
+}
+
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw std::runtime_error(path + ": " + what);
+  throw std::runtime_error(path + ": " + printable(what));
 }
 
 Bytes read_all(const std::string& path) {
@@ -261,14 +278,17 @@ class MemoryIStream : public Imf::IStream {
   std::uint64_t pos_ = 0;
 };
 
-// Reads the first part's dataWindow from the raw header (name\0 type\0 int32 size, value) so that an
-// absurd size is refused before OpenEXR allocates line-offset tables for it.
+// Walks every attribute of every header (name\0 type\0 int32 size, value) before OpenEXR sees the
+// file: OpenEXR allocates an attribute's declared size, a tile buffer and line-offset tables from
+// these numbers before reading the data, so a 1 KB file could make it allocate gigabytes. Every
+// declared size must fit in the file; the dataWindow and the tile size must be within the limits.
 void exr_precheck(const std::string& path, const Bytes& d, const ImageReadOptions& o) {
   if (d.size() < 8) fail(path, "truncated OpenEXR file (no version field)");
   const std::uint32_t version = std::uint32_t(d[4]) | std::uint32_t(d[5]) << 8 | std::uint32_t(d[6]) << 16 |
                                 std::uint32_t(d[7]) << 24;
   if ((version & 0xff) != 2) fail(path, "unsupported OpenEXR file version " + std::to_string(version & 0xff));
   if (version & 0x800) fail(path, "deep OpenEXR images are not environment maps (deep data flag set)");
+  const bool multipart = (version & 0x1000) != 0;
   std::size_t pos = 8;
   auto cstring = [&](const char* what) {
     std::string s;
@@ -280,27 +300,50 @@ void exr_precheck(const std::string& path, const Bytes& d, const ImageReadOption
     ++pos;
     return s;
   };
-  for (;;) {
-    const std::string name = cstring("attribute name");
-    if (name.empty()) break;
-    const std::string type = cstring("attribute type");
-    if (d.size() - pos < 4) fail(path, "truncated OpenEXR header");
-    std::int32_t size;
-    std::memcpy(&size, d.data() + pos, 4);  // little-endian file; x86/ARM hosts are little-endian too
-    pos += 4;
-    if (size < 0 || std::uint64_t(size) > d.size() - pos) fail(path, "truncated or corrupt OpenEXR header (attribute '" + name + "')");
-    if (name == "dataWindow") {
-      if (type != "box2i" || size != 16) fail(path, "corrupt OpenEXR header (dataWindow is not a box2i)");
-      std::int32_t b[4];
-      std::memcpy(b, d.data() + pos, 16);
-      const std::int64_t w = std::int64_t(b[2]) - b[0] + 1, h = std::int64_t(b[3]) - b[1] + 1;
-      if (w <= 0 || h <= 0) fail(path, "OpenEXR dataWindow is empty");
-      check_size(path, std::uint64_t(w), std::uint64_t(h), o);
-      return;
+  auto u32 = [&](std::size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, d.data() + at, 4);  // little-endian file; x86/ARM hosts are little-endian too
+    return v;
+  };
+  for (int part = 0;; ++part) {
+    if (multipart && part > 0 && pos < d.size() && d[pos] == 0) break;  // the empty header ends the list
+    bool has_window = false;
+    std::uint64_t texels = 0, tile_texels = 0;
+    for (;;) {
+      const std::string name = cstring("attribute name");
+      if (name.empty()) break;
+      const std::string type = cstring("attribute type");
+      if (d.size() - pos < 4) fail(path, "truncated OpenEXR header");
+      const std::int32_t size = std::int32_t(u32(pos));
+      pos += 4;
+      if (size < 0 || std::uint64_t(size) > d.size() - pos)
+        fail(path, "corrupt OpenEXR header (attribute '" + name + "' declares " + std::to_string(size) +
+                       " bytes, the file has " + std::to_string(d.size() - pos) + " left)");
+      if (name == "dataWindow") {
+        if (type != "box2i" || size != 16) fail(path, "corrupt OpenEXR header (dataWindow is not a box2i)");
+        std::int32_t b[4];
+        std::memcpy(b, d.data() + pos, 16);
+        const std::int64_t w = std::int64_t(b[2]) - b[0] + 1, h = std::int64_t(b[3]) - b[1] + 1;
+        if (w <= 0 || h <= 0) fail(path, "OpenEXR dataWindow is empty");
+        check_size(path, std::uint64_t(w), std::uint64_t(h), o);
+        texels = std::uint64_t(w) * std::uint64_t(h);
+        has_window = true;
+      } else if (type == "tiledesc") {
+        if (size != 9) fail(path, "corrupt OpenEXR header (tiledesc is not 9 bytes)");
+        const std::uint64_t tx = u32(pos), ty = u32(pos + 4);
+        if (tx == 0 || ty == 0 || tx > o.max_dimension || ty > o.max_dimension)
+          fail(path, "OpenEXR tile size " + std::to_string(tx) + "x" + std::to_string(ty) + " is out of range");
+        tile_texels = tx * ty;
+      }
+      pos += std::size_t(size);
     }
-    pos += std::size_t(size);
+    if (!has_window) fail(path, "OpenEXR header has no dataWindow attribute");
+    // OpenEXR allocates whole tiles: one far larger than the image is a hostile header, not a layout.
+    if (tile_texels > std::max<std::uint64_t>(texels, 1u << 16))
+      fail(path, "OpenEXR tiles of " + std::to_string(tile_texels) + " texels for an image of " +
+                     std::to_string(texels) + " texels (corrupt header)");
+    if (!multipart) break;
   }
-  fail(path, "OpenEXR header has no dataWindow attribute");
 }
 
 Image decode_exr(const std::string& path, const Bytes& d, const ImageReadOptions& o) {

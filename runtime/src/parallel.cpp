@@ -22,18 +22,24 @@ void parallel_for(std::size_t n, int threads,
   }
   std::exception_ptr first_error;
   std::mutex error_mutex;
+  auto run = [&](std::size_t i) {
+    try {
+      body(n * i / t, n * (i + 1) / t, static_cast<int>(i));
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!first_error) first_error = std::current_exception();
+    }
+  };
+  // A thread that cannot start (address space or thread limits) must not end the process: its chunk
+  // and every later one run on the calling thread, with the same boundaries, so results do not change.
   std::vector<std::thread> pool;
-  for (std::size_t i = 0; i < t; ++i) {
-    const std::size_t begin = n * i / t, end = n * (i + 1) / t;
-    pool.emplace_back([&, begin, end, i] {
-      try {
-        body(begin, end, static_cast<int>(i));
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!first_error) first_error = std::current_exception();
-      }
-    });
+  std::size_t started = 0;
+  try {
+    pool.reserve(t);
+    for (; started < t; ++started) pool.emplace_back(run, started);
+  } catch (const std::exception&) {
   }
+  for (std::size_t i = started; i < t; ++i) run(i);
   for (auto& th : pool) th.join();
   if (first_error) std::rethrow_exception(first_error);
 }

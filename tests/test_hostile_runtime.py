@@ -1,0 +1,130 @@
+"""Hostile input against the C++ runtime: thread pools that cannot start, OpenEXR headers that declare
+huge allocations, and argument checks before any allocation (issue J). Memory bounds are checked in a
+child process under an address-space limit (RLIMIT_AS), as `ulimit -v` would."""
+import struct
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+import cgaprt
+from cli_fixtures import requires_gl
+
+# The child raises its own address-space limit to what it uses after the imports plus this margin.
+MARGIN = 768 << 20
+
+
+def run_limited(body: str) -> subprocess.CompletedProcess:
+    """Runs `body` in a fresh Python under RLIMIT_AS = (address space after importing cgaprt) + MARGIN."""
+    script = textwrap.dedent(f"""
+        import resource, sys
+        import numpy as np
+        import cgaprt
+        def vm_size():
+            for line in open("/proc/self/status"):
+                if line.startswith("VmSize:"):
+                    return int(line.split()[1]) * 1024
+        limit = vm_size() + {MARGIN}
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    """) + textwrap.dedent(body)
+    return subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+
+
+def test_thread_pool_that_cannot_start_its_threads_still_returns_the_same_result():
+    # 600 threads reserve ~4.8 GB of stacks: most cannot start under the limit. The process used to
+    # abort ("terminate called without an active exception"); now the chunks run on the caller.
+    r = run_limited("""
+        rng = np.random.default_rng(1)
+        d = rng.normal(size=(1 << 17, 3))
+        want = cgaprt.sh_eval(d, 4, threads=1)
+        got = cgaprt.sh_eval(d, 4, threads=600)
+        assert np.array_equal(got, want)
+        c = rng.normal(size=(1 << 15, 16, 3))
+        q = rng.normal(size=(1 << 15, 4))
+        assert np.array_equal(cgaprt.rotate(c, q, threads=600), cgaprt.rotate(c, q, threads=1))
+        print("ok")
+    """)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "ok"
+
+
+def _attr(name: str, typ: str, value: bytes) -> bytes:
+    return name.encode() + b"\0" + typ.encode() + b"\0" + struct.pack("<i", len(value)) + value
+
+
+def exr_bytes(w: int = 2, h: int = 2, after_window: bytes = b"", tiled: bool = False) -> bytes:
+    """A small uncompressed float RGB scanline OpenEXR file, written byte by byte, with extra
+    attributes after the dataWindow (where the loader's old check stopped)."""
+    channels = b"".join(c.encode() + b"\0" + struct.pack("<iBBBBii", 2, 0, 0, 0, 0, 1, 1) for c in "BGR") + b"\0"
+    box = struct.pack("<iiii", 0, 0, w - 1, h - 1)
+    header = (_attr("channels", "chlist", channels) + _attr("compression", "compression", b"\0")
+              + _attr("dataWindow", "box2i", box) + after_window + _attr("displayWindow", "box2i", box)
+              + _attr("lineOrder", "lineOrder", b"\0") + _attr("pixelAspectRatio", "float", struct.pack("<f", 1))
+              + _attr("screenWindowCenter", "v2f", struct.pack("<ff", 0, 0))
+              + _attr("screenWindowWidth", "float", struct.pack("<f", 1)) + b"\0")
+    head = struct.pack("<ii", 20000630, 2 | (0x200 if tiled else 0)) + header
+    row = struct.pack("<f", 0.5) * (3 * w)
+    chunks = [struct.pack("<ii", y, len(row)) + row for y in range(h)]
+    start = len(head) + 8 * h
+    offsets = b"".join(struct.pack("<Q", start + y * len(chunks[0])) for y in range(h))
+    return head + offsets + b"".join(chunks)
+
+
+def test_handmade_exr_reads(tmp_path):
+    p = tmp_path / "ok.exr"
+    p.write_bytes(exr_bytes())
+    np.testing.assert_array_equal(cgaprt.load_envmap(p).data, np.full((2, 2, 3), 0.5, np.float32))
+
+
+@pytest.mark.parametrize("name, extra, tiled, message", [
+    # An unknown attribute after the dataWindow declaring 1.6 GB: OpenEXR allocated it before reading.
+    ("attr.exr", b"foo\0opaqueT\0" + struct.pack("<i", 1_600_000_000) + b"xxxx", False,
+     r"attribute 'foo' declares 1600000000 bytes"),
+    # Tiles of 32768 x 32768 texels for a 2 x 2 image: the tile buffers alone are gigabytes.
+    ("tiles.exr", _attr("tiles", "tiledesc", struct.pack("<IIB", 1 << 15, 1 << 15, 0)), True,
+     r"tiles of 1073741824 texels for an image of 4 texels"),
+])
+def test_hostile_exr_header_is_refused_without_allocating(tmp_path, name, extra, tiled, message):
+    p = tmp_path / name
+    p.write_bytes(exr_bytes(after_window=extra, tiled=tiled))
+    assert p.stat().st_size < 2048
+    r = run_limited(f"""
+        try:
+            cgaprt.load_envmap({str(p)!r})
+        except RuntimeError as e:
+            print(e)
+    """)
+    assert r.returncode == 0, r.stderr
+    assert name in r.stdout
+    assert __import__("re").search(message, r.stdout), r.stdout
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: cgaprt.project_envmap(np.ones((8, 16, 3)), 2.5), r"bands must be an integer, got 2\.5"),
+    (lambda: cgaprt.project_envmap(np.ones((8, 16, 3)), 3, threads=-1), r"threads must be in \[0, 1024\].*got -1"),
+    (lambda: cgaprt.project_envmap(np.ones((8, 16, 3)), 3, cs_phase="no"), r"cs_phase must be True or False, got 'no'"),
+    (lambda: cgaprt.project_envmap(np.ones((8, 16, 3)), 3, subsamples=9), r"subsamples must be in \[1, 8\]"),
+    (lambda: cgaprt.project_function(lambda d: d[:, 0], 1000), r"bands must be in \[1, \d+\]"),
+    (lambda: cgaprt.irradiance_at([0, 0, 1], np.ones(9), cs_phase="yes"), r"cs_phase must be True or False"),
+    (lambda: cgaprt.irradiance_at([0, 0, 1], np.ones(9), threads=2.0), r"threads must be an integer, got 2\.0"),
+])
+def test_arguments_are_checked_before_any_work(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+@pytest.mark.gl
+@requires_gl
+def test_render_size_the_renderer_cannot_allocate_is_a_clean_error():
+    r = run_limited("""
+        from cgaprt import render
+        v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+        try:
+            render.render_colors(v, np.array([[0, 1, 2]]), np.ones((3, 3)), size=(8192, 8192))
+        except ValueError as e:
+            print(e)
+    """)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("image size 8192x8192: the OpenGL renderer could not allocate its framebuffer"), r.stdout
