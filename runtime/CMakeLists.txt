@@ -6,7 +6,14 @@
 #   cgaprt::runtime   projection, image input, irradiance, the Embree PRT bake (links cgaprt::rotation).
 find_package(Threads REQUIRED)
 # -fno-math-errno: sqrt with errno blocks loop vectorisation (measured: without it the batched kernels do not vectorise).
-set(_cgaprt_opt -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
+# A sanitised build (CGAPRT_SANITIZE) compiles at -O1: the checks are the point, and -O3 of the
+# straight-line kernels under ASan takes several times longer to build.
+if(CGAPRT_SANITIZE)
+  set(_cgaprt_level -O1)
+else()
+  set(_cgaprt_level -O3)
+endif()
+set(_cgaprt_opt ${_cgaprt_level} -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
 
 # kernel_instances.cpp.in holds the explicit instantiations of one (family, band count, type).
 set(_instances)

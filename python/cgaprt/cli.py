@@ -21,6 +21,8 @@ from typing import Sequence
 
 import numpy as np
 
+from . import validate
+
 EPILOG = (
     "conventions: real orthonormal SH, index l(l+1)+m (band 1 = y, z, x), z-up; rotor w,x,y,z means "
     "R = w - x e23 - y e31 - z e12 (quaternion); rotations rotate the light, g(s) = f(R^-1 s). "
@@ -103,14 +105,14 @@ def _bands_arg(text: str) -> int:
     return b
 
 
-def _positive_int(name: str):
+def _positive_int(name: str, hi: int):
     def parse(text: str) -> int:
         try:
             v = int(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
-        if v < 1:
-            raise argparse.ArgumentTypeError(f"{name} must be >= 1, got {v}")
+        if not 1 <= v <= hi:
+            raise argparse.ArgumentTypeError(f"{name} must be between 1 and {hi}, got {v}")
         return v
 
     return parse
@@ -377,8 +379,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True, metavar="TRANSFER.npz")
     p.add_argument("--bands", type=_bands_arg, default=3)
     p.add_argument("--mode", choices=["unshadowed", "shadowed", "interreflected"], default="shadowed")
-    p.add_argument("--samples", type=_positive_int("--samples"), default=1024, help="directions per vertex (default 1024)")
-    p.add_argument("--bounces", type=_positive_int("--bounces"), default=1, help="interreflection bounces (interreflected mode)")
+    p.add_argument("--samples", type=_positive_int("--samples", validate.MAX_SAMPLES), default=1024, help="directions per vertex (default 1024)")
+    p.add_argument("--bounces", type=_positive_int("--bounces", validate.MAX_BOUNCES), default=1, help="interreflection bounces (interreflected mode)")
     p.add_argument("--albedo", type=float, default=1.0, help="diffuse albedo (default 1)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--up", choices=["z", "y"], default=None,
@@ -457,7 +459,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("demo", help="built-in scene, paper light, exact vs paper rotation: PNGs and a report", epilog=EPILOG)
     p.add_argument("-o", "--output", required=True, metavar="DIR")
     p.add_argument("--size", type=_size_arg, default=(640, 480), metavar="WxH")
-    p.add_argument("--samples", type=_positive_int("--samples"), default=1024, help="bake directions per vertex")
+    p.add_argument("--samples", type=_positive_int("--samples", validate.MAX_SAMPLES), default=1024, help="bake directions per vertex")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=cmd_demo)
 

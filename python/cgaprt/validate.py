@@ -12,6 +12,10 @@ import os
 
 # More threads than this is a typo, not a machine: each thread reserves its stack up front.
 MAX_THREADS = 1024
+# Bake sphere samples: past a million the shared sample table (n^2 + 4 floats per sample) alone is
+# gigabytes, and the estimate has long converged.
+MAX_SAMPLES = 1 << 20
+MAX_BOUNCES = 64  # each bounce is a full pass; interreflection has converged long before
 
 
 def integer(name: str, value, lo: int, hi: int | None = None, why: str = "") -> int:
