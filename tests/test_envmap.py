@@ -225,12 +225,12 @@ def test_exr_luminance_chroma_and_unknown_channels_are_refused(tmp_path):
     yc = tmp_path / "yc.exr"
     with openexr.File(header, {"Y": y, "RY": 0.1 * y, "BY": -0.1 * y}) as f:
         f.write(str(yc))
-    with pytest.raises(RuntimeError, match=r"yc\.exr.*chroma"):
+    with pytest.raises(ValueError, match=r"yc\.exr.*chroma"):
         cgaprt.read_image(yc)
     depth = tmp_path / "depth.exr"
     with openexr.File(header, {"Z": y}) as f:
         f.write(str(depth))
-    with pytest.raises(RuntimeError, match=r"depth\.exr.*no R, G, B or Y channel.*Z"):
+    with pytest.raises(ValueError, match=r"depth\.exr.*no R, G, B or Y channel.*Z"):
         cgaprt.read_image(depth)
 
 
@@ -251,7 +251,7 @@ def test_nonfinite_texels_are_an_error_naming_the_file_unless_sanitised(tmp_path
         write_pfm(p, img)
     else:
         write_exr(p, img)
-    with pytest.raises(RuntimeError, match=r"bad\.%s.*not finite" % fmt):
+    with pytest.raises(ValueError, match=r"bad\.%s.*not finite" % fmt):
         cgaprt.read_image(p)
     env = cgaprt.load_envmap(p, layout="latlong", sanitize=True)
     assert env.sanitized == 2
@@ -298,7 +298,7 @@ def test_malformed_files_give_errors_naming_the_file(tmp_path):
     for name, data in _bad_files(tmp_path).items():
         p = tmp_path / name
         p.write_bytes(data)
-        with pytest.raises((RuntimeError, ValueError), match=name.replace(".", r"\.")) as info:
+        with pytest.raises(ValueError, match=name.replace(".", r"\.")) as info:
             cgaprt.read_image(p)
         if name.startswith("absurd"):
             assert "absurd" in str(info.value)
@@ -309,7 +309,7 @@ def test_malformed_files_give_errors_naming_the_file(tmp_path):
 def test_missing_file_and_directory(tmp_path):
     with pytest.raises(FileNotFoundError, match="nothere.exr"):
         cgaprt.load_envmap(tmp_path / "nothere.exr")
-    with pytest.raises(RuntimeError, match="directory"):
+    with pytest.raises(ValueError, match="directory"):
         cgaprt.read_image(tmp_path)
 
 
@@ -326,7 +326,7 @@ def test_exr_absurd_or_empty_data_window_is_refused_before_allocating(tmp_path):
     for name, (xm, ym) in {"huge.exr": (2**31 - 2, 2**31 - 2), "wide.exr": (10**6, 7), "empty.exr": (-5, 7)}.items():
         p = tmp_path / name
         p.write_bytes(_exr_with_data_window(tmp_path, xm, ym))
-        with pytest.raises(RuntimeError, match=name.replace(".", r"\.")) as info:
+        with pytest.raises(ValueError, match=name.replace(".", r"\.")) as info:
             cgaprt.read_image(p)
         assert ("absurd" in str(info.value)) or ("empty" in str(info.value))
 
@@ -338,7 +338,7 @@ def test_truncated_exr(tmp_path, cut):
     raw = p.read_bytes()
     q = tmp_path / "cut.exr"
     q.write_bytes(raw[: int(len(raw) * cut)])
-    with pytest.raises(RuntimeError, match=r"cut\.exr"):
+    with pytest.raises(ValueError, match=r"cut\.exr"):
         cgaprt.read_image(q)
 
 
@@ -353,7 +353,7 @@ def test_exr_compression_unknown_to_this_openexr_is_a_clean_error(tmp_path):
         pytest.skip("ZSTD writing unavailable")
     try:
         got = cgaprt.read_image(p)  # a newer system OpenEXR may read it
-    except RuntimeError as e:
+    except ValueError as e:
         assert "zstd.exr" in str(e)
     else:
         np.testing.assert_array_equal(got, sample_image())

@@ -93,7 +93,7 @@ def test_hostile_exr_header_is_refused_without_allocating(tmp_path, name, extra,
     r = run_limited(f"""
         try:
             cgaprt.load_envmap({str(p)!r})
-        except RuntimeError as e:
+        except ValueError as e:
             print(e)
     """)
     assert r.returncode == 0, r.stderr
@@ -128,3 +128,12 @@ def test_render_size_the_renderer_cannot_allocate_is_a_clean_error():
     """)
     assert r.returncode == 0, r.stderr
     assert r.stdout.startswith("image size 8192x8192: the OpenGL renderer could not allocate its framebuffer"), r.stdout
+
+
+def test_image_header_bytes_outside_utf8_are_escaped_and_the_file_named(tmp_path):
+    # The quoted pixel format holds the bytes 0xff 0xfe: the message used to be undecodable in Python
+    # (UnicodeDecodeError, naming no file).
+    p = tmp_path / "odd.hdr"
+    p.write_bytes(b"#?RADIANCE\nFORMAT=\xff\xfe\n\n-Y 1 +X 1\n\0\0\0\0")
+    with pytest.raises(ValueError, match=r"odd\.hdr: unsupported Radiance pixel format '\\xff\\xfe'"):
+        cgaprt.load_envmap(p)

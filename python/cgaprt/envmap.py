@@ -53,9 +53,9 @@ def read_image(path: str | os.PathLike, *, sanitize: bool = False) -> np.ndarray
     PFM file, chosen by its magic bytes, into a (H, W, 3) float32 array, top row first (greyscale files
     are replicated to RGB).
 
-    NaN / Inf texels raise a RuntimeError naming the file and the texel unless ``sanitize=True``, which
+    NaN / Inf texels raise a ValueError naming the file and the texel unless ``sanitize=True``, which
     replaces every non-finite channel value by 0. Malformed, truncated, non-image or absurdly sized
-    files raise RuntimeError naming the file (sizes are checked before anything is allocated); a
+    files raise ValueError naming the file (sizes are checked before anything is allocated); a
     missing file raises FileNotFoundError.
     """
     return _read(path, sanitize)[0]
@@ -65,7 +65,10 @@ def _read(path, sanitize: bool) -> tuple[np.ndarray, int]:
     p = os.fspath(path)
     if not os.path.exists(p):
         raise FileNotFoundError(f"{p}: no such file")
-    return _core._read_image(p, bool(sanitize))
+    try:
+        return _core._read_image(p, validate.flag("sanitize", sanitize))
+    except RuntimeError as exc:  # the C++ readers' one-line "PATH: what was wrong"
+        raise ValueError(str(exc)) from None
 
 
 class EnvMap:
