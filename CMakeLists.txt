@@ -29,7 +29,7 @@ endif()
 # Sanitisers for every target (CI's job: -DCGAPRT_SANITIZE=address,undefined); errors are fatal.
 set(CGAPRT_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
 if(CGAPRT_SANITIZE)
-  add_compile_options(-fsanitize=${CGAPRT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=${CGAPRT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${CGAPRT_SANITIZE})
 endif()
 

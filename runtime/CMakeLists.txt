@@ -6,10 +6,11 @@
 #   cgaprt::runtime   projection, image input, irradiance, the Embree PRT bake (links cgaprt::rotation).
 find_package(Threads REQUIRED)
 # -fno-math-errno: sqrt with errno blocks loop vectorisation (measured: without it the batched kernels do not vectorise).
-# A sanitised build (CGAPRT_SANITIZE) compiles at -O1: the checks are the point, and -O3 of the
-# straight-line kernels under ASan takes several times longer to build.
+# A sanitised build (CGAPRT_SANITIZE) compiles at -O0: the checks are the point, and optimising the
+# instrumented straight-line kernels took 4x longer (sh_rotate4 float: 1.6 s at -O0, 5.9 s at -O1,
+# with -g1; full -g tripled that again).
 if(CGAPRT_SANITIZE)
-  set(_cgaprt_level -O1)
+  set(_cgaprt_level -O0)
 else()
   set(_cgaprt_level -O3)
 endif()

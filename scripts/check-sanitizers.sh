@@ -1,12 +1,12 @@
 #!/bin/sh
 # The C++ runtime and its GoogleTest tests built with AddressSanitizer and UndefinedBehaviorSanitizer
-# (at -O1); the first error stops the run (halt_on_error) and fails it.
+# (at -O0); the first error stops the run (halt_on_error) and fails it.
 # Usage: sh scripts/check-sanitizers.sh [BUILD_DIR]
 set -eu
 cd "$(dirname "$0")/.."
 dir=${1:-build/sanitize}
 cmake -S . -B "$dir" -G Ninja -DCGAPRT_SANITIZE=address,undefined -DCGAPRT_REGENERATE=OFF \
-  -DCGAPRT_BUILD_BENCH=OFF -DCGAPRT_BUILD_TESTS=ON >/dev/null
+  -DCGAPRT_BUILD_BENCH=OFF -DCGAPRT_BUILD_TESTS=ON -DCMAKE_BUILD_TYPE=None >/dev/null
 cmake --build "$dir" -j2
 log="$dir/ctest.log"
 rc=0
