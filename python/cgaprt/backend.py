@@ -128,17 +128,56 @@ def load_mesh(path: str | os.PathLike, with_parts: bool = False):
     return (tri, m.parts) if with_parts else tri
 
 
+def load_mesh_spec(spec: str, with_parts: bool = False):
+    """A mesh named on the command line or in a job file: a mesh file (see load_mesh), or
+    builtin:demo / builtin:sphere."""
+    from . import assets
+
+    if spec.startswith("builtin:"):
+        name = spec.split(":", 1)[1]
+        if name == "demo":
+            mesh = assets.demo_scene()
+        elif name == "sphere":
+            mesh = assets.unit_sphere()
+        else:
+            raise ValueError(f"unknown built-in mesh {spec!r} (known: builtin:demo, builtin:sphere)")
+        return (mesh, ()) if with_parts else mesh
+    return load_mesh(spec, with_parts=with_parts)
+
+
+def is_gltf(spec: str) -> bool:
+    return spec.lower().endswith((".glb", ".gltf", ".glb.gz", ".gltf.gz"))
+
+
 def bake(mesh: TriMesh, bands: int, mode: str, samples: int, bounces: int = 1, albedo: float = 1.0, seed: int = 0,
-         progress: bool = True, return_info: bool = False):
+         progress: bool = True, return_info: bool = False, scheduler=None, chunk_size: int | None = None):
     """Transfer matrix (V, n^2) float32 (no CS phase) of `mesh`; with return_info the cgaprt.Transfer
-    (array plus the metadata a transfer file records)."""
+    (array plus the metadata a transfer file records). scheduler, chunk_size: see cgaprt.bake."""
     out = _api("bake")(mesh.vertices, mesh.faces, normals=mesh.normals, bands=int(bands), mode=mode,
                        samples=int(samples), bounces=int(bounces), albedo=albedo, seed=int(seed),
-                       progress=bool(progress), return_info=return_info)
+                       progress=bool(progress), return_info=return_info, scheduler=scheduler, chunk_size=chunk_size)
     t = np.asarray(getattr(out, "coeffs", out), dtype=np.float32)
     if t.shape != (len(mesh.vertices), bands * bands):
         raise RuntimeError(f"bake returned shape {t.shape}, expected {(len(mesh.vertices), bands * bands)}")
     return out if return_info else t
+
+
+def bake_mesh_file(spec: str, output: str | os.PathLike, bands: int, mode: str, samples: int, bounces: int = 1,
+                   albedo: float = 1.0, seed: int = 0, up: str | None = None, progress: bool = True, scheduler=None,
+                   chunk_size: int | None = None):
+    """`cgaprt bake` (and each bake-many entry): load the mesh or glTF scene `spec`, bring it from its
+    up axis (default y for glTF, z otherwise) into the z-up light frame, bake and save the transfer
+    atomically at `output`. Returns (cgaprt.Transfer, the z-up mesh, its parts)."""
+    up = up or ("y" if is_gltf(spec) else "z")  # glTF is y-up by its specification
+    file_mesh, parts = load_mesh_spec(spec, with_parts=True)
+    mesh = to_z_up(file_mesh, up)
+    t = bake(mesh, bands, mode, samples, bounces=bounces, albedo=albedo, seed=seed, progress=progress,
+             return_info=True, scheduler=scheduler, chunk_size=chunk_size)
+    t.info["mesh_up"] = up  # render and export re-apply it (the mesh hash is of the rotated mesh)
+    if parts:
+        t.info["parts"] = [p.to_dict() for p in parts]
+    save_transfer(output, t)
+    return t, mesh, parts
 
 
 def save_transfer(path: str | os.PathLike, transfer: Any) -> None:

@@ -41,31 +41,35 @@ BakeCancelled = _core.BakeCancelled  # raised when a progress callback returns F
 BakeCancelled.__doc__ = "The bake was cancelled by its progress callback (a subclass of RuntimeError)."
 
 
+def _check_progress(progress) -> None:
+    if not (progress is None or isinstance(progress, bool) or callable(progress)):
+        raise ValueError(f"progress: expected True, False, None or a callable(done, total), got {type(progress).__name__}")
+
+
 def _progress_callback(progress, mode: str):
     """(callback, bar or None). progress: True (tqdm bar), False/None, or callable(done, total)."""
+    _check_progress(progress)
     if progress is None or progress is False:
         return None, None
     if callable(progress):
         return progress, None
-    if progress is True:
-        from tqdm import tqdm
+    from tqdm import tqdm
 
-        bar = tqdm(total=None, desc=f"cgaprt bake ({mode})", unit="vtx", unit_scale=True, leave=False)
+    bar = tqdm(total=None, desc=f"cgaprt bake ({mode})", unit="vtx", unit_scale=True, leave=False)
 
-        def update(done, total):
-            if bar.total != total:
-                bar.total = total
-            bar.update(done - bar.n)
-            return True
+    def update(done, total):
+        if bar.total != total:
+            bar.total = total
+        bar.update(done - bar.n)
+        return True
 
-        return update, bar
-    raise ValueError(f"progress: expected True, False, None or a callable(done, total), got {type(progress).__name__}")
+    return update, bar
 
 
 def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshadowed", samples: int = 1024,
          bounces: int = 1, albedo=1.0, seed: int = 0, progress=True, *, cs_phase: bool = False,
          threads: int = 0, ray_offset: float | None = None, ray_query: str = "stream", output=None,
-         progress_interval: int = 4096, return_info: bool = False):
+         progress_interval: int = 4096, return_info: bool = False, scheduler=None, chunk_size: int | None = None):
     """Bakes per-vertex transfer vectors (see the module docstring for the exact definition).
 
     vertices: (V, 3) float array, or a cgaprt.Mesh (then omit faces; its normals are used).
@@ -81,6 +85,12 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
     ``progress_interval`` vertices. threads: 0 = all cores. ray_query: how rays go to Embree
     ("stream" default, rtcOccluded1M; "single", "packet4", "packet8", "packet16" for measurements).
     output: if given, the transfer is saved there (atomically) when, and only when, the bake completes.
+    scheduler: None bakes here; "local" / "local:N" (a LocalCluster of N worker processes started for
+    the bake), "tcp://HOST:PORT" (a running ``dask scheduler``) or a distributed.Client bake on a Dask
+    cluster, bit-identical to the local bake (cgaprt.cluster); the progress bar then counts the whole
+    cluster's vertices and rays/s and is quiet when stderr is not a terminal. chunk_size: vertices per
+    cluster task (None: automatic). threads on a cluster: C++ threads per task (0: a worker's cores
+    over its task slots).
 
     Returns the (V, n^2) float32 array, or with ``return_info=True`` a cgaprt.Transfer whose
     ``info`` dict holds the metadata written to transfer files (cgaprt.transfer).
@@ -111,13 +121,22 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
         raise ValueError(f"ray_offset: must be finite and >= 0, got {ray_offset}")
 
     prepared = _core.prepare_mesh(v, f, n)
-    callback, bar = _progress_callback(progress, mode)
-    try:
-        coeffs, stats = _core.prt_bake(prepared, bands, bool(cs_phase), mode, samples, seed, bounces, albedo_arg,
-                                       offset, int(threads), ray_query, callback, int(progress_interval))
-    finally:
-        if bar is not None:
-            bar.close()
+    if scheduler is not None:
+        from .cluster import bake_on_cluster
+
+        _check_progress(progress)
+        coeffs, stats = bake_on_cluster(prepared, bands=bands, cs_phase=bool(cs_phase), mode=mode, samples=samples,
+                                        seed=seed, bounces=bounces, albedo=albedo_arg, ray_offset=offset,
+                                        threads=int(threads), ray_query=ray_query, scheduler=scheduler,
+                                        chunk_size=chunk_size, progress=progress)
+    else:
+        callback, bar = _progress_callback(progress, mode)
+        try:
+            coeffs, stats = _core.prt_bake(prepared, bands, bool(cs_phase), mode, samples, seed, bounces, albedo_arg,
+                                           offset, int(threads), ray_query, callback, int(progress_interval))
+        finally:
+            if bar is not None:
+                bar.close()
     if not np.all(np.isfinite(coeffs)):  # e.g. an albedo so large that the bounces overflow float32
         bad = int(np.count_nonzero(~np.isfinite(coeffs).all(axis=1)))
         raise ValueError(f"bake: the transfer of {bad} vertices is not finite (NaN or infinite; albedo={albedo_arg if albedo_array is None else 'per-vertex'}, "
@@ -155,6 +174,8 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
         "scene_build_seconds": float(stats["scene_build_seconds"]),
         "threads": int(stats["threads"]),
     }
+    if "cluster" in stats:  # where it was baked: scheduler, workers, chunking (cgaprt.cluster)
+        info["cluster"] = stats["cluster"]
     if parts:  # a scene file: which rows belong to which mesh (cgaprt.MeshPart)
         info["parts"] = [p.to_dict() for p in parts]
     result = Transfer(coeffs=coeffs, info=info, albedo=albedo_array)

@@ -145,6 +145,12 @@ def _add_rotation(p: argparse.ArgumentParser, required: bool) -> None:
                         "scaling (equations 26-28, not a true rotation; for comparison); ivanic: Ivanic-Ruedenberg matrices")
 
 
+def _add_scheduler(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scheduler", default=None, metavar="ADDR",
+                   help="bake on a Dask cluster, bit-identical to a local bake: tcp://HOST:PORT of a running 'dask "
+                        "scheduler', or local[:N] for N local worker processes (default: bake in this process)")
+
+
 def _rotor_of(args) -> np.ndarray | None:
     for name in ("rotor", "axis_angle", "euler_xyz"):
         q = getattr(args, name, None)
@@ -165,25 +171,6 @@ def _check_output(path: str, suffixes: Sequence[str]) -> Path:
     return p
 
 
-def _load_mesh(spec: str, with_parts: bool = False):
-    from . import assets, backend
-
-    if spec.startswith("builtin:"):
-        name = spec.split(":", 1)[1]
-        if name == "demo":
-            mesh = assets.demo_scene()
-        elif name == "sphere":
-            mesh = assets.unit_sphere()
-        else:
-            raise ValueError(f"unknown built-in mesh {spec!r} (known: builtin:demo, builtin:sphere)")
-        return (mesh, ()) if with_parts else mesh
-    return backend.load_mesh(spec, with_parts=with_parts)
-
-
-def _is_gltf(spec: str) -> bool:
-    return spec.lower().endswith((".glb", ".gltf", ".glb.gz", ".gltf.gz"))
-
-
 # --- subcommands ---------------------------------------------------------------------------------
 
 def cmd_project(args) -> None:
@@ -200,18 +187,27 @@ def cmd_bake(args) -> None:
     from . import backend
 
     out = _check_output(args.output, [".npz"])
-    up = args.up or ("y" if _is_gltf(args.mesh) else "z")  # glTF is y-up by its specification
-    file_mesh, parts = _load_mesh(args.mesh, with_parts=True)
-    mesh = backend.to_z_up(file_mesh, up)
-    t = backend.bake(mesh, args.bands, args.mode, args.samples, bounces=args.bounces, albedo=args.albedo,
-                     seed=args.seed, progress=not args.no_progress, return_info=True)
-    t.info["mesh_up"] = up  # render and export re-apply it (the mesh hash is of the rotated mesh)
-    if parts:
-        t.info["parts"] = [p.to_dict() for p in parts]
-    backend.save_transfer(out, t)
+    t, mesh, parts = backend.bake_mesh_file(args.mesh, out, args.bands, args.mode, args.samples, bounces=args.bounces,
+                                            albedo=args.albedo, seed=args.seed, up=args.up,
+                                            progress=not args.no_progress, scheduler=args.scheduler,
+                                            chunk_size=args.chunk_size)
     scene = f", {len(parts)} meshes baked as one scene" if len(parts) > 1 else ""
-    print(f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode}, up {up}{scene})")
+    where = f", on {t.info['cluster']['workers']} workers of {args.scheduler}" if "cluster" in t.info else ""
+    print(f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode}, up {t.info['mesh_up']}"
+          f"{scene}{where})")
     print(_bake_report(t.info))
+
+
+def cmd_bake_many(args) -> None:
+    from . import bake_many
+
+    summary = bake_many.run(args.job, args.output, scheduler=args.scheduler, progress=not args.no_progress)
+    failed = [e for e in summary["entries"] if e["status"] != "ok"]
+    print(f"wrote {len(summary['entries']) - len(failed)} of {len(summary['entries'])} transfers and "
+          f"summary.json to {args.output} in {summary['seconds']:.1f} s")
+    if failed:
+        raise RuntimeError(f"{len(failed)} of {len(summary['entries'])} entries failed: " +
+                           "; ".join(f"{e['name']}: {e['error']}" for e in failed))
 
 
 def _bake_report(info: dict) -> str:
@@ -252,7 +248,7 @@ def cmd_render(args) -> None:
     if args.up is not None and args.up != baked_up:
         raise ValueError(f"transfer file {args.transfer!r} was baked with --up {baked_up}; render it with the same "
                          f"(or without --up), not --up {args.up}")
-    mesh = backend.to_z_up(_load_mesh(args.mesh), baked_up)
+    mesh = backend.to_z_up(backend.load_mesh_spec(args.mesh), baked_up)
     t, cs_phase, _ = backend.load_transfer(args.transfer, mesh)
     bands = bands_from_count(t.shape[1])
     # The light is brought into the transfer's convention: shading is sum_i T_i L_i, which only
@@ -279,7 +275,7 @@ def cmd_export(args) -> None:
     from .mesh import Mesh
 
     out = _check_output(args.output, [".glb", ".gltf"])
-    m = _load_mesh(args.mesh)
+    m = backend.load_mesh_spec(args.mesh)
     mesh = Mesh(vertices=np.asarray(m.vertices, np.float32), faces=np.asarray(m.faces, np.int64),
                 normals=None if m.normals is None else np.asarray(m.normals, np.float32), source=args.mesh)
     import cgaprt
@@ -385,7 +381,22 @@ def build_parser() -> argparse.ArgumentParser:
                         "mesh is rotated into cgaprt's z-up light frame (+90 deg about x) before baking, and render "
                         "and export do the same")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_scheduler(p)
+    p.add_argument("--chunk-size", type=_positive_int("--chunk-size"), default=None, metavar="VERTICES",
+                   help="vertices per cluster task (default: automatic, about 4 tasks per worker thread)")
     p.set_defaults(func=cmd_bake)
+
+    p = sub.add_parser("bake-many", help="bake the transfer of many meshes listed in a TOML job file", epilog=EPILOG,
+                       description="Bake every [[asset]] of a TOML job file (fields: name, mesh, mode, bands, samples, "
+                                   "bounces, albedo, up, seed; a [defaults] table for all; paths relative to the job "
+                                   "file) into DIR/NAME.npz, each written atomically, and DIR/summary.json with "
+                                   "per-entry timings, rays and errors. A failing entry is reported by name, the "
+                                   "others still finish; the exit status is 1 if any failed.")
+    p.add_argument("job", metavar="JOB.toml")
+    p.add_argument("-o", "--output", required=True, metavar="DIR")
+    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    _add_scheduler(p)
+    p.set_defaults(func=cmd_bake_many)
 
     p = sub.add_parser("rotate", help="rotate SH light coefficients by a rotor", epilog=EPILOG,
                        description="Rotate the light of a coefficient JSON file; the output keeps its convention and records the rotation.")

@@ -1,5 +1,6 @@
 // File: runtime/src/prt_bake.cpp
-// Purpose: the PRT bake (prt.hpp): unshadowed, shadowed and interreflected diffuse transfer per vertex.
+// Purpose: the PRT bake (prt.hpp): unshadowed, shadowed and interreflected diffuse transfer per vertex;
+// BakeContext runs the passes over vertex ranges and bake_transfer is that context run over all vertices.
 //
 // Estimator (stratified Monte Carlo, weights w_j = 4 pi / N, samples s_j shared by all vertices):
 //   direct:  T0_v[i] = (rho_v / pi) sum_j w_j V_v(s_j) max(N_v . s_j, 0) Y_i(s_j)
@@ -98,10 +99,11 @@ void validate(const PreparedMesh& mesh, const BakeOptions& o) {
     throw std::invalid_argument("mesh: positions/normals do not match vertex_count (use prepare_mesh)");
 }
 
-// Progress, cancellation and the first callback error, shared by the worker threads.
+// Progress, cancellation and the first callback error, shared by the worker threads of one pass.
 class Progress {
  public:
-  Progress(const BakeOptions& o, std::size_t total) : cb_(o.progress), interval_(std::max<std::size_t>(1, o.progress_interval)), total_(total) {}
+  Progress(const BakeProgress& cb, std::size_t interval, std::size_t total)
+      : cb_(cb), interval_(std::max<std::size_t>(1, interval)), total_(total) {}
   bool cancelled() const { return cancel_.load(std::memory_order_relaxed); }
   void add(std::size_t n) {
     const std::size_t after = done_.fetch_add(n) + n;
@@ -140,73 +142,78 @@ class Progress {
 
 }  // namespace
 
-BakeStats bake_transfer(const PreparedMesh& mesh, const BakeOptions& opt, float* out) {
-  const auto t_start = std::chrono::steady_clock::now();
-  validate(mesh, opt);
-  BakeStats stats;
-  stats.threads = opt.threads > 0 ? opt.threads : default_thread_count();
-  const std::size_t nv = mesh.vertex_count;
-  const int nc = opt.bands * opt.bands;
-  const SampleTable st = make_sample_table(opt.bands, opt.cs_phase, opt.samples, opt.seed);
-  const float offset = float(opt.ray_offset >= 0.0 ? opt.ray_offset : 1e-4 * mesh.bbox_diagonal);
-  stats.ray_offset = offset;
-  const bool traced = opt.mode != TransferMode::unshadowed;
-  const int bounces = opt.mode == TransferMode::interreflected ? opt.bounces : 0;
-  stats.passes = 1 + bounces;
-
+struct BakeContext::Impl {
+  const PreparedMesh& mesh;
+  BakeOptions opt;
+  int nc = 0, threads = 0, passes = 1;
+  bool traced = false;
+  float offset = 0.0f;
+  double scene_build_seconds = 0.0;
+  SampleTable st;
   std::unique_ptr<RayScene> scene;
-  if (traced) {
-    const auto t0 = std::chrono::steady_clock::now();
-    scene = std::make_unique<RayScene>(mesh);
-    stats.scene_build_seconds = seconds_since(t0);
+
+  Impl(const PreparedMesh& m, const BakeOptions& o) : mesh(m), opt(o) {
+    validate(mesh, opt);
+    opt.progress = nullptr;
+    nc = opt.bands * opt.bands;
+    threads = opt.threads > 0 ? opt.threads : default_thread_count();
+    traced = opt.mode != TransferMode::unshadowed;
+    passes = 1 + (opt.mode == TransferMode::interreflected ? opt.bounces : 0);
+    offset = float(opt.ray_offset >= 0.0 ? opt.ray_offset : 1e-4 * mesh.bbox_diagonal);
+    st = make_sample_table(opt.bands, opt.cs_phase, opt.samples, opt.seed);
+    if (traced) {
+      const auto t0 = std::chrono::steady_clock::now();
+      scene = std::make_unique<RayScene>(mesh);
+      scene_build_seconds = seconds_since(t0);
+    }
   }
-  RTCScene rtc = traced ? scene->impl().scene : nullptr;
-  const float* P = mesh.positions.data();
-  const float* N = mesh.normals.data();
-  const std::uint32_t* tri = mesh.triangles.data();
-  auto albedo = [&](std::size_t v) { return opt.albedo_per_vertex ? opt.albedo_per_vertex[v] : opt.albedo; };
-  const float inf = std::numeric_limits<float>::infinity();
 
-  Progress progress(opt, nv * std::size_t(stats.passes));
-  std::mutex stats_mutex;
+  float albedo(std::size_t v) const { return opt.albedo_per_vertex ? opt.albedo_per_vertex[v] : opt.albedo; }
 
-  // Runs fn(v, scratch) for every vertex on stats.threads threads, blocks of kBlock taken dynamically.
-  // Each vertex's result depends only on its own rays, so any schedule gives identical output.
-  auto run_pass = [&](auto&& fn) {
-    std::atomic<std::size_t> next{0};
-    parallel_for(std::size_t(stats.threads), stats.threads, [&](std::size_t, std::size_t, int) {
+  // Runs fn(v, row, scratch) for every vertex of [begin, end) on `threads` threads, blocks of kBlock
+  // taken dynamically; row = out + (v - begin) * nc. Each vertex's result depends only on its own rays,
+  // so any schedule and any range split give identical rows. Returns the rays cast.
+  template <class Fn>
+  std::size_t run_pass(std::size_t begin, std::size_t end, float* out, const BakeProgress& cb, Fn&& fn) const {
+    if (begin > end || end > mesh.vertex_count)
+      throw std::invalid_argument("vertex range [" + std::to_string(begin) + ", " + std::to_string(end) +
+                                  ") is not inside [0, " + std::to_string(mesh.vertex_count) + ")");
+    Progress progress(cb, opt.progress_interval, end - begin);
+    std::atomic<std::size_t> next{begin}, rays{0};
+    parallel_for(std::size_t(threads), threads, [&](std::size_t, std::size_t, int) {
       Scratch s(st.count, nc);
       for (;;) {
         if (progress.cancelled()) break;
         const std::size_t b = next.fetch_add(kBlock);
-        if (b >= nv) break;
-        const std::size_t e = std::min(nv, b + kBlock);
-        for (std::size_t v = b; v < e; ++v) fn(v, s);
+        if (b >= end) break;
+        const std::size_t e = std::min(end, b + kBlock);
+        for (std::size_t v = b; v < e; ++v) fn(v, out + (v - begin) * std::size_t(nc), s);
         progress.add(e - b);
       }
-      std::lock_guard<std::mutex> lock(stats_mutex);
-      stats.occlusion_rays += s.occlusion_rays;
-      stats.intersection_rays += s.intersection_rays;
+      rays += s.occlusion_rays + s.intersection_rays;
     });
+    progress.finish();
     progress.rethrow_if_cancelled();
-  };
+    return rays.load();
+  }
 
   // Pass 0: direct transfer with (shadowed) or without (unshadowed) visibility.
-  run_pass([&](std::size_t v, Scratch& s) {
-    float* T = out + v * std::size_t(nc);
+  void direct_vertex(std::size_t v, float* T, Scratch& s) const {
     std::fill(T, T + nc, 0.0f);
-    const float* n = N + 3 * v;
+    const float* n = mesh.normals.data() + 3 * v;
+    const float* p = mesh.positions.data() + 3 * v;
     const float rho = albedo(v);
     if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
     const std::size_t count = select_hemisphere(st, n, s);
     if (traced) {
-      const float o[3] = {P[3 * v] + offset * n[0], P[3 * v + 1] + offset * n[1], P[3 * v + 2] + offset * n[2]};
+      const float o[3] = {p[0] + offset * n[0], p[1] + offset * n[1], p[2] + offset * n[2]};
       auto ray = [&](std::size_t k, float org[3], float dir[3]) {
         const std::uint32_t j = s.idx[k];
         org[0] = o[0]; org[1] = o[1]; org[2] = o[2];
         dir[0] = st.x[j]; dir[1] = st.y[j]; dir[2] = st.z[j];
       };
-      detail::occluded_batch(rtc, count, 0.0f, inf, opt.query, ray, s.occ.data(), s.rays);
+      detail::occluded_batch(scene->impl().scene, count, 0.0f, std::numeric_limits<float>::infinity(), opt.query,
+                             ray, s.occ.data(), s.rays);
       s.occlusion_rays += count;
     } else {
       std::fill(s.occ.begin(), s.occ.begin() + std::ptrdiff_t(count), std::uint8_t(0));
@@ -219,56 +226,102 @@ BakeStats bake_transfer(const PreparedMesh& mesh, const BakeOptions& opt, float*
       const float* y = st.sh.data() + std::size_t(j) * std::size_t(nc);
       for (int i = 0; i < nc; ++i) T[i] += c * y[i];
     }
-  });
+  }
 
-  // Bounces: gather the previous bounce's transfer at the hit points of the blocked rays.
-  if (bounces > 0) {
-    std::vector<float> prev(out, out + nv * std::size_t(nc)), cur(nv * std::size_t(nc));
-    for (int b = 1; b <= bounces; ++b) {
-      run_pass([&](std::size_t v, Scratch& s) {
-        float* T = cur.data() + v * std::size_t(nc);
-        std::fill(T, T + nc, 0.0f);
-        const float* n = N + 3 * v;
-        const float rho = albedo(v);
-        if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
-        const std::size_t count = select_hemisphere(st, n, s);
-        const float o[3] = {P[3 * v] + offset * n[0], P[3 * v + 1] + offset * n[1], P[3 * v + 2] + offset * n[2]};
-        auto ray = [&](std::size_t k, float org[3], float dir[3]) {
-          const std::uint32_t j = s.idx[k];
-          org[0] = o[0]; org[1] = o[1]; org[2] = o[2];
-          dir[0] = st.x[j]; dir[1] = st.y[j]; dir[2] = st.z[j];
-        };
-        detail::intersect_batch(rtc, count, 0.0f, inf, opt.query, ray, s.prim.data(), s.t.data(), s.u.data(), s.v.data(),
-                                s.rays.stream_hits);
-        s.intersection_rays += count;
-        const float scale = float(double(rho) / kPi);
-        for (std::size_t k = 0; k < count; ++k) {
-          if (s.prim[k] < 0) continue;
-          const std::uint32_t j = s.idx[k];
-          const std::uint32_t* f = tri + 3 * std::size_t(s.prim[k]);
-          const float w1 = s.u[k], w2 = s.v[k], w0 = 1.0f - w1 - w2;
-          const float* n0 = N + 3 * f[0];
-          const float* n1 = N + 3 * f[1];
-          const float* n2 = N + 3 * f[2];
-          float facing = 0.0f;
-          for (int c = 0; c < 3; ++c) {
-            const float d = c == 0 ? st.x[j] : (c == 1 ? st.y[j] : st.z[j]);
-            facing += (w0 * n0[c] + w1 * n1[c] + w2 * n2[c]) * d;
-          }
-          if (!(facing < 0.0f)) continue;
-          const float c = scale * st.w[j] * s.cosine[k];
-          const float* t0 = prev.data() + std::size_t(f[0]) * std::size_t(nc);
-          const float* t1 = prev.data() + std::size_t(f[1]) * std::size_t(nc);
-          const float* t2 = prev.data() + std::size_t(f[2]) * std::size_t(nc);
-          for (int i = 0; i < nc; ++i) T[i] += c * (w0 * t0[i] + w1 * t1[i] + w2 * t2[i]);
-        }
-      });
-      for (std::size_t i = 0; i < cur.size(); ++i) out[i] += cur[i];
+  // A bounce: gather the previous pass's transfer at the hit points of the blocked rays.
+  void bounce_vertex(std::size_t v, const float* prev, float* T, Scratch& s) const {
+    std::fill(T, T + nc, 0.0f);
+    const float* N = mesh.normals.data();
+    const float* n = N + 3 * v;
+    const float* p = mesh.positions.data() + 3 * v;
+    const float rho = albedo(v);
+    if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
+    const std::size_t count = select_hemisphere(st, n, s);
+    const float o[3] = {p[0] + offset * n[0], p[1] + offset * n[1], p[2] + offset * n[2]};
+    auto ray = [&](std::size_t k, float org[3], float dir[3]) {
+      const std::uint32_t j = s.idx[k];
+      org[0] = o[0]; org[1] = o[1]; org[2] = o[2];
+      dir[0] = st.x[j]; dir[1] = st.y[j]; dir[2] = st.z[j];
+    };
+    detail::intersect_batch(scene->impl().scene, count, 0.0f, std::numeric_limits<float>::infinity(), opt.query,
+                            ray, s.prim.data(), s.t.data(), s.u.data(), s.v.data(), s.rays.stream_hits);
+    s.intersection_rays += count;
+    const float scale = float(double(rho) / kPi);
+    const std::uint32_t* tri = mesh.triangles.data();
+    for (std::size_t k = 0; k < count; ++k) {
+      if (s.prim[k] < 0) continue;
+      const std::uint32_t j = s.idx[k];
+      const std::uint32_t* f = tri + 3 * std::size_t(s.prim[k]);
+      const float w1 = s.u[k], w2 = s.v[k], w0 = 1.0f - w1 - w2;
+      const float* n0 = N + 3 * f[0];
+      const float* n1 = N + 3 * f[1];
+      const float* n2 = N + 3 * f[2];
+      float facing = 0.0f;
+      for (int c = 0; c < 3; ++c) {
+        const float d = c == 0 ? st.x[j] : (c == 1 ? st.y[j] : st.z[j]);
+        facing += (w0 * n0[c] + w1 * n1[c] + w2 * n2[c]) * d;
+      }
+      if (!(facing < 0.0f)) continue;
+      const float c = scale * st.w[j] * s.cosine[k];
+      const float* t0 = prev + std::size_t(f[0]) * std::size_t(nc);
+      const float* t1 = prev + std::size_t(f[1]) * std::size_t(nc);
+      const float* t2 = prev + std::size_t(f[2]) * std::size_t(nc);
+      for (int i = 0; i < nc; ++i) T[i] += c * (w0 * t0[i] + w1 * t1[i] + w2 * t2[i]);
+    }
+  }
+};
+
+BakeContext::BakeContext(const PreparedMesh& mesh, const BakeOptions& options)
+    : impl_(std::make_unique<Impl>(mesh, options)) {}
+BakeContext::~BakeContext() = default;
+
+std::size_t BakeContext::vertex_count() const { return impl_->mesh.vertex_count; }
+int BakeContext::coeffs() const { return impl_->nc; }
+int BakeContext::passes() const { return impl_->passes; }
+int BakeContext::threads() const { return impl_->threads; }
+float BakeContext::ray_offset() const { return impl_->offset; }
+double BakeContext::scene_build_seconds() const { return impl_->scene_build_seconds; }
+
+std::size_t BakeContext::direct(std::size_t begin, std::size_t end, float* out, const BakeProgress& progress) const {
+  const Impl& c = *impl_;
+  return c.run_pass(begin, end, out, progress, [&](std::size_t v, float* T, Scratch& s) { c.direct_vertex(v, T, s); });
+}
+
+std::size_t BakeContext::bounce(std::size_t begin, std::size_t end, const float* previous, float* out,
+                                const BakeProgress& progress) const {
+  const Impl& c = *impl_;
+  if (c.opt.mode != TransferMode::interreflected)
+    throw std::invalid_argument(std::string("bounce: the bake's mode is ") + to_string(c.opt.mode) +
+                                ", bounces need 'interreflected'");
+  return c.run_pass(begin, end, out, progress,
+                    [&](std::size_t v, float* T, Scratch& s) { c.bounce_vertex(v, previous, T, s); });
+}
+
+BakeStats bake_transfer(const PreparedMesh& mesh, const BakeOptions& opt, float* out) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const BakeContext ctx(mesh, opt);
+  BakeStats stats;
+  stats.threads = ctx.threads();
+  stats.passes = ctx.passes();
+  stats.ray_offset = ctx.ray_offset();
+  stats.scene_build_seconds = ctx.scene_build_seconds();
+  const std::size_t nv = mesh.vertex_count, n = nv * std::size_t(ctx.coeffs());
+  // Progress over all passes: pass p's vertex d is unit p * nv + d of passes * nv.
+  auto pass_progress = [&](int pass) -> BakeProgress {
+    if (!opt.progress) return {};
+    return [&opt, nv, pass, total = nv * std::size_t(stats.passes)](std::size_t d, std::size_t) {
+      return opt.progress(std::size_t(pass) * nv + d, total);
+    };
+  };
+  stats.occlusion_rays = ctx.direct(0, nv, out, pass_progress(0));
+  if (stats.passes > 1) {
+    std::vector<float> prev(out, out + n), cur(n);
+    for (int b = 1; b < stats.passes; ++b) {
+      stats.intersection_rays += ctx.bounce(0, nv, prev.data(), cur.data(), pass_progress(b));
+      for (std::size_t i = 0; i < n; ++i) out[i] += cur[i];
       prev.swap(cur);
     }
   }
-  progress.finish();
-  progress.rethrow_if_cancelled();
   stats.seconds = seconds_since(t_start);
   return stats;
 }

@@ -85,8 +85,45 @@ struct BakeStats {
 // Bakes transfer vectors into out[vertex_count][bands^2] (row-major float32). Throws
 // std::invalid_argument for bad options (bands outside [1, kernels::max_bands], samples == 0, negative
 // bounces, negative or non-finite albedo) and BakeCancelled when cancelled. Vertices with a zero normal
-// get zero transfer.
+// get zero transfer. It is BakeContext(mesh, options).direct over all vertices, then `passes() - 1`
+// bounce passes each fed the previous pass's transfer, summed in float32 in pass order:
+// out = T0 + T1 + ... (T0 first, each pass added to the running sum).
 BakeStats bake_transfer(const PreparedMesh& mesh, const BakeOptions& options, float* out);
+
+// The bake's passes over vertex ranges, for callers that split the work across processes or machines
+// (cgaprt.cluster): every vertex's row depends only on its own rays and, for a bounce, on the previous
+// pass's transfer of all vertices, so any split of [0, vertex_count) gives the rows bake_transfer gives.
+// Built once (validation as bake_transfer, the sample set, the Embree scene unless unshadowed), then
+// direct / bounce may be called from several threads at once. `mesh` and options.albedo_per_vertex
+// must outlive the context; options.progress is not used (each call takes its own).
+class BakeContext {
+ public:
+  BakeContext(const PreparedMesh& mesh, const BakeOptions& options);
+  ~BakeContext();
+  BakeContext(const BakeContext&) = delete;
+  BakeContext& operator=(const BakeContext&) = delete;
+
+  std::size_t vertex_count() const;
+  int coeffs() const;                 // bands^2
+  int passes() const;                 // 1, or 1 + bounces for interreflected
+  int threads() const;                // threads each call uses
+  float ray_offset() const;           // the offset actually used
+  double scene_build_seconds() const;
+
+  // Pass 0 (direct transfer) of vertices [begin, end) into out[end - begin][coeffs]; returns the
+  // occlusion rays cast. progress(done, total) counts the range's vertices (as BakeOptions::progress).
+  std::size_t direct(std::size_t begin, std::size_t end, float* out, const BakeProgress& progress = {}) const;
+  // A bounce pass (interreflected only) of vertices [begin, end): previous = the previous pass's
+  // transfer of ALL vertices [vertex_count][coeffs] (T0 for the first bounce, not the running sum);
+  // returns the intersection rays cast.
+  std::size_t bounce(std::size_t begin, std::size_t end, const float* previous, float* out,
+                     const BakeProgress& progress = {}) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
 
 // A bare Embree 3 scene of a mesh's kept triangles, for visibility queries by tests and benchmarks.
 class RayScene {
