@@ -24,11 +24,15 @@ import json
 import os
 import re
 import time
-import tomllib
 from contextlib import nullcontext
 from pathlib import Path
 
 from . import atomic
+
+try:
+    import tomllib
+except ImportError:  # Python 3.10
+    import tomli as tomllib
 
 __all__ = ["run", "FIELDS"]
 

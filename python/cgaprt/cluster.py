@@ -33,9 +33,7 @@ import numpy as np
 
 from . import _core
 
-__all__ = ["connect", "bake_on_cluster", "CONNECT_TIMEOUT"]
-
-CONNECT_TIMEOUT = 10.0  # seconds to reach a scheduler before giving up
+__all__ = ["connect", "bake_on_cluster", "connect_timeout"]
 _MIN_CHUNK, _MAX_CHUNK, _TASKS_PER_SLOT = 256, 65536, 4
 
 
@@ -48,14 +46,23 @@ def _import_distributed():
     return distributed
 
 
+def connect_timeout() -> float:
+    """Seconds to reach a scheduler before giving up: Dask's config key ``cgaprt.connect-timeout``
+    (environment: DASK_CGAPRT__CONNECT_TIMEOUT=5s), default 10 s."""
+    import dask
+    from dask.utils import parse_timedelta
+
+    return float(parse_timedelta(dask.config.get("cgaprt.connect-timeout", 10)))
+
+
 @contextmanager
-def connect(scheduler, timeout: float = CONNECT_TIMEOUT) -> Iterator[Any]:
+def connect(scheduler) -> Iterator[Any]:
     """Yield a ``distributed.Client`` for ``scheduler``:
 
     - ``"local"`` or ``"local:N"``: a LocalCluster of N worker processes with one task slot each
       (default N: the number of cores), started here and shut down on exit;
     - an address with a scheme (``"tcp://HOST:PORT"``, ``"tls://..."``): a running scheduler
-      (``dask scheduler``), reached within ``timeout`` seconds or OSError;
+      (``dask scheduler``), reached within connect_timeout() seconds or OSError;
     - a ``distributed.Client``: used as it is (not closed).
     """
     distributed = _import_distributed()
@@ -78,11 +85,12 @@ def connect(scheduler, timeout: float = CONNECT_TIMEOUT) -> Iterator[Any]:
         return
     if not re.fullmatch(r"[a-z][a-z0-9+]*://\S+", scheduler):
         raise ValueError(f"scheduler: {scheduler!r} is not 'local', 'local:N' or an address like tcp://HOST:PORT")
+    timeout = connect_timeout()
     try:
         client = distributed.Client(scheduler, timeout=timeout)
     except (OSError, TimeoutError) as exc:
-        raise OSError(f"scheduler {scheduler!r}: cannot connect within {timeout:g} s ({' '.join(str(exc).split())})") \
-            from None
+        raise OSError(f"scheduler {scheduler!r}: cannot connect ({' '.join(str(exc).split())}); is 'dask scheduler' "
+                      f"running there? (wait longer: DASK_CGAPRT__CONNECT_TIMEOUT={2 * timeout:g}s)") from None
     with client:
         yield client
 
