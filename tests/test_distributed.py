@@ -118,6 +118,32 @@ def test_bad_scheduler_address_is_one_clear_error(tmp_path, monkeypatch):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_ctrl_c_during_a_cluster_bake_leaves_no_file(client, tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "t.npz"
+    p = subprocess.Popen([sys.executable, "-m", "cgaprt.cli", "bake", "builtin:sphere", "-o", str(out), "--mode",
+                          "interreflected", "--bounces", "3", "--samples", "8192", "--chunk-size", "16",
+                          "--scheduler", client.scheduler.address], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
+
+    def bake_tasks(dask_scheduler):
+        return sum(str(k).startswith("cgaprt-direct-") for k in dask_scheduler.tasks)
+
+    deadline = time.monotonic() + 60
+    while client.run_on_scheduler(bake_tasks) == 0 and p.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    p.send_signal(signal.SIGINT)
+    stdout, stderr = p.communicate(timeout=60)
+    assert p.returncode == 130 and stderr == "cgaprt bake: interrupted\n" and stdout == ""
+    assert list(tmp_path.iterdir()) == []
+    deadline = time.monotonic() + 10  # the scheduler forgets the bake's tasks once its client is gone
+    while client.run_on_scheduler(bake_tasks) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert client.run_on_scheduler(bake_tasks) == 0
+
+
 def _write_mesh(path):
     trimesh.Trimesh(V, F, process=False).export(path)
 

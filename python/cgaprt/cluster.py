@@ -247,9 +247,10 @@ def bake_on_cluster(prepared, *, bands: int, cs_phase: bool, mode: str, samples:
                 scattered_bytes += prev.nbytes
                 out += cur  # float32, pass order: exactly bake_transfer's sum
                 prev = cur
-        finally:  # release what the bake still holds: the scene, or after an error or Ctrl-C every future
+        finally:  # the cluster forgets what the bake still holds: the scene, after an error or Ctrl-C the rest
             bar.close()
-            client.cancel(pending)
+            for fut in pending:
+                fut.release()
     stats = {
         "occlusion_rays": occlusion_rays,
         "intersection_rays": sum(i["rays"] for i in infos) - occlusion_rays,
