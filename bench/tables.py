@@ -77,6 +77,9 @@ def main() -> None:
     bake = d / "bake.md"
     if bake.exists():
         print("### PRT bake\n\n" + bake.read_text())
+    cluster = d / "distributed.md"
+    if cluster.exists():
+        print("### PRT bake on a Dask cluster\n\n" + cluster.read_text())
 
 
 if __name__ == "__main__":

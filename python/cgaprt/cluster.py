@@ -213,15 +213,15 @@ def bake_on_cluster(prepared, *, bands: int, cs_phase: bool, mode: str, samples:
         bake_id = uuid.uuid4().hex[:12]
         bar = _ClusterProgress(progress, nv * passes, mode)
         infos: list[dict] = []
-        pending: list = []
+        pending: dict = {}  # key -> future the bake holds on the cluster
         try:
             scene = client.scatter(_Scene(prepared, albedo, options), broadcast=True, hash=False)
-            pending.append(scene)
+            pending[scene.key] = scene
 
             def run_round(name: str, fn: Callable, *args) -> np.ndarray:
                 futures = {client.submit(fn, scene, *args, b, e, key=f"cgaprt-{name}-{bake_id}-{b}"): (b, e)
                            for b, e in ranges}
-                pending.extend(futures)
+                pending.update((f.key, f) for f in futures)
                 rows = np.empty((nv, bands * bands), np.float32)
                 distributed = _import_distributed()
                 for fut, (block, info) in distributed.as_completed(futures, with_results=True):
@@ -230,8 +230,7 @@ def bake_on_cluster(prepared, *, bands: int, cs_phase: bool, mode: str, samples:
                     infos.append(info)
                     bar.add(e - b, info["rays"])
                 for fut in futures:
-                    pending.remove(fut)
-                    fut.release()
+                    pending.pop(fut.key).release()
                 return rows
 
             out = run_round("direct", _direct_task)
@@ -240,16 +239,15 @@ def bake_on_cluster(prepared, *, bands: int, cs_phase: bool, mode: str, samples:
             scattered_bytes = _nbytes(prepared, albedo)
             for b in range(1, passes):
                 prev_future = client.scatter(prev, broadcast=True, hash=False)
-                pending.append(prev_future)
+                pending[prev_future.key] = prev_future
                 cur = run_round(f"bounce{b}", _bounce_task, prev_future)
-                pending.remove(prev_future)
-                prev_future.release()
+                pending.pop(prev_future.key).release()
                 scattered_bytes += prev.nbytes
                 out += cur  # float32, pass order: exactly bake_transfer's sum
                 prev = cur
         finally:  # the cluster forgets what the bake still holds: the scene, after an error or Ctrl-C the rest
             bar.close()
-            for fut in pending:
+            for fut in pending.values():
                 fut.release()
     stats = {
         "occlusion_rays": occlusion_rays,
