@@ -132,6 +132,45 @@ TEST(PrtBake, CancelThrowsAndThreadsDoNotChangeResults) {
   EXPECT_THROW(cgaprt::bake_transfer(m, o, b.data()), std::invalid_argument);
 }
 
+TEST(PrtBake, ContextPassesOverAnySplitGiveTheBakesRows) {
+  // an octahedron floating above a floor quad: light bounces between the two
+  std::vector<float> v = {-3, -3, 0, 3, -3, 0, 3, 3, 0, -3, 3, 0}, ov;
+  std::vector<std::int64_t> f = {0, 1, 2, 0, 2, 3}, of;
+  octahedron(ov, of);
+  for (std::size_t i = 0; i < ov.size(); ++i) v.push_back(ov[i] + (i % 3 == 2 ? 1.5f : 0.0f));
+  for (auto i : of) f.push_back(i + 4);
+  const std::size_t nv = 10, n = nv * 9, split = 4;
+  const auto m = cgaprt::prepare_mesh(v.data(), nv, f.data(), f.size() / 3, nullptr);
+  cgaprt::BakeOptions o;
+  o.mode = cgaprt::TransferMode::interreflected;
+  o.bounces = 2;
+  o.albedo = 0.8f;
+  o.samples = 400;
+  std::vector<float> expected(n);
+  cgaprt::bake_transfer(m, o, expected.data());
+
+  o.threads = 1;
+  const cgaprt::BakeContext ctx(m, o);
+  ASSERT_EQ(ctx.passes(), 3);
+  std::vector<float> sum(n), prev(n), cur(n);
+  ctx.direct(0, split, sum.data());
+  ctx.direct(split, nv, sum.data() + split * 9);
+  const std::vector<float> direct = sum;
+  prev = sum;
+  for (int b = 1; b < ctx.passes(); ++b) {
+    ctx.bounce(split, nv, prev.data(), cur.data() + split * 9);  // ranges in any order
+    ctx.bounce(0, split, prev.data(), cur.data());
+    for (std::size_t i = 0; i < n; ++i) sum[i] += cur[i];
+    prev = cur;
+  }
+  EXPECT_EQ(sum, expected);
+  EXPECT_NE(sum, direct);  // the bounces did add light
+  EXPECT_THROW(ctx.direct(5, 12, cur.data()), std::invalid_argument);
+  o.mode = cgaprt::TransferMode::shadowed;
+  const cgaprt::BakeContext shadowed(m, o);
+  EXPECT_THROW(shadowed.bounce(0, 1, prev.data(), cur.data()), std::invalid_argument);
+}
+
 TEST(PrtShade, MatchesDotProducts) {
   const std::vector<double> T = {1, 2, 3, 4, 0.5, -1, 0, 2};  // 2 vertices x 4 coefficients
   const std::vector<double> L = {1, 0, 2, 0, 1, 0, 1, 1, 1, -1, 0, 0.5};
