@@ -58,35 +58,37 @@ def row(config, wall, tr):
 
 def model(measured: dict, vertices=10_000_000, samples=4096, bounces=2, bands=3, cores=2,
           link_bytes_per_second=125e6) -> dict:
-    """Predicted wall time (s) of a `vertices` interreflected bake on M machines of `cores` cores, one task
-    slot and one C++ thread per core, as the sum of:
-      compute  = V * f * S * (1 / r_occ + bounces / r_int) / (M * cores * E), with f the measured rays per
-                 vertex per pass per sample (about 1/2: one hemisphere), r_occ and r_int the measured
-                 occlusion and intersection rays/s of one core (dragon, in tasks), E the measured 2-worker
-                 scaling efficiency;
+    """Predicted wall time (s) of a `vertices` interreflected bake on M machines like this one (`cores`
+    cores, one task slot and one C++ thread per core), as the sum of:
+      compute  = V * f * S * (1 / r_occ + bounces / r_int) / (M * E), with f the measured rays per vertex
+                 per pass per sample (about 1/2: one hemisphere), r_occ and r_int the occlusion and
+                 intersection rays/s of this machine (dragon, local bake on all its cores), E the measured
+                 efficiency of the cluster path against those threads (dragon interreflected, local with
+                 2 threads against a LocalCluster of 2 one-core workers);
       tasks    = passes * ceil(tasks per pass / slots) * o, o the measured per-task overhead;
       network  = the scene (56 bytes per vertex: positions, normals, two triangles of 3 + 1 indices) and
                  each bounce's previous pass (V * bands^2 * 4 bytes) broadcast by doubling (log2 M copies
                  in sequence at the link rate), plus every pass's rows gathered over the client's link.
-    Assumptions: a 10M-vertex scene traces at the dragon's per-core rate (a deeper BVH is slower), the
-    network does not overlap with computing, the client's link is the bottleneck, 1 Gb/s."""
-    f, r_occ, r_int, E, o = (measured[k] for k in ("rays_per_vertex_pass_sample", "occlusion_rays_per_core_second",
-                                                   "intersection_rays_per_core_second", "efficiency_2_workers",
+    Assumptions: a 10M-vertex scene traces at the dragon's rate (a deeper BVH is slower), the network
+    does not overlap with computing, the client's link is the bottleneck, 1 Gb/s."""
+    f, r_occ, r_int, E, o = (measured[k] for k in ("rays_per_vertex_pass_sample", "occlusion_rays_per_machine_second",
+                                                   "intersection_rays_per_machine_second", "cluster_efficiency",
                                                    "task_overhead_seconds"))
     passes = 1 + bounces
     row_bytes = vertices * bands * bands * 4
     out = {"vertices": vertices, "samples": samples, "bounces": bounces, "bands": bands, "cores_per_machine": cores,
            "link_bytes_per_second": link_bytes_per_second, "inputs": measured, "machines": {}}
-    for machines in (1, 16, 64):
+    for machines in (16, 64):
         slots = machines * cores
-        compute = vertices * f * samples * (1 / r_occ + bounces / r_int) / (slots * (E if machines > 1 else 1.0))
+        compute = vertices * f * samples * (1 / r_occ + bounces / r_int) / (machines * E)
         chunk = auto_chunk_size(vertices, slots)
         tasks = passes * math.ceil(math.ceil(vertices / chunk) / slots) * o
-        doublings = math.ceil(math.log2(machines)) if machines > 1 else 1
-        network = (doublings * (56 * vertices + bounces * row_bytes) + passes * row_bytes) / link_bytes_per_second
+        network = (math.ceil(math.log2(machines)) * (56 * vertices + bounces * row_bytes) + passes * row_bytes) \
+            / link_bytes_per_second
         out["machines"][machines] = {"compute_seconds": compute, "task_overhead_seconds": tasks,
                                      "network_seconds": network, "total_seconds": compute + tasks + network,
                                      "chunk_size": chunk}
+    out["one_machine_local_seconds"] = vertices * f * samples * (1 / r_occ + bounces / r_int)
     return out
 
 
@@ -105,8 +107,12 @@ def markdown(results, overhead, predicted) -> str:
               f"Per-task overhead: {overhead['task_overhead_seconds'] * 1e3:.1f} ms per task and slot "
               f"({overhead['tasks_small']} tasks of 256 vertices: {overhead['seconds_small']:.2f} s, "
               f"{overhead['tasks_auto']} automatic: {overhead['seconds_auto']:.2f} s; unshadowed dragon, 2 workers).",
-              "", "Model (not a measurement) of a 10M-vertex interreflected bake, 4,096 samples, 2 bounces, 3 bands, "
-              "2-core machines, 1 Gb/s to the client:", "",
+              "", "Model (not a measurement) of a 10M-vertex interreflected bake, 4,096 samples, 2 bounces, 3 bands, on "
+              "2-core machines like this one with 1 Gb/s to the client (inputs from the dragon rows above: "
+              f"{predicted['inputs']['occlusion_rays_per_machine_second'] / 1e6:.1f} M occlusion and "
+              f"{predicted['inputs']['intersection_rays_per_machine_second'] / 1e6:.1f} M intersection rays/s per machine, "
+              f"cluster efficiency {predicted['inputs']['cluster_efficiency']:.2f}; one such machine alone: "
+              f"{predicted['one_machine_local_seconds'] / 3600:.1f} h):", "",
               "| machines | compute s | task overhead s | network s | total s |", "|---:|---:|---:|---:|---:|"]
     for m, p in predicted["machines"].items():
         lines.append(f"| {m} | {p['compute_seconds']:.0f} | {p['task_overhead_seconds']:.1f} | "
@@ -174,14 +180,16 @@ def main(argv=None):
         r["efficiency_2_workers"] = t["LocalCluster, 1 worker"]["seconds"] / (2 * t["LocalCluster, 2 workers"]["seconds"])
     predicted = None
     if overhead is not None:
-        sh = {b["config"]: b for b in results[("dragon", "shadowed")]["bakes"]}["LocalCluster, 1 worker"]
-        ir = {b["config"]: b for b in results[("dragon", "interreflected")]["bakes"]}["LocalCluster, 1 worker"]
-        r_occ = sh["occlusion_rays"] / sh["task_seconds"]
-        r_int = ir["intersection_rays"] / (ir["task_seconds"] - ir["occlusion_rays"] / r_occ)
+        def bake_of(mode, config):
+            return {b["config"]: b for b in results[("dragon", mode)]["bakes"]}[config]
+
+        sh, ir = bake_of("shadowed", "local, 2 threads"), bake_of("interreflected", "local, 2 threads")
+        r_occ = sh["occlusion_rays"] / sh["seconds"]
+        r_int = ir["intersection_rays"] / (ir["seconds"] - ir["occlusion_rays"] / r_occ)
+        efficiency = ir["seconds"] / bake_of("interreflected", "LocalCluster, 2 workers")["seconds"]
         measured = {"rays_per_vertex_pass_sample": sh["rays"] / (meshes["dragon"].vertex_count * args.samples),
-                    "occlusion_rays_per_core_second": r_occ, "intersection_rays_per_core_second": r_int,
-                    "efficiency_2_workers": min(1.0, results[("dragon", "interreflected")]["efficiency_2_workers"]),
-                    "task_overhead_seconds": max(0.0, overhead["task_overhead_seconds"])}
+                    "occlusion_rays_per_machine_second": r_occ, "intersection_rays_per_machine_second": r_int,
+                    "cluster_efficiency": min(1.0, efficiency), "task_overhead_seconds": max(0.0, overhead["task_overhead_seconds"])}
         predicted = model(measured)
 
     out = {"benchmark": "bench_distributed", "cgaprt_version": cgaprt.__version__,
