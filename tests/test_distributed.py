@@ -108,6 +108,8 @@ def test_bad_scheduler_address_is_one_clear_error(tmp_path, monkeypatch):
             cgaprt.bake(V, F, scheduler=bad, **KW)
     with pytest.raises(ValueError, match="chunk_size: must be a positive integer"):
         cgaprt.bake(V, F, scheduler="local:1", chunk_size=0, **KW)
+    with pytest.raises(ValueError, match="chunk_size: only for a bake on a cluster"):
+        cgaprt.bake(V, F, chunk_size=100, **KW)
     assert list(tmp_path.iterdir()) == []
 
     monkeypatch.setenv("DASK_CGAPRT__CONNECT_TIMEOUT", "1s")
@@ -115,6 +117,8 @@ def test_bad_scheduler_address_is_one_clear_error(tmp_path, monkeypatch):
     assert r.returncode == 1 and r.stdout == ""
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("cgaprt bake: error: scheduler 'tcp://127.0.0.1:1': cannot connect")
+    r = cli_process("bake", "builtin:sphere", "-o", tmp_path / "t.npz", "--chunk-size", "100")
+    assert r.returncode == 1 and r.stderr == "cgaprt bake: error: --chunk-size is for a bake on a cluster; give --scheduler too\n"
     assert list(tmp_path.iterdir()) == []
 
 

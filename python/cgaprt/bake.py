@@ -120,6 +120,8 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
     if ray_offset is not None and not (np.isfinite(offset) and offset >= 0):
         raise ValueError(f"ray_offset: must be finite and >= 0, got {ray_offset}")
 
+    if chunk_size is not None and scheduler is None:
+        raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
     prepared = _core.prepare_mesh(v, f, n)
     if scheduler is not None:
         from .cluster import bake_on_cluster

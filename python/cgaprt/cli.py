@@ -187,6 +187,8 @@ def cmd_bake(args) -> None:
     from . import backend
 
     out = _check_output(args.output, [".npz"])
+    if args.chunk_size is not None and args.scheduler is None:
+        raise ValueError("--chunk-size is for a bake on a cluster; give --scheduler too")
     t, mesh, parts = backend.bake_mesh_file(args.mesh, out, args.bands, args.mode, args.samples, bounces=args.bounces,
                                             albedo=args.albedo, seed=args.seed, up=args.up,
                                             progress=not args.no_progress, scheduler=args.scheduler,
