@@ -210,7 +210,8 @@ def test_bake_many_job_file_errors(tmp_path):
         assert r.returncode == 1 and message in r.stderr, (text, r.stderr)
         assert not (tmp_path / "out").exists()
     job.write_text("[[asset]]\nmesh = 'builtin:sphere'\nbands = 0\n[[asset]]\nname = 's'\nmesh = 'builtin:sphere'\n"
-                   "samples = 16\n")
+                   "samples = 16\n[[asset]]\nname = 'q'\nmesh = 'builtin:sphere'\nsamples = 'many'\n")
     r = cli_process("bake-many", job, "-o", tmp_path / "out", "--no-progress")
-    assert r.returncode == 1 and "sphere: bands: must be between 1 and" in r.stderr
+    assert r.returncode == 1 and "2 of 3 entries failed: sphere: bands: must be between 1 and" in r.stderr
+    assert "q: samples: expected int, got 'many'" in r.stderr
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["s.npz", "summary.json"]

@@ -94,11 +94,8 @@ def _check_entry(e: dict) -> None:
 
     for key, kind in FIELDS.items():
         value = e[key]
-        if key == "up" and value is None:
-            continue
-        ok = isinstance(value, (int, float)) and not isinstance(value, bool) if kind is float else \
-            isinstance(value, kind) and not isinstance(value, bool)
-        if not ok:
+        accepted = (int, float) if kind is float else kind  # TOML writes 1 for 1.0
+        if not (key == "up" and value is None) and (isinstance(value, bool) or not isinstance(value, accepted)):
             raise ValueError(f"{key}: expected {kind.__name__}, got {value!r}")
     if not re.fullmatch(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*", e["name"]):
         raise ValueError(f"name: {e['name']!r} is not a plain file name (letters, digits, _ . -)")
