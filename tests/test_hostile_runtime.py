@@ -137,3 +137,25 @@ def test_image_header_bytes_outside_utf8_are_escaped_and_the_file_named(tmp_path
     p.write_bytes(b"#?RADIANCE\nFORMAT=\xff\xfe\n\n-Y 1 +X 1\n\0\0\0\0")
     with pytest.raises(ValueError, match=r"odd\.hdr: unsupported Radiance pixel format '\\xff\\xfe'"):
         cgaprt.load_envmap(p)
+
+
+@pytest.mark.parametrize("kw, message", [
+    ({"bands": 1000}, r"bands must be in \[1, \d+\]"),
+    ({"bands": 2.5}, r"bands must be an integer, got 2\.5"),
+    ({"samples": 10**8}, r"samples must be in \[1, 1048576\]"),
+    ({"threads": -1}, r"threads must be in \[0, 1024\]"),
+    ({"cs_phase": "no"}, r"cs_phase must be True or False"),
+    ({"seed": -3}, r"seed must be in \[0, "),
+])
+def test_bake_arguments_are_checked_before_allocating(kw, message):
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    f = np.array([[0, 1, 2]])
+    r = run_limited(f"""
+        v = np.array({v.tolist()}); f = np.array({f.tolist()})
+        try:
+            cgaprt.bake(v, f, progress=False, **{kw!r})
+        except ValueError as e:
+            print(e)
+    """)
+    assert r.returncode == 0, r.stderr
+    assert __import__("re").search(message, r.stdout), r.stdout

@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core
+from . import _core, validate
 from .mesh import Mesh, as_mesh_arrays, mesh_hash
 from .transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
 
@@ -99,13 +99,16 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
     v, f, n = as_mesh_arrays(vertices, faces, normals)
     if mode not in MODES:
         raise ValueError(f"mode: {mode!r} is not one of {MODES}")
-    bands, samples, bounces, seed = int(bands), int(samples), int(bounces), int(seed)
-    if samples <= 0:
-        raise ValueError(f"samples: must be positive, got {samples}")
-    if bounces < 0:
-        raise ValueError(f"bounces: must be >= 0, got {bounces}")
-    if seed < 0:
-        raise ValueError(f"seed: must be >= 0, got {seed}")
+    # Every argument is checked before anything is allocated (bands=1000 used to allocate 12 GB first).
+    bands = validate.bands(bands)
+    samples = validate.integer("samples", samples, 1, validate.MAX_SAMPLES)
+    bounces = validate.integer("bounces", bounces, 0, validate.MAX_BOUNCES)
+    seed = validate.integer("seed", seed, 0, 2**64 - 1)
+    threads = validate.threads(threads)
+    cs_phase = validate.flag("cs_phase", cs_phase)
+    buffers = 3 if mode == "interreflected" else 1  # the result, and two passes while bouncing
+    validate.memory("bake", v.shape[0] * bands * bands * 4 * buffers + samples * (bands * bands + 4) * 4,
+                    f"the transfer of {v.shape[0]} vertices at {bands} bands with {samples} samples")
     if np.ndim(albedo) == 0:
         albedo_arg = float(albedo)
         albedo_array = None
@@ -127,9 +130,9 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
         from .cluster import bake_on_cluster
 
         _check_progress(progress)
-        coeffs, stats = bake_on_cluster(prepared, bands=bands, cs_phase=bool(cs_phase), mode=mode, samples=samples,
+        coeffs, stats = bake_on_cluster(prepared, bands=bands, cs_phase=cs_phase, mode=mode, samples=samples,
                                         seed=seed, bounces=bounces, albedo=albedo_arg, ray_offset=offset,
-                                        threads=int(threads), ray_query=ray_query, scheduler=scheduler,
+                                        threads=threads, ray_query=ray_query, scheduler=scheduler,
                                         chunk_size=chunk_size, progress=progress)
     else:
         callback, bar = _progress_callback(progress, mode)

@@ -387,7 +387,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "and export do the same")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     _add_scheduler(p)
-    p.add_argument("--chunk-size", type=_positive_int("--chunk-size"), default=None, metavar="VERTICES",
+    p.add_argument("--chunk-size", type=_positive_int("--chunk-size", 2**40), default=None, metavar="VERTICES",
                    help="vertices per cluster task (default: automatic, about 4 tasks per worker thread)")
     p.set_defaults(func=cmd_bake)
 
