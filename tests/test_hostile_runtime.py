@@ -159,3 +159,12 @@ def test_bake_arguments_are_checked_before_allocating(kw, message):
     """)
     assert r.returncode == 0, r.stderr
     assert __import__("re").search(message, r.stdout), r.stdout
+
+
+@pytest.mark.parametrize("transfer, light, message", [
+    (np.array([[1.0, np.nan, 0, 0]]), np.ones(4), r"transfer: 1 of 1 vertices have non-finite coefficients"),
+    (np.ones((2, 4)), np.array([1.0, np.inf, 0, 0]), r"light_coeffs: not finite"),
+])
+def test_shade_refuses_non_finite_input(transfer, light, message):
+    with pytest.raises(ValueError, match=message):
+        cgaprt.shade(transfer, light)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core
+from . import _core, validate
 from .conventions import bands_from_count, cs_phase_signs, num_coeffs
 from .transfer import Transfer
 
@@ -47,13 +47,19 @@ def shade(transfer, light_coeffs, *, cs_phase: bool | None = None, albedo=None, 
         L = np.repeat(L[:, None], 3, axis=1)
     if L.ndim != 2 or L.shape[1] != 3:
         raise ValueError(f"light_coeffs: expected shape (n^2, 3) or (n^2,), got {np.shape(light_coeffs)}")
+    if not np.all(np.isfinite(L)):
+        raise ValueError("light_coeffs: not finite (NaN or infinite values)")
+    # NaN in, NaN out would hide a broken transfer file until someone looks at the picture.
+    if not np.isfinite(T).all():
+        bad = int(np.count_nonzero(~np.isfinite(T).all(axis=1)))
+        raise ValueError(f"transfer: {bad} of {T.shape[0]} vertices have non-finite coefficients")
     light_bands = bands_from_count(L.shape[0], "light_coeffs")
     Lx = np.zeros((num_coeffs(bands), 3))
     k = num_coeffs(min(bands, light_bands))
     Lx[:k] = L[:k]
-    if cs_phase is not None and bool(cs_phase) != t_cs:
+    if cs_phase is not None and validate.flag("cs_phase", cs_phase) != t_cs:
         Lx *= cs_phase_signs(bands)[:, None]
-    rgb = _core.prt_shade(T, Lx, int(threads))
+    rgb = _core.prt_shade(T, Lx, validate.threads(threads))
     if albedo is not None:
         a = np.asarray(albedo, dtype=rgb.dtype)
         if a.ndim == 1 and a.shape[0] == T.shape[0] and a.shape[0] != 3:
