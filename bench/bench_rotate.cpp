@@ -5,10 +5,13 @@
 // stored structure-of-arrays), the
 // paper's method (single, batched, structure-of-arrays), and the Ivanic-Ruedenberg baseline.
 // Prints JSON on stdout. Usage: bench_rotate [--quick]
+//        bench_rotate --sets N [--quick]: only exact batched (a) and (b), float, 1 channel, n = 3..6, N sets
+//        (what bench/bench_rotate_python.py sets beside the Python call on the same N)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <functional>
@@ -164,20 +167,56 @@ void run(const char* type, int bands, bool quick, std::vector<Row>& rows) {
   }
 }
 
+// Exact (a) and (b) on `sets` sets, float, one channel: the C++ side of bench/bench_rotate_python.py.
+void run_sets(std::size_t sets, int bands, bool quick, std::vector<Row>& rows) {
+  using T = float;
+  std::mt19937_64 rng(42 + bands);
+  std::normal_distribution<double> g;
+  std::vector<T> q(4 * sets);
+  for (std::size_t s = 0; s < sets; ++s)
+    cgaprt::Rotor<T>::from_quaternion(T(g(rng)), T(g(rng)), T(g(rng)), T(g(rng))).to_array(&q[4 * s]);
+  const std::size_t per = static_cast<std::size_t>(bands) * bands;
+  std::vector<T> in(per * sets), out(per * sets);
+  for (auto& v : in) v = T(g(rng));
+  const int repeats = quick ? 3 : 9;
+  const double min_s = quick ? 0.02 : 0.1;
+  rows.push_back({"exact_batch_a", "float", bands, 1, ns_per_item([&] {
+                    cgaprt::sh_rotate_batch(cgaprt::RotationMethod::exact, bands, false, sets, q.data(), in.data(),
+                                            out.data(), 1, 1);
+                    g_sink += double(out[0]);
+                  }, sets, repeats, min_s)});
+  rows.push_back({"exact_batch_b", "float", bands, 1, ns_per_item([&] {
+                    cgaprt::sh_rotate_sets(cgaprt::RotationMethod::exact, bands, false, 1, q.data(), sets, in.data(),
+                                           out.data(), 1, 1);
+                    g_sink += double(out[0]);
+                  }, sets, repeats, min_s)});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 2 || (argc == 2 && std::strcmp(argv[1], "--quick") != 0)) {
-    std::fprintf(stderr, "usage: bench_rotate [--quick]  (got '%s')\n", argv[argc - 1]);
-    return 2;
+  bool quick = false;
+  std::size_t sets = 0;  // 0: the full benchmark on 1024 sets
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) {
+      quick = true;
+    } else if (std::strcmp(argv[i], "--sets") == 0 && i + 1 < argc && std::atol(argv[i + 1]) > 0) {
+      sets = static_cast<std::size_t>(std::atol(argv[++i]));
+    } else {
+      std::fprintf(stderr, "usage: bench_rotate [--quick] [--sets N]  (got '%s')\n", argv[i]);
+      return 2;
+    }
   }
-  const bool quick = argc == 2;
   std::vector<Row> rows;
-  for (int bands = 3; bands <= 8; ++bands) {
-    run<float>("float", bands, quick, rows);
-    run<double>("double", bands, quick, rows);
+  if (sets) {
+    for (int bands = 3; bands <= 6; ++bands) run_sets(sets, bands, quick, rows);
+  } else {
+    for (int bands = 3; bands <= 8; ++bands) {
+      run<float>("float", bands, quick, rows);
+      run<double>("double", bands, quick, rows);
+    }
   }
-  std::printf("{\n  \"benchmark\": \"sh_rotate\",\n");
+  std::printf("{\n  \"benchmark\": \"sh_rotate\",\n  \"sets\": %zu,\n", sets ? sets : std::size_t{1024});
   std::printf("  \"unit\": \"ns per rotation (one coefficient set of bands^2 x channels values), single thread, minimum of 9 runs\",\n");
   std::printf("  \"notes\": \"batch_a: one rotor per set, 1024 sets; batch_b: one rotor for 1024 sets (generated one-rotor kernel); matrix_b: the same through the packed matrix, build "
               "included; *_soa: sets stored [coef][channel][set], rotors [4][set], leading dimension 1024 + 16; *_matrix_build: one packed matrix; random unit rotors; cs_phase=false\",\n");

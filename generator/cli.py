@@ -27,8 +27,8 @@ _UMASK = os.umask(0)
 os.umask(_UMASK)
 
 
-def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="cgaprt-gen", description="Compile CGA kernel specs to straight-line C++ and GLSL.")
+def _parser(prog: str) -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog=prog, description="Compile CGA kernel specs to straight-line C++ and GLSL.")
     p.add_argument("specs", nargs="*", type=Path, help="kernel spec files (.cga)")
     p.add_argument("--out", type=Path, help="output directory (receives cpp/ and glsl/)")
     p.add_argument("--bands", type=int, default=DEFAULT_MAX_BANDS,
@@ -37,7 +37,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--check", action="store_true", help="regenerate generated/ into a temporary folder and compare")
     p.add_argument("--regenerate", action="store_true", help="rewrite generated/ from specs/ (repository root)")
     p.add_argument("-v", "--verbose", action="store_true", help="print per-kernel timings and operation counts")
-    p.add_argument("--version", action="version", version=f"cgaprt-gen {__version__}")
+    p.add_argument("--version", action="version", version=f"{prog} {__version__}")
     return p
 
 
@@ -96,15 +96,16 @@ def _check(options: Options, verbose: bool) -> int:
     return 0
 
 
-def main(argv=None) -> int:
-    args = _parser().parse_args(argv)
+def main(argv=None, prog: str = "cgaprt-gen") -> int:
+    """prog: the name usage lines and errors give (`cgaprt generate` runs this as "cgaprt generate")."""
+    args = _parser(prog).parse_args(argv)
     langs = tuple(x.strip() for x in args.lang.split(",") if x.strip())
     bad = [x for x in langs if x not in BACKENDS]
     if bad or not langs:
-        print(f"cgaprt-gen: error: --lang: unknown backend(s) {', '.join(bad) or '(none)'}; expected {', '.join(BACKENDS)}", file=sys.stderr)
+        print(f"{prog}: error: --lang: unknown backend(s) {', '.join(bad) or '(none)'}; expected {', '.join(BACKENDS)}", file=sys.stderr)
         return 2
     if args.bands < 1 or args.bands > 32:
-        print(f"cgaprt-gen: error: --bands {args.bands}: expected 1..32", file=sys.stderr)
+        print(f"{prog}: error: --bands {args.bands}: expected 1..32", file=sys.stderr)
         return 2
     options = Options(max_bands=args.bands, langs=langs, out=str(args.out) if args.out else "generated")
     try:
@@ -112,16 +113,16 @@ def main(argv=None) -> int:
             return _check(Options(), args.verbose)
         if args.regenerate:
             if not Path("specs").is_dir():
-                print("cgaprt-gen: error: --regenerate must run from the repository root (no specs/ here)", file=sys.stderr)
+                print(f"{prog}: error: --regenerate must run from the repository root (no specs/ here)", file=sys.stderr)
                 return 2
             _write_atomically(GENERATED, _compile_all(sorted(Path("specs").glob("*.cga")), Options(), args.verbose))
             return 0
         if not args.specs or args.out is None:
-            print("cgaprt-gen: error: give SPEC... and --out DIR (or --check / --regenerate)", file=sys.stderr)
+            print(f"{prog}: error: give SPEC... and --out DIR (or --check / --regenerate)", file=sys.stderr)
             return 2
         for spec in args.specs:
             if not spec.is_file():
-                print(f"cgaprt-gen: error: {spec}: no such spec file", file=sys.stderr)
+                print(f"{prog}: error: {spec}: no such spec file", file=sys.stderr)
                 return 2
         _write_atomically(args.out, _compile_all(args.specs, options, args.verbose))
         return 0

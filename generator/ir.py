@@ -75,7 +75,7 @@ def count_ops(e) -> int:
 
 
 def _collect_linear(expr, symbols):
-    """Factor the inputs that appear linearly out of sums before CSE (the README's strategy table:
+    """Factor the inputs that appear linearly out of sums before CSE (docs/generator.md:
     halves the multiplications of R v ~R)."""
     return sp.collect(sp.expand(expr), symbols) if symbols else expr
 

@@ -1,7 +1,7 @@
 """Stage 3: prune zero blades and simplify each output coefficient.
 
 Plain sympy simplification does not reduce the band-1 CGA-SH distance to the coordinate
-(the README's strategy table: it stops at |y + |y|| / (2|s|)). Two features do:
+(docs/generator.md, "Simplification": it stops at |y + |y|| / (2|s|)). Two features do:
   * side relations: every `unit vector` input satisfies x^2 + y^2 + z^2 = 1; numerators and
     denominators are reduced modulo it (kept only where that lowers the operation count);
   * sign case split: for a symbol u under Abs/Max, the expression is simplified once with u > 0

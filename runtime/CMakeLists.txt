@@ -6,7 +6,11 @@
 #   cgaprt::runtime   projection, image input, irradiance, the Embree PRT bake (links cgaprt::rotation).
 find_package(Threads REQUIRED)
 # -fno-math-errno: sqrt with errno blocks loop vectorisation (measured: without it the batched kernels do not vectorise).
-set(_cgaprt_opt -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
+# -fno-trapping-math: the rotor part's selects (gimbal lock, dominant term) compute both arms; gcc
+# if-converts them only when floating-point operations may be speculated, otherwise the per-set
+# loop of _many keeps its control flow and stays scalar for n >= 4 (gcc -fopt-info-vec: "control
+# flow in loop"; bench_rotate exact_batch_a at n = 4 measured 44-87 ns scalar, not 6). Values are unchanged.
+set(_cgaprt_opt -O3 -fno-math-errno -fno-trapping-math $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
 
 # kernel_instances.cpp.in holds the explicit instantiations of one (family, band count, type).
 set(_instances)

@@ -6,8 +6,12 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).parent))
 
 REPO = Path(__file__).resolve().parent.parent
-# Optional real data (tests using it skip when absent): $CGAPRT_DATA, else shared/data beside the clone.
+# Optional real data (tests using it skip with NO_DATA_REASON when absent): $CGAPRT_DATA, else the
+# data folder beside the clone.
 SHARED_DATA = Path(os.environ.get("CGAPRT_DATA") or REPO.parent / "shared" / "data")
+
+# CGAPRT_NO_SKIP=1: every skip but NO_DATA_REASON fails (tests/skip_policy.py).
+from skip_policy import NO_DATA_REASON, pytest_make_collect_report, pytest_runtest_makereport  # noqa: E402,F401
 
 
 def cli_process(*args):

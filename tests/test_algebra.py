@@ -1,5 +1,7 @@
 """The numeric reference (cgaprt.reference) against the `clifford` package, and the symbolic
 engine (generator.multivector) against the reference."""
+import functools
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -8,21 +10,31 @@ from cgaprt import reference as ref
 from cgaprt.generator import algebra, cga
 from cgaprt.generator.multivector import Multivector
 
-clifford = pytest.importorskip("clifford")
-LAYOUT, _ = clifford.Cl(4, 1)  # e1..e3, e4 = e+ (square +1), e5 = e- (square -1)
-# clifford's blade i -> our bitmap (same canonical increasing order, so no sign change)
-TO_BITMAP = np.array([sum(1 << (k - 1) for k in blade) for blade in LAYOUT.bladeTupList])
+
+
+@functools.cache
+def clifford_layout():
+    """clifford's G(4,1) (the [test] extra; imported only by the tests against it, so the symbolic
+    engine's tests below run without it): e1..e3, e4 = e+ (square +1), e5 = e- (square -1)."""
+    import clifford
+
+    return clifford.Cl(4, 1)[0]
+
+
+def to_bitmap():
+    """clifford's blade i -> our bitmap (same canonical increasing order, so no sign change)."""
+    return np.array([sum(1 << (k - 1) for k in blade) for blade in clifford_layout().bladeTupList])
 
 
 def to_clifford(v):
     out = np.zeros(32)
-    out[np.arange(32)] = v[TO_BITMAP]
-    return LAYOUT.MultiVector(out)
+    out[np.arange(32)] = v[to_bitmap()]
+    return clifford_layout().MultiVector(out)
 
 
 def from_clifford(mv):
     v = np.zeros(32)
-    v[TO_BITMAP] = mv.value
+    v[to_bitmap()] = mv.value
     return v
 
 
@@ -53,7 +65,7 @@ def test_reverse_and_dual_match_clifford():
     for i in range(1000):
         ca = to_clifford(a[i])
         np.testing.assert_allclose(rev[i], from_clifford(~ca), atol=1e-12, rtol=0)
-        np.testing.assert_allclose(dual[i], from_clifford(ca * LAYOUT.pseudoScalar.inv()), atol=1e-12, rtol=0)
+        np.testing.assert_allclose(dual[i], from_clifford(ca * clifford_layout().pseudoScalar.inv()), atol=1e-12, rtol=0)
 
 
 def _symbolic_random(rng, k):

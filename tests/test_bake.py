@@ -143,7 +143,8 @@ def test_unshadowed_error_falls_like_inverse_sqrt_n():
     exact = analytic_unshadowed(n, 3)
     rms = {}
     for samples in (256, 1024, 4096):
-        errs = [np.sqrt(np.mean((cgaprt.bake(v, f, n, bands=3, samples=samples, seed=s, progress=False) - exact) ** 2))
+        errs = [np.sqrt(np.mean((cgaprt.bake(v, f, n, bands=3, mode="unshadowed", samples=samples, seed=s,
+                                             progress=False) - exact) ** 2))
                 for s in range(4)]
         rms[samples] = float(np.mean(errs))
     slope = np.polyfit(np.log([256, 1024, 4096]), np.log([rms[256], rms[1024], rms[4096]]), 1)[0]
@@ -165,8 +166,8 @@ def test_unoccluded_vertex_shades_to_albedo_under_uniform_light():
 
 def test_cs_phase_flag_negates_odd_m():
     v, f, n = unit_sphere(1)
-    a = cgaprt.bake(v, f, n, bands=4, samples=256, progress=False)
-    b = cgaprt.bake(v, f, n, bands=4, samples=256, progress=False, cs_phase=True, return_info=True)
+    a = cgaprt.bake(v, f, n, bands=4, mode="unshadowed", samples=256, progress=False)
+    b = cgaprt.bake(v, f, n, bands=4, mode="unshadowed", samples=256, progress=False, cs_phase=True, return_info=True)
     assert b.info["cs_phase"] is True
     np.testing.assert_allclose(b.coeffs, a * cs_phase_signs(4), atol=1e-6)
     rng = np.random.default_rng(0)
@@ -281,13 +282,19 @@ def test_ray_queries_agree(query):
                                   cgaprt.bake(v, f, n, ray_query="stream", **kw))
 
 
-def test_progress_callback_and_bar(capsys):
+def test_progress_callback_and_bar(capsys, monkeypatch):
+    from cgaprt import progress
+
     v, f, n = unit_sphere(3)
     calls = []
     cgaprt.bake(v, f, n, mode="interreflected", bounces=1, samples=64, progress=lambda d, t: calls.append((d, t)),
                 progress_interval=1)
     assert calls and calls[-1] == (2 * len(v), 2 * len(v))
     assert all(b[0] > a[0] for a, b in zip(calls, calls[1:]))
+    cgaprt.bake(v, f, n, mode="shadowed", samples=64, progress=True)
+    err = capsys.readouterr().err  # stderr is not a terminal here: no bar, so no \r or ESC [A in logs
+    assert err == ""
+    monkeypatch.setattr(progress, "writes_to_terminal", lambda: True)
     cgaprt.bake(v, f, n, mode="shadowed", samples=64, progress=True)
     assert "cgaprt bake (shadowed)" in capsys.readouterr().err
 

@@ -226,10 +226,6 @@ ABSURD_PNG = (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR\x7f\xff\xff\xff\x7f\xff\xff\
 @pytest.mark.parametrize("content,name", [(ABSURD_HDR, "absurd.hdr"), (ABSURD_PNG, "absurd.png"), (b"#?RADIANCE\n\x00\x01garbage", "trunc.hdr"),
                                           (b"v/1\x01" + b"\x00" * 20, "bad.exr")])
 def test_absurd_or_corrupt_images(capsys, tmp_path, name, content):
-    import cgaprt
-
-    if not hasattr(cgaprt, "project_envmap"):
-        pytest.skip("cgaprt.project_envmap is not in this build")
     img = _write(tmp_path / name, content)
     rc, _, err = run(capsys, "project", img, "-o", tmp_path / "c.json")
     assert_one_line_error(rc, err, "project")

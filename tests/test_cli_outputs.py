@@ -11,6 +11,7 @@ from PIL import Image
 
 from cgaprt import cli, visualize
 from cli_fixtures import DATA, api, requires_gl  # noqa: F401  (fixture)
+from conftest import NO_DATA_REASON
 
 
 def run(capsys, *argv):
@@ -75,7 +76,7 @@ def test_reproduce_quick(capsys, tmp_path, api):  # noqa: F811
     assert all(v[0] > 1.0 for v in mse.values())
 
 
-needs_data = pytest.mark.skipif(not os.path.isdir(os.path.join(DATA, "mesh")), reason="no shared data (../shared/data or $CGAPRT_DATA)")
+needs_data = pytest.mark.skipif(not os.path.isdir(os.path.join(DATA, "mesh")), reason=NO_DATA_REASON)
 
 
 @needs_data
@@ -87,7 +88,7 @@ needs_data = pytest.mark.skipif(not os.path.isdir(os.path.join(DATA, "mesh")), r
 def test_bake_and_render_shared_data(capsys, tmp_path, api, mesh, env, up):  # noqa: F811
     mesh_path, env_path = os.path.join(DATA, mesh), os.path.join(DATA, env)
     if not (os.path.isfile(mesh_path) and os.path.isfile(env_path)):
-        pytest.skip(f"{mesh} or {env} missing")
+        pytest.skip(NO_DATA_REASON)
     rc, _, err = run(capsys, "bake", mesh_path, "-o", tmp_path / "t.npz", "--mode", "shadowed", "--samples", "64",
                      "--up", up, "--no-progress")
     assert rc == 0, err

@@ -14,6 +14,9 @@ import cli_reference as ref
 pytestmark = [pytest.mark.gl, requires_gl]
 
 SIZE = (320, 240)
+DEMO_FILES = ("contact_sheet.png", "difference.png", "rotated_exact.png", "rotated_paper.png", "unrotated.png",
+              "light.json", "light_rotated_exact.json", "light_rotated_paper.json", "report.md", "scene.glb",
+              "transfer.npz")  # the README's quick start names each (tests/test_one_api.py)
 
 
 def _png(path):
@@ -23,31 +26,15 @@ def _png(path):
 
 @pytest.fixture(scope="module")
 def demo_run(tmp_path_factory):
-    mp = pytest.MonkeyPatch()
-    try:
-        _install(mp)
-        out = tmp_path_factory.mktemp("demo") / "out"
-        result = demo.run(out, size=SIZE, samples=256, progress=False, keep_arrays=True)
-        yield out, result
-    finally:
-        mp.undo()
-
-
-def _install(mp):
-    import cgaprt
-    import cli_fixtures
-
-    for name, fn in cli_fixtures.STAND_INS.items():
-        if not hasattr(cgaprt, name):
-            mp.setattr(cgaprt, name, fn, raising=False)
+    out = tmp_path_factory.mktemp("demo") / "out"
+    result = demo.run(out, size=SIZE, samples=256, progress=False, keep_arrays=True)
+    yield out, result
 
 
 def test_demo_writes_every_file(demo_run):
     out, result = demo_run
     names = sorted(p.name for p in out.iterdir())
-    assert names == sorted(["contact_sheet.png", "difference.png", "rotated_exact.png", "rotated_paper.png", "unrotated.png",
-                            "light.json", "light_rotated_exact.json", "light_rotated_paper.json", "report.md",
-                            "scene.glb", "transfer.npz"])
+    assert names == sorted(DEMO_FILES)
     g = cgaprt.read_gltf(out / "scene.glb")  # the glTF hand-off: the same transfer, y-up, with the light
     assert g["transfer"].shape == result["transfer"].shape
     assert g["light"]["bands"] == 3

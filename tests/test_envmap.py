@@ -12,7 +12,7 @@ import struct
 
 import numpy as np
 import pytest
-from conftest import SHARED_DATA
+from conftest import NO_DATA_REASON, SHARED_DATA
 from sh_reference import real_sh_scipy
 
 import cgaprt
@@ -367,7 +367,7 @@ def _shared(pattern):
     return sorted(glob.glob(os.path.join(SHARED_ENV, pattern)))
 
 
-@pytest.mark.parametrize("path", _shared("*/*.exr") or [pytest.param(None, marks=pytest.mark.skip("no shared data"))])
+@pytest.mark.parametrize("path", _shared("*/*.exr") or [pytest.param(None, marks=pytest.mark.skip(reason=NO_DATA_REASON))])
 def test_shared_dwab_exr_matches_openexr_package(path):
     openexr = pytest.importorskip("OpenEXR")
     got = cgaprt.read_image(path)
@@ -381,7 +381,7 @@ def test_shared_dwab_exr_matches_openexr_package(path):
     assert c.shape == (9, 3) and np.all(c[0] > 0)
 
 
-@pytest.mark.parametrize("path", _shared("probes/*.hdr") or [pytest.param(None, marks=pytest.mark.skip("no shared data"))])
+@pytest.mark.parametrize("path", _shared("probes/*.hdr") or [pytest.param(None, marks=pytest.mark.skip(reason=NO_DATA_REASON))])
 def test_shared_hdr_probes(path):
     env = cgaprt.load_envmap(path)
     h, w = env.data.shape[:2]

@@ -163,31 +163,30 @@ def test_gltf_scene_bakes_as_one_scene_and_exports_the_same_nodes(tmp_path):
              "--seed", "7", "--no-progress")
     assert r.returncode == 0, r.stderr
     assert "2 meshes baked as one scene" in r.stdout and "up y" in r.stdout
-    mesh = cgaprt.load_mesh(tmp_path / "in.glb")
+    mesh = cgaprt.load_mesh(tmp_path / "in.glb")  # glTF: y-up by default, turned z-up as the bake did
+    assert mesh.up == "y"
     names = [p.name for p in mesh.parts]
     assert sorted(names) == ["box", "ground"]
     t = cgaprt.load_transfer(tmp_path / "t.npz")
     assert [p["name"] for p in t.info["parts"]] == names and t.info["mesh_up"] == "y"
 
     # the box shadows the ground (another mesh): brute-force rays at the most shadowed ground vertices
-    from cgaprt.backend import to_z_up
-    from cgaprt.assets import TriMesh
-
-    z = to_z_up(TriMesh(mesh.vertices.astype(np.float64), mesh.faces, mesh.normals.astype(np.float64)), "y")
-    unshadowed = cgaprt.bake(z.vertices, z.faces, z.normals, bands=3, mode="unshadowed", samples=256, seed=7,
-                             progress=False)
+    assert cgaprt.load_transfer(tmp_path / "t.npz", mesh).vertex_count == mesh.vertex_count  # same hash
+    unshadowed = cgaprt.bake(mesh, bands=3, mode="unshadowed", samples=256, seed=7, progress=False)
     ground = mesh.parts[names.index("ground")]
     loss = (unshadowed[:, 0] - t.coeffs[:, 0])[ground.vertex_start: ground.vertex_start + ground.vertex_count]
     assert loss.max() > 0.1
     pick = ground.vertex_start + np.argsort(loss)[-6:]
-    ref = brute_force_shadowed(z.vertices[pick], z.normals[pick], z.vertices, z.faces, 256, 7, t.info["ray_offset"], 3)
+    v, n = mesh.vertices.astype(np.float64), mesh.normals.astype(np.float64)
+    ref = brute_force_shadowed(v[pick], n[pick], v, mesh.faces, 256, 7, t.info["ray_offset"], 3)
     assert np.abs(t.coeffs[pick] - ref).max() < 1e-5
 
     r = cli_process("export", tmp_path / "in.glb", "--transfer", tmp_path / "t.npz", "-o", tmp_path / "out.glb")
     assert r.returncode == 0, r.stderr
     g = cgaprt.read_gltf(tmp_path / "out.glb")
     assert [m["name"] for m in g["meshes"]] == names
-    assert np.allclose(g["positions"], mesh.vertices, atol=1e-5)  # world positions in the file's own frame
+    file_frame = cgaprt.load_mesh(tmp_path / "in.glb", up="z")  # as stored
+    assert np.allclose(g["positions"], file_frame.vertices, atol=1e-5)  # world positions in the file's own frame
     box_in = trimesh_node_matrix(tmp_path / "in.glb", "box")
     assert np.allclose(g["meshes"][names.index("box")]["matrix"], box_in, atol=1e-6)
     assert np.allclose(g["transfer"], cgaprt.engine_formats.to_y_up(t.coeffs.astype(np.float64)), atol=1e-6)

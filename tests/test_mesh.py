@@ -9,7 +9,7 @@ import pytest
 import trimesh
 
 import cgaprt
-from conftest import SHARED_DATA
+from conftest import NO_DATA_REASON, SHARED_DATA
 
 DATA = SHARED_DATA / "mesh"
 
@@ -25,7 +25,7 @@ def test_formats_round_trip_vertices_and_faces(tmp_path, ext):
     m = sample_mesh()
     path = tmp_path / f"m.{ext}"
     m.export(path)
-    loaded = cgaprt.load_mesh(path)
+    loaded = cgaprt.load_mesh(path, up="z")  # as stored (a glTF file would be turned z-up by default)
     assert loaded.vertices.dtype == np.float32 and loaded.faces.dtype == np.int64
     assert loaded.vertices.shape == m.vertices.shape and loaded.faces.shape == m.faces.shape
     # same triangles (as vertex positions), in the same order
@@ -116,7 +116,7 @@ def test_bake_accepts_a_mesh_object():
         cgaprt.bake(m, m.faces, progress=False)
 
 
-@pytest.mark.skipif(not (DATA / "glmark2-bunny.obj").is_file(), reason="shared mesh data absent")
+@pytest.mark.skipif(not (DATA / "glmark2-bunny.obj").is_file(), reason=NO_DATA_REASON)
 def test_shared_bunny_and_dragon():
     bunny = cgaprt.load_mesh(DATA / "glmark2-bunny.obj")
     assert bunny.vertices.shape == (34835, 3) and bunny.faces.shape == (69666, 3)

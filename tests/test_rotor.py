@@ -32,14 +32,12 @@ def test_component_order_and_matrix_match_scipy():
 
 
 def test_matrix_equals_clifford_cga_sandwich():
-    clifford = pytest.importorskip("clifford")
     from clifford import g3c  # conformal G(4,1): e1..e3 Euclidean, e4^2 = +1, e5^2 = -1
 
     e1, e2, e3 = g3c.blades["e1"], g3c.blades["e2"], g3c.blades["e3"]
     e23, e31, e12 = e2 * e3, e3 * e1, e1 * e2
     up = g3c.stuff["up"]
     down = g3c.stuff["down"]
-    assert clifford is not None
     for r in random_rotors(20):
         w, x, y, z = r.as_array()
         R = w - x * e23 - y * e31 - z * e12

@@ -21,10 +21,32 @@ def test_matches_scipy_float64_and_float32(bands, cs_phase):
     np.testing.assert_allclose(got32, want, atol=2e-5, rtol=0)
 
 
-def test_orthonormal_and_default_convention_is_without_cs_phase():
+def sphere_quadrature(bands):
+    """Gauss-Legendre in cos(theta) times equal steps in phi: exact for the products of two SH of
+    up to `bands` bands (polynomials of degree <= 2 (bands - 1) on the sphere)."""
+    nodes, weights = np.polynomial.legendre.leggauss(bands + 1)
+    phi = (np.arange(2 * bands + 2) + 0.5) * (2 * np.pi / (2 * bands + 2))
+    ct, p = np.meshgrid(nodes, phi, indexing="ij")
+    st = np.sqrt(1 - ct ** 2)
+    dirs = np.stack([st * np.cos(p), st * np.sin(p), ct], axis=-1).reshape(-1, 3)
+    w = np.repeat(weights, phi.size) * (2 * np.pi / phi.size)
+    return dirs, w
+
+
+@pytest.mark.parametrize("cs_phase", [False, True])
+def test_orthonormal_by_quadrature(cs_phase):
+    """Every pair of the 64 functions of 8 bands: the integral of Y_i Y_j over the sphere is delta_ij."""
+    dirs, w = sphere_quadrature(8)
+    y = cgaprt.sh_eval(dirs, 8, cs_phase=cs_phase)
+    gram = y.T @ (w[:, None] * y)
+    np.testing.assert_allclose(gram, np.eye(64), atol=1e-12, rtol=0)
+
+
+def test_default_convention_is_without_cs_phase():
     d = random_directions(10)
     y = cgaprt.sh_eval(d, 2)
     np.testing.assert_allclose(y[:, 1], np.sqrt(3 / (4 * np.pi)) * d[:, 1], atol=1e-15)  # +0.4886 y
+    np.testing.assert_allclose(y[:, 3], np.sqrt(3 / (4 * np.pi)) * d[:, 0], atol=1e-15)  # +0.4886 x, no CS sign
 
 
 def test_band1_equals_the_cga_construction_on_the_reference_algebra():
@@ -43,8 +65,10 @@ def test_generated_band1_kernel_through_pybind11_equals_reference():
 
 
 def test_leading_axes_are_kept_and_directions_normalised():
+    """Documented in sh_eval: any non-zero length is the direction it points in (no solid harmonics)."""
     d = random_directions(12).reshape(3, 4, 3)
-    np.testing.assert_allclose(cgaprt.sh_eval(5 * d, 3), cgaprt.sh_eval(d, 3), atol=1e-14)
+    for scale in (1e-3, 5, 1e3):
+        np.testing.assert_allclose(cgaprt.sh_eval(scale * d, 3), cgaprt.sh_eval(d, 3), atol=1e-14)
     assert cgaprt.sh_eval(d, 3).shape == (3, 4, 9)
 
 

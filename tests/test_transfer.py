@@ -107,12 +107,25 @@ def test_bad_files_give_clear_errors(tmp_path):
         cgaprt.load_transfer(wrong)
 
 
-def test_save_plain_array_needs_metadata(tmp_path):
-    with pytest.raises(ValueError, match="info: missing metadata"):
+def test_save_plain_array_names_the_metadata_it_needs(tmp_path):
+    with pytest.raises(ValueError, match=r"missing metadata info\['cs_phase'\].*; mesh=: the mesh"):
         cgaprt.save_transfer(tmp_path / "t.npz", np.zeros((3, 9), np.float32))
     with pytest.raises(ValueError, match="not a square"):
         cgaprt.save_transfer(tmp_path / "t.npz", np.zeros((3, 8), np.float32))
     assert list(tmp_path.iterdir()) == []
+
+
+def test_save_plain_array_with_its_mesh_loads_and_shades_again(tmp_path):
+    """A bare array plus cs_phase and the mesh is a complete transfer file: load_transfer checks it
+    against the mesh and shade uses its convention."""
+    v, f = np.eye(3), np.array([[0, 1, 2]])
+    mesh = cgaprt.Mesh(vertices=v.astype(np.float32), faces=f)
+    coeffs = np.arange(27, dtype=np.float32).reshape(3, 9) / 27
+    cgaprt.save_transfer(tmp_path / "t.npz", coeffs, info={"cs_phase": True}, mesh=mesh)
+    t = cgaprt.load_transfer(tmp_path / "t.npz", mesh)
+    assert t.cs_phase and t.info["mesh_up"] == "z"
+    light = np.random.default_rng(0).normal(size=(9, 3))
+    np.testing.assert_allclose(cgaprt.shade(t, light, cs_phase=True), coeffs @ light, rtol=1e-6)
 
 
 def test_up_y_bake_loads_with_the_mesh_as_its_file_holds_it(tmp_path):

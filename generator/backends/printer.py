@@ -1,7 +1,7 @@
 """Expression printing shared by the backends: sympy IR expressions -> C-family source text.
 
 Literals are printed by the backend's `literal` (C++: T(0.5) so nothing silently computes in
-double — the README's generator notes; GLSL: always with a decimal point — pitfall 7).
+double — docs/generator.md, pitfall 1; GLSL: always with a decimal point — pitfall 7).
 Integer powers become multiplications; constant sub-products are folded to one literal.
 """
 from __future__ import annotations

@@ -11,7 +11,7 @@ associated-Legendre recurrences rather than typed from the paper's Table 1 (whic
     Q_l^m = ((2l-1) z Q_{l-1}^m - (l+m-1) Q_{l-2}^m) / (l-m)       (|s| = 1 used to drop r^2)
     N_l^m = sqrt((2 - delta_m0) (2l+1)/(4pi) (l-m)!/(l+m)!)
 with the normalisation folded into the recurrence (F_l^m = N_l^m Q_l^m) so each coefficient costs
-about four operations (the README's strategy table: the recurrence beats expanded polynomials + CSE in
+about four operations (docs/generator.md, "Higher SH bands": the recurrence beats expanded polynomials + CSE in
 flops and float accuracy). Convention: orthonormal, index l(l+1)+m, z-up, no Condon-Shortley phase;
 the CS variants negate odd m at the store.
 """

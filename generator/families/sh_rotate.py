@@ -6,17 +6,17 @@ rotation g(s) = f(M^T s) the band-1 coefficients transform as a vector, c1' = P 
 the permutation to SH order (y, z, x).
 
 Bands l >= 2 use the zyz factorisation computed from the rotor WITHOUT trigonometry
-(the README's strategy table strategy (c): the fewest operations for every band count, the fastest from
+(docs/generator.md, strategy (c): the fewest operations for every band count, the fastest from
 n = 4, float-accurate):
     A = w + i z,  B = y - i x,   e^{i alpha} = A B / |A B|,   e^{i gamma} = A conj(B) / |A B|,
     cos beta = (|A|^2 - |B|^2) / |R|^2,   sin beta = 2 |A| |B| / |R|^2,
     D_l = Z(alpha) X(-90) Z(beta) X(+90) Z(gamma)
 where Z(t) rotates about z (cos/sin of m t by complex powers, no trig calls) and X(+-90) are
 constant matrices computed here by exact-degree quadrature of the generator's own SH and
-zero-pruned. Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; pitfall 3) a branch-free select uses
+zero-pruned. Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free select uses
 e^{i alpha} = A^2/|A|^2 or B^2/|B|^2 and e^{i gamma} = 1, which is exact there because only
 alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
-Measured alternatives are recorded in the README (rotation strategy table).
+Measured alternatives: docs/generator.md ("Exact rotation: three strategies measured").
 CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):
 the same kernel on the rotor (w, -x, -y, z) (checked bitwise against negating odd-m loads and stores).
 """

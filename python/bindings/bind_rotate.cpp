@@ -1,15 +1,23 @@
 // File: python/bindings/bind_rotate.cpp
 // Purpose: cgaprt._core entry points for SH rotation (exact / paper / Ivanic), wrapped by
-// python/cgaprt/rotate.py, which does the shape handling and rotor normalisation.
+// python/cgaprt/rotate.py, which does the shape handling; rotor and coefficient checks are here.
 // Conventions: see runtime/include/cgaprt/sh_rotation_matrix.hpp (rotors (w, x, y, z) unit,
 // coefficients [set][coef][channel], rotations rotate the function).
 #include <pybind11/numpy.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "bindings.hpp"
 #include "cgaprt/ivanic.hpp"
+#include "cgaprt/parallel.hpp"
 #include "cgaprt/sh_rotation_matrix.hpp"
 
 namespace py = pybind11;
@@ -29,13 +37,96 @@ int bands_of(py::ssize_t count, const char* what) {
   return static_cast<int>(b);
 }
 
-// coeffs (N, n^2, C) contiguous; rotors (N, 4) or (1, 4) unit, same dtype. sh_rotate_sets picks the
-// path: one rotor for many sets through the packed matrix (b), otherwise one rotor per set (a).
+// Rotor and coefficient checks, done here rather than in numpy: a numpy pre-pass over 2^18 rotors
+// cost more than the kernel itself. The kernels normalise by |q|^2 themselves (one square root
+// in their rotor part), so a rotor only has to be finite and non-zero, with a length for which
+// |q|^2 neither overflows nor underflows in T; other rotors (|q|^2 outside [2^-12, 2^12]) are
+// scaled by their largest component first (what cgaprt.Rotor does in float64). The checks run chunk by chunk on
+// the kernels' threads just before the kernel reads the same (cache-hot) rotors and coefficients.
+constexpr std::size_t kChunkSets = 512;  // a multiple of the kernels' 8-set staging blocks
+
 template <class T>
-py::array rotate_sets(const carray<T>& coeffs, const carray<T>& rotors, const std::string& method_name,
+using bits_of = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+
+// Branch-free so it vectorises: an all-ones exponent is inf or NaN.
+template <class T>
+bool all_finite(const T* p, std::size_t n) {
+  using U = bits_of<T>;
+  constexpr U exponent = sizeof(T) == 4 ? U(0x7f800000u) : U(0x7ff0000000000000ull);
+  U bad = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    U b;
+    std::memcpy(&b, p + i, sizeof b);
+    bad |= U((b & exponent) == exponent);
+  }
+  return bad == 0;
+}
+
+template <class R>
+R largest_component(const R* q) {
+  return std::max(std::max(std::fabs(q[0]), std::fabs(q[1])), std::max(std::fabs(q[2]), std::fabs(q[3])));
+}
+
+// True when every rotor of q[0..n) has |q|^2 in [2^-12, 2^12]: then it is finite (NaN and inf fail
+// the comparison) and |q|^2 is safe in T. One branch-free pass, so it vectorises across rotors.
+template <class R>
+bool rotors_ready(const R* q, std::size_t n) {
+  int bad = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const R n2 = q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] + q[4 * i + 3] * q[4 * i + 3];
+    bad |= !(n2 >= R(1.0 / 4096) && n2 <= R(4096));
+  }
+  return bad == 0;
+}
+
+// Copies n rotors into dst as T, each scaled by its largest component unless rotors_ready;
+// false if one is zero or not finite (dst is then incomplete).
+template <class T, class R>
+bool prepare_rotors(const R* q, std::size_t n, T* dst) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const R* r = q + 4 * i;
+    if (!all_finite(r, 4)) return false;
+    const R m = largest_component(r);
+    if (!(m > 0)) return false;
+    const R s = rotors_ready(r, 1) ? R(1) : m;
+    for (int k = 0; k < 4; ++k) dst[4 * i + k] = static_cast<T>(r[k] / s);
+  }
+  return true;
+}
+
+std::string index_list(const std::vector<std::size_t>& indices) {  // as Python prints a list
+  std::string s = "[";
+  for (std::size_t i = 0; i < indices.size(); ++i) s += (i ? ", " : "") + std::to_string(indices[i]);
+  return s + "]";
+}
+
+// The error for a rotor array that failed the checks, worded as cgaprt.rotor's: the first five
+// non-finite rotors if there are any, else the first five zero ones.
+template <class R>
+[[noreturn]] void throw_bad_rotors(const R* q, std::size_t n) {
+  std::vector<std::size_t> nonfinite, zero;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!all_finite(q + 4 * i, 4)) {
+      if (nonfinite.size() < 5) nonfinite.push_back(i);
+    } else if (!(largest_component(q + 4 * i) > 0) && zero.size() < 5) {
+      zero.push_back(i);
+    }
+  }
+  if (!nonfinite.empty())
+    throw std::invalid_argument("rotor: rotor components must be finite (non-finite rotor at index " +
+                                index_list(nonfinite) + ")");
+  throw std::invalid_argument("rotor: a zero rotor is not a rotation (zero rotor at index " + index_list(zero) + ")");
+}
+
+// coeffs (N, n^2, C) contiguous, T; rotors (N, 4) or (1, 4) contiguous, R (float32 or float64,
+// any non-zero length). sh_rotate_sets picks the kernel path: one rotor for many sets (b), else
+// one rotor per set (a).
+template <class T, class R>
+py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const std::string& method_name,
                       bool cs_phase, int threads) {
   if (coeffs.ndim() != 3) throw std::invalid_argument("coeffs must be (N, n^2, channels)");
   if (rotors.ndim() != 2 || rotors.shape(1) != 4) throw std::invalid_argument("rotor must be (N, 4)");
+  if (threads < 0) throw std::invalid_argument("threads must be >= 0, got " + std::to_string(threads));
   const auto method = rotation_method_from_string(method_name);
   const std::size_t sets = static_cast<std::size_t>(coeffs.shape(0));
   const int bands = bands_of(coeffs.shape(1), "coeffs");
@@ -46,13 +137,56 @@ py::array rotate_sets(const carray<T>& coeffs, const carray<T>& rotors, const st
                                 " coefficient sets (need 1 or one per set)");
   carray<T> out({coeffs.shape(0), coeffs.shape(1), coeffs.shape(2)});
   const T* in = coeffs.data();
-  const T* q = rotors.data();
+  const R* q = rotors.data();
   T* dst = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    sh_rotate_sets(method, bands, cs_phase, nrot, q, sets, in, dst, channels, threads);
+  const std::size_t per_set = static_cast<std::size_t>(bands) * bands * channels;
+  T one[4];  // the single rotor, checked once
+  const bool one_rotor = nrot == 1 && sets != 1;
+  std::atomic<bool> bad_coeffs{false}, bad_rotors{false};
+  py::gil_scoped_release release;
+  if (nrot == 1 && !prepare_rotors(q, 1, one)) throw_bad_rotors(q, 1);
+  auto run = [&](std::size_t begin, std::size_t end) {
+    T local[4 * kChunkSets];
+    for (std::size_t s = begin; s < end; s += kChunkSets) {
+      const std::size_t count = std::min(kChunkSets, end - s);
+      if (!all_finite(in + per_set * s, per_set * count)) {
+        bad_coeffs = true;
+        continue;
+      }
+      const T* qc = one;
+      if (!one_rotor && nrot != 1) {
+        const R* qs = q + 4 * s;
+        if constexpr (std::is_same_v<T, R>) {
+          if (rotors_ready(qs, count)) qc = qs;
+        }
+        if (qc == one) {
+          if (!prepare_rotors(qs, count, local)) {
+            bad_rotors = true;
+            continue;
+          }
+          qc = local;
+        }
+      }
+      sh_rotate_sets(method, bands, cs_phase, one_rotor ? 1 : count, qc, count, in + per_set * s, dst + per_set * s,
+                     channels, 1);
+    }
+  };
+  if (one_rotor && method == RotationMethod::ivanic) {
+    // One matrix for all sets (built once, not per chunk): check every set, then one call.
+    const bool finite = all_finite(in, per_set * sets);
+    if (!finite) bad_coeffs = true;
+    else sh_rotate_sets(method, bands, cs_phase, 1, one, sets, in, dst, channels, threads);
+  } else if (threads == 1 || sets < 2 * kChunkSets) {
+    run(0, sets);
+  } else {
+    const std::size_t chunks = (sets + kChunkSets - 1) / kChunkSets;
+    parallel_for(chunks, threads == 0 ? default_thread_count() : threads,
+                 [&](std::size_t c0, std::size_t c1, int) { run(c0 * kChunkSets, std::min(sets, c1 * kChunkSets)); });
   }
-  return out;
+  if (bad_coeffs) throw std::invalid_argument("coeffs must be finite (found NaN or inf)");
+  if (bad_rotors) throw_bad_rotors(q, nrot);
+  py::gil_scoped_acquire acquire;  // the result's conversion touches Python objects
+  return std::move(out);
 }
 
 template <class T>
@@ -88,16 +222,23 @@ void bind_rotate(py::module_& m) {
       "rotate_sets",
       [](const py::array& coeffs, const py::array& rotors, const std::string& method, bool cs_phase, int threads) {
         // Dispatch on dtype without converting (array_t<T, c_style> would copy a mismatched array).
-        if (is_float32(coeffs) && is_float32(rotors))
-          return rotate_sets<float>(coeffs.cast<carray<float>>(), rotors.cast<carray<float>>(), method, cs_phase,
-                                    threads);
-        if (is_float64(coeffs) && is_float64(rotors))
-          return rotate_sets<double>(coeffs.cast<carray<double>>(), rotors.cast<carray<double>>(), method,
-                                     cs_phase, threads);
-        throw std::invalid_argument("coeffs and rotor must both be float32 or both float64");
+        const bool r32 = is_float32(rotors), r64 = is_float64(rotors);
+        if (!r32 && !r64) throw std::invalid_argument("rotor must be float32 or float64");
+        if (is_float32(coeffs))
+          return r32 ? rotate_sets<float, float>(coeffs.cast<carray<float>>(), rotors.cast<carray<float>>(), method,
+                                                 cs_phase, threads)
+                     : rotate_sets<float, double>(coeffs.cast<carray<float>>(), rotors.cast<carray<double>>(),
+                                                  method, cs_phase, threads);
+        if (is_float64(coeffs))
+          return r32 ? rotate_sets<double, float>(coeffs.cast<carray<double>>(), rotors.cast<carray<float>>(),
+                                                  method, cs_phase, threads)
+                     : rotate_sets<double, double>(coeffs.cast<carray<double>>(), rotors.cast<carray<double>>(),
+                                                   method, cs_phase, threads);
+        throw std::invalid_argument("coeffs must be float32 or float64");
       },
       py::arg("coeffs"), py::arg("rotors"), py::arg("method"), py::arg("cs_phase"), py::arg("threads"),
-      "Rotate (N, n^2, C) coefficient sets by (N, 4) or (1, 4) unit rotors (w, x, y, z). Rotates the function.");
+      "Rotate (N, n^2, C) coefficient sets by (N, 4) or (1, 4) rotors (w, x, y, z), any non-zero length. "
+      "Checks that coefficients and rotors are finite and rotors non-zero. Rotates the function.");
   m.def(
       "rotation_blocks",
       [](int bands, const py::array& rotor, const std::string& method, bool cs_phase) {

@@ -9,7 +9,6 @@ rotating the function: g(s) = f(R^-1 s).
 """
 from __future__ import annotations
 
-import math
 import os
 from typing import Any, Callable, Sequence
 
@@ -123,7 +122,7 @@ def load_mesh(path: str | os.PathLike, with_parts: bool = False):
     p = os.fspath(path)
     if not os.path.isfile(p):
         raise FileNotFoundError(f"mesh file {p!r} does not exist")
-    m = _api("load_mesh")(p)
+    m = _api("load_mesh")(p, up="z")  # as stored: the commands turn it z-up themselves (to_z_up)
     tri = check_mesh(m.vertices, m.faces, getattr(m, "normals", None), f"mesh {p!r}")
     return (tri, m.parts) if with_parts else tri
 
@@ -169,37 +168,20 @@ def load_transfer(path: str | os.PathLike, mesh: TriMesh | None = None) -> tuple
 
 # --- rotors and rotation -------------------------------------------------------------------------
 
-def quat_mul(a: Sequence[float], b: Sequence[float]) -> np.ndarray:
-    """Hamilton product of (w, x, y, z) quaternions (= the rotor product)."""
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return np.array([
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ])
-
-
 def rotor_from_axis_angle(axis: Sequence[float], degrees: float) -> np.ndarray:
-    """R = cos(t/2) - sin(t/2) n I3 (README: the paper, checked) = quaternion (cos t/2, sin t/2 n)."""
-    n = np.asarray(axis, dtype=np.float64)
-    if n.shape != (3,) or not np.all(np.isfinite(n)) or not math.isfinite(degrees):
-        raise ValueError("axis-angle needs a finite axis x,y,z and a finite angle in degrees")
-    length = float(np.linalg.norm(n))
-    if length < 1e-12:
-        raise ValueError("axis-angle: the axis must not be the zero vector")
-    t = math.radians(degrees)
-    return np.concatenate([[math.cos(t / 2)], math.sin(t / 2) * n / length])
+    """The command line's axis-angle (degrees): cgaprt.Rotor.from_axis_angle(axis, degrees, degrees=True)."""
+    from .rotor import Rotor
+
+    return Rotor.from_axis_angle(axis, degrees, degrees=True).as_array()
 
 
 def rotor_from_euler_xyz(a_deg: float, b_deg: float, c_deg: float) -> np.ndarray:
-    """Extrinsic x-y-z Euler angles in degrees: rotate about fixed x by a, then y by b, then z by c
-    (the reading that reproduces the paper's printed Euler angles; the README's 'The paper, checked')."""
-    qx = rotor_from_axis_angle((1, 0, 0), a_deg)
-    qy = rotor_from_axis_angle((0, 1, 0), b_deg)
-    qz = rotor_from_axis_angle((0, 0, 1), c_deg)
-    return quat_mul(qz, quat_mul(qy, qx))
+    """The command line's extrinsic x-y-z Euler angles (degrees): cgaprt.Rotor.from_euler_xyz with
+    degrees=True (fixed x by a, then y by b, then z by c; the reading that reproduces the paper's
+    printed Euler angles, docs/paper.md)."""
+    from .rotor import Rotor
+
+    return Rotor.from_euler_xyz(a_deg, b_deg, c_deg, degrees=True).as_array()
 
 
 def normalise_rotor(q: Sequence[float]) -> np.ndarray:

@@ -34,9 +34,10 @@ from . import _core
 from .mesh import Mesh, as_mesh_arrays, mesh_hash
 from .transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
 
-__all__ = ["bake", "BakeCancelled", "MODES"]
+__all__ = ["bake", "BakeCancelled", "MODES", "DEFAULT_MODE"]
 
 MODES = ("unshadowed", "shadowed", "interreflected")
+DEFAULT_MODE = "shadowed"  # cgaprt.bake and `cgaprt bake` alike: PRT's point is the self-shadowing
 BakeCancelled = _core.BakeCancelled  # raised when a progress callback returns False (RuntimeError)
 BakeCancelled.__doc__ = "The bake was cancelled by its progress callback (a subclass of RuntimeError)."
 
@@ -48,9 +49,9 @@ def _progress_callback(progress, mode: str):
     if callable(progress):
         return progress, None
     if progress is True:
-        from tqdm import tqdm
+        from .progress import progress_bar
 
-        bar = tqdm(total=None, desc=f"cgaprt bake ({mode})", unit="vtx", unit_scale=True, leave=False)
+        bar = progress_bar(total=None, desc=f"cgaprt bake ({mode})", unit="vtx", unit_scale=True, leave=False)
 
         def update(done, total):
             if bar.total != total:
@@ -62,7 +63,7 @@ def _progress_callback(progress, mode: str):
     raise ValueError(f"progress: expected True, False, None or a callable(done, total), got {type(progress).__name__}")
 
 
-def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshadowed", samples: int = 1024,
+def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT_MODE, samples: int = 1024,
          bounces: int = 1, albedo=1.0, seed: int = 0, progress=True, *, cs_phase: bool = False,
          threads: int = 0, ray_offset: float | None = None, ray_query: str = "stream", output=None,
          progress_interval: int = 4096, return_info: bool = False):
@@ -72,10 +73,11 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
     faces: (F, 3) integer triangle indices. normals: optional (V, 3); area-weighted normals of the
     non-degenerate faces are computed when missing. Degenerate faces (repeated index, zero area)
     are skipped and counted in the metadata; vertices with a zero normal get zero transfer.
-    bands: SH bands (n^2 coefficients). mode: "unshadowed" | "shadowed" | "interreflected".
+    bands: SH bands (n^2 coefficients). mode: "unshadowed" | "shadowed" (default, as the CLI) |
+    "interreflected".
     samples: stratified sphere samples (rays per vertex ~ samples / 2). bounces: interreflected
     only (0 = shadowed). albedo: a number or a (V,) array (>= 0; < 1 for convergence of bounces).
-    seed: the sample set's seed. progress: True for a tqdm bar, False/None, or a callable
+    seed: the sample set's seed. progress: True for a tqdm bar (on a terminal only), False/None, or a callable
     ``f(done, total)`` whose False return cancels (raises BakeCancelled); Ctrl-C cancels too
     (KeyboardInterrupt). The GIL is released while baking; Python is called at most every
     ``progress_interval`` vertices. threads: 0 = all cores. ray_query: how rays go to Embree
@@ -86,6 +88,7 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
     ``info`` dict holds the metadata written to transfer files (cgaprt.transfer).
     """
     parts = vertices.parts if isinstance(vertices, Mesh) else ()
+    mesh_up = vertices.up if isinstance(vertices, Mesh) else "z"
     v, f, n = as_mesh_arrays(vertices, faces, normals)
     if mode not in MODES:
         raise ValueError(f"mode: {mode!r} is not one of {MODES}")
@@ -155,6 +158,7 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = "unshad
         "scene_build_seconds": float(stats["scene_build_seconds"]),
         "threads": int(stats["threads"]),
     }
+    info["mesh_up"] = mesh_up  # load_mesh(up="y") turned the mesh z-up: render and export turn it back
     if parts:  # a scene file: which rows belong to which mesh (cgaprt.MeshPart)
         info["parts"] = [p.to_dict() for p in parts]
     result = Transfer(coeffs=coeffs, info=info, albedo=albedo_array)

@@ -21,6 +21,9 @@ from typing import Sequence
 
 import numpy as np
 
+from .bake import DEFAULT_MODE, MODES
+from .mesh import default_up
+
 EPILOG = (
     "conventions: real orthonormal SH, index l(l+1)+m (band 1 = y, z, x), z-up; rotor w,x,y,z means "
     "R = w - x e23 - y e31 - z e12 (quaternion); rotations rotate the light, g(s) = f(R^-1 s). "
@@ -180,10 +183,6 @@ def _load_mesh(spec: str, with_parts: bool = False):
     return backend.load_mesh(spec, with_parts=with_parts)
 
 
-def _is_gltf(spec: str) -> bool:
-    return spec.lower().endswith((".glb", ".gltf", ".glb.gz", ".gltf.gz"))
-
-
 # --- subcommands ---------------------------------------------------------------------------------
 
 def cmd_project(args) -> None:
@@ -200,7 +199,7 @@ def cmd_bake(args) -> None:
     from . import backend
 
     out = _check_output(args.output, [".npz"])
-    up = args.up or ("y" if _is_gltf(args.mesh) else "z")  # glTF is y-up by its specification
+    up = args.up or default_up(args.mesh)  # the same default as cgaprt.load_mesh
     file_mesh, parts = _load_mesh(args.mesh, with_parts=True)
     mesh = backend.to_z_up(file_mesh, up)
     t = backend.bake(mesh, args.bands, args.mode, args.samples, bounces=args.bounces, albedo=args.albedo,
@@ -332,6 +331,9 @@ def cmd_visualize(args) -> None:
 
     if Path(args.output).suffix.lower() in (".png", ".jpg", ".svg", ".pdf"):
         raise ValueError(f"-o {args.output!r}: visualize writes three PNGs into a directory; give a directory name (e.g. -o cga)")
+    from .plotting import pyplot
+
+    pyplot()  # a missing matplotlib: one line naming the extra, and no output directory
     files = visualize.run(args.output, bands=args.bands, rotor=_rotor_of(args), method=args.method)
     print(f"wrote {len(files)} files to {args.output}")
 
@@ -372,14 +374,16 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("bake", help="bake per-vertex PRT transfer of a mesh (NPZ)", epilog=EPILOG,
                        description="Precompute the diffuse transfer matrix (V, n^2) of a mesh (OBJ, PLY, PLY.gz, STL, OFF, or builtin:demo) or of a glTF scene (.glb/.gltf: every mesh and node transform baked as one scene, so meshes shadow each other; the transfer records which rows belong to which mesh).")
-    p.add_argument("mesh", metavar="MESH")
+    p.add_argument("mesh", metavar="MESH", help="mesh or glTF scene file (OBJ, PLY, PLY.gz, STL, OFF, GLB, glTF), or builtin:demo / builtin:sphere")
     p.add_argument("-o", "--output", required=True, metavar="TRANSFER.npz")
-    p.add_argument("--bands", type=_bands_arg, default=3)
-    p.add_argument("--mode", choices=["unshadowed", "shadowed", "interreflected"], default="shadowed")
+    p.add_argument("--bands", type=_bands_arg, default=3, help="number of SH bands n: the transfer has n^2 coefficients per vertex (default 3)")
+    p.add_argument("--mode", choices=MODES, default=DEFAULT_MODE,
+                   help=f"unshadowed: cosine only; shadowed: cosine times visibility (rays); interreflected: plus diffuse bounces (default {DEFAULT_MODE}, as cgaprt.bake)")
     p.add_argument("--samples", type=_positive_int("--samples"), default=1024, help="directions per vertex (default 1024)")
     p.add_argument("--bounces", type=_positive_int("--bounces"), default=1, help="interreflection bounces (interreflected mode)")
     p.add_argument("--albedo", type=float, default=1.0, help="diffuse albedo (default 1)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of the stratified direction set: the same seed gives the same transfer bit for bit (default 0)")
     p.add_argument("--up", choices=["z", "y"], default=None,
                    help="the mesh file's up axis (default: y for glTF, which is y-up by definition, z otherwise); a y-up "
                         "mesh is rotated into cgaprt's z-up light frame (+90 deg about x) before baking, and render "
@@ -447,22 +451,32 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-browser", action="store_true", help="only print the URL")
     p.set_defaults(func=cmd_view)
 
-    p = sub.add_parser("visualize", help="draw the CGA-SH spheres, lobes and basis lines before/after a rotor (PNG)", epilog=EPILOG)
+    p = sub.add_parser("visualize", help="draw the CGA-SH spheres, lobes and basis lines before/after a rotor (PNG)", epilog=EPILOG,
+                       description="Draw the paper's CGA construction of the SH basis: each basis function's spheres, lobe "
+                                   "directions and lines, before and after the rotor, as PNG pictures in the output "
+                                   "directory (needs matplotlib: pip install 'cgaprt[plots]').")
     p.add_argument("-o", "--output", required=True, metavar="DIR")
     p.add_argument("--bands", type=_bands_arg, default=3)
     _add_rotation(p, required=False)
     p.set_defaults(func=cmd_visualize)
 
-    p = sub.add_parser("demo", help="built-in scene, paper light, exact vs paper rotation: PNGs and a report", epilog=EPILOG)
+    p = sub.add_parser("demo", help="built-in scene, paper light, exact vs paper rotation: PNGs and a report", epilog=EPILOG,
+                       description="Bake shadowed 3-band transfer for a built-in scene, light it with the paper's analytic "
+                                   "light (equation 29), rotate the light 190 degrees about y by the exact rotation and by the "
+                                   "paper's method, and write the pictures, the three lights (light.json, "
+                                   "light_rotated_exact.json, light_rotated_paper.json), transfer.npz, scene.glb and report.md.")
     p.add_argument("-o", "--output", required=True, metavar="DIR")
     p.add_argument("--size", type=_size_arg, default=(640, 480), metavar="WxH")
     p.add_argument("--samples", type=_positive_int("--samples"), default=1024, help="bake directions per vertex")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=cmd_demo)
 
-    p = sub.add_parser("reproduce", help="regenerate the paper's Tables 2, 3 and 7-10 beside its printed numbers", epilog=EPILOG)
+    p = sub.add_parser("reproduce", help="regenerate the paper's Tables 2, 3 and 7-10 beside its printed numbers", epilog=EPILOG,
+                       description="Recompute the paper's Tables 2, 3 and 7-10 (coefficients, timings, rotation errors of the "
+                                   "paper's method against the exact rotation) and write them beside the printed numbers as "
+                                   "reproduce.json, tables and reproduce.png (needs matplotlib: pip install 'cgaprt[plots]').")
     p.add_argument("-o", "--output", required=True, metavar="DIR")
-    p.add_argument("--data", default=None, metavar="DIR", help="folder with env/ light probes (default: $CGAPRT_DATA, else ../shared/data; built-in lights if absent)")
+    p.add_argument("--data", default=None, metavar="DIR", help="folder with env/ light probes (default: $CGAPRT_DATA, else the data folder beside the clone; built-in lights if absent)")
     p.add_argument("--quick", action="store_true", help="coarser angle steps and fewer timing repetitions")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=cmd_reproduce)
@@ -488,7 +502,7 @@ def _generate(argv: list[str]) -> int:
         sys.stderr.write(f"cgaprt generate: error: the kernel generator is not installed ({exc})\n")
         return 1
     try:
-        rc = gen_cli.main(argv)
+        rc = gen_cli.main(argv, prog="cgaprt generate")
     except SystemExit as exc:  # argparse inside the generator (--help, usage errors)
         rc = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
     except Exception as exc:

@@ -9,6 +9,15 @@
   coefficient with odd m is negated. Converting between the two is that negation.
 - Coefficient arrays keep the SH index on the last axis for scalar data, (..., n^2), and on the
   second-to-last for RGB, (..., n^2, 3).
+- Angles: radians in the Python API (Rotor.from_axis_angle, Rotor.from_euler_xyz, Rotor.angle),
+  degrees where a function says degrees=True; degrees on the command line (--axis-angle,
+  --euler-xyz, --view) and in reports. The same rotation either way:
+  Rotor.from_axis_angle(axis, 90, degrees=True) is `--axis-angle x,y,z,90`.
+- Up axis: cgaprt works z-up; a y-up file (glTF always, many OBJ/PLY) is turned z-up by +90 degrees
+  about x (below), by load_mesh(path, up="y") and `cgaprt bake --up y` alike (default: "y" for
+  glTF, "z" otherwise: cgaprt.mesh.default_up).
+
+Longer explanations, with the tests that check each convention: docs/conventions.md.
 """
 from __future__ import annotations
 

@@ -162,9 +162,9 @@ def run(out_dir: str | os.PathLike, size=(640, 480), samples: int = 1024, progre
     light coefficients, scene and transfer when keep_arrays=True, for tests)."""
     t_start = time.perf_counter()
     timings: dict[str, float] = {}
-    from tqdm import tqdm
+    from .progress import progress_bar
 
-    steps = tqdm(total=6, desc="cgaprt demo", disable=not progress, unit="step")
+    steps = progress_bar(progress, total=6, desc="cgaprt demo", unit="step")
 
     def step(name):
         steps.set_postfix_str(name)

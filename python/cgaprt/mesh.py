@@ -25,6 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .conventions import z_up_from_y_up
+
 __all__ = ["Mesh", "MeshPart", "load_mesh", "mesh_hash", "as_mesh_arrays"]
 
 _TRIMESH_TYPES = {"obj", "ply", "stl", "glb", "gltf", "off"}
@@ -62,6 +64,7 @@ class Mesh:
     normals: np.ndarray | None = None  # (V, 3) float32 or None
     source: str | None = None  # the file it came from
     parts: tuple = ()  # MeshPart per geometry instance of a scene file (empty for a single mesh)
+    up: str = "z"  # the file's up axis; "y": vertices and normals were turned z-up (load_mesh(up="y"))
 
     @property
     def vertex_count(self) -> int:
@@ -167,15 +170,33 @@ def _check_ply_counts(path: Path, data: bytes, vertices: int, faces: int) -> Non
                          f"the file holds {vertices} and {faces}: truncated or corrupt")
 
 
-def load_mesh(path) -> Mesh:
+UP_AXES = ("z", "y")
+
+
+def default_up(path) -> str:
+    """The up axis assumed when none is given, by `load_mesh` and `cgaprt bake` alike: "y" for
+    glTF (y-up by its specification), "z" (cgaprt's frame, kept as stored) for every other file."""
+    name = os.fspath(path).lower()
+    return "y" if name.endswith((".glb", ".gltf", ".glb.gz", ".gltf.gz")) else "z"
+
+
+def load_mesh(path, up: str | None = None) -> Mesh:
     """Loads OBJ, PLY, STL, OFF, glTF/GLB (optionally gzipped, e.g. ``dragon.ply.gz``) as a Mesh.
 
+    up: the file's up axis, exactly as ``cgaprt bake --up``: "z" keeps the coordinates as stored;
+    "y" turns vertices and normals into cgaprt's z-up frame (+90 degrees about x,
+    conventions.z_up_from_y_up); None (default) is `default_up(path)`: "y" for glTF, else "z".
+    So ``bake(load_mesh(p, up=...))`` bakes the mesh `cgaprt bake p --up ...` bakes (same mesh
+    hash); the Mesh records ``up`` and the bake writes it to the transfer (``mesh_up``).
     Scenes (glTF, multi-object OBJ) are flattened: every triangle geometry instance is transformed
-    to world space and appended in the scene graph's order. Raises FileNotFoundError for a missing
-    file and ValueError when the file holds no triangles.
+    to world space and appended in the scene graph's order (``parts`` keep the file's transforms).
+    Raises FileNotFoundError for a missing file and ValueError when the file holds no triangles.
     """
     import trimesh
 
+    up = default_up(path) if up is None else up
+    if up not in UP_AXES:
+        raise ValueError(f"up: the file's up axis must be one of {UP_AXES}, got {up!r}")
     path = Path(os.fspath(path))
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such mesh file")
@@ -211,10 +232,15 @@ def load_mesh(path) -> Mesh:
     normals = None
     if all(n is not None and len(n) == len(v) for n, v in zip(ns, vs)):
         normals = np.ascontiguousarray(np.concatenate(ns), dtype=np.float32)
+    vertices = np.ascontiguousarray(np.concatenate(vs), dtype=np.float32)
+    if up == "y":
+        vertices = np.ascontiguousarray(z_up_from_y_up(vertices))
+        normals = None if normals is None else np.ascontiguousarray(z_up_from_y_up(normals))
     return Mesh(
-        vertices=np.ascontiguousarray(np.concatenate(vs), dtype=np.float32),
+        vertices=vertices,
         faces=np.ascontiguousarray(np.concatenate(fs), dtype=np.int64),
         normals=normals,
         source=str(path),
         parts=tuple(parts),
+        up=up,
     )

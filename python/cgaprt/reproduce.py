@@ -121,14 +121,14 @@ def _find_bench(root: Path) -> Path | None:
 
 
 def table3(quick: bool, progress: bool) -> tuple[list[str], dict]:
-    from tqdm import tqdm
+    from .progress import progress_bar
 
     rng = np.random.default_rng(3)
     min_time = 0.05 if quick else 0.3
     batch = 1000 if quick else 20000
     rows, results = [], {}
     methods = ("exact", "paper", "ivanic")
-    for bands in tqdm(BANDS_RANGE, desc="Table 3 timings", disable=not progress):
+    for bands in progress_bar(progress, iterable=BANDS_RANGE, desc="Table 3 timings"):
         c = rng.normal(size=(bands * bands, 3))
         q = backend.normalise_rotor(rng.normal(size=4))
         single = {m: _time_per_call(lambda m=m: backend.rotate(c, q, m), min_time) * 1e3 for m in methods}
@@ -197,17 +197,17 @@ def table7(light_sets: dict[str, np.ndarray]) -> tuple[list[str], dict]:
 
 
 def axis_tables(data_dir, quick: bool, progress: bool) -> tuple[list[str], dict]:
-    from tqdm import tqdm
+    from .progress import progress_bar
 
     step = 10 if quick else 1
     angles = np.arange(0, 361, step, dtype=float)
     axes = {"y": (0.0, 1.0, 0.0), "x": (1.0, 0.0, 0.0), "z": (0.0, 0.0, 1.0)}
     curves: dict = {}
     names: list[str] = []
-    light_by_bands = {b: _lights(data_dir, b) for b in tqdm(BANDS_RANGE, desc="projecting lights", disable=not progress)}
+    light_by_bands = {b: _lights(data_dir, b) for b in progress_bar(progress, iterable=BANDS_RANGE, desc="projecting lights")}
     names = list(light_by_bands[3])
     total = len(axes) * len(BANDS_RANGE) * len(names)
-    bar = tqdm(total=total, desc="Tables 8-10", disable=not progress)
+    bar = progress_bar(progress, total=total, desc="Tables 8-10")
     for ax_name, axis in axes.items():
         for bands in BANDS_RANGE:
             for k, name in enumerate(names):
@@ -242,10 +242,9 @@ def axis_tables(data_dir, quick: bool, progress: bool) -> tuple[list[str], dict]
 
 
 def _plot(path: Path, t2: dict, axis_data: dict) -> None:
-    import matplotlib
+    from .plotting import pyplot
 
-    matplotlib.use("Agg", force=True)
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, axs = plt.subplots(1, 4, figsize=(18, 4.2))
     idx = np.arange(9)
@@ -274,8 +273,8 @@ def _plot(path: Path, t2: dict, axis_data: dict) -> None:
 
 
 def default_data_dir() -> str:
-    """Where real light probes are looked for: $CGAPRT_DATA, else ../shared/data beside the working
-    directory (the layout of a cgaprt checkout next to its shared data); built-in lights otherwise."""
+    """Where real light probes are looked for: $CGAPRT_DATA, else the folder "shared" / "data" beside
+    the working directory (a cgaprt checkout next to its data); built-in lights otherwise."""
     return os.environ.get("CGAPRT_DATA") or os.path.join(os.getcwd(), os.pardir, "shared", "data")
 
 
@@ -284,6 +283,9 @@ def run(out_dir: str | os.PathLike, data_dir: str | None = None, progress: bool 
     data_dir: real light probes (default: default_data_dir()); built-in lights where absent."""
     t0 = time.perf_counter()
     data_dir = default_data_dir() if data_dir is None else data_dir
+    from .plotting import pyplot
+
+    pyplot()  # before any work: a missing matplotlib is one line, not minutes then a failure
     with atomic.staged_directory(out_dir) as stage:
         l2, t2 = table2()
         l3, t3 = table3(quick, progress)

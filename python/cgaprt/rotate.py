@@ -20,7 +20,7 @@ import numpy as np
 
 from . import _core
 from .conventions import bands_from_count
-from .rotor import as_rotor_array
+from .rotor import as_rotor_array, rotor_components
 
 __all__ = ["rotate", "sh_rotation_matrix", "ROTATION_METHODS"]
 
@@ -34,13 +34,12 @@ def _check_method(method) -> str:
 
 
 def _coeff_array(coeffs) -> np.ndarray:
+    """dtype check only: finiteness is checked by the C++ rotation, chunk by chunk as it reads."""
     c = np.asarray(coeffs)
     if np.issubdtype(c.dtype, np.integer) or c.dtype == np.bool_:
         c = c.astype(np.float64)
     elif c.dtype not in (np.float32, np.float64):
         raise ValueError(f"coeffs must be real float32 or float64, got dtype {c.dtype}")
-    if not np.all(np.isfinite(c)):
-        raise ValueError("coeffs must be finite (found NaN or inf)")
     return c
 
 
@@ -70,7 +69,9 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
     coeffs: (n^2,), (n^2, 3) RGB, (N, n^2) or (N, n^2, 3); float32 or float64 (kept; integers
         become float64).
     rotor: a `Rotor`, a (4,) array (one rotor for every set) or an (N, 4) array (one per set), in
-        (w, x, y, z) order; normalised here. Zero, NaN or wrongly shaped rotors raise ValueError.
+        (w, x, y, z) order, any non-zero length (the kernels normalise). Zero, NaN or wrongly
+        shaped rotors, and NaN or infinite coefficients, raise ValueError (checked in C++ as the
+        kernels read them, so a per-set rotor costs what the batched kernel costs).
     method: "exact" (default), "paper" (the paper's method: not a rotation) or "ivanic".
     cs_phase: False if the coefficients are without the Condon-Shortley phase (cgaprt's default),
         True if with it.
@@ -84,7 +85,7 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
     method = _check_method(method)
     c = _coeff_array(coeffs)
     sets, batched = _as_sets(c)
-    q = as_rotor_array(rotor, "rotor")
+    q = rotor_components(rotor, "rotor")
     if q.ndim == 2:
         if not batched and q.shape[0] != 1:
             raise ValueError(
@@ -103,7 +104,7 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
     if bands > max_bands:
         raise ValueError(f"coeffs: {bands} bands exceed method {method!r}'s maximum of {max_bands}")
     sets = np.ascontiguousarray(sets)
-    q = np.ascontiguousarray(q, dtype=sets.dtype)
+    q = np.ascontiguousarray(q)
     out = _core.rotate_sets(sets, q, method, bool(cs_phase), int(threads))
     return out.reshape(c.shape)
 

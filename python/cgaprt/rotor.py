@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["Rotor", "as_rotor_array"]
+__all__ = ["Rotor", "as_rotor_array", "rotor_components"]
 
 
 def _vector3(v, name: str) -> np.ndarray:
@@ -55,8 +55,11 @@ def _normalise_rows(q: np.ndarray, name: str) -> np.ndarray:
     return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 
-def as_rotor_array(rotor, name: str = "rotor") -> np.ndarray:
-    """A `Rotor`, a (4,) or an (N, 4) array-like of (w, x, y, z) -> normalised float64 (4,) or (N, 4)."""
+def rotor_components(rotor, name: str = "rotor") -> np.ndarray:
+    """A `Rotor`, a (4,) or an (N, 4) array-like of (w, x, y, z) -> its components, NOT normalised:
+    float32 and float64 kept (no copy), other real types as float64. Shape and dtype are checked
+    here; finiteness and zero rotors where they are used (the C++ rotation checks them in its own
+    pass, cgaprt.rotate; `as_rotor_array` here)."""
     if isinstance(rotor, Rotor):
         return rotor.as_array()
     q = np.asarray(rotor)
@@ -64,7 +67,12 @@ def as_rotor_array(rotor, name: str = "rotor") -> np.ndarray:
         raise ValueError(f"{name} must be a Rotor or a real (4,) / (N, 4) array of (w, x, y, z), got dtype {q.dtype}")
     if q.ndim not in (1, 2) or q.shape[-1] != 4:
         raise ValueError(f"{name} must be a Rotor or a (4,) / (N, 4) array of (w, x, y, z), got shape {q.shape}")
-    return _normalise_rows(q.astype(np.float64), name)
+    return q if q.dtype in (np.float32, np.float64) else q.astype(np.float64)
+
+
+def as_rotor_array(rotor, name: str = "rotor") -> np.ndarray:
+    """A `Rotor`, a (4,) or an (N, 4) array-like of (w, x, y, z) -> normalised float64 (4,) or (N, 4)."""
+    return _normalise_rows(rotor_components(rotor, name).astype(np.float64), name)
 
 
 class Rotor:
@@ -96,10 +104,14 @@ class Rotor:
         return cls(*a)
 
     @classmethod
-    def from_axis_angle(cls, axis, radians) -> Rotor:
-        """Rotation by `radians` about `axis` (any non-zero length), right-handed."""
+    def from_axis_angle(cls, axis, angle, degrees: bool = False) -> Rotor:
+        """Rotation by `angle` about `axis` (any non-zero length), right-handed. The angle is in
+        radians, or in degrees with degrees=True (what `--axis-angle X,Y,Z,DEG` takes on the command
+        line); cgaprt/conventions.py says which unit each API uses."""
         n = _vector3(axis, "axis")
-        t = _finite_scalar(radians, "radians")
+        t = _finite_scalar(angle, "angle (degrees)" if degrees else "angle (radians)")
+        if degrees:
+            t = np.radians(t)
         s = np.sin(t / 2)
         return cls(np.cos(t / 2), s * n[0], s * n[1], s * n[2])
 

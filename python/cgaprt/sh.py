@@ -19,8 +19,10 @@ def _float_array(a, name: str) -> np.ndarray:
 def sh_eval(dirs, bands: int, cs_phase: bool = False, threads: int = 0) -> np.ndarray:
     """Real orthonormal SH of `bands` bands at directions `dirs` (..., 3) -> (..., bands^2).
 
-    Index l(l+1)+m; z-up (theta from +z); directions are normalised (zero or non-finite ones are
-    an error). cs_phase=False (default): no Condon-Shortley phase (the paper's CGA construction,
+    Index l(l+1)+m; z-up (theta from +z). Directions need not be unit: each row is divided by its
+    length first (in the C++ pass that feeds the kernel), so sh_eval(d) == sh_eval(5 * d): the
+    result depends on the direction only, never on the length (these are not solid harmonics).
+    A zero or non-finite direction is an error naming its row. cs_phase=False (default): no Condon-Shortley phase (the paper's CGA construction,
     three.js, sphericart); True: with it (DirectXMath, the paper's Table 2). float32 stays float32.
     The kernel is generated from specs/sh_eval.cga for 1..cgaprt.MAX_BANDS bands. threads: worker
     threads for large inputs (0: all cores; inputs under 65,536 directions use one).

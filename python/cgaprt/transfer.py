@@ -8,15 +8,17 @@ File format (``.npz``, format_version 1; a plain numpy archive, ``np.load(path)`
 
 - ``transfer``: (V, n^2) float32, row v = vertex v of the mesh, column i = SH index l(l+1)+m.
 - ``metadata``: 0-d unicode array holding a JSON object with at least
-  ``format`` ("cgaprt-transfer"), ``format_version`` (1), ``cgaprt_version``, ``bands``,
-  ``cs_phase`` (false: no Condon-Shortley phase), ``sh_basis`` (text), ``normalization`` (text),
+  ``format`` ("cgaprt-transfer"), ``format_version`` (1), ``bands``, ``cs_phase`` (false: no
+  Condon-Shortley phase), ``mesh_hash`` and ``vertex_count`` (what loading and shading need);
+  from a bake also ``cgaprt_version``, ``sh_basis`` (text), ``normalization`` (text),
   ``mode`` ("unshadowed" | "shadowed" | "interreflected"), ``samples``, ``sampling``
   ("stratified"), ``seed``, ``bounces`` (0 unless interreflected), ``albedo`` (a number, or
-  "per-vertex" with the array below), ``mesh_hash`` (cgaprt.mesh_hash of the baked mesh),
-  ``vertex_count``, ``face_count``, ``degenerate_faces``, ``normals`` ("given" | "computed"),
-  ``ray_offset``, and bake statistics (``occlusion_rays``, ``intersection_rays``, ``seconds``,
-  ``threads``, ``ray_query``); ``mesh_up`` ("z" | "y") when written by ``cgaprt bake --up`` (the
-  mesh was rotated from y-up into the z-up light frame before baking; absent means "z").
+  "per-vertex" with the array below), ``face_count``, ``degenerate_faces``, ``normals``
+  ("given" | "computed"), ``ray_offset``, and bake statistics (``occlusion_rays``,
+  ``intersection_rays``, ``seconds``, ``threads``, ``ray_query``); ``mesh_up`` ("z" | "y"): the
+  baked mesh's file was y-up and was turned into the z-up light frame first (``cgaprt bake --up
+  y`` or ``load_mesh(path, up="y")``; absent means "z"). ``mesh_hash`` is cgaprt.mesh_hash of the
+  mesh as baked (z-up).
 - ``albedo``: (V,) float32, only when the bake used a per-vertex albedo.
 
 Files are written atomically: a temporary file in the same directory, fsynced, then renamed over
@@ -40,8 +42,9 @@ __all__ = ["Transfer", "save_transfer", "load_transfer", "FORMAT_VERSION"]
 
 FORMAT = "cgaprt-transfer"
 FORMAT_VERSION = 1
-_REQUIRED = ("format", "format_version", "bands", "cs_phase", "mode", "samples", "seed", "bounces",
-             "albedo", "mesh_hash", "vertex_count")
+# What loading and shading need: the SH layout and sign convention, and which mesh the rows belong
+# to. The bake's provenance (mode, samples, seed, bounces, albedo, ...) is written by bake, not required.
+_REQUIRED = ("format", "format_version", "bands", "cs_phase", "mesh_hash", "vertex_count")
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,9 +80,12 @@ class Transfer:
                 f"cs_phase={self.cs_phase}, samples={self.info.get('samples')})")
 
 
-def save_transfer(path, transfer, info: dict | None = None) -> Path:
-    """Writes a Transfer (or a (V, n^2) array plus an ``info`` dict with at least the required keys)
-    to ``path`` atomically and returns the path. The name is used as given (no ``.npz`` appended)."""
+def save_transfer(path, transfer, info: dict | None = None, mesh=None) -> Path:
+    """Writes a Transfer (as bake(..., return_info=True) returns it), or a (V, n^2) array with what
+    loading and shading it again need, to ``path`` atomically and returns the path. For an array:
+    ``cs_phase`` (its SH sign convention) in ``info``, and the mesh it belongs to as ``mesh=`` (a
+    cgaprt.Mesh or a (vertices, faces) pair; or ``info["mesh_hash"]``). A missing one is a
+    ValueError naming it. The name is used as given (no ``.npz`` appended)."""
     path = Path(os.fspath(path))
     if isinstance(transfer, Transfer):
         coeffs, meta, albedo = transfer.coeffs, dict(transfer.info), transfer.albedo
@@ -87,6 +93,14 @@ def save_transfer(path, transfer, info: dict | None = None) -> Path:
             meta.update(info)
     else:
         coeffs, meta, albedo = np.asarray(transfer), dict(info or {}), None
+    if mesh is not None:
+        vertices, faces = (mesh.vertices, mesh.faces) if isinstance(mesh, Mesh) else mesh
+        vertices, faces, _ = as_mesh_arrays(vertices, faces)
+        meta["mesh_hash"] = mesh_hash(vertices, faces)
+        meta.setdefault("vertex_count", int(vertices.shape[0]))
+        meta.setdefault("face_count", int(faces.shape[0]))
+        if isinstance(mesh, Mesh):
+            meta.setdefault("mesh_up", mesh.up)
     coeffs = np.ascontiguousarray(coeffs, dtype=np.float32)
     if coeffs.ndim != 2:
         raise ValueError(f"transfer: expected shape (V, n^2), got {coeffs.shape}")
@@ -97,7 +111,10 @@ def save_transfer(path, transfer, info: dict | None = None) -> Path:
     meta.setdefault("vertex_count", int(coeffs.shape[0]))
     missing = [k for k in _REQUIRED if k not in meta]
     if missing:
-        raise ValueError(f"info: missing metadata {missing} (bake with return_info=True to get them)")
+        why = {"cs_phase": "info['cs_phase']: the SH sign convention of the array (False: no Condon-Shortley phase)",
+               "mesh_hash": "mesh=: the mesh whose vertices the rows are (its hash is stored)"}
+        raise ValueError("transfer: missing metadata " + "; ".join(why.get(k, k) for k in missing) +
+                         " (or save the cgaprt.Transfer that bake(..., return_info=True) returns)")
     if meta["bands"] != bands or meta["vertex_count"] != coeffs.shape[0]:
         raise ValueError(f"info: says bands={meta['bands']}, vertex_count={meta['vertex_count']} but the "
                          f"transfer is {coeffs.shape}")

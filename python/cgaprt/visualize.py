@@ -51,12 +51,9 @@ def _sphere_grid(n_theta=48, n_phi=96):
 
 
 def _figure():
-    import matplotlib
+    from .plotting import pyplot
 
-    matplotlib.use("Agg", force=True)
-    import matplotlib.pyplot as plt
-
-    return plt
+    return pyplot()
 
 
 def _save(fig, path: Path) -> None:

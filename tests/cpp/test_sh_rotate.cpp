@@ -1,7 +1,11 @@
-// Exact rotation kernels (generated from specs/sh_rotate.cga) against brute-force re-projection of
-// the rotated function, and the group laws; the paper's kernel against its Table 2.
+// Exact rotation kernels (generated from specs/sh_rotate.cga) against rotation matrices computed
+// independently with scipy (rotation_fixtures.hpp, by tests/make_rotation_fixtures.py), against
+// re-projection of the rotated function with cgaprt's own SH (a consistency check: an error
+// shared by sh_eval and the rotation would cancel there, not in the fixtures), and the group
+// laws; the paper's kernel against its Table 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -11,6 +15,7 @@
 #include "cgaprt/kernels/sh_rotate.hpp"
 #include "cgaprt/kernels/sh_rotate_paper.hpp"
 #include "cgaprt/sphere_samples.hpp"
+#include "rotation_fixtures.hpp"
 
 namespace {
 using Quat = std::array<double, 4>;  // (w, x, y, z)
@@ -85,6 +90,28 @@ Mat matmul(const Mat& a, const Mat& b, int n) {
 }  // namespace
 
 class ExactRotation : public ::testing::TestWithParam<int> {};
+
+TEST_P(ExactRotation, EqualsScipyFixtures) {
+  const int bands = GetParam();
+  if (bands > rotation_fixtures::kBands) GTEST_SKIP() << "fixtures hold 8 bands";
+  for (int cs = 0; cs < 2; ++cs)
+    for (int r = 0; r < rotation_fixtures::kRotors; ++r) {
+      const auto& f = rotation_fixtures::kRotor[r];
+      const Mat D = rotation_of(bands, cs == 1, Quat{f[0], f[1], f[2], f[3]});
+      const int n2 = bands * bands;
+      int offset = 0;
+      double worst = 0;
+      for (int l = 0; l < bands; ++l) {
+        const int size = 2 * l + 1;
+        for (int i = 0; i < size; ++i)
+          for (int j = 0; j < size; ++j)
+            worst = std::max(worst, std::abs(D[(l * l + i) * n2 + l * l + j] -
+                                             rotation_fixtures::kBlocks[cs][r][offset + i * size + j]));
+        offset += size * size;
+      }
+      EXPECT_LT(worst, 1e-12) << "rotor " << r << " cs " << cs;
+    }
+}
 
 TEST_P(ExactRotation, EqualsReprojectionOfTheRotatedFunction) {
   const int bands = GetParam();
