@@ -156,7 +156,7 @@ def main(argv=None):
                                       ray_query=q)[0]["rays_per_second"]
         shadowed_1 = bakes[0]
         results.append({
-            "mesh": name, "file": str(path), "vertices": mesh.vertex_count, "faces": int(mesh.faces.shape[0]),
+            "mesh": name, "file": f"<data>/{path.parent.name}/{path.name}", "vertices": mesh.vertex_count, "faces": int(mesh.faces.shape[0]),
             "load_seconds": load_s, "bakes": bakes, "bare": bare,
             "ray_query_rays_per_second_1thread": queries,
             # the bake selects N . w > 0 in C++ float math, numpy may round a borderline sample differently

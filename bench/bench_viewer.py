@@ -1,6 +1,6 @@
 """Frames per second of `cgaprt view` in headless chromium (software WebGL2: SwiftShader on the CPU,
 so the figures are a floor for any GPU), with the turntable on, for the demo scene and for two
-35k-vertex bunnies (../shared/data/mesh/glmark2-bunny.obj, skipped without it). Prints JSON; with
+35k-vertex bunnies (<data>/mesh/glmark2-bunny.obj, <data> = $CGAPRT_DATA or the data folder beside the clone; skipped without it). Prints JSON; with
 --screenshot PNG also saves a picture of the demo scene in the viewer.
 
 Usage: python bench/bench_viewer.py [--seconds S] [--screenshot PNG]

@@ -15,7 +15,7 @@ as a sanity check of the reference.
 
 Writes <out>/paper_error.csv and <out>/paper_error.png (matplotlib), atomically.
 Usage: python bench/paper_error_study.py [--env-dir DIR] [--maps a.exr b.hdr ...] [--bands 3] [--out DIR]
-Needs real environment maps in <data>/env ($CGAPRT_DATA or ../shared/data; or --env-dir); exits with a message if absent.
+Needs real environment maps in <data>/env ($CGAPRT_DATA, else the data folder beside the clone; or --env-dir); exits with a message if absent.
 """
 from __future__ import annotations
 

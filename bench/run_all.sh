@@ -1,7 +1,7 @@
 #!/bin/sh
 # Every benchmark, one after another, JSON (and the error study's CSV + PNG) into bench/results/.
 # Usage (from a clone, after scripts/install-debian.sh): sh bench/run_all.sh [BUILD_DIR]
-# Real meshes and maps are read from $CGAPRT_DATA or ../shared/data when present.
+# Real meshes and maps are read from $CGAPRT_DATA (default: the data folder beside the clone) when present.
 set -eu
 cd "$(dirname "$0")/.."
 build=${1:-build/bench}
@@ -11,6 +11,8 @@ mkdir -p "$out"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCGAPRT_REGENERATE=OFF -DCGAPRT_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j2 --target bench_rotate bench_sh_eval >/dev/null
 echo "== rotation (C++)";            "$build/bench/bench_rotate" > "$out/rotate.json.tmp" && mv "$out/rotate.json.tmp" "$out/rotate.json"
+echo "== rotation through Python beside the C++ kernels"
+$py bench/bench_rotate_python.py --cpp-bench "$build/bench/bench_rotate" --json "$out/rotate_python.json" >/dev/null
 echo "== SH evaluation (C++, Python, sphericart)"
 $py bench/bench_sh_eval.py --cpp-bench "$build/bench/bench_sh_eval" --json "$out/sh_eval.json" >/dev/null
 echo "== projection of 1024x512 EXR"; $py bench/bench_projection.py > "$out/projection.json.tmp" && mv "$out/projection.json.tmp" "$out/projection.json"

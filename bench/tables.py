@@ -67,9 +67,23 @@ def projection(r: dict) -> str:
     return "\n".join(out) + "\n\n(ms per projection, median; per-texel solid-angle weights, RGB.)"
 
 
+def rotation_python(r: dict) -> str:
+    out = [f"float32, 1 channel, N = 2^{r['sets'].bit_length() - 1} sets, one thread (ns per set, minimum of "
+           f"{r['rounds']} rounds, C++ and Python side by side):", "",
+           "| n | Python `rotate`, one rotor per set | Python `rotate`, one rotor | C++ kernel (a), one rotor per set "
+           "| C++ kernel (b), one rotor | per set: Python / C++ (a) | Python per set / Python one rotor |",
+           "|---|---|---|---|---|---|---|"]
+    for row in r["rows"]:
+        out.append(f"| {row['bands']} | {row['python_per_set']:.1f} | {row['python_one_rotor']:.1f} | "
+                   f"{row['cpp_batch_a']:.1f} | {row['cpp_batch_b']:.1f} | {row['per_set_vs_cpp_batch_a']:.2f} | "
+                   f"{row['per_set_vs_python_one_rotor']:.2f} |")
+    return "\n".join(out)
+
+
 def main() -> None:
     d = Path(sys.argv[1] if len(sys.argv) > 1 else "bench/results")
-    for title, name, fn in [("Rotation", "rotate.json", rotation), ("SH evaluation", "sh_eval.json", sh_eval),
+    for title, name, fn in [("Rotation", "rotate.json", rotation), ("Rotation through Python", "rotate_python.json", rotation_python),
+                            ("SH evaluation", "sh_eval.json", sh_eval),
                             ("Projection of a 1024×512 environment map", "projection.json", projection)]:
         r = _load(d, name)
         if r is not None:

@@ -1,5 +1,5 @@
-"""`cgaprt visualize`, `cgaprt reproduce`, and bake/render on the real data in ../shared/data
-(or $CGAPRT_DATA; skipped where it is absent)."""
+"""`cgaprt visualize`, `cgaprt reproduce`, and bake/render on the real data ($CGAPRT_DATA, else the
+data folder beside the clone; skipped with NO_DATA_REASON where it is absent)."""
 from __future__ import annotations
 
 import json

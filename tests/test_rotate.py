@@ -165,3 +165,33 @@ def test_bad_method_and_threads():
         cgaprt.rotate(np.zeros(9), np.ones(4), method="fast")
     with pytest.raises(ValueError, match="threads"):
         cgaprt.rotate(np.zeros(9), np.ones(4), threads=-1)
+
+
+def test_per_set_rotor_checks_in_cpp_match_the_rotor_rules():
+    """The C++ pass that replaced the numpy normalisation: any non-zero length works (tiny and huge
+    rotors are scaled, in either dtype), and bad rotors or coefficients anywhere in a large batch
+    (other chunks, other threads) give the same messages as cgaprt.rotor, indices included."""
+    rng = np.random.default_rng(7)
+    n = 5000
+    c = rng.normal(size=(n, 16))
+    q = rng.normal(size=(n, 4))
+    unit = q / np.linalg.norm(q, axis=1, keepdims=True)
+    want = cgaprt.rotate(c, unit)
+    scale = np.where(np.arange(n) % 3 == 0, 1e-150, np.where(np.arange(n) % 3 == 1, 1e150, 7.0))[:, None]
+    np.testing.assert_allclose(cgaprt.rotate(c, q * scale), want, atol=1e-12)
+    c32 = c.astype(np.float32)
+    for q32 in ((q * 1e-20).astype(np.float32), (q * 1e18).astype(np.float32), unit):  # float32 or float64 rotors
+        np.testing.assert_allclose(cgaprt.rotate(c32, q32, threads=2), want, atol=2e-5)
+    bad = unit.copy()
+    bad[[3, 4100]] = 0
+    with pytest.raises(ValueError, match=r"^rotor: a zero rotor is not a rotation \(zero rotor at index \[3, 4100\]\)$"):
+        cgaprt.rotate(c, bad, threads=2)
+    bad[4999, 2] = np.inf
+    with pytest.raises(ValueError, match=r"non-finite rotor at index \[4999\]"):
+        cgaprt.rotate(c32, bad, threads=2)
+    late = c.copy()
+    late[4321, 5] = np.nan
+    with pytest.raises(ValueError, match=r"^coeffs must be finite \(found NaN or inf\)$"):
+        cgaprt.rotate(late, unit, threads=2)
+    with pytest.raises(ValueError, match="coeffs must be finite"):
+        cgaprt.rotate(late, unit[0], method="ivanic")
