@@ -7,6 +7,8 @@ float32, one channel, N = 2^18 coefficient sets, n = 3..6 bands, one thread on b
 - python_per_set: cgaprt.rotate(c, q) with q (N, 4), one rotor per set (the rotor and coefficient
   checks run in C++ as the kernel reads them);
 - python_one_rotor: cgaprt.rotate(c, q[0]), one rotor for all sets;
+- *_out: the same calls with out= (a result array allocated once: no page faults of a fresh
+  result, which the C++ benchmark, reusing its buffers, never pays);
 - cpp_batch_a / cpp_batch_b: `bench_rotate --sets N`, the same batched kernels called from C++
   on the same N (path (a) one rotor per set, path (b) one rotor), no Python, no checks.
 ns per set; each number is the minimum over `rounds` rounds of (C++ run, then Python best of 7), so
@@ -15,13 +17,18 @@ allocation and the call.
 """
 import argparse
 import json
+import os
 import subprocess
 import sys
 import time
 
-import numpy as np
+# numpy's OpenBLAS threads spin on the second core after a BLAS call and slow the timed thread;
+# the C++ side has none. One BLAS thread, set before numpy loads.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import cgaprt
+import numpy as np  # noqa: E402
+
+import cgaprt  # noqa: E402
 
 SETS = 1 << 18
 BANDS = range(3, 7)
@@ -39,8 +46,11 @@ def best_ns(fn, reps=7):
 def python_round(data):
     out = {}
     for n, (c, q) in data.items():
+        res = np.empty_like(c)
         out[n] = {"python_per_set": best_ns(lambda: cgaprt.rotate(c, q, threads=1)),
-                  "python_one_rotor": best_ns(lambda: cgaprt.rotate(c, q[0], threads=1))}
+                  "python_one_rotor": best_ns(lambda: cgaprt.rotate(c, q[0], threads=1)),
+                  "python_per_set_out": best_ns(lambda: cgaprt.rotate(c, q, threads=1, out=res)),
+                  "python_one_rotor_out": best_ns(lambda: cgaprt.rotate(c, q[0], threads=1, out=res))}
     return out
 
 
@@ -83,7 +93,9 @@ def main():
         b = best[n]
         rows.append({"bands": n, **{k: round(v, 3) for k, v in sorted(b.items())},
                      "per_set_vs_cpp_batch_a": round(b["python_per_set"] / b["cpp_batch_a"], 3),
-                     "per_set_vs_python_one_rotor": round(b["python_per_set"] / b["python_one_rotor"], 3)})
+                     "per_set_vs_python_one_rotor": round(b["python_per_set"] / b["python_one_rotor"], 3),
+                     "per_set_out_vs_cpp_batch_a": round(b["python_per_set_out"] / b["cpp_batch_a"], 3),
+                     "per_set_out_vs_python_one_rotor_out": round(b["python_per_set_out"] / b["python_one_rotor_out"], 3)})
     result = {"benchmark": "rotate_python", "sets": SETS, "dtype": "float32", "channels": 1, "threads": 1,
               "rounds": args.rounds, "unit": "ns per set (minimum over rounds)", "rows": rows}
     text = json.dumps(result, indent=1)

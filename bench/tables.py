@@ -69,14 +69,15 @@ def projection(r: dict) -> str:
 
 def rotation_python(r: dict) -> str:
     out = [f"float32, 1 channel, N = 2^{r['sets'].bit_length() - 1} sets, one thread (ns per set, minimum of "
-           f"{r['rounds']} rounds, C++ and Python side by side):", "",
-           "| n | Python `rotate`, one rotor per set | Python `rotate`, one rotor | C++ kernel (a), one rotor per set "
-           "| C++ kernel (b), one rotor | per set: Python / C++ (a) | Python per set / Python one rotor |",
-           "|---|---|---|---|---|---|---|"]
+           f"{r['rounds']} rounds, C++ and Python side by side; `out=`: the result array allocated once):", "",
+           "| n | C++ kernel (a), one rotor per set | C++ kernel (b), one rotor | Python, one rotor per set | "
+           "Python, one rotor | Python with `out=`, one rotor per set | Python with `out=`, one rotor | "
+           "per set, `out=`: Python / C++ (a) | per set / one rotor, Python `out=` |",
+           "|---|---|---|---|---|---|---|---|---|"]
     for row in r["rows"]:
-        out.append(f"| {row['bands']} | {row['python_per_set']:.1f} | {row['python_one_rotor']:.1f} | "
-                   f"{row['cpp_batch_a']:.1f} | {row['cpp_batch_b']:.1f} | {row['per_set_vs_cpp_batch_a']:.2f} | "
-                   f"{row['per_set_vs_python_one_rotor']:.2f} |")
+        out.append(f"| {row['bands']} | {row['cpp_batch_a']:.1f} | {row['cpp_batch_b']:.1f} | {row['python_per_set']:.1f} | "
+                   f"{row['python_one_rotor']:.1f} | {row['python_per_set_out']:.1f} | {row['python_one_rotor_out']:.1f} | "
+                   f"{row['per_set_out_vs_cpp_batch_a']:.2f} | {row['per_set_out_vs_python_one_rotor_out']:.2f} |")
     return "\n".join(out)
 
 

@@ -195,3 +195,44 @@ def test_per_set_rotor_checks_in_cpp_match_the_rotor_rules():
         cgaprt.rotate(late, unit, threads=2)
     with pytest.raises(ValueError, match="coeffs must be finite"):
         cgaprt.rotate(late, unit[0], method="ivanic")
+
+
+def test_out_reuses_the_callers_array_and_may_be_in_place():
+    rng = np.random.default_rng(8)
+    c = rng.normal(size=(600, 9, 3)).astype(np.float32)
+    q = rng.normal(size=(600, 4))
+    want = cgaprt.rotate(c, q)
+    out = np.empty_like(c)
+    assert cgaprt.rotate(c, q, out=out) is out
+    np.testing.assert_array_equal(out, want)
+    inplace = c.copy()
+    cgaprt.rotate(inplace, q, out=inplace)
+    np.testing.assert_array_equal(inplace, want)
+    np.testing.assert_array_equal(cgaprt.rotate(c, q[0], out=out), cgaprt.rotate(c, q[0]))
+    for bad in (np.empty((600, 9, 3)), np.empty((600, 9, 2), np.float32), np.empty((600, 3, 9), np.float32).transpose(0, 2, 1)):
+        with pytest.raises(ValueError, match="out must be a writeable C-contiguous array of shape"):
+            cgaprt.rotate(c, q, out=bad)
+
+
+@pytest.mark.parametrize("method", ["exact", "paper"])
+def test_a_non_finite_coefficient_anywhere_is_refused(method):
+    """The C++ pass checks each chunk's output for exact and paper (tests the premise: a NaN or inf
+    in any input coefficient reaches the output), the input for ivanic and in-place calls."""
+    rotors = [cgaprt.Rotor.identity(), cgaprt.Rotor.from_axis_angle([0, 0, 1], 0.7),
+              cgaprt.Rotor.from_axis_angle([1, 1, 0], np.pi), cgaprt.Rotor(0.3, -0.5, 0.2, 0.8)]
+    for bands in range(1, 9):
+        for i in range(bands * bands):
+            for bad in (np.nan, np.inf, -np.inf):
+                c = np.zeros((3, bands * bands), np.float32)
+                c[1, i] = bad
+                for r in rotors:
+                    with pytest.raises(ValueError, match="coeffs must be finite"):
+                        cgaprt.rotate(c, r, method=method)
+                    with pytest.raises(ValueError, match="coeffs must be finite"):
+                        cgaprt.rotate(c, np.tile(r.as_array(), (3, 1)), method=method)
+    c = np.ones((3, 9))
+    c[2, 4] = np.nan
+    with pytest.raises(ValueError, match="coeffs must be finite"):
+        cgaprt.rotate(c, cgaprt.Rotor.identity(), out=c)
+    big = np.full((2, 9), 3e38, np.float32)  # finite input whose rotation overflows float32: not an error
+    cgaprt.rotate(big, cgaprt.Rotor.from_axis_angle([1, 0, 0], 1.0))

@@ -74,7 +74,7 @@ bool rotors_ready(const R* q, std::size_t n) {
   int bad = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const R n2 = q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] + q[4 * i + 3] * q[4 * i + 3];
-    bad |= !(n2 >= R(1.0 / 4096) && n2 <= R(4096));
+    bad |= !((n2 >= R(1.0 / 4096)) & (n2 <= R(4096)));  // & not &&: no branch, so it vectorises
   }
   return bad == 0;
 }
@@ -123,7 +123,7 @@ template <class R>
 // one rotor per set (a).
 template <class T, class R>
 py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const std::string& method_name,
-                      bool cs_phase, int threads) {
+                      bool cs_phase, int threads, const py::object& out_arg) {
   if (coeffs.ndim() != 3) throw std::invalid_argument("coeffs must be (N, n^2, channels)");
   if (rotors.ndim() != 2 || rotors.shape(1) != 4) throw std::invalid_argument("rotor must be (N, 4)");
   if (threads < 0) throw std::invalid_argument("threads must be >= 0, got " + std::to_string(threads));
@@ -135,21 +135,35 @@ py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const st
   if (nrot != 1 && nrot != sets)
     throw std::invalid_argument("rotor: got " + std::to_string(nrot) + " rotors for " + std::to_string(sets) +
                                 " coefficient sets (need 1 or one per set)");
-  carray<T> out({coeffs.shape(0), coeffs.shape(1), coeffs.shape(2)});
+  // The result: a new array, or the caller's `out` (same shape and dtype, C-contiguous, writeable;
+  // it may be coeffs itself). A fresh 2^18-set result costs page faults the kernel never sees.
+  py::array out;
+  if (out_arg.is_none()) {
+    out = carray<T>({coeffs.shape(0), coeffs.shape(1), coeffs.shape(2)});
+  } else {
+    out = py::reinterpret_borrow<py::array>(out_arg);
+    const bool fits = out.dtype().is(py::dtype::of<T>()) && out.ndim() == 3 && out.shape(0) == coeffs.shape(0) &&
+                      out.shape(1) == coeffs.shape(1) && out.shape(2) == coeffs.shape(2) &&
+                      (out.flags() & py::array::c_style) && out.writeable();
+    if (!fits) throw std::invalid_argument("out must be a writeable C-contiguous array of the coefficients' shape and dtype");
+  }
   const T* in = coeffs.data();
   const R* q = rotors.data();
-  T* dst = out.mutable_data();
+  T* dst = static_cast<T*>(out.mutable_data());
   const std::size_t per_set = static_cast<std::size_t>(bands) * bands * channels;
   T one[4];  // the single rotor, checked once
   const bool one_rotor = nrot == 1 && sets != 1;
   std::atomic<bool> bad_coeffs{false}, bad_rotors{false};
   py::gil_scoped_release release;
   if (nrot == 1 && !prepare_rotors(q, 1, one)) throw_bad_rotors(q, 1);
+  const bool in_place = dst == in || method == RotationMethod::ivanic;  // ivanic: checked before (see below)
   auto run = [&](std::size_t begin, std::size_t end) {
     T local[4 * kChunkSets];
     for (std::size_t s = begin; s < end; s += kChunkSets) {
       const std::size_t count = std::min(kChunkSets, end - s);
-      if (!all_finite(in + per_set * s, per_set * count)) {
+      const T* ci = in + per_set * s;
+      T* co = dst + per_set * s;
+      if (in_place && !all_finite(ci, per_set * count)) {
         bad_coeffs = true;
         continue;
       }
@@ -167,8 +181,12 @@ py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const st
           qc = local;
         }
       }
-      sh_rotate_sets(method, bands, cs_phase, one_rotor ? 1 : count, qc, count, in + per_set * s, dst + per_set * s,
-                     channels, 1);
+      sh_rotate_sets(method, bands, cs_phase, one_rotor ? 1 : count, qc, count, ci, co, channels, 1);
+      // Exact and paper kernels carry a NaN or inf coefficient into their output (every input
+      // reaches some output through products and sums), so the check reads the chunk's output
+      // while it is still in L1; a non-finite output from finite input (float overflow) is not an
+      // error. Checking the input first instead costs a separate pass over memory.
+      if (!in_place && !all_finite(co, per_set * count) && !all_finite(ci, per_set * count)) bad_coeffs = true;
     }
   };
   if (one_rotor && method == RotationMethod::ivanic) {
@@ -186,7 +204,7 @@ py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const st
   if (bad_coeffs) throw std::invalid_argument("coeffs must be finite (found NaN or inf)");
   if (bad_rotors) throw_bad_rotors(q, nrot);
   py::gil_scoped_acquire acquire;  // the result's conversion touches Python objects
-  return std::move(out);
+  return out;
 }
 
 template <class T>
@@ -220,23 +238,25 @@ bool is_float64(const py::array& a) { return a.dtype().is(py::dtype::of<double>(
 void bind_rotate(py::module_& m) {
   m.def(
       "rotate_sets",
-      [](const py::array& coeffs, const py::array& rotors, const std::string& method, bool cs_phase, int threads) {
+      [](const py::array& coeffs, const py::array& rotors, const std::string& method, bool cs_phase, int threads,
+         const py::object& out) {
         // Dispatch on dtype without converting (array_t<T, c_style> would copy a mismatched array).
         const bool r32 = is_float32(rotors), r64 = is_float64(rotors);
         if (!r32 && !r64) throw std::invalid_argument("rotor must be float32 or float64");
         if (is_float32(coeffs))
           return r32 ? rotate_sets<float, float>(coeffs.cast<carray<float>>(), rotors.cast<carray<float>>(), method,
-                                                 cs_phase, threads)
+                                                 cs_phase, threads, out)
                      : rotate_sets<float, double>(coeffs.cast<carray<float>>(), rotors.cast<carray<double>>(),
-                                                  method, cs_phase, threads);
+                                                  method, cs_phase, threads, out);
         if (is_float64(coeffs))
           return r32 ? rotate_sets<double, float>(coeffs.cast<carray<double>>(), rotors.cast<carray<float>>(),
-                                                  method, cs_phase, threads)
+                                                  method, cs_phase, threads, out)
                      : rotate_sets<double, double>(coeffs.cast<carray<double>>(), rotors.cast<carray<double>>(),
-                                                   method, cs_phase, threads);
+                                                   method, cs_phase, threads, out);
         throw std::invalid_argument("coeffs must be float32 or float64");
       },
       py::arg("coeffs"), py::arg("rotors"), py::arg("method"), py::arg("cs_phase"), py::arg("threads"),
+      py::arg("out") = py::none(),
       "Rotate (N, n^2, C) coefficient sets by (N, 4) or (1, 4) rotors (w, x, y, z), any non-zero length. "
       "Checks that coefficients and rotors are finite and rotors non-zero. Rotates the function.");
   m.def(

@@ -63,7 +63,7 @@ def _as_sets(c: np.ndarray) -> tuple[np.ndarray, bool]:
     raise ValueError(f"coeffs must be (n^2,), (n^2, 3), (N, n^2) or (N, n^2, 3), got shape {c.shape}")
 
 
-def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads: int = 0) -> np.ndarray:
+def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads: int = 0, out=None) -> np.ndarray:
     """Rotate SH coefficients: the result represents g(s) = f(R^-1 s).
 
     coeffs: (n^2,), (n^2, 3) RGB, (N, n^2) or (N, n^2, 3); float32 or float64 (kept; integers
@@ -80,7 +80,11 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
     One rotor for many sets runs the rotor part once and the per-channel part for every set (for
     "ivanic": builds the block-diagonal matrix once, from 2 n^2 sets); one rotor per set runs the
     batched kernel. Either way the loop is in C++.
-    Returns a new array of the same shape and dtype as coeffs.
+    out: optional result array (same shape and dtype as coeffs, C-contiguous, writeable; it may be
+        coeffs itself, for rotation in place). Reusing one saves the page faults of a fresh result
+        (for 2^18 sets of 6 bands they cost about as much as the rotation; bench_rotate_python.py).
+        On an error its contents are unspecified.
+    Returns a new array of the same shape and dtype as coeffs, or `out`.
     """
     method = _check_method(method)
     c = _coeff_array(coeffs)
@@ -105,8 +109,14 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
         raise ValueError(f"coeffs: {bands} bands exceed method {method!r}'s maximum of {max_bands}")
     sets = np.ascontiguousarray(sets)
     q = np.ascontiguousarray(q)
-    out = _core.rotate_sets(sets, q, method, bool(cs_phase), int(threads))
-    return out.reshape(c.shape)
+    if out is None:
+        return _core.rotate_sets(sets, q, method, bool(cs_phase), int(threads)).reshape(c.shape)
+    if not (isinstance(out, np.ndarray) and out.shape == c.shape and out.dtype == c.dtype and out.flags.c_contiguous
+            and out.flags.writeable):
+        raise ValueError(f"out must be a writeable C-contiguous array of shape {c.shape} and dtype {c.dtype}, got "
+                         f"{type(out).__name__} {getattr(out, 'shape', '')} {getattr(out, 'dtype', '')}")
+    _core.rotate_sets(sets, q, method, bool(cs_phase), int(threads), out.reshape(sets.shape))
+    return out
 
 
 def sh_rotation_matrix(rotor, bands: int, method: str = "exact", cs_phase: bool = False,
