@@ -165,3 +165,74 @@ def test_bad_method_and_threads():
         cgaprt.rotate(np.zeros(9), np.ones(4), method="fast")
     with pytest.raises(ValueError, match="threads"):
         cgaprt.rotate(np.zeros(9), np.ones(4), threads=-1)
+
+
+def test_per_set_rotor_checks_in_cpp_match_the_rotor_rules():
+    """The C++ pass that replaced the numpy normalisation: any non-zero length works (tiny and huge
+    rotors are scaled, in either dtype), and bad rotors or coefficients anywhere in a large batch
+    (other chunks, other threads) give the same messages as cgaprt.rotor, indices included."""
+    rng = np.random.default_rng(7)
+    n = 5000
+    c = rng.normal(size=(n, 16))
+    q = rng.normal(size=(n, 4))
+    unit = q / np.linalg.norm(q, axis=1, keepdims=True)
+    want = cgaprt.rotate(c, unit)
+    scale = np.where(np.arange(n) % 3 == 0, 1e-150, np.where(np.arange(n) % 3 == 1, 1e150, 7.0))[:, None]
+    np.testing.assert_allclose(cgaprt.rotate(c, q * scale), want, atol=1e-12)
+    c32 = c.astype(np.float32)
+    for q32 in ((q * 1e-20).astype(np.float32), (q * 1e18).astype(np.float32), unit):  # float32 or float64 rotors
+        np.testing.assert_allclose(cgaprt.rotate(c32, q32, threads=2), want, atol=2e-5)
+    bad = unit.copy()
+    bad[[3, 4100]] = 0
+    with pytest.raises(ValueError, match=r"^rotor: a zero rotor is not a rotation \(zero rotor at index \[3, 4100\]\)$"):
+        cgaprt.rotate(c, bad, threads=2)
+    bad[4999, 2] = np.inf
+    with pytest.raises(ValueError, match=r"non-finite rotor at index \[4999\]"):
+        cgaprt.rotate(c32, bad, threads=2)
+    late = c.copy()
+    late[4321, 5] = np.nan
+    with pytest.raises(ValueError, match=r"^coeffs must be finite \(found NaN or inf\)$"):
+        cgaprt.rotate(late, unit, threads=2)
+    with pytest.raises(ValueError, match="coeffs must be finite"):
+        cgaprt.rotate(late, unit[0], method="ivanic")
+
+
+def test_out_reuses_the_callers_array_and_may_be_in_place():
+    rng = np.random.default_rng(8)
+    c = rng.normal(size=(600, 9, 3)).astype(np.float32)
+    q = rng.normal(size=(600, 4))
+    want = cgaprt.rotate(c, q)
+    out = np.empty_like(c)
+    assert cgaprt.rotate(c, q, out=out) is out
+    np.testing.assert_array_equal(out, want)
+    inplace = c.copy()
+    cgaprt.rotate(inplace, q, out=inplace)
+    np.testing.assert_array_equal(inplace, want)
+    np.testing.assert_array_equal(cgaprt.rotate(c, q[0], out=out), cgaprt.rotate(c, q[0]))
+    for bad in (np.empty((600, 9, 3)), np.empty((600, 9, 2), np.float32), np.empty((600, 3, 9), np.float32).transpose(0, 2, 1)):
+        with pytest.raises(ValueError, match="out must be a writeable C-contiguous array of shape"):
+            cgaprt.rotate(c, q, out=bad)
+
+
+@pytest.mark.parametrize("method", ["exact", "paper"])
+def test_a_non_finite_coefficient_anywhere_is_refused(method):
+    """The C++ pass checks each chunk's output for exact and paper (tests the premise: a NaN or inf
+    in any input coefficient reaches the output), the input for ivanic and in-place calls."""
+    rotors = [cgaprt.Rotor.identity(), cgaprt.Rotor.from_axis_angle([0, 0, 1], 0.7),
+              cgaprt.Rotor.from_axis_angle([1, 1, 0], np.pi), cgaprt.Rotor(0.3, -0.5, 0.2, 0.8)]
+    for bands in range(1, 9):
+        for i in range(bands * bands):
+            for bad in (np.nan, np.inf, -np.inf):
+                c = np.zeros((3, bands * bands), np.float32)
+                c[1, i] = bad
+                for r in rotors:
+                    with pytest.raises(ValueError, match="coeffs must be finite"):
+                        cgaprt.rotate(c, r, method=method)
+                    with pytest.raises(ValueError, match="coeffs must be finite"):
+                        cgaprt.rotate(c, np.tile(r.as_array(), (3, 1)), method=method)
+    c = np.ones((3, 9))
+    c[2, 4] = np.nan
+    with pytest.raises(ValueError, match="coeffs must be finite"):
+        cgaprt.rotate(c, cgaprt.Rotor.identity(), out=c)
+    big = np.full((2, 9), 3e38, np.float32)  # finite input whose rotation overflows float32: not an error
+    cgaprt.rotate(big, cgaprt.Rotor.from_axis_angle([1, 0, 0], 1.0))

@@ -20,7 +20,7 @@ import numpy as np
 
 from . import _core
 from .conventions import bands_from_count
-from .rotor import as_rotor_array
+from .rotor import as_rotor_array, rotor_components
 
 __all__ = ["rotate", "sh_rotation_matrix", "ROTATION_METHODS"]
 
@@ -34,13 +34,12 @@ def _check_method(method) -> str:
 
 
 def _coeff_array(coeffs) -> np.ndarray:
+    """dtype check only: finiteness is checked by the C++ rotation, chunk by chunk as it reads."""
     c = np.asarray(coeffs)
     if np.issubdtype(c.dtype, np.integer) or c.dtype == np.bool_:
         c = c.astype(np.float64)
     elif c.dtype not in (np.float32, np.float64):
         raise ValueError(f"coeffs must be real float32 or float64, got dtype {c.dtype}")
-    if not np.all(np.isfinite(c)):
-        raise ValueError("coeffs must be finite (found NaN or inf)")
     return c
 
 
@@ -64,13 +63,15 @@ def _as_sets(c: np.ndarray) -> tuple[np.ndarray, bool]:
     raise ValueError(f"coeffs must be (n^2,), (n^2, 3), (N, n^2) or (N, n^2, 3), got shape {c.shape}")
 
 
-def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads: int = 0) -> np.ndarray:
+def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads: int = 0, out=None) -> np.ndarray:
     """Rotate SH coefficients: the result represents g(s) = f(R^-1 s).
 
     coeffs: (n^2,), (n^2, 3) RGB, (N, n^2) or (N, n^2, 3); float32 or float64 (kept; integers
         become float64).
     rotor: a `Rotor`, a (4,) array (one rotor for every set) or an (N, 4) array (one per set), in
-        (w, x, y, z) order; normalised here. Zero, NaN or wrongly shaped rotors raise ValueError.
+        (w, x, y, z) order, any non-zero length (the kernels normalise). Zero, NaN or wrongly
+        shaped rotors, and NaN or infinite coefficients, raise ValueError (checked in C++ as the
+        kernels read them, so a per-set rotor costs what the batched kernel costs).
     method: "exact" (default), "paper" (the paper's method: not a rotation) or "ivanic".
     cs_phase: False if the coefficients are without the Condon-Shortley phase (cgaprt's default),
         True if with it.
@@ -79,12 +80,16 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
     One rotor for many sets runs the rotor part once and the per-channel part for every set (for
     "ivanic": builds the block-diagonal matrix once, from 2 n^2 sets); one rotor per set runs the
     batched kernel. Either way the loop is in C++.
-    Returns a new array of the same shape and dtype as coeffs.
+    out: optional result array (same shape and dtype as coeffs, C-contiguous, writeable; it may be
+        coeffs itself, for rotation in place). Reusing one saves the page faults of a fresh result
+        (for 2^18 sets of 6 bands they cost about as much as the rotation; bench_rotate_python.py).
+        On an error its contents are unspecified.
+    Returns a new array of the same shape and dtype as coeffs, or `out`.
     """
     method = _check_method(method)
     c = _coeff_array(coeffs)
     sets, batched = _as_sets(c)
-    q = as_rotor_array(rotor, "rotor")
+    q = rotor_components(rotor, "rotor")
     if q.ndim == 2:
         if not batched and q.shape[0] != 1:
             raise ValueError(
@@ -103,9 +108,15 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
     if bands > max_bands:
         raise ValueError(f"coeffs: {bands} bands exceed method {method!r}'s maximum of {max_bands}")
     sets = np.ascontiguousarray(sets)
-    q = np.ascontiguousarray(q, dtype=sets.dtype)
-    out = _core.rotate_sets(sets, q, method, bool(cs_phase), int(threads))
-    return out.reshape(c.shape)
+    q = np.ascontiguousarray(q)
+    if out is None:
+        return _core.rotate_sets(sets, q, method, bool(cs_phase), int(threads)).reshape(c.shape)
+    if not (isinstance(out, np.ndarray) and out.shape == c.shape and out.dtype == c.dtype and out.flags.c_contiguous
+            and out.flags.writeable):
+        raise ValueError(f"out must be a writeable C-contiguous array of shape {c.shape} and dtype {c.dtype}, got "
+                         f"{type(out).__name__} {getattr(out, 'shape', '')} {getattr(out, 'dtype', '')}")
+    _core.rotate_sets(sets, q, method, bool(cs_phase), int(threads), out.reshape(sets.shape))
+    return out
 
 
 def sh_rotation_matrix(rotor, bands: int, method: str = "exact", cs_phase: bool = False,
