@@ -84,7 +84,11 @@ def cse_kernel(name: str, doc: list[str], inputs: list[IRInput], outputs: list[t
                collect_symbols=()) -> IRKernel:
     """Stage 4: common-subexpression elimination into straight-line IR."""
     exprs = [_collect_linear(e, list(collect_symbols)) for _, e in outputs]
-    temps, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), order="none")
+    taken = {n for n, _ in outputs} | {i.name for i in inputs} | {c.name for i in inputs for c in i.components}
+    prefix = "t"  # temporaries t0, t1, ...; tt0, ... if the spec already uses such a name
+    while any(n.startswith(prefix) and n[len(prefix):].isdigit() for n in taken):
+        prefix += "t"
+    temps, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(prefix), order="none")
     return IRKernel(name, doc, inputs, list(temps), [(n, e) for (n, _), e in zip(outputs, reduced)])
 
 

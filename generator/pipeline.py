@@ -6,17 +6,19 @@
 from __future__ import annotations
 
 import hashlib
+import sys
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import jinja2
 import jinja2.meta
 
-from . import __version__
+from . import __version__, identifiers
 from .families import family_for
 from .spec_eval import Expanded, expand_spec
-from .spec_parser import parse_spec
+from .spec_parser import Pos, parse_spec
 
 PACKAGE_ROOT = Path(__file__).resolve().parent.parent  # the repository, or site-packages/cgaprt
 TEMPLATE_DIR = PACKAGE_ROOT / "templates"
@@ -42,9 +44,46 @@ class CompiledSpec:
     flops: dict = field(default_factory=dict)  # kernel -> operation count
 
 
+MAX_SPEC_BYTES = 1 << 20
+RECURSION_LIMIT = 20_000  # nesting is bounded (spec_parser.MAX_NESTING); sympy recurses per level
+
+
+def read_spec(spec_path: Path, display: str) -> str:
+    """The spec's text (a SpecError naming the file for anything but UTF-8 text of at most 1 MiB)."""
+    data = spec_path.read_bytes()
+    if len(data) > MAX_SPEC_BYTES:
+        raise Pos(display, 1, 1).error(f"spec is {len(data):,} bytes (at most {MAX_SPEC_BYTES:,})")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise Pos(display, line, col).error(f"expected UTF-8 text, found the byte 0x{data[exc.start]:02x}") from None
+
+
 def load_and_expand(spec_path: Path, display: str) -> tuple[str, Expanded]:
-    text = spec_path.read_text(encoding="utf-8")
+    text = read_spec(spec_path, display)
     return text, expand_spec(parse_spec(text, display))
+
+
+def kernel_name(spec_path: Path, display: str) -> str:
+    """A plain spec's file name is its kernel's name, so it must be a legal C++ and GLSL identifier."""
+    stem = spec_path.stem
+    why = identifiers.problem(stem)
+    if why:
+        raise Pos(display, 1, 1).error(f"the file name gives the kernel's name, and '{stem}' {why}: rename the "
+                                       "file (e.g. my_kernel.cga)")
+    return stem
+
+
+@contextmanager
+def _deep_recursion():
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, RECURSION_LIMIT))
+    try:
+        yield
+    finally:
+        sys.setrecursionlimit(old)
 
 
 def _environment() -> jinja2.Environment:
@@ -117,12 +156,21 @@ def _render(env, artifacts, source: str, stamp_hash: str, regenerate: str) -> di
 
 
 def compile_spec(spec_path: Path, display: str, options: Options) -> CompiledSpec:
+    with _deep_recursion():
+        try:
+            return _compile_spec(spec_path, display, options)
+        except RecursionError:  # a safety net: the parser's nesting limit should come first
+            raise Pos(display, 1, 1).error("spec nests too deeply to compile") from None
+
+
+def _compile_spec(spec_path: Path, display: str, options: Options) -> CompiledSpec:
     result = CompiledSpec(display)
     t0 = time.perf_counter()
+    stem = kernel_name(spec_path, display)
     text, expanded = load_and_expand(spec_path, display)
     result.timings["parse+expand"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    artifacts, kernels = family_for(spec_path.stem)(expanded, spec_path.stem, options)
+    artifacts, kernels = family_for(stem)(expanded, stem, options)
     result.timings["simplify+cse+ir"] = time.perf_counter() - t0
     result.flops = {k.name: k.flops() for k in kernels}
     t0 = time.perf_counter()

@@ -4,6 +4,10 @@ coefficients are sympy expressions in the inputs' components.
 The interpreter is written over an `alg` object (constructors and scalar functions), so the same
 spec also runs on the numeric reference (cgaprt/reference.py), which the tests use to check
 this stage.
+
+Expansion is bounded so that a hostile spec is refused in seconds: macros may not recurse, and
+the work (see MAX_WORK; a product's is counted before it is computed) is bounded, so
+expansion stops within about 10 s.
 """
 from __future__ import annotations
 
@@ -23,6 +27,12 @@ INPUT_COMPONENTS = {
     "rotor": ("w", "x", "y", "z"),  # R = w - x e23 - y e31 - z e12 (README: the paper, checked)
 }
 BASIS_WORDS = ("e1", "e2", "e3", "ep", "em", "e0", "einf")
+# One unit of work is about 10 us of sympy here (800,000 units: 4-9 s): an operation or an expression node of a result
+# costs 1, each pair of terms a product multiplies 10, each node of a builtin's argument 10 (sqrt
+# factors it). specs/sh_eval.cga, the largest committed spec, needs about 550,000 units.
+MAX_WORK = 800_000
+PRODUCT_PAIR_WORK = 10
+BUILTIN_NODE_WORK = 10
 
 
 class SymbolicAlgebra:
@@ -55,6 +65,31 @@ class SymbolicAlgebra:
     @staticmethod
     def euclidean_part(X):
         return Multivector({b: c for b, c in X.terms.items() if b in (1, 2, 4)})
+
+    @staticmethod
+    def sum(mvs):
+        """mvs[0] + mvs[1] + ... with one expansion per blade (a chain of + is not quadratic)."""
+        coeffs: dict = {}
+        for mv in mvs:
+            for b, c in mv.terms.items():
+                coeffs.setdefault(b, []).append(c)
+        return Multivector({b: sp.expand(sp.Add(*cs)) for b, cs in coeffs.items()})
+
+    @staticmethod
+    def terms(mv) -> int:
+        """Terms of a multivector's coefficients (kept expanded): a product multiplies them pairwise."""
+        return sum(len(sp.Add.make_args(c)) for c in mv.terms.values())
+
+    @staticmethod
+    def size(mv, cap: int = MAX_WORK) -> int:
+        """Expression nodes of a multivector's coefficients (counted up to `cap`)."""
+        n = 0
+        for c in mv.terms.values():
+            for _ in sp.preorder_traversal(c):
+                n += 1
+                if n >= cap:
+                    return n
+        return n
 
     @staticmethod
     def reciprocal(s):
@@ -95,6 +130,7 @@ class Expanded:
     file: str
     inputs: list[InputDecl] = field(default_factory=list)
     outputs: dict = field(default_factory=dict)  # name -> multivector
+    positions: dict = field(default_factory=dict)  # output name -> Pos of the statement marking it
 
     def unit_vectors(self) -> list[list]:
         return [d.symbols for d in self.inputs if d.kind == "unit vector"]
@@ -108,6 +144,9 @@ class _Interpreter:
         self.kinds: dict = {}  # name -> declared input kind, for kind checks in errors
         self.macros: dict = {}
         self.args_stack: list = []
+        self.expanding: list = []  # names of the macros being expanded (to refuse recursion)
+        self.work = 0
+        self.size = getattr(alg, "size", None)  # symbolic runs only
 
     def run(self, spec: Spec) -> Expanded:
         result = Expanded(spec.file)
@@ -133,25 +172,79 @@ class _Interpreter:
                 self._check_new(st.name, st.pos)
                 self.macros[st.name] = st
             elif isinstance(st, Assign):
-                if st.name in self.kinds or st.name in self.macros:
-                    raise st.pos.error(f"cannot assign to '{st.name}': it is an input or a macro")
+                self._check_assignable(st)
                 self.env[st.name] = self.eval(st.expr)
                 if st.output:
-                    result.outputs[st.name] = self.env[st.name]
+                    result.outputs[st.name], result.positions[st.name] = self.env[st.name], st.pos
             elif isinstance(st, MarkOutput):
                 if st.name not in self.env:
                     raise st.pos.error(f"undefined name '{st.name}' marked as output")
-                result.outputs[st.name] = self.env[st.name]
+                result.outputs[st.name], result.positions[st.name] = self.env[st.name], st.pos
         if not result.outputs:
             raise Pos(spec.file, 1, 1).error("expected at least one output ('?name = ...')")
         return result
 
     def _check_new(self, name: str, pos: Pos):
-        if name in self.env or name in self.macros or name in BASIS_WORDS or name in BUILTINS:
+        if name in self.env or name in self.macros or name in BASIS_WORDS or name in BUILTINS or name == "pi":
             raise pos.error(f"'{name}' is already defined")
+
+    def _check_assignable(self, st: Assign):
+        if st.name in self.kinds or st.name in self.macros:
+            raise st.pos.error(f"cannot assign to '{st.name}': it is an input or a macro")
+        if st.name in BASIS_WORDS or st.name in BUILTINS or st.name in ("pi", "_P"):
+            raise st.pos.error(f"cannot assign to '{st.name}': it is a built-in name")
+
+    def _spend(self, pos: Pos, units: int):
+        self.work += units
+        if self.work > MAX_WORK:
+            raise pos.error(f"the spec needs more than {MAX_WORK:,} units of work to expand (about 10 s: operations, "
+                            "polynomial terms, term pairs of products; macros expand at every call): simplify it")
 
     # expressions -----------------------------------------------------------------------------
     def eval(self, node):
+        if isinstance(node, Binary):  # a left-associative chain, walked without recursion
+            chain = []
+            while isinstance(node, Binary):
+                chain.append(node)
+                node = node.left
+            terms = [self.eval(node)]  # a run of + and - is summed at once (one sympy Add per blade)
+            for b in reversed(chain):
+                right = self.eval(b.right)
+                if b.op in "+-":
+                    self._spend(b.pos, 1 + (self.size(right) if self.size else 0))
+                    terms.append(right if b.op == "+" else -right)
+                else:
+                    terms = [self._binary(b, self._sum(terms), right)]
+            return self._sum(terms)
+        value = self._eval(node)
+        self._spend(node.pos, 1 + (self.size(value) if self.size else 0))
+        return value
+
+    def _sum(self, terms):
+        if len(terms) == 1:
+            return terms[0]
+        if hasattr(self.alg, "sum"):
+            return self.alg.sum(terms)
+        total = terms[0]
+        for t in terms[1:]:
+            total = total + t
+        return total
+
+    def _binary(self, node: Binary, a, b):
+        """A product (geometric, outer, inner or division); its cost is counted before it is computed."""
+        self._spend(node.pos, 1 + (PRODUCT_PAIR_WORK * self.alg.terms(a) * self.alg.terms(b) if self.size else 0))
+        if node.op == "*":
+            return a * b
+        if node.op == "^":
+            return a ^ b
+        if node.op == ".":
+            return a | b
+        try:  # "/"
+            return a * b.inverse()
+        except (ValueError, ZeroDivisionError) as exc:
+            raise node.pos.error(f"cannot divide: the right operand has no versor inverse ({exc})") from None
+
+    def _eval(self, node):
         alg = self.alg
         if isinstance(node, Num):
             return alg.scalar_mv(alg.number(node.value))
@@ -166,23 +259,6 @@ class _Interpreter:
         if isinstance(node, Unary):
             v = self.eval(node.operand)
             return {"-": lambda: -v, "~": lambda: ~v, "*": lambda: v.dual()}[node.op]()
-        if isinstance(node, Binary):
-            a, b = self.eval(node.left), self.eval(node.right)
-            if node.op == "+":
-                return a + b
-            if node.op == "-":
-                return a - b
-            if node.op == "*":
-                return a * b
-            if node.op == "^":
-                return a ^ b
-            if node.op == ".":
-                return a | b
-            if node.op == "/":
-                try:
-                    return a * b.inverse()
-                except (ValueError, ZeroDivisionError) as exc:
-                    raise node.pos.error(f"cannot divide: the right operand has no versor inverse ({exc})") from None
         if isinstance(node, Call):
             return self.call(node)
         raise TypeError(f"unknown AST node {node!r}")
@@ -198,15 +274,22 @@ class _Interpreter:
                 raise node.pos.error(f"_P({k}) but the macro was called with {len(args)} argument(s)")
             return args[k - 1]
         if node.name in self.macros:
+            if node.name in self.expanding:
+                cycle = " -> ".join(self.expanding[self.expanding.index(node.name):] + [node.name])
+                raise node.pos.error(f"macro '{node.name}' calls itself ({cycle}): macros are expanded inline "
+                                     "and cannot recurse")
             macro = self.macros[node.name]
             args = [self.eval(a) for a in node.args]
             saved = dict(self.env)
             self.args_stack.append(args)
+            self.expanding.append(node.name)
             try:
                 for st in macro.body:
+                    self._check_assignable(st)
                     self.env[st.name] = self.eval(st.expr)
                 return self.eval(macro.result)
             finally:
+                self.expanding.pop()
                 self.args_stack.pop()
                 self.env = saved
         if node.name not in BUILTINS:
@@ -217,6 +300,8 @@ class _Interpreter:
         args = [self.eval(a) for a in node.args]
         for a, arg_node in zip(args, node.args):
             self._check_arg(node, a, arg_node)
+            if self.size:
+                self._spend(node.pos, BUILTIN_NODE_WORK * self.size(a))
         return fn(self.alg, *args)
 
     def _check_arg(self, node: Call, value, arg_node):

@@ -14,11 +14,19 @@ Grammar (precedence from low to high; all binary operators are left-associative)
     unary     := ('-' | '~' | '*') unary | call             '~' reverse, prefix '*' dual
     call      := NAME '(' [expr (',' expr)*] ')' | NAME | NUMBER | '(' expr ')'
 Comments run from '//' to the end of the line. Errors are SpecError('file:line:col: ...').
+
+Limits (so that a hostile spec is refused quickly instead of hanging or overflowing the stack):
+number literals are 0 or within the normal float range (the kernels run in float and GLSL);
+expressions nest at most MAX_NESTING levels (parentheses, prefix operators, call arguments);
+input and output names must be legal C++ and GLSL identifiers (generator/identifiers.py).
 """
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from decimal import Decimal
+
+from .identifiers import problem
 
 
 class SpecError(Exception):
@@ -114,6 +122,9 @@ class Spec:
 
 KINDS = ("scalar", "vector", "rotor")
 KEYWORDS = ("input", "constant", "unit")
+MAX_NESTING = 100
+MAX_LITERAL = 100  # characters
+FLOAT_MAX, FLOAT_MIN = Decimal("3.4028234663852886e38"), Decimal("1.1754943508222875e-38")
 
 _TOKEN = re.compile(
     r"(?P<ws>[ \t\r]+)|(?P<nl>\n)|(?P<comment>//[^\n]*)"
@@ -149,6 +160,7 @@ def tokenize(text: str, file: str) -> list[Token]:
 class _Parser:
     def __init__(self, tokens: list[Token], file: str):
         self.tokens, self.i, self.file = tokens, 0, file
+        self.depth = 0  # current expression nesting
 
     @property
     def tok(self) -> Token:
@@ -188,7 +200,9 @@ class _Parser:
         pos = self.tok.pos
         if self.at("input"):
             self.i += 1
-            name = self.expect_name("an input name").text
+            name = self.expect_name("an input name")
+            _check_identifier(name, "input")
+            name = name.text
             self.expect(":")
             unit = False
             if self.at("unit"):
@@ -200,6 +214,9 @@ class _Parser:
             if unit and kind_tok.text != "vector":
                 raise kind_tok.pos.error("expected 'vector' after 'unit' (only vectors can be declared unit)")
             self.expect(";", "';' after the input declaration")
+            if kind_tok.text != "scalar" and name.endswith("_"):
+                raise pos.error(f"input name '{name}' ends with '_', so its components ({name}_x, ...) would contain "
+                                "'__' (reserved in C++ and GLSL)")
             return Input(name, ("unit " if unit else "") + kind_tok.text, pos)
         if self.at("constant"):
             self.i += 1
@@ -211,7 +228,10 @@ class _Parser:
         output = False
         if self.at("?"):
             output, self.i = True, self.i + 1
-        name = self.expect_name("a statement (input, constant, or NAME = expression)").text
+        name_tok = self.expect_name("a statement (input, constant, or NAME = expression)")
+        name = name_tok.text
+        if output:
+            _check_identifier(name_tok, "output")
         if output and self.at(";"):
             self.i += 1
             return MarkOutput(name, pos)
@@ -231,7 +251,10 @@ class _Parser:
         while not self.at("}"):
             if self.tok.kind == "eof":
                 raise self.tok.pos.error("expected '}' to close the macro")
-            if self.at("?") or (self.tok.kind == "name" and self.peek().kind == "op" and self.peek().text == "="):
+            if self.at("?") or self.at("input") or self.at("constant"):
+                raise self.tok.pos.error(f"expected NAME = expression; or the macro's result expression, found {self._found()}"
+                                         " (inputs, constants and outputs are declared at top level)")
+            if self.tok.kind == "name" and self.peek().kind == "op" and self.peek().text == "=":
                 body.append(self.statement(allow_macro=False))
                 continue
             result = self.expr()
@@ -251,7 +274,16 @@ class _Parser:
         return left
 
     def expr(self):
-        return self._binary(("+", "-"), self.product)
+        self._enter()
+        e = self._binary(("+", "-"), self.product)
+        self.depth -= 1
+        return e
+
+    def _enter(self):
+        self.depth += 1
+        if self.depth > MAX_NESTING:
+            raise self.tok.pos.error(f"expressions nest more than {MAX_NESTING} levels deep here "
+                                     "(parentheses, prefix operators and call arguments count)")
 
     def product(self):
         return self._binary(("*", "/"), self.outer)
@@ -266,13 +298,23 @@ class _Parser:
         if self.tok.kind == "op" and self.tok.text in ("-", "~", "*"):
             op = self.tok
             self.i += 1
-            return Unary(op.text, self.unary(), op.pos)
+            self._enter()
+            node = Unary(op.text, self.unary(), op.pos)
+            self.depth -= 1
+            return node
         return self.call()
 
     def call(self):
         tok = self.tok
         if tok.kind == "num":
             self.i += 1
+            if len(tok.text) > MAX_LITERAL:
+                raise tok.pos.error(f"number literal of {len(tok.text)} characters (at most {MAX_LITERAL})")
+            value = Decimal(tok.text)  # exact, whatever the exponent (no context arithmetic)
+            if not value.is_zero() and not (-39 <= value.adjusted() <= 39 and FLOAT_MIN <= abs(value) <= FLOAT_MAX):
+                shown = tok.text if len(tok.text) <= 30 else tok.text[:27] + "..."
+                raise tok.pos.error(f"number {shown} is out of range: literals are 0 or between 1.2e-38 and 3.4e38 "
+                                    "in magnitude (the normal float range; the kernels run in float and GLSL)")
             return Num(tok.text, tok.pos)
         if tok.kind == "name" and tok.text not in KEYWORDS:
             self.i += 1
@@ -293,6 +335,14 @@ class _Parser:
             self.expect(")", "')'")
             return e
         raise tok.pos.error(f"expected an expression, found {self._found()}")
+
+
+def _check_identifier(tok: Token, what: str) -> None:
+    """Input and output names become C++ and GLSL identifiers."""
+    why = problem(tok.text)
+    if why:
+        shown = tok.text if len(tok.text) <= 40 else tok.text[:37] + "..."
+        raise tok.pos.error(f"{what} name '{shown}' {why}; inputs and outputs must be legal C++ and GLSL names")
 
 
 def parse_spec(text: str, file: str) -> Spec:

@@ -6,7 +6,22 @@ Integer powers become multiplications; constant sub-products are folded to one l
 """
 from __future__ import annotations
 
+import math
+
 import sympy as sp
+
+FLOAT_MAX = 3.4028234663852886e38  # kernels run in float (GLSL, T = float): larger constants cannot be emitted
+
+
+def constant(e) -> float:
+    """An exact constant as the float the backends print (ValueError outside the float range)."""
+    try:
+        value = float(sp.N(e, 30))
+    except (TypeError, ValueError):
+        raise ValueError(f"the constant {e} is not a finite real number") from None
+    if not math.isfinite(value) or abs(value) > FLOAT_MAX:
+        raise ValueError(f"the constant {sp.N(e, 3)} is outside the float range (magnitude at most 3.4e38)")
+    return value
 
 
 class Printer:
@@ -18,7 +33,7 @@ class Printer:
         return self.expr(e)
 
     def number(self, e) -> str:
-        value = float(sp.N(e, 30))
+        value = constant(e)
         if value < 0:
             return "-" + self.literal(-value)
         return self.literal(value)
@@ -40,7 +55,7 @@ class Printer:
                 else:
                     parts.append(("+", self.expr(t, 2)))
             if const != 0:
-                c = float(sp.N(const, 30))
+                c = constant(const)
                 parts.append(("-" if c < 0 else "+", self.literal(abs(c))))
             text = parts[0][1] if parts[0][0] == "+" else "-" + parts[0][1]
             for sign, p in parts[1:]:
@@ -74,6 +89,9 @@ class Printer:
                 return "(" + " * ".join([b] * int(exp)) + ")"
             if exp.is_Integer and exp < 0:
                 return f"({self.literal(1.0)} / {self.expr(sp.Pow(base, -exp), 3)})"
+            if exp.is_Rational and exp.q & (exp.q - 1) == 0:  # x^(p/2^k): nested sqrt (sqrt(sqrt(x)))
+                return self.expr(sp.Pow(sp.Pow(base, exp * 2, evaluate=False), sp.Rational(1, 2), evaluate=False),
+                                 parent_prec)
             raise ValueError(f"cannot print power {e}")
         if isinstance(e, sp.Abs):
             return f"{self.functions['abs']}({self.expr(e.args[0])})"

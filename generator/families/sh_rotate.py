@@ -30,6 +30,8 @@ import sympy as sp
 from ..backends import cpp, glsl
 from ..ir import Artifact, count_ops
 from ..simplify import simplify_outputs
+from ..spec_eval import INPUT_COMPONENTS, Expanded, InputDecl
+from ..spec_parser import Pos
 from .sh_eval import numeric_sh
 
 GIMBAL_EPS = sp.Float("1e-30")
@@ -146,6 +148,32 @@ def _matvec(B: _Builder, M: np.ndarray, v: list) -> list:
         return x if c == 1.0 else -x if c == -1.0 else sp.Float(repr(float(c))) * x
 
     return [B.b(sp.Add(*[term(M[i, j], v[j]) for j in range(len(v)) if M[i, j] != 0])) for i in range(len(v))]
+
+
+def with_fixed_names(expanded, names: dict):
+    """`expanded` with each input's symbols renamed {spec name: generated name} (e.g. R_w, R_x, ...), so
+    the generated code never depends on (or clashes with) the names a spec chose."""
+    subs = {}
+    inputs = []
+    for d in expanded.inputs:
+        if d.name in names:
+            fixed = [sp.Symbol(f"{names[d.name]}_{c}", real=True) for c in INPUT_COMPONENTS[d.kind]]
+            subs.update(zip(d.symbols, fixed))
+            d = InputDecl(names[d.name], d.kind, fixed)
+        inputs.append(d)
+    outputs = {n: mv.map(lambda c: c.xreplace(subs)) for n, mv in expanded.outputs.items()}
+    return Expanded(expanded.file, inputs, outputs, expanded.positions)
+
+
+def check_outputs(expanded, names, what: str) -> None:
+    """The family reads these outputs, each a Euclidean vector (a SpecError naming them otherwise)."""
+    for name in names:
+        mv = expanded.outputs.get(name)
+        if mv is None or any(b not in (1, 2, 4) for b in mv.terms):
+            found = ", ".join(f"?{n}" for n in expanded.outputs)
+            pos = expanded.positions.get(name, Pos(expanded.file, 1, 1))
+            raise pos.error(f"the {what} family expects the outputs {', '.join('?' + n for n in names)}, each a "
+                            f"Euclidean vector; " + (f"?{name} is not one" if mv is not None else f"found {found}"))
 
 
 def band1_matrix(expanded) -> list:
@@ -334,9 +362,9 @@ def rotation_files(stem: str, irs, purpose: str, max_bands: int, api: str) -> li
 
 def build(expanded, stem: str, options):
     if [d.kind for d in expanded.inputs] != ["rotor"]:
-        from ..spec_parser import Pos
-
         raise Pos(expanded.file, 1, 1).error("expected exactly one input, a rotor")
+    check_outputs(expanded, ("col_x", "col_y", "col_z"), "sh_rotate")
+    expanded = with_fixed_names(expanded, {expanded.inputs[0].name: "R"})
     irs = [rotation_ir(n, expanded) for n in range(1, options.max_bands + 1)]
     purpose = "Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py)."
     return rotation_files(stem, irs, purpose, options.max_bands, "sh_rotate"), irs

@@ -19,7 +19,8 @@ import sympy as sp
 
 from ..simplify import simplify_outputs
 from .sh_eval import needed_temps, numeric_sh, sh_kernel
-from .sh_rotate import RotationIR, _Builder, live_setup, rotation_files
+from ..spec_parser import Pos
+from .sh_rotate import RotationIR, _Builder, check_outputs, live_setup, rotation_files, with_fixed_names
 
 
 def _argmax_meridian(Y, i: int, phi: float) -> np.ndarray:
@@ -97,10 +98,16 @@ def paper_ir(bands: int, expanded) -> RotationIR:
 
 def build(expanded, stem: str, options):
     kinds = sorted(d.kind for d in expanded.inputs)
-    if kinds != ["rotor", "unit vector"] or "dir" not in expanded.outputs:
-        from ..spec_parser import Pos
-
-        raise Pos(expanded.file, 1, 1).error("expected inputs (rotor, unit vector) and an output '?dir'")
+    if kinds != ["rotor", "unit vector"]:
+        raise Pos(expanded.file, 1, 1).error("expected two inputs, a rotor and a unit vector")
+    check_outputs(expanded, ("dir",), "sh_rotate_paper")
+    expanded = with_fixed_names(expanded, {d.name: "R" if d.kind == "rotor" else "p" for d in expanded.inputs})
+    p = next(d for d in expanded.inputs if d.kind == "unit vector").symbols
+    for e in expanded.outputs["dir"].terms.values():
+        slopes = [sp.diff(e, c) for c in p]
+        if sp.expand(e - sum(s * c for s, c in zip(slopes, p))) != 0 or any(s.free_symbols & set(p) for s in slopes):
+            raise expanded.positions["dir"].error("the sh_rotate_paper family expects ?dir linear in the unit vector "
+                                                  "(the rotated line's direction M p)")
     irs = [paper_ir(n, expanded) for n in range(1, options.max_bands + 1)]
     purpose = "The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation."
     return rotation_files(stem, irs, purpose, options.max_bands, "sh_rotate_paper"), irs
