@@ -20,6 +20,7 @@ import gzip
 import hashlib
 import io
 import os
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -28,6 +29,7 @@ import numpy as np
 __all__ = ["Mesh", "MeshPart", "load_mesh", "mesh_hash", "as_mesh_arrays"]
 
 _TRIMESH_TYPES = {"obj", "ply", "stl", "glb", "gltf", "off"}
+MAX_GZ_BYTES = 4 << 30  # a gzip bomb is refused once this much is decompressed
 
 
 @dataclass(frozen=True)
@@ -126,8 +128,17 @@ def _read(path: Path) -> tuple[io.BytesIO, str]:
     name = path.name.lower()
     if name.endswith(".gz"):
         inner = Path(name[:-3]).suffix.lstrip(".")
-        with gzip.open(path, "rb") as fh:
-            data = fh.read()
+        try:
+            chunks, size = [], 0
+            with gzip.open(path, "rb") as fh:  # in chunks: read(n) would allocate n bytes up front
+                while size <= MAX_GZ_BYTES and (chunk := fh.read(1 << 20)):
+                    chunks.append(chunk)
+                    size += len(chunk)
+            data = b"".join(chunks)
+        except (OSError, EOFError, zlib.error) as exc:
+            raise ValueError(f"{path}: not a readable gzip file ({exc})") from None
+        if len(data) > MAX_GZ_BYTES:
+            raise ValueError(f"{path}: decompresses to more than {MAX_GZ_BYTES >> 30} GiB (the most cgaprt reads)")
     else:
         inner = path.suffix.lower().lstrip(".")
         data = path.read_bytes()
@@ -167,6 +178,20 @@ def _check_ply_counts(path: Path, data: bytes, vertices: int, faces: int) -> Non
                          f"the file holds {vertices} and {faces}: truncated or corrupt")
 
 
+def _check_geometry(path: Path, v: np.ndarray, f: np.ndarray) -> None:
+    """What trimesh returns for a malformed file (2-D vertices, NaN, faces past the vertex list)."""
+    if v.ndim != 2 or v.shape[1] != 3:
+        raise ValueError(f"{path}: vertices have shape {v.shape}, expected (V, 3) (a vertex lacks a coordinate?)")
+    if not np.isfinite(v).all():
+        bad = int(np.flatnonzero(~np.isfinite(v).all(axis=1))[0])
+        raise ValueError(f"{path}: vertex {bad} is not finite ({v[bad].tolist()})")
+    if f.size and (f.ndim != 2 or f.shape[1] != 3):
+        raise ValueError(f"{path}: faces have shape {f.shape}, expected (F, 3) triangles")
+    if f.size and (f.min() < 0 or f.max() >= len(v)):
+        raise ValueError(f"{path}: a face refers to vertex {int(f.max() if f.max() >= len(v) else f.min())}, "
+                         f"the file has vertices 0..{len(v) - 1}")
+
+
 def load_mesh(path) -> Mesh:
     """Loads OBJ, PLY, STL, OFF, glTF/GLB (optionally gzipped, e.g. ``dragon.ply.gz``) as a Mesh.
 
@@ -190,6 +215,7 @@ def load_mesh(path) -> Mesh:
         if file_type == "stl":
             geom.merge_vertices()
         v = np.asarray(geom.vertices, dtype=np.float64)
+        _check_geometry(path, v, np.asarray(geom.faces))
         v = v @ transform[:3, :3].T + transform[:3, 3]
         # Normals from the file live in trimesh's cache; a computed fallback would not be the file's.
         n = None

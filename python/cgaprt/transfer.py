@@ -27,6 +27,7 @@ from __future__ import annotations
 import json
 import os
 import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -112,6 +113,43 @@ def save_transfer(path, transfer, info: dict | None = None) -> Path:
     return path
 
 
+_NPY_HEADER = {(1, 0): np.lib.format.read_array_header_1_0, (2, 0): np.lib.format.read_array_header_2_0}
+
+
+def _read_npz(path: Path) -> dict:
+    """The arrays of an .npz, each read only after its header proved plausible: a numeric or string
+    dtype (no pickles) and a shape whose bytes the member really holds, so a forged header cannot
+    make numpy allocate what the file does not contain."""
+    arrays = {}
+    try:
+        with zipfile.ZipFile(path) as zf:
+            for info in zf.infolist():
+                if not info.filename.endswith(".npy"):
+                    continue
+                name = info.filename[:-4]
+                with zf.open(info) as fh:
+                    version = np.lib.format.read_magic(fh)
+                    if version not in _NPY_HEADER:
+                        raise ValueError(f"{path}: array '{name}' is .npy version {version}, expected 1.0 or 2.0")
+                    shape, fortran, dtype = _NPY_HEADER[version](fh)
+                    if dtype.hasobject or dtype.kind not in "biufU":
+                        raise ValueError(f"{path}: array '{name}' has dtype {dtype}, expected numbers or text")
+                    need = int(np.prod(shape, dtype=object)) * dtype.itemsize
+                    data = fh.read(need + 1) if need <= info.file_size else b""  # read() grows with the data
+                if len(data) != need:
+                    raise ValueError(f"{path}: array '{name}' declares shape {shape} ({need:,} bytes), the file "
+                                     "holds a different amount: truncated or corrupt")
+                arrays[name] = np.frombuffer(data, dtype=dtype).reshape(shape, order="F" if fortran else "C")
+    except (zipfile.BadZipFile, zipfile.LargeZipFile, OSError, EOFError, NotImplementedError, RuntimeError,
+            zlib.error) as exc:
+        raise ValueError(f"{path}: not a readable .npz transfer file ({exc})") from None
+    except ValueError as exc:  # numpy's header parser, or ours (which already names the file)
+        if str(exc).startswith(str(path)):
+            raise
+        raise ValueError(f"{path}: not a readable .npz transfer file ({exc})") from None
+    return arrays
+
+
 def load_transfer(path, mesh=None) -> Transfer:
     """Reads a transfer file. With ``mesh`` (a cgaprt.Mesh or a (vertices, faces) pair) the file's
     vertex count and mesh hash must match it, otherwise ValueError says which and how. For a bake
@@ -122,19 +160,17 @@ def load_transfer(path, mesh=None) -> Transfer:
         raise FileNotFoundError(f"{path}: no such transfer file")
     if not zipfile.is_zipfile(path):  # np.load would try to unpickle it and say so, confusingly
         raise ValueError(f"{path}: not a readable .npz transfer file (not a zip archive)")
+    arrays = _read_npz(path)
+    if "transfer" not in arrays or "metadata" not in arrays:
+        raise ValueError(f"{path}: not a cgaprt transfer file (arrays {sorted(arrays)}, expected "
+                         "'transfer' and 'metadata')")
+    coeffs, albedo = arrays["transfer"], arrays.get("albedo")
     try:
-        with np.load(path, allow_pickle=False) as z:
-            names = set(z.files)
-            if "transfer" not in names or "metadata" not in names:
-                raise ValueError(f"{path}: not a cgaprt transfer file (arrays {sorted(names)}, expected "
-                                 "'transfer' and 'metadata')")
-            coeffs = z["transfer"]
-            meta = json.loads(str(z["metadata"]))
-            albedo = z["albedo"] if "albedo" in names else None
-    except (zipfile.BadZipFile, OSError, EOFError) as exc:
-        raise ValueError(f"{path}: not a readable .npz transfer file ({exc})") from exc
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}: metadata is not valid JSON ({exc})") from exc
+        meta = json.loads(str(arrays["metadata"]))
+    except (json.JSONDecodeError, RecursionError) as exc:
+        raise ValueError(f"{path}: metadata is not valid JSON ({exc})") from None
+    if not isinstance(meta, dict):
+        raise ValueError(f"{path}: metadata is a JSON {type(meta).__name__}, expected an object")
     if meta.get("format") != FORMAT:
         raise ValueError(f"{path}: format is {meta.get('format')!r}, expected {FORMAT!r}")
     if int(meta.get("format_version", -1)) > FORMAT_VERSION:

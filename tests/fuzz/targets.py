@@ -1,0 +1,114 @@
+"""Fuzz targets: each feeds one input (bytes) to a cgaprt loader and accepts only its documented
+clean refusals. Anything else - another exception type, a refusal that is not one line naming the
+file, an allocation failure surfacing as a refusal - raises Failure, which the fuzzer reports.
+
+Used by fuzz_one.py (atheris, coverage-guided) and by test_seed_corpus.py (the seeds, under pytest).
+"""
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+
+class Failure(AssertionError):
+    """A loader misbehaved on this input."""
+
+
+_DIR = Path(tempfile.mkdtemp(prefix="cgaprt-fuzz-"))
+
+
+def _input_file(data: bytes, suffix: str) -> Path:
+    path = _DIR / f"input{suffix}"
+    path.write_bytes(data)
+    return path
+
+
+def _check_refusal(exc: BaseException, path: Path, allowed: tuple) -> None:
+    if not isinstance(exc, allowed) or isinstance(exc, MemoryError):
+        raise Failure(f"{type(exc).__name__} is not a clean refusal: {exc}") from exc
+    message = str(exc)
+    if "\n" in message.strip() or path.name not in message:
+        raise Failure(f"refusal is not one line naming the file: {message!r}") from exc
+    if "bad_alloc" in message:
+        raise Failure(f"allocation failed before the input was validated: {message!r}") from exc
+
+
+def _loader(suffix: str, load, allowed=(ValueError, OSError)):
+    def one_input(data: bytes) -> None:
+        path = _input_file(data, suffix)
+        try:
+            load(path)
+        except Exception as exc:  # noqa: BLE001 - classified by _check_refusal
+            _check_refusal(exc, path, allowed)
+    return one_input
+
+
+def _mesh(path):
+    from cgaprt.mesh import load_mesh
+
+    load_mesh(path)
+
+
+def _transfer(path):
+    from cgaprt.transfer import load_transfer
+
+    load_transfer(path)
+
+
+def _coefficients(path):
+    from cgaprt.io_json import read_coefficients
+
+    read_coefficients(path)
+
+
+def _envmap(path):
+    from cgaprt.envmap import load_envmap
+
+    load_envmap(path)
+
+
+FUZZ_SPEC_WORK = 20_000  # the front end's work budget while fuzzing (0.2 s an input; the real one is 800,000)
+
+
+def _spec(data: bytes) -> None:
+    """The compiler's front end (read, parse, expand; not the simplifier)."""
+    from cgaprt.generator import spec_eval
+    from cgaprt.generator.pipeline import load_and_expand
+    from cgaprt.generator.spec_parser import SpecError
+
+    path = _input_file(data, ".cga")
+    saved, spec_eval.MAX_WORK = spec_eval.MAX_WORK, FUZZ_SPEC_WORK
+    try:
+        load_and_expand(path, "fuzz.cga")
+    except SpecError as exc:
+        message = str(exc)
+        if not message.startswith("fuzz.cga:") or "\n" in message:
+            raise Failure(f"spec error is not one 'file:line:col: ...' line: {message!r}") from exc
+    except Exception as exc:  # noqa: BLE001
+        raise Failure(f"{type(exc).__name__} is not a clean spec error: {exc}") from exc
+    finally:
+        spec_eval.MAX_WORK = saved
+
+
+# The image readers (C++, runtime/src/image_io.cpp) document RuntimeError naming the file.
+_IMAGE_REFUSALS = (ValueError, OSError, RuntimeError)
+
+TARGETS = {
+    "spec": _spec,
+    "obj": _loader(".obj", _mesh),
+    "ply": _loader(".ply", _mesh),
+    "ply_gz": _loader(".ply.gz", _mesh),
+    "transfer": _loader(".npz", _transfer),
+    "coefficients": _loader(".json", _coefficients),
+    "hdr": _loader(".hdr", _envmap, _IMAGE_REFUSALS),
+    "exr": _loader(".exr", _envmap, _IMAGE_REFUSALS),
+    "pfm": _loader(".pfm", _envmap, _IMAGE_REFUSALS),
+}
+
+SEEDS = Path(__file__).resolve().parent / "seeds"
+
+
+def seed_files(target: str) -> list[Path]:
+    return sorted(p for p in (SEEDS / target).iterdir() if p.is_file()) if (SEEDS / target).is_dir() else []
+
+
