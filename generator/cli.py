@@ -43,11 +43,16 @@ def _parser() -> argparse.ArgumentParser:
 
 def _compile_all(specs, options: Options, verbose: bool) -> dict[str, str]:
     files: dict[str, str] = {}
+    writer: dict[str, str] = {}  # output path -> the spec that produced it
     umbrellas: list[str] = []
     for spec in specs:
         display = os.path.relpath(spec) if not spec.is_absolute() else str(spec)
         t0 = time.perf_counter()
         result = compile_spec(spec, display, options)
+        for path in result.files:
+            if writer.get(path, display) != display:
+                raise SpecError(f"{display}:1:1: writes {path}, which {writer[path]} also writes (same kernel name)")
+            writer[path] = display
         files.update(result.files)
         umbrellas += result.umbrellas
         if verbose:
@@ -127,4 +132,7 @@ def main(argv=None) -> int:
         return 0
     except SpecError as exc:
         print(str(exc), file=sys.stderr)
+        return 2
+    except OSError as exc:  # an unreadable spec, an --out that cannot be created
+        print(f"cgaprt-gen: error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
         return 2

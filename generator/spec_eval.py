@@ -27,11 +27,14 @@ INPUT_COMPONENTS = {
     "rotor": ("w", "x", "y", "z"),  # R = w - x e23 - y e31 - z e12 (README: the paper, checked)
 }
 BASIS_WORDS = ("e1", "e2", "e3", "ep", "em", "e0", "einf")
-# One unit of work is about 10 us of sympy here (800,000 units: 4-9 s): an operation or an expression node of a result
-# costs 1, each pair of terms a product multiplies 10, each node of a builtin's argument 10 (sqrt
-# factors it). specs/sh_eval.cga, the largest committed spec, needs about 550,000 units.
-MAX_WORK = 800_000
+# One unit of work is about 5-10 us of sympy here (1,500,000 units: 7-10 s): an operation or an
+# expression node of a result costs 1, a product 10 per pair of terms it multiplies or 1 per 25
+# pairs of nodes of its factors, whichever is more (a division also the square of the divisor's
+# nodes), each node of a builtin's argument 10 (sqrt factors it). specs/sh_eval.cga, the largest
+# committed spec, needs about 920,000 units.
+MAX_WORK = 1_500_000
 PRODUCT_PAIR_WORK = 10
+NODE_PAIRS = 25
 BUILTIN_NODE_WORK = 10
 
 
@@ -230,9 +233,15 @@ class _Interpreter:
             total = total + t
         return total
 
+    def _product_work(self, a, b) -> int:
+        # expand multiplies the terms pairwise, and its time grows with the nodes of both factors
+        return max(PRODUCT_PAIR_WORK * self.alg.terms(a) * self.alg.terms(b), self.size(a) * self.size(b) // NODE_PAIRS)
+
     def _binary(self, node: Binary, a, b):
         """A product (geometric, outer, inner or division); its cost is counted before it is computed."""
-        self._spend(node.pos, 1 + (PRODUCT_PAIR_WORK * self.alg.terms(a) * self.alg.terms(b) if self.size else 0))
+        if self.size:  # division forms b ~b and divides by it: rational functions, where expand can explode
+            self._spend(node.pos, self._product_work(a, b) + (self.size(b) ** 2 if node.op == "/" else 0))
+        self._spend(node.pos, 1)
         if node.op == "*":
             return a * b
         if node.op == "^":

@@ -26,9 +26,11 @@ MALFORMED = {  # name: (spec text, expected "line:col: message" start)
     "mutual_macros": ("f = { g(_P(1)) }\ng = { f(_P(1)) }\n?y = f(1);", "2:7: macro 'f' calls itself (f -> g -> f)"),
     "exponential_macros": ("m0 = { _P(1) + e1 }\n" + "".join(f"m{i} = {{ m{i - 1}(_P(1)) + m{i - 1}(_P(1)) }}\n"
                                                              for i in range(1, 40)) + "?y = m39(1);",
-                           "1:8: the spec needs more than 800,000 units of work to expand"),
+                           "1:16: the spec needs more than 1,500,000 units of work to expand"),
     "repeated_squaring": ("input s : vector;\na = s*s + s;\nb = a*a;\nc = b*b;\nd = c*c;\ne = d*d;\nf = e*e;\n?y = f*f;",
-                          "6:6: the spec needs more than 800,000 units of work"),
+                          "6:6: the spec needs more than 1,500,000 units of work"),
+    "nested_division": ("input s : vector;\n?y = 1 / (1 / (1 / (s + e1) + e2) + e3);",
+                        "2:8: the spec needs more than 1,500,000 units of work"),
     "output_in_macro": ("m = { ?x; 1 };\n?y = m();", "1:7: expected NAME = expression; or the macro's result expression, found '?'"),
     "input_in_macro": ("m = { input x : scalar; 1 }\n?y = m();", "1:7: expected NAME = expression;"),
     "input_int": ("input int : scalar;\n?y = int;", "1:7: input name 'int' is a C++ keyword"),
@@ -150,3 +152,20 @@ def test_accepted_unusual_specs_compile_as_cpp_and_glsl(tmp_path):
         pytest.skip("glslangValidator not installed: the C++ was checked, the GLSL was not")
     failures = [f for g in sorted((out / "glsl").glob("*.glsl")) for f in _glsl_ok(g, tmp_path)]
     assert not failures, failures
+
+
+def test_two_specs_with_one_kernel_name_are_refused(tmp_path):
+    (tmp_path / "a").mkdir()
+    for spec in (tmp_path / "k.cga", tmp_path / "a" / "k.cga"):
+        spec.write_text("input s : scalar;\n?y = s;\n")
+    proc = subprocess.run([sys.executable, "-m", "cgaprt.generator", "k.cga", "a/k.cga", "--out", "out"],
+                          capture_output=True, text=True, timeout=HANG_TIMEOUT, cwd=tmp_path)
+    _assert_refused(proc, tmp_path / "out", "a/k.cga:1:1: writes cpp/cgaprt/kernels/k.hpp, which k.cga also writes")
+
+
+def test_out_that_cannot_be_created_is_one_line(tmp_path):
+    (tmp_path / "k.cga").write_text("input s : scalar;\n?y = s;\n")
+    (tmp_path / "file").write_text("")
+    proc = subprocess.run([sys.executable, "-m", "cgaprt.generator", "k.cga", "--out", "file/out"],
+                          capture_output=True, text=True, timeout=HANG_TIMEOUT, cwd=tmp_path)
+    assert proc.returncode == 2 and proc.stderr.strip() == "cgaprt-gen: error: file/out/cpp/cgaprt: Not a directory"

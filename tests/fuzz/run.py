@@ -3,8 +3,8 @@
     python tests/fuzz/run.py [--seconds N] [--memory-mb M] [TARGET ...]
 
 Each target runs in its own child process (fuzz_one.py, atheris/libFuzzer) for N seconds (default
-30) from the seed corpus, with the address space limited to M MiB (RLIMIT_AS, default 2048; the
-largest seed needs about 500 MiB, mostly the interpreter and its libraries) and a peak RSS bound of
+30) from the seed corpus, with the address space limited to M MiB (RLIMIT_AS, default 1536; the
+interpreter and its libraries take about 460 MiB before the first input) and a peak RSS bound of
 M - 512 MiB (libFuzzer -rss_limit_mb), and at most 10 s per input (-timeout). A crash (an exception
 other than the target's documented refusals), a hang or memory over the bound fails the run; the
 reproducer is kept under the work directory printed. Prints runs per target; exit 1 on any failure.
@@ -66,7 +66,7 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("targets", nargs="*", help=f"default: all ({', '.join(TARGETS)})")
     p.add_argument("--seconds", type=int, default=30, help="fuzzing time per target (default 30)")
-    p.add_argument("--memory-mb", type=int, default=2048, help="address-space bound per target (default 2048)")
+    p.add_argument("--memory-mb", type=int, default=1536, help="address-space bound per target (default 1536)")
     p.add_argument("--work", type=Path, help="keep corpora, logs and reproducers here (default: a temporary folder)")
     args = p.parse_args(argv)
     unknown = [t for t in args.targets if t not in TARGETS]
