@@ -74,8 +74,17 @@ def _clean(e):
     return sp.simplify(sp.powsimp(sp.radsimp(e)))
 
 
+# Above this many expression nodes a coefficient is emitted as expanded, unsimplified (still exact;
+# CSE still shares its subexpressions): sympy.simplify, the sign case split and the side-relation
+# reduction grow much faster than the expression (200 abs() terms: minutes); the committed specs'
+# coefficients have about 120 nodes.
+SIMPLIFY_MAX_NODES = 500
+
+
 def simplify_coefficient(expr, unit_groups, light: bool = False):
     """Stage 3 on one coefficient. light=True skips sympy.simplify (large polynomial kernels)."""
+    if _nodes(expr) > SIMPLIFY_MAX_NODES:
+        return expr
     expr = sp.expand(expr) if light else expr
     if light:
         return apply_side_relations(expr, unit_groups) if unit_groups else expr
@@ -83,6 +92,14 @@ def simplify_coefficient(expr, unit_groups, light: bool = False):
     expr = sign_case_split(expr, unit_groups)
     expr = _clean(expr)
     return apply_side_relations(expr, unit_groups)
+
+
+def _nodes(expr, cap: int = SIMPLIFY_MAX_NODES + 1) -> int:
+    n = 0
+    for n, _ in enumerate(sp.preorder_traversal(expr), start=1):
+        if n >= cap:
+            break
+    return n
 
 
 def simplify_outputs(outputs: dict, unit_groups, light: bool = False) -> dict:

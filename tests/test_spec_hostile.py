@@ -120,6 +120,8 @@ ACCEPTED = {
     "keyword_like": "input int_ : scalar;\ninput vec : vector;\n?return_x = int_ * vec;\n?vec3_ = int_;",
     "big_constants": "input s : scalar;\n?y = 3.4e38 * s + 1.2e-38;",
     "crlf": "input s : scalar;\r\n?y = s;\r\n",
+    "abs_200": "input s : vector;\n?y = " + " + ".join(f"abs(s . e1 + {i})" for i in range(200)) + ";",
+    "squared_4_times": "input s : unit vector;\na = s*s + s;\nb = a*a;\nc = b*b;\nd = c*c;\n?y = d;",
 }
 
 
