@@ -17,7 +17,7 @@ import sympy as sp
 
 from . import cga
 from .multivector import Multivector
-from .spec_parser import Assign, Binary, Call, Constant, Input, Macro, MarkOutput, Name, Num, Pos, Spec, Unary
+from .spec_parser import MAX_NESTING, Assign, Binary, Call, Constant, Input, Macro, MarkOutput, Name, Num, Pos, Spec, Unary
 
 # Component names of each input kind, in the order the generated code takes them.
 INPUT_COMPONENTS = {
@@ -287,6 +287,9 @@ class _Interpreter:
                 cycle = " -> ".join(self.expanding[self.expanding.index(node.name):] + [node.name])
                 raise node.pos.error(f"macro '{node.name}' calls itself ({cycle}): macros are expanded inline "
                                      "and cannot recurse")
+            if len(self.expanding) >= MAX_NESTING:
+                raise node.pos.error(f"macro calls nest more than {MAX_NESTING} deep here ({self.expanding[0]} -> ... -> "
+                                     f"{node.name})")
             macro = self.macros[node.name]
             args = [self.eval(a) for a in node.args]
             saved = dict(self.env)

@@ -17,7 +17,8 @@ Comments run from '//' to the end of the line. Errors are SpecError('file:line:c
 
 Limits (so that a hostile spec is refused quickly instead of hanging or overflowing the stack):
 number literals are 0 or within the normal float range (the kernels run in float and GLSL);
-expressions nest at most MAX_NESTING levels (parentheses, prefix operators, call arguments);
+expressions (and macro calls) nest at most MAX_NESTING levels (parentheses, prefix operators,
+call arguments);
 input and output names must be legal C++ and GLSL identifiers (generator/identifiers.py).
 """
 from __future__ import annotations

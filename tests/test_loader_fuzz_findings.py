@@ -71,3 +71,11 @@ def test_transfer_metadata_that_is_not_an_object(tmp_path):
     path = tmp_path / "list.npz"
     _npz(path, {"transfer": _npy(np.zeros((1, 1), np.float32)), "metadata": _npy(np.array(json.dumps([1, 2, 3])))})
     _refused(load_transfer, path, "metadata is a JSON list, expected an object")
+
+
+def test_transfer_with_an_unterminated_npy_header(tmp_path):
+    path = tmp_path / "header.npz"
+    header = b"{'descr': '<f4', 'fortran_order': False, 'shape': (1,\n"
+    raw = b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header
+    _npz(path, {"transfer": raw, "metadata": _npy(np.array("{}"))})
+    _refused(load_transfer, path, "not a readable .npz transfer file")

@@ -24,6 +24,8 @@ MALFORMED = {  # name: (spec text, expected "line:col: message" start)
     "unary_minus_5000": ("input s : scalar;\n?y = " + "-" * 5000 + "s;", "2:106: expressions nest more than 100 levels"),
     "recursive_macro": ("f = { f(_P(1)) }\n?y = f(1);", "1:7: macro 'f' calls itself (f -> f)"),
     "mutual_macros": ("f = { g(_P(1)) }\ng = { f(_P(1)) }\n?y = f(1);", "2:7: macro 'f' calls itself (f -> g -> f)"),
+    "macro_chain_1000": ("m0 = { 1 }\n" + "".join(f"m{i} = {{ m{i - 1}() }}\n" for i in range(1, 1000)) + "?y = m999();",
+                         "901:10: macro calls nest more than 100 deep here (m999 -> ... -> m899)"),
     "exponential_macros": ("m0 = { _P(1) + e1 }\n" + "".join(f"m{i} = {{ m{i - 1}(_P(1)) + m{i - 1}(_P(1)) }}\n"
                                                              for i in range(1, 40)) + "?y = m39(1);",
                            "1:16: the spec needs more than 1,500,000 units of work to expand"),

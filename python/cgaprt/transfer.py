@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import json
 import os
+import tokenize
 import zipfile
 import zlib
 from dataclasses import dataclass, field
@@ -141,7 +142,7 @@ def _read_npz(path: Path) -> dict:
                                      "holds a different amount: truncated or corrupt")
                 arrays[name] = np.frombuffer(data, dtype=dtype).reshape(shape, order="F" if fortran else "C")
     except (zipfile.BadZipFile, zipfile.LargeZipFile, OSError, EOFError, NotImplementedError, RuntimeError,
-            zlib.error) as exc:
+            zlib.error, SyntaxError, tokenize.TokenError, RecursionError) as exc:  # the last three: numpy's header parser
         raise ValueError(f"{path}: not a readable .npz transfer file ({exc})") from None
     except ValueError as exc:  # numpy's header parser, or ours (which already names the file)
         if str(exc).startswith(str(path)):
