@@ -27,12 +27,13 @@ INPUT_COMPONENTS = {
     "rotor": ("w", "x", "y", "z"),  # R = w - x e23 - y e31 - z e12 (README: the paper, checked)
 }
 BASIS_WORDS = ("e1", "e2", "e3", "ep", "em", "e0", "einf")
-# One unit of work is about 5-10 us of sympy here (1,500,000 units: 7-10 s): an operation or an
-# expression node of a result costs 1, a product 10 per pair of terms it multiplies or 1 per 25
+# One unit of work is about 3-7 us of sympy here (1,500,000 units: 4-10 s): an operation costs 3,
+# an expression node of a result 1, a product 10 per pair of terms it multiplies or 1 per 25
 # pairs of nodes of its factors, whichever is more (a division also the square of the divisor's
 # nodes), each node of a builtin's argument 10 (sqrt factors it). specs/sh_eval.cga, the largest
 # committed spec, needs about 920,000 units.
 MAX_WORK = 1_500_000
+OPERATION_WORK = 3
 PRODUCT_PAIR_WORK = 10
 NODE_PAIRS = 25
 BUILTIN_NODE_WORK = 10
@@ -214,13 +215,13 @@ class _Interpreter:
             for b in reversed(chain):
                 right = self.eval(b.right)
                 if b.op in "+-":
-                    self._spend(b.pos, 1 + (self.size(right) if self.size else 0))
+                    self._spend(b.pos, OPERATION_WORK + (self.size(right) if self.size else 0))
                     terms.append(right if b.op == "+" else -right)
                 else:
                     terms = [self._binary(b, self._sum(terms), right)]
             return self._sum(terms)
         value = self._eval(node)
-        self._spend(node.pos, 1 + (self.size(value) if self.size else 0))
+        self._spend(node.pos, OPERATION_WORK + (self.size(value) if self.size else 0))
         return value
 
     def _sum(self, terms):
@@ -241,7 +242,7 @@ class _Interpreter:
         """A product (geometric, outer, inner or division); its cost is counted before it is computed."""
         if self.size:  # division forms b ~b and divides by it: rational functions, where expand can explode
             self._spend(node.pos, self._product_work(a, b) + (self.size(b) ** 2 if node.op == "/" else 0))
-        self._spend(node.pos, 1)
+        self._spend(node.pos, OPERATION_WORK)
         if node.op == "*":
             return a * b
         if node.op == "^":
