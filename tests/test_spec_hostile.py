@@ -28,7 +28,7 @@ MALFORMED = {  # name: (spec text, expected "line:col: message" start)
                          "901:10: macro calls nest more than 100 deep here (m999 -> ... -> m899)"),
     "exponential_macros": ("m0 = { _P(1) + e1 }\n" + "".join(f"m{i} = {{ m{i - 1}(_P(1)) + m{i - 1}(_P(1)) }}\n"
                                                              for i in range(1, 40)) + "?y = m39(1);",
-                           "3:11: the spec needs more than 1,500,000 units of work to expand"),
+                           "1:8: the spec needs more than 1,500,000 units of work to expand"),
     "repeated_squaring": ("input s : vector;\na = s*s + s;\nb = a*a;\nc = b*b;\nd = c*c;\ne = d*d;\nf = e*e;\n?y = f*f;",
                           "6:6: the spec needs more than 1,500,000 units of work"),
     "nested_division": ("input s : vector;\n?y = 1 / (1 / (1 / (s + e1) + e2) + e3);",

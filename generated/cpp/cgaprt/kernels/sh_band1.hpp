@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a6e10e405dd26c4e
+// inputs-hash: sha256:84bf1670e6b7f079
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The paper's band-1 CGA-SH values (specs/sh_eval.cga).
 #pragma once
