@@ -1,6 +1,6 @@
 """Bounded fuzzing of every target (CI and local runs):
 
-    python tests/fuzz/run.py [--seconds N] [--memory-mb M] [TARGET ...]
+    python tests/fuzz/run.py [--seconds N] [--memory-mb M] [--jobs J] [TARGET ...]
 
 Each target runs in its own child process (fuzz_one.py, atheris/libFuzzer) for N seconds (default
 30) from the seed corpus, with the address space limited to M MiB (RLIMIT_AS, default 1536; the
@@ -19,6 +19,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -67,19 +68,26 @@ def main(argv=None) -> int:
     p.add_argument("targets", nargs="*", help=f"default: all ({', '.join(TARGETS)})")
     p.add_argument("--seconds", type=int, default=30, help="fuzzing time per target (default 30)")
     p.add_argument("--memory-mb", type=int, default=1536, help="address-space bound per target (default 1536)")
+    p.add_argument("--jobs", type=int, default=1, help="targets fuzzed at the same time (default 1)")
     p.add_argument("--work", type=Path, help="keep corpora, logs and reproducers here (default: a temporary folder)")
     args = p.parse_args(argv)
     unknown = [t for t in args.targets if t not in TARGETS]
-    if unknown or args.seconds < 1 or args.memory_mb < 1024:
-        p.error(f"unknown target(s) {unknown}" if unknown else "--seconds >= 1, --memory-mb >= 1024")
+    if unknown or args.seconds < 1 or args.memory_mb < 1024 or args.jobs < 1:
+        p.error(f"unknown target(s) {unknown}" if unknown else "--seconds >= 1, --memory-mb >= 1024, --jobs >= 1")
     work = args.work or Path(tempfile.mkdtemp(prefix="cgaprt-fuzz-run-"))
     failed = []
-    for name in args.targets or list(TARGETS):
+
+    def one(name):
         t0 = time.monotonic()
         ok, summary = run_target(name, args.seconds, args.memory_mb, work)
         print(f"fuzz {name}: {summary} ({time.monotonic() - t0:.0f} s)", flush=True)
-        if not ok:
-            failed.append(name)
+        return name, ok
+
+    # Targets are independent single-threaded processes: --jobs of them run at once.
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        for name, ok in pool.map(one, args.targets or list(TARGETS)):
+            if not ok:
+                failed.append(name)
     print(f"fuzz: {len(failed)} of {len(args.targets or TARGETS)} target(s) failed" + (f": {', '.join(failed)}" if failed else ""))
     return 1 if failed else 0
 

@@ -90,8 +90,6 @@ def _spec(data: bytes) -> None:
         spec_eval.MAX_WORK = saved
 
 
-# The image readers (C++, runtime/src/image_io.cpp) document RuntimeError naming the file.
-_IMAGE_REFUSALS = (ValueError, OSError, RuntimeError)
 
 TARGETS = {
     "spec": _spec,
@@ -100,12 +98,15 @@ TARGETS = {
     "ply_gz": _loader(".ply.gz", _mesh),
     "transfer": _loader(".npz", _transfer),
     "coefficients": _loader(".json", _coefficients),
-    "hdr": _loader(".hdr", _envmap, _IMAGE_REFUSALS),
-    "exr": _loader(".exr", _envmap, _IMAGE_REFUSALS),
-    "pfm": _loader(".pfm", _envmap, _IMAGE_REFUSALS),
+    "hdr": _loader(".hdr", _envmap),
+    "exr": _loader(".exr", _envmap),
+    "pfm": _loader(".pfm", _envmap),
 }
 
 SEEDS = Path(__file__).resolve().parent / "seeds"
+# Inputs the fuzzer once failed on (named TARGET-free: the suffix picks the target), kept as tests.
+REGRESSIONS = Path(__file__).resolve().parent / "regressions"
+TARGET_OF_SUFFIX = {".hdr": "hdr", ".exr": "exr", ".pfm": "pfm"}
 
 
 def seed_files(target: str) -> list[Path]:
