@@ -168,3 +168,68 @@ def test_bake_arguments_are_checked_before_allocating(kw, message):
 def test_shade_refuses_non_finite_input(transfer, light, message):
     with pytest.raises(ValueError, match=message):
         cgaprt.shade(transfer, light)
+
+
+def _transfer_file_with(tmp_path, **meta_changes):
+    import json
+
+    t = cgaprt.bake(np.eye(3), [[0, 1, 2]], mode="unshadowed", samples=16, progress=False, return_info=True)
+    good = tmp_path / "t.npz"
+    cgaprt.save_transfer(good, t)
+    arrays = dict(np.load(good, allow_pickle=False))
+    meta = json.loads(str(arrays["metadata"]))
+    meta.update(meta_changes)
+    arrays["metadata"] = np.array(json.dumps(meta))
+    bad = tmp_path / "bad.npz"
+    np.savez(bad, **arrays)
+    return bad
+
+
+@pytest.mark.parametrize("changes, message", [
+    ({"cs_phase": "yes"}, r"bad\.npz: metadata cs_phase must be true or false, got 'yes'"),
+    ({"bands": 2.5}, r"bad\.npz: metadata bands must be a non-negative integer"),
+])
+def test_transfer_metadata_values_are_typed(tmp_path, changes, message):
+    with pytest.raises(ValueError, match=message):
+        cgaprt.load_transfer(_transfer_file_with(tmp_path, **changes))
+
+
+@pytest.mark.parametrize("call", [
+    lambda: cgaprt.sh_eval(np.array([[0, 0, 1.0]]), 3, cs_phase="no"),
+    lambda: cgaprt.rotate(np.ones(9), [1, 0, 0, 0], cs_phase="no"),
+    lambda: cgaprt.sh_rotation_matrix([1, 0, 0, 0], 3, cs_phase="no"),
+])
+def test_cs_phase_must_be_a_bool(call):
+    with pytest.raises(ValueError, match=r"cs_phase must be True or False, got 'no'"):
+        call()
+
+
+def test_tiny_and_huge_rotors_are_one_rule_in_python_and_the_cli(tmp_path):
+    from cgaprt import backend
+
+    for q in ([1e-320, 0, 0, 0], [1e308, 1e308, 0, 0]):
+        np.testing.assert_allclose(backend.normalise_rotor(q), cgaprt.Rotor(*q).as_array())
+    with pytest.raises(ValueError, match="zero"):
+        backend.normalise_rotor([0, 0, 0, 0])
+
+
+def test_cli_rotor_of_huge_components_leaks_no_numpy_warning(tmp_path):
+    from conftest import cli_process
+
+    coeffs = tmp_path / "c.json"
+    r = cli_process("project", "builtin:paper", "--bands", "2", "-o", coeffs)
+    assert r.returncode == 0, r.stderr
+    r = cli_process("rotate", coeffs, "--rotor", "1e308,1e308,0,0", "-o", tmp_path / "r.json")
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+
+
+def test_obj_that_is_not_utf8_is_read_or_refused_naming_the_file(tmp_path):
+    # trimesh guessed the encoding with charset_normalizer, which is not installed: "No module named ..."
+    latin = tmp_path / "latin.obj"
+    latin.write_bytes(b"# caf\xe9\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    assert cgaprt.load_mesh(latin).faces.tolist() == [[0, 1, 2]]
+    garbage = tmp_path / "garbage.obj"
+    garbage.write_bytes(bytes(range(256)) * 20)
+    with pytest.raises(ValueError, match=r"garbage\.obj: ") as err:
+        cgaprt.load_mesh(garbage)
+    assert "charset_normalizer" not in str(err.value)

@@ -222,16 +222,13 @@ def rotor_from_euler_xyz(a_deg: float, b_deg: float, c_deg: float) -> np.ndarray
 
 
 def normalise_rotor(q: Sequence[float]) -> np.ndarray:
-    """Check 4 finite numbers with a non-zero norm; return them divided by the norm."""
+    """Check 4 finite numbers, not all zero; return them divided by their norm (as cgaprt.Rotor)."""
+    from .rotor import Rotor
+
     a = np.asarray(q, dtype=np.float64)
     if a.shape != (4,):
         raise ValueError(f"a rotor has 4 components w,x,y,z, got {a.size}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError("rotor components must be finite numbers (got NaN or infinity)")
-    norm = float(np.linalg.norm(a))
-    if norm < 1e-12:
-        raise ValueError("the rotor 0,0,0,0 has no rotation (its norm is zero)")
-    return a / norm
+    return Rotor(*a).as_array()  # the one normalisation: any non-zero finite rotor, tiny or huge
 
 
 def rotor_matrix(q: Sequence[float]) -> np.ndarray:

@@ -148,6 +148,13 @@ def _read(path: Path) -> tuple[io.BytesIO, str]:
     if inner not in _TRIMESH_TYPES:
         raise ValueError(f"{path}: unsupported mesh file type '{inner or '(none)'}' "
                          f"(supported: {', '.join(sorted(_TRIMESH_TYPES))}, optionally .gz)")
+    if inner in ("obj", "off"):
+        try:
+            data.decode("utf-8")
+        except UnicodeDecodeError:
+            # Text formats in another encoding: trimesh would guess it with charset_normalizer (not
+            # installed) and fail on that; latin-1 maps every byte, and the parser judges the rest.
+            data = data.decode("latin-1").encode("utf-8")
     return io.BytesIO(data), inner
 
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core
+from . import _core, validate
 from .conventions import bands_from_count
 from .rotor import as_rotor_array, rotor_components
 
@@ -110,12 +110,12 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
     sets = np.ascontiguousarray(sets)
     q = np.ascontiguousarray(q)
     if out is None:
-        return _core.rotate_sets(sets, q, method, bool(cs_phase), int(threads)).reshape(c.shape)
+        return _core.rotate_sets(sets, q, method, validate.flag("cs_phase", cs_phase), int(threads)).reshape(c.shape)
     if not (isinstance(out, np.ndarray) and out.shape == c.shape and out.dtype == c.dtype and out.flags.c_contiguous
             and out.flags.writeable):
         raise ValueError(f"out must be a writeable C-contiguous array of shape {c.shape} and dtype {c.dtype}, got "
                          f"{type(out).__name__} {getattr(out, 'shape', '')} {getattr(out, 'dtype', '')}")
-    _core.rotate_sets(sets, q, method, bool(cs_phase), int(threads), out.reshape(sets.shape))
+    _core.rotate_sets(sets, q, method, validate.flag("cs_phase", cs_phase), int(threads), out.reshape(sets.shape))
     return out
 
 
@@ -135,7 +135,7 @@ def sh_rotation_matrix(rotor, bands: int, method: str = "exact", cs_phase: bool 
     q = as_rotor_array(rotor, "rotor")
     if q.shape != (4,):
         raise ValueError(f"rotor must be a single rotor (4,), got shape {q.shape}")
-    packed = _core.rotation_blocks(int(bands), np.ascontiguousarray(q, dtype=dtype), method, bool(cs_phase))
+    packed = _core.rotation_blocks(int(bands), np.ascontiguousarray(q, dtype=dtype), method, validate.flag("cs_phase", cs_phase))
     return unpack_blocks(packed, int(bands))
 
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core
+from . import _core, validate
 from .conventions import bands_from_count, cs_phase_signs
 
 
@@ -36,7 +36,7 @@ def sh_eval(dirs, bands: int, cs_phase: bool = False, threads: int = 0) -> np.nd
         raise ValueError(f"dirs must have shape (..., 3), got {d.shape}")
     flat = np.ascontiguousarray(d.reshape(-1, 3))
     fn = _core.sh_eval_f32 if flat.dtype == np.float32 else _core.sh_eval_f64
-    return fn(flat, int(bands), bool(cs_phase), int(threads)).reshape(d.shape[:-1] + (bands * bands,))
+    return fn(flat, int(bands), validate.flag("cs_phase", cs_phase), int(threads)).reshape(d.shape[:-1] + (bands * bands,))
 
 
 def convert_convention(coeffs, cs_phase_from: bool, cs_phase_to: bool) -> np.ndarray:

@@ -197,6 +197,11 @@ def load_transfer(path, mesh=None) -> Transfer:
     missing = [k for k in _REQUIRED if k not in meta]
     if missing:
         raise ValueError(f"{path}: metadata lacks {missing}")
+    if not isinstance(meta["cs_phase"], bool):  # "yes" / "false" would read as true
+        raise ValueError(f"{path}: metadata cs_phase must be true or false, got {meta['cs_phase']!r}")
+    for key in ("bands", "vertex_count"):
+        if isinstance(meta[key], bool) or not isinstance(meta[key], int) or meta[key] < (1 if key == "bands" else 0):
+            raise ValueError(f"{path}: metadata {key} must be a non-negative integer, got {meta[key]!r}")
     if coeffs.ndim != 2 or coeffs.shape != (meta["vertex_count"], meta["bands"] ** 2):
         raise ValueError(f"{path}: transfer array {coeffs.shape} does not match its metadata "
                          f"(vertex_count={meta['vertex_count']}, bands={meta['bands']})")
