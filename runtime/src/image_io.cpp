@@ -278,6 +278,39 @@ class MemoryIStream : public Imf::IStream {
   std::uint64_t pos_ = 0;
 };
 
+// Scanlines per chunk of each OpenEXR compression (NO, RLE, ZIPS, ZIP, PIZ, PXR24, B44, B44A, DWAA,
+// DWAB); 0 for a value this check does not know (OpenEXR then judges the file itself).
+int lines_per_chunk(int compression) {
+  static const int lines[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
+  return compression >= 0 && compression < 10 ? lines[compression] : 0;
+}
+
+// A single-part scanline file: the line-offset table follows the header, and each chunk starts
+// with its y and its data size. OpenEXR trusts an invalid table enough to rebuild it from the
+// chunks and allocates what their sizes declare, so every offset and size must fit in the file.
+void check_line_offsets(const std::string& path, const Bytes& d, std::size_t table, std::uint64_t height,
+                        int compression) {
+  const int lines = lines_per_chunk(compression);
+  if (lines == 0) return;
+  const std::uint64_t chunks = (height + std::uint64_t(lines) - 1) / std::uint64_t(lines);
+  if (table > d.size() || chunks > (d.size() - table) / 8)
+    fail(path, "truncated OpenEXR file (its line-offset table of " + std::to_string(chunks) +
+                   " chunks does not fit in the file)");
+  const std::uint64_t first = table + 8 * chunks;
+  for (std::uint64_t c = 0; c < chunks; ++c) {
+    std::uint64_t at;
+    std::memcpy(&at, d.data() + table + 8 * c, 8);
+    if (at < first || at > d.size() || d.size() - at < 8)
+      fail(path, "truncated or corrupt OpenEXR file (chunk " + std::to_string(c) + " has offset " +
+                     std::to_string(at) + ", outside the file's " + std::to_string(d.size()) + " bytes)");
+    std::int32_t size;
+    std::memcpy(&size, d.data() + at + 4, 4);
+    if (size < 0 || std::uint64_t(size) > d.size() - at - 8)
+      fail(path, "truncated or corrupt OpenEXR file (chunk " + std::to_string(c) + " declares " +
+                     std::to_string(size) + " bytes, the file has " + std::to_string(d.size() - at - 8) + " left)");
+  }
+}
+
 // Walks every attribute of every header (name\0 type\0 int32 size, value) before OpenEXR sees the
 // file: OpenEXR allocates an attribute's declared size, a tile buffer and line-offset tables from
 // these numbers before reading the data, so a 1 KB file could make it allocate gigabytes. Every
@@ -307,8 +340,9 @@ void exr_precheck(const std::string& path, const Bytes& d, const ImageReadOption
   };
   for (int part = 0;; ++part) {
     if (multipart && part > 0 && pos < d.size() && d[pos] == 0) break;  // the empty header ends the list
-    bool has_window = false;
-    std::uint64_t texels = 0, tile_texels = 0;
+    bool has_window = false, tiled = (version & 0x200) != 0;
+    std::uint64_t texels = 0, tile_texels = 0, height = 0;
+    int compression = 3;  // OpenEXR's default when the attribute is absent: ZIP
     for (;;) {
       const std::string name = cstring("attribute name");
       if (name.empty()) break;
@@ -327,13 +361,17 @@ void exr_precheck(const std::string& path, const Bytes& d, const ImageReadOption
         if (w <= 0 || h <= 0) fail(path, "OpenEXR dataWindow is empty");
         check_size(path, std::uint64_t(w), std::uint64_t(h), o);
         texels = std::uint64_t(w) * std::uint64_t(h);
+        height = std::uint64_t(h);
         has_window = true;
+      } else if (name == "compression" && type == "compression" && size == 1) {
+        compression = d[pos];
       } else if (type == "tiledesc") {
         if (size != 9) fail(path, "corrupt OpenEXR header (tiledesc is not 9 bytes)");
         const std::uint64_t tx = u32(pos), ty = u32(pos + 4);
         if (tx == 0 || ty == 0 || tx > o.max_dimension || ty > o.max_dimension)
           fail(path, "OpenEXR tile size " + std::to_string(tx) + "x" + std::to_string(ty) + " is out of range");
         tile_texels = tx * ty;
+        tiled = true;
       }
       pos += std::size_t(size);
     }
@@ -342,7 +380,10 @@ void exr_precheck(const std::string& path, const Bytes& d, const ImageReadOption
     if (tile_texels > std::max<std::uint64_t>(texels, 1u << 16))
       fail(path, "OpenEXR tiles of " + std::to_string(tile_texels) + " texels for an image of " +
                      std::to_string(texels) + " texels (corrupt header)");
-    if (!multipart) break;
+    if (!multipart) {
+      if (!tiled) check_line_offsets(path, d, pos, height, compression);
+      break;
+    }
   }
 }
 

@@ -1,6 +1,6 @@
 """Bounded fuzzing of every target (CI and local runs):
 
-    python tests/fuzz/run.py [--seconds N] [--memory-mb M] [--jobs J] [TARGET ...]
+    python tests/fuzz/run.py [--seconds N] [--runs R] [--seed S] [--memory-mb M] [--jobs J] [TARGET ...]
 
 Each target runs in its own child process (fuzz_one.py, atheris/libFuzzer) for N seconds (default
 30) from the seed corpus, with the address space limited to M MiB (RLIMIT_AS, default 1536; the
@@ -36,7 +36,8 @@ def _limit_memory(mb: int):
     return apply
 
 
-def run_target(name: str, seconds: int, memory_mb: int, work: Path) -> tuple[bool, str]:
+def run_target(name: str, seconds: int, memory_mb: int, work: Path, runs: int | None = None,
+               seed: int | None = None) -> tuple[bool, str]:
     corpus = work / name / "corpus"  # grows during the run; the committed seeds stay as they are
     artifacts = work / name / "artifacts"
     artifacts.mkdir(parents=True)
@@ -47,6 +48,10 @@ def run_target(name: str, seconds: int, memory_mb: int, work: Path) -> tuple[boo
     cmd = [sys.executable, str(HERE / "fuzz_one.py"), name, str(corpus),
            f"-max_total_time={seconds}", f"-timeout={PER_INPUT_TIMEOUT}", f"-rss_limit_mb={memory_mb - 512}",
            f"-artifact_prefix={artifacts}/", "-print_final_stats=1"]
+    if runs is not None:  # with a fixed seed, the same inputs on every run (CI: no flaky findings)
+        cmd.append(f"-runs={runs}")
+    if seed is not None:
+        cmd.append(f"-seed={seed}")
     log = work / name / "log.txt"
     with open(log, "w") as fh:
         proc = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, preexec_fn=_limit_memory(memory_mb),
@@ -68,6 +73,8 @@ def main(argv=None) -> int:
     p.add_argument("targets", nargs="*", help=f"default: all ({', '.join(TARGETS)})")
     p.add_argument("--seconds", type=int, default=30, help="fuzzing time per target (default 30)")
     p.add_argument("--memory-mb", type=int, default=1536, help="address-space bound per target (default 1536)")
+    p.add_argument("--runs", type=int, default=None, help="stop each target after this many inputs (--seconds still bounds it)")
+    p.add_argument("--seed", type=int, default=None, help="libFuzzer's random seed (default: from the clock)")
     p.add_argument("--jobs", type=int, default=1, help="targets fuzzed at the same time (default 1)")
     p.add_argument("--work", type=Path, help="keep corpora, logs and reproducers here (default: a temporary folder)")
     args = p.parse_args(argv)
@@ -79,7 +86,7 @@ def main(argv=None) -> int:
 
     def one(name):
         t0 = time.monotonic()
-        ok, summary = run_target(name, args.seconds, args.memory_mb, work)
+        ok, summary = run_target(name, args.seconds, args.memory_mb, work, args.runs, args.seed)
         print(f"fuzz {name}: {summary} ({time.monotonic() - t0:.0f} s)", flush=True)
         return name, ok
 
