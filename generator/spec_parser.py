@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
-from decimal import Decimal
+from decimal import Decimal, DecimalException
 
 from .identifiers import problem
 
@@ -311,8 +311,12 @@ class _Parser:
             self.i += 1
             if len(tok.text) > MAX_LITERAL:
                 raise tok.pos.error(f"number literal of {len(tok.text)} characters (at most {MAX_LITERAL})")
-            value = Decimal(tok.text)  # exact, whatever the exponent (no context arithmetic)
-            if not value.is_zero() and not (-39 <= value.adjusted() <= 39 and FLOAT_MIN <= abs(value) <= FLOAT_MAX):
+            try:  # exact, whatever the exponent; an exponent beyond Decimal's own limits raises
+                value = Decimal(tok.text)
+                in_range = value.is_zero() or (-39 <= value.adjusted() <= 39 and FLOAT_MIN <= abs(value) <= FLOAT_MAX)
+            except DecimalException:
+                in_range = False
+            if not in_range:
                 shown = tok.text if len(tok.text) <= 30 else tok.text[:27] + "..."
                 raise tok.pos.error(f"number {shown} is out of range: literals are 0 or between 1.2e-38 and 3.4e38 "
                                     "in magnitude (the normal float range; the kernels run in float and GLSL)")

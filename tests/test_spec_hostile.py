@@ -17,6 +17,8 @@ HANG_TIMEOUT = 120  # s; a refusal takes a few seconds (the front end's work bud
 MALFORMED = {  # name: (spec text, expected "line:col: message" start)
     "huge_exponent": ("?y = 1e999999999;", "1:6: number 1e999999999 is out of range"),
     "tiny_exponent": ("?y = 1e-999999999;", "1:6: number 1e-999999999 is out of range"),
+    # an exponent beyond Decimal's own limits raised decimal.InvalidOperation (found by the fuzzer)
+    "exponent_beyond_decimal": ("?y = 4e444444444444444444444444;", "1:6: number 4e44444444444444444444444"),
     "float_overflow_literal": ("?y = 1e39;", "1:6: number 1e39 is out of range"),
     "long_literal": ("?y = 1." + "0" * 5000 + ";", "1:6: number literal of 5002 characters (at most 100)"),
     "folded_constant_overflow": ("?y = 1e38 * 1e38;", "1:1: cannot emit output 'y': the constant 1.00E+76 is outside the float range"),

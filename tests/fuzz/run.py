@@ -12,6 +12,7 @@ reproducer is kept under the work directory printed. Prints runs per target; exi
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import resource
 import shutil
@@ -54,8 +55,10 @@ def run_target(name: str, seconds: int, memory_mb: int, work: Path, runs: int | 
         cmd.append(f"-seed={seed}")
     log = work / name / "log.txt"
     with open(log, "w") as fh:
+        # A fixed hash seed: set and dict orders (sympy's included) steer coverage, hence the mutations.
+        env = dict(os.environ, PYTHONHASHSEED="0")
         proc = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, preexec_fn=_limit_memory(memory_mb),
-                              timeout=seconds + 120)
+                              timeout=seconds + 120, env=env)
     text = log.read_text(errors="replace")
     runs = re.findall(r"stat::number_of_executed_units:\s*(\d+)", text) or re.findall(r"Done (\d+) runs", text)
     found = sorted(p.name for p in artifacts.iterdir())
