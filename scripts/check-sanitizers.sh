@@ -1,12 +1,18 @@
 #!/bin/sh
-# The C++ runtime and its GoogleTest tests built with AddressSanitizer and UndefinedBehaviorSanitizer
-# (at -O0); the first error stops the run (halt_on_error) and fails it.
-# Usage: sh scripts/check-sanitizers.sh [BUILD_DIR]
+# The C++ runtime, its GoogleTest tests and the Python extension built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (at -O0, one build of the runtime for both); the first error stops the
+# run (halt_on_error) and fails it. Then, through the sanitised extension, the Python file-loader
+# tests (images, meshes, transfer files, the fuzz seeds and regressions): the readers' C++ as Python
+# calls it. Leak checking is off for Python (CPython keeps its objects to the end); the spec seeds
+# are pure Python and the generator is not in the package copy, so they are left out there.
+# Usage (after scripts/install-debian.sh): sh scripts/check-sanitizers.sh [BUILD_DIR]
 set -eu
 cd "$(dirname "$0")/.."
 dir=${1:-build/sanitize}
+.venv/bin/python -m pip install -q "pybind11>=2.12"
 cmake -S . -B "$dir" -G Ninja -DCGAPRT_SANITIZE=address,undefined -DCGAPRT_REGENERATE=OFF \
-  -DCGAPRT_BUILD_BENCH=OFF -DCGAPRT_BUILD_TESTS=ON -DCMAKE_BUILD_TYPE=None >/dev/null
+  -DCGAPRT_BUILD_BENCH=OFF -DCGAPRT_BUILD_TESTS=ON -DCGAPRT_BUILD_PYTHON=ON -DCMAKE_BUILD_TYPE=None \
+  -DPython3_EXECUTABLE="$PWD/.venv/bin/python" -Dpybind11_DIR="$(.venv/bin/python -m pybind11 --cmakedir)" >/dev/null
 cmake --build "$dir" -j2
 log="$dir/ctest.log"
 rc=0
@@ -18,4 +24,12 @@ if [ "$rc" -ne 0 ]; then
   echo "sanitised C++ tests failed (full log: $log)"
   exit 1
 fi
-echo "sanitisers: address + undefined (halt_on_error), no error reported"
+echo "sanitisers: address + undefined (halt_on_error), GoogleTest clean"
+rm -rf "$dir/site" && mkdir -p "$dir/site" && cp -r python/cgaprt "$dir/site/"
+cp "$dir"/python/_core*.so "$dir/site/cgaprt/"
+preload="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
+PYTHONPATH="$PWD/$dir/site" LD_PRELOAD="$preload" \
+ASAN_OPTIONS=halt_on_error=1:detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  .venv/bin/python -m pytest -q -p no:cacheprovider tests/test_envmap.py tests/test_mesh.py tests/test_transfer.py \
+  tests/fuzz/test_seed_corpus.py --deselect "tests/fuzz/test_seed_corpus.py::test_every_seed_passes_its_target[spec]"
+echo "sanitisers: address + undefined, the Python loader tests clean through the sanitised extension"
