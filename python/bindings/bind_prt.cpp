@@ -41,19 +41,28 @@ py::array_t<float> view_rows(py::object owner, const float* data, std::size_t ro
                             {py::ssize_t(cols * sizeof(float)), py::ssize_t(sizeof(float))}, data, owner);
 }
 
-PreparedMesh prepare(carray<float> vertices, carray<std::int64_t> faces, std::optional<carray<float>> normals) {
+PreparedMesh prepare(carray<float> vertices, carray<std::int64_t> faces, std::optional<carray<float>> normals,
+                     std::optional<carray<std::uint32_t>> weld, std::optional<carray<std::uint8_t>> two_sided,
+                     bool repair_normals) {
   check_rows3(vertices, "vertices");
   check_rows3(faces, "faces");
-  const std::size_t nv = std::size_t(vertices.shape(0));
+  const std::size_t nv = std::size_t(vertices.shape(0)), nf = std::size_t(faces.shape(0));
   if (normals) {
     check_rows3(*normals, "normals");
     if (std::size_t(normals->shape(0)) != nv)
       throw py::value_error("normals: " + std::to_string(normals->shape(0)) + " rows for " + std::to_string(nv) +
                             " vertices");
   }
+  if (weld && (weld->ndim() != 1 || std::size_t(weld->shape(0)) != nv))
+    throw py::value_error("weld: expected shape (" + std::to_string(nv) + ",), one representative per vertex");
+  if (two_sided && (two_sided->ndim() != 1 || std::size_t(two_sided->shape(0)) != nf))
+    throw py::value_error("two_sided: expected shape (" + std::to_string(nf) + ",), one flag per face");
+  MeshHints hints;
+  hints.weld = weld ? weld->data() : nullptr;
+  hints.two_sided = two_sided ? two_sided->data() : nullptr;
+  hints.repair_normals = repair_normals;
   py::gil_scoped_release release;
-  return prepare_mesh(vertices.data(), nv, faces.data(), std::size_t(faces.shape(0)),
-                      normals ? normals->data() : nullptr);
+  return prepare_mesh(vertices.data(), nv, faces.data(), nf, normals ? normals->data() : nullptr, hints);
 }
 
 py::dict stats_dict(const BakeStats& s) {
@@ -238,11 +247,12 @@ std::vector<T> vector_of(const py::handle& h, std::size_t rows, std::size_t cols
 py::tuple mesh_state(const PreparedMesh& m) {
   return py::make_tuple(array_of(m.positions, 3), array_of(m.normals, 3), array_of(m.triangles, 3),
                         array_of(m.face_ids, 1), m.vertex_count, m.input_face_count, m.degenerate_faces,
-                        m.vertices_without_normal, m.normals_computed, m.bbox_diagonal);
+                        m.vertices_without_normal, m.normals_computed, m.bbox_diagonal, array_of(m.offset_normals, 3),
+                        array_of(m.two_sided, 1), m.welded_vertices, m.normals_recomputed, m.folded_vertices);
 }
 
 PreparedMesh mesh_from_state(const py::tuple& t) {
-  if (t.size() != 10) throw py::value_error("PreparedMesh state: expected 10 items, got " + std::to_string(t.size()));
+  if (t.size() != 15) throw py::value_error("PreparedMesh state: expected 15 items, got " + std::to_string(t.size()));
   PreparedMesh m;
   m.vertex_count = t[4].cast<std::size_t>();
   const std::size_t triangles = py::len(t[3]);
@@ -255,6 +265,11 @@ PreparedMesh mesh_from_state(const py::tuple& t) {
   m.vertices_without_normal = t[7].cast<std::size_t>();
   m.normals_computed = t[8].cast<bool>();
   m.bbox_diagonal = t[9].cast<double>();
+  m.offset_normals = vector_of<float>(t[10], m.vertex_count, 3, "offset_normals");
+  m.two_sided = vector_of<std::uint8_t>(t[11], triangles, 1, "two_sided");
+  m.welded_vertices = t[12].cast<std::size_t>();
+  m.normals_recomputed = t[13].cast<std::size_t>();
+  m.folded_vertices = t[14].cast<std::size_t>();
   for (std::uint32_t i : m.triangles)
     if (i >= m.vertex_count) throw py::value_error("PreparedMesh state: a triangle index is out of range");
   return m;
@@ -287,11 +302,23 @@ void bind_prt(py::module_& m) {
       .def_readonly("degenerate_faces", &PreparedMesh::degenerate_faces)
       .def_readonly("vertices_without_normal", &PreparedMesh::vertices_without_normal)
       .def_readonly("normals_computed", &PreparedMesh::normals_computed)
+      .def_readonly("welded_vertices", &PreparedMesh::welded_vertices)
+      .def_readonly("normals_recomputed", &PreparedMesh::normals_recomputed)
+      .def_readonly("folded_vertices", &PreparedMesh::folded_vertices)
       .def_readonly("bbox_diagonal", &PreparedMesh::bbox_diagonal)
       .def_property_readonly("triangle_count", &PreparedMesh::triangle_count)
       .def_property_readonly("normals", [](py::object self) {
         const auto& pm = self.cast<const PreparedMesh&>();
         return view_rows(self, pm.normals.data(), pm.vertex_count, 3);
+      })
+      .def_property_readonly("offset_normals", [](py::object self) {
+        const auto& pm = self.cast<const PreparedMesh&>();
+        return view_rows(self, pm.offset_normals.data(), pm.vertex_count, 3);
+      })
+      .def_property_readonly("two_sided", [](const PreparedMesh& pm) {
+        py::array_t<bool> a(py::ssize_t(pm.two_sided.size()));
+        std::copy(pm.two_sided.begin(), pm.two_sided.end(), a.mutable_data());
+        return a;
       })
       .def_property_readonly("positions", [](py::object self) {
         const auto& pm = self.cast<const PreparedMesh&>();
@@ -310,7 +337,9 @@ void bind_prt(py::module_& m) {
       .def(py::pickle(&mesh_state, &mesh_from_state));
 
   m.def("prepare_mesh", &prepare, py::arg("vertices"), py::arg("faces"), py::arg("normals") = py::none(),
-        "Validate a mesh: float32 (V, 3) vertices, int64 (F, 3) faces, optional (V, 3) normals.");
+        py::arg("weld") = py::none(), py::arg("two_sided") = py::none(), py::arg("repair_normals") = true,
+        "Validate a mesh: float32 (V, 3) vertices, int64 (F, 3) faces, optional (V, 3) normals, (V,) uint32 weld "
+        "representatives, (F,) uint8 two-sided flags (cgaprt/mesh.hpp MeshHints).");
 
   m.def("prt_bake", &bake, py::arg("mesh"), py::arg("bands"), py::arg("cs_phase"), py::arg("mode"),
         py::arg("samples"), py::arg("seed"), py::arg("bounces"), py::arg("albedo"), py::arg("ray_offset"),

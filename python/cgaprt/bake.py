@@ -32,6 +32,7 @@ import numpy as np
 
 from . import _core, validate
 from .mesh import Mesh, as_mesh_arrays, mesh_hash
+from .mesh_checks import check_mesh
 from .transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
 
 __all__ = ["bake", "BakeCancelled", "MODES", "DEFAULT_MODE"]
@@ -71,7 +72,8 @@ def _progress_callback(progress, mode: str):
 def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT_MODE, samples: int = 1024,
          bounces: int = 1, albedo=1.0, seed: int = 0, progress=True, *, cs_phase: bool = False,
          threads: int = 0, ray_offset: float | None = None, ray_query: str = "stream", output=None,
-         progress_interval: int = 4096, return_info: bool = False, scheduler=None, chunk_size: int | None = None):
+         progress_interval: int = 4096, return_info: bool = False, scheduler=None, chunk_size: int | None = None,
+         repair: bool = True):
     """Bakes per-vertex transfer vectors (see the module docstring for the exact definition).
 
     vertices: (V, 3) float array, or a cgaprt.Mesh (then omit faces; its normals are used).
@@ -94,6 +96,9 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     cluster's vertices and rays/s and is quiet when stderr is not a terminal. chunk_size: vertices per
     cluster task (None: automatic). threads on a cluster: C++ threads per task (0: a worker's cores
     over its task slots).
+    repair: the mesh checks of cgaprt.mesh_checks run either way (their results are in
+    ``info["mesh_checks"]``); True (default) bakes the repaired mesh (seams welded for normals and ray
+    origins, winding fixed, zero or flipped normals recomputed), False the mesh as given.
 
     Returns the (V, n^2) float32 array, or with ``return_info=True`` a cgaprt.Transfer whose
     ``info`` dict holds the metadata written to transfer files (cgaprt.transfer).
@@ -110,6 +115,7 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     seed = validate.integer("seed", seed, 0, 2**64 - 1)
     threads = validate.threads(threads)
     cs_phase = validate.flag("cs_phase", cs_phase)
+    repair = validate.flag("repair", repair)
     buffers = 3 if mode == "interreflected" else 1  # the result, and two passes while bouncing
     validate.memory("bake", v.shape[0] * bands * bands * 4 * buffers + samples * (bands * bands + 4) * 4,
                     f"the transfer of {v.shape[0]} vertices at {bands} bands with {samples} samples")
@@ -129,7 +135,11 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
 
     if chunk_size is not None and scheduler is None:
         raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
-    prepared = _core.prepare_mesh(v, f, n)
+    checks = check_mesh(v, f, repair=repair)
+    if checks is None:
+        _core.prepare_mesh(v, f, n)  # raises, naming the bad index or coordinate
+    prepared = _core.prepare_mesh(v, checks.faces, n, weld=checks.weld, two_sided=checks.two_sided,
+                                  repair_normals=repair)
     if scheduler is not None:
         from .cluster import bake_on_cluster
 
@@ -175,6 +185,15 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
         "degenerate_faces": int(prepared.degenerate_faces),
         "vertices_without_normal": int(prepared.vertices_without_normal),
         "normals": "computed" if prepared.normals_computed else "given",
+        "mesh_checks": {  # cgaprt.mesh_checks; report_lines() prints them
+            "repaired": checks.repaired,
+            "seam_vertices": checks.seam_vertices,
+            "winding_consistent": checks.winding_consistent,
+            "flipped_faces": checks.flipped_faces,
+            "open_faces": checks.open_faces,
+            "normals_recomputed": int(prepared.normals_recomputed),
+            "folded_vertices": int(prepared.folded_vertices),
+        },
         "ray_offset": float(stats["ray_offset"]),
         "ray_query": ray_query,
         "occlusion_rays": int(stats["occlusion_rays"]),

@@ -1,7 +1,9 @@
 // File: runtime/src/mesh.cpp
-// Purpose: mesh validation, degenerate-face removal and area-weighted normals (see mesh.hpp).
+// Purpose: mesh validation, degenerate-face removal, area-weighted normals over weld groups and the
+// directions rays leave the vertices along (see mesh.hpp).
 #include "cgaprt/mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -33,6 +35,39 @@ std::size_t normalize_rows(std::vector<double>& acc, float* out, std::size_t n) 
   return zero;
 }
 
+double dot3(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+bool normalize3(double* a) {
+  const double len = std::sqrt(dot3(a, a));
+  if (!(len > 0.0) || !std::isfinite(len)) return false;
+  for (int k = 0; k < 3; ++k) a[k] /= len;
+  return true;
+}
+
+// The direction rays leave a vertex along: `d` (its faces' normal) moved towards the unit normals `u` of
+// the faces it points behind (dot <= 0), until it is in front of all of them. Returns false when it was
+// in front already. Where 16 steps do not get it in front (a face folded right back over the others,
+// normals nearly opposite) `d` is left as it was: no direction is in front of both.
+bool unfold(double d[3], const std::vector<double>& u, const std::uint32_t* faces, std::size_t count) {
+  constexpr double kMargin = 0.25;  // the dot product a step aims at with the worst face
+  const double given[3] = {d[0], d[1], d[2]};
+  for (int step = 0; step <= 16; ++step) {
+    std::size_t worst = count;
+    double worst_dot = 0.0;
+    for (std::size_t i = 0; i < count; ++i) {
+      const double c = dot3(d, &u[3 * faces[i]]);
+      if (c <= worst_dot) worst_dot = c, worst = i;
+    }
+    if (worst == count) return step > 0;
+    if (step == 16) break;
+    const double* w = &u[3 * faces[worst]];
+    for (int k = 0; k < 3; ++k) d[k] += (kMargin - worst_dot) * w[k];
+    normalize3(d);
+  }
+  for (int k = 0; k < 3; ++k) d[k] = given[k];
+  return true;
+}
+
 }  // namespace
 
 std::size_t area_weighted_normals(const float* vertices, std::size_t vertex_count,
@@ -51,7 +86,7 @@ std::size_t area_weighted_normals(const float* vertices, std::size_t vertex_coun
 }
 
 PreparedMesh prepare_mesh(const float* vertices, std::size_t vertex_count, const std::int64_t* faces,
-                          std::size_t face_count, const float* normals) {
+                          std::size_t face_count, const float* normals, const MeshHints& hints) {
   if (vertex_count == 0) throw std::invalid_argument("vertices: the mesh has no vertices");
   if (face_count == 0) throw std::invalid_argument("faces: the mesh has no faces");
   if (vertex_count >= std::numeric_limits<std::uint32_t>::max())
@@ -75,8 +110,21 @@ PreparedMesh prepare_mesh(const float* vertices, std::size_t vertex_count, const
   m.bbox_diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                               (hi[2] - lo[2]) * (hi[2] - lo[2]));
 
+  // Weld groups: group[v] is v's representative; members counts each group's vertices.
+  std::vector<std::uint32_t> group(vertex_count), members(vertex_count, 0);
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    const std::uint32_t g = hints.weld ? hints.weld[v] : std::uint32_t(v);
+    if (g >= vertex_count || (hints.weld && hints.weld[g] != g))
+      throw std::invalid_argument("weld: vertex " + std::to_string(v) + " maps to " + std::to_string(g) +
+                                  ", not a representative in [0, " + std::to_string(vertex_count) + ")");
+    group[v] = g;
+    ++members[g];
+  }
+  for (std::size_t v = 0; v < vertex_count; ++v) m.welded_vertices += members[group[v]] > 1 ? 1 : 0;
+
   m.triangles.reserve(3 * face_count);
   m.face_ids.reserve(face_count);
+  std::vector<double> acc(3 * vertex_count, 0.0), unit;  // per group: sum of cross products; per triangle: unit normal
   for (std::size_t f = 0; f < face_count; ++f) {
     const std::int64_t* idx = faces + 3 * f;
     for (int k = 0; k < 3; ++k)
@@ -93,25 +141,71 @@ PreparedMesh prepare_mesh(const float* vertices, std::size_t vertex_count, const
       ++m.degenerate_faces;
       continue;
     }
-    for (int k = 0; k < 3; ++k) m.triangles.push_back(std::uint32_t(idx[k]));
+    for (int k = 0; k < 3; ++k) {
+      m.triangles.push_back(std::uint32_t(idx[k]));
+      for (int j = 0; j < 3; ++j) acc[3 * group[idx[k]] + j] += c[j];  // length 2 * area: area-weighted
+    }
+    normalize3(c);
+    unit.insert(unit.end(), c, c + 3);
     m.face_ids.push_back(std::uint32_t(f));
+    m.two_sided.push_back(hints.two_sided && hints.two_sided[f] ? 1 : 0);
   }
-
   if (m.triangles.empty())
     throw std::invalid_argument("faces: all " + std::to_string(face_count) +
                                 " faces are degenerate (repeated indices or zero area)");
+
+  // The faces' normal of every vertex, from its group's sum (float64 so that large meshes do not lose small faces).
+  std::vector<double> face_normal(3 * vertex_count, 0.0);
+  std::vector<std::uint8_t> has_face_normal(vertex_count, 0);
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    double* n = &face_normal[3 * v];
+    for (int k = 0; k < 3; ++k) n[k] = acc[3 * group[v] + k];
+    has_face_normal[v] = normalize3(n) ? 1 : 0;
+    if (!has_face_normal[v]) n[0] = n[1] = n[2] = 0.0;
+  }
+
   m.normals.resize(3 * vertex_count);
   if (normals) {
-    std::vector<double> acc(normals, normals + 3 * vertex_count);
-    for (std::size_t v = 0; v < vertex_count; ++v)
-      for (int k = 0; k < 3; ++k)
+    for (std::size_t v = 0; v < vertex_count; ++v) {
+      double n[3];
+      for (int k = 0; k < 3; ++k) {
         if (!std::isfinite(normals[3 * v + k]))
           throw std::invalid_argument("normals: normal " + std::to_string(v) + " has a non-finite component");
-    m.vertices_without_normal = normalize_rows(acc, m.normals.data(), vertex_count);
+        n[k] = normals[3 * v + k];
+      }
+      const bool ok = normalize3(n);
+      if (hints.repair_normals && has_face_normal[v] && (!ok || dot3(n, &face_normal[3 * v]) <= 0.0)) {
+        for (int k = 0; k < 3; ++k) n[k] = face_normal[3 * v + k];
+        ++m.normals_recomputed;
+      } else if (!ok) {
+        n[0] = n[1] = n[2] = 0.0;
+      }
+      for (int k = 0; k < 3; ++k) m.normals[3 * v + k] = float(n[k]);
+    }
   } else {
-    m.vertices_without_normal = area_weighted_normals(m.positions.data(), vertex_count, m.triangles.data(),
-                                                      m.triangle_count(), m.normals.data());
+    for (std::size_t i = 0; i < 3 * vertex_count; ++i) m.normals[i] = float(face_normal[i]);
     m.normals_computed = true;
+  }
+  for (std::size_t v = 0; v < vertex_count; ++v)
+    if (m.normals[3 * v] == 0.0f && m.normals[3 * v + 1] == 0.0f && m.normals[3 * v + 2] == 0.0f)
+      ++m.vertices_without_normal;
+
+  // The kept triangles of each group (CSR), then the offset directions, unfolded where needed.
+  std::vector<std::size_t> start(vertex_count + 1, 0);
+  for (std::uint32_t i : m.triangles) ++start[group[i] + 1];
+  for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> incident(m.triangles.size());
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) incident[fill[group[m.triangles[t]]]++] = std::uint32_t(t / 3);
+  }
+  m.offset_normals.assign(3 * vertex_count, 0.0f);
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    if (!has_face_normal[v]) continue;
+    double d[3] = {face_normal[3 * v], face_normal[3 * v + 1], face_normal[3 * v + 2]};
+    const std::uint32_t g = group[v];
+    if (unfold(d, unit, incident.data() + start[g], start[g + 1] - start[g])) ++m.folded_vertices;
+    for (int k = 0; k < 3; ++k) m.offset_normals[3 * v + k] = float(d[k]);
   }
   return m;
 }

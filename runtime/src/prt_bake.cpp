@@ -4,11 +4,15 @@
 //
 // Estimator (stratified Monte Carlo, weights w_j = 4 pi / N, samples s_j shared by all vertices):
 //   direct:  T0_v[i] = (rho_v / pi) sum_j w_j V_v(s_j) max(N_v . s_j, 0) Y_i(s_j)
-//   bounce b: Tb_v[i] = (rho_v / pi) sum_j w_j [s_j blocked, hit front-facing] max(N_v . s_j, 0) T(b-1)(hit_j)[i]
+//   bounce b: Tb_v[i] = (rho_v / pi) sum_j w_j [s_j blocked, hit seen] max(N_v . s_j, 0) T(b-1)(hit_j)[i]
 //   result:  T_v = T0_v + T1_v + ... + Tk_v       (Sloan, Kautz and Snyder 2002, Section 5)
-// T(b-1)(hit) is the previous bounce's transfer interpolated with Embree's barycentrics. "Front-facing"
-// means the interpolated vertex normal at the hit faces the ray (N_hit . s_j < 0): a ray that leaves
-// through the back of a surface sees its unlit inside, which contributes nothing (it still blocks).
+// T(b-1)(hit) is the previous bounce's transfer interpolated with Embree's barycentrics. Which side of the
+// hit triangle the ray sees is decided by its geometric (winding) normal, not the interpolated vertex
+// normals: those tilt away from the faces at concave vertices and made rays that hit a neighbouring
+// face's front count as back-face hits (the energy the white furnace test found missing). A front hit
+// is always seen; a back hit is seen only on a two-sided triangle (an open surface: its back shows the
+// front's transfer); on a closed surface a back hit means the ray travels inside it: it sees nothing
+// (it still blocks). Rays leave from p + offset * offset_normal (mesh.hpp), not along the shading normal.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -81,6 +85,20 @@ std::size_t select_hemisphere(const SampleTable& st, const float n[3], Scratch& 
   return count;
 }
 
+std::vector<float> triangle_normals(const PreparedMesh& mesh) {
+  std::vector<float> out(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const float* a = mesh.positions.data() + 3 * mesh.triangles[3 * t];
+    const float* b = mesh.positions.data() + 3 * mesh.triangles[3 * t + 1];
+    const float* c = mesh.positions.data() + 3 * mesh.triangles[3 * t + 2];
+    const float e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    out[3 * t] = e1[1] * e2[2] - e1[2] * e2[1];
+    out[3 * t + 1] = e1[2] * e2[0] - e1[0] * e2[2];
+    out[3 * t + 2] = e1[0] * e2[1] - e1[1] * e2[0];
+  }
+  return out;
+}
+
 void validate(const PreparedMesh& mesh, const BakeOptions& o) {
   if (o.bands < 1 || o.bands > kernels::max_bands)
     throw std::invalid_argument("bands: " + std::to_string(o.bands) + " is outside [1, " +
@@ -95,7 +113,8 @@ void validate(const PreparedMesh& mesh, const BakeOptions& o) {
         throw std::invalid_argument("albedo: vertex " + std::to_string(v) + " has albedo " +
                                     std::to_string(o.albedo_per_vertex[v]) + " (must be finite and >= 0)");
   if (!std::isfinite(o.ray_offset)) throw std::invalid_argument("ray_offset: must be finite");
-  if (mesh.normals.size() != 3 * mesh.vertex_count || mesh.positions.size() != 3 * mesh.vertex_count)
+  if (mesh.normals.size() != 3 * mesh.vertex_count || mesh.positions.size() != 3 * mesh.vertex_count ||
+      mesh.offset_normals.size() != 3 * mesh.vertex_count || mesh.two_sided.size() != mesh.triangle_count())
     throw std::invalid_argument("mesh: positions/normals do not match vertex_count (use prepare_mesh)");
 }
 
@@ -151,6 +170,7 @@ struct BakeContext::Impl {
   double scene_build_seconds = 0.0;
   SampleTable st;
   std::unique_ptr<RayScene> scene;
+  std::vector<float> face_normals;  // per kept triangle, cross(b - a, c - a): which side a ray hits
 
   Impl(const PreparedMesh& m, const BakeOptions& o) : mesh(m), opt(o) {
     validate(mesh, opt);
@@ -166,6 +186,7 @@ struct BakeContext::Impl {
       scene = std::make_unique<RayScene>(mesh);
       scene_build_seconds = seconds_since(t0);
     }
+    if (opt.mode == TransferMode::interreflected) face_normals = triangle_normals(mesh);
   }
 
   float albedo(std::size_t v) const { return opt.albedo_per_vertex ? opt.albedo_per_vertex[v] : opt.albedo; }
@@ -206,7 +227,8 @@ struct BakeContext::Impl {
     if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
     const std::size_t count = select_hemisphere(st, n, s);
     if (traced) {
-      const float o[3] = {p[0] + offset * n[0], p[1] + offset * n[1], p[2] + offset * n[2]};
+      const float* e = mesh.offset_normals.data() + 3 * v;
+      const float o[3] = {p[0] + offset * e[0], p[1] + offset * e[1], p[2] + offset * e[2]};
       auto ray = [&](std::size_t k, float org[3], float dir[3]) {
         const std::uint32_t j = s.idx[k];
         org[0] = o[0]; org[1] = o[1]; org[2] = o[2];
@@ -231,13 +253,13 @@ struct BakeContext::Impl {
   // A bounce: gather the previous pass's transfer at the hit points of the blocked rays.
   void bounce_vertex(std::size_t v, const float* prev, float* T, Scratch& s) const {
     std::fill(T, T + nc, 0.0f);
-    const float* N = mesh.normals.data();
-    const float* n = N + 3 * v;
+    const float* n = mesh.normals.data() + 3 * v;
     const float* p = mesh.positions.data() + 3 * v;
     const float rho = albedo(v);
     if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
     const std::size_t count = select_hemisphere(st, n, s);
-    const float o[3] = {p[0] + offset * n[0], p[1] + offset * n[1], p[2] + offset * n[2]};
+    const float* e = mesh.offset_normals.data() + 3 * v;
+    const float o[3] = {p[0] + offset * e[0], p[1] + offset * e[1], p[2] + offset * e[2]};
     auto ray = [&](std::size_t k, float org[3], float dir[3]) {
       const std::uint32_t j = s.idx[k];
       org[0] = o[0]; org[1] = o[1]; org[2] = o[2];
@@ -251,17 +273,12 @@ struct BakeContext::Impl {
     for (std::size_t k = 0; k < count; ++k) {
       if (s.prim[k] < 0) continue;
       const std::uint32_t j = s.idx[k];
-      const std::uint32_t* f = tri + 3 * std::size_t(s.prim[k]);
+      const std::size_t h = std::size_t(s.prim[k]);
+      const std::uint32_t* f = tri + 3 * h;
       const float w1 = s.u[k], w2 = s.v[k], w0 = 1.0f - w1 - w2;
-      const float* n0 = N + 3 * f[0];
-      const float* n1 = N + 3 * f[1];
-      const float* n2 = N + 3 * f[2];
-      float facing = 0.0f;
-      for (int c = 0; c < 3; ++c) {
-        const float d = c == 0 ? st.x[j] : (c == 1 ? st.y[j] : st.z[j]);
-        facing += (w0 * n0[c] + w1 * n1[c] + w2 * n2[c]) * d;
-      }
-      if (!(facing < 0.0f)) continue;
+      const float* g = face_normals.data() + 3 * h;
+      const bool back = g[0] * st.x[j] + g[1] * st.y[j] + g[2] * st.z[j] > 0.0f;
+      if (back && !mesh.two_sided[h]) continue;
       const float c = scale * st.w[j] * s.cosine[k];
       const float* t0 = prev + std::size_t(f[0]) * std::size_t(nc);
       const float* t1 = prev + std::size_t(f[1]) * std::size_t(nc);

@@ -13,9 +13,15 @@
 // - Monte Carlo: one stratified sample set (stratified_sphere_samples(samples, seed), weights 4 pi / N)
 //   shared by all vertices; a vertex casts rays only for the samples with N . w > 0. Results are
 //   deterministic for a given seed; each vertex's result does not depend on the thread count.
-// - Ray origin: p + ray_offset * N (N the unit vertex normal), tnear = 0, tfar = +inf. The offset
-//   (default 1e-4 times the mesh's bounding-box diagonal) keeps rays from hitting the triangles that
-//   meet at the vertex; it is reported in BakeStats.
+// - Ray origin: p + ray_offset * E, E = PreparedMesh::offset_normals (the faces' area-weighted normal
+//   over the vertex's weld group, unfolded to lie in front of all its faces), tnear = 0, tfar = +inf.
+//   The offset (default 1e-4 times the mesh's bounding-box diagonal) keeps rays from starting on the
+//   triangles that meet at the vertex; it is reported in BakeStats. The hemisphere and the cosine are
+//   the shading normal N's (PreparedMesh::normals).
+// - Interreflection: a bounce ray that hits the front of a triangle (its winding normal faces the ray)
+//   gathers the previous pass's transfer interpolated there; a hit on the back gathers the same when
+//   the triangle is two-sided (PreparedMesh::two_sided: a face of an open surface, whose back shows its
+//   front's transfer) and nothing otherwise (inside a closed surface, which no light reaches).
 #pragma once
 #include <cstddef>
 #include <cstdint>
