@@ -292,12 +292,21 @@ def test_bake_up_y_rotates_a_y_up_mesh_into_the_light_frame(capsys, tmp_path, ap
     only(tmp_path, "scene_yup.obj", "y.npz", "z.npz")
 
 
-def test_bake_reports_normals_and_degenerate_faces(capsys, tmp_path):
-    """A new user learns from the bake which vertices got no transfer and why."""
+def test_bake_reports_its_mesh_checks(capsys, tmp_path):
+    """A new user learns from the bake, one line per check, what it found, repaired, or left alone."""
     obj = tmp_path / "m.obj"
-    # a quad, and a degenerate face (a repeated index) whose third vertex no other face uses: no normal
-    obj.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\nf 1 2 3\nf 1 3 4\nf 1 1 5\n")
+    # a quad, a degenerate face (a repeated index) whose third vertex no other face uses: no normal,
+    # a copy of vertex 3 (a seam) and a face wound against its neighbour
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\nv 1 1 0\n"
+                   "f 1 2 3\nf 1 4 6\nf 1 1 5\n")
     rc, out, err = run(capsys, "bake", obj, "-o", tmp_path / "m.npz", "--samples", "16", "--no-progress")
     assert rc == 0, err
-    assert "normals computed from the faces" in out
-    assert "1 vertex without a normal" in out and "1 degenerate face skipped" in out
+    assert "  normals: computed from the faces (area-weighted)" in out
+    assert "  vertices without a normal: 1 (zero transfer)" in out and "  degenerate faces: 1 (skipped)" in out
+    assert "  seams: 1 vertex shares a position with another vertex; welded" in out
+    assert "  winding: inconsistent; 1 face flipped for the bake" in out
+    assert "  open surfaces: 2 faces (two-sided" in out
+    assert np.load(tmp_path / "m.npz")["transfer"][[0, 1, 2, 3, 5], 0].min() > 0.1  # the flipped face is lit
+    rc, out, err = run(capsys, "bake", obj, "-o", tmp_path / "n.npz", "--samples", "16", "--no-progress", "--no-repair")
+    assert rc == 0, err
+    assert "  winding: inconsistent; 1 face would be flipped (--no-repair" in out

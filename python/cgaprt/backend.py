@@ -145,12 +145,14 @@ def load_mesh_spec(spec: str, with_parts: bool = False):
 
 
 def bake(mesh: TriMesh, bands: int, mode: str, samples: int, bounces: int = 1, albedo: float = 1.0, seed: int = 0,
-         progress: bool = True, return_info: bool = False, scheduler=None, chunk_size: int | None = None):
+         progress: bool = True, return_info: bool = False, scheduler=None, chunk_size: int | None = None,
+         repair: bool = True):
     """Transfer matrix (V, n^2) float32 (no CS phase) of `mesh`; with return_info the cgaprt.Transfer
-    (array plus the metadata a transfer file records). scheduler, chunk_size: see cgaprt.bake."""
+    (array plus the metadata a transfer file records). scheduler, chunk_size, repair: see cgaprt.bake."""
     out = _api("bake")(mesh.vertices, mesh.faces, normals=mesh.normals, bands=int(bands), mode=mode,
                        samples=int(samples), bounces=int(bounces), albedo=albedo, seed=int(seed),
-                       progress=bool(progress), return_info=return_info, scheduler=scheduler, chunk_size=chunk_size)
+                       progress=bool(progress), return_info=return_info, scheduler=scheduler, chunk_size=chunk_size,
+                       repair=repair)
     t = np.asarray(getattr(out, "coeffs", out), dtype=np.float32)
     if t.shape != (len(mesh.vertices), bands * bands):
         raise RuntimeError(f"bake returned shape {t.shape}, expected {(len(mesh.vertices), bands * bands)}")
@@ -159,7 +161,7 @@ def bake(mesh: TriMesh, bands: int, mode: str, samples: int, bounces: int = 1, a
 
 def bake_mesh_file(spec: str, output: str | os.PathLike, bands: int, mode: str, samples: int, bounces: int = 1,
                    albedo: float = 1.0, seed: int = 0, up: str | None = None, progress: bool = True, scheduler=None,
-                   chunk_size: int | None = None):
+                   chunk_size: int | None = None, repair: bool = True):
     """`cgaprt bake` (and each bake-many entry): load the mesh or glTF scene `spec`, bring it from its
     up axis (default y for glTF, z otherwise) into the z-up light frame, bake and save the transfer
     atomically at `output`. Returns (cgaprt.Transfer, the z-up mesh, its parts)."""
@@ -169,7 +171,7 @@ def bake_mesh_file(spec: str, output: str | os.PathLike, bands: int, mode: str, 
     file_mesh, parts = load_mesh_spec(spec, with_parts=True)
     mesh = to_z_up(file_mesh, up)
     t = bake(mesh, bands, mode, samples, bounces=bounces, albedo=albedo, seed=seed, progress=progress,
-             return_info=True, scheduler=scheduler, chunk_size=chunk_size)
+             return_info=True, scheduler=scheduler, chunk_size=chunk_size, repair=repair)
     t.info["mesh_up"] = up  # render and export re-apply it (the mesh hash is of the rotated mesh)
     if parts:
         t.info["parts"] = [p.to_dict() for p in parts]

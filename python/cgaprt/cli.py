@@ -23,6 +23,7 @@ import numpy as np
 
 from . import validate
 from .bake import DEFAULT_MODE, MODES
+from .mesh_checks import report_lines
 
 EPILOG = (
     "conventions: real orthonormal SH, index l(l+1)+m (band 1 = y, z, x), z-up; rotor w,x,y,z means "
@@ -195,12 +196,13 @@ def cmd_bake(args) -> None:
     t, mesh, parts = backend.bake_mesh_file(args.mesh, out, args.bands, args.mode, args.samples, bounces=args.bounces,
                                             albedo=args.albedo, seed=args.seed, up=args.up,
                                             progress=not args.no_progress, scheduler=args.scheduler,
-                                            chunk_size=args.chunk_size)
+                                            chunk_size=args.chunk_size, repair=not args.no_repair)
     scene = f", {len(parts)} meshes baked as one scene" if len(parts) > 1 else ""
     where = f", on {t.info['cluster']['workers']} workers of {args.scheduler}" if "cluster" in t.info else ""
     print(f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode}, up {t.info['mesh_up']}"
           f"{scene}{where})")
-    print(_bake_report(t.info))
+    for line in report_lines(t.info):
+        print("  " + line)
 
 
 def cmd_bake_many(args) -> None:
@@ -213,20 +215,6 @@ def cmd_bake_many(args) -> None:
     if failed:
         raise RuntimeError(f"{len(failed)} of {len(summary['entries'])} entries failed: " +
                            "; ".join(f"{e['name']}: {e['error']}" for e in failed))
-
-
-def _bake_report(info: dict) -> str:
-    """One line on what the bake did with the mesh's normals and faces (from the transfer's metadata)."""
-    normals = "normals from the file" if info.get("normals") == "given" else "normals computed from the faces (area-weighted)"
-    parts = [normals]
-    missing = int(info.get("vertices_without_normal", 0))
-    if missing:
-        parts.append(f"{missing} vertex{'es' if missing != 1 else ''} without a normal (no non-degenerate face, or a zero "
-                     "normal in the file) got zero transfer")
-    degenerate = int(info.get("degenerate_faces", 0))
-    if degenerate:
-        parts.append(f"{degenerate} degenerate face{'s' if degenerate != 1 else ''} skipped")
-    return "  " + "; ".join(parts)
 
 
 def cmd_rotate(args) -> None:
@@ -392,6 +380,9 @@ def build_parser() -> argparse.ArgumentParser:
                         "mesh is rotated into cgaprt's z-up light frame (+90 deg about x) before baking, and render "
                         "and export do the same")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--no-repair", action="store_true",
+                   help="bake the mesh as given: no seam welding, no winding fix, no recomputed normals (the checks "
+                        "are still reported; see cgaprt.mesh_checks)")
     _add_scheduler(p)
     p.add_argument("--chunk-size", type=_positive_int("--chunk-size", 2**40), default=None, metavar="VERTICES",
                    help="vertices per cluster task (default: automatic, about 4 tasks per worker thread)")

@@ -124,7 +124,8 @@ PreparedMesh prepare_mesh(const float* vertices, std::size_t vertex_count, const
 
   m.triangles.reserve(3 * face_count);
   m.face_ids.reserve(face_count);
-  std::vector<double> acc(3 * vertex_count, 0.0), unit;  // per group: sum of cross products; per triangle: unit normal
+  // per vertex: sum of its faces' cross products (length 2 * area: area-weighted); per triangle: unit normal
+  std::vector<double> acc(3 * vertex_count, 0.0), unit;
   for (std::size_t f = 0; f < face_count; ++f) {
     const std::int64_t* idx = faces + 3 * f;
     for (int k = 0; k < 3; ++k)
@@ -143,7 +144,7 @@ PreparedMesh prepare_mesh(const float* vertices, std::size_t vertex_count, const
     }
     for (int k = 0; k < 3; ++k) {
       m.triangles.push_back(std::uint32_t(idx[k]));
-      for (int j = 0; j < 3; ++j) acc[3 * group[idx[k]] + j] += c[j];  // length 2 * area: area-weighted
+      for (int j = 0; j < 3; ++j) acc[3 * idx[k] + j] += c[j];
     }
     normalize3(c);
     unit.insert(unit.end(), c, c + 3);
@@ -154,12 +155,31 @@ PreparedMesh prepare_mesh(const float* vertices, std::size_t vertex_count, const
     throw std::invalid_argument("faces: all " + std::to_string(face_count) +
                                 " faces are degenerate (repeated indices or zero area)");
 
-  // The faces' normal of every vertex, from its group's sum (float64 so that large meshes do not lose small faces).
+  // The members of each weld group (CSR), and each vertex's own unit normal.
+  std::vector<std::size_t> first(vertex_count + 1, 0);
+  for (std::size_t v = 0; v < vertex_count; ++v) ++first[group[v] + 1];
+  for (std::size_t v = 0; v < vertex_count; ++v) first[v + 1] += first[v];
+  std::vector<std::uint32_t> member(vertex_count);
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t v = 0; v < vertex_count; ++v) member[fill[group[v]]++] = std::uint32_t(v);
+  }
+  std::vector<double> own(acc);
+  for (std::size_t v = 0; v < vertex_count; ++v) normalize3(&own[3 * v]);
+
+  // The faces' normal of a vertex: the sum over the copies of its group whose own normals are within
+  // kSmoothSeam of its own (a UV seam on a smooth surface); copies at a sharper angle (a hard edge split
+  // on purpose, as a flat-shaded cube's corners) keep apart. float64, so that large meshes lose no faces.
+  constexpr double kSmoothSeam = 0.5;  // cos 60 degrees
   std::vector<double> face_normal(3 * vertex_count, 0.0);
   std::vector<std::uint8_t> has_face_normal(vertex_count, 0);
   for (std::size_t v = 0; v < vertex_count; ++v) {
     double* n = &face_normal[3 * v];
-    for (int k = 0; k < 3; ++k) n[k] = acc[3 * group[v] + k];
+    for (std::size_t i = first[group[v]]; i < first[group[v] + 1]; ++i) {
+      const std::uint32_t u = member[i];
+      if (dot3(&own[3 * u], &own[3 * v]) >= kSmoothSeam)
+        for (int k = 0; k < 3; ++k) n[k] += acc[3 * u + k];
+    }
     has_face_normal[v] = normalize3(n) ? 1 : 0;
     if (!has_face_normal[v]) n[0] = n[1] = n[2] = 0.0;
   }
@@ -201,9 +221,11 @@ PreparedMesh prepare_mesh(const float* vertices, std::size_t vertex_count, const
   }
   m.offset_normals.assign(3 * vertex_count, 0.0f);
   for (std::size_t v = 0; v < vertex_count; ++v) {
-    if (!has_face_normal[v]) continue;
-    double d[3] = {face_normal[3 * v], face_normal[3 * v + 1], face_normal[3 * v + 2]};
     const std::uint32_t g = group[v];
+    double d[3] = {0.0, 0.0, 0.0};  // the whole group's faces' normal: rays leave a hard edge between its sides
+    for (std::size_t i = first[g]; i < first[g + 1]; ++i)
+      for (int k = 0; k < 3; ++k) d[k] += acc[3 * member[i] + k];
+    if (!normalize3(d)) continue;
     if (unfold(d, unit, incident.data() + start[g], start[g + 1] - start[g])) ++m.folded_vertices;
     for (int k = 0; k < 3; ++k) m.offset_normals[3 * v + k] = float(d[k]);
   }

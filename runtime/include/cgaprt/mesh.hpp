@@ -49,10 +49,13 @@ struct MeshHints {
 // a weld index outside [0, vertex_count) or not a group's representative, or more than 2^32 - 1
 // vertices. A face is degenerate (dropped and counted) when two of its indices are equal or its area is
 // 0 in float64 (|cross(b - a, c - a)| == 0, i.e. collinear or coincident corners); tiny slivers stay.
-// The faces' normal of a vertex is the normalised sum of the cross products of the kept faces of its
-// weld group (area-weighted face normals; seam copies get one normal). `normals` may be null: vertex
-// normals are then the faces' normals. Given normals are normalised (and repaired, see MeshHints).
-// offset_normals: the faces' normal, unless it points behind a face of the group (dot with that face's
+// The faces' normal of a vertex is the normalised sum of the cross products of the kept faces of the
+// copies in its weld group whose own such sums are within 60 degrees of its own (area-weighted face
+// normals: the copies a UV seam makes on a smooth surface get one normal, the sides of a hard edge split
+// on purpose keep theirs). `normals` may be null: vertex normals are then the faces' normals. Given
+// normals are normalised (and repaired, see MeshHints).
+// offset_normals: the normalised sum over the whole weld group (a hard edge's rays leave between its
+// sides), unless it points behind a face of the group (dot with that face's
 // unit normal <= 0: a fold, where p + offset * normal is inside the surface); it is then moved towards
 // such faces' normals until it is in front of every face of the group (at most 16 steps, else it stays
 // the faces' normal: a face folded right back over the others; either way counted in folded_vertices).
