@@ -1,7 +1,8 @@
 """Benchmark of the PRT bake: bake time and rays/s, side by side with bare ray casting of the same rays.
 
 For each mesh the shadowed bake (1024 samples by default) runs on 1 and on all threads; then exactly
-the rays it cast (origin p + ray_offset * N, the stratified directions with N . w > 0) are cast again
+the rays it cast (origin p + ray_offset * E, E the prepared mesh's offset_normals, the stratified
+directions with N . w > 0; the mesh as given, without the bake's seam weld) are cast again
 through (a) the PyPI ``embreex`` binding (Embree 4, ``run(query="OCCLUDED")``, single-threaded) and
 (b) cgaprt's bare RayScene (Embree 3, 1 thread), timing only the ray calls. Unshadowed and
 interreflected (1 bounce) bake times are reported too.
@@ -49,7 +50,7 @@ def bake_run(mesh, mode, samples, threads, repeat, **kw):
 def same_rays(mesh, samples, seed, offset, chunk_rays=1 << 20):
     """Yields (origins, directions) float32 chunks: the shadowed bake's rays, vertex by vertex."""
     pm = _core.prepare_mesh(mesh.vertices, mesh.faces, mesh.normals)
-    normals = np.asarray(pm.normals)
+    normals, offsets = np.asarray(pm.normals), np.asarray(pm.offset_normals)
     dirs = cgaprt.sphere_samples(samples, "montecarlo", seed)[0].astype(np.float32)
     off = np.float32(offset)
     per_vertex = max(1, chunk_rays // max(1, samples // 2))
@@ -58,7 +59,7 @@ def same_rays(mesh, samples, seed, offset, chunk_rays=1 << 20):
         p = mesh.vertices[b:b + per_vertex]
         keep = (n @ dirs.T) > 0  # (v, S); zero normals keep nothing, as in the bake
         counts = keep.sum(axis=1)
-        org = np.repeat(p + off * n, counts, axis=0)
+        org = np.repeat(p + off * offsets[b:b + per_vertex], counts, axis=0)
         d = np.broadcast_to(dirs, (len(n),) + dirs.shape)[keep]
         yield np.ascontiguousarray(org, dtype=np.float32), np.ascontiguousarray(d, dtype=np.float32)
 

@@ -277,7 +277,10 @@ def test_bake_up_y_rotates_a_y_up_mesh_into_the_light_frame(capsys, tmp_path, ap
     scene = assets.demo_scene()
     v = np.asarray(scene.vertices)
     y_up = np.stack([v[:, 0], v[:, 2], -v[:, 1]], axis=1)  # z-up -> y-up, the inverse of --up y
-    lines = [f"v {a:.9g} {b:.9g} {c:.9g}" for a, b, c in y_up] + [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in scene.faces]
+    n = np.asarray(scene.normals)
+    n_up = np.stack([n[:, 0], n[:, 2], -n[:, 1]], axis=1)  # the scene's own normals (not the bake's welded ones)
+    lines = ([f"v {a:.9g} {b:.9g} {c:.9g}" for a, b, c in y_up] + [f"vn {a:.9g} {b:.9g} {c:.9g}" for a, b, c in n_up]
+             + [f"f {a + 1}//{a + 1} {b + 1}//{b + 1} {c + 1}//{c + 1}" for a, b, c in scene.faces])
     (tmp_path / "scene_yup.obj").write_text("\n".join(lines) + "\n")
     common = ["--mode", "unshadowed", "--samples", "64", "--no-progress"]
     assert run(capsys, "bake", tmp_path / "scene_yup.obj", "-o", tmp_path / "y.npz", "--up", "y", *common)[0] == 0

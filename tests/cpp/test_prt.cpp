@@ -54,6 +54,83 @@ TEST(PrtMesh, CountsDegenerateFacesAndComputesOutwardNormals) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(m.normals[3 * i + k], v[3 * i + k], 1e-6);  // vertex = normal here
 }
 
+TEST(PrtMesh, WeldedSeamCopiesShareANormalAndHardEdgesKeepTheirs) {
+  // the octahedron with its top vertex 4 lowered to z = 0.3 (a smooth cap) and split: faces 0 and 1
+  // use a copy (vertex 6), a seam
+  std::vector<float> v;
+  std::vector<std::int64_t> f;
+  octahedron(v, f);
+  v[3 * 4 + 2] = 0.3f;
+  v.insert(v.end(), {0, 0, 0.3f});
+  f[2] = 6;
+  f[5] = 6;
+  const std::vector<std::uint32_t> weld = {0, 1, 2, 3, 4, 5, 4};
+  cgaprt::MeshHints hints;
+  const auto split = cgaprt::prepare_mesh(v.data(), 7, f.data(), 8, nullptr, hints);
+  EXPECT_LT(split.normals[3 * 6 + 2], 0.99f);  // one-sided: tilted towards its two faces
+  hints.weld = weld.data();
+  const auto welded = cgaprt::prepare_mesh(v.data(), 7, f.data(), 8, nullptr, hints);
+  EXPECT_EQ(welded.welded_vertices, 2u);
+  for (int i : {4, 6}) {
+    EXPECT_NEAR(welded.normals[3 * i + 2], 1.0f, 1e-6);
+    EXPECT_NEAR(welded.offset_normals[3 * i + 2], 1.0f, 1e-6);
+  }
+  // a flat-shaded cube corner: three faces at right angles on their own copies of the corner
+  const std::vector<float> cv = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 1, 0, 0};
+  const std::vector<std::int64_t> cf = {0, 2, 1, 3, 5, 4, 6, 8, 7};  // normals -z, -x, -y
+  const std::vector<std::uint32_t> cw = {0, 1, 2, 0, 2, 5, 0, 5, 1};
+  hints.weld = cw.data();
+  const auto corner = cgaprt::prepare_mesh(cv.data(), 9, cf.data(), 3, nullptr, hints);
+  EXPECT_NEAR(corner.normals[2], -1.0f, 1e-6);  // the hard edge stays: each copy keeps its face's normal
+  EXPECT_NEAR(corner.normals[3 * 3], -1.0f, 1e-6);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(corner.offset_normals[k], -1.0f / std::sqrt(3.0f), 1e-6);  // between them
+  std::vector<std::uint32_t> bad = {0, 1, 2, 3, 4, 5, 7};
+  hints.weld = bad.data();
+  EXPECT_THROW(cgaprt::prepare_mesh(v.data(), 7, f.data(), 8, nullptr, hints), std::invalid_argument);
+}
+
+TEST(PrtMesh, ZeroAndFlippedGivenNormalsAreRecomputedUnlessTold) {
+  std::vector<float> v;
+  std::vector<std::int64_t> f;
+  octahedron(v, f);
+  std::vector<float> n(v);
+  n[0] = n[1] = n[2] = 0.0f;       // vertex 0: no normal
+  n[3 * 4 + 2] = -1.0f;            // vertex 4 (top): points into the octahedron
+  const auto repaired = cgaprt::prepare_mesh(v.data(), 6, f.data(), 8, n.data());
+  EXPECT_EQ(repaired.normals_recomputed, 2u);
+  EXPECT_EQ(repaired.vertices_without_normal, 0u);
+  EXPECT_NEAR(repaired.normals[0], 1.0f, 1e-6);
+  EXPECT_NEAR(repaired.normals[3 * 4 + 2], 1.0f, 1e-6);
+  cgaprt::MeshHints as_given;
+  as_given.repair_normals = false;
+  const auto kept = cgaprt::prepare_mesh(v.data(), 6, f.data(), 8, n.data(), as_given);
+  EXPECT_EQ(kept.normals_recomputed, 0u);
+  EXPECT_EQ(kept.vertices_without_normal, 1u);
+  EXPECT_NEAR(kept.normals[3 * 4 + 2], -1.0f, 1e-6);
+}
+
+TEST(PrtBake, ABackFaceShowsItsFrontsTransferOnlyWhenTwoSided) {
+  // a floor quad, and above it a small quad facing up: the floor sees the small quad's back
+  const std::vector<float> v = {-2, -2, 0, 2, -2, 0, 2, 2, 0, -2, 2, 0, -1, -1, 1, 1, -1, 1, 1, 1, 1, -1, 1, 1};
+  const std::vector<std::int64_t> f = {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7};
+  cgaprt::BakeOptions o;
+  o.mode = cgaprt::TransferMode::interreflected;
+  o.bounces = 1;
+  o.samples = 1024;
+  std::vector<float> one(8 * 9), two(8 * 9), direct(8 * 9);
+  const auto single = cgaprt::prepare_mesh(v.data(), 8, f.data(), 4, nullptr);
+  cgaprt::bake_transfer(single, o, one.data());
+  const std::vector<std::uint8_t> open = {1, 1, 1, 1};
+  cgaprt::MeshHints hints;
+  hints.two_sided = open.data();
+  const auto both = cgaprt::prepare_mesh(v.data(), 8, f.data(), 4, nullptr, hints);
+  cgaprt::bake_transfer(both, o, two.data());
+  o.mode = cgaprt::TransferMode::shadowed;
+  cgaprt::bake_transfer(single, o, direct.data());
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(one[i], direct[i]);  // one-sided: the back gives nothing
+  EXPECT_GT(two[0], direct[0] + 0.01f);  // two-sided: the small quad's lit front comes back
+}
+
 TEST(PrtScene, OcclusionOfACube) {
   std::vector<float> v;
   std::vector<std::int64_t> f;
