@@ -17,6 +17,7 @@ echo "== SH evaluation (C++, Python, sphericart)"
 $py bench/bench_sh_eval.py --cpp-bench "$build/bench/bench_sh_eval" --json "$out/sh_eval.json" >/dev/null
 echo "== projection of 1024x512 EXR"; $py bench/bench_projection.py > "$out/projection.json.tmp" && mv "$out/projection.json.tmp" "$out/projection.json"
 echo "== PRT bake vs embreex";        $py bench/bench_bake.py --json "$out/bake.json" --markdown "$out/bake.md" >/dev/null
+echo "== white furnace (spot, bunny)";  $py bench/bench_furnace.py --json "$out/furnace.json" >/dev/null
 echo "== PRT bake on LocalClusters";    $py bench/bench_distributed.py --json "$out/distributed.json" --markdown "$out/distributed.md" >/dev/null
 echo "== the paper's rotation against exact, real maps"
 $py bench/paper_error_study.py --out "$out/paper_error" >/dev/null || echo "(skipped: no environment maps)"

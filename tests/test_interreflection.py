@@ -143,3 +143,38 @@ def test_furnace_with_albedo_matches_the_path_tracer():
     t = cgaprt.bake(v, f, normals, mode="interreflected", bounces=8, albedo=0.6, samples=SAMPLES, progress=False)
     shaded = cgaprt.shade(t[deepest], furnace)[:, 0]
     np.testing.assert_array_less(np.abs(shaded - ref.sum(axis=1)), bound(stderr[:, -1]))
+
+
+def test_back_faces_black_inside_a_closed_box_two_sided_on_an_open_surface():
+    """A triangle inside a closed box sees only the box's back faces: no light (direct or bounced). A
+    floor under an open quad facing up sees that quad's back: its front's transfer comes back."""
+    box = trimesh.creation.box(extents=[2, 2, 2])
+    inner = np.array([[-0.1, -0.1, 0], [0.1, -0.1, 0], [0, 0.1, 0]])
+    v = np.concatenate([box.vertices, inner])
+    f = np.concatenate([box.faces, [[8, 9, 10]]])
+    t = cgaprt.bake(v, f, mode="interreflected", bounces=2, albedo=0.9, samples=256, progress=False,
+                    return_info=True)
+    assert np.all(t.coeffs[8:] == 0) and t.coeffs[:8, 0].min() > 0.05
+    assert t.info["mesh_checks"]["open_faces"] == 1  # the inner triangle; the box is closed
+    floor, quad = grid([-2, -2, 0], [4, 0, 0], [0, 4, 0], 4), grid([-1, -1, 1], [2, 0, 0], [0, 2, 0], 2)
+    v, f, n = combine(floor, quad)
+    shadowed = cgaprt.bake(v, f, n, mode="shadowed", samples=1024, progress=False)
+    bounced = cgaprt.bake(v, f, n, mode="interreflected", bounces=1, samples=1024, progress=False)
+    centre = int(np.argmin(np.linalg.norm(v, axis=1)))  # the floor's centre, under the quad
+    assert bounced[centre, 0] > shadowed[centre, 0] + 0.1
+
+
+def test_repair_false_bakes_the_mesh_as_given():
+    v, f, _ = dimpled_sphere_with_a_seam_and_a_flipped_face()
+    repaired = cgaprt.bake(v, f, mode="shadowed", samples=64, progress=False, return_info=True)
+    given = cgaprt.bake(v, f, mode="shadowed", samples=64, progress=False, return_info=True, repair=False)
+    for key in ("seam_vertices", "winding_consistent", "flipped_faces", "open_faces"):  # the checks run either way
+        assert given.info["mesh_checks"][key] == repaired.info["mesh_checks"][key], key
+    assert not given.info["mesh_checks"]["repaired"] and given.info["mesh_checks"]["folded_vertices"] > 0
+    assert given.info["mesh_hash"] == repaired.info["mesh_hash"]  # the hash is of the user's faces either way
+    _, first, inverse = np.unique(v, axis=0, return_index=True, return_inverse=True)
+    twin = first[inverse.reshape(-1)]  # the first vertex at each position
+    copies = np.flatnonzero(twin != np.arange(len(v)))
+    # welded, a seam copy shades like its twin; as given, each copy has its own one-sided normal
+    gap = lambda t: np.abs(t[copies, 0] - t[twin[copies], 0]).max()  # noqa: E731
+    assert gap(repaired.coeffs) < 0.5 * gap(given.coeffs)

@@ -20,11 +20,17 @@ and does not depend on the thread count.
 
 Modes:
 - ``unshadowed``: V = 1 (no rays).
-- ``shadowed``: V from Embree occlusion rays from p + ray_offset * N (tnear 0, tfar inf);
-  ray_offset defaults to 1e-4 times the bounding-box diagonal.
-- ``interreflected``: shadowed plus ``bounces`` diffuse bounces: a blocked ray that hits a
-  front-facing surface (interpolated normal facing the ray) gathers the previous bounce's transfer
-  interpolated there with the hit's barycentrics, weighted by (rho_v / pi) max(N . w, 0) w_j.
+- ``shadowed``: V from Embree occlusion rays from p + ray_offset * E (tnear 0, tfar inf), E the
+  area-weighted normal of the faces around the vertex's position (its welded seam copies included),
+  moved in front of them at a fold (cgaprt/mesh.hpp offset_normals); ray_offset defaults to 1e-4
+  times the bounding-box diagonal.
+- ``interreflected``: shadowed plus ``bounces`` diffuse bounces: a blocked ray gathers the previous
+  bounce's transfer interpolated at its hit with the barycentrics, weighted by
+  (rho_v / pi) max(N . w, 0) w_j, when it hits a triangle's front (winding normal facing the ray) or
+  the back of a face of an open surface (two-sided: the front's transfer); the back of a closed
+  surface is its unlit inside and gives nothing.
+
+Before tracing, the mesh is checked and (``repair=True``, the default) repaired: cgaprt.mesh_checks.
 """
 from __future__ import annotations
 
@@ -79,7 +85,8 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     vertices: (V, 3) float array, or a cgaprt.Mesh (then omit faces; its normals are used).
     faces: (F, 3) integer triangle indices. normals: optional (V, 3); area-weighted normals of the
     non-degenerate faces are computed when missing. Degenerate faces (repeated index, zero area)
-    are skipped and counted in the metadata; vertices with a zero normal get zero transfer.
+    are skipped and counted in the metadata; a given normal that is zero or points against its faces
+    is recomputed from them (repair=True); vertices no face uses get zero transfer.
     bands: SH bands (n^2 coefficients). mode: "unshadowed" | "shadowed" (default, as the CLI) |
     "interreflected".
     samples: stratified sphere samples (rays per vertex ~ samples / 2). bounces: interreflected
