@@ -38,7 +38,7 @@ import numpy as np
 
 from . import _core, validate
 from .mesh import Mesh, as_mesh_arrays, mesh_hash
-from .mesh_checks import check_mesh
+from .mesh_checks import prepare
 from .transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
 
 __all__ = ["bake", "BakeCancelled", "MODES", "DEFAULT_MODE"]
@@ -142,11 +142,7 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
 
     if chunk_size is not None and scheduler is None:
         raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
-    checks = check_mesh(v, f, repair=repair)
-    if checks is None:
-        _core.prepare_mesh(v, f, n)  # raises, naming the bad index or coordinate
-    prepared = _core.prepare_mesh(v, checks.faces, n, weld=checks.weld, two_sided=checks.two_sided,
-                                  repair_normals=repair)
+    checks, prepared = prepare(v, f, n, repair=repair)
     if scheduler is not None:
         from .cluster import bake_on_cluster
 

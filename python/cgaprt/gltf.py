@@ -132,11 +132,13 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
     if light is not None and not isinstance(light, Coefficients):
         raise ValueError("light: expected cgaprt.Coefficients (cgaprt.read_coefficients)")
     bands = bands_from_count(transfer.coeffs.shape[1], "transfer")
-    # The normals the bake used: the runtime's own (the file's, else area-weighted from the faces).
-    from . import _core
+    # The normals the bake used: the runtime's own (the file's, else area-weighted from the faces), after
+    # the bake's repairs when it made them (older transfer files record none: as given).
+    from .mesh_checks import prepare
 
-    prepared = _core.prepare_mesh(np.ascontiguousarray(z_up.vertices, np.float32), np.ascontiguousarray(z_up.faces, np.int64),
-                                  None if z_up.normals is None else np.ascontiguousarray(z_up.normals, np.float32))
+    _, prepared = prepare(np.ascontiguousarray(z_up.vertices, np.float32), np.ascontiguousarray(z_up.faces, np.int64),
+                          None if z_up.normals is None else np.ascontiguousarray(z_up.normals, np.float32),
+                          repair=bool(transfer.info.get("mesh_checks", {}).get("repaired", False)))
     normals, missing = _unit(np.asarray(prepared.normals, dtype=np.float64))  # vertices without one get +z
     normal_source = "computed (area-weighted)" if prepared.normals_computed else "file"
 

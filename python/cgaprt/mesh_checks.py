@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["MeshChecks", "check_mesh", "report_lines"]
+__all__ = ["MeshChecks", "check_mesh", "prepare", "report_lines"]
 
 
 @dataclass(frozen=True)
@@ -96,6 +96,18 @@ def check_mesh(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> 
                       seam_vertices=seam_vertices, winding_consistent=bool(welded.is_winding_consistent),
                       flipped_faces=int(flip.sum()), open_faces=int(two_sided.sum()),
                       repaired=bool(repair))
+
+
+def prepare(vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray | None, repair: bool = True):
+    """(MeshChecks, _core.PreparedMesh): the checks, then the mesh as the bake traces it (the one place
+    both are made, for the bake and for glTF export's normals). Arrays as as_mesh_arrays returns them."""
+    from . import _core
+
+    checks = check_mesh(vertices, faces, repair=repair)
+    if checks is None:
+        _core.prepare_mesh(vertices, faces, normals)  # raises, naming the bad index or coordinate
+    return checks, _core.prepare_mesh(vertices, checks.faces, normals, weld=checks.weld, two_sided=checks.two_sided,
+                                      repair_normals=repair)
 
 
 def report_lines(info: dict) -> list[str]:
