@@ -63,8 +63,8 @@ def check_mesh(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> 
     v = np.asarray(vertices, dtype=np.float64)
     if faces.min() < 0 or faces.max() >= len(v) or not np.isfinite(v).all():
         return None
-    _, first, inverse = np.unique(v, axis=0, return_index=True, return_inverse=True)
-    weld = first[inverse.reshape(-1)].astype(np.uint32)  # each vertex's first copy at its position
+    first, inverse = trimesh.grouping.unique_rows(v)  # positions equal to trimesh's merge tolerance (1e-8)
+    weld = first[inverse].astype(np.uint32)  # each vertex's first copy at its position
     seam_vertices = int(len(v) - len(first))
     welded_faces = weld[faces].astype(np.int64)
     keep = np.flatnonzero((welded_faces[:, 0] != welded_faces[:, 1]) & (welded_faces[:, 1] != welded_faces[:, 2])
@@ -79,8 +79,8 @@ def check_mesh(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> 
 
     # open pieces: an edge not shared by exactly two faces opens its whole connected piece
     edges = np.sort(welded.edges, axis=1)
-    _, edge_id, counts = np.unique(edges, axis=0, return_inverse=True, return_counts=True)
-    face_open = np.any((counts[edge_id.reshape(-1)] != 2).reshape(-1, 3), axis=1)
+    edge_id = trimesh.grouping.unique_rows(edges)[1]
+    face_open = np.any((np.bincount(edge_id)[edge_id] != 2).reshape(-1, 3), axis=1)
     pieces = trimesh.graph.connected_components(welded.face_adjacency, nodes=np.arange(len(keep)), min_len=1)
     open_piece = np.zeros(len(keep), bool)
     for piece in pieces:
