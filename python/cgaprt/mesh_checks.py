@@ -3,10 +3,11 @@
 Every check runs on the *welded* mesh: vertices at one position (the copies a UV or normal seam
 makes) are one vertex there, so that a seam neither splits the surface nor counts as a boundary.
 
-- seams: vertices sharing a position with another. Repair: the bake welds them for its normals and
-  ray origins (one normal per position, cgaprt/mesh.hpp MeshHints.weld); the transfer keeps one row per
-  user vertex, and visibility needs no weld (copies at one position leave no gap for Embree's
-  watertight ray test).
+- seams: vertices sharing a position with another (to trimesh's merge tolerance, 1e-8). Repair:
+  the bake welds them for its normals and ray origins (one normal per position unless the copies'
+  faces meet at more than 60 degrees, a hard edge; cgaprt/mesh.hpp MeshHints.weld); the transfer
+  keeps one row per user vertex, and rays are traced against the user's triangles, whose edges meet
+  at the seam's shared positions.
 - winding: faces wound against their neighbours across a shared edge. Repair:
   ``trimesh.repair.fix_winding``, then ``fix_inversion`` (a closed mesh's faces point outwards); the
   bake uses the fixed faces, the transfer's mesh hash stays that of the user's faces.
