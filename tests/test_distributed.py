@@ -173,7 +173,7 @@ def test_bake_many_reports_a_broken_entry_and_finishes_the_others(client, tmp_pa
                    '[[asset]]\nmesh = "scene.ply"\n\n'
                    '[[asset]]\nname = "missing"\nmesh = "no_such_mesh.ply"\n\n'
                    '[[asset]]\nname = "glow"\nmesh = "scene.ply"\nmode = "interreflected"\nbounces = 2\nseed = 3\n'
-                   'up = "y"\n')
+                   'up = "y"\nrepair = false\n')
     out = tmp_path / "out"
     r = cli_process("bake-many", job, "-o", out, "--scheduler", client.scheduler.address, "--no-progress")
     assert r.returncode == 1
@@ -193,8 +193,9 @@ def test_bake_many_reports_a_broken_entry_and_finishes_the_others(client, tmp_pa
 
     glow = cgaprt.load_transfer(out / "glow.npz")
     mesh = backend.to_z_up(backend.load_mesh(tmp_path / "scene.ply"), "y")
-    expected = backend.bake(mesh, 3, "interreflected", 64, bounces=2, seed=3, progress=False)
+    expected = backend.bake(mesh, 3, "interreflected", 64, bounces=2, seed=3, progress=False, repair=False)
     assert np.array_equal(glow.coeffs, expected) and glow.info["mesh_up"] == "y"
+    assert entries["glow"]["repair"] is False and not glow.info["mesh_checks"]["repaired"]
 
 
 def test_bake_many_job_file_errors(tmp_path):
@@ -214,4 +215,7 @@ def test_bake_many_job_file_errors(tmp_path):
     r = cli_process("bake-many", job, "-o", tmp_path / "out", "--no-progress")
     assert r.returncode == 1 and "2 of 3 entries failed: sphere: bands: must be between 1 and" in r.stderr
     assert "q: samples: expected int, got 'many'" in r.stderr
+    job.write_text("[[asset]]\nmesh = 'builtin:sphere'\nrepair = 1\n")
+    r = cli_process("bake-many", job, "-o", tmp_path / "out2", "--no-progress")
+    assert r.returncode == 1 and "sphere: repair: expected bool, got 1" in r.stderr
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["s.npz", "summary.json"]

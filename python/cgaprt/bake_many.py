@@ -12,7 +12,8 @@ Job file (TOML)::
     bounces = 2
 
 Fields (defaults as ``cgaprt bake``): mesh (required), name, mode ("shadowed"), bands (3), samples
-(1024), bounces (1), albedo (1.0), up ("z", or "y" for glTF), seed (0). Every transfer is written
+(1024), bounces (1), albedo (1.0), up ("z", or "y" for glTF), seed (0), repair (true; false bakes the
+mesh as given, as ``cgaprt bake --no-repair``). Every transfer is written
 atomically as soon as its entry is done; DIR/summary.json (written last, atomically) lists for each
 entry its status, timings, rays and the error message of a failed entry. A failing entry does not
 stop the others. Errors of the job file itself (syntax, unknown fields, duplicate names) stop the
@@ -37,8 +38,9 @@ except ImportError:  # Python 3.10
 __all__ = ["run", "FIELDS"]
 
 FIELDS = {"name": str, "mesh": str, "mode": str, "bands": int, "samples": int, "bounces": int, "albedo": float,
-          "up": str, "seed": int}
-DEFAULTS = {"mode": "shadowed", "bands": 3, "samples": 1024, "bounces": 1, "albedo": 1.0, "up": None, "seed": 0}
+          "up": str, "seed": int, "repair": bool}
+DEFAULTS = {"mode": "shadowed", "bands": 3, "samples": 1024, "bounces": 1, "albedo": 1.0, "up": None, "seed": 0,
+            "repair": True}
 
 
 def _name_of(mesh: str) -> str:
@@ -95,7 +97,8 @@ def _check_entry(e: dict) -> None:
     for key, kind in FIELDS.items():
         value = e[key]
         accepted = (int, float) if kind is float else kind  # TOML writes 1 for 1.0
-        if not (key == "up" and value is None) and (isinstance(value, bool) or not isinstance(value, accepted)):
+        wrong = not isinstance(value, bool) if kind is bool else isinstance(value, bool) or not isinstance(value, accepted)
+        if not (key == "up" and value is None) and wrong:
             raise ValueError(f"{key}: expected {kind.__name__}, got {value!r}")
     if not re.fullmatch(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*", e["name"]):
         raise ValueError(f"name: {e['name']!r} is not a plain file name (letters, digits, _ . -)")
@@ -133,13 +136,13 @@ def run(job: str | os.PathLike, out_dir: str | os.PathLike, scheduler=None, prog
         out.mkdir(exist_ok=True)
         for e in entries:
             rec = {"name": e["name"], "mesh": e["mesh"], "output": f"{e['name']}.npz", "status": "ok",
-                   **{k: e[k] for k in ("mode", "bands", "samples", "bounces", "albedo", "up", "seed")}}
+                   **{k: e[k] for k in ("mode", "bands", "samples", "bounces", "albedo", "up", "seed", "repair")}}
             t0 = time.perf_counter()
             try:
                 _check_entry(e)
                 t, mesh, _ = backend.bake_mesh_file(e["mesh"], out / rec["output"], e["bands"], e["mode"], e["samples"],
                                                     bounces=e["bounces"], albedo=e["albedo"], seed=e["seed"], up=e["up"],
-                                                    progress=progress, scheduler=client)
+                                                    progress=progress, scheduler=client, repair=e["repair"])
                 rays = int(t.info["occlusion_rays"]) + int(t.info["intersection_rays"])
                 rec.update(up=t.info["mesh_up"], vertices=len(mesh.vertices), occlusion_rays=int(t.info["occlusion_rays"]),
                            intersection_rays=int(t.info["intersection_rays"]), bake_seconds=float(t.info["seconds"]),

@@ -390,7 +390,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("bake-many", help="bake the transfer of many meshes listed in a TOML job file", epilog=EPILOG,
                        description="Bake every [[asset]] of a TOML job file (fields: name, mesh, mode, bands, samples, "
-                                   "bounces, albedo, up, seed; a [defaults] table for all; paths relative to the job "
+                                   "bounces, albedo, up, seed, repair; a [defaults] table for all; paths relative to the job "
                                    "file) into DIR/NAME.npz, each written atomically, and DIR/summary.json with "
                                    "per-entry timings, rays and errors. A failing entry is reported by name, the "
                                    "others still finish; the exit status is 1 if any failed.")
