@@ -71,12 +71,12 @@ def check_mesh(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> 
     keep = np.flatnonzero((welded_faces[:, 0] != welded_faces[:, 1]) & (welded_faces[:, 1] != welded_faces[:, 2])
                           & (welded_faces[:, 0] != welded_faces[:, 2]))
     welded = trimesh.Trimesh(v, welded_faces[keep], process=False, validate=False)
+    winding_consistent = bool(welded.is_winding_consistent)
 
-    fixed = trimesh.Trimesh(v, welded_faces[keep], process=False, validate=False)
-    trimesh.repair.fix_winding(fixed)
-    trimesh.repair.fix_inversion(fixed)
+    trimesh.repair.fix_winding(welded)  # in place; the connectivity below does not depend on the winding
+    trimesh.repair.fix_inversion(welded)
     flip = np.zeros(len(faces), bool)
-    flip[keep] = _orientation_flipped(welded.faces, fixed.faces)
+    flip[keep] = _orientation_flipped(welded_faces[keep], welded.faces)
 
     # open pieces: an edge not shared by exactly two faces opens its whole connected piece
     edges = np.sort(welded.edges, axis=1)
@@ -94,7 +94,7 @@ def check_mesh(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> 
     if repair:
         baked[flip] = baked[flip][:, ::-1]
     return MeshChecks(faces=np.ascontiguousarray(baked), weld=weld if repair else None, two_sided=two_sided,
-                      seam_vertices=seam_vertices, winding_consistent=bool(welded.is_winding_consistent),
+                      seam_vertices=seam_vertices, winding_consistent=winding_consistent,
                       flipped_faces=int(flip.sum()), open_faces=int(two_sided.sum()),
                       repaired=bool(repair))
 
