@@ -178,3 +178,17 @@ def test_repair_false_bakes_the_mesh_as_given():
     # welded, a seam copy shades like its twin; as given, each copy has its own one-sided normal
     gap = lambda t: np.abs(t[copies, 0] - t[twin[copies], 0]).max()  # noqa: E731
     assert gap(repaired.coeffs) < 0.5 * gap(given.coeffs)
+
+
+def test_a_face_doubled_back_to_back_is_dropped():
+    """Scanned meshes hold faces repeated with the opposite winding: their normals cancel at their
+    corners (zero transfer there). The repair drops the repeat: the bake is the clean mesh's, bit for bit."""
+    s = trimesh.creation.icosphere(subdivisions=2)
+    v, f = np.asarray(s.vertices), np.asarray(s.faces)
+    doubled = np.concatenate([f, f[:1, ::-1]])
+    kw = dict(mode="interreflected", bounces=1, samples=256, progress=False)
+    clean = cgaprt.bake(v, f, **kw)
+    t = cgaprt.bake(v, doubled, return_info=True, **kw)
+    assert t.info["mesh_checks"]["duplicate_faces"] == 1 and np.array_equal(t.coeffs, clean)
+    as_given = cgaprt.bake(v, doubled, repair=False, return_info=True, **kw)
+    assert as_given.info["mesh_checks"]["duplicate_faces"] == 1 and not np.array_equal(as_given.coeffs, clean)

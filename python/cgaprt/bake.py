@@ -193,6 +193,7 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
             "seam_vertices": checks.seam_vertices,
             "winding_consistent": checks.winding_consistent,
             "flipped_faces": checks.flipped_faces,
+            "duplicate_faces": checks.duplicate_faces,
             "open_faces": checks.open_faces,
             "normals_recomputed": int(prepared.normals_recomputed),
             "folded_vertices": int(prepared.folded_vertices),

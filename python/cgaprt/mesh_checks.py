@@ -12,6 +12,8 @@ makes) are one vertex there, so that a seam neither splits the surface nor count
   ``trimesh.repair.fix_winding``, then ``fix_inversion`` (a closed mesh's faces point outwards); the
   bake uses the fixed faces, the transfer's mesh hash stays that of the user's faces.
 - degenerate faces (a repeated index, zero area): the bake skips them (prepare_mesh counts them).
+- duplicate faces: the corners of an earlier face in either winding (a face doubled back to back,
+  whose two normals cancel at its vertices). Repair: dropped, the first kept.
 - open surfaces: faces of a connected piece with an edge not shared by exactly two faces. Their
   back is two-sided in the bake (a ray hitting it sees the front's transfer); the back of a closed
   piece is its unlit inside.
@@ -37,12 +39,13 @@ __all__ = ["MeshChecks", "check_mesh", "prepare", "report_lines"]
 class MeshChecks:
     """What the checks found and what the bake is to use (faces, weld map, two-sided faces)."""
 
-    faces: np.ndarray  # (F, 3) int64: the faces the bake traces (the user's, or with fixed winding)
+    faces: np.ndarray  # (F', 3) int64: the faces the bake traces (the user's, or repaired: winding, duplicates)
     weld: np.ndarray | None  # (V,) uint32 representative per vertex, None without repair
-    two_sided: np.ndarray  # (F,) uint8: 1 for a face of an open surface
+    two_sided: np.ndarray  # (F',) uint8: 1 for a face of an open surface
     seam_vertices: int
     winding_consistent: bool  # every shared edge is traversed in opposite directions by its two faces
     flipped_faces: int  # faces trimesh's repair turns (to agree with their neighbours, then outwards)
+    duplicate_faces: int  # faces with the corners of an earlier face (repair: dropped)
     open_faces: int
     repaired: bool
 
@@ -70,33 +73,41 @@ def check_mesh(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> 
     welded_faces = weld[faces].astype(np.int64)
     keep = np.flatnonzero((welded_faces[:, 0] != welded_faces[:, 1]) & (welded_faces[:, 1] != welded_faces[:, 2])
                           & (welded_faces[:, 0] != welded_faces[:, 2]))
-    welded = trimesh.Trimesh(v, welded_faces[keep], process=False, validate=False)
+    # duplicates: the same three corners as an earlier face, in either winding (a face doubled back to back)
+    first_face, same = trimesh.grouping.unique_rows(np.sort(welded_faces[keep], axis=1))
+    duplicate = np.ones(len(keep), bool)
+    duplicate[first_face] = False
+    checked = keep[~duplicate]
+    welded = trimesh.Trimesh(v, welded_faces[checked], process=False, validate=False)
     winding_consistent = bool(welded.is_winding_consistent)
 
     trimesh.repair.fix_winding(welded)  # in place; the connectivity below does not depend on the winding
     trimesh.repair.fix_inversion(welded)
     flip = np.zeros(len(faces), bool)
-    flip[keep] = _orientation_flipped(welded_faces[keep], welded.faces)
+    flip[checked] = _orientation_flipped(welded_faces[checked], welded.faces)
 
     # open pieces: an edge not shared by exactly two faces opens its whole connected piece
     edges = np.sort(welded.edges, axis=1)
     edge_id = trimesh.grouping.unique_rows(edges)[1]
     face_open = np.any((np.bincount(edge_id)[edge_id] != 2).reshape(-1, 3), axis=1)
-    pieces = trimesh.graph.connected_components(welded.face_adjacency, nodes=np.arange(len(keep)), min_len=1)
-    open_piece = np.zeros(len(keep), bool)
+    pieces = trimesh.graph.connected_components(welded.face_adjacency, nodes=np.arange(len(checked)), min_len=1)
+    open_piece = np.zeros(len(checked), bool)
     for piece in pieces:
         if face_open[piece].any():
             open_piece[piece] = True
     two_sided = np.zeros(len(faces), np.uint8)
-    two_sided[keep] = open_piece
+    two_sided[checked] = open_piece
+    two_sided[keep] = two_sided[keep[first_face[same]]]  # a duplicate is as the face it repeats
 
     baked = np.array(faces, dtype=np.int64, copy=True)
     if repair:
         baked[flip] = baked[flip][:, ::-1]
-    return MeshChecks(faces=np.ascontiguousarray(baked), weld=weld if repair else None, two_sided=two_sided,
-                      seam_vertices=seam_vertices, winding_consistent=winding_consistent,
-                      flipped_faces=int(flip.sum()), open_faces=int(two_sided.sum()),
-                      repaired=bool(repair))
+        rest = np.setdiff1d(np.arange(len(faces)), keep[duplicate])  # a duplicate is dropped, its first kept
+        baked, two_sided = baked[rest], two_sided[rest]
+    return MeshChecks(faces=np.ascontiguousarray(baked), weld=weld if repair else None,
+                      two_sided=np.ascontiguousarray(two_sided), seam_vertices=seam_vertices,
+                      winding_consistent=winding_consistent, flipped_faces=int(flip.sum()),
+                      duplicate_faces=int(duplicate.sum()), open_faces=int(two_sided.sum()), repaired=bool(repair))
 
 
 def prepare(vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray | None, repair: bool = True):
@@ -136,6 +147,8 @@ def report_lines(info: dict) -> list[str]:
         + ("; welded for normals and ray origins" if fix and c["seam_vertices"] else ""),
         f"winding: {winding}",
         f"degenerate faces: {c['degenerate_faces']} (skipped)",
+        f"duplicate faces: {c['duplicate_faces']}" + ((" (dropped, the first of each kept)" if fix else
+                                                       " (baked as given: --no-repair)") if c["duplicate_faces"] else ""),
         f"open surfaces: {n(c['open_faces'], 'face', 'faces')} (two-sided: a ray hitting the back sees the front's transfer)",
         f"normals: {normals}",
         f"vertices without a normal: {c['vertices_without_normal']} (zero transfer)",
