@@ -23,8 +23,10 @@ step "venv: .venv with an up-to-date pip"
 done_step
 
 step "pip: build and install cgaprt with its test extras (C++ build on $(nproc) cores)"
+# CGAPRT_PIP_BUILD_DIR (optional, CI sets it): a persistent CMake build tree for pip, so a rerun is
+# incremental and a compiler cache (CI's ccache) sees the same relative paths as a CMake build beside it.
 CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
-  .venv/bin/python -m pip install ".[test]"
+  .venv/bin/python -m pip install ${CGAPRT_PIP_BUILD_DIR:+-C build-dir=$CGAPRT_PIP_BUILD_DIR} ".[test]"
 done_step
 
 step "npm: the pinned JavaScript tools in web/ (three.js, glTF-Validator; package-lock.json)"
