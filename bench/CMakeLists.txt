@@ -1,11 +1,23 @@
 # File: bench/CMakeLists.txt
 # Purpose: C++ benchmark binaries; each prints JSON on stdout. They time the rotation kernels as
 # cgaprt::rotation compiles them (CGAPRT_EXTERN_KERNELS: linked, not recompiled per binary).
-file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(_bench_flags -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
+file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+list(REMOVE_ITEM _bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/bench_consumer.cpp)
 foreach(_src ${_bench_sources})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
   target_link_libraries(${_name} PRIVATE cgaprt::runtime)
   target_compile_definitions(${_name} PRIVATE CGAPRT_EXTERN_KERNELS)
-  target_compile_options(${_name} PRIVATE -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
+  target_compile_options(${_name} PRIVATE ${_bench_flags})
 endforeach()
+
+# bench_consumer: its frame is built as an engine builds (-O3, -march=native, none of the library's
+# float flags), its isolated reference (consumer_isolated.cpp) with the flags above.
+add_library(bench_consumer_isolated OBJECT consumer_isolated.cpp)
+target_link_libraries(bench_consumer_isolated PRIVATE cgaprt::rotation)
+target_compile_definitions(bench_consumer_isolated PRIVATE CGAPRT_EXTERN_KERNELS)
+target_compile_options(bench_consumer_isolated PRIVATE ${_bench_flags})
+add_executable(bench_consumer bench_consumer.cpp $<TARGET_OBJECTS:bench_consumer_isolated>)
+target_link_libraries(bench_consumer PRIVATE cgaprt::rotation)
+target_compile_options(bench_consumer PRIVATE -O3 $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)

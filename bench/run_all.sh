@@ -9,8 +9,10 @@ out=bench/results
 py=.venv/bin/python
 mkdir -p "$out"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCGAPRT_REGENERATE=OFF -DCGAPRT_BUILD_TESTS=OFF >/dev/null
-cmake --build "$build" -j2 --target bench_rotate bench_sh_eval >/dev/null
+cmake --build "$build" -j2 --target bench_rotate bench_sh_eval bench_consumer >/dev/null
 echo "== rotation (C++)";            "$build/bench/bench_rotate" > "$out/rotate.json.tmp" && mv "$out/rotate.json.tmp" "$out/rotate.json"
+echo "== the kernels called from a consumer's frame, beside alone"
+"$build/bench/bench_consumer" > "$out/consumer.json.tmp" && mv "$out/consumer.json.tmp" "$out/consumer.json"
 echo "== rotation through Python beside the C++ kernels"
 $py bench/bench_rotate_python.py --cpp-bench "$build/bench/bench_rotate" --json "$out/rotate_python.json" >/dev/null
 echo "== SH evaluation (C++, Python, sphericart)"

@@ -41,19 +41,66 @@ def rotation(r: dict) -> str:
     return "\n".join(out)
 
 
+# Reference per-call times (ns, float, one channel / one direction) of DirectXMath's XMSHRotate (the
+# matrix from the quaternion included) and XMSHEvalDirection, measured side by side with cgaprt in one
+# harness on this machine type (g++-12 -O3 -march=native, minimum ns); DirectXMath is not part of this
+# repository. The per-call targets are two thirds of the rotation and 2.5 / 4 / 6 / 9 ns for evaluation.
+DIRECTXMATH_ROTATE = {3: 17.8, 4: 27.5, 5: 39.8, 6: 62.1}
+DIRECTXMATH_EVAL = {3: 2.7, 4: 4.2, 5: 6.9, 6: 9.9}
+TARGET_EVAL = {3: 2.5, 4: 4.0, 5: 6.0, 6: 9.0}
+
+
+def _cell(v, digits=1) -> str:
+    return "–" if v is None else f"{v:.{digits}f}"
+
+
+def rotation_per_call(r: dict) -> str:
+    ns = {(row["method"], row["type"], row["channels"], row["bands"]): row["ns_per_rotation"] for row in r["results"]}
+    out = ["ns per call, one set of n² × channels coefficients (not per channel):", "",
+           "| n | exact float, 1 ch | exact float, 3 ch | 3 ch / 1 ch | exact double, 1 ch | exact double, 3 ch | "
+           "paper float, 1 ch | paper float, 3 ch | paper double, 1 ch | paper double, 3 ch | "
+           "DirectXMath float, 1 ch (build + apply) | target (2/3 of it) |", "|---" * 12 + "|"]
+    for n in range(3, 9):
+        e = {(t, c): ns.get(("exact_single", t, c, n)) for t in ("float", "double") for c in (1, 3)}
+        p = {(t, c): ns.get(("paper_single", t, c, n)) for t in ("float", "double") for c in (1, 3)}
+        ratio = e[("float", 3)] / e[("float", 1)] if e[("float", 1)] and e[("float", 3)] else None
+        dx = DIRECTXMATH_ROTATE.get(n)
+        out.append(f"| {n} | {_cell(e[('float', 1)])} | {_cell(e[('float', 3)])} | {_cell(ratio, 2)} | "
+                   f"{_cell(e[('double', 1)])} | {_cell(e[('double', 3)])} | {_cell(p[('float', 1)])} | "
+                   f"{_cell(p[('float', 3)])} | {_cell(p[('double', 1)])} | {_cell(p[('double', 3)])} | "
+                   f"{_cell(dx)} | {_cell(dx and 2 * dx / 3)} |")
+    return "\n".join(out)
+
+
 def sh_eval(r: dict) -> str:
-    out = ["| n | C++ float | C++ double | cgaprt Python f32 | sphericart Python f32 | ratio f32 | "
-           "cgaprt Python f64 | sphericart Python f64 | ratio f64 |", "|---" * 9 + "|"]
-    cpp = {}
-    for row in r.get("cpp", []):
-        cpp[("float", row["bands"])], cpp[("double", row["bands"])] = row["float_ns"], row["double_ns"]
+    out = ["| n | C++ float | C++ double | C++ float, one direction per call | C++ double, one direction per call | "
+           "DirectXMath float, one direction | target | cgaprt Python f32 | sphericart Python f32 | ratio f32 | "
+           "cgaprt Python f64 | sphericart Python f64 | ratio f64 |", "|---" * 13 + "|"]
+    cpp = {row["bands"]: row for row in r.get("cpp", [])}
     for row in r["python"]:
         n = row["bands"]
         f32, s32 = row["cgaprt_python_f32_ns"], row["sphericart_python_f32_ns"]
         f64, s64 = row["cgaprt_python_f64_ns"], row["sphericart_python_f64_ns"]
-        cf, cd = cpp.get(("float", n)), cpp.get(("double", n))
-        out.append(f"| {n} | {cf if cf is None else f'{cf:.1f}'} | {cd if cd is None else f'{cd:.1f}'} | {f32:.1f} | "
-                   f"{s32:.1f} | {s32 / f32:.2f} | {f64:.1f} | {s64:.1f} | {s64 / f64:.2f} |")
+        c = cpp.get(n, {})
+        out.append(f"| {n} | {_cell(c.get('float_ns'))} | {_cell(c.get('double_ns'))} | {_cell(c.get('single_float_ns'))} | "
+                   f"{_cell(c.get('single_double_ns'))} | {_cell(DIRECTXMATH_EVAL.get(n))} | {_cell(TARGET_EVAL.get(n))} | "
+                   f"{f32:.1f} | {s32:.1f} | {s32 / f32:.2f} | {f64:.1f} | {s64:.1f} | {s64 / f64:.2f} |")
+    return "\n".join(out)
+
+
+def consumer(r: dict) -> str:
+    names = {"exact_single": "exact rotation, one set", "exact_many": "exact rotation (a), batched",
+             "sh_eval_single": "sh_eval, one direction", "sh_eval_batch": "sh_eval, batched"}
+    rows = {(row["kernel"], row["bands"]): row for row in r["results"]}
+    bands = sorted({b for _, b in rows})
+    out = ["float, 1 channel, ns per set or direction: in a consumer's frame / alone (ratio):", "",
+           "| kernel | " + " | ".join(f"n = {b}" for b in bands) + " |", "|---" * (len(bands) + 1) + "|"]
+    for k, label in names.items():
+        cells = []
+        for b in bands:
+            row = rows.get((k, b))
+            cells.append("–" if row is None else f"{row['in_frame_ns']:.1f} / {row['isolated_ns']:.1f} ({row['ratio']:.2f})")
+        out.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join(out)
 
 
@@ -83,7 +130,9 @@ def rotation_python(r: dict) -> str:
 
 def main() -> None:
     d = Path(sys.argv[1] if len(sys.argv) > 1 else "bench/results")
-    for title, name, fn in [("Rotation", "rotate.json", rotation), ("Rotation through Python", "rotate_python.json", rotation_python),
+    for title, name, fn in [("Rotation", "rotate.json", rotation), ("Rotation, one set per call", "rotate.json", rotation_per_call),
+                            ("Kernels called from a consumer's code", "consumer.json", consumer),
+                            ("Rotation through Python", "rotate_python.json", rotation_python),
                             ("SH evaluation", "sh_eval.json", sh_eval),
                             ("Projection of a 1024×512 environment map", "projection.json", projection)]:
         r = _load(d, name)

@@ -33,6 +33,7 @@ from ..simplify import simplify_outputs
 from ..spec_eval import INPUT_COMPONENTS, Expanded, InputDecl
 from ..spec_parser import Pos
 from .sh_eval import numeric_sh
+from .sh_rotate_lanes import lane_program
 
 GIMBAL_EPS = sp.Float("1e-30")
 
@@ -53,6 +54,8 @@ class RotationIR:
     # The Condon-Shortley variant C D C as the rotor (w, -x, -y, z) (a rotation: C = D(half turn about
     # z)); False where the map is diagonal and C D C = D (the paper's method).
     cs_flips_xy: bool = True
+    # The single set in lane vectors (sh_rotate_lanes.py), for the zyz kernels; None: scalar.
+    lanes: dict | None = None
 
     def exports(self) -> list:
         """Setup symbols the body uses (what a batched kernel keeps per rotor)."""
@@ -264,20 +267,20 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     w, x, y, z = expanded.inputs[0].symbols
     coeffs = [sp.Symbol(f"c{i}", real=True) for i in range(bands * bands)]
     B = _Builder()
+    lanes = None
     outputs = [coeffs[0]]
     if bands >= 2:
         n2 = B.s("n2", w * w + x * x + y * y + z * z)
         zyz = bands >= 4 or (bands == 3 and band2 == "zyz")
         if zyz:
-            # 1/|R|^2 and 1/(|A||B|) from one sqrt and one division (they dominate the rotor part's
-            # latency): with s = sqrt(ab2) and d = 1/(|R|^2 s), 1/|R|^2 = s d and 1/s = |R|^2 d.
+            # 1/|R|^2 by its own division, in parallel with the sqrt, and 1/(|A||B|) = 1/sqrt(ab2):
+            # the rotor part's critical path is sqrt + one division.
             a2, b2 = B.s("a2", w * w + z * z), B.s("b2", x * x + y * y)
             prod = B.s("ab2", a2 * b2)
             eps = GIMBAL_EPS * n2 * n2
             root = B.s("sqrt_ab", sp.sqrt(sp.Max(prod, eps)))
-            d = B.s("inv_n2_ab", 1 / (n2 * root))
-            inv = B.s("inv_n2", root * d)
-            rs = B.s("inv_ab", n2 * d)
+            inv = B.s("inv_n2", 1 / n2)
+            rs = B.s("inv_ab", 1 / root)
         else:
             inv = B.s("inv_n2", 1 / n2)
         M = band1_matrix(expanded)
@@ -290,12 +293,12 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     elif bands >= 3:
         locked = B.s("locked", sp.Piecewise((1, prod <= eps), (0, True)))
         cb, sb = B.s("cb", (a2 - b2) * inv), B.s("sb", 2 * prod * rs * inv)  # sin beta = 2|A||B|/|R|^2
-        a_dom = B.s("a_dom", sp.Piecewise((1, a2 >= b2), (0, True)))
-        # fallback e^{i alpha}: A^2/|A|^2 where A dominates, else B^2/|B|^2; e^{i gamma} = 1. When
-        # locked, min(|A|^2, |B|^2) <= eps/|R|^2, so the dominant one equals |R|^2 to rounding.
-        inv_dom = inv
-        fa_re = B.s("fa_re", sp.Piecewise(((w * w - z * z) * inv_dom, a_dom > sp.Rational(1, 2)), ((y * y - x * x) * inv_dom, True)))
-        fa_im = B.s("fa_im", sp.Piecewise((2 * w * z * inv_dom, a_dom > sp.Rational(1, 2)), (-2 * x * y * inv_dom, True)))
+        # fallback e^{i alpha} (e^{i gamma} = 1): (A^2 + B^2)/|R|^2. When locked, min(|A|^2, |B|^2) <=
+        # 1e-15 |R|^2, so this is A^2/|A|^2 (beta = 0) or B^2/|B|^2 (beta = pi) to that relative
+        # error, the order of what setting gamma = 0 there costs anyway; no select on which one dominates
+        # (a data-dependent branch in the single set: half the random rotors mispredicted it).
+        fa_re = B.s("fa_re", (w * w - z * z + y * y - x * x) * inv)
+        fa_im = B.s("fa_im", (2 * w * z - 2 * x * y) * inv)
         ca = B.s("ca", sp.Piecewise((fa_re, locked > sp.Rational(1, 2)), ((w * y + z * x) * rs, True)))
         sa = B.s("sa", sp.Piecewise((fa_im, locked > sp.Rational(1, 2)), ((z * y - w * x) * rs, True)))
         cg = B.s("cg", sp.Piecewise((1, locked > sp.Rational(1, 2)), ((w * y - z * x) * rs, True)))
@@ -304,6 +307,10 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         beta = _angle_powers(B, "b", cb, sb, bands - 1)
         gamma = _angle_powers(B, "g", cg, sg, bands - 1)
         X = x90_blocks(bands)
+        if bands >= 4:
+            # float only, one AVX register of 8 lanes: in double (4 lanes) it measured 5-13% slower than
+            # the scalar single set (bench/bench_rotate.cpp, n = 5..8).
+            lanes = lane_program(bands, X, 8)
         for l in range(2, bands):
             v = coeffs[l * l:(l + 1) * (l + 1)]
             v = _z_rotate(B, v, l, gamma)
@@ -318,7 +325,8 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     if bands >= 3:
         doc.append("Band 1: the rotor sandwich; bands l >= 2: " + ("band 2 as the quadratic form M S M^T."
                    if not zyz else "zyz factorisation from the rotor."))
-    return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs)
+    return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs,
+                      lanes=lanes)
 
 
 MAX_STAGED_CHANNELS = 4  # batched shapes stage RGB(A) sets whole; more channels go set by set
@@ -338,6 +346,7 @@ def contexts(irs) -> tuple[list, list]:
             "outputs": [printer(e) for e in ir.outputs],
             "odd": ir.odd(), "setup_flops": ir.setup_flops(), "body_flops": ir.body_flops(),
             "cs_flips_xy": ir.cs_flips_xy and bool(ir.exports()),  # band 1 alone is the identity
+            "lanes": ir.lanes,
         }
     return [ctx(ir, cpp.PRINTER) for ir in irs], [ctx(ir, glsl.PRINTER) for ir in irs]
 

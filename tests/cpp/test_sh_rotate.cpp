@@ -144,7 +144,8 @@ TEST_P(ExactRotation, GroupLaws) {
 }
 
 // The batched kernels (float and double; every channel path: fused 1 and 3, staged 2, one by one 5)
-// equal the single-set kernel.
+// equal the single-set kernel; so does the float single set (for one channel from 4 bands on, the lane
+// vector form), in place, in both conventions.
 void expect_batched_equal_single(int bands, int channels) {
   const int n2 = bands * bands, sets = 37;
   std::mt19937_64 rng(200 + bands);
@@ -163,6 +164,14 @@ void expect_batched_equal_single(int bands, int channels) {
     for (int k = 0; k < n2 * channels; ++k) {
       ASSERT_NEAR(out[r * n2 * channels + k], one[k], 1e-14) << "channels=" << channels;
       ASSERT_NEAR(outf[r * n2 * channels + k], one[k], 2e-5 * (1 + std::abs(one[k]))) << "channels=" << channels;
+    }
+    for (bool cs : {true, false}) {
+      std::vector<double> ref(n2 * channels);
+      cgaprt::kernels::sh_rotate<double>(bands, cs, q.data() + 4 * r, in.data() + r * n2 * channels, ref.data(), channels);
+      std::vector<float> onef(inf.begin() + r * n2 * channels, inf.begin() + (r + 1) * n2 * channels);
+      cgaprt::kernels::sh_rotate<float>(bands, cs, qf.data() + 4 * r, onef.data(), onef.data(), channels);
+      for (int k = 0; k < n2 * channels; ++k)
+        ASSERT_NEAR(onef[k], ref[k], 2e-5 * (1 + std::abs(ref[k]))) << "float single, channels=" << channels << " cs=" << cs;
     }
   }
 }

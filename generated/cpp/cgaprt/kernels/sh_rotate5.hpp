@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:7345e942ee612a50
+// inputs-hash: sha256:39afdeecc9f90bfd
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 
 #include "cgaprt/kernels/detail/common.hpp"
 #include "cgaprt/kernels/detail/staging.hpp"
@@ -18,9 +19,9 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// The rotor part: 149 operations; its 33 results are what the per-channel part needs.
+// The rotor part: 131 operations; its 33 results are what the per-channel part needs.
 template <class T>
-CGAPRT_KERNEL_INLINE void sh_rotate_5_setup(T R_w, T R_x, T R_y, T R_z, T& d1_00_out, T& d1_01_out, T& d1_02_out, T& d1_10_out, T& d1_11_out, T& d1_12_out, T& d1_20_out, T& d1_21_out, T& d1_22_out, T& cb_out, T& sb_out, T& ca_out, T& sa_out, T& cg_out, T& sg_out, T& ac2_out, T& as2_out, T& ac3_out, T& as3_out, T& ac4_out, T& as4_out, T& bc2_out, T& bs2_out, T& bc3_out, T& bs3_out, T& bc4_out, T& bs4_out, T& gc2_out, T& gs2_out, T& gc3_out, T& gs3_out, T& gc4_out, T& gs4_out) {
+CGAPRT_KERNEL_INLINE void sh_rotate_5_setup(T R_w, T R_x, T R_y, T R_z, T& d1_01_out, T& d1_02_out, T& d1_10_out, T& d1_11_out, T& d1_12_out, T& d1_20_out, T& d1_21_out, T& d1_22_out, T& cb_out, T& sb_out, T& sa_out, T& cg_out, T& sg_out, T& bc2_out, T& bs2_out, T& bc3_out, T& bs3_out, T& bc4_out, T& bs4_out, T& gc2_out, T& gs2_out, T& gc3_out, T& gs3_out, T& gc4_out, T& gs4_out, T& d1_00_out, T& ca_out, T& ac2_out, T& as2_out, T& ac3_out, T& as3_out, T& ac4_out, T& as4_out) {
   const T k0 = (R_w * R_w);
   const T k1 = (R_z * R_z);
   const T k2 = k0 + k1;
@@ -29,45 +30,35 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_setup(T R_w, T R_x, T R_y, T R_z, T& d1_00
   const T k5 = k3 + k4;
   const T k6 = -k3;
   const T k7 = k0 - k1;
-  const T k8 = T(2.0) * R_w;
-  const T k9 = R_x * k8;
-  const T k10 = R_z * k8;
-  const T k11 = T(2.0) * R_y;
-  const T k12 = -k4;
-  const T k13 = R_y * k8;
+  const T k9 = T(2.0) * R_w;
+  const T k10 = R_x * k9;
+  const T k11 = R_z * k9;
+  const T k12 = T(2.0) * R_y;
+  const T k13 = -k4;
+  const T k14 = R_y * k9;
+  const T k15 = k11 - (T(2.0) * R_x * R_y);
   const T n2 = k2 + k5;
   const T a2 = k2;
   const T b2 = k5;
   const T ab2 = a2 * b2;
   const T sqrt_ab = std::sqrt(std::max(ab2, T(1e-30) * (n2 * n2)));
-  const T inv_n2_ab = T(1.0) / (n2 * sqrt_ab);
-  const T inv_n2 = inv_n2_ab * sqrt_ab;
-  const T inv_ab = inv_n2_ab * n2;
-  const T d1_00 = inv_n2 * (k4 + k6 + k7);
-  const T d1_01 = inv_n2 * (-k9 + (T(2.0) * R_y * R_z));
-  const T d1_02 = inv_n2 * (k10 + (R_x * k11));
-  const T d1_10 = inv_n2 * (k9 + (R_z * k11));
-  const T d1_11 = inv_n2 * (k12 + k2 + k6);
-  const T d1_12 = inv_n2 * (-k13 + (T(2.0) * R_x * R_z));
-  const T d1_20 = inv_n2 * (-k10 + (T(2.0) * R_x * R_y));
-  const T d1_21 = inv_n2 * (k13 + (T(2.0) * R_x * R_z));
-  const T d1_22 = inv_n2 * (k12 + k3 + k7);
+  const T inv_n2 = (T(1.0) / n2);
+  const T inv_ab = (T(1.0) / sqrt_ab);
+  const T d1_01 = inv_n2 * (-k10 + (T(2.0) * R_y * R_z));
+  const T d1_02 = inv_n2 * (k11 + (R_x * k12));
+  const T d1_10 = inv_n2 * (k10 + (R_z * k12));
+  const T d1_11 = inv_n2 * (k13 + k2 + k6);
+  const T d1_12 = inv_n2 * (-k14 + (T(2.0) * R_x * R_z));
+  const T d1_20 = -inv_n2 * k15;
+  const T d1_21 = inv_n2 * (k14 + (T(2.0) * R_x * R_z));
+  const T d1_22 = inv_n2 * (k13 + k3 + k7);
   const T locked = (ab2 <= T(1e-30) * (n2 * n2) ? T(1.0) : T(0.0));
   const T cb = inv_n2 * (a2 - b2);
   const T sb = T(2.0) * ab2 * inv_ab * inv_n2;
-  const T a_dom = (a2 >= b2 ? T(1.0) : T(0.0));
-  const T fa_re = (a_dom > T(0.5) ? inv_n2 * ((R_w * R_w) - (R_z * R_z)) : inv_n2 * (-(R_x * R_x) + (R_y * R_y)));
-  const T fa_im = (a_dom > T(0.5) ? T(2.0) * R_w * R_z * inv_n2 : -T(2.0) * R_x * R_y * inv_n2);
-  const T ca = (locked > T(0.5) ? fa_re : inv_ab * ((R_w * R_y) + (R_x * R_z)));
+  const T fa_im = inv_n2 * k15;
   const T sa = (locked > T(0.5) ? fa_im : inv_ab * (-(R_w * R_x) + (R_y * R_z)));
   const T cg = (locked > T(0.5) ? T(1.0) : inv_ab * ((R_w * R_y) - (R_x * R_z)));
   const T sg = (locked > T(0.5) ? T(0.0) : inv_ab * ((R_w * R_x) + (R_y * R_z)));
-  const T ac2 = (ca * ca) - (sa * sa);
-  const T as2 = T(2.0) * ca * sa;
-  const T ac3 = (ac2 * ca) - (as2 * sa);
-  const T as3 = (ac2 * sa) + (as2 * ca);
-  const T ac4 = (ac3 * ca) - (as3 * sa);
-  const T as4 = (ac3 * sa) + (as3 * ca);
   const T bc2 = (cb * cb) - (sb * sb);
   const T bs2 = T(2.0) * cb * sb;
   const T bc3 = (bc2 * cb) - (bs2 * sb);
@@ -80,7 +71,16 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_setup(T R_w, T R_x, T R_y, T R_z, T& d1_00
   const T gs3 = (cg * gs2) + (gc2 * sg);
   const T gc4 = (cg * gc3) - (gs3 * sg);
   const T gs4 = (cg * gs3) + (gc3 * sg);
-  d1_00_out = d1_00;
+  const T k8 = inv_n2 * (k4 + k6 + k7);
+  const T d1_00 = k8;
+  const T fa_re = k8;
+  const T ca = (locked > T(0.5) ? fa_re : inv_ab * ((R_w * R_y) + (R_x * R_z)));
+  const T ac2 = (ca * ca) - (sa * sa);
+  const T as2 = T(2.0) * ca * sa;
+  const T ac3 = (ac2 * ca) - (as2 * sa);
+  const T as3 = (ac2 * sa) + (as2 * ca);
+  const T ac4 = (ac3 * ca) - (as3 * sa);
+  const T as4 = (ac3 * sa) + (as3 * ca);
   d1_01_out = d1_01;
   d1_02_out = d1_02;
   d1_10_out = d1_10;
@@ -91,16 +91,9 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_setup(T R_w, T R_x, T R_y, T R_z, T& d1_00
   d1_22_out = d1_22;
   cb_out = cb;
   sb_out = sb;
-  ca_out = ca;
   sa_out = sa;
   cg_out = cg;
   sg_out = sg;
-  ac2_out = ac2;
-  as2_out = as2;
-  ac3_out = ac3;
-  as3_out = as3;
-  ac4_out = ac4;
-  as4_out = as4;
   bc2_out = bc2;
   bs2_out = bs2;
   bc3_out = bc3;
@@ -113,12 +106,20 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_setup(T R_w, T R_x, T R_y, T R_z, T& d1_00
   gs3_out = gs3;
   gc4_out = gc4;
   gs4_out = gs4;
+  d1_00_out = d1_00;
+  ca_out = ca;
+  ac2_out = ac2;
+  as2_out = as2;
+  ac3_out = ac3;
+  as3_out = as3;
+  ac4_out = ac4;
+  as4_out = as4;
 }
 
 // The per-channel part, written once for every shape: 291 operations. Reads in[0..25) and
 // writes out[0..25) through accessors (detail/common.hpp), all reads before any write.
 template <class T, class In, class Out>
-CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_00, T d1_01, T d1_02, T d1_10, T d1_11, T d1_12, T d1_20, T d1_21, T d1_22, T cb, T sb, T ca, T sa, T cg, T sg, T ac2, T as2, T ac3, T as3, T ac4, T as4, T bc2, T bs2, T bc3, T bs3, T bc4, T bs4, T gc2, T gs2, T gc3, T gs3, T gc4, T gs4, In in, Out out) {
+CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_01, T d1_02, T d1_10, T d1_11, T d1_12, T d1_20, T d1_21, T d1_22, T cb, T sb, T sa, T cg, T sg, T bc2, T bs2, T bc3, T bs3, T bc4, T bs4, T gc2, T gs2, T gc3, T gs3, T gc4, T gs4, T d1_00, T ca, T ac2, T as2, T ac3, T as3, T ac4, T as4, In in, Out out) {
   const T c0 = in[0];
   const T c1 = in[1];
   const T c2 = in[2];
@@ -265,29 +266,144 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
+// The single set, one channel, in lane vectors: SIMD within the set (generator/families/
+// sh_rotate_lanes.py), for float (in double, 4 lanes, it was slower than the scalar form; RGB stays
+// scalar too, see there). Per set:
+// the cos/sin(m alpha, beta, gamma) vectors t (lane = m) from 24 scalar operations and 12 vectors; then
+// 77 vector multiply-adds, 59 lane shuffles (both parts), 4 loads and 3 stores of 8 lanes and 15 scalar
+// operations for bands 0 and 1, against the 291 scalar operations of _apply. rotate() returns false
+// where there is no lane form (double, or no vector extension): the scalar path runs.
+template <class T>
+struct sh_rotate_5_lanes {
+  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, const T*, const T*, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_5_lanes<float> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  // One channel, in -> out (contiguous; they may be the same); d1: the band-1 matrix.
+  static CGAPRT_KERNEL_INLINE bool rotate(T ca, T sa, T cb, T sb, T cg, T sg, const T* d1, const T* src, T* dst) {
+    V t[12];
+    const T ac2 = ca * ca - sa * sa, as2 = T(2) * ca * sa;
+    const T ac4 = ac2 * ac2 - as2 * as2, as4 = T(2) * ac2 * as2;
+    V ac_0 = __builtin_shufflevector(V{} + T(1), V{} + ca, 0, 9, 2, 11, 4, 13, 6, 15), as_0 = __builtin_shufflevector(V{}, V{} + sa, 0, 9, 2, 11, 4, 13, 6, 15);
+    const V ax2_0 = __builtin_shufflevector(V{} + T(1), V{} + ac2, 0, 1, 10, 11, 4, 5, 14, 15), ay2_0 = __builtin_shufflevector(V{}, V{} + as2, 0, 1, 10, 11, 4, 5, 14, 15);
+    const V an2_0 = ac_0 * ax2_0 - as_0 * ay2_0;
+    as_0 = as_0 * ax2_0 + ac_0 * ay2_0;
+    ac_0 = an2_0;
+    const V ax4_0 = __builtin_shufflevector(V{} + T(1), V{} + ac4, 0, 1, 2, 3, 12, 13, 14, 15), ay4_0 = __builtin_shufflevector(V{}, V{} + as4, 0, 1, 2, 3, 12, 13, 14, 15);
+    const V an4_0 = ac_0 * ax4_0 - as_0 * ay4_0;
+    as_0 = as_0 * ax4_0 + ac_0 * ay4_0;
+    ac_0 = an4_0;
+    t[0] = ac_0;
+    t[1] = as_0;
+    t[2] = __builtin_shufflevector(t[0], t[0], 0, 1, 2, 3, 0, 1, 2, 3);
+    t[3] = __builtin_shufflevector(-t[1], t[1], 0, 1, 2, 3, 8, 9, 10, 11);
+    const T bc2 = cb * cb - sb * sb, bs2 = T(2) * cb * sb;
+    const T bc4 = bc2 * bc2 - bs2 * bs2, bs4 = T(2) * bc2 * bs2;
+    V bc_0 = __builtin_shufflevector(V{} + T(1), V{} + cb, 0, 9, 2, 11, 4, 13, 6, 15), bs_0 = __builtin_shufflevector(V{}, V{} + sb, 0, 9, 2, 11, 4, 13, 6, 15);
+    const V bx2_0 = __builtin_shufflevector(V{} + T(1), V{} + bc2, 0, 1, 10, 11, 4, 5, 14, 15), by2_0 = __builtin_shufflevector(V{}, V{} + bs2, 0, 1, 10, 11, 4, 5, 14, 15);
+    const V bn2_0 = bc_0 * bx2_0 - bs_0 * by2_0;
+    bs_0 = bs_0 * bx2_0 + bc_0 * by2_0;
+    bc_0 = bn2_0;
+    const V bx4_0 = __builtin_shufflevector(V{} + T(1), V{} + bc4, 0, 1, 2, 3, 12, 13, 14, 15), by4_0 = __builtin_shufflevector(V{}, V{} + bs4, 0, 1, 2, 3, 12, 13, 14, 15);
+    const V bn4_0 = bc_0 * bx4_0 - bs_0 * by4_0;
+    bs_0 = bs_0 * bx4_0 + bc_0 * by4_0;
+    bc_0 = bn4_0;
+    t[4] = bc_0;
+    t[5] = bs_0;
+    t[6] = __builtin_shufflevector(t[4], t[4], 0, 1, 2, 3, 0, 1, 2, 3);
+    t[7] = __builtin_shufflevector(-t[5], t[5], 0, 1, 2, 3, 8, 9, 10, 11);
+    const T gc2 = cg * cg - sg * sg, gs2 = T(2) * cg * sg;
+    const T gc4 = gc2 * gc2 - gs2 * gs2, gs4 = T(2) * gc2 * gs2;
+    V gc_0 = __builtin_shufflevector(V{} + T(1), V{} + cg, 0, 9, 2, 11, 4, 13, 6, 15), gs_0 = __builtin_shufflevector(V{}, V{} + sg, 0, 9, 2, 11, 4, 13, 6, 15);
+    const V gx2_0 = __builtin_shufflevector(V{} + T(1), V{} + gc2, 0, 1, 10, 11, 4, 5, 14, 15), gy2_0 = __builtin_shufflevector(V{}, V{} + gs2, 0, 1, 10, 11, 4, 5, 14, 15);
+    const V gn2_0 = gc_0 * gx2_0 - gs_0 * gy2_0;
+    gs_0 = gs_0 * gx2_0 + gc_0 * gy2_0;
+    gc_0 = gn2_0;
+    const V gx4_0 = __builtin_shufflevector(V{} + T(1), V{} + gc4, 0, 1, 2, 3, 12, 13, 14, 15), gy4_0 = __builtin_shufflevector(V{}, V{} + gs4, 0, 1, 2, 3, 12, 13, 14, 15);
+    const V gn4_0 = gc_0 * gx4_0 - gs_0 * gy4_0;
+    gs_0 = gs_0 * gx4_0 + gc_0 * gy4_0;
+    gc_0 = gn4_0;
+    t[8] = gc_0;
+    t[9] = gs_0;
+    t[10] = __builtin_shufflevector(t[8], t[8], 0, 1, 2, 3, 0, 1, 2, 3);
+    t[11] = __builtin_shufflevector(-t[9], t[9], 0, 1, 2, 3, 8, 9, 10, 11);
+    const T s0 = src[0], s1 = src[1], s2 = src[2], s3 = src[3];
+    V w1;
+    lanes_load(w1, src + 4);
+    const V b2_2 = __builtin_shufflevector(w1, w1, 2, 3, 4, 2, 2, 1, 0, 2);
+    const V b2_3 = b2_2 * t[10] + __builtin_shufflevector(b2_2, b2_2, 4, 5, 6, 7, 0, 1, 2, 3) * t[11];
+    const V b2_4 = V{T(-0.5), T(1.0), T(0.5), T(0), T(0), T(-1.0), T(-1.0), T(0)} * __builtin_shufflevector(b2_3, b2_3, 0, 6, 2, 3, 4, 5, 1, 7) + V{T(-0.8660254037844392), T(0), T(-0.8660254037844383), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b2_3, b2_3, 2, 1, 0, 3, 4, 5, 6, 7);
+    const V b2_5 = b2_4 * t[6] + __builtin_shufflevector(b2_4, b2_4, 4, 5, 6, 7, 0, 1, 2, 3) * t[7];
+    const V b2_6 = V{T(-0.5), T(-1.0), T(0.5), T(0), T(0), T(-1.0), T(1.0), T(0)} * __builtin_shufflevector(b2_5, b2_5, 0, 6, 2, 3, 4, 5, 1, 7) + V{T(-0.8660254037844383), T(0), T(-0.8660254037844392), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b2_5, b2_5, 2, 1, 0, 3, 4, 5, 6, 7);
+    const V b2_7 = b2_6 * t[2] + __builtin_shufflevector(b2_6, b2_6, 4, 5, 6, 7, 0, 1, 2, 3) * t[3];
+    V w8;
+    lanes_load(w8, src + 9);
+    const V b3_9 = __builtin_shufflevector(w8, w8, 3, 4, 5, 6, 3, 2, 1, 0);
+    const V b3_10 = b3_9 * t[10] + __builtin_shufflevector(b3_9, b3_9, 4, 5, 6, 7, 0, 1, 2, 3) * t[11];
+    const V b3_11 = V{T(-0.6123724356957946), T(-0.25), T(-0.7905694150420949), T(0.25), T(0), T(0.6123724356957946), T(-1.0), T(0.7905694150420954)} * __builtin_shufflevector(b3_10, b3_10, 5, 1, 5, 3, 4, 0, 6, 0) + V{T(-0.7905694150420943), T(-0.9682458365518543), T(0.6123724356957944), T(-0.9682458365518531), T(0), T(0.790569415042095), T(0), T(-0.6123724356957952)} * __builtin_shufflevector(b3_10, b3_10, 7, 3, 7, 1, 4, 2, 6, 2);
+    const V b3_12 = b3_11 * t[6] + __builtin_shufflevector(b3_11, b3_11, 4, 5, 6, 7, 0, 1, 2, 3) * t[7];
+    const V b3_13 = V{T(0.6123724356957946), T(-0.25), T(0.790569415042095), T(0.25), T(0), T(-0.6123724356957946), T(-1.0), T(-0.7905694150420943)} * __builtin_shufflevector(b3_12, b3_12, 5, 1, 5, 3, 4, 0, 6, 0) + V{T(0.7905694150420954), T(-0.9682458365518531), T(-0.6123724356957952), T(-0.9682458365518543), T(0), T(-0.7905694150420949), T(0), T(0.6123724356957944)} * __builtin_shufflevector(b3_12, b3_12, 7, 3, 7, 1, 4, 2, 6, 2);
+    const V b3_14 = b3_13 * t[2] + __builtin_shufflevector(b3_13, b3_13, 4, 5, 6, 7, 0, 1, 2, 3) * t[3];
+    V w15;
+    lanes_load(w15, src + 17);
+    const V b4_16 = __builtin_shufflevector(w15, w15, 3, 4, 5, 6, 7, 3, 3, 3);
+    V w17;
+    lanes_load(w17, src + 16);
+    const V b4_18 = __builtin_shufflevector(w17, w17, 3, 3, 2, 1, 0, 3, 3, 3);
+    const V b4_19 = b4_16 * t[8] - b4_18 * t[9];
+    const V b4_20 = b4_18 * t[8] + b4_16 * t[9];
+    const V b4_21 = V{T(0.375), T(0), T(0.5), T(0), T(0.125), T(0), T(0), T(0)} * b4_19 + V{T(0.5590169943749482), T(0), T(0.5590169943749479), T(0), T(0.7395099728874518), T(0), T(0), T(0)} * __builtin_shufflevector(b4_19, b4_19, 2, 1, 0, 3, 0, 5, 6, 7) + V{T(0.7395099728874533), T(0), T(-0.661437827766148), T(0), T(-0.661437827766147), T(0), T(0), T(0)} * __builtin_shufflevector(b4_19, b4_19, 4, 1, 4, 3, 2, 5, 6, 7) + V{T(0), T(-0.3535533905932736), T(0), T(-0.935414346693484), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_20, b4_20, 0, 2, 2, 2, 4, 5, 6, 7) + V{T(0), T(-0.9354143466934848), T(0), T(0.35355339059327334), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_20, b4_20, 0, 4, 2, 4, 4, 5, 6, 7);
+    const V b4_22 = V{T(0), T(0), T(0.35355339059327384), T(0), T(0.9354143466934852), T(0), T(0), T(0)} * __builtin_shufflevector(b4_19, b4_19, 0, 1, 1, 3, 1, 5, 6, 7) + V{T(0), T(0), T(0.9354143466934863), T(0), T(-0.353553390593274), T(0), T(0), T(0)} * __builtin_shufflevector(b4_19, b4_19, 0, 1, 3, 3, 3, 5, 6, 7) + V{T(0), T(0.75), T(0), T(-0.75), T(0), T(0), T(0), T(0)} * b4_20 + V{T(0), T(0.6614378277661473), T(0), T(0.6614378277661481), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_20, b4_20, 0, 3, 2, 1, 4, 5, 6, 7);
+    const V b4_23 = b4_21 * t[4] - b4_22 * t[5];
+    const V b4_24 = b4_22 * t[4] + b4_21 * t[5];
+    const V b4_25 = V{T(0.375), T(0), T(0.5), T(0), T(0.125), T(0), T(0), T(0)} * b4_23 + V{T(0.5590169943749479), T(0), T(0.5590169943749482), T(0), T(0.7395099728874533), T(0), T(0), T(0)} * __builtin_shufflevector(b4_23, b4_23, 2, 1, 0, 3, 0, 5, 6, 7) + V{T(0.7395099728874518), T(0), T(-0.661437827766147), T(0), T(-0.661437827766148), T(0), T(0), T(0)} * __builtin_shufflevector(b4_23, b4_23, 4, 1, 4, 3, 2, 5, 6, 7) + V{T(0), T(0.35355339059327384), T(0), T(0.9354143466934863), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_24, b4_24, 0, 2, 2, 2, 4, 5, 6, 7) + V{T(0), T(0.9354143466934852), T(0), T(-0.353553390593274), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_24, b4_24, 0, 4, 2, 4, 4, 5, 6, 7);
+    const V b4_26 = V{T(0), T(0), T(-0.3535533905932736), T(0), T(-0.9354143466934848), T(0), T(0), T(0)} * __builtin_shufflevector(b4_23, b4_23, 0, 1, 1, 3, 1, 5, 6, 7) + V{T(0), T(0), T(-0.935414346693484), T(0), T(0.35355339059327334), T(0), T(0), T(0)} * __builtin_shufflevector(b4_23, b4_23, 0, 1, 3, 3, 3, 5, 6, 7) + V{T(0), T(0.75), T(0), T(-0.75), T(0), T(0), T(0), T(0)} * b4_24 + V{T(0), T(0.6614378277661481), T(0), T(0.6614378277661473), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_24, b4_24, 0, 3, 2, 1, 4, 5, 6, 7);
+    const V b4_27 = b4_25 * t[0] - b4_26 * t[1];
+    const V b4_28 = b4_26 * t[0] + b4_25 * t[1];
+    const V o29 = __builtin_shufflevector(b2_7, b3_14, 6, 5, 0, 1, 2, 15, 14, 13);
+    lanes_store(dst + 4, o29);
+    const V o30 = __builtin_shufflevector(b3_14, b4_28, 0, 1, 2, 3, 12, 11, 10, 9);
+    lanes_store(dst + 12, o30);
+    const V o31 = __builtin_shufflevector(b4_28, b4_27, 3, 2, 1, 8, 9, 10, 11, 12);
+    lanes_store(dst + 17, o31);
+    dst[0] = s0;
+    dst[1] = d1[0] * s1 + d1[1] * s2 + d1[2] * s3;
+    dst[2] = d1[3] * s1 + d1[4] * s2 + d1[5] * s3;
+    dst[3] = d1[6] * s1 + d1[7] * s2 + d1[8] * s3;
+    return true;
+  }
+};
+#endif
+
 // One set, q = [4], in/out [25][channels]. Compiled once in the library (an extern instance, as
-// the batched shapes): inlined into a large caller it ran up to 2.2x slower than in a translation unit
-// of its own (bench/bench_rotate.cpp against a minimal caller); the call costs ~1% at this size.
+// the batched shapes), so its speed does not depend on the caller's flags or surroundings.
 template <class T>
 void sh_rotate_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
-  T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4;
-  sh_rotate_5_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4);
+  T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
+  sh_rotate_5_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
+  if (channels == 1) {
+    const T d1[9] = {e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22};
+    if (sh_rotate_5_lanes<T>::rotate(e_ca, e_sa, e_cb, e_sb, e_cg, e_sg, d1, in, out)) return;
+  }
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler
   // vectorises within the set (measured: n = 8 double, 1 channel, 390 ns with the run-time stride,
   // 180 ns with it constant). The paper's diagonal map got slower that way (n = 5: 61 -> 291 ns).
   if (channels == 1) {
-    sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Strided<const T>{in, 1}, Strided<T>{out, 1});
+    sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Strided<const T>{in, 1}, Strided<T>{out, 1});
     return;
   }
   if (channels == 3) {
     for (std::size_t ch = 0; ch < 3; ++ch)
-      sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Strided<const T>{in + ch, 3}, Strided<T>{out + ch, 3});
+      sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Strided<const T>{in + ch, 3}, Strided<T>{out + ch, 3});
     return;
   }
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
-    sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
+    sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});
 }
 
 // Many sets, one rotor each (q is [n][4], in/out [n][25][channels]): blocks of 8 rotors
@@ -315,18 +431,18 @@ void sh_rotate_5_many(std::size_t n, const T* q, const T* in, T* out, int channe
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4;
-          sh_rotate_5_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4);
-          sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+          T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
+          sh_rotate_5_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
+          sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
         }
       } else {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
-          T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4;
-          sh_rotate_5_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4);
-          sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
-          sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
-          sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
+          T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
+          sh_rotate_5_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
+          sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
+          sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
+          sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
       staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -335,41 +451,41 @@ void sh_rotate_5_many(std::size_t n, const T* q, const T* in, T* out, int channe
     T stage_rotor[33][B];
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < B; ++j) {
-      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4;
-      sh_rotate_5_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4);
-      stage_rotor[0][j] = e_d1_00;
-      stage_rotor[1][j] = e_d1_01;
-      stage_rotor[2][j] = e_d1_02;
-      stage_rotor[3][j] = e_d1_10;
-      stage_rotor[4][j] = e_d1_11;
-      stage_rotor[5][j] = e_d1_12;
-      stage_rotor[6][j] = e_d1_20;
-      stage_rotor[7][j] = e_d1_21;
-      stage_rotor[8][j] = e_d1_22;
-      stage_rotor[9][j] = e_cb;
-      stage_rotor[10][j] = e_sb;
-      stage_rotor[11][j] = e_ca;
-      stage_rotor[12][j] = e_sa;
-      stage_rotor[13][j] = e_cg;
-      stage_rotor[14][j] = e_sg;
-      stage_rotor[15][j] = e_ac2;
-      stage_rotor[16][j] = e_as2;
-      stage_rotor[17][j] = e_ac3;
-      stage_rotor[18][j] = e_as3;
-      stage_rotor[19][j] = e_ac4;
-      stage_rotor[20][j] = e_as4;
-      stage_rotor[21][j] = e_bc2;
-      stage_rotor[22][j] = e_bs2;
-      stage_rotor[23][j] = e_bc3;
-      stage_rotor[24][j] = e_bs3;
-      stage_rotor[25][j] = e_bc4;
-      stage_rotor[26][j] = e_bs4;
-      stage_rotor[27][j] = e_gc2;
-      stage_rotor[28][j] = e_gs2;
-      stage_rotor[29][j] = e_gc3;
-      stage_rotor[30][j] = e_gs3;
-      stage_rotor[31][j] = e_gc4;
-      stage_rotor[32][j] = e_gs4;
+      T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
+      sh_rotate_5_setup<T>(stage_q[0][j], sx * stage_q[1][j], sx * stage_q[2][j], stage_q[3][j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
+      stage_rotor[0][j] = e_d1_01;
+      stage_rotor[1][j] = e_d1_02;
+      stage_rotor[2][j] = e_d1_10;
+      stage_rotor[3][j] = e_d1_11;
+      stage_rotor[4][j] = e_d1_12;
+      stage_rotor[5][j] = e_d1_20;
+      stage_rotor[6][j] = e_d1_21;
+      stage_rotor[7][j] = e_d1_22;
+      stage_rotor[8][j] = e_cb;
+      stage_rotor[9][j] = e_sb;
+      stage_rotor[10][j] = e_sa;
+      stage_rotor[11][j] = e_cg;
+      stage_rotor[12][j] = e_sg;
+      stage_rotor[13][j] = e_bc2;
+      stage_rotor[14][j] = e_bs2;
+      stage_rotor[15][j] = e_bc3;
+      stage_rotor[16][j] = e_bs3;
+      stage_rotor[17][j] = e_bc4;
+      stage_rotor[18][j] = e_bs4;
+      stage_rotor[19][j] = e_gc2;
+      stage_rotor[20][j] = e_gs2;
+      stage_rotor[21][j] = e_gc3;
+      stage_rotor[22][j] = e_gs3;
+      stage_rotor[23][j] = e_gc4;
+      stage_rotor[24][j] = e_gs4;
+      stage_rotor[25][j] = e_d1_00;
+      stage_rotor[26][j] = e_ca;
+      stage_rotor[27][j] = e_ac2;
+      stage_rotor[28][j] = e_as2;
+      stage_rotor[29][j] = e_ac3;
+      stage_rotor[30][j] = e_as3;
+      stage_rotor[31][j] = e_ac4;
+      stage_rotor[32][j] = e_as4;
     }
     T stage_in[25 * kMaxStagedChannels][B], stage_out[25 * kMaxStagedChannels][B];
     const int count = 25 * channels;  // whole sets in, whole sets out; column K * channels + ch
@@ -378,8 +494,8 @@ void sh_rotate_5_many(std::size_t n, const T* q, const T* in, T* out, int channe
     for (std::size_t ch = 0; ch < c; ++ch) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j) {
-        T e_d1_00 = stage_rotor[0][j], e_d1_01 = stage_rotor[1][j], e_d1_02 = stage_rotor[2][j], e_d1_10 = stage_rotor[3][j], e_d1_11 = stage_rotor[4][j], e_d1_12 = stage_rotor[5][j], e_d1_20 = stage_rotor[6][j], e_d1_21 = stage_rotor[7][j], e_d1_22 = stage_rotor[8][j], e_cb = stage_rotor[9][j], e_sb = stage_rotor[10][j], e_ca = stage_rotor[11][j], e_sa = stage_rotor[12][j], e_cg = stage_rotor[13][j], e_sg = stage_rotor[14][j], e_ac2 = stage_rotor[15][j], e_as2 = stage_rotor[16][j], e_ac3 = stage_rotor[17][j], e_as3 = stage_rotor[18][j], e_ac4 = stage_rotor[19][j], e_as4 = stage_rotor[20][j], e_bc2 = stage_rotor[21][j], e_bs2 = stage_rotor[22][j], e_bc3 = stage_rotor[23][j], e_bs3 = stage_rotor[24][j], e_bc4 = stage_rotor[25][j], e_bs4 = stage_rotor[26][j], e_gc2 = stage_rotor[27][j], e_gs2 = stage_rotor[28][j], e_gc3 = stage_rotor[29][j], e_gs3 = stage_rotor[30][j], e_gc4 = stage_rotor[31][j], e_gs4 = stage_rotor[32][j];
-        sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+        T e_d1_01 = stage_rotor[0][j], e_d1_02 = stage_rotor[1][j], e_d1_10 = stage_rotor[2][j], e_d1_11 = stage_rotor[3][j], e_d1_12 = stage_rotor[4][j], e_d1_20 = stage_rotor[5][j], e_d1_21 = stage_rotor[6][j], e_d1_22 = stage_rotor[7][j], e_cb = stage_rotor[8][j], e_sb = stage_rotor[9][j], e_sa = stage_rotor[10][j], e_cg = stage_rotor[11][j], e_sg = stage_rotor[12][j], e_bc2 = stage_rotor[13][j], e_bs2 = stage_rotor[14][j], e_bc3 = stage_rotor[15][j], e_bs3 = stage_rotor[16][j], e_bc4 = stage_rotor[17][j], e_bs4 = stage_rotor[18][j], e_gc2 = stage_rotor[19][j], e_gs2 = stage_rotor[20][j], e_gc3 = stage_rotor[21][j], e_gs3 = stage_rotor[22][j], e_gc4 = stage_rotor[23][j], e_gs4 = stage_rotor[24][j], e_d1_00 = stage_rotor[25][j], e_ca = stage_rotor[26][j], e_ac2 = stage_rotor[27][j], e_as2 = stage_rotor[28][j], e_ac3 = stage_rotor[29][j], e_as3 = stage_rotor[30][j], e_ac4 = stage_rotor[31][j], e_as4 = stage_rotor[32][j];
+        sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -398,8 +514,8 @@ void sh_rotate_5_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
     for (std::size_t s = 0; s < n; ++s) sh_rotate_5_single<T>(q, in + s * stride, out + s * stride, channels, cs);
     return;
   }
-  T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4;
-  sh_rotate_5_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4);
+  T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
+  sh_rotate_5_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
   const std::size_t c = std::size_t(channels);
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
@@ -409,18 +525,18 @@ void sh_rotate_5_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
     if (channels == 1) {
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j)
-        sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
+        sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
     } else if (channels == 3) {
       for (std::size_t ch = 0; ch < 3; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
+          sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
       }
     } else {
       for (std::size_t ch = 0; ch < c; ++ch) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
+          sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
       }
     }
     staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
@@ -438,20 +554,20 @@ void sh_rotate_5_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* 
   if (channels == 1) {
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4;
-      sh_rotate_5_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4);
-      sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+      T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
+      sh_rotate_5_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
+      sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
     }
     return;
   }
   if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < n; ++j) {
-      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4;
-      sh_rotate_5_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4);
-      sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+      T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
+      sh_rotate_5_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
+      sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
     }
     return;
   }
@@ -462,49 +578,49 @@ void sh_rotate_5_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* 
     CGAPRT_IVDEP
     for (std::size_t j = 0; j < nb; ++j) {
       const std::size_t s = r0 + j;
-      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4;
-      sh_rotate_5_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4);
-      stage_rotor[0][j] = e_d1_00;
-      stage_rotor[1][j] = e_d1_01;
-      stage_rotor[2][j] = e_d1_02;
-      stage_rotor[3][j] = e_d1_10;
-      stage_rotor[4][j] = e_d1_11;
-      stage_rotor[5][j] = e_d1_12;
-      stage_rotor[6][j] = e_d1_20;
-      stage_rotor[7][j] = e_d1_21;
-      stage_rotor[8][j] = e_d1_22;
-      stage_rotor[9][j] = e_cb;
-      stage_rotor[10][j] = e_sb;
-      stage_rotor[11][j] = e_ca;
-      stage_rotor[12][j] = e_sa;
-      stage_rotor[13][j] = e_cg;
-      stage_rotor[14][j] = e_sg;
-      stage_rotor[15][j] = e_ac2;
-      stage_rotor[16][j] = e_as2;
-      stage_rotor[17][j] = e_ac3;
-      stage_rotor[18][j] = e_as3;
-      stage_rotor[19][j] = e_ac4;
-      stage_rotor[20][j] = e_as4;
-      stage_rotor[21][j] = e_bc2;
-      stage_rotor[22][j] = e_bs2;
-      stage_rotor[23][j] = e_bc3;
-      stage_rotor[24][j] = e_bs3;
-      stage_rotor[25][j] = e_bc4;
-      stage_rotor[26][j] = e_bs4;
-      stage_rotor[27][j] = e_gc2;
-      stage_rotor[28][j] = e_gs2;
-      stage_rotor[29][j] = e_gc3;
-      stage_rotor[30][j] = e_gs3;
-      stage_rotor[31][j] = e_gc4;
-      stage_rotor[32][j] = e_gs4;
+      T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
+      sh_rotate_5_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
+      stage_rotor[0][j] = e_d1_01;
+      stage_rotor[1][j] = e_d1_02;
+      stage_rotor[2][j] = e_d1_10;
+      stage_rotor[3][j] = e_d1_11;
+      stage_rotor[4][j] = e_d1_12;
+      stage_rotor[5][j] = e_d1_20;
+      stage_rotor[6][j] = e_d1_21;
+      stage_rotor[7][j] = e_d1_22;
+      stage_rotor[8][j] = e_cb;
+      stage_rotor[9][j] = e_sb;
+      stage_rotor[10][j] = e_sa;
+      stage_rotor[11][j] = e_cg;
+      stage_rotor[12][j] = e_sg;
+      stage_rotor[13][j] = e_bc2;
+      stage_rotor[14][j] = e_bs2;
+      stage_rotor[15][j] = e_bc3;
+      stage_rotor[16][j] = e_bs3;
+      stage_rotor[17][j] = e_bc4;
+      stage_rotor[18][j] = e_bs4;
+      stage_rotor[19][j] = e_gc2;
+      stage_rotor[20][j] = e_gs2;
+      stage_rotor[21][j] = e_gc3;
+      stage_rotor[22][j] = e_gs3;
+      stage_rotor[23][j] = e_gc4;
+      stage_rotor[24][j] = e_gs4;
+      stage_rotor[25][j] = e_d1_00;
+      stage_rotor[26][j] = e_ca;
+      stage_rotor[27][j] = e_ac2;
+      stage_rotor[28][j] = e_as2;
+      stage_rotor[29][j] = e_ac3;
+      stage_rotor[30][j] = e_as3;
+      stage_rotor[31][j] = e_ac4;
+      stage_rotor[32][j] = e_as4;
     }
     for (std::size_t ch = 0; ch < c; ++ch) {
       const T* ci = in + ch * ld + r0;
       T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < nb; ++j) {
-        T e_d1_00 = stage_rotor[0][j], e_d1_01 = stage_rotor[1][j], e_d1_02 = stage_rotor[2][j], e_d1_10 = stage_rotor[3][j], e_d1_11 = stage_rotor[4][j], e_d1_12 = stage_rotor[5][j], e_d1_20 = stage_rotor[6][j], e_d1_21 = stage_rotor[7][j], e_d1_22 = stage_rotor[8][j], e_cb = stage_rotor[9][j], e_sb = stage_rotor[10][j], e_ca = stage_rotor[11][j], e_sa = stage_rotor[12][j], e_cg = stage_rotor[13][j], e_sg = stage_rotor[14][j], e_ac2 = stage_rotor[15][j], e_as2 = stage_rotor[16][j], e_ac3 = stage_rotor[17][j], e_as3 = stage_rotor[18][j], e_ac4 = stage_rotor[19][j], e_as4 = stage_rotor[20][j], e_bc2 = stage_rotor[21][j], e_bs2 = stage_rotor[22][j], e_bc3 = stage_rotor[23][j], e_bs3 = stage_rotor[24][j], e_bc4 = stage_rotor[25][j], e_bs4 = stage_rotor[26][j], e_gc2 = stage_rotor[27][j], e_gs2 = stage_rotor[28][j], e_gc3 = stage_rotor[29][j], e_gs3 = stage_rotor[30][j], e_gc4 = stage_rotor[31][j], e_gs4 = stage_rotor[32][j];
-        sh_rotate_5_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_ca, e_sa, e_cg, e_sg, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+        T e_d1_01 = stage_rotor[0][j], e_d1_02 = stage_rotor[1][j], e_d1_10 = stage_rotor[2][j], e_d1_11 = stage_rotor[3][j], e_d1_12 = stage_rotor[4][j], e_d1_20 = stage_rotor[5][j], e_d1_21 = stage_rotor[6][j], e_d1_22 = stage_rotor[7][j], e_cb = stage_rotor[8][j], e_sb = stage_rotor[9][j], e_sa = stage_rotor[10][j], e_cg = stage_rotor[11][j], e_sg = stage_rotor[12][j], e_bc2 = stage_rotor[13][j], e_bs2 = stage_rotor[14][j], e_bc3 = stage_rotor[15][j], e_bs3 = stage_rotor[16][j], e_bc4 = stage_rotor[17][j], e_bs4 = stage_rotor[18][j], e_gc2 = stage_rotor[19][j], e_gs2 = stage_rotor[20][j], e_gc3 = stage_rotor[21][j], e_gs3 = stage_rotor[22][j], e_gc4 = stage_rotor[23][j], e_gs4 = stage_rotor[24][j], e_d1_00 = stage_rotor[25][j], e_ca = stage_rotor[26][j], e_ac2 = stage_rotor[27][j], e_as2 = stage_rotor[28][j], e_ac3 = stage_rotor[29][j], e_as3 = stage_rotor[30][j], e_ac4 = stage_rotor[31][j], e_as4 = stage_rotor[32][j];
+        sh_rotate_5_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
   }

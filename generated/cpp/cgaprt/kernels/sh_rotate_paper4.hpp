@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ba4fcf52fc5c79ca
+// inputs-hash: sha256:182b70b27a74701a
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 
 #include "cgaprt/kernels/detail/common.hpp"
 #include "cgaprt/kernels/detail/staging.hpp"
@@ -169,10 +170,10 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_4_apply(T d1, T d2, T d3, T d4, T d5, 
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
-// One set, q = [4], in/out [16][channels]. Inline in every caller: at this size an out-of-line
-// call cost up to 22% (n = 3, bench/).
+// One set, q = [4], in/out [16][channels]. Compiled once in the library (an extern instance, as
+// the batched shapes), so its speed does not depend on the caller's flags or surroundings.
 template <class T>
-inline void sh_rotate_paper_4_single(const T* q, const T* in, T* out, int channels, bool cs) {
+void sh_rotate_paper_4_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
   T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15;
@@ -394,6 +395,7 @@ inline void sh_rotate_paper_4_soa(std::size_t n, std::size_t ld, const T* q, con
 // them, one translation unit per family, band count and type; a translation unit that defines
 // CGAPRT_EXTERN_KERNELS before including links them from there instead of compiling them itself.
 #define CGAPRT_SH_ROTATE_PAPER_4_INSTANCES(EXTERN, T) \
+  EXTERN template void detail::sh_rotate_paper_4_single<T>(const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_paper_4_many<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_paper_4_one_rotor<T>(std::size_t, const T*, const T*, T*, int, bool); \
   EXTERN template void detail::sh_rotate_paper_4_soa<T>(std::size_t, std::size_t, const T*, const T*, T*, int, bool);

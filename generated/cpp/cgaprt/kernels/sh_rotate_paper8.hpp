@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ba4fcf52fc5c79ca
+// inputs-hash: sha256:182b70b27a74701a
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 
 #include "cgaprt/kernels/detail/common.hpp"
 #include "cgaprt/kernels/detail/staging.hpp"
@@ -828,8 +829,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_8_apply(T d1, T d2, T d3, T d4, T d5, 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
 // One set, q = [4], in/out [64][channels]. Compiled once in the library (an extern instance, as
-// the batched shapes): inlined into a large caller it ran up to 2.2x slower than in a translation unit
-// of its own (bench/bench_rotate.cpp against a minimal caller); the call costs ~1% at this size.
+// the batched shapes), so its speed does not depend on the caller's flags or surroundings.
 template <class T>
 void sh_rotate_paper_8_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;

@@ -1,11 +1,12 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:9236fef9411df735
+// inputs-hash: sha256:e78e30fd0c7bcac1
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
 // Valid C++14; no warnings under -Wall -Wextra -Wpedantic -Wshadow (g++, clang++).
 #pragma once
 #include <cstddef>
+#include <cstring>
 
 // The loop below has no loop-carried dependences through memory (stage arrays, distinct rows).
 // clang: no hint. Its only equivalent, `loop vectorize(assume_safety)`, also forces vectorisation
@@ -64,6 +65,33 @@ struct Staged<V, 0> {
   std::size_t c;
   V& operator[](std::size_t k) const { return rows[k * c][j]; }
 };
+
+// Lane vectors for SIMD within one coefficient set (the single-set exact rotation,
+// generator/families/sh_rotate_lanes.py): the GCC/Clang vector extension with
+// __builtin_shufflevector (gcc >= 12, clang). Elsewhere the kernels use their scalar form.
+#if defined(__has_builtin) && (defined(__GNUC__) || defined(__clang__))
+#if __has_builtin(__builtin_shufflevector)
+#define CGAPRT_LANE_VECTORS 1
+#endif
+#endif
+#ifndef CGAPRT_LANE_VECTORS
+#define CGAPRT_LANE_VECTORS 0
+#endif
+#if CGAPRT_LANE_VECTORS
+template <class T, int W>
+struct LaneVector {  // W lanes
+  typedef T type __attribute__((vector_size(W * sizeof(T))));
+};
+// By reference, not by value: vector arguments and results change the ABI without AVX (-Wpsabi).
+template <class V, class T>
+CGAPRT_KERNEL_INLINE void lanes_load(V& v, const T* p) {
+  std::memcpy(&v, p, sizeof v);
+}
+template <class T, class V>
+CGAPRT_KERNEL_INLINE void lanes_store(T* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+#endif
 
 }  // namespace detail
 }  // namespace kernels
