@@ -14,8 +14,9 @@ n = 4, float-accurate):
 where Z(t) rotates about z (cos/sin of m t by complex powers, no trig calls) and X(+-90) are
 constant matrices computed here by exact-degree quadrature of the generator's own SH and
 zero-pruned. Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free select uses
-e^{i alpha} = A^2/|A|^2 or B^2/|B|^2 and e^{i gamma} = 1, which is exact there because only
-alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
+e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i gamma} = 1,
+which is exact there because only alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
+The single set, one channel, float, runs in lane vectors (sh_rotate_lanes.py).
 Measured alternatives: docs/generator.md ("Exact rotation: three strategies measured").
 CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):
 the same kernel on the rotor (w, -x, -y, z) (checked bitwise against negating odd-m loads and stores).

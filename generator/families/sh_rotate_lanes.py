@@ -1,8 +1,8 @@
 """The single-set exact rotation in lane vectors: SIMD within ONE coefficient set (C++ only).
 
 The batched shapes vectorise across sets; one set alone was scalar straight-line code. Here each
-band l >= 2 of the zyz factorisation (sh_rotate.py) lives in vectors of W lanes (sh_rotate.py
-picks one AVX register: 8 float, 4 double) indexed by |m|, so that the z-rotations are element-wise:
+band l >= 2 of the zyz factorisation (sh_rotate.py) lives in vectors of W lanes indexed by |m|
+(sh_rotate.py uses it for float, W = 8, one AVX register), so that the z-rotations are element-wise:
   folded (l < W/2): one vector, lanes 0..W/2-1 hold m = 0, 1, .. and the upper half m = -0, -1, ..;
       Z(t): v' = v * [cos m t | cos m t] + halfswap(v) * [-sin m t | sin m t]
   paired: vectors P_i hold m = iW .. iW+W-1 and N_i hold -m for the same m;
@@ -13,10 +13,9 @@ row for l <= 7): each is applied in ELL form, per (output vector, source vector)
 shuffle and one multiply-add per nonzero of the row with the most. Unused lanes hold values of the
 band itself, so no coefficient of another band reaches an output. Loads are windows of W
 consecutive coefficients, one shuffle each; stores are windows of W consecutive outputs merged from
-the vectors that hold them, written after every load (in may equal out). One channel only: RGB
-through these (three channel windows deinterleaved from three vector loads, the results
-interleaved through a buffer) measured 1.1-1.3x slower than the scalar strided form for n = 4..7. The counts per set
-are printed in the generated header.
+the vectors that hold them, written after every load (in may equal out). One channel only (the
+measurements that decided it: docs/generator.md, "One set per call"). The counts per set are
+printed in the generated header.
 """
 from __future__ import annotations
 

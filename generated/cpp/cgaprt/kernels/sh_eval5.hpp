@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2f8038f6cd065508
+// inputs-hash: sha256:9955f67ae77fad3d
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 5 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -64,6 +64,16 @@ inline void sh_eval_5(T x, T y, T z, T* out) {
   out[23 * Stride] = odd * (c3 * p4_3);
   out[24 * Stride] = T(0.6258357354491761) * c4;
 }
+
+namespace detail {
+// One direction as the dispatching sh_eval calls it: out of line from 5 bands, so its speed does not
+// depend on the caller (inlined into a consumer's frame it ran 1.2-1.6x slower than alone,
+// bench/bench_consumer.cpp); the call costs ~1.5% at this size, up to 70% at 3 bands.
+template <class T, bool CsPhase>
+CGAPRT_KERNEL_NOINLINE void sh_eval_5_call(T x, T y, T z, T* out) {
+  sh_eval_5<T, CsPhase>(x, y, z, out);
+}
+}  // namespace detail
 
 // Batched over directions read through load(i, x, y, z); out is row-major [n][25]. Blocks of
 // 8 directions are evaluated into a [coefficient][direction] stage so the loop vectorises, then

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:e78e30fd0c7bcac1
+// inputs-hash: sha256:3883814592703b1d
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -30,6 +30,16 @@
 #define CGAPRT_KERNEL_INLINE __forceinline
 #else
 #define CGAPRT_KERNEL_INLINE inline
+#endif
+
+// A kernel entry that keeps its own code generation whatever the caller: inlined into a large caller,
+// gcc scheduled it worse (bench/bench_consumer.cpp).
+#if defined(__GNUC__) || defined(__clang__)
+#define CGAPRT_KERNEL_NOINLINE inline __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define CGAPRT_KERNEL_NOINLINE inline __declspec(noinline)
+#else
+#define CGAPRT_KERNEL_NOINLINE inline
 #endif
 
 namespace cgaprt {
