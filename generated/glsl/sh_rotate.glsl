@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a88fafe4f91405b9
+// inputs-hash: sha256:8fcf65294dd592f9
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
@@ -168,8 +168,9 @@ void cgaprt_sh_rotate4(vec4 q, float c[16], out float r[16]) {
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -314,8 +315,9 @@ void cgaprt_sh_rotate5(vec4 q, float c[25], out float r[25]) {
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -526,8 +528,9 @@ void cgaprt_sh_rotate6(vec4 q, float c[36], out float r[36]) {
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -818,8 +821,9 @@ void cgaprt_sh_rotate7(vec4 q, float c[49], out float r[49]) {
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -1204,8 +1208,9 @@ void cgaprt_sh_rotate8(vec4 q, float c[64], out float r[64]) {
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));

@@ -16,7 +16,7 @@ constant matrices computed here by exact-degree quadrature of the generator's ow
 zero-pruned. Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free select uses
 e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i gamma} = 1,
 which is exact there because only alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
-The single set, one channel, float, runs in lane vectors (sh_rotate_lanes.py).
+The single set, one channel, float, from 6 bands runs in lane vectors (sh_rotate_lanes.py).
 Measured alternatives: docs/generator.md ("Exact rotation: three strategies measured").
 CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):
 the same kernel on the rotor (w, -x, -y, z) (checked bitwise against negating odd-m loads and stores).
@@ -274,14 +274,15 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         n2 = B.s("n2", w * w + x * x + y * y + z * z)
         zyz = bands >= 4 or (bands == 3 and band2 == "zyz")
         if zyz:
-            # 1/|R|^2 by its own division, in parallel with the sqrt, and 1/(|A||B|) = 1/sqrt(ab2):
-            # the rotor part's critical path is sqrt + one division.
+            # 1/|R|^2 and 1/(|A||B|) from one sqrt and one division (they dominate the rotor part's
+            # latency): with s = sqrt(ab2) and d = 1/(|R|^2 s), 1/|R|^2 = s d and 1/s = |R|^2 d.
             a2, b2 = B.s("a2", w * w + z * z), B.s("b2", x * x + y * y)
             prod = B.s("ab2", a2 * b2)
             eps = GIMBAL_EPS * n2 * n2
             root = B.s("sqrt_ab", sp.sqrt(sp.Max(prod, eps)))
-            inv = B.s("inv_n2", 1 / n2)
-            rs = B.s("inv_ab", 1 / root)
+            d = B.s("inv_n2_ab", 1 / (n2 * root))
+            inv = B.s("inv_n2", root * d)
+            rs = B.s("inv_ab", n2 * d)
         else:
             inv = B.s("inv_n2", 1 / n2)
         M = band1_matrix(expanded)
@@ -308,9 +309,10 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         beta = _angle_powers(B, "b", cb, sb, bands - 1)
         gamma = _angle_powers(B, "g", cg, sg, bands - 1)
         X = x90_blocks(bands)
-        if bands >= 4:
-            # float only, one AVX register of 8 lanes: in double (4 lanes) it measured 5-13% slower than
-            # the scalar single set (bench/bench_rotate.cpp, n = 5..8).
+        if bands >= 6:
+            # float only, one AVX register of 8 lanes, from 6 bands: measured against the scalar single
+            # set (docs/generator.md, "One set per call"), 5-20% faster at n = 6..8, 0-9% slower at
+            # n = 4, 5, and 0-13% slower in double (4 lanes).
             lanes = lane_program(bands, X, 8)
         for l in range(2, bands):
             v = coeffs[l * l:(l + 1) * (l + 1)]

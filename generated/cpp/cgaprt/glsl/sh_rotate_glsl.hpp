@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a88fafe4f91405b9
+// inputs-hash: sha256:8fcf65294dd592f9
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // The GLSL snippet sh_rotate.glsl as C++ strings, for engines that compile shaders at run time. The
 // text is split at line ends into 5 piece(s) of at most 16000 characters (compilers need
@@ -15,7 +15,7 @@ namespace glsl {
 
 constexpr const char* sh_rotate_pieces[] = {
     R"cgaprt_glsl(// generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a88fafe4f91405b9
+// inputs-hash: sha256:8fcf65294dd592f9
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
@@ -184,8 +184,9 @@ void cgaprt_sh_rotate4(vec4 q, float c[16], out float r[16]) {
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -330,8 +331,9 @@ void cgaprt_sh_rotate5(vec4 q, float c[25], out float r[25]) {
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -452,9 +454,9 @@ void cgaprt_sh_rotate5(vec4 q, float c[25], out float r[25]) {
   float v55 = -(c16 * gs4) + (c24 * gc4);
   float v56 = (c16 * gc4) + (c24 * gs4);
   float v57 = (0.9354143466934852 * v49) - (0.353553390593274 * v53);
-  float v58 = (0.6614378277661481 * v50) - (0.75 * v54);
 )cgaprt_glsl",
-    R"cgaprt_glsl(  float v59 = (0.35355339059327384 * v49) + (0.9354143466934863 * v53);
+    R"cgaprt_glsl(  float v58 = (0.6614378277661481 * v50) - (0.75 * v54);
+  float v59 = (0.35355339059327384 * v49) + (0.9354143466934863 * v53);
   float v60 = (0.75 * v50) + (0.6614378277661473 * v54);
   float v61 = (0.375 * c20) + (0.5590169943749482 * v51) + (0.7395099728874533 * v55);
   float v62 = -(0.3535533905932736 * v52) - (0.9354143466934848 * v56);
@@ -543,8 +545,9 @@ void cgaprt_sh_rotate6(vec4 q, float c[36], out float r[36]) {
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -835,8 +838,9 @@ void cgaprt_sh_rotate7(vec4 q, float c[49], out float r[49]) {
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -851,11 +855,11 @@ void cgaprt_sh_rotate7(vec4 q, float c[49], out float r[49]) {
   float fa_im = inv_n2 * k15;
   float sa = (locked > 0.5 ? fa_im : inv_ab * (-(R_w * R_x) + (R_y * R_z)));
   float cg = (locked > 0.5 ? 1.0 : inv_ab * ((R_w * R_y) - (R_x * R_z)));
-  float sg = (locked > 0.5 ? 0.0 : inv_ab * ((R_w * R_x) + (R_y * R_z)));
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float sg = (locked > 0.5 ? 0.0 : inv_ab * ((R_w * R_x) + (R_y * R_z)));
   float bc2 = (cb * cb) - (sb * sb);
   float bs2 = 2.0 * cb * sb;
-)cgaprt_glsl",
-    R"cgaprt_glsl(  float bc3 = (bc2 * cb) - (bs2 * sb);
+  float bc3 = (bc2 * cb) - (bs2 * sb);
   float bs3 = (bc2 * sb) + (bs2 * cb);
   float bc4 = (bc3 * cb) - (bs3 * sb);
   float bs4 = (bc3 * sb) + (bs3 * cb);
@@ -1210,21 +1214,22 @@ void cgaprt_sh_rotate8(vec4 q, float c[64], out float r[64]) {
   float k5 = k3 + k4;
   float k6 = -k3;
   float k7 = k0 - k1;
-  float k9 = 2.0 * R_w;
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float k9 = 2.0 * R_w;
   float k10 = R_x * k9;
   float k11 = R_z * k9;
   float k12 = 2.0 * R_y;
   float k13 = -k4;
   float k14 = R_y * k9;
-)cgaprt_glsl",
-    R"cgaprt_glsl(  float k15 = k11 - (2.0 * R_x * R_y);
+  float k15 = k11 - (2.0 * R_x * R_y);
   float n2 = k2 + k5;
   float a2 = k2;
   float b2 = k5;
   float ab2 = a2 * b2;
   float sqrt_ab = sqrt(max(ab2, 1.0e-30 * (n2 * n2)));
-  float inv_n2 = (1.0 / n2);
-  float inv_ab = (1.0 / sqrt_ab);
+  float inv_n2_ab = 1.0 / (n2 * sqrt_ab);
+  float inv_n2 = inv_n2_ab * sqrt_ab;
+  float inv_ab = inv_n2_ab * n2;
   float d1_01 = inv_n2 * (-k10 + (2.0 * R_y * R_z));
   float d1_02 = inv_n2 * (k11 + (R_x * k12));
   float d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -1541,13 +1546,13 @@ void cgaprt_sh_rotate8(vec4 q, float c[64], out float r[64]) {
   float v194 = (ca * v185) + (sa * v187);
   float v195 = (ac2 * v188) - (as2 * v184);
   float v196 = (ac2 * v184) + (as2 * v188);
-  float v197 = (ac3 * v189) - (as3 * v183);
+)cgaprt_glsl",
+    R"cgaprt_glsl(  float v197 = (ac3 * v189) - (as3 * v183);
   float v198 = (ac3 * v183) + (as3 * v189);
   float v199 = (ac4 * v190) - (as4 * v182);
   float v200 = (ac4 * v182) + (as4 * v190);
   float v201 = (ac5 * v191) - (as5 * v181);
-)cgaprt_glsl",
-    R"cgaprt_glsl(  float v202 = (ac5 * v181) + (as5 * v191);
+  float v202 = (ac5 * v181) + (as5 * v191);
   float v203 = (ac6 * v192) - (as6 * v180);
   float v204 = (ac6 * v180) + (as6 * v192);
   float v205 = -(c55 * sg) + (c57 * cg);

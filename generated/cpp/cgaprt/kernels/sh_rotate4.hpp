@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a88fafe4f91405b9
+// inputs-hash: sha256:8fcf65294dd592f9
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -19,7 +19,7 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// The rotor part: 113 operations; its 27 results are what the per-channel part needs.
+// The rotor part: 115 operations; its 27 results are what the per-channel part needs.
 template <class T>
 CGAPRT_KERNEL_INLINE void sh_rotate_4_setup(T R_w, T R_x, T R_y, T R_z, T& d1_01_out, T& d1_02_out, T& d1_10_out, T& d1_11_out, T& d1_12_out, T& d1_20_out, T& d1_21_out, T& d1_22_out, T& cb_out, T& sb_out, T& sa_out, T& cg_out, T& sg_out, T& bc2_out, T& bs2_out, T& bc3_out, T& bs3_out, T& gc2_out, T& gs2_out, T& gc3_out, T& gs3_out, T& d1_00_out, T& ca_out, T& ac2_out, T& as2_out, T& ac3_out, T& as3_out) {
   const T k0 = (R_w * R_w);
@@ -42,8 +42,9 @@ CGAPRT_KERNEL_INLINE void sh_rotate_4_setup(T R_w, T R_x, T R_y, T R_z, T& d1_01
   const T b2 = k5;
   const T ab2 = a2 * b2;
   const T sqrt_ab = std::sqrt(std::max(ab2, T(1e-30) * (n2 * n2)));
-  const T inv_n2 = (T(1.0) / n2);
-  const T inv_ab = (T(1.0) / sqrt_ab);
+  const T inv_n2_ab = T(1.0) / (n2 * sqrt_ab);
+  const T inv_n2 = inv_n2_ab * sqrt_ab;
+  const T inv_ab = inv_n2_ab * n2;
   const T d1_01 = inv_n2 * (-k10 + (T(2.0) * R_y * R_z));
   const T d1_02 = inv_n2 * (k11 + (R_x * k12));
   const T d1_10 = inv_n2 * (k10 + (R_z * k12));
@@ -194,85 +195,6 @@ CGAPRT_KERNEL_INLINE void sh_rotate_4_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
-// The single set, one channel, in lane vectors: SIMD within the set (generator/families/
-// sh_rotate_lanes.py), for float (in double, 4 lanes, it was slower than the scalar form; RGB stays
-// scalar too, see there). Per set:
-// the cos/sin(m alpha, beta, gamma) vectors t (lane = m) from 12 scalar operations and 12 vectors; then
-// 35 vector multiply-adds, 36 lane shuffles (both parts), 2 loads and 2 stores of 8 lanes and 15 scalar
-// operations for bands 0 and 1, against the 153 scalar operations of _apply. rotate() returns false
-// where there is no lane form (double, or no vector extension): the scalar path runs.
-template <class T>
-struct sh_rotate_4_lanes {
-  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, const T*, const T*, T*) { return false; }
-};
-#if CGAPRT_LANE_VECTORS
-template <>
-struct sh_rotate_4_lanes<float> {
-  typedef float T;
-  typedef LaneVector<T, 8>::type V;
-  // One channel, in -> out (contiguous; they may be the same); d1: the band-1 matrix.
-  static CGAPRT_KERNEL_INLINE bool rotate(T ca, T sa, T cb, T sb, T cg, T sg, const T* d1, const T* src, T* dst) {
-    V t[12];
-    const T ac2 = ca * ca - sa * sa, as2 = T(2) * ca * sa;
-    V ac_0 = __builtin_shufflevector(V{} + T(1), V{} + ca, 0, 9, 2, 11, 4, 13, 6, 15), as_0 = __builtin_shufflevector(V{}, V{} + sa, 0, 9, 2, 11, 4, 13, 6, 15);
-    const V ax2_0 = __builtin_shufflevector(V{} + T(1), V{} + ac2, 0, 1, 10, 11, 4, 5, 14, 15), ay2_0 = __builtin_shufflevector(V{}, V{} + as2, 0, 1, 10, 11, 4, 5, 14, 15);
-    const V an2_0 = ac_0 * ax2_0 - as_0 * ay2_0;
-    as_0 = as_0 * ax2_0 + ac_0 * ay2_0;
-    ac_0 = an2_0;
-    t[0] = ac_0;
-    t[1] = as_0;
-    t[2] = __builtin_shufflevector(t[0], t[0], 0, 1, 2, 3, 0, 1, 2, 3);
-    t[3] = __builtin_shufflevector(-t[1], t[1], 0, 1, 2, 3, 8, 9, 10, 11);
-    const T bc2 = cb * cb - sb * sb, bs2 = T(2) * cb * sb;
-    V bc_0 = __builtin_shufflevector(V{} + T(1), V{} + cb, 0, 9, 2, 11, 4, 13, 6, 15), bs_0 = __builtin_shufflevector(V{}, V{} + sb, 0, 9, 2, 11, 4, 13, 6, 15);
-    const V bx2_0 = __builtin_shufflevector(V{} + T(1), V{} + bc2, 0, 1, 10, 11, 4, 5, 14, 15), by2_0 = __builtin_shufflevector(V{}, V{} + bs2, 0, 1, 10, 11, 4, 5, 14, 15);
-    const V bn2_0 = bc_0 * bx2_0 - bs_0 * by2_0;
-    bs_0 = bs_0 * bx2_0 + bc_0 * by2_0;
-    bc_0 = bn2_0;
-    t[4] = bc_0;
-    t[5] = bs_0;
-    t[6] = __builtin_shufflevector(t[4], t[4], 0, 1, 2, 3, 0, 1, 2, 3);
-    t[7] = __builtin_shufflevector(-t[5], t[5], 0, 1, 2, 3, 8, 9, 10, 11);
-    const T gc2 = cg * cg - sg * sg, gs2 = T(2) * cg * sg;
-    V gc_0 = __builtin_shufflevector(V{} + T(1), V{} + cg, 0, 9, 2, 11, 4, 13, 6, 15), gs_0 = __builtin_shufflevector(V{}, V{} + sg, 0, 9, 2, 11, 4, 13, 6, 15);
-    const V gx2_0 = __builtin_shufflevector(V{} + T(1), V{} + gc2, 0, 1, 10, 11, 4, 5, 14, 15), gy2_0 = __builtin_shufflevector(V{}, V{} + gs2, 0, 1, 10, 11, 4, 5, 14, 15);
-    const V gn2_0 = gc_0 * gx2_0 - gs_0 * gy2_0;
-    gs_0 = gs_0 * gx2_0 + gc_0 * gy2_0;
-    gc_0 = gn2_0;
-    t[8] = gc_0;
-    t[9] = gs_0;
-    t[10] = __builtin_shufflevector(t[8], t[8], 0, 1, 2, 3, 0, 1, 2, 3);
-    t[11] = __builtin_shufflevector(-t[9], t[9], 0, 1, 2, 3, 8, 9, 10, 11);
-    const T s0 = src[0], s1 = src[1], s2 = src[2], s3 = src[3];
-    V w1;
-    lanes_load(w1, src + 4);
-    const V b2_2 = __builtin_shufflevector(w1, w1, 2, 3, 4, 2, 2, 1, 0, 2);
-    const V b2_3 = b2_2 * t[10] + __builtin_shufflevector(b2_2, b2_2, 4, 5, 6, 7, 0, 1, 2, 3) * t[11];
-    const V b2_4 = V{T(-0.5), T(1.0), T(0.5), T(0), T(0), T(-1.0), T(-1.0), T(0)} * __builtin_shufflevector(b2_3, b2_3, 0, 6, 2, 3, 4, 5, 1, 7) + V{T(-0.8660254037844382), T(0), T(-0.8660254037844388), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b2_3, b2_3, 2, 1, 0, 3, 4, 5, 6, 7);
-    const V b2_5 = b2_4 * t[6] + __builtin_shufflevector(b2_4, b2_4, 4, 5, 6, 7, 0, 1, 2, 3) * t[7];
-    const V b2_6 = V{T(-0.5), T(-1.0), T(0.5), T(0), T(0), T(-1.0), T(1.0), T(0)} * __builtin_shufflevector(b2_5, b2_5, 0, 6, 2, 3, 4, 5, 1, 7) + V{T(-0.8660254037844388), T(0), T(-0.8660254037844382), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b2_5, b2_5, 2, 1, 0, 3, 4, 5, 6, 7);
-    const V b2_7 = b2_6 * t[2] + __builtin_shufflevector(b2_6, b2_6, 4, 5, 6, 7, 0, 1, 2, 3) * t[3];
-    V w8;
-    lanes_load(w8, src + 8);
-    const V b3_9 = __builtin_shufflevector(w8, w8, 4, 5, 6, 7, 4, 3, 2, 1);
-    const V b3_10 = b3_9 * t[10] + __builtin_shufflevector(b3_9, b3_9, 4, 5, 6, 7, 0, 1, 2, 3) * t[11];
-    const V b3_11 = V{T(-0.6123724356957941), T(-0.25), T(-0.7905694150420951), T(0.25), T(0), T(0.6123724356957944), T(-1.0), T(0.7905694150420947)} * __builtin_shufflevector(b3_10, b3_10, 5, 1, 5, 3, 4, 0, 6, 0) + V{T(-0.7905694150420944), T(-0.9682458365518543), T(0.6123724356957947), T(-0.9682458365518547), T(0), T(0.7905694150420947), T(0), T(-0.6123724356957944)} * __builtin_shufflevector(b3_10, b3_10, 7, 3, 7, 1, 4, 2, 6, 2);
-    const V b3_12 = b3_11 * t[6] + __builtin_shufflevector(b3_11, b3_11, 4, 5, 6, 7, 0, 1, 2, 3) * t[7];
-    const V b3_13 = V{T(0.6123724356957944), T(-0.25), T(0.7905694150420947), T(0.25), T(0), T(-0.6123724356957941), T(-1.0), T(-0.7905694150420944)} * __builtin_shufflevector(b3_12, b3_12, 5, 1, 5, 3, 4, 0, 6, 0) + V{T(0.7905694150420947), T(-0.9682458365518547), T(-0.6123724356957944), T(-0.9682458365518543), T(0), T(-0.7905694150420951), T(0), T(0.6123724356957947)} * __builtin_shufflevector(b3_12, b3_12, 7, 3, 7, 1, 4, 2, 6, 2);
-    const V b3_14 = b3_13 * t[2] + __builtin_shufflevector(b3_13, b3_13, 4, 5, 6, 7, 0, 1, 2, 3) * t[3];
-    const V o15 = __builtin_shufflevector(b2_7, b3_14, 6, 5, 0, 1, 2, 15, 14, 13);
-    lanes_store(dst + 4, o15);
-    const V o16 = __builtin_shufflevector(b2_7, b3_14, 2, 15, 14, 13, 8, 9, 10, 11);
-    lanes_store(dst + 8, o16);
-    dst[0] = s0;
-    dst[1] = d1[0] * s1 + d1[1] * s2 + d1[2] * s3;
-    dst[2] = d1[3] * s1 + d1[4] * s2 + d1[5] * s3;
-    dst[3] = d1[6] * s1 + d1[7] * s2 + d1[8] * s3;
-    return true;
-  }
-};
-#endif
-
 // One set, q = [4], in/out [16][channels]. Compiled once in the library (an extern instance, as
 // the batched shapes), so its speed does not depend on the caller's flags or surroundings.
 template <class T>
@@ -280,10 +202,6 @@ void sh_rotate_4_single(const T* q, const T* in, T* out, int channels, bool cs) 
 
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3;
   sh_rotate_4_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3);
-  if (channels == 1) {
-    const T d1[9] = {e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22};
-    if (sh_rotate_4_lanes<T>::rotate(e_ca, e_sa, e_cb, e_sb, e_cg, e_sg, d1, in, out)) return;
-  }
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler
   // vectorises within the set (measured: n = 8 double, 1 channel, 390 ns with the run-time stride,
   // 180 ns with it constant). The paper's diagonal map got slower that way (n = 5: 61 -> 291 ns).

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a88fafe4f91405b9
+// inputs-hash: sha256:8fcf65294dd592f9
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -19,7 +19,7 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// The rotor part: 149 operations; its 39 results are what the per-channel part needs.
+// The rotor part: 151 operations; its 39 results are what the per-channel part needs.
 template <class T>
 CGAPRT_KERNEL_INLINE void sh_rotate_6_setup(T R_w, T R_x, T R_y, T R_z, T& d1_01_out, T& d1_02_out, T& d1_10_out, T& d1_11_out, T& d1_12_out, T& d1_20_out, T& d1_21_out, T& d1_22_out, T& cb_out, T& sb_out, T& sa_out, T& cg_out, T& sg_out, T& bc2_out, T& bs2_out, T& bc3_out, T& bs3_out, T& bc4_out, T& bs4_out, T& bc5_out, T& bs5_out, T& gc2_out, T& gs2_out, T& gc3_out, T& gs3_out, T& gc4_out, T& gs4_out, T& gc5_out, T& gs5_out, T& d1_00_out, T& ca_out, T& ac2_out, T& as2_out, T& ac3_out, T& as3_out, T& ac4_out, T& as4_out, T& ac5_out, T& as5_out) {
   const T k0 = (R_w * R_w);
@@ -42,8 +42,9 @@ CGAPRT_KERNEL_INLINE void sh_rotate_6_setup(T R_w, T R_x, T R_y, T R_z, T& d1_01
   const T b2 = k5;
   const T ab2 = a2 * b2;
   const T sqrt_ab = std::sqrt(std::max(ab2, T(1e-30) * (n2 * n2)));
-  const T inv_n2 = (T(1.0) / n2);
-  const T inv_ab = (T(1.0) / sqrt_ab);
+  const T inv_n2_ab = T(1.0) / (n2 * sqrt_ab);
+  const T inv_n2 = inv_n2_ab * sqrt_ab;
+  const T inv_ab = inv_n2_ab * n2;
   const T d1_01 = inv_n2 * (-k10 + (T(2.0) * R_y * R_z));
   const T d1_02 = inv_n2 * (k11 + (R_x * k12));
   const T d1_10 = inv_n2 * (k10 + (R_z * k12));
