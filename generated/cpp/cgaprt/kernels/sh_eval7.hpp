@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:713ba074b070b0b9
+// inputs-hash: sha256:2f95bcea7d325d25
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 7 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -105,9 +105,9 @@ inline void sh_eval_7(T x, T y, T z, T* out) {
 }
 
 namespace detail {
-// One direction as the dispatching sh_eval calls it: out of line from 5 bands, so its speed does not
-// depend on the caller (inlined into a consumer's frame it ran 1.2-1.6x slower than alone,
-// bench/bench_consumer.cpp); the call costs ~1.5% at this size, up to 70% at 3 bands.
+// One direction as the dispatching sh_eval calls it: out of line from 5 bands, its code generation its
+// own wherever the caller is (the call costs ~1.5% at this size, up to 70% at 3 bands). In a consumer's
+// frame one direction still measured 1.2-1.4x its time alone (bench/bench_consumer.cpp).
 template <class T, bool CsPhase>
 CGAPRT_KERNEL_NOINLINE void sh_eval_7_call(T x, T y, T z, T* out) {
   sh_eval_7<T, CsPhase>(x, y, z, out);

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:81177e6f92be4cf4
+// inputs-hash: sha256:72644956a5f642f5
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -32,8 +32,7 @@
 #define CGAPRT_KERNEL_INLINE inline
 #endif
 
-// A kernel entry that keeps its own code generation whatever the caller: inlined into a large caller,
-// gcc scheduled it worse (bench/bench_consumer.cpp).
+// A kernel entry that keeps its own code generation whatever the caller (not inlined into it).
 #if defined(__GNUC__) || defined(__clang__)
 #define CGAPRT_KERNEL_NOINLINE inline __attribute__((noinline))
 #elif defined(_MSC_VER)
