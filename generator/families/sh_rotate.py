@@ -14,8 +14,9 @@ n = 4, float-accurate):
 where Z(t) rotates about z (cos/sin of m t by complex powers, no trig calls) and X(+-90) are
 constant matrices computed here by exact-degree quadrature of the generator's own SH and
 zero-pruned. Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free select uses
-e^{i alpha} = A^2/|A|^2 or B^2/|B|^2 and e^{i gamma} = 1, which is exact there because only
-alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
+e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i gamma} = 1,
+which is exact there because only alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
+The single set, one channel, float, from 6 bands runs in lane vectors (sh_rotate_lanes.py).
 Measured alternatives: docs/generator.md ("Exact rotation: three strategies measured").
 CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):
 the same kernel on the rotor (w, -x, -y, z) (checked bitwise against negating odd-m loads and stores).
@@ -33,6 +34,7 @@ from ..simplify import simplify_outputs
 from ..spec_eval import INPUT_COMPONENTS, Expanded, InputDecl
 from ..spec_parser import Pos
 from .sh_eval import numeric_sh
+from .sh_rotate_lanes import lane_program
 
 GIMBAL_EPS = sp.Float("1e-30")
 
@@ -53,6 +55,8 @@ class RotationIR:
     # The Condon-Shortley variant C D C as the rotor (w, -x, -y, z) (a rotation: C = D(half turn about
     # z)); False where the map is diagonal and C D C = D (the paper's method).
     cs_flips_xy: bool = True
+    # The single set in lane vectors (sh_rotate_lanes.py), for the zyz kernels; None: scalar.
+    lanes: dict | None = None
 
     def exports(self) -> list:
         """Setup symbols the body uses (what a batched kernel keeps per rotor)."""
@@ -264,6 +268,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     w, x, y, z = expanded.inputs[0].symbols
     coeffs = [sp.Symbol(f"c{i}", real=True) for i in range(bands * bands)]
     B = _Builder()
+    lanes = None
     outputs = [coeffs[0]]
     if bands >= 2:
         n2 = B.s("n2", w * w + x * x + y * y + z * z)
@@ -290,12 +295,12 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     elif bands >= 3:
         locked = B.s("locked", sp.Piecewise((1, prod <= eps), (0, True)))
         cb, sb = B.s("cb", (a2 - b2) * inv), B.s("sb", 2 * prod * rs * inv)  # sin beta = 2|A||B|/|R|^2
-        a_dom = B.s("a_dom", sp.Piecewise((1, a2 >= b2), (0, True)))
-        # fallback e^{i alpha}: A^2/|A|^2 where A dominates, else B^2/|B|^2; e^{i gamma} = 1. When
-        # locked, min(|A|^2, |B|^2) <= eps/|R|^2, so the dominant one equals |R|^2 to rounding.
-        inv_dom = inv
-        fa_re = B.s("fa_re", sp.Piecewise(((w * w - z * z) * inv_dom, a_dom > sp.Rational(1, 2)), ((y * y - x * x) * inv_dom, True)))
-        fa_im = B.s("fa_im", sp.Piecewise((2 * w * z * inv_dom, a_dom > sp.Rational(1, 2)), (-2 * x * y * inv_dom, True)))
+        # fallback e^{i alpha} (e^{i gamma} = 1): (A^2 + B^2)/|R|^2. When locked, min(|A|^2, |B|^2) <=
+        # 1e-15 |R|^2, so this is A^2/|A|^2 (beta = 0) or B^2/|B|^2 (beta = pi) to that relative
+        # error, the order of what setting gamma = 0 there costs anyway; no select on which one dominates
+        # (a data-dependent branch in the single set: half the random rotors mispredicted it).
+        fa_re = B.s("fa_re", (w * w - z * z + y * y - x * x) * inv)
+        fa_im = B.s("fa_im", (2 * w * z - 2 * x * y) * inv)
         ca = B.s("ca", sp.Piecewise((fa_re, locked > sp.Rational(1, 2)), ((w * y + z * x) * rs, True)))
         sa = B.s("sa", sp.Piecewise((fa_im, locked > sp.Rational(1, 2)), ((z * y - w * x) * rs, True)))
         cg = B.s("cg", sp.Piecewise((1, locked > sp.Rational(1, 2)), ((w * y - z * x) * rs, True)))
@@ -304,6 +309,11 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         beta = _angle_powers(B, "b", cb, sb, bands - 1)
         gamma = _angle_powers(B, "g", cg, sg, bands - 1)
         X = x90_blocks(bands)
+        if bands >= 6:
+            # float only, one AVX register of 8 lanes, from 6 bands: measured against the scalar single
+            # set (docs/generator.md, "One set per call"), 5-20% faster at n = 6..8, 0-9% slower at
+            # n = 4, 5, and 0-13% slower in double (4 lanes).
+            lanes = lane_program(bands, X, 8)
         for l in range(2, bands):
             v = coeffs[l * l:(l + 1) * (l + 1)]
             v = _z_rotate(B, v, l, gamma)
@@ -318,7 +328,8 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     if bands >= 3:
         doc.append("Band 1: the rotor sandwich; bands l >= 2: " + ("band 2 as the quadratic form M S M^T."
                    if not zyz else "zyz factorisation from the rotor."))
-    return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs)
+    return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs,
+                      lanes=lanes)
 
 
 MAX_STAGED_CHANNELS = 4  # batched shapes stage RGB(A) sets whole; more channels go set by set
@@ -338,6 +349,7 @@ def contexts(irs) -> tuple[list, list]:
             "outputs": [printer(e) for e in ir.outputs],
             "odd": ir.odd(), "setup_flops": ir.setup_flops(), "body_flops": ir.body_flops(),
             "cs_flips_xy": ir.cs_flips_xy and bool(ir.exports()),  # band 1 alone is the identity
+            "lanes": ir.lanes,
         }
     return [ctx(ir, cpp.PRINTER) for ir in irs], [ctx(ir, glsl.PRINTER) for ir in irs]
 
