@@ -218,24 +218,29 @@ struct BakeContext::Impl {
     return rays.load();
   }
 
+  // Ray k of vertex v: the selected sample direction s.idx[k], from p + offset * offset_normal
+  // (in front of every face around the vertex, mesh.hpp), for both the direct pass and the bounces.
+  auto hemisphere_rays(std::size_t v, const Scratch& s) const {
+    const float* p = mesh.positions.data() + 3 * v;
+    const float* e = mesh.offset_normals.data() + 3 * v;
+    const float ox = p[0] + offset * e[0], oy = p[1] + offset * e[1], oz = p[2] + offset * e[2];
+    return [this, &s, ox, oy, oz](std::size_t k, float org[3], float dir[3]) {
+      const std::uint32_t j = s.idx[k];
+      org[0] = ox; org[1] = oy; org[2] = oz;
+      dir[0] = st.x[j]; dir[1] = st.y[j]; dir[2] = st.z[j];
+    };
+  }
+
   // Pass 0: direct transfer with (shadowed) or without (unshadowed) visibility.
   void direct_vertex(std::size_t v, float* T, Scratch& s) const {
     std::fill(T, T + nc, 0.0f);
     const float* n = mesh.normals.data() + 3 * v;
-    const float* p = mesh.positions.data() + 3 * v;
     const float rho = albedo(v);
     if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
     const std::size_t count = select_hemisphere(st, n, s);
     if (traced) {
-      const float* e = mesh.offset_normals.data() + 3 * v;
-      const float o[3] = {p[0] + offset * e[0], p[1] + offset * e[1], p[2] + offset * e[2]};
-      auto ray = [&](std::size_t k, float org[3], float dir[3]) {
-        const std::uint32_t j = s.idx[k];
-        org[0] = o[0]; org[1] = o[1]; org[2] = o[2];
-        dir[0] = st.x[j]; dir[1] = st.y[j]; dir[2] = st.z[j];
-      };
       detail::occluded_batch(scene->impl().scene, count, 0.0f, std::numeric_limits<float>::infinity(), opt.query,
-                             ray, s.occ.data(), s.rays);
+                             hemisphere_rays(v, s), s.occ.data(), s.rays);
       s.occlusion_rays += count;
     } else {
       std::fill(s.occ.begin(), s.occ.begin() + std::ptrdiff_t(count), std::uint8_t(0));
@@ -254,19 +259,11 @@ struct BakeContext::Impl {
   void bounce_vertex(std::size_t v, const float* prev, float* T, Scratch& s) const {
     std::fill(T, T + nc, 0.0f);
     const float* n = mesh.normals.data() + 3 * v;
-    const float* p = mesh.positions.data() + 3 * v;
     const float rho = albedo(v);
     if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
     const std::size_t count = select_hemisphere(st, n, s);
-    const float* e = mesh.offset_normals.data() + 3 * v;
-    const float o[3] = {p[0] + offset * e[0], p[1] + offset * e[1], p[2] + offset * e[2]};
-    auto ray = [&](std::size_t k, float org[3], float dir[3]) {
-      const std::uint32_t j = s.idx[k];
-      org[0] = o[0]; org[1] = o[1]; org[2] = o[2];
-      dir[0] = st.x[j]; dir[1] = st.y[j]; dir[2] = st.z[j];
-    };
     detail::intersect_batch(scene->impl().scene, count, 0.0f, std::numeric_limits<float>::infinity(), opt.query,
-                            ray, s.prim.data(), s.t.data(), s.u.data(), s.v.data(), s.rays.stream_hits);
+                            hemisphere_rays(v, s), s.prim.data(), s.t.data(), s.u.data(), s.v.data(), s.rays.stream_hits);
     s.intersection_rays += count;
     const float scale = float(double(rho) / kPi);
     const std::uint32_t* tri = mesh.triangles.data();
