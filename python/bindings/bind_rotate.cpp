@@ -78,7 +78,7 @@ R largest_component(const R* q) {
 // True when every rotor of q[0..n) has |q|^2 in [2^-12, 2^12]: then it is finite (NaN and inf fail
 // the comparison) and |q|^2 is safe in T. One branch-free pass, so it vectorises across rotors.
 template <class R>
-bool rotors_ready_portable(const R* q, std::size_t n) {
+bool rotors_ready(const R* q, std::size_t n) {
   int bad = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const R n2 = q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] + q[4 * i + 3] * q[4 * i + 3];
@@ -89,8 +89,8 @@ bool rotors_ready_portable(const R* q, std::size_t n) {
 
 #if defined(__AVX__)
 // float rotors with AVX, 8 at a time: squares, then three horizontal adds give the 8 squared
-// lengths. gcc's vectorisation of rotors_ready_portable shuffles the stride-4 loads and took 0.95 ns
-// a rotor; this takes 0.29 (the per-set path's checks were a third of its cost at n = 3).
+// lengths. gcc's vectorisation of the template above shuffles the stride-4 loads and took 0.95 ns
+// a rotor; this takes 0.29 (alone, the two checks took a quarter of the per-set call's time at n = 3).
 bool rotors_ready(const float* q, std::size_t n) {
   const __m256 lo = _mm256_set1_ps(1.0f / 4096), hi = _mm256_set1_ps(4096.0f);
   __m256 ok = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
@@ -103,14 +103,9 @@ bool rotors_ready(const float* q, std::size_t n) {
     const __m256 n2 = _mm256_hadd_ps(ab, cd);  // the 8 rotors' |q|^2, lanes permuted (order is irrelevant)
     ok = _mm256_and_ps(ok, _mm256_and_ps(_mm256_cmp_ps(n2, lo, _CMP_GE_OQ), _mm256_cmp_ps(n2, hi, _CMP_LE_OQ)));
   }
-  return _mm256_movemask_ps(ok) == 0xff && rotors_ready_portable(q + 4 * i, n - i);
+  return _mm256_movemask_ps(ok) == 0xff && rotors_ready<float>(q + 4 * i, n - i);  // the template: the tail
 }
 #endif
-
-template <class R>
-bool rotors_ready(const R* q, std::size_t n) {
-  return rotors_ready_portable(q, n);
-}
 
 // Copies n rotors into dst as T, each scaled by its largest component unless rotors_ready;
 // false if one is zero or not finite (dst is then incomplete).
