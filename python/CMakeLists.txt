@@ -3,6 +3,12 @@
 find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 file(GLOB _binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp)
+# pybind11 links Release modules with -flto unless told otherwise; that recompiled every binding
+# serially in the final link (9 s at the end of a 4-minute build). The kernels live in
+# cgaprt::rotation and never took part in it, so the bindings are compiled the ordinary way.
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
 pybind11_add_module(_core ${_binding_sources})
 target_link_libraries(_core PRIVATE cgaprt::runtime)
 target_compile_options(_core PRIVATE -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)

@@ -197,6 +197,38 @@ def test_per_set_rotor_checks_in_cpp_match_the_rotor_rules():
         cgaprt.rotate(late, unit[0], method="ivanic")
 
 
+@pytest.mark.parametrize("method", ["exact", "paper"])
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+@pytest.mark.parametrize("channels", [1, 3, 5])
+def test_per_set_rotors_of_any_length_and_bad_ones_in_every_kernel_path(method, dtype, channels):
+    """Per-set rotors of any finite non-zero length rotate as their unit rotors (tiny and huge ones
+    are rescaled before the kernels see them), and a zero or non-finite rotor is reported by index:
+    every band count, both families and dtypes, and more channels than the kernels stage (those
+    go set by set), since each is its own code path."""
+    from cgaprt import _core  # cgaprt.rotate takes 1 or 3 channels; the kernels any number
+
+    def rotate(c, q):
+        return _core.rotate_sets(c, q, method, False, 0)
+
+    rng = np.random.default_rng(11)
+    n = 40
+    tiny, huge = (1e-17, 1e17) if dtype == np.float32 else (1e-150, 1e150)
+    for bands in range(1, 9):
+        c = rng.normal(size=(n, bands * bands, channels)).astype(dtype)
+        q = rng.normal(size=(n, 4))
+        unit = q / np.linalg.norm(q, axis=1, keepdims=True)
+        want = rotate(c.astype(np.float64), unit)
+        scale = np.where(np.arange(n) % 3 == 0, tiny, np.where(np.arange(n) % 3 == 1, huge, 3.0))[:, None]
+        got = rotate(c, (q * scale).astype(dtype))
+        np.testing.assert_allclose(got, want, atol=5e-5 if dtype == np.float32 else 1e-12, err_msg=f"bands {bands}")
+        for value, message in ((0.0, r"zero rotor at index \[13\]"), (np.nan, r"non-finite rotor at index \[13\]"),
+                               (np.inf, r"non-finite rotor at index \[13\]")):
+            bad = unit.astype(dtype)
+            bad[13] = value if value == 0 else [1, value, 0, 0]
+            with pytest.raises(ValueError, match=message):
+                rotate(c, bad)
+
+
 def test_out_reuses_the_callers_array_and_may_be_in_place():
     rng = np.random.default_rng(8)
     c = rng.normal(size=(600, 9, 3)).astype(np.float32)

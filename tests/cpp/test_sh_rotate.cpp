@@ -181,8 +181,8 @@ TEST_P(ExactRotation, BatchedAndMultiChannelEqualSingleAndFloatIsAccurate) {
 }
 
 // Every batched layout and path (1 and 3 channels: fused loop; 2: staged rotor part; 5: one channel
-// at a time; the short tail block; structure-of-arrays with a padded leading dimension) equals the
-// single-set kernel, for the exact and the paper's kernels in both conventions.
+// at a time; the short tail block; structure-of-arrays with a padded leading dimension, also in
+// place) equals the single-set kernel, for the exact and the paper's kernels in both conventions.
 template <class Single, class Many, class Soa>
 void expect_batched_paths_equal_single(int bands, Single single, Many many, Soa soa) {
   const int n2 = bands * bands, sets = 37, ld = 41;
@@ -201,6 +201,10 @@ void expect_batched_paths_equal_single(int bands, Single single, Many many, Soa 
         for (int e = 0; e < per; ++e) in[r * per + e] = in_soa[e * ld + r] = g(rng);
       many(bands, cs, sets, q.data(), in.data(), out.data(), channels);
       soa(bands, cs, sets, ld, q_soa.data(), in_soa.data(), out_soa.data(), channels);
+      std::vector<double> inplace_soa(in_soa);  // in == out, the partial last block included
+      soa(bands, cs, sets, ld, q_soa.data(), inplace_soa.data(), inplace_soa.data(), channels);
+      for (int e = 0; e < per; ++e)
+        for (int r = 0; r < sets; ++r) ASSERT_EQ(inplace_soa[e * ld + r], out_soa[e * ld + r]) << "soa in place";
       for (int r = 0; r < sets; ++r) {
         single(bands, cs, q.data() + 4 * r, in.data() + r * per, one.data(), channels);
         for (int e = 0; e < per; ++e) {

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:8fcf65294dd592f9
+// inputs-hash: sha256:43b486d0dc743ce3
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <vector>
 
 #include "cgaprt/kernels/detail/common.hpp"
 #include "cgaprt/kernels/detail/staging.hpp"
@@ -926,97 +927,120 @@ void sh_rotate_8_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
 template <class T>
 void sh_rotate_8_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
   const T sx = cs ? T(-1) : T(1);
-  const std::size_t c = std::size_t(channels), cld = c * ld;
-  if (channels == 1) {
-    CGAPRT_IVDEP
-    for (std::size_t j = 0; j < n; ++j) {
-      T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7;
-      sh_rotate_8_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
-      sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
-    }
-    return;
-  }
-  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
-    CGAPRT_IVDEP
-    for (std::size_t j = 0; j < n; ++j) {
-      T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7;
-      sh_rotate_8_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
-      sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
-    }
-    return;
-  }
-  constexpr std::size_t B = kBlock;
+  // Every loop runs exactly B sets: whole blocks straight from the caller's arrays, a last partial
+  // block copied into B-wide arrays first (its last set repeated). A loop over n sets instead
+  // compiled the band body again for each remainder version (256-bit, 128-bit, scalar): this shape
+  // was three quarters of a translation unit's compile time (n = 8: 29 of 40 s). Blocks of 8 sets
+  // (one AVX vector) in float, 32 in double: blocks of 8 doubles ran 10-40% slower than the loop
+  // over n, blocks of 32 floats up to 20% slower than blocks of 8 (bench_rotate *_soa rows).
+  constexpr std::size_t B = sizeof(T) == 8 ? 4 * kBlock : kBlock;
+  const std::size_t c = std::size_t(channels), rows = std::size_t(64) * c;
+  std::vector<T> part;  // the partial block: rotors [4][B], coefficients in [rows][B], out [rows][B]
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
-    T stage_rotor[51][B];
-    CGAPRT_IVDEP
-    for (std::size_t j = 0; j < nb; ++j) {
-      const std::size_t s = r0 + j;
-      T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7;
-      sh_rotate_8_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
-      stage_rotor[0][j] = e_d1_01;
-      stage_rotor[1][j] = e_d1_02;
-      stage_rotor[2][j] = e_d1_10;
-      stage_rotor[3][j] = e_d1_11;
-      stage_rotor[4][j] = e_d1_12;
-      stage_rotor[5][j] = e_d1_20;
-      stage_rotor[6][j] = e_d1_21;
-      stage_rotor[7][j] = e_d1_22;
-      stage_rotor[8][j] = e_cb;
-      stage_rotor[9][j] = e_sb;
-      stage_rotor[10][j] = e_sa;
-      stage_rotor[11][j] = e_cg;
-      stage_rotor[12][j] = e_sg;
-      stage_rotor[13][j] = e_bc2;
-      stage_rotor[14][j] = e_bs2;
-      stage_rotor[15][j] = e_bc3;
-      stage_rotor[16][j] = e_bs3;
-      stage_rotor[17][j] = e_bc4;
-      stage_rotor[18][j] = e_bs4;
-      stage_rotor[19][j] = e_bc5;
-      stage_rotor[20][j] = e_bs5;
-      stage_rotor[21][j] = e_bc6;
-      stage_rotor[22][j] = e_bs6;
-      stage_rotor[23][j] = e_bc7;
-      stage_rotor[24][j] = e_bs7;
-      stage_rotor[25][j] = e_gc2;
-      stage_rotor[26][j] = e_gs2;
-      stage_rotor[27][j] = e_gc3;
-      stage_rotor[28][j] = e_gs3;
-      stage_rotor[29][j] = e_gc4;
-      stage_rotor[30][j] = e_gs4;
-      stage_rotor[31][j] = e_gc5;
-      stage_rotor[32][j] = e_gs5;
-      stage_rotor[33][j] = e_gc6;
-      stage_rotor[34][j] = e_gs6;
-      stage_rotor[35][j] = e_gc7;
-      stage_rotor[36][j] = e_gs7;
-      stage_rotor[37][j] = e_d1_00;
-      stage_rotor[38][j] = e_ca;
-      stage_rotor[39][j] = e_ac2;
-      stage_rotor[40][j] = e_as2;
-      stage_rotor[41][j] = e_ac3;
-      stage_rotor[42][j] = e_as3;
-      stage_rotor[43][j] = e_ac4;
-      stage_rotor[44][j] = e_as4;
-      stage_rotor[45][j] = e_ac5;
-      stage_rotor[46][j] = e_as5;
-      stage_rotor[47][j] = e_ac6;
-      stage_rotor[48][j] = e_as6;
-      stage_rotor[49][j] = e_ac7;
-      stage_rotor[50][j] = e_as7;
+    const T* qb = q + r0;
+    const T* ib = in + r0;
+    T* ob = out + r0;
+    std::size_t bld = ld;
+    if (nb < B) {
+      part.resize((4 + 2 * rows) * B);
+      T* pq = part.data();
+      for (std::size_t r = 0; r < 4 + rows; ++r)  // rotor rows, then coefficient rows
+        for (std::size_t j = 0; j < B; ++j)
+          pq[r * B + j] = r < 4 ? q[r * ld + r0 + std::min(j, nb - 1)] : in[(r - 4) * ld + r0 + std::min(j, nb - 1)];
+      qb = pq;
+      ib = pq + 4 * B;
+      ob = pq + (4 + rows) * B;
+      bld = B;
     }
-    for (std::size_t ch = 0; ch < c; ++ch) {
-      const T* ci = in + ch * ld + r0;
-      T* co = out + ch * ld + r0;
+    const std::size_t cld = c * bld;
+    if (channels == 1) {
       CGAPRT_IVDEP
-      for (std::size_t j = 0; j < nb; ++j) {
-        T e_d1_01 = stage_rotor[0][j], e_d1_02 = stage_rotor[1][j], e_d1_10 = stage_rotor[2][j], e_d1_11 = stage_rotor[3][j], e_d1_12 = stage_rotor[4][j], e_d1_20 = stage_rotor[5][j], e_d1_21 = stage_rotor[6][j], e_d1_22 = stage_rotor[7][j], e_cb = stage_rotor[8][j], e_sb = stage_rotor[9][j], e_sa = stage_rotor[10][j], e_cg = stage_rotor[11][j], e_sg = stage_rotor[12][j], e_bc2 = stage_rotor[13][j], e_bs2 = stage_rotor[14][j], e_bc3 = stage_rotor[15][j], e_bs3 = stage_rotor[16][j], e_bc4 = stage_rotor[17][j], e_bs4 = stage_rotor[18][j], e_bc5 = stage_rotor[19][j], e_bs5 = stage_rotor[20][j], e_bc6 = stage_rotor[21][j], e_bs6 = stage_rotor[22][j], e_bc7 = stage_rotor[23][j], e_bs7 = stage_rotor[24][j], e_gc2 = stage_rotor[25][j], e_gs2 = stage_rotor[26][j], e_gc3 = stage_rotor[27][j], e_gs3 = stage_rotor[28][j], e_gc4 = stage_rotor[29][j], e_gs4 = stage_rotor[30][j], e_gc5 = stage_rotor[31][j], e_gs5 = stage_rotor[32][j], e_gc6 = stage_rotor[33][j], e_gs6 = stage_rotor[34][j], e_gc7 = stage_rotor[35][j], e_gs7 = stage_rotor[36][j], e_d1_00 = stage_rotor[37][j], e_ca = stage_rotor[38][j], e_ac2 = stage_rotor[39][j], e_as2 = stage_rotor[40][j], e_ac3 = stage_rotor[41][j], e_as3 = stage_rotor[42][j], e_ac4 = stage_rotor[43][j], e_as4 = stage_rotor[44][j], e_ac5 = stage_rotor[45][j], e_as5 = stage_rotor[46][j], e_ac6 = stage_rotor[47][j], e_as6 = stage_rotor[48][j], e_ac7 = stage_rotor[49][j], e_as7 = stage_rotor[50][j];
-        sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+      for (std::size_t j = 0; j < B; ++j) {
+        T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7;
+        sh_rotate_8_setup<T>(qb[j], sx * qb[bld + j], sx * qb[2 * bld + j], qb[3 * bld + j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
+        sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{ib + j, bld}, Strided<T>{ob + j, bld});
+      }
+    } else if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j) {
+        T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7;
+        sh_rotate_8_setup<T>(qb[j], sx * qb[bld + j], sx * qb[2 * bld + j], qb[3 * bld + j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
+        sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{ib + 0 * bld + j, cld}, Strided<T>{ob + 0 * bld + j, cld});
+        sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{ib + 1 * bld + j, cld}, Strided<T>{ob + 1 * bld + j, cld});
+        sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{ib + 2 * bld + j, cld}, Strided<T>{ob + 2 * bld + j, cld});
+      }
+    } else {
+      T stage_rotor[51][B];
+      CGAPRT_IVDEP
+      for (std::size_t j = 0; j < B; ++j) {
+        T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7;
+        sh_rotate_8_setup<T>(qb[j], sx * qb[bld + j], sx * qb[2 * bld + j], qb[3 * bld + j], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
+        stage_rotor[0][j] = e_d1_01;
+        stage_rotor[1][j] = e_d1_02;
+        stage_rotor[2][j] = e_d1_10;
+        stage_rotor[3][j] = e_d1_11;
+        stage_rotor[4][j] = e_d1_12;
+        stage_rotor[5][j] = e_d1_20;
+        stage_rotor[6][j] = e_d1_21;
+        stage_rotor[7][j] = e_d1_22;
+        stage_rotor[8][j] = e_cb;
+        stage_rotor[9][j] = e_sb;
+        stage_rotor[10][j] = e_sa;
+        stage_rotor[11][j] = e_cg;
+        stage_rotor[12][j] = e_sg;
+        stage_rotor[13][j] = e_bc2;
+        stage_rotor[14][j] = e_bs2;
+        stage_rotor[15][j] = e_bc3;
+        stage_rotor[16][j] = e_bs3;
+        stage_rotor[17][j] = e_bc4;
+        stage_rotor[18][j] = e_bs4;
+        stage_rotor[19][j] = e_bc5;
+        stage_rotor[20][j] = e_bs5;
+        stage_rotor[21][j] = e_bc6;
+        stage_rotor[22][j] = e_bs6;
+        stage_rotor[23][j] = e_bc7;
+        stage_rotor[24][j] = e_bs7;
+        stage_rotor[25][j] = e_gc2;
+        stage_rotor[26][j] = e_gs2;
+        stage_rotor[27][j] = e_gc3;
+        stage_rotor[28][j] = e_gs3;
+        stage_rotor[29][j] = e_gc4;
+        stage_rotor[30][j] = e_gs4;
+        stage_rotor[31][j] = e_gc5;
+        stage_rotor[32][j] = e_gs5;
+        stage_rotor[33][j] = e_gc6;
+        stage_rotor[34][j] = e_gs6;
+        stage_rotor[35][j] = e_gc7;
+        stage_rotor[36][j] = e_gs7;
+        stage_rotor[37][j] = e_d1_00;
+        stage_rotor[38][j] = e_ca;
+        stage_rotor[39][j] = e_ac2;
+        stage_rotor[40][j] = e_as2;
+        stage_rotor[41][j] = e_ac3;
+        stage_rotor[42][j] = e_as3;
+        stage_rotor[43][j] = e_ac4;
+        stage_rotor[44][j] = e_as4;
+        stage_rotor[45][j] = e_ac5;
+        stage_rotor[46][j] = e_as5;
+        stage_rotor[47][j] = e_ac6;
+        stage_rotor[48][j] = e_as6;
+        stage_rotor[49][j] = e_ac7;
+        stage_rotor[50][j] = e_as7;
+      }
+      for (std::size_t ch = 0; ch < c; ++ch) {
+        const T* ci = ib + ch * bld;
+        T* co = ob + ch * bld;
+        CGAPRT_IVDEP
+        for (std::size_t j = 0; j < B; ++j) {
+          T e_d1_01 = stage_rotor[0][j], e_d1_02 = stage_rotor[1][j], e_d1_10 = stage_rotor[2][j], e_d1_11 = stage_rotor[3][j], e_d1_12 = stage_rotor[4][j], e_d1_20 = stage_rotor[5][j], e_d1_21 = stage_rotor[6][j], e_d1_22 = stage_rotor[7][j], e_cb = stage_rotor[8][j], e_sb = stage_rotor[9][j], e_sa = stage_rotor[10][j], e_cg = stage_rotor[11][j], e_sg = stage_rotor[12][j], e_bc2 = stage_rotor[13][j], e_bs2 = stage_rotor[14][j], e_bc3 = stage_rotor[15][j], e_bs3 = stage_rotor[16][j], e_bc4 = stage_rotor[17][j], e_bs4 = stage_rotor[18][j], e_bc5 = stage_rotor[19][j], e_bs5 = stage_rotor[20][j], e_bc6 = stage_rotor[21][j], e_bs6 = stage_rotor[22][j], e_bc7 = stage_rotor[23][j], e_bs7 = stage_rotor[24][j], e_gc2 = stage_rotor[25][j], e_gs2 = stage_rotor[26][j], e_gc3 = stage_rotor[27][j], e_gs3 = stage_rotor[28][j], e_gc4 = stage_rotor[29][j], e_gs4 = stage_rotor[30][j], e_gc5 = stage_rotor[31][j], e_gs5 = stage_rotor[32][j], e_gc6 = stage_rotor[33][j], e_gs6 = stage_rotor[34][j], e_gc7 = stage_rotor[35][j], e_gs7 = stage_rotor[36][j], e_d1_00 = stage_rotor[37][j], e_ca = stage_rotor[38][j], e_ac2 = stage_rotor[39][j], e_as2 = stage_rotor[40][j], e_ac3 = stage_rotor[41][j], e_as3 = stage_rotor[42][j], e_ac4 = stage_rotor[43][j], e_as4 = stage_rotor[44][j], e_ac5 = stage_rotor[45][j], e_as5 = stage_rotor[46][j], e_ac6 = stage_rotor[47][j], e_as6 = stage_rotor[48][j], e_ac7 = stage_rotor[49][j], e_as7 = stage_rotor[50][j];
+          sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
+        }
       }
     }
+    if (nb < B)
+      for (std::size_t r = 0; r < rows; ++r)
+        for (std::size_t j = 0; j < nb; ++j) out[r * ld + r0 + j] = ob[r * B + j];
   }
 }
 
