@@ -57,6 +57,9 @@ class RotationIR:
     cs_flips_xy: bool = True
     # The single set in lane vectors (sh_rotate_lanes.py), for the zyz kernels; None: scalar.
     lanes: dict | None = None
+    # _soa in fixed blocks of sets (half the compile time; as fast for the zyz kernels) rather than
+    # one loop over n (the paper's per-set map is so short that blocks measured 6-19% slower).
+    soa_blocks: bool = True
 
     def exports(self) -> list:
         """Setup symbols the body uses (what a batched kernel keeps per rotor)."""
@@ -349,7 +352,7 @@ def contexts(irs) -> tuple[list, list]:
             "outputs": [printer(e) for e in ir.outputs],
             "odd": ir.odd(), "setup_flops": ir.setup_flops(), "body_flops": ir.body_flops(),
             "cs_flips_xy": ir.cs_flips_xy and bool(ir.exports()),  # band 1 alone is the identity
-            "lanes": ir.lanes,
+            "lanes": ir.lanes, "soa_blocks": ir.soa_blocks,
         }
     return [ctx(ir, cpp.PRINTER) for ir in irs], [ctx(ir, glsl.PRINTER) for ir in irs]
 

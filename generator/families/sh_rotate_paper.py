@@ -93,7 +93,7 @@ def paper_ir(bands: int, expanded) -> RotationIR:
            "NOT a rotation (README: the paper, checked); shipped to reproduce the paper's Table 2 and to measure against exact."]
     setup = live_setup(B.setup, B.body, outputs)
     return RotationIR(f"sh_rotate_paper_{bands}", bands, doc, list(R), coeffs, setup, B.body, outputs,
-                      cs_flips_xy=False)
+                      cs_flips_xy=False, soa_blocks=False)
 
 
 def build(expanded, stem: str, options):

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:cffc8c132f61b21b
+// inputs-hash: sha256:b7f3f1e2a40faaaa
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -188,72 +188,49 @@ void sh_rotate_paper_2_one_rotor(std::size_t n, const T* q, const T* in, T* out,
 template <class T>
 void sh_rotate_paper_2_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
-  // Every loop runs exactly B sets: whole blocks straight from the caller's arrays, a last partial
-  // block copied into B-wide arrays first (its last set repeated). A loop over n sets instead
-  // compiled the band body again for each remainder version (256-bit, 128-bit, scalar): this shape
-  // was three quarters of a translation unit's compile time (n = 8: 29 of 40 s). Blocks of 8 sets
-  // (one AVX vector) in float, 32 in double: blocks of 8 doubles ran 10-40% slower than the loop
-  // over n, blocks of 32 floats up to 20% slower than blocks of 8 (bench_rotate *_soa rows).
-  constexpr std::size_t B = sizeof(T) == 8 ? 4 * kBlock : kBlock;
-  const std::size_t c = std::size_t(channels), rows = std::size_t(4) * c;
-  std::vector<T> part;  // the partial block: rotors [4][B], coefficients in [rows][B], out [rows][B]
+  const std::size_t c = std::size_t(channels), cld = c * ld;
+  if (channels == 1) {
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      T e_d1, e_d2, e_d3;
+      sh_rotate_paper_2_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3);
+      sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+    }
+    return;
+  }
+  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      T e_d1, e_d2, e_d3;
+      sh_rotate_paper_2_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3);
+      sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+    }
+    return;
+  }
+  constexpr std::size_t B = kBlock;
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
-    const T* qb = q + r0;
-    const T* ib = in + r0;
-    T* ob = out + r0;
-    std::size_t bld = ld;
-    if (nb < B) {
-      part.resize((4 + 2 * rows) * B);
-      T* pq = part.data();
-      for (std::size_t r = 0; r < 4 + rows; ++r)  // rotor rows, then coefficient rows
-        for (std::size_t j = 0; j < B; ++j)
-          pq[r * B + j] = r < 4 ? q[r * ld + r0 + std::min(j, nb - 1)] : in[(r - 4) * ld + r0 + std::min(j, nb - 1)];
-      qb = pq;
-      ib = pq + 4 * B;
-      ob = pq + (4 + rows) * B;
-      bld = B;
+    T stage_rotor[3][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < nb; ++j) {
+      const std::size_t s = r0 + j;
+      T e_d1, e_d2, e_d3;
+      sh_rotate_paper_2_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s], e_d1, e_d2, e_d3);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
     }
-    const std::size_t cld = c * bld;
-    if (channels == 1) {
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      const T* ci = in + ch * ld + r0;
+      T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        T e_d1, e_d2, e_d3;
-        sh_rotate_paper_2_setup<T>(qb[j], qb[bld + j], qb[2 * bld + j], qb[3 * bld + j], e_d1, e_d2, e_d3);
-        sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{ib + j, bld}, Strided<T>{ob + j, bld});
-      }
-    } else if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
-      CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        T e_d1, e_d2, e_d3;
-        sh_rotate_paper_2_setup<T>(qb[j], qb[bld + j], qb[2 * bld + j], qb[3 * bld + j], e_d1, e_d2, e_d3);
-        sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{ib + 0 * bld + j, cld}, Strided<T>{ob + 0 * bld + j, cld});
-        sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{ib + 1 * bld + j, cld}, Strided<T>{ob + 1 * bld + j, cld});
-        sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{ib + 2 * bld + j, cld}, Strided<T>{ob + 2 * bld + j, cld});
-      }
-    } else {
-      T stage_rotor[3][B];
-      CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        T e_d1, e_d2, e_d3;
-        sh_rotate_paper_2_setup<T>(qb[j], qb[bld + j], qb[2 * bld + j], qb[3 * bld + j], e_d1, e_d2, e_d3);
-        stage_rotor[0][j] = e_d1;
-        stage_rotor[1][j] = e_d2;
-        stage_rotor[2][j] = e_d3;
-      }
-      for (std::size_t ch = 0; ch < c; ++ch) {
-        const T* ci = ib + ch * bld;
-        T* co = ob + ch * bld;
-        CGAPRT_IVDEP
-        for (std::size_t j = 0; j < B; ++j) {
-          T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j];
-          sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
-        }
+      for (std::size_t j = 0; j < nb; ++j) {
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j];
+        sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
-    if (nb < B)
-      for (std::size_t r = 0; r < rows; ++r)
-        for (std::size_t j = 0; j < nb; ++j) out[r * ld + r0 + j] = ob[r * B + j];
   }
 }
 

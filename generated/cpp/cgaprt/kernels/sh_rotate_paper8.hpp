@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:cffc8c132f61b21b
+// inputs-hash: sha256:b7f3f1e2a40faaaa
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -1017,132 +1017,109 @@ void sh_rotate_paper_8_one_rotor(std::size_t n, const T* q, const T* in, T* out,
 template <class T>
 void sh_rotate_paper_8_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
-  // Every loop runs exactly B sets: whole blocks straight from the caller's arrays, a last partial
-  // block copied into B-wide arrays first (its last set repeated). A loop over n sets instead
-  // compiled the band body again for each remainder version (256-bit, 128-bit, scalar): this shape
-  // was three quarters of a translation unit's compile time (n = 8: 29 of 40 s). Blocks of 8 sets
-  // (one AVX vector) in float, 32 in double: blocks of 8 doubles ran 10-40% slower than the loop
-  // over n, blocks of 32 floats up to 20% slower than blocks of 8 (bench_rotate *_soa rows).
-  constexpr std::size_t B = sizeof(T) == 8 ? 4 * kBlock : kBlock;
-  const std::size_t c = std::size_t(channels), rows = std::size_t(64) * c;
-  std::vector<T> part;  // the partial block: rotors [4][B], coefficients in [rows][B], out [rows][B]
+  const std::size_t c = std::size_t(channels), cld = c * ld;
+  if (channels == 1) {
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+      sh_rotate_paper_8_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
+      sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+    }
+    return;
+  }
+  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+      sh_rotate_paper_8_setup<T>(q[j], q[ld + j], q[2 * ld + j], q[3 * ld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
+      sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+    }
+    return;
+  }
+  constexpr std::size_t B = kBlock;
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
-    const T* qb = q + r0;
-    const T* ib = in + r0;
-    T* ob = out + r0;
-    std::size_t bld = ld;
-    if (nb < B) {
-      part.resize((4 + 2 * rows) * B);
-      T* pq = part.data();
-      for (std::size_t r = 0; r < 4 + rows; ++r)  // rotor rows, then coefficient rows
-        for (std::size_t j = 0; j < B; ++j)
-          pq[r * B + j] = r < 4 ? q[r * ld + r0 + std::min(j, nb - 1)] : in[(r - 4) * ld + r0 + std::min(j, nb - 1)];
-      qb = pq;
-      ib = pq + 4 * B;
-      ob = pq + (4 + rows) * B;
-      bld = B;
+    T stage_rotor[63][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < nb; ++j) {
+      const std::size_t s = r0 + j;
+      T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
+      sh_rotate_paper_8_setup<T>(q[s], q[ld + s], q[2 * ld + s], q[3 * ld + s], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
+      stage_rotor[0][j] = e_d1;
+      stage_rotor[1][j] = e_d2;
+      stage_rotor[2][j] = e_d3;
+      stage_rotor[3][j] = e_d4;
+      stage_rotor[4][j] = e_d5;
+      stage_rotor[5][j] = e_d6;
+      stage_rotor[6][j] = e_d7;
+      stage_rotor[7][j] = e_d8;
+      stage_rotor[8][j] = e_d9;
+      stage_rotor[9][j] = e_d10;
+      stage_rotor[10][j] = e_d11;
+      stage_rotor[11][j] = e_d12;
+      stage_rotor[12][j] = e_d13;
+      stage_rotor[13][j] = e_d14;
+      stage_rotor[14][j] = e_d15;
+      stage_rotor[15][j] = e_d16;
+      stage_rotor[16][j] = e_d17;
+      stage_rotor[17][j] = e_d18;
+      stage_rotor[18][j] = e_d19;
+      stage_rotor[19][j] = e_d20;
+      stage_rotor[20][j] = e_d21;
+      stage_rotor[21][j] = e_d22;
+      stage_rotor[22][j] = e_d23;
+      stage_rotor[23][j] = e_d24;
+      stage_rotor[24][j] = e_d25;
+      stage_rotor[25][j] = e_d26;
+      stage_rotor[26][j] = e_d27;
+      stage_rotor[27][j] = e_d28;
+      stage_rotor[28][j] = e_d29;
+      stage_rotor[29][j] = e_d30;
+      stage_rotor[30][j] = e_d31;
+      stage_rotor[31][j] = e_d32;
+      stage_rotor[32][j] = e_d33;
+      stage_rotor[33][j] = e_d34;
+      stage_rotor[34][j] = e_d35;
+      stage_rotor[35][j] = e_d36;
+      stage_rotor[36][j] = e_d37;
+      stage_rotor[37][j] = e_d38;
+      stage_rotor[38][j] = e_d39;
+      stage_rotor[39][j] = e_d40;
+      stage_rotor[40][j] = e_d41;
+      stage_rotor[41][j] = e_d42;
+      stage_rotor[42][j] = e_d43;
+      stage_rotor[43][j] = e_d44;
+      stage_rotor[44][j] = e_d45;
+      stage_rotor[45][j] = e_d46;
+      stage_rotor[46][j] = e_d47;
+      stage_rotor[47][j] = e_d48;
+      stage_rotor[48][j] = e_d49;
+      stage_rotor[49][j] = e_d50;
+      stage_rotor[50][j] = e_d51;
+      stage_rotor[51][j] = e_d52;
+      stage_rotor[52][j] = e_d53;
+      stage_rotor[53][j] = e_d54;
+      stage_rotor[54][j] = e_d55;
+      stage_rotor[55][j] = e_d56;
+      stage_rotor[56][j] = e_d57;
+      stage_rotor[57][j] = e_d58;
+      stage_rotor[58][j] = e_d59;
+      stage_rotor[59][j] = e_d60;
+      stage_rotor[60][j] = e_d61;
+      stage_rotor[61][j] = e_d62;
+      stage_rotor[62][j] = e_d63;
     }
-    const std::size_t cld = c * bld;
-    if (channels == 1) {
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      const T* ci = in + ch * ld + r0;
+      T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
-        sh_rotate_paper_8_setup<T>(qb[j], qb[bld + j], qb[2 * bld + j], qb[3 * bld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
-        sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{ib + j, bld}, Strided<T>{ob + j, bld});
-      }
-    } else if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
-      CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
-        sh_rotate_paper_8_setup<T>(qb[j], qb[bld + j], qb[2 * bld + j], qb[3 * bld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
-        sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{ib + 0 * bld + j, cld}, Strided<T>{ob + 0 * bld + j, cld});
-        sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{ib + 1 * bld + j, cld}, Strided<T>{ob + 1 * bld + j, cld});
-        sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{ib + 2 * bld + j, cld}, Strided<T>{ob + 2 * bld + j, cld});
-      }
-    } else {
-      T stage_rotor[63][B];
-      CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
-        sh_rotate_paper_8_setup<T>(qb[j], qb[bld + j], qb[2 * bld + j], qb[3 * bld + j], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
-        stage_rotor[0][j] = e_d1;
-        stage_rotor[1][j] = e_d2;
-        stage_rotor[2][j] = e_d3;
-        stage_rotor[3][j] = e_d4;
-        stage_rotor[4][j] = e_d5;
-        stage_rotor[5][j] = e_d6;
-        stage_rotor[6][j] = e_d7;
-        stage_rotor[7][j] = e_d8;
-        stage_rotor[8][j] = e_d9;
-        stage_rotor[9][j] = e_d10;
-        stage_rotor[10][j] = e_d11;
-        stage_rotor[11][j] = e_d12;
-        stage_rotor[12][j] = e_d13;
-        stage_rotor[13][j] = e_d14;
-        stage_rotor[14][j] = e_d15;
-        stage_rotor[15][j] = e_d16;
-        stage_rotor[16][j] = e_d17;
-        stage_rotor[17][j] = e_d18;
-        stage_rotor[18][j] = e_d19;
-        stage_rotor[19][j] = e_d20;
-        stage_rotor[20][j] = e_d21;
-        stage_rotor[21][j] = e_d22;
-        stage_rotor[22][j] = e_d23;
-        stage_rotor[23][j] = e_d24;
-        stage_rotor[24][j] = e_d25;
-        stage_rotor[25][j] = e_d26;
-        stage_rotor[26][j] = e_d27;
-        stage_rotor[27][j] = e_d28;
-        stage_rotor[28][j] = e_d29;
-        stage_rotor[29][j] = e_d30;
-        stage_rotor[30][j] = e_d31;
-        stage_rotor[31][j] = e_d32;
-        stage_rotor[32][j] = e_d33;
-        stage_rotor[33][j] = e_d34;
-        stage_rotor[34][j] = e_d35;
-        stage_rotor[35][j] = e_d36;
-        stage_rotor[36][j] = e_d37;
-        stage_rotor[37][j] = e_d38;
-        stage_rotor[38][j] = e_d39;
-        stage_rotor[39][j] = e_d40;
-        stage_rotor[40][j] = e_d41;
-        stage_rotor[41][j] = e_d42;
-        stage_rotor[42][j] = e_d43;
-        stage_rotor[43][j] = e_d44;
-        stage_rotor[44][j] = e_d45;
-        stage_rotor[45][j] = e_d46;
-        stage_rotor[46][j] = e_d47;
-        stage_rotor[47][j] = e_d48;
-        stage_rotor[48][j] = e_d49;
-        stage_rotor[49][j] = e_d50;
-        stage_rotor[50][j] = e_d51;
-        stage_rotor[51][j] = e_d52;
-        stage_rotor[52][j] = e_d53;
-        stage_rotor[53][j] = e_d54;
-        stage_rotor[54][j] = e_d55;
-        stage_rotor[55][j] = e_d56;
-        stage_rotor[56][j] = e_d57;
-        stage_rotor[57][j] = e_d58;
-        stage_rotor[58][j] = e_d59;
-        stage_rotor[59][j] = e_d60;
-        stage_rotor[60][j] = e_d61;
-        stage_rotor[61][j] = e_d62;
-        stage_rotor[62][j] = e_d63;
-      }
-      for (std::size_t ch = 0; ch < c; ++ch) {
-        const T* ci = ib + ch * bld;
-        T* co = ob + ch * bld;
-        CGAPRT_IVDEP
-        for (std::size_t j = 0; j < B; ++j) {
-          T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j], e_d4 = stage_rotor[3][j], e_d5 = stage_rotor[4][j], e_d6 = stage_rotor[5][j], e_d7 = stage_rotor[6][j], e_d8 = stage_rotor[7][j], e_d9 = stage_rotor[8][j], e_d10 = stage_rotor[9][j], e_d11 = stage_rotor[10][j], e_d12 = stage_rotor[11][j], e_d13 = stage_rotor[12][j], e_d14 = stage_rotor[13][j], e_d15 = stage_rotor[14][j], e_d16 = stage_rotor[15][j], e_d17 = stage_rotor[16][j], e_d18 = stage_rotor[17][j], e_d19 = stage_rotor[18][j], e_d20 = stage_rotor[19][j], e_d21 = stage_rotor[20][j], e_d22 = stage_rotor[21][j], e_d23 = stage_rotor[22][j], e_d24 = stage_rotor[23][j], e_d25 = stage_rotor[24][j], e_d26 = stage_rotor[25][j], e_d27 = stage_rotor[26][j], e_d28 = stage_rotor[27][j], e_d29 = stage_rotor[28][j], e_d30 = stage_rotor[29][j], e_d31 = stage_rotor[30][j], e_d32 = stage_rotor[31][j], e_d33 = stage_rotor[32][j], e_d34 = stage_rotor[33][j], e_d35 = stage_rotor[34][j], e_d36 = stage_rotor[35][j], e_d37 = stage_rotor[36][j], e_d38 = stage_rotor[37][j], e_d39 = stage_rotor[38][j], e_d40 = stage_rotor[39][j], e_d41 = stage_rotor[40][j], e_d42 = stage_rotor[41][j], e_d43 = stage_rotor[42][j], e_d44 = stage_rotor[43][j], e_d45 = stage_rotor[44][j], e_d46 = stage_rotor[45][j], e_d47 = stage_rotor[46][j], e_d48 = stage_rotor[47][j], e_d49 = stage_rotor[48][j], e_d50 = stage_rotor[49][j], e_d51 = stage_rotor[50][j], e_d52 = stage_rotor[51][j], e_d53 = stage_rotor[52][j], e_d54 = stage_rotor[53][j], e_d55 = stage_rotor[54][j], e_d56 = stage_rotor[55][j], e_d57 = stage_rotor[56][j], e_d58 = stage_rotor[57][j], e_d59 = stage_rotor[58][j], e_d60 = stage_rotor[59][j], e_d61 = stage_rotor[60][j], e_d62 = stage_rotor[61][j], e_d63 = stage_rotor[62][j];
-          sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
-        }
+      for (std::size_t j = 0; j < nb; ++j) {
+        T e_d1 = stage_rotor[0][j], e_d2 = stage_rotor[1][j], e_d3 = stage_rotor[2][j], e_d4 = stage_rotor[3][j], e_d5 = stage_rotor[4][j], e_d6 = stage_rotor[5][j], e_d7 = stage_rotor[6][j], e_d8 = stage_rotor[7][j], e_d9 = stage_rotor[8][j], e_d10 = stage_rotor[9][j], e_d11 = stage_rotor[10][j], e_d12 = stage_rotor[11][j], e_d13 = stage_rotor[12][j], e_d14 = stage_rotor[13][j], e_d15 = stage_rotor[14][j], e_d16 = stage_rotor[15][j], e_d17 = stage_rotor[16][j], e_d18 = stage_rotor[17][j], e_d19 = stage_rotor[18][j], e_d20 = stage_rotor[19][j], e_d21 = stage_rotor[20][j], e_d22 = stage_rotor[21][j], e_d23 = stage_rotor[22][j], e_d24 = stage_rotor[23][j], e_d25 = stage_rotor[24][j], e_d26 = stage_rotor[25][j], e_d27 = stage_rotor[26][j], e_d28 = stage_rotor[27][j], e_d29 = stage_rotor[28][j], e_d30 = stage_rotor[29][j], e_d31 = stage_rotor[30][j], e_d32 = stage_rotor[31][j], e_d33 = stage_rotor[32][j], e_d34 = stage_rotor[33][j], e_d35 = stage_rotor[34][j], e_d36 = stage_rotor[35][j], e_d37 = stage_rotor[36][j], e_d38 = stage_rotor[37][j], e_d39 = stage_rotor[38][j], e_d40 = stage_rotor[39][j], e_d41 = stage_rotor[40][j], e_d42 = stage_rotor[41][j], e_d43 = stage_rotor[42][j], e_d44 = stage_rotor[43][j], e_d45 = stage_rotor[44][j], e_d46 = stage_rotor[45][j], e_d47 = stage_rotor[46][j], e_d48 = stage_rotor[47][j], e_d49 = stage_rotor[48][j], e_d50 = stage_rotor[49][j], e_d51 = stage_rotor[50][j], e_d52 = stage_rotor[51][j], e_d53 = stage_rotor[52][j], e_d54 = stage_rotor[53][j], e_d55 = stage_rotor[54][j], e_d56 = stage_rotor[55][j], e_d57 = stage_rotor[56][j], e_d58 = stage_rotor[57][j], e_d59 = stage_rotor[58][j], e_d60 = stage_rotor[59][j], e_d61 = stage_rotor[60][j], e_d62 = stage_rotor[61][j], e_d63 = stage_rotor[62][j];
+        sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
-    if (nb < B)
-      for (std::size_t r = 0; r < rows; ++r)
-        for (std::size_t j = 0; j < nb; ++j) out[r * ld + r0 + j] = ob[r * B + j];
   }
 }
 
