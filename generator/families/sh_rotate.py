@@ -57,8 +57,7 @@ class RotationIR:
     cs_flips_xy: bool = True
     # The single set in lane vectors (sh_rotate_lanes.py), for the zyz kernels; None: scalar.
     lanes: dict | None = None
-    # _soa in fixed blocks of sets (half the compile time; as fast for the zyz kernels) rather than
-    # one loop over n (the paper's per-set map is so short that blocks measured 6-19% slower).
+    # _soa in fixed blocks of sets rather than one loop over n (docs/generator.md, pitfall 9).
     soa_blocks: bool = True
 
     def exports(self) -> list:

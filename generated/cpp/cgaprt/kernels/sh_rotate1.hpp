@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:b7e0598d0d4bc643
+// inputs-hash: sha256:a89c914e09ff19aa
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -145,12 +145,9 @@ template <class T>
 void sh_rotate_1_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
   (void)q;
-  // Every loop runs exactly B sets: whole blocks straight from the caller's arrays, a last partial
-  // block copied into B-wide arrays first (its last set repeated). A loop over n sets instead
-  // compiled the band body again for each remainder version (256-bit, 128-bit, scalar): this shape
-  // was three quarters of a translation unit's compile time (n = 8: 29 of 40 s). Blocks of 8 sets
-  // (one AVX vector) in float, 32 in double: blocks of 8 doubles ran 10-40% slower than the loop
-  // over n, blocks of 32 floats up to 20% slower than blocks of 8 (bench_rotate *_soa rows).
+  // Every loop runs exactly B sets, so the band body is compiled once per loop, not once per
+  // remainder version (docs/generator.md, pitfall 9): whole blocks straight from the caller's
+  // arrays, a last partial block copied into B-wide arrays first (its last set repeated).
   constexpr std::size_t B = sizeof(T) == 8 ? 4 * kBlock : kBlock;
   const std::size_t c = std::size_t(channels), rows = std::size_t(1) * c;
   std::vector<T> part;  // the partial block: rotors [4][B], coefficients in [rows][B], out [rows][B]
@@ -163,9 +160,11 @@ void sh_rotate_1_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* 
     if (nb < B) {
       part.resize((4 + 2 * rows) * B);
       T* pq = part.data();
-      for (std::size_t r = 0; r < 4 + rows; ++r)  // rotor rows, then coefficient rows
-        for (std::size_t j = 0; j < B; ++j)
-          pq[r * B + j] = r < 4 ? q[r * ld + r0 + std::min(j, nb - 1)] : in[(r - 4) * ld + r0 + std::min(j, nb - 1)];
+      for (std::size_t j = 0; j < B; ++j) {
+        const std::size_t s = r0 + std::min(j, nb - 1);
+        for (std::size_t r = 0; r < 4; ++r) pq[r * B + j] = q[r * ld + s];
+        for (std::size_t r = 0; r < rows; ++r) pq[(4 + r) * B + j] = in[r * ld + s];
+      }
       qb = pq;
       ib = pq + 4 * B;
       ob = pq + (4 + rows) * B;
