@@ -219,14 +219,32 @@ def test_per_set_rotors_of_any_length_and_bad_ones_in_every_kernel_path(method, 
         unit = q / np.linalg.norm(q, axis=1, keepdims=True)
         want = rotate(c.astype(np.float64), unit)
         scale = np.where(np.arange(n) % 3 == 0, tiny, np.where(np.arange(n) % 3 == 1, huge, 3.0))[:, None]
-        got = rotate(c, (q * scale).astype(dtype))
+        scaled = (q * scale).astype(dtype)
+        got = rotate(c, scaled)
         np.testing.assert_allclose(got, want, atol=5e-5 if dtype == np.float32 else 1e-12, err_msg=f"bands {bands}")
+        inplace = c.copy()  # in place the rotors are checked before the kernel, else after it
+        _core.rotate_sets(inplace, scaled, method, False, 0, inplace)
+        np.testing.assert_array_equal(inplace, got, err_msg=f"bands {bands}, in place")
         for value, message in ((0.0, r"zero rotor at index \[13\]"), (np.nan, r"non-finite rotor at index \[13\]"),
                                (np.inf, r"non-finite rotor at index \[13\]")):
             bad = unit.astype(dtype)
             bad[13] = value if value == 0 else [1, value, 0, 0]
             with pytest.raises(ValueError, match=message):
                 rotate(c, bad)
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_a_rotor_needing_rescale_in_one_chunk_of_many(dtype):
+    """Sets go to the kernels in chunks (512 sets); a chunk with one tiny rotor is redone from
+    rescaled rotors, and the chunks around it are unaffected, on one thread and on two."""
+    rng = np.random.default_rng(12)
+    c = rng.normal(size=(2000, 16)).astype(dtype)
+    q = rng.normal(size=(2000, 4))
+    want = cgaprt.rotate(c.astype(np.float64), q)
+    q[1300] *= 1e-20 if dtype == np.float32 else 1e-160
+    for threads in (1, 2):
+        got = cgaprt.rotate(c, q.astype(dtype), threads=threads)
+        np.testing.assert_allclose(got, want, atol=5e-5 if dtype == np.float32 else 1e-12)
 
 
 def test_out_reuses_the_callers_array_and_may_be_in_place():

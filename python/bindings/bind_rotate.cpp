@@ -70,6 +70,29 @@ bool all_finite(const T* p, std::size_t n) {
   return largest < infinity;
 }
 
+#if defined(__AVX2__)
+// float with AVX2: four independent maxima (gcc's loop above keeps one dependency chain, one
+// vector a cycle): 0.45 ns a set less at n = 3 in the per-set call (bench_rotate_python.py).
+bool all_finite(const float* p, std::size_t n) {
+  const __m256i magnitude = _mm256_set1_epi32(0x7fffffff);
+  __m256i m0 = _mm256_setzero_si256(), m1 = m0, m2 = m0, m3 = m0;
+  std::size_t i = 0;
+  for (; i + 32 <= n; i += 32) {
+    const auto at = [&](std::size_t k) {
+      return _mm256_and_si256(magnitude, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + i + k)));
+    };
+    m0 = _mm256_max_epu32(m0, at(0));
+    m1 = _mm256_max_epu32(m1, at(8));
+    m2 = _mm256_max_epu32(m2, at(16));
+    m3 = _mm256_max_epu32(m3, at(24));
+  }
+  const __m256i largest_finite = _mm256_set1_epi32(0x7f7fffff);
+  const __m256i m = _mm256_max_epu32(_mm256_max_epu32(m0, m1), _mm256_max_epu32(m2, m3));
+  const bool finite = _mm256_movemask_epi8(_mm256_cmpeq_epi32(_mm256_max_epu32(m, largest_finite), largest_finite)) == -1;
+  return finite && all_finite<float>(p + i, n - i);
+}
+#endif
+
 template <class R>
 R largest_component(const R* q) {
   return std::max(std::max(std::fabs(q[0]), std::fabs(q[1])), std::max(std::fabs(q[2]), std::fabs(q[3])));
@@ -196,10 +219,17 @@ py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const st
         continue;
       }
       const T* qc = one;
+      // Rotors of the coefficients' type are checked after the kernel has read them (then they
+      // are in L1; a pass before the kernel was the first to touch them in memory and cost 0.6 ns
+      // a set at n = 3, float, a tenth of the call). A chunk with a rotor that needs scaling runs
+      // again from scaled copies; one with a bad rotor is an error anyway. In place, the input is
+      // gone after the kernel, so the rotors are checked before it.
+      bool rotors_after = false;
       if (!one_rotor && nrot != 1) {
         const R* qs = q + 4 * s;
         if constexpr (std::is_same_v<T, R>) {
-          if (rotors_ready(qs, count)) qc = qs;
+          rotors_after = !in_place;
+          if (rotors_after || rotors_ready(qs, count)) qc = qs;
         }
         if (qc == one) {
           if (!prepare_rotors(qs, count, local)) {
@@ -210,6 +240,13 @@ py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const st
         }
       }
       sh_rotate_sets(method, bands, cs_phase, one_rotor ? 1 : count, qc, count, ci, co, channels, 1);
+      if (rotors_after && !rotors_ready(qc, count)) {
+        if (!prepare_rotors(q + 4 * s, count, local)) {
+          bad_rotors = true;
+          continue;
+        }
+        sh_rotate_sets(method, bands, cs_phase, count, local, count, ci, co, channels, 1);
+      }
       // Exact and paper kernels carry a NaN or inf coefficient into their output (every input
       // reaches some output through products and sums), so the check reads the chunk's output
       // while it is still in L1; a non-finite output from finite input (float overflow) is not an
