@@ -330,8 +330,10 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     if bands >= 3:
         doc.append("Band 1: the rotor sandwich; bands l >= 2: " + ("band 2 as the quadratic form M S M^T."
                    if not zyz else "zyz factorisation from the rotor."))
+    # Blocks from 4 bands; up to 3 the body is small enough that the loop's remainder copies cost
+    # little compile time, and blocks ran 9 % slower in double RGB (docs/generator.md, pitfall 9).
     return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs,
-                      lanes=lanes)
+                      lanes=lanes, soa_blocks=bands >= 4)
 
 
 MAX_STAGED_CHANNELS = 4  # batched shapes stage RGB(A) sets whole; more channels go set by set

@@ -45,8 +45,8 @@ int bands_of(py::ssize_t count, const char* what) {
 // cost more than the kernel itself. The kernels normalise by |q|^2 themselves (one square root
 // in their rotor part), so a rotor only has to be finite and non-zero, with a length for which
 // |q|^2 neither overflows nor underflows in T; other rotors (|q|^2 outside [2^-12, 2^12]) are
-// scaled by their largest component first (what cgaprt.Rotor does in float64). The checks run chunk by chunk on
-// the kernels' threads just before the kernel reads the same (cache-hot) rotors and coefficients.
+// scaled by their largest component first (what cgaprt.Rotor does in float64). The checks run chunk
+// by chunk on the kernels' threads, next to the kernel's own reads and writes of the chunk (see run()).
 constexpr std::size_t kChunkSets = 512;  // a multiple of the kernels' 8-set staging blocks
 
 template <class T>

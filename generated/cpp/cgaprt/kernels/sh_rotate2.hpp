@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a89c914e09ff19aa
+// inputs-hash: sha256:9751308dd3160275
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -222,77 +222,55 @@ void sh_rotate_2_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
 template <class T>
 void sh_rotate_2_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
   const T sx = cs ? T(-1) : T(1);
-  // Every loop runs exactly B sets, so the band body is compiled once per loop, not once per
-  // remainder version (docs/generator.md, pitfall 9): whole blocks straight from the caller's
-  // arrays, a last partial block copied into B-wide arrays first (its last set repeated).
-  constexpr std::size_t B = sizeof(T) == 8 ? 4 * kBlock : kBlock;
-  const std::size_t c = std::size_t(channels), rows = std::size_t(4) * c;
-  std::vector<T> part;  // the partial block: rotors [4][B], coefficients in [rows][B], out [rows][B]
+  const std::size_t c = std::size_t(channels), cld = c * ld;
+  if (channels == 1) {
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+      sh_rotate_2_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
+      sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
+    }
+    return;
+  }
+  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < n; ++j) {
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+      sh_rotate_2_setup<T>(q[j], sx * q[ld + j], sx * q[2 * ld + j], q[3 * ld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
+      sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
+      sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
+      sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
+    }
+    return;
+  }
+  constexpr std::size_t B = kBlock;
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
-    const T* qb = q + r0;
-    const T* ib = in + r0;
-    T* ob = out + r0;
-    std::size_t bld = ld;
-    if (nb < B) {
-      part.resize((4 + 2 * rows) * B);
-      T* pq = part.data();
-      for (std::size_t j = 0; j < B; ++j) {
-        const std::size_t s = r0 + std::min(j, nb - 1);
-        for (std::size_t r = 0; r < 4; ++r) pq[r * B + j] = q[r * ld + s];
-        for (std::size_t r = 0; r < rows; ++r) pq[(4 + r) * B + j] = in[r * ld + s];
-      }
-      qb = pq;
-      ib = pq + 4 * B;
-      ob = pq + (4 + rows) * B;
-      bld = B;
+    T stage_rotor[9][B];
+    CGAPRT_IVDEP
+    for (std::size_t j = 0; j < nb; ++j) {
+      const std::size_t s = r0 + j;
+      T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
+      sh_rotate_2_setup<T>(q[s], sx * q[ld + s], sx * q[2 * ld + s], q[3 * ld + s], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
+      stage_rotor[0][j] = e_d1_00;
+      stage_rotor[1][j] = e_d1_01;
+      stage_rotor[2][j] = e_d1_02;
+      stage_rotor[3][j] = e_d1_10;
+      stage_rotor[4][j] = e_d1_11;
+      stage_rotor[5][j] = e_d1_12;
+      stage_rotor[6][j] = e_d1_20;
+      stage_rotor[7][j] = e_d1_21;
+      stage_rotor[8][j] = e_d1_22;
     }
-    const std::size_t cld = c * bld;
-    if (channels == 1) {
+    for (std::size_t ch = 0; ch < c; ++ch) {
+      const T* ci = in + ch * ld + r0;
+      T* co = out + ch * ld + r0;
       CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
-        sh_rotate_2_setup<T>(qb[j], sx * qb[bld + j], sx * qb[2 * bld + j], qb[3 * bld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
-        sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{ib + j, bld}, Strided<T>{ob + j, bld});
-      }
-    } else if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
-      CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
-        sh_rotate_2_setup<T>(qb[j], sx * qb[bld + j], sx * qb[2 * bld + j], qb[3 * bld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
-        sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{ib + 0 * bld + j, cld}, Strided<T>{ob + 0 * bld + j, cld});
-        sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{ib + 1 * bld + j, cld}, Strided<T>{ob + 1 * bld + j, cld});
-        sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{ib + 2 * bld + j, cld}, Strided<T>{ob + 2 * bld + j, cld});
-      }
-    } else {
-      T stage_rotor[9][B];
-      CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
-        sh_rotate_2_setup<T>(qb[j], sx * qb[bld + j], sx * qb[2 * bld + j], qb[3 * bld + j], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
-        stage_rotor[0][j] = e_d1_00;
-        stage_rotor[1][j] = e_d1_01;
-        stage_rotor[2][j] = e_d1_02;
-        stage_rotor[3][j] = e_d1_10;
-        stage_rotor[4][j] = e_d1_11;
-        stage_rotor[5][j] = e_d1_12;
-        stage_rotor[6][j] = e_d1_20;
-        stage_rotor[7][j] = e_d1_21;
-        stage_rotor[8][j] = e_d1_22;
-      }
-      for (std::size_t ch = 0; ch < c; ++ch) {
-        const T* ci = ib + ch * bld;
-        T* co = ob + ch * bld;
-        CGAPRT_IVDEP
-        for (std::size_t j = 0; j < B; ++j) {
-          T e_d1_00 = stage_rotor[0][j], e_d1_01 = stage_rotor[1][j], e_d1_02 = stage_rotor[2][j], e_d1_10 = stage_rotor[3][j], e_d1_11 = stage_rotor[4][j], e_d1_12 = stage_rotor[5][j], e_d1_20 = stage_rotor[6][j], e_d1_21 = stage_rotor[7][j], e_d1_22 = stage_rotor[8][j];
-          sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
-        }
+      for (std::size_t j = 0; j < nb; ++j) {
+        T e_d1_00 = stage_rotor[0][j], e_d1_01 = stage_rotor[1][j], e_d1_02 = stage_rotor[2][j], e_d1_10 = stage_rotor[3][j], e_d1_11 = stage_rotor[4][j], e_d1_12 = stage_rotor[5][j], e_d1_20 = stage_rotor[6][j], e_d1_21 = stage_rotor[7][j], e_d1_22 = stage_rotor[8][j];
+        sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
       }
     }
-    if (nb < B)
-      for (std::size_t r = 0; r < rows; ++r)
-        for (std::size_t j = 0; j < nb; ++j) out[r * ld + r0 + j] = ob[r * B + j];
   }
 }
 
