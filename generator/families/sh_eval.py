@@ -22,7 +22,9 @@ import sympy as sp
 from ..backends import cpp, glsl
 from ..ir import Artifact, IRInput, IRKernel
 from ..spec_parser import Pos
+from .legendre import legendre_factor
 from .plain import kernel_files, plain_kernel
+from .sh_eval_lanes import lane_program
 
 
 def band1_coordinates(expanded):
@@ -48,6 +50,11 @@ def band1_coordinates(expanded):
     return kernel, coords
 
 
+# One direction in lane vectors (sh_eval_lanes.py), float, where it measured faster than the scalar
+# recurrence (docs/generator.md, "One direction per call").
+LANE_BANDS = (6, 7, 8)
+
+
 def sh_kernel(bands: int, x, y, z, inputs, prefix: str = "") -> IRKernel:
     temps, outputs = [], [None] * (bands * bands)
 
@@ -55,9 +62,6 @@ def sh_kernel(bands: int, x, y, z, inputs, prefix: str = "") -> IRKernel:
         s = sp.Symbol(prefix + name)
         temps.append((s, expr))
         return s
-
-    def norm(l, m):
-        return sp.sqrt((2 if m else 1) * sp.Rational(2 * l + 1, 4) / sp.pi * sp.factorial(l - m) / sp.factorial(l + m))
 
     C, S = {0: sp.Integer(1)}, {0: sp.Integer(0)}
     if bands > 1:
@@ -67,16 +71,8 @@ def sh_kernel(bands: int, x, y, z, inputs, prefix: str = "") -> IRKernel:
         S[m] = temp(f"s{m}", S[m - 1] * x + C[m - 1] * y)
     for m in range(bands):
         F = {}  # F[l] = N_l^m Q_l^m(z), a symbol or an exact number
-        dfact = sp.factorial2(2 * m - 1) if m else 1
         for l in range(m, bands):
-            if l == m:
-                val = norm(l, m) * dfact
-            elif l == m + 1:
-                val = norm(l, m) / norm(l - 1, m) * (2 * m + 1) * z * F[l - 1]
-            else:
-                a = norm(l, m) / norm(l - 1, m) * sp.Rational(2 * l - 1, l - m)
-                b = norm(l, m) / norm(l - 2, m) * sp.Rational(l + m - 1, l - m)
-                val = a * z * F[l - 1] - b * F[l - 2]
+            val = legendre_factor(l, m, z, F)
             F[l] = val if val.is_number else temp(f"p{l}_{m}", val)
         for l in range(m, bands):
             if m == 0:
@@ -98,7 +94,8 @@ def build(expanded, stem: str, options):
     kernels = [sh_kernel(n, sx, sy, sz, inputs) for n in range(1, options.max_bands + 1)]
     odd = [[i for i in range(n * n) if (i - (int(i ** 0.5)) * (int(i ** 0.5) + 1)) % 2] for n in range(1, options.max_bands + 1)]
     purpose = "Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py)."
-    cpp_kernels = [dict(cpp.kernel_context(k), bands=n, odd=odd[n - 1]) for n, k in enumerate(kernels, start=1)]
+    cpp_kernels = [dict(cpp.kernel_context(k), bands=n, odd=odd[n - 1], lanes=lane_program(n) if n in LANE_BANDS else None)
+                   for n, k in enumerate(kernels, start=1)]
     glsl_kernels = [dict(glsl.kernel_context(k), bands=n, odd=odd[n - 1]) for n, k in enumerate(kernels, start=1)]
     glsl_ctx = {"purpose": "Real spherical harmonics (specs/sh_eval.cga).", "guard": "CGAPRT_SH_EVAL_GLSL",
                 "kernels": glsl_kernels}

@@ -130,11 +130,13 @@ class _Builder:
 
 
 def _angle_powers(B: _Builder, name: str, c1, s1, top: int):
-    """cos(m t), sin(m t) for m = 1..top from (cos t, sin t) by complex multiplication."""
+    """cos(m t), sin(m t) for m = 1..top from (cos t, sin t) by complex multiplication, e^{imt} =
+    e^{iat} e^{ibt} with a = m // 2, b = m - a: a chain of depth log2(top) instead of top - 1 for the
+    same operations (the single set waits on this chain: docs/generator.md, "One set per call")."""
     cs = {1: (c1, s1)}
     for m in range(2, top + 1):
-        c, s = cs[m - 1]
-        cs[m] = (B.s(f"{name}c{m}", c * c1 - s * s1), B.s(f"{name}s{m}", s * c1 + c * s1))
+        (ca, sa), (cb, sb) = cs[m // 2], cs[m - m // 2]
+        cs[m] = (B.s(f"{name}c{m}", ca * cb - sa * sb), B.s(f"{name}s{m}", sa * cb + ca * sb))
     return cs
 
 

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:9751308dd3160275
+// inputs-hash: sha256:9a20744e9f08c905
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // The GLSL snippet sh_rotate.glsl as C++ strings, for engines that compile shaders at run time. The
 // text is split at line ends into 5 piece(s) of at most 16000 characters (compilers need
@@ -15,7 +15,7 @@ namespace glsl {
 
 constexpr const char* sh_rotate_pieces[] = {
     R"cgaprt_glsl(// generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:9751308dd3160275
+// inputs-hash: sha256:9a20744e9f08c905
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
@@ -353,14 +353,14 @@ void cgaprt_sh_rotate5(vec4 q, float c[25], out float r[25]) {
   float bs2 = 2.0 * cb * sb;
   float bc3 = (bc2 * cb) - (bs2 * sb);
   float bs3 = (bc2 * sb) + (bs2 * cb);
-  float bc4 = (bc3 * cb) - (bs3 * sb);
-  float bs4 = (bc3 * sb) + (bs3 * cb);
+  float bc4 = (bc2 * bc2) - (bs2 * bs2);
+  float bs4 = 2.0 * bc2 * bs2;
   float gc2 = (cg * cg) - (sg * sg);
   float gs2 = 2.0 * cg * sg;
   float gc3 = (cg * gc2) - (gs2 * sg);
   float gs3 = (cg * gs2) + (gc2 * sg);
-  float gc4 = (cg * gc3) - (gs3 * sg);
-  float gs4 = (cg * gs3) + (gc3 * sg);
+  float gc4 = (gc2 * gc2) - (gs2 * gs2);
+  float gs4 = 2.0 * gc2 * gs2;
   float k8 = inv_n2 * (k4 + k6 + k7);
   float d1_00 = k8;
   float fa_re = k8;
@@ -369,8 +369,8 @@ void cgaprt_sh_rotate5(vec4 q, float c[25], out float r[25]) {
   float as2 = 2.0 * ca * sa;
   float ac3 = (ac2 * ca) - (as2 * sa);
   float as3 = (ac2 * sa) + (as2 * ca);
-  float ac4 = (ac3 * ca) - (as3 * sa);
-  float as4 = (ac3 * sa) + (as3 * ca);
+  float ac4 = (ac2 * ac2) - (as2 * as2);
+  float as4 = 2.0 * ac2 * as2;
   float c0 = c[0];
   float c1 = c[1];
   float c2 = c[2];
@@ -567,18 +567,18 @@ void cgaprt_sh_rotate6(vec4 q, float c[36], out float r[36]) {
   float bs2 = 2.0 * cb * sb;
   float bc3 = (bc2 * cb) - (bs2 * sb);
   float bs3 = (bc2 * sb) + (bs2 * cb);
-  float bc4 = (bc3 * cb) - (bs3 * sb);
-  float bs4 = (bc3 * sb) + (bs3 * cb);
-  float bc5 = (bc4 * cb) - (bs4 * sb);
-  float bs5 = (bc4 * sb) + (bs4 * cb);
+  float bc4 = (bc2 * bc2) - (bs2 * bs2);
+  float bs4 = 2.0 * bc2 * bs2;
+  float bc5 = (bc2 * bc3) - (bs2 * bs3);
+  float bs5 = (bc2 * bs3) + (bc3 * bs2);
   float gc2 = (cg * cg) - (sg * sg);
   float gs2 = 2.0 * cg * sg;
   float gc3 = (cg * gc2) - (gs2 * sg);
   float gs3 = (cg * gs2) + (gc2 * sg);
-  float gc4 = (cg * gc3) - (gs3 * sg);
-  float gs4 = (cg * gs3) + (gc3 * sg);
-  float gc5 = (cg * gc4) - (gs4 * sg);
-  float gs5 = (cg * gs4) + (gc4 * sg);
+  float gc4 = (gc2 * gc2) - (gs2 * gs2);
+  float gs4 = 2.0 * gc2 * gs2;
+  float gc5 = (gc2 * gc3) - (gs2 * gs3);
+  float gs5 = (gc2 * gs3) + (gc3 * gs2);
   float k8 = inv_n2 * (k4 + k6 + k7);
   float d1_00 = k8;
   float fa_re = k8;
@@ -587,10 +587,10 @@ void cgaprt_sh_rotate6(vec4 q, float c[36], out float r[36]) {
   float as2 = 2.0 * ca * sa;
   float ac3 = (ac2 * ca) - (as2 * sa);
   float as3 = (ac2 * sa) + (as2 * ca);
-  float ac4 = (ac3 * ca) - (as3 * sa);
-  float as4 = (ac3 * sa) + (as3 * ca);
-  float ac5 = (ac4 * ca) - (as4 * sa);
-  float as5 = (ac4 * sa) + (as4 * ca);
+  float ac4 = (ac2 * ac2) - (as2 * as2);
+  float as4 = 2.0 * ac2 * as2;
+  float ac5 = (ac2 * ac3) - (as2 * as3);
+  float as5 = (ac2 * as3) + (ac3 * as2);
   float c0 = c[0];
   float c1 = c[1];
   float c2 = c[2];
@@ -861,22 +861,22 @@ void cgaprt_sh_rotate7(vec4 q, float c[49], out float r[49]) {
   float bs2 = 2.0 * cb * sb;
   float bc3 = (bc2 * cb) - (bs2 * sb);
   float bs3 = (bc2 * sb) + (bs2 * cb);
-  float bc4 = (bc3 * cb) - (bs3 * sb);
-  float bs4 = (bc3 * sb) + (bs3 * cb);
-  float bc5 = (bc4 * cb) - (bs4 * sb);
-  float bs5 = (bc4 * sb) + (bs4 * cb);
-  float bc6 = (bc5 * cb) - (bs5 * sb);
-  float bs6 = (bc5 * sb) + (bs5 * cb);
+  float bc4 = (bc2 * bc2) - (bs2 * bs2);
+  float bs4 = 2.0 * bc2 * bs2;
+  float bc5 = (bc2 * bc3) - (bs2 * bs3);
+  float bs5 = (bc2 * bs3) + (bc3 * bs2);
+  float bc6 = (bc3 * bc3) - (bs3 * bs3);
+  float bs6 = 2.0 * bc3 * bs3;
   float gc2 = (cg * cg) - (sg * sg);
   float gs2 = 2.0 * cg * sg;
   float gc3 = (cg * gc2) - (gs2 * sg);
   float gs3 = (cg * gs2) + (gc2 * sg);
-  float gc4 = (cg * gc3) - (gs3 * sg);
-  float gs4 = (cg * gs3) + (gc3 * sg);
-  float gc5 = (cg * gc4) - (gs4 * sg);
-  float gs5 = (cg * gs4) + (gc4 * sg);
-  float gc6 = (cg * gc5) - (gs5 * sg);
-  float gs6 = (cg * gs5) + (gc5 * sg);
+  float gc4 = (gc2 * gc2) - (gs2 * gs2);
+  float gs4 = 2.0 * gc2 * gs2;
+  float gc5 = (gc2 * gc3) - (gs2 * gs3);
+  float gs5 = (gc2 * gs3) + (gc3 * gs2);
+  float gc6 = (gc3 * gc3) - (gs3 * gs3);
+  float gs6 = 2.0 * gc3 * gs3;
   float k8 = inv_n2 * (k4 + k6 + k7);
   float d1_00 = k8;
   float fa_re = k8;
@@ -885,12 +885,12 @@ void cgaprt_sh_rotate7(vec4 q, float c[49], out float r[49]) {
   float as2 = 2.0 * ca * sa;
   float ac3 = (ac2 * ca) - (as2 * sa);
   float as3 = (ac2 * sa) + (as2 * ca);
-  float ac4 = (ac3 * ca) - (as3 * sa);
-  float as4 = (ac3 * sa) + (as3 * ca);
-  float ac5 = (ac4 * ca) - (as4 * sa);
-  float as5 = (ac4 * sa) + (as4 * ca);
-  float ac6 = (ac5 * ca) - (as5 * sa);
-  float as6 = (ac5 * sa) + (as5 * ca);
+  float ac4 = (ac2 * ac2) - (as2 * as2);
+  float as4 = 2.0 * ac2 * as2;
+  float ac5 = (ac2 * ac3) - (as2 * as3);
+  float as5 = (ac2 * as3) + (ac3 * as2);
+  float ac6 = (ac3 * ac3) - (as3 * as3);
+  float as6 = 2.0 * ac3 * as3;
   float c0 = c[0];
   float c1 = c[1];
   float c2 = c[2];
@@ -1214,9 +1214,9 @@ void cgaprt_sh_rotate8(vec4 q, float c[64], out float r[64]) {
   float k5 = k3 + k4;
   float k6 = -k3;
   float k7 = k0 - k1;
+  float k9 = 2.0 * R_w;
 )cgaprt_glsl",
-    R"cgaprt_glsl(  float k9 = 2.0 * R_w;
-  float k10 = R_x * k9;
+    R"cgaprt_glsl(  float k10 = R_x * k9;
   float k11 = R_z * k9;
   float k12 = 2.0 * R_y;
   float k13 = -k4;
@@ -1249,26 +1249,26 @@ void cgaprt_sh_rotate8(vec4 q, float c[64], out float r[64]) {
   float bs2 = 2.0 * cb * sb;
   float bc3 = (bc2 * cb) - (bs2 * sb);
   float bs3 = (bc2 * sb) + (bs2 * cb);
-  float bc4 = (bc3 * cb) - (bs3 * sb);
-  float bs4 = (bc3 * sb) + (bs3 * cb);
-  float bc5 = (bc4 * cb) - (bs4 * sb);
-  float bs5 = (bc4 * sb) + (bs4 * cb);
-  float bc6 = (bc5 * cb) - (bs5 * sb);
-  float bs6 = (bc5 * sb) + (bs5 * cb);
-  float bc7 = (bc6 * cb) - (bs6 * sb);
-  float bs7 = (bc6 * sb) + (bs6 * cb);
+  float bc4 = (bc2 * bc2) - (bs2 * bs2);
+  float bs4 = 2.0 * bc2 * bs2;
+  float bc5 = (bc2 * bc3) - (bs2 * bs3);
+  float bs5 = (bc2 * bs3) + (bc3 * bs2);
+  float bc6 = (bc3 * bc3) - (bs3 * bs3);
+  float bs6 = 2.0 * bc3 * bs3;
+  float bc7 = (bc3 * bc4) - (bs3 * bs4);
+  float bs7 = (bc3 * bs4) + (bc4 * bs3);
   float gc2 = (cg * cg) - (sg * sg);
   float gs2 = 2.0 * cg * sg;
   float gc3 = (cg * gc2) - (gs2 * sg);
   float gs3 = (cg * gs2) + (gc2 * sg);
-  float gc4 = (cg * gc3) - (gs3 * sg);
-  float gs4 = (cg * gs3) + (gc3 * sg);
-  float gc5 = (cg * gc4) - (gs4 * sg);
-  float gs5 = (cg * gs4) + (gc4 * sg);
-  float gc6 = (cg * gc5) - (gs5 * sg);
-  float gs6 = (cg * gs5) + (gc5 * sg);
-  float gc7 = (cg * gc6) - (gs6 * sg);
-  float gs7 = (cg * gs6) + (gc6 * sg);
+  float gc4 = (gc2 * gc2) - (gs2 * gs2);
+  float gs4 = 2.0 * gc2 * gs2;
+  float gc5 = (gc2 * gc3) - (gs2 * gs3);
+  float gs5 = (gc2 * gs3) + (gc3 * gs2);
+  float gc6 = (gc3 * gc3) - (gs3 * gs3);
+  float gs6 = 2.0 * gc3 * gs3;
+  float gc7 = (gc3 * gc4) - (gs3 * gs4);
+  float gs7 = (gc3 * gs4) + (gc4 * gs3);
   float k8 = inv_n2 * (k4 + k6 + k7);
   float d1_00 = k8;
   float fa_re = k8;
@@ -1277,14 +1277,14 @@ void cgaprt_sh_rotate8(vec4 q, float c[64], out float r[64]) {
   float as2 = 2.0 * ca * sa;
   float ac3 = (ac2 * ca) - (as2 * sa);
   float as3 = (ac2 * sa) + (as2 * ca);
-  float ac4 = (ac3 * ca) - (as3 * sa);
-  float as4 = (ac3 * sa) + (as3 * ca);
-  float ac5 = (ac4 * ca) - (as4 * sa);
-  float as5 = (ac4 * sa) + (as4 * ca);
-  float ac6 = (ac5 * ca) - (as5 * sa);
-  float as6 = (ac5 * sa) + (as5 * ca);
-  float ac7 = (ac6 * ca) - (as6 * sa);
-  float as7 = (ac6 * sa) + (as6 * ca);
+  float ac4 = (ac2 * ac2) - (as2 * as2);
+  float as4 = 2.0 * ac2 * as2;
+  float ac5 = (ac2 * ac3) - (as2 * as3);
+  float as5 = (ac2 * as3) + (ac3 * as2);
+  float ac6 = (ac3 * ac3) - (as3 * as3);
+  float as6 = 2.0 * ac3 * as3;
+  float ac7 = (ac3 * ac4) - (as3 * as4);
+  float as7 = (ac3 * as4) + (ac4 * as3);
   float c0 = c[0];
   float c1 = c[1];
   float c2 = c[2];
@@ -1546,9 +1546,9 @@ void cgaprt_sh_rotate8(vec4 q, float c[64], out float r[64]) {
   float v194 = (ca * v185) + (sa * v187);
   float v195 = (ac2 * v188) - (as2 * v184);
   float v196 = (ac2 * v184) + (as2 * v188);
+  float v197 = (ac3 * v189) - (as3 * v183);
 )cgaprt_glsl",
-    R"cgaprt_glsl(  float v197 = (ac3 * v189) - (as3 * v183);
-  float v198 = (ac3 * v183) + (as3 * v189);
+    R"cgaprt_glsl(  float v198 = (ac3 * v183) + (as3 * v189);
   float v199 = (ac4 * v190) - (as4 * v182);
   float v200 = (ac4 * v182) + (as4 * v190);
   float v201 = (ac5 * v191) - (as5 * v181);

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:7ca61f1e50bbec1c
+// inputs-hash: sha256:7e0da8b8c2ec2b97
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 6 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -14,11 +14,87 @@
 namespace cgaprt {
 namespace kernels {
 
+namespace detail {
+// One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval_lanes.py):
+// 29 vector operations, 10 lane shuffles, 9 scalar operations and 8 stores, against
+// 94 scalar operations and 36 stores. eval() returns false where there is no lane form
+// (double, or no vector extension): the scalar code runs.
+template <class T, bool CsPhase>
+struct sh_eval_6_lanes {
+  static CGAPRT_KERNEL_INLINE bool eval(T, T, T, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <bool CsPhase>
+struct sh_eval_6_lanes<float, CsPhase> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  static CGAPRT_KERNEL_INLINE bool eval(T x, T y, T z, T* out) {
+    // (x + iy)^m, lane m: re = C_m, im = S_m
+    V re = V{T(1.0), x, T(1.0), x, T(1.0), x, T(1.0), x};
+    V im = V{T(0.0), y, T(0.0), y, T(0.0), y, T(0.0), y};
+    const T p2r = x * x - y * y, p2i = T(2.0) * x * y;
+    const T p4r = p2r * p2r - p2i * p2i, p4i = T(2.0) * p2r * p2i;
+    {
+      const V pr = V{T(1.0), T(1.0), p2r, p2r, T(1.0), T(1.0), p2r, p2r}, pi = V{T(0.0), T(0.0), p2i, p2i, T(0.0), T(0.0), p2i, p2i};
+      const V r = re * pr - im * pi;
+      im = re * pi + im * pr;
+      re = r;
+    }
+    {
+      const V pr = V{T(1.0), T(1.0), T(1.0), T(1.0), p4r, p4r, p4r, p4r}, pi = V{T(0.0), T(0.0), T(0.0), T(0.0), p4i, p4i, p4i, p4i};
+      const V r = re * pr - im * pi;
+      im = re * pi + im * pr;
+      re = r;
+    }
+    const T z2 = z * z;
+    // coefficients 0..7: (l, m) = (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1)
+    V h0 = (CsPhase ? V{T(0.0), T(-0.0), T(0.0), T(-0.0), T(0.0), T(-0.0), T(0.94617469575756), T(-0.0)} : V{T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.94617469575756), T(0.0)});
+    h0 = h0 * z2 + (CsPhase ? V{T(0.28209479177387814), T(-0.4886025119029199), T(0.4886025119029199), T(-0.4886025119029199), T(0.5462742152960396), T(-1.0925484305920792), T(-0.31539156525252), T(-1.0925484305920792)} : V{T(0.28209479177387814), T(0.4886025119029199), T(0.4886025119029199), T(0.4886025119029199), T(0.5462742152960396), T(1.0925484305920792), T(-0.31539156525252), T(1.0925484305920792)});
+    h0 = __builtin_shufflevector(h0, h0 * z, 0, 1, 10, 3, 4, 13, 6, 15);
+    const V o0 = h0 * __builtin_shufflevector(re, im, 0, 9, 0, 1, 10, 9, 0, 1);
+    lanes_store(out + 0, o0);
+    // coefficients 8..15: (l, m) = (2,2) (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3)
+    V h1 = (CsPhase ? V{T(0.0), T(-0.0), T(0.0), T(-2.2852289973223288), T(1.865881662950577), T(-2.2852289973223288), T(0.0), T(-0.0)} : V{T(0.0), T(0.0), T(0.0), T(2.2852289973223288), T(1.865881662950577), T(2.2852289973223288), T(0.0), T(0.0)});
+    h1 = h1 * z2 + (CsPhase ? V{T(0.5462742152960396), T(-0.5900435899266435), T(1.4453057213202771), T(0.4570457994644657), T(-1.1195289977703462), T(0.4570457994644657), T(1.4453057213202771), T(-0.5900435899266435)} : V{T(0.5462742152960396), T(0.5900435899266435), T(1.4453057213202771), T(-0.4570457994644657), T(-1.1195289977703462), T(-0.4570457994644657), T(1.4453057213202771), T(0.5900435899266435)});
+    h1 = __builtin_shufflevector(h1, h1 * z, 0, 1, 10, 3, 12, 5, 14, 7);
+    const V o1 = h1 * __builtin_shufflevector(re, im, 2, 11, 10, 9, 0, 1, 2, 3);
+    lanes_store(out + 8, o1);
+    // coefficients 16..23: (l, m) = (4,-4) (4,-3) (4,-2) (4,-1) (4,0) (4,1) (4,2) (4,3)
+    V h2 = (CsPhase ? V{T(0.0), T(-0.0), T(0.0), T(-0.0), T(3.7024941420321507), T(-0.0), T(0.0), T(-0.0)} : V{T(0.0), T(0.0), T(0.0), T(0.0), T(3.7024941420321507), T(0.0), T(0.0), T(0.0)});
+    h2 = h2 * z2 + (CsPhase ? V{T(0.0), T(-0.0), T(3.31161143515146), T(-4.683325804901024), T(-3.173566407456129), T(-4.683325804901024), T(3.31161143515146), T(-0.0)} : V{T(0.0), T(0.0), T(3.31161143515146), T(4.683325804901024), T(-3.173566407456129), T(4.683325804901024), T(3.31161143515146), T(0.0)});
+    h2 = h2 * z2 + (CsPhase ? V{T(0.6258357354491761), T(-1.7701307697799304), T(-0.47308734787878), T(2.0071396306718676), T(0.31735664074561293), T(2.0071396306718676), T(-0.47308734787878), T(-1.7701307697799304)} : V{T(0.6258357354491761), T(1.7701307697799304), T(-0.47308734787878), T(-2.0071396306718676), T(0.31735664074561293), T(-2.0071396306718676), T(-0.47308734787878), T(1.7701307697799304)});
+    h2 = __builtin_shufflevector(h2, h2 * z, 0, 9, 2, 11, 4, 13, 6, 15);
+    const V o2 = h2 * __builtin_shufflevector(re, im, 12, 11, 10, 9, 0, 1, 2, 3);
+    lanes_store(out + 16, o2);
+    // coefficients 24..31: (l, m) = (4,4) (5,-5) (5,-4) (5,-3) (5,-2) (5,-1) (5,0) (5,1)
+    V h3 = (CsPhase ? V{T(0.0), T(-0.0), T(0.0), T(-0.0), T(0.0), T(-9.511879675109636), T(7.367870314565686), T(-9.511879675109636)} : V{T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(9.511879675109636), T(7.367870314565686), T(9.511879675109636)});
+    h3 = h3 * z2 + (CsPhase ? V{T(0.0), T(-0.0), T(0.0), T(-4.403144694917254), T(7.190305177459986), T(6.341253116739757), T(-8.186522571739651), T(6.341253116739757)} : V{T(0.0), T(0.0), T(0.0), T(4.403144694917254), T(7.190305177459986), T(-6.341253116739757), T(-8.186522571739651), T(-6.341253116739757)});
+    h3 = h3 * z2 + (CsPhase ? V{T(0.6258357354491761), T(-0.6563820568401701), T(2.075662314881041), T(0.4892382994352504), T(-2.396768392486662), T(-0.45294665119569694), T(1.754254836801354), T(-0.45294665119569694)} : V{T(0.6258357354491761), T(0.6563820568401701), T(2.075662314881041), T(-0.4892382994352504), T(-2.396768392486662), T(0.45294665119569694), T(1.754254836801354), T(0.45294665119569694)});
+    h3 = __builtin_shufflevector(h3, h3 * z, 0, 1, 10, 3, 12, 5, 14, 7);
+    const V o3 = h3 * __builtin_shufflevector(re, im, 4, 13, 12, 11, 10, 9, 0, 1);
+    lanes_store(out + 24, o3);
+    // coefficients 32..35: (l, m) = (5,2) (5,3) (5,4) (5,5)
+    V h4 = (CsPhase ? V{T(7.190305177459986), T(-4.403144694917254), T(0.0), T(-0.0), T(-0.0), T(-0.0), T(-0.0), T(-0.0)} : V{T(7.190305177459986), T(4.403144694917254), T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.0)});
+    h4 = h4 * z2 + (CsPhase ? V{T(-2.396768392486662), T(0.4892382994352504), T(2.075662314881041), T(-0.6563820568401701), T(-0.6563820568401701), T(-0.6563820568401701), T(-0.6563820568401701), T(-0.6563820568401701)} : V{T(-2.396768392486662), T(-0.4892382994352504), T(2.075662314881041), T(0.6563820568401701), T(0.6563820568401701), T(0.6563820568401701), T(0.6563820568401701), T(0.6563820568401701)});
+    h4 = __builtin_shufflevector(h4, h4 * z, 8, 1, 10, 3, 4, 5, 6, 7);
+    const V o4 = h4 * __builtin_shufflevector(re, im, 2, 3, 4, 5, 5, 5, 5, 5);
+    out[32] = o4[0];
+    out[33] = o4[1];
+    out[34] = o4[2];
+    out[35] = o4[3];
+    return true;
+  }
+};
+#endif
+}  // namespace detail
+
 // Real orthonormal SH of 6 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 36 values.
 // z-up; no Condon-Shortley phase (cs=true: odd m negated).
 // Straight-line code: 94 operations. Coefficient i is written to out[i * Stride].
+// One float direction (Stride 1) runs in lane vectors where the compiler has them (above).
 template <class T, bool CsPhase = false, std::size_t Stride = 1>
 inline void sh_eval_6(T x, T y, T z, T* out) {
+  if (Stride == 1 && detail::sh_eval_6_lanes<T, CsPhase>::eval(x, y, z, out)) return;
   (void)x; (void)y; (void)z;
   constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
   (void)odd;

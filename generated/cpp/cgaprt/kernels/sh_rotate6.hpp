@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:9751308dd3160275
+// inputs-hash: sha256:9a20744e9f08c905
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -20,7 +20,7 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// The rotor part: 151 operations; its 39 results are what the per-channel part needs.
+// The rotor part: 148 operations; its 39 results are what the per-channel part needs.
 template <class T>
 CGAPRT_KERNEL_INLINE void sh_rotate_6_setup(T R_w, T R_x, T R_y, T R_z, T& d1_01_out, T& d1_02_out, T& d1_10_out, T& d1_11_out, T& d1_12_out, T& d1_20_out, T& d1_21_out, T& d1_22_out, T& cb_out, T& sb_out, T& sa_out, T& cg_out, T& sg_out, T& bc2_out, T& bs2_out, T& bc3_out, T& bs3_out, T& bc4_out, T& bs4_out, T& bc5_out, T& bs5_out, T& gc2_out, T& gs2_out, T& gc3_out, T& gs3_out, T& gc4_out, T& gs4_out, T& gc5_out, T& gs5_out, T& d1_00_out, T& ca_out, T& ac2_out, T& as2_out, T& ac3_out, T& as3_out, T& ac4_out, T& as4_out, T& ac5_out, T& as5_out) {
   const T k0 = (R_w * R_w);
@@ -65,18 +65,18 @@ CGAPRT_KERNEL_INLINE void sh_rotate_6_setup(T R_w, T R_x, T R_y, T R_z, T& d1_01
   const T bs2 = T(2.0) * cb * sb;
   const T bc3 = (bc2 * cb) - (bs2 * sb);
   const T bs3 = (bc2 * sb) + (bs2 * cb);
-  const T bc4 = (bc3 * cb) - (bs3 * sb);
-  const T bs4 = (bc3 * sb) + (bs3 * cb);
-  const T bc5 = (bc4 * cb) - (bs4 * sb);
-  const T bs5 = (bc4 * sb) + (bs4 * cb);
+  const T bc4 = (bc2 * bc2) - (bs2 * bs2);
+  const T bs4 = T(2.0) * bc2 * bs2;
+  const T bc5 = (bc2 * bc3) - (bs2 * bs3);
+  const T bs5 = (bc2 * bs3) + (bc3 * bs2);
   const T gc2 = (cg * cg) - (sg * sg);
   const T gs2 = T(2.0) * cg * sg;
   const T gc3 = (cg * gc2) - (gs2 * sg);
   const T gs3 = (cg * gs2) + (gc2 * sg);
-  const T gc4 = (cg * gc3) - (gs3 * sg);
-  const T gs4 = (cg * gs3) + (gc3 * sg);
-  const T gc5 = (cg * gc4) - (gs4 * sg);
-  const T gs5 = (cg * gs4) + (gc4 * sg);
+  const T gc4 = (gc2 * gc2) - (gs2 * gs2);
+  const T gs4 = T(2.0) * gc2 * gs2;
+  const T gc5 = (gc2 * gc3) - (gs2 * gs3);
+  const T gs5 = (gc2 * gs3) + (gc3 * gs2);
   const T k8 = inv_n2 * (k4 + k6 + k7);
   const T d1_00 = k8;
   const T fa_re = k8;
@@ -85,10 +85,10 @@ CGAPRT_KERNEL_INLINE void sh_rotate_6_setup(T R_w, T R_x, T R_y, T R_z, T& d1_01
   const T as2 = T(2.0) * ca * sa;
   const T ac3 = (ac2 * ca) - (as2 * sa);
   const T as3 = (ac2 * sa) + (as2 * ca);
-  const T ac4 = (ac3 * ca) - (as3 * sa);
-  const T as4 = (ac3 * sa) + (as3 * ca);
-  const T ac5 = (ac4 * ca) - (as4 * sa);
-  const T as5 = (ac4 * sa) + (as4 * ca);
+  const T ac4 = (ac2 * ac2) - (as2 * as2);
+  const T as4 = T(2.0) * ac2 * as2;
+  const T ac5 = (ac2 * ac3) - (as2 * as3);
+  const T as5 = (ac2 * as3) + (ac3 * as2);
   d1_01_out = d1_01;
   d1_02_out = d1_02;
   d1_10_out = d1_10;

@@ -1,0 +1,80 @@
+// One direction of the generated SH (sh_eval, the dispatching entry, and sh_eval_N: the scalar
+// recurrence, and from 6 bands in float the lane-vector form, generator/families/sh_eval_lanes.py)
+// against an independent reference: libstdc++'s std::assoc_legendre (C++17 special functions; no
+// Condon-Shortley phase) times cos/sin(m phi) and the orthonormal factor, in long double. Every band
+// count, both conventions, float and double, the poles; nothing written past the n^2 outputs.
+#include <gtest/gtest.h>
+
+#include <cgaprt/kernels/sh_eval.hpp>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace {
+
+// Real orthonormal SH, index l(l+1)+m, z-up; cs: with the Condon-Shortley phase (odd m negated).
+std::vector<long double> reference_sh(int bands, bool cs, long double x, long double y, long double z) {
+  const long double pi = 3.141592653589793238462643383279502884L;
+  const long double phi = std::atan2(y, x);
+  std::vector<long double> out(std::size_t(bands) * std::size_t(bands));
+  for (int l = 0; l < bands; ++l)
+    for (int m = -l; m <= l; ++m) {
+      const int a = m < 0 ? -m : m;
+      long double ratio = 1;  // (l - |m|)! / (l + |m|)!
+      for (int k = l - a + 1; k <= l + a; ++k) ratio /= k;
+      const long double n = std::sqrt((a ? 2.0L : 1.0L) * (2 * l + 1) / (4 * pi) * ratio);
+      const long double p = std::assoc_legendre(unsigned(l), unsigned(a), static_cast<double>(z));
+      const long double t = m > 0 ? std::cos(a * phi) : m < 0 ? std::sin(a * phi) : 1.0L;
+      out[std::size_t(l * (l + 1) + m)] = (cs && a % 2 ? -1 : 1) * n * p * t;
+    }
+  return out;
+}
+
+template <class T>
+void check_directions(double tolerance) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g;
+  for (int bands = 1; bands <= cgaprt::kernels::max_bands; ++bands)
+    for (bool cs : {false, true})
+      for (int i = 0; i < 300; ++i) {
+        double v[3] = {g(rng), g(rng), g(rng)};
+        if (i < 3) v[0] = v[1] = 0, v[2] = i == 0 ? 1 : -1;  // the poles
+        const double r = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        const T x = T(v[0] / r), y = T(v[1] / r), z = T(v[2] / r);
+        const auto want = reference_sh(bands, cs, x, y, z);
+        std::vector<T> got(want.size() + 9, T(12345));  // sentinels after the n^2 values
+        cgaprt::kernels::sh_eval<T>(bands, cs, x, y, z, got.data());
+        for (std::size_t k = 0; k < want.size(); ++k)
+          ASSERT_NEAR(double(got[k]), double(want[k]), tolerance)
+              << "bands " << bands << " cs " << cs << " coefficient " << k << " at (" << x << ", " << y << ", " << z << ")";
+        for (std::size_t k = want.size(); k < got.size(); ++k) ASSERT_EQ(got[k], T(12345)) << "bands " << bands;
+      }
+}
+
+TEST(ShEvalOneDirection, FloatAgainstAssocLegendre) { check_directions<float>(4e-6); }
+TEST(ShEvalOneDirection, DoubleAgainstAssocLegendre) { check_directions<double>(1e-12); }
+
+// One direction per call (the lane form where there is one) and the batched kernel (the scalar
+// recurrence vectorised across directions) agree in float.
+TEST(ShEvalOneDirection, AgreesWithTheBatchedKernel) {
+  std::mt19937_64 rng(6);
+  std::normal_distribution<float> g;
+  const std::size_t n = 37;
+  std::vector<float> x(n), y(n), z(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float a = g(rng), b = g(rng), c = g(rng), r = std::sqrt(a * a + b * b + c * c);
+    x[i] = a / r, y[i] = b / r, z[i] = c / r;
+  }
+  for (int bands = 1; bands <= cgaprt::kernels::max_bands; ++bands) {
+    const std::size_t nc = std::size_t(bands) * std::size_t(bands);
+    std::vector<float> batch(n * nc), one(nc);
+    cgaprt::kernels::sh_eval_batch<float>(bands, false, n, x.data(), y.data(), z.data(), batch.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      cgaprt::kernels::sh_eval<float>(bands, false, x[i], y[i], z[i], one.data());
+      for (std::size_t k = 0; k < nc; ++k) ASSERT_NEAR(one[k], batch[i * nc + k], 4e-6f) << "bands " << bands << " direction " << i;
+    }
+  }
+}
+
+}  // namespace
