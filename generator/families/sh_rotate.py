@@ -59,6 +59,9 @@ class RotationIR:
     lanes: dict | None = None
     # _soa in fixed blocks of sets rather than one loop over n (docs/generator.md, pitfall 9).
     soa_blocks: bool = True
+    # The rotor part as a rotor set up once runs it (single set, one rotor for many sets), where it
+    # differs from `setup`: same exports, a shorter dependent chain for more operations. None: `setup`.
+    setup_once: list | None = None
 
     def exports(self) -> list:
         """Setup symbols the body uses (what a batched kernel keeps per rotor)."""
@@ -327,6 +330,17 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
             v = _z_rotate(B, v, l, alpha)
             outputs += v
     setup = live_setup(cse_setup(B.setup), B.body, outputs)
+    setup_once = None
+    if bands >= 2 and zyz:
+        # 1/|R|^2, 1/max(ab2, eps) and the square root side by side: the latency of one square root
+        # and a multiply instead of a square root, a division and two multiplies in a row. Two more
+        # operations, so the batched shapes (throughput-bound) keep `setup`.
+        pm = sp.Max(prod, eps)
+        inv_pm = sp.Symbol("inv_pm", real=True)
+        once = [e for e in B.setup if e[0].name != "inv_n2_ab"]
+        once = [(sym, 1 / n2 if sym.name == "inv_n2" else root * inv_pm if sym.name == "inv_ab" else e)
+                for sym, e in once]
+        setup_once = live_setup(cse_setup(_topological([(inv_pm, 1 / pm)] + once)), B.body, outputs)
     doc = [f"Exact rotation of {bands} band(s) ({bands * bands} coefficients) by the rotor q = (w, x, y, z):",
            "rotates the function, g(s) = f(R^-1 s). q need not be unit (normalised by |q|^2)."]
     if bands >= 3:
@@ -335,7 +349,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     # Blocks from 4 bands; up to 3 the body is small enough that the loop's remainder copies cost
     # little compile time, and blocks ran 9 % slower in double RGB (docs/generator.md, pitfall 9).
     return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs,
-                      lanes=lanes, soa_blocks=bands >= 4)
+                      lanes=lanes, soa_blocks=bands >= 4, setup_once=setup_once)
 
 
 MAX_STAGED_CHANNELS = 4  # batched shapes stage RGB(A) sets whole; more channels go set by set
@@ -356,6 +370,8 @@ def contexts(irs) -> tuple[list, list]:
             "odd": ir.odd(), "setup_flops": ir.setup_flops(), "body_flops": ir.body_flops(),
             "cs_flips_xy": ir.cs_flips_xy and bool(ir.exports()),  # band 1 alone is the identity
             "lanes": ir.lanes, "soa_blocks": ir.soa_blocks,
+            "setup_once": None if ir.setup_once is None else [(s.name, printer(e)) for s, e in ir.setup_once],
+            "setup_once_flops": None if ir.setup_once is None else sum(count_ops(e) for _, e in ir.setup_once),
         }
     return [ctx(ir, cpp.PRINTER) for ir in irs], [ctx(ir, glsl.PRINTER) for ir in irs]
 

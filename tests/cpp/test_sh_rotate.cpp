@@ -162,7 +162,9 @@ void expect_batched_equal_single(int bands, int channels) {
   for (int r = 0; r < sets; ++r) {
     cgaprt::kernels::sh_rotate<double>(bands, true, q.data() + 4 * r, in.data() + r * n2 * channels, one.data(), channels);
     for (int k = 0; k < n2 * channels; ++k) {
-      ASSERT_NEAR(out[r * n2 * channels + k], one[k], 1e-14) << "channels=" << channels;
+      // Relative: from 4 bands the single set's rotor part is setup_once (the same values, rounded
+      // in another order: a few ulp).
+      ASSERT_NEAR(out[r * n2 * channels + k], one[k], 1e-14 * (1 + std::abs(one[k]))) << "channels=" << channels;
       ASSERT_NEAR(outf[r * n2 * channels + k], one[k], 2e-5 * (1 + std::abs(one[k]))) << "channels=" << channels;
     }
     for (bool cs : {true, false}) {

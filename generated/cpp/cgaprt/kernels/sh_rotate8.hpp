@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:9a20744e9f08c905
+// inputs-hash: sha256:d50f306fa1c4cc17
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -58,6 +58,141 @@ CGAPRT_KERNEL_INLINE void sh_rotate_8_setup(T R_w, T R_x, T R_y, T R_z, T& d1_01
   const T cb = inv_n2 * (a2 - b2);
   const T sb = T(2.0) * ab2 * inv_ab * inv_n2;
   const T fa_im = inv_n2 * k15;
+  const T sa = (locked > T(0.5) ? fa_im : inv_ab * (-(R_w * R_x) + (R_y * R_z)));
+  const T cg = (locked > T(0.5) ? T(1.0) : inv_ab * ((R_w * R_y) - (R_x * R_z)));
+  const T sg = (locked > T(0.5) ? T(0.0) : inv_ab * ((R_w * R_x) + (R_y * R_z)));
+  const T bc2 = (cb * cb) - (sb * sb);
+  const T bs2 = T(2.0) * cb * sb;
+  const T bc3 = (bc2 * cb) - (bs2 * sb);
+  const T bs3 = (bc2 * sb) + (bs2 * cb);
+  const T bc4 = (bc2 * bc2) - (bs2 * bs2);
+  const T bs4 = T(2.0) * bc2 * bs2;
+  const T bc5 = (bc2 * bc3) - (bs2 * bs3);
+  const T bs5 = (bc2 * bs3) + (bc3 * bs2);
+  const T bc6 = (bc3 * bc3) - (bs3 * bs3);
+  const T bs6 = T(2.0) * bc3 * bs3;
+  const T bc7 = (bc3 * bc4) - (bs3 * bs4);
+  const T bs7 = (bc3 * bs4) + (bc4 * bs3);
+  const T gc2 = (cg * cg) - (sg * sg);
+  const T gs2 = T(2.0) * cg * sg;
+  const T gc3 = (cg * gc2) - (gs2 * sg);
+  const T gs3 = (cg * gs2) + (gc2 * sg);
+  const T gc4 = (gc2 * gc2) - (gs2 * gs2);
+  const T gs4 = T(2.0) * gc2 * gs2;
+  const T gc5 = (gc2 * gc3) - (gs2 * gs3);
+  const T gs5 = (gc2 * gs3) + (gc3 * gs2);
+  const T gc6 = (gc3 * gc3) - (gs3 * gs3);
+  const T gs6 = T(2.0) * gc3 * gs3;
+  const T gc7 = (gc3 * gc4) - (gs3 * gs4);
+  const T gs7 = (gc3 * gs4) + (gc4 * gs3);
+  const T k8 = inv_n2 * (k4 + k6 + k7);
+  const T d1_00 = k8;
+  const T fa_re = k8;
+  const T ca = (locked > T(0.5) ? fa_re : inv_ab * ((R_w * R_y) + (R_x * R_z)));
+  const T ac2 = (ca * ca) - (sa * sa);
+  const T as2 = T(2.0) * ca * sa;
+  const T ac3 = (ac2 * ca) - (as2 * sa);
+  const T as3 = (ac2 * sa) + (as2 * ca);
+  const T ac4 = (ac2 * ac2) - (as2 * as2);
+  const T as4 = T(2.0) * ac2 * as2;
+  const T ac5 = (ac2 * ac3) - (as2 * as3);
+  const T as5 = (ac2 * as3) + (ac3 * as2);
+  const T ac6 = (ac3 * ac3) - (as3 * as3);
+  const T as6 = T(2.0) * ac3 * as3;
+  const T ac7 = (ac3 * ac4) - (as3 * as4);
+  const T as7 = (ac3 * as4) + (ac4 * as3);
+  d1_01_out = d1_01;
+  d1_02_out = d1_02;
+  d1_10_out = d1_10;
+  d1_11_out = d1_11;
+  d1_12_out = d1_12;
+  d1_20_out = d1_20;
+  d1_21_out = d1_21;
+  d1_22_out = d1_22;
+  cb_out = cb;
+  sb_out = sb;
+  sa_out = sa;
+  cg_out = cg;
+  sg_out = sg;
+  bc2_out = bc2;
+  bs2_out = bs2;
+  bc3_out = bc3;
+  bs3_out = bs3;
+  bc4_out = bc4;
+  bs4_out = bs4;
+  bc5_out = bc5;
+  bs5_out = bs5;
+  bc6_out = bc6;
+  bs6_out = bs6;
+  bc7_out = bc7;
+  bs7_out = bs7;
+  gc2_out = gc2;
+  gs2_out = gs2;
+  gc3_out = gc3;
+  gs3_out = gs3;
+  gc4_out = gc4;
+  gs4_out = gs4;
+  gc5_out = gc5;
+  gs5_out = gs5;
+  gc6_out = gc6;
+  gs6_out = gs6;
+  gc7_out = gc7;
+  gs7_out = gs7;
+  d1_00_out = d1_00;
+  ca_out = ca;
+  ac2_out = ac2;
+  as2_out = as2;
+  ac3_out = ac3;
+  as3_out = as3;
+  ac4_out = ac4;
+  as4_out = as4;
+  ac5_out = ac5;
+  as5_out = as5;
+  ac6_out = ac6;
+  as6_out = as6;
+  ac7_out = ac7;
+  as7_out = as7;
+}
+
+// The rotor part where it runs once (single set, one rotor for many sets): 183 operations with
+// a shorter dependent chain (the square root and two divisions side by side); same results.
+template <class T>
+CGAPRT_KERNEL_INLINE void sh_rotate_8_setup_once(T R_w, T R_x, T R_y, T R_z, T& d1_01_out, T& d1_02_out, T& d1_10_out, T& d1_11_out, T& d1_12_out, T& d1_20_out, T& d1_21_out, T& d1_22_out, T& cb_out, T& sb_out, T& sa_out, T& cg_out, T& sg_out, T& bc2_out, T& bs2_out, T& bc3_out, T& bs3_out, T& bc4_out, T& bs4_out, T& bc5_out, T& bs5_out, T& bc6_out, T& bs6_out, T& bc7_out, T& bs7_out, T& gc2_out, T& gs2_out, T& gc3_out, T& gs3_out, T& gc4_out, T& gs4_out, T& gc5_out, T& gs5_out, T& gc6_out, T& gs6_out, T& gc7_out, T& gs7_out, T& d1_00_out, T& ca_out, T& ac2_out, T& as2_out, T& ac3_out, T& as3_out, T& ac4_out, T& as4_out, T& ac5_out, T& as5_out, T& ac6_out, T& as6_out, T& ac7_out, T& as7_out) {
+  const T k0 = (R_w * R_w);
+  const T k1 = (R_z * R_z);
+  const T k2 = k0 + k1;
+  const T k3 = (R_x * R_x);
+  const T k4 = (R_y * R_y);
+  const T k5 = k3 + k4;
+  const T k6 = -k3;
+  const T k7 = k0 - k1;
+  const T k9 = T(2.0) * R_w;
+  const T k10 = R_x * k9;
+  const T k11 = R_z * k9;
+  const T k12 = T(2.0) * R_y;
+  const T k13 = -k4;
+  const T k14 = R_y * k9;
+  const T k15 = k11 - (T(2.0) * R_x * R_y);
+  const T n2 = k2 + k5;
+  const T a2 = k2;
+  const T b2 = k5;
+  const T ab2 = a2 * b2;
+  const T sqrt_ab = std::sqrt(std::max(ab2, T(1e-30) * (n2 * n2)));
+  const T inv_n2 = (T(1.0) / n2);
+  const T d1_01 = inv_n2 * (-k10 + (T(2.0) * R_y * R_z));
+  const T d1_02 = inv_n2 * (k11 + (R_x * k12));
+  const T d1_10 = inv_n2 * (k10 + (R_z * k12));
+  const T d1_11 = inv_n2 * (k13 + k2 + k6);
+  const T d1_12 = inv_n2 * (-k14 + (T(2.0) * R_x * R_z));
+  const T d1_20 = -inv_n2 * k15;
+  const T d1_21 = inv_n2 * (k14 + (T(2.0) * R_x * R_z));
+  const T d1_22 = inv_n2 * (k13 + k3 + k7);
+  const T locked = (ab2 <= T(1e-30) * (n2 * n2) ? T(1.0) : T(0.0));
+  const T cb = inv_n2 * (a2 - b2);
+  const T fa_im = inv_n2 * k15;
+  const T inv_pm = (T(1.0) / std::max(ab2, T(1e-30) * (n2 * n2)));
+  const T inv_ab = inv_pm * sqrt_ab;
+  const T sb = T(2.0) * ab2 * inv_ab * inv_n2;
   const T sa = (locked > T(0.5) ? fa_im : inv_ab * (-(R_w * R_x) + (R_y * R_z)));
   const T cg = (locked > T(0.5) ? T(1.0) : inv_ab * ((R_w * R_y) - (R_x * R_z)));
   const T sg = (locked > T(0.5) ? T(0.0) : inv_ab * ((R_w * R_x) + (R_y * R_z)));
@@ -743,7 +878,7 @@ template <class T>
 void sh_rotate_8_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7;
-  sh_rotate_8_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
+  sh_rotate_8_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
   if (channels == 1) {
     const T d1[9] = {e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22};
     if (sh_rotate_8_lanes<T>::rotate(e_ca, e_sa, e_cb, e_sb, e_cg, e_sg, d1, in, out)) return;
@@ -892,7 +1027,7 @@ void sh_rotate_8_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
     return;
   }
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7;
-  sh_rotate_8_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
+  sh_rotate_8_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7);
   const std::size_t c = std::size_t(channels);
   for (std::size_t r0 = 0; r0 < n; r0 += B) {
     const std::size_t nb = std::min(B, n - r0);
