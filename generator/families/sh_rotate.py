@@ -78,6 +78,9 @@ class RotationIR:
     def setup_flops(self) -> int:
         return sum(count_ops(e) for _, e in self.setup)
 
+    def setup_once_flops(self) -> int | None:
+        return None if self.setup_once is None else sum(count_ops(e) for _, e in self.setup_once)
+
     def flops(self) -> int:
         return self.setup_flops() + self.body_flops()
 
@@ -371,7 +374,7 @@ def contexts(irs) -> tuple[list, list]:
             "cs_flips_xy": ir.cs_flips_xy and bool(ir.exports()),  # band 1 alone is the identity
             "lanes": ir.lanes, "soa_blocks": ir.soa_blocks,
             "setup_once": None if ir.setup_once is None else [(s.name, printer(e)) for s, e in ir.setup_once],
-            "setup_once_flops": None if ir.setup_once is None else sum(count_ops(e) for _, e in ir.setup_once),
+            "setup_once_flops": ir.setup_once_flops(),
         }
     return [ctx(ir, cpp.PRINTER) for ir in irs], [ctx(ir, glsl.PRINTER) for ir in irs]
 
