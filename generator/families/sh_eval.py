@@ -52,7 +52,7 @@ def band1_coordinates(expanded):
 
 # One direction in lane vectors (sh_eval_lanes.py), float, where it measured faster than the scalar
 # recurrence (docs/generator.md, "One direction per call").
-LANE_BANDS = (6, 7, 8)
+LANE_BANDS = (3, 4, 5, 6, 7, 8)
 
 
 def sh_kernel(bands: int, x, y, z, inputs, prefix: str = "") -> IRKernel:

@@ -1,16 +1,19 @@
 """One direction of sh_eval in lane vectors: SIMD within ONE direction (C++ only, float).
 
-The scalar sh_eval_N (sh_eval.py) is a recurrence: about 2.5 scalar operations and one scalar
-store per coefficient. Here the n^2 outputs are computed W = 8 at a time, lane i of vector k
-holding coefficient j = kW + i = l(l+1) + m:
+The scalar sh_eval_N (sh_eval.py) is a recurrence with about one multiply per coefficient and one
+scalar store each; on a core with two multiply pipes that, not the arithmetic depth, bounds one
+direction. Here the n^2 outputs are computed W = 8 at a time, lane i of a window starting at s
+holding coefficient j = s + i = l(l+1) + m:
     Y_j = F_l^|m|(z) * T_m(x, y),   T_m = C_m (m > 0), S_|m| (m < 0), 1 (m = 0)
-- F: sh_eval.py's recurrence expanded into z^p P(z^2), p = (l - |m|) mod 2; P by Horner in z^2 with
-  one constant vector per power (lane i: its coefficient), then z on the lanes with p = 1 (one
-  multiply and one blend);
-- T: one table of C_m + i S_m = (x + iy)^m for m = 0..W-1 in two vectors (re, im), from (x, y) by
-  complex multiplication in the lanes whose m has bit b set (b = 1, 2); then per output vector
-  one two-source lane shuffle of (re, im);
-- one vector store per W outputs (the last partial vector lane by lane).
+- F: sh_eval.py's recurrence (legendre.py) expanded into z^p P(z^2), p = (l - |m|) mod 2; P by
+  Horner in z^2 over one constant vector per power (lane i: its coefficient), z^p by a blend of 1
+  and z;
+- T: C_m + i S_m = (x + iy)^m by the scalar recurrence (doubling for even m), gathered per window
+  into one vector: the compiler builds each window's factors straight from the scalars (a table
+  made opaque to it and then shuffled measured slower);
+- windows: one vector store per 8 outputs; where n^2 = 8k + 1 (n = 3, 5, 7) they start at 1 and
+  out[0] is its constant, otherwise at 0 with a last window overlapping the one before (n = 6)
+  instead of a partial store.
 The Condon-Shortley variant negates the odd-m lanes' coefficient vectors (no extra operation).
 m <= W - 1, so bands <= W. Which band counts use it was measured (sh_eval.py, LANE_BANDS).
 """
@@ -41,45 +44,46 @@ def _vector(values) -> str:
     return "V{" + ", ".join(values) + "}"
 
 
+def windows(nc: int) -> tuple:
+    """(whether out[0] is stored on its own, the first coefficient of each W-lane window)."""
+    if nc < W:
+        raise ValueError(f"{nc} coefficients fill no {W}-lane window")
+    alone = nc % W == 1
+    starts = list(range(1 if alone else 0, nc - W + 1, W))
+    if starts[-1] + W < nc:
+        starts.append(nc - W)  # overlaps the window before: both write the same values there
+    return alone, starts
+
+
 def lane_program(bands: int) -> dict:
     """C++ statements evaluating the bands^2 SH at the unit (x, y, z) into out[0..bands^2), for a
     scope where T = float, V = W-lane float vector and CsPhase are defined; `ops` counts them."""
-    if not 2 <= bands <= W:
-        raise ValueError(f"the lane form of sh_eval needs 2 <= bands <= {W}, got {bands}")
+    if not 3 <= bands <= W:
+        raise ValueError(f"the lane form of sh_eval needs 3 <= bands <= {W}, got {bands}")
     nc = bands * bands
     polys = _factor_polynomials(bands)
     lm = [(l, m) for l in range(bands) for m in range(-l, l + 1)]
     ops = {"vector": 0, "shuffle": 0, "store": 0, "scalar": 0}
-    one, zero = literal(1.0), literal(0.0)
-    lines = [
-        "// (x + iy)^m, lane m: re = C_m, im = S_m",
-        f"V re = {_vector([one if m % 2 == 0 else 'x' for m in range(W)])};",
-        f"V im = {_vector([zero if m % 2 == 0 else 'y' for m in range(W)])};",
-    ]
-    top = bands - 1
-    if top >= 2:
-        lines.append(f"const T p2r = x * x - y * y, p2i = {literal(2.0)} * x * y;")
-        ops["scalar"] += 4
-    if top >= 4:
-        lines.append(f"const T p4r = p2r * p2r - p2i * p2i, p4i = {literal(2.0)} * p2r * p2i;")
-        ops["scalar"] += 4
-    for bit, (pr, pi) in ((1, ("p2r", "p2i")), (2, ("p4r", "p4i"))):
-        if top < (1 << bit):
-            continue
-        on = [(m >> bit) & 1 for m in range(W)]
-        lines.append("{")
-        lines.append(f"  const V pr = {_vector([pr if b else one for b in on])}, pi = {_vector([pi if b else zero for b in on])};")
-        lines.append("  const V r = re * pr - im * pi;")
-        lines.append("  im = re * pi + im * pr;")
-        lines.append("  re = r;")
-        lines.append("}")
-        ops["vector"] += 6
+    one = literal(1.0)
+    lines = ["// (x + iy)^m = C_m + i S_m"]
+    C, S = {0: one, 1: "x"}, {1: "y"}
+    for m in range(2, bands):
+        if m % 2 == 0:  # doubling: a shorter chain than the recurrence
+            h = m // 2
+            lines.append(f"const T c{m} = {C[h]} * {C[h]} - {S[h]} * {S[h]}, s{m} = {literal(2.0)} * {C[h]} * {S[h]};")
+        else:
+            lines.append(f"const T c{m} = {C[m - 1]} * x - {S[m - 1]} * y, s{m} = {C[m - 1]} * y + {S[m - 1]} * x;")
+        C[m], S[m] = f"c{m}", f"s{m}"
+        ops["scalar"] += 5
     lines.append("const T z2 = z * z;")
+    lines.append("const V zv = V{} + z, ones = V{} + T(1.0);")
     ops["scalar"] += 1
-    for k in range((nc + W - 1) // W):
-        lanes = lm[k * W:(k + 1) * W]
-        count = len(lanes)
-        lanes += [lanes[-1]] * (W - count)  # unused lanes repeat the last coefficient
+    alone, starts = windows(nc)
+    if alone:
+        lines.append(f"out[0] = {literal(polys[(0, 0)][0])};")
+        ops["store"] += 1
+    for k, start in enumerate(starts):
+        lanes = lm[start:start + W]
         odd_power = [(l - abs(m)) % 2 for l, m in lanes]
         coeffs = [{(e - p) // 2: c for e, c in polys[(l, abs(m))].items()} for (l, m), p in zip(lanes, odd_power)]
         odd_m = [abs(m) % 2 for _, m in lanes]
@@ -90,30 +94,22 @@ def lane_program(bands: int) -> dict:
             cs = [literal(-c.get(j, 0.0) if o else c.get(j, 0.0)) for c, o in zip(coeffs, odd_m)]
             return f"(CsPhase ? {_vector(cs)} : {_vector(plain)})" if any(odd_m) else _vector(plain)
 
-        lines.append(f"// coefficients {k * W}..{k * W + count - 1}: (l, m) = " + " ".join(f"({l},{m})" for l, m in lanes[:count]))
+        lines.append(f"// out[{start}..{start + W}): (l, m) = " + " ".join(f"({l},{m})" for l, m in lanes))
         lines.append(f"V h{k} = {power(degree)};")
         for j in range(degree - 1, -1, -1):
             lines.append(f"h{k} = h{k} * z2 + {power(j)};")
             ops["vector"] += 1
+        factors = _vector([C[m] if m >= 0 else S[-m] for _, m in lanes])
+        ops["shuffle"] += 1  # counted as one gather; the compiler builds it from the scalars
         if all(odd_power):
-            lines.append(f"h{k} = h{k} * z;")
+            factors += " * zv"
             ops["vector"] += 1
         elif any(odd_power):
             pick = [W + i if p else i for i, p in enumerate(odd_power)]
-            lines.append(f"h{k} = __builtin_shufflevector(h{k}, h{k} * z, {', '.join(map(str, pick))});")
+            factors += f" * __builtin_shufflevector(ones, zv, {', '.join(map(str, pick))})"
             ops["vector"] += 1
             ops["shuffle"] += 1
-        table = [m if m >= 0 else W - m for _, m in lanes]  # C_m at lane m of re, S_|m| at W + |m|
-        if table != [0] * W:
-            lines.append(f"const V o{k} = h{k} * __builtin_shufflevector(re, im, {', '.join(map(str, table))});")
-            ops["vector"] += 1
-            ops["shuffle"] += 1
-        else:
-            lines.append(f"const V o{k} = h{k};")
-        if count == W:
-            lines.append(f"lanes_store(out + {k * W}, o{k});")
-            ops["store"] += 1
-        else:
-            lines += [f"out[{k * W + i}] = o{k}[{i}];" for i in range(count)]
-            ops["store"] += count
+        lines.append(f"lanes_store(out + {start}, h{k} * ({factors}));")
+        ops["vector"] += 1
+        ops["store"] += 1
     return {"lines": lines, "ops": ops, "lanes": W}

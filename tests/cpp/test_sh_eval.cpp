@@ -1,5 +1,5 @@
 // One direction of the generated SH (sh_eval, the dispatching entry, and sh_eval_N: the scalar
-// recurrence, and from 6 bands in float the lane-vector form, generator/families/sh_eval_lanes.py)
+// recurrence, and from 3 bands in float the lane-vector form, generator/families/sh_eval_lanes.py)
 // against an independent reference: libstdc++'s std::assoc_legendre (C++17 special functions; no
 // Condon-Shortley phase) times cos/sin(m phi) and the orthonormal factor, in long double. Every band
 // count, both conventions, float and double, the poles; nothing written past the n^2 outputs.

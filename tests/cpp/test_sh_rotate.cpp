@@ -255,6 +255,46 @@ TEST_P(ExactRotation, OneRotorForManySetsEqualsSingle) {
 
 INSTANTIATE_TEST_SUITE_P(Bands, ExactRotation, ::testing::Range(1, cgaprt::kernels::max_bands + 1));
 
+// One float set of RGB (interleaved [coef][3]; from 3 bands the three channels run in the lanes of
+// one vector per coefficient) against each channel rotated alone, both methods, out of place with
+// guards before and after the output (its last coefficient is stored 3 wide, the others 4 wide),
+// and in place.
+class SingleSetRgb : public ::testing::TestWithParam<int> {};
+
+TEST_P(SingleSetRgb, EqualsEachChannelAloneAndWritesOnlyTheSet) {
+  namespace k = cgaprt::kernels;
+  using Single = void (*)(int, bool, const float*, const float*, float*, int);
+  const int bands = GetParam(), n2 = bands * bands, guard = 5;
+  std::mt19937_64 rng(17);
+  std::normal_distribution<float> g;
+  for (Single single : {Single(k::sh_rotate<float>), Single(k::sh_rotate_paper<float>)})
+    for (bool cs : {false, true})
+      for (int trial = 0; trial < 20; ++trial) {
+        const Quat qd = random_rotor(rng);
+        const float q[4] = {float(qd[0]), float(qd[1]), float(qd[2]), float(qd[3])};
+        std::vector<float> in(3 * n2), out(3 * n2 + 2 * guard, 777.0f), alone(n2), rotated(n2);
+        for (float& v : in) v = g(rng);
+        single(bands, cs, q, in.data(), out.data() + guard, 3);
+        for (int i = 0; i < guard; ++i) {
+          ASSERT_EQ(out[i], 777.0f) << "written before the set";
+          ASSERT_EQ(out[guard + 3 * n2 + i], 777.0f) << "written after the set";
+        }
+        std::vector<float> inplace(in);
+        single(bands, cs, q, inplace.data(), inplace.data(), 3);
+        for (int ch = 0; ch < 3; ++ch) {
+          for (int e = 0; e < n2; ++e) alone[e] = in[3 * e + ch];
+          single(bands, cs, q, alone.data(), rotated.data(), 1);
+          for (int e = 0; e < n2; ++e) {
+            ASSERT_NEAR(out[guard + 3 * e + ch], rotated[e], 2e-5f * (1 + std::abs(rotated[e])))
+                << "channel " << ch << " coefficient " << e << " cs " << cs;
+            ASSERT_EQ(inplace[3 * e + ch], out[guard + 3 * e + ch]) << "in place, channel " << ch << " coefficient " << e;
+          }
+        }
+      }
+}
+
+INSTANTIATE_TEST_SUITE_P(Bands, SingleSetRgb, ::testing::Range(1, cgaprt::kernels::max_bands + 1));
+
 TEST(PaperRotation, ReproducesTable2AndIsNotARotation) {
   // The paper's Table 2 (Condon-Shortley phase), 190 degrees about +y. The paper's method scales each
   // coefficient by Y_i(R p_i)/Y_i(p_i): NOT a rotation (the README ("The paper, checked")) — this test only pins the reproduction.

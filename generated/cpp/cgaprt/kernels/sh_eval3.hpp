@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:7310e26ad0c226ab
+// inputs-hash: sha256:ef2497bb97d0eb44
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 3 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -14,11 +14,43 @@
 namespace cgaprt {
 namespace kernels {
 
+namespace detail {
+// One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval_lanes.py):
+// 3 vector operations, 2 lane shuffles, 6 scalar operations and 2 stores, against
+// 16 scalar operations and 9 stores. eval() returns false where there is no lane form
+// (double, or no vector extension): the scalar code runs.
+template <class T, bool CsPhase>
+struct sh_eval_3_lanes {
+  static CGAPRT_KERNEL_INLINE bool eval(T, T, T, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <bool CsPhase>
+struct sh_eval_3_lanes<float, CsPhase> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  static CGAPRT_KERNEL_INLINE bool eval(T x, T y, T z, T* out) {
+    // (x + iy)^m = C_m + i S_m
+    const T c2 = x * x - y * y, s2 = T(2.0) * x * y;
+    const T z2 = z * z;
+    const V zv = V{} + z, ones = V{} + T(1.0);
+    out[0] = T(0.28209479177387814);
+    // out[1..9): (l, m) = (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1) (2,2)
+    V h0 = (CsPhase ? V{T(-0.0), T(0.0), T(-0.0), T(0.0), T(-0.0), T(0.94617469575756), T(-0.0), T(0.0)} : V{T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.94617469575756), T(0.0), T(0.0)});
+    h0 = h0 * z2 + (CsPhase ? V{T(-0.4886025119029199), T(0.4886025119029199), T(-0.4886025119029199), T(0.5462742152960396), T(-1.0925484305920792), T(-0.31539156525252), T(-1.0925484305920792), T(0.5462742152960396)} : V{T(0.4886025119029199), T(0.4886025119029199), T(0.4886025119029199), T(0.5462742152960396), T(1.0925484305920792), T(-0.31539156525252), T(1.0925484305920792), T(0.5462742152960396)});
+    lanes_store(out + 1, h0 * (V{y, T(1.0), x, s2, y, T(1.0), x, c2} * __builtin_shufflevector(ones, zv, 0, 9, 2, 3, 12, 5, 14, 7)));
+    return true;
+  }
+};
+#endif
+}  // namespace detail
+
 // Real orthonormal SH of 3 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 9 values.
 // z-up; no Condon-Shortley phase (cs=true: odd m negated).
 // Straight-line code: 16 operations. Coefficient i is written to out[i * Stride].
+// One float direction (Stride 1) runs in lane vectors where the compiler has them (above).
 template <class T, bool CsPhase = false, std::size_t Stride = 1>
 inline void sh_eval_3(T x, T y, T z, T* out) {
+  if (Stride == 1 && detail::sh_eval_3_lanes<T, CsPhase>::eval(x, y, z, out)) return;
   (void)x; (void)y; (void)z;
   constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
   (void)odd;

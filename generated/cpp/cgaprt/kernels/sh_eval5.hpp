@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:7310e26ad0c226ab
+// inputs-hash: sha256:ef2497bb97d0eb44
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 5 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -14,11 +14,54 @@
 namespace cgaprt {
 namespace kernels {
 
+namespace detail {
+// One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval_lanes.py):
+// 10 vector operations, 6 lane shuffles, 16 scalar operations and 4 stores, against
+// 62 scalar operations and 25 stores. eval() returns false where there is no lane form
+// (double, or no vector extension): the scalar code runs.
+template <class T, bool CsPhase>
+struct sh_eval_5_lanes {
+  static CGAPRT_KERNEL_INLINE bool eval(T, T, T, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <bool CsPhase>
+struct sh_eval_5_lanes<float, CsPhase> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  static CGAPRT_KERNEL_INLINE bool eval(T x, T y, T z, T* out) {
+    // (x + iy)^m = C_m + i S_m
+    const T c2 = x * x - y * y, s2 = T(2.0) * x * y;
+    const T c3 = c2 * x - s2 * y, s3 = c2 * y + s2 * x;
+    const T c4 = c2 * c2 - s2 * s2, s4 = T(2.0) * c2 * s2;
+    const T z2 = z * z;
+    const V zv = V{} + z, ones = V{} + T(1.0);
+    out[0] = T(0.28209479177387814);
+    // out[1..9): (l, m) = (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1) (2,2)
+    V h0 = (CsPhase ? V{T(-0.0), T(0.0), T(-0.0), T(0.0), T(-0.0), T(0.94617469575756), T(-0.0), T(0.0)} : V{T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.94617469575756), T(0.0), T(0.0)});
+    h0 = h0 * z2 + (CsPhase ? V{T(-0.4886025119029199), T(0.4886025119029199), T(-0.4886025119029199), T(0.5462742152960396), T(-1.0925484305920792), T(-0.31539156525252), T(-1.0925484305920792), T(0.5462742152960396)} : V{T(0.4886025119029199), T(0.4886025119029199), T(0.4886025119029199), T(0.5462742152960396), T(1.0925484305920792), T(-0.31539156525252), T(1.0925484305920792), T(0.5462742152960396)});
+    lanes_store(out + 1, h0 * (V{y, T(1.0), x, s2, y, T(1.0), x, c2} * __builtin_shufflevector(ones, zv, 0, 9, 2, 3, 12, 5, 14, 7)));
+    // out[9..17): (l, m) = (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3) (4,-4)
+    V h1 = (CsPhase ? V{T(-0.0), T(0.0), T(-2.2852289973223288), T(1.865881662950577), T(-2.2852289973223288), T(0.0), T(-0.0), T(0.0)} : V{T(0.0), T(0.0), T(2.2852289973223288), T(1.865881662950577), T(2.2852289973223288), T(0.0), T(0.0), T(0.0)});
+    h1 = h1 * z2 + (CsPhase ? V{T(-0.5900435899266435), T(1.4453057213202771), T(0.4570457994644657), T(-1.1195289977703462), T(0.4570457994644657), T(1.4453057213202771), T(-0.5900435899266435), T(0.6258357354491761)} : V{T(0.5900435899266435), T(1.4453057213202771), T(-0.4570457994644657), T(-1.1195289977703462), T(-0.4570457994644657), T(1.4453057213202771), T(0.5900435899266435), T(0.6258357354491761)});
+    lanes_store(out + 9, h1 * (V{s3, s2, y, T(1.0), x, c2, c3, s4} * __builtin_shufflevector(ones, zv, 0, 9, 2, 11, 4, 13, 6, 7)));
+    // out[17..25): (l, m) = (4,-3) (4,-2) (4,-1) (4,0) (4,1) (4,2) (4,3) (4,4)
+    V h2 = (CsPhase ? V{T(-0.0), T(0.0), T(-0.0), T(3.7024941420321507), T(-0.0), T(0.0), T(-0.0), T(0.0)} : V{T(0.0), T(0.0), T(0.0), T(3.7024941420321507), T(0.0), T(0.0), T(0.0), T(0.0)});
+    h2 = h2 * z2 + (CsPhase ? V{T(-0.0), T(3.31161143515146), T(-4.683325804901024), T(-3.173566407456129), T(-4.683325804901024), T(3.31161143515146), T(-0.0), T(0.0)} : V{T(0.0), T(3.31161143515146), T(4.683325804901024), T(-3.173566407456129), T(4.683325804901024), T(3.31161143515146), T(0.0), T(0.0)});
+    h2 = h2 * z2 + (CsPhase ? V{T(-1.7701307697799304), T(-0.47308734787878), T(2.0071396306718676), T(0.31735664074561293), T(2.0071396306718676), T(-0.47308734787878), T(-1.7701307697799304), T(0.6258357354491761)} : V{T(1.7701307697799304), T(-0.47308734787878), T(-2.0071396306718676), T(0.31735664074561293), T(-2.0071396306718676), T(-0.47308734787878), T(1.7701307697799304), T(0.6258357354491761)});
+    lanes_store(out + 17, h2 * (V{s3, s2, y, T(1.0), x, c2, c3, c4} * __builtin_shufflevector(ones, zv, 8, 1, 10, 3, 12, 5, 14, 7)));
+    return true;
+  }
+};
+#endif
+}  // namespace detail
+
 // Real orthonormal SH of 5 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 25 values.
 // z-up; no Condon-Shortley phase (cs=true: odd m negated).
 // Straight-line code: 62 operations. Coefficient i is written to out[i * Stride].
+// One float direction (Stride 1) runs in lane vectors where the compiler has them (above).
 template <class T, bool CsPhase = false, std::size_t Stride = 1>
 inline void sh_eval_5(T x, T y, T z, T* out) {
+  if (Stride == 1 && detail::sh_eval_5_lanes<T, CsPhase>::eval(x, y, z, out)) return;
   (void)x; (void)y; (void)z;
   constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
   (void)odd;

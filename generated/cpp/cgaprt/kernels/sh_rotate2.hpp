@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ff4f7f9b0b99a3eb
+// inputs-hash: sha256:7b8e8713acf306b1
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -78,6 +78,15 @@ CGAPRT_KERNEL_INLINE void sh_rotate_2_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
+// The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
+// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
+// than three scalar passes). rotate() returns false where there is no such form (double, fewer
+// bands, or no vector extension): the per-channel loop runs.
+template <class T>
+struct sh_rotate_2_rgb {
+  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, T, T, T, const T*, T*) { return false; }
+};
+
 // One set, q = [4], in/out [4][channels]. Inline in every caller: at this size an out-of-line
 // call cost up to 22% (n = 3, bench/).
 template <class T>
@@ -93,6 +102,7 @@ inline void sh_rotate_2_single(const T* q, const T* in, T* out, int channels, bo
     return;
   }
   if (channels == 3) {
+    if (sh_rotate_2_rgb<T>::rotate(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, in, out)) return;
     for (std::size_t ch = 0; ch < 3; ++ch)
       sh_rotate_2_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in + ch, 3}, Strided<T>{out + ch, 3});
     return;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ff4f7f9b0b99a3eb
+// inputs-hash: sha256:7b8e8713acf306b1
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -595,6 +595,24 @@ struct sh_rotate_6_lanes<float> {
 };
 #endif
 
+// The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
+// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
+// than three scalar passes). rotate() returns false where there is no such form (double, fewer
+// bands, or no vector extension): the per-channel loop runs.
+template <class T>
+struct sh_rotate_6_rgb {
+  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, const T*, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_6_rgb<float> {
+  static CGAPRT_KERNEL_INLINE bool rotate(float e_d1_01, float e_d1_02, float e_d1_10, float e_d1_11, float e_d1_12, float e_d1_20, float e_d1_21, float e_d1_22, float e_cb, float e_sb, float e_sa, float e_cg, float e_sg, float e_bc2, float e_bs2, float e_bc3, float e_bs3, float e_bc4, float e_bs4, float e_bc5, float e_bs5, float e_gc2, float e_gs2, float e_gc3, float e_gs3, float e_gc4, float e_gs4, float e_gc5, float e_gs5, float e_d1_00, float e_ca, float e_ac2, float e_as2, float e_ac3, float e_as3, float e_ac4, float e_as4, float e_ac5, float e_as5, const float* in, float* out) {
+    sh_rotate_6_apply<Rgb>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, RgbIn<36>{in}, RgbOut<36>{out});
+    return true;
+  }
+};
+#endif
+
 // One set, q = [4], in/out [36][channels]. Compiled once in the library (an extern instance, as
 // the batched shapes), so its speed does not depend on the caller's flags or surroundings.
 template <class T>
@@ -614,6 +632,7 @@ void sh_rotate_6_single(const T* q, const T* in, T* out, int channels, bool cs) 
     return;
   }
   if (channels == 3) {
+    if (sh_rotate_6_rgb<T>::rotate(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, in, out)) return;
     for (std::size_t ch = 0; ch < 3; ++ch)
       sh_rotate_6_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, Strided<const T>{in + ch, 3}, Strided<T>{out + ch, 3});
     return;

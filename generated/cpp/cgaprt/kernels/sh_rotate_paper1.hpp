@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4886a93f118e959a
+// inputs-hash: sha256:75bc67ca0bcca58e
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -35,6 +35,15 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_1_apply(In in, Out out) {
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
+// The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
+// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
+// than three scalar passes). rotate() returns false where there is no such form (double, fewer
+// bands, or no vector extension): the per-channel loop runs.
+template <class T>
+struct sh_rotate_paper_1_rgb {
+  static CGAPRT_KERNEL_INLINE bool rotate(const T*, T*) { return false; }
+};
+
 // One set, q = [4], in/out [1][channels]. Inline in every caller: at this size an out-of-line
 // call cost up to 22% (n = 3, bench/).
 template <class T>
@@ -42,6 +51,7 @@ inline void sh_rotate_paper_1_single(const T* q, const T* in, T* out, int channe
   (void)q;
   (void)cs;
 
+  if (channels == 3 && sh_rotate_paper_1_rgb<T>::rotate(in, out)) return;
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
     sh_rotate_paper_1_apply<T>(Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4886a93f118e959a
+// inputs-hash: sha256:75bc67ca0bcca58e
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -60,6 +60,15 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_2_apply(T d1, T d2, T d3, In in, Out o
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
+// The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
+// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
+// than three scalar passes). rotate() returns false where there is no such form (double, fewer
+// bands, or no vector extension): the per-channel loop runs.
+template <class T>
+struct sh_rotate_paper_2_rgb {
+  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, const T*, T*) { return false; }
+};
+
 // One set, q = [4], in/out [4][channels]. Inline in every caller: at this size an out-of-line
 // call cost up to 22% (n = 3, bench/).
 template <class T>
@@ -68,6 +77,7 @@ inline void sh_rotate_paper_2_single(const T* q, const T* in, T* out, int channe
 
   T e_d1, e_d2, e_d3;
   sh_rotate_paper_2_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3);
+  if (channels == 3 && sh_rotate_paper_2_rgb<T>::rotate(e_d1, e_d2, e_d3, in, out)) return;
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
     sh_rotate_paper_2_apply<T>(e_d1, e_d2, e_d3, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4886a93f118e959a
+// inputs-hash: sha256:75bc67ca0bcca58e
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -271,6 +271,24 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_5_apply(T d1, T d2, T d3, T d4, T d5, 
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
+// The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
+// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
+// than three scalar passes). rotate() returns false where there is no such form (double, fewer
+// bands, or no vector extension): the per-channel loop runs.
+template <class T>
+struct sh_rotate_paper_5_rgb {
+  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, const T*, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_paper_5_rgb<float> {
+  static CGAPRT_KERNEL_INLINE bool rotate(float e_d1, float e_d2, float e_d3, float e_d4, float e_d5, float e_d6, float e_d7, float e_d8, float e_d9, float e_d10, float e_d11, float e_d12, float e_d13, float e_d14, float e_d15, float e_d16, float e_d17, float e_d18, float e_d19, float e_d20, float e_d21, float e_d22, float e_d23, float e_d24, const float* in, float* out) {
+    sh_rotate_paper_5_apply<Rgb>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, RgbIn<25>{in}, RgbOut<25>{out});
+    return true;
+  }
+};
+#endif
+
 // One set, q = [4], in/out [25][channels]. Compiled once in the library (an extern instance, as
 // the batched shapes), so its speed does not depend on the caller's flags or surroundings.
 template <class T>
@@ -279,6 +297,7 @@ void sh_rotate_paper_5_single(const T* q, const T* in, T* out, int channels, boo
 
   T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
   sh_rotate_paper_5_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
+  if (channels == 3 && sh_rotate_paper_5_rgb<T>::rotate(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, in, out)) return;
   const std::size_t c = std::size_t(channels);
   for (std::size_t ch = 0; ch < c; ++ch)
     sh_rotate_paper_5_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, Strided<const T>{in + ch, c}, Strided<T>{out + ch, c});

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:69109f361639d17c
+// inputs-hash: sha256:415a0879687a6331
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -100,6 +100,44 @@ template <class T, class V>
 CGAPRT_KERNEL_INLINE void lanes_store(T* p, const V& v) {
   std::memcpy(p, &v, sizeof v);
 }
+
+// RGB in lanes: the three channels of one coefficient in lanes 0..2 of a 4-lane float vector, so a
+// per-channel part (_apply) instantiated with T = Rgb runs once for all three channels of a single
+// set instead of three times (16 bytes: the baseline ABI of x86-64 and AArch64, no -Wpsabi).
+// Arithmetic is lane-wise; a scalar (a literal T(c), a rotor value) converts by broadcasting.
+struct Rgb {
+  typedef LaneVector<float, 4>::type V;
+  V v;
+  CGAPRT_KERNEL_INLINE Rgb(float s) : v(V{} + s) {}
+  explicit CGAPRT_KERNEL_INLINE Rgb(V x) : v(x) {}
+  friend CGAPRT_KERNEL_INLINE Rgb operator+(Rgb a, Rgb b) { return Rgb(a.v + b.v); }
+  friend CGAPRT_KERNEL_INLINE Rgb operator-(Rgb a, Rgb b) { return Rgb(a.v - b.v); }
+  friend CGAPRT_KERNEL_INLINE Rgb operator*(Rgb a, Rgb b) { return Rgb(a.v * b.v); }
+  friend CGAPRT_KERNEL_INLINE Rgb operator-(Rgb a) { return Rgb(-a.v); }
+};
+// Coefficient k of an interleaved RGB set ([NC][3] floats) as one Rgb. Every load but the last reads
+// 4 floats (lane 3 is the next coefficient's red, unused); every store but the last writes 4, so
+// stores must come in increasing k (as _apply's do: each overwrites the lane its predecessor spilled
+// over); the last coefficient reads and writes 3, nothing past the set.
+template <std::size_t NC>
+struct RgbIn {
+  const float* p;
+  CGAPRT_KERNEL_INLINE Rgb operator[](std::size_t k) const {
+    Rgb r(0.0f);
+    std::memcpy(&r.v, p + 3 * k, k + 1 < NC ? sizeof r.v : 3 * sizeof(float));
+    return r;
+  }
+};
+template <std::size_t NC>
+struct RgbOut {
+  struct Slot {
+    float* p;
+    bool last;
+    CGAPRT_KERNEL_INLINE void operator=(const Rgb& r) const { std::memcpy(p, &r.v, last ? 3 * sizeof(float) : sizeof r.v); }
+  };
+  float* p;
+  CGAPRT_KERNEL_INLINE Slot operator[](std::size_t k) const { return Slot{p + 3 * k, k + 1 == NC}; }
+};
 #endif
 
 }  // namespace detail
