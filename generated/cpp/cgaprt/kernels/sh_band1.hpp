@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ef2497bb97d0eb44
+// inputs-hash: sha256:616c9d79d5e53d65
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The paper's band-1 CGA-SH values (specs/sh_eval.cga).
 #pragma once

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ef2497bb97d0eb44
+// inputs-hash: sha256:616c9d79d5e53d65
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // Every band count 1..8 behind one run-time `bands` argument; include sh_evalN.hpp
@@ -43,9 +43,9 @@ inline void sh_eval(int bands, bool cs_phase, T x, T y, T z, T* out) {
     case 2: return cs_phase ? sh_eval_2<T, true>(x, y, z, out) : sh_eval_2<T, false>(x, y, z, out);
     case 3: return cs_phase ? sh_eval_3<T, true>(x, y, z, out) : sh_eval_3<T, false>(x, y, z, out);
     case 4: return cs_phase ? sh_eval_4<T, true>(x, y, z, out) : sh_eval_4<T, false>(x, y, z, out);
-    case 5: return cs_phase ? detail::sh_eval_5_call<T, true>(x, y, z, out) : detail::sh_eval_5_call<T, false>(x, y, z, out);
-    case 6: return cs_phase ? detail::sh_eval_6_call<T, true>(x, y, z, out) : detail::sh_eval_6_call<T, false>(x, y, z, out);
-    case 7: return cs_phase ? detail::sh_eval_7_call<T, true>(x, y, z, out) : detail::sh_eval_7_call<T, false>(x, y, z, out);
+    case 5: return cs_phase ? sh_eval_5<T, true>(x, y, z, out) : sh_eval_5<T, false>(x, y, z, out);
+    case 6: return cs_phase ? sh_eval_6<T, true>(x, y, z, out) : sh_eval_6<T, false>(x, y, z, out);
+    case 7: return cs_phase ? sh_eval_7<T, true>(x, y, z, out) : sh_eval_7<T, false>(x, y, z, out);
     case 8: return cs_phase ? detail::sh_eval_8_call<T, true>(x, y, z, out) : detail::sh_eval_8_call<T, false>(x, y, z, out);
   }
 }

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ef2497bb97d0eb44
+// inputs-hash: sha256:616c9d79d5e53d65
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 6 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -135,16 +135,6 @@ inline void sh_eval_6(T x, T y, T z, T* out) {
   out[34 * Stride] = c4 * p5_4;
   out[35 * Stride] = odd * (T(0.6563820568401701) * c5);
 }
-
-namespace detail {
-// One direction as the dispatching sh_eval calls it: out of line from 5 bands, its code generation its
-// own wherever the caller is (the call costs ~1.5% at this size, up to 70% at 3 bands). In a consumer's
-// frame one direction still measured 1.2-1.4x its time alone (bench/bench_consumer.cpp).
-template <class T, bool CsPhase>
-CGAPRT_KERNEL_NOINLINE void sh_eval_6_call(T x, T y, T z, T* out) {
-  sh_eval_6<T, CsPhase>(x, y, z, out);
-}
-}  // namespace detail
 
 // Batched over directions read through load(i, x, y, z); out is row-major [n][36]. Blocks of
 // 8 directions are evaluated into a [coefficient][direction] stage so the loop vectorises, then

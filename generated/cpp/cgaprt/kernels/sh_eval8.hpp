@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ef2497bb97d0eb44
+// inputs-hash: sha256:616c9d79d5e53d65
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 8 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -201,9 +201,9 @@ inline void sh_eval_8(T x, T y, T z, T* out) {
 }
 
 namespace detail {
-// One direction as the dispatching sh_eval calls it: out of line from 5 bands, its code generation its
-// own wherever the caller is (the call costs ~1.5% at this size, up to 70% at 3 bands). In a consumer's
-// frame one direction still measured 1.2-1.4x its time alone (bench/bench_consumer.cpp).
+// One direction as the dispatching sh_eval calls it: out of line from 8 bands, its code generation its
+// own wherever the caller is. Below, the lane form is small and inline measured faster (n = 5: 0.84-0.90x
+// the out-of-line call, 6: 0.99, 7: 0.95; n = 8: 1.04-1.06x, so 8 keeps the call).
 template <class T, bool CsPhase>
 CGAPRT_KERNEL_NOINLINE void sh_eval_8_call(T x, T y, T z, T* out) {
   sh_eval_8<T, CsPhase>(x, y, z, out);
