@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:616c9d79d5e53d65
+// inputs-hash: sha256:3dbe89f4ded7501a
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // Every band count 1..8 behind one run-time `bands` argument; include sh_evalN.hpp
@@ -27,16 +27,21 @@ namespace kernels {
 constexpr int max_bands = 8;
 
 namespace detail {
-inline void check_bands(int bands) {
-  if (bands < 1 || bands > max_bands)
-    throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1.." +
-                                std::to_string(max_bands) + " (regenerate with cgaprt-gen --bands N)");
+[[noreturn]] CGAPRT_KERNEL_NOINLINE void throw_bands(int bands) {
+  throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1.." +
+                              std::to_string(max_bands) + " (regenerate with cgaprt-gen --bands N)");
+}
+// The check inline, the message out of line: clang did not inline the whole (a call per direction;
+// 0.69-0.86x the time at n = 3..8 once split).
+CGAPRT_KERNEL_INLINE void check_bands(int bands) {
+  if (bands < 1 || bands > max_bands) throw_bands(bands);
 }
 }  // namespace detail
 
-// Runtime dispatch over band count and convention; out receives bands^2 values.
+// Runtime dispatch over band count and convention; out receives bands^2 values. Always inline (as
+// gcc does anyway): clang kept it out of line, a call per direction, 1.07-1.43x the time at n = 2..7.
 template <class T>
-inline void sh_eval(int bands, bool cs_phase, T x, T y, T z, T* out) {
+CGAPRT_KERNEL_INLINE void sh_eval(int bands, bool cs_phase, T x, T y, T z, T* out) {
   detail::check_bands(bands);
   switch (bands) {
     case 1: return cs_phase ? sh_eval_1<T, true>(x, y, z, out) : sh_eval_1<T, false>(x, y, z, out);
