@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace {
@@ -73,6 +75,19 @@ TEST(ShEvalOneDirection, AgreesWithTheBatchedKernel) {
     for (std::size_t i = 0; i < n; ++i) {
       cgaprt::kernels::sh_eval<float>(bands, false, x[i], y[i], z[i], one.data());
       for (std::size_t k = 0; k < nc; ++k) ASSERT_NEAR(one[k], batch[i * nc + k], 4e-6f) << "bands " << bands << " direction " << i;
+    }
+  }
+}
+
+// A band count outside the generated range throws, naming it (the check is inline, the message not).
+TEST(ShEvalOneDirection, BandsOutsideTheGeneratedRangeThrow) {
+  float out[128] = {};
+  for (int bands : {0, -3, cgaprt::kernels::max_bands + 1}) {
+    try {
+      cgaprt::kernels::sh_eval<float>(bands, false, 0.f, 0.f, 1.f, out);
+      ADD_FAILURE() << "bands " << bands << " did not throw";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("bands=" + std::to_string(bands) + " is outside"), std::string::npos) << e.what();
     }
   }
 }

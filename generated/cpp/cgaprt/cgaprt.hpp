@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:415a0879687a6331
+// inputs-hash: sha256:2bf6e34fe714deea
 // regenerate: cgaprt-gen SPEC... --out generated
 // Every generated kernel family (all band counts, run-time dispatch) and every GLSL snippet as a
 // C++ string. For one family or one band count include its own header instead (README: "Which

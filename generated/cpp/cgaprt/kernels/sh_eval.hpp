@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:3dbe89f4ded7501a
+// inputs-hash: sha256:8f921a5c4aead936
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // Every band count 1..8 behind one run-time `bands` argument; include sh_evalN.hpp
@@ -27,14 +27,10 @@ namespace kernels {
 constexpr int max_bands = 8;
 
 namespace detail {
-[[noreturn]] CGAPRT_KERNEL_NOINLINE void throw_bands(int bands) {
-  throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1.." +
-                              std::to_string(max_bands) + " (regenerate with cgaprt-gen --bands N)");
-}
-// The check inline, the message out of line: clang did not inline the whole (a call per direction;
-// 0.69-0.86x the time at n = 3..8 once split).
+// The check inline, the message out of line (throw_bands): clang did not inline the whole (a call
+// per direction; 0.69-0.86x the time at n = 3..8 once split).
 CGAPRT_KERNEL_INLINE void check_bands(int bands) {
-  if (bands < 1 || bands > max_bands) throw_bands(bands);
+  if (bands < 1 || bands > max_bands) throw_bands(bands, max_bands);
 }
 }  // namespace detail
 

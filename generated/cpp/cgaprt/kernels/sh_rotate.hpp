@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:7b8e8713acf306b1
+// inputs-hash: sha256:b0063693ee607d6c
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // Every band count 1..8 behind one run-time `bands` argument; include sh_rotateN.hpp instead for one
@@ -24,9 +24,10 @@
 namespace cgaprt {
 namespace kernels {
 
-// Runtime dispatch over band count and convention.
+// Runtime dispatch over band count and convention; always inline (clang kept it out of line, a call
+// per set).
 template <class T>
-inline void sh_rotate(int bands, bool cs_phase, const T* q, const T* in, T* out, int channels) {
+CGAPRT_KERNEL_INLINE void sh_rotate(int bands, bool cs_phase, const T* q, const T* in, T* out, int channels) {
   switch (bands) {
     case 1: return detail::sh_rotate_1_single<T>(q, in, out, channels, cs_phase);
     case 2: return detail::sh_rotate_2_single<T>(q, in, out, channels, cs_phase);
@@ -37,7 +38,7 @@ inline void sh_rotate(int bands, bool cs_phase, const T* q, const T* in, T* out,
     case 7: return detail::sh_rotate_7_single<T>(q, in, out, channels, cs_phase);
     case 8: return detail::sh_rotate_8_single<T>(q, in, out, channels, cs_phase);
     default:
-      throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1..8");
+      detail::throw_bands(bands, 8);
   }
 }
 
@@ -54,7 +55,7 @@ inline void sh_rotate_many(int bands, bool cs_phase, std::size_t n, const T* q, 
     case 7: return detail::sh_rotate_7_many<T>(n, q, in, out, channels, cs_phase);
     case 8: return detail::sh_rotate_8_many<T>(n, q, in, out, channels, cs_phase);
     default:
-      throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1..8");
+      detail::throw_bands(bands, 8);
   }
 }
 
@@ -71,7 +72,7 @@ inline void sh_rotate_one_rotor(int bands, bool cs_phase, std::size_t n, const T
     case 7: return detail::sh_rotate_7_one_rotor<T>(n, q, in, out, channels, cs_phase);
     case 8: return detail::sh_rotate_8_one_rotor<T>(n, q, in, out, channels, cs_phase);
     default:
-      throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1..8");
+      detail::throw_bands(bands, 8);
   }
 }
 
@@ -89,7 +90,7 @@ inline void sh_rotate_soa(int bands, bool cs_phase, std::size_t n, std::size_t l
     case 7: return detail::sh_rotate_7_soa<T>(n, ld, q, in, out, channels, cs_phase);
     case 8: return detail::sh_rotate_8_soa<T>(n, ld, q, in, out, channels, cs_phase);
     default:
-      throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1..8");
+      detail::throw_bands(bands, 8);
   }
 }
 

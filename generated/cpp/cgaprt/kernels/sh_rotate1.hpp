@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:7b8e8713acf306b1
+// inputs-hash: sha256:b0063693ee607d6c
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -47,7 +47,7 @@ struct sh_rotate_1_rgb {
 // One set, q = [4], in/out [1][channels]. Inline in every caller: at this size an out-of-line
 // call cost up to 22% (n = 3, bench/).
 template <class T>
-inline void sh_rotate_1_single(const T* q, const T* in, T* out, int channels, bool cs) {
+CGAPRT_KERNEL_INLINE void sh_rotate_1_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)q;
   (void)cs;
 

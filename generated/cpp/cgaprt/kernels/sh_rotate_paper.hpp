@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:75bc67ca0bcca58e
+// inputs-hash: sha256:e238c093c283deb0
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // Every band count 1..8 behind one run-time `bands` argument; include sh_rotate_paperN.hpp instead for one
@@ -24,9 +24,10 @@
 namespace cgaprt {
 namespace kernels {
 
-// Runtime dispatch over band count and convention.
+// Runtime dispatch over band count and convention; always inline (clang kept it out of line, a call
+// per set).
 template <class T>
-inline void sh_rotate_paper(int bands, bool cs_phase, const T* q, const T* in, T* out, int channels) {
+CGAPRT_KERNEL_INLINE void sh_rotate_paper(int bands, bool cs_phase, const T* q, const T* in, T* out, int channels) {
   switch (bands) {
     case 1: return detail::sh_rotate_paper_1_single<T>(q, in, out, channels, cs_phase);
     case 2: return detail::sh_rotate_paper_2_single<T>(q, in, out, channels, cs_phase);
@@ -37,7 +38,7 @@ inline void sh_rotate_paper(int bands, bool cs_phase, const T* q, const T* in, T
     case 7: return detail::sh_rotate_paper_7_single<T>(q, in, out, channels, cs_phase);
     case 8: return detail::sh_rotate_paper_8_single<T>(q, in, out, channels, cs_phase);
     default:
-      throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1..8");
+      detail::throw_bands(bands, 8);
   }
 }
 
@@ -54,7 +55,7 @@ inline void sh_rotate_paper_many(int bands, bool cs_phase, std::size_t n, const 
     case 7: return detail::sh_rotate_paper_7_many<T>(n, q, in, out, channels, cs_phase);
     case 8: return detail::sh_rotate_paper_8_many<T>(n, q, in, out, channels, cs_phase);
     default:
-      throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1..8");
+      detail::throw_bands(bands, 8);
   }
 }
 
@@ -71,7 +72,7 @@ inline void sh_rotate_paper_one_rotor(int bands, bool cs_phase, std::size_t n, c
     case 7: return detail::sh_rotate_paper_7_one_rotor<T>(n, q, in, out, channels, cs_phase);
     case 8: return detail::sh_rotate_paper_8_one_rotor<T>(n, q, in, out, channels, cs_phase);
     default:
-      throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1..8");
+      detail::throw_bands(bands, 8);
   }
 }
 
@@ -89,7 +90,7 @@ inline void sh_rotate_paper_soa(int bands, bool cs_phase, std::size_t n, std::si
     case 7: return detail::sh_rotate_paper_7_soa<T>(n, ld, q, in, out, channels, cs_phase);
     case 8: return detail::sh_rotate_paper_8_soa<T>(n, ld, q, in, out, channels, cs_phase);
     default:
-      throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1..8");
+      detail::throw_bands(bands, 8);
   }
 }
 

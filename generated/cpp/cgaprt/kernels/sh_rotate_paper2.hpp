@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:75bc67ca0bcca58e
+// inputs-hash: sha256:e238c093c283deb0
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -72,7 +72,7 @@ struct sh_rotate_paper_2_rgb {
 // One set, q = [4], in/out [4][channels]. Inline in every caller: at this size an out-of-line
 // call cost up to 22% (n = 3, bench/).
 template <class T>
-inline void sh_rotate_paper_2_single(const T* q, const T* in, T* out, int channels, bool cs) {
+CGAPRT_KERNEL_INLINE void sh_rotate_paper_2_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
   T e_d1, e_d2, e_d3;

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:415a0879687a6331
+// inputs-hash: sha256:2bf6e34fe714deea
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -7,6 +7,8 @@
 #pragma once
 #include <cstddef>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 // The loop below has no loop-carried dependences through memory (stage arrays, distinct rows).
 // clang: no hint. Its only equivalent, `loop vectorize(assume_safety)`, also forces vectorisation
@@ -44,6 +46,13 @@
 namespace cgaprt {
 namespace kernels {
 namespace detail {
+
+// A band count outside the generated range: the message out of line, so that the dispatchers'
+// checks stay inline (clang kept a check with the message inside out of line: a call per use).
+[[noreturn]] CGAPRT_KERNEL_NOINLINE void throw_bands(int bands, int max_bands) {
+  throw std::invalid_argument("bands=" + std::to_string(bands) + " is outside the generated range 1.." +
+                              std::to_string(max_bands) + " (regenerate with cgaprt-gen --bands N)");
+}
 
 constexpr std::size_t kBlock = 8;  // sets per structure-of-arrays block (generator/backends/cpp.py)
 
