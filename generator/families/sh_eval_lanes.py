@@ -63,7 +63,7 @@ def lane_program(bands: int) -> dict:
     nc = bands * bands
     polys = _factor_polynomials(bands)
     lm = [(l, m) for l in range(bands) for m in range(-l, l + 1)]
-    ops = {"vector": 0, "shuffle": 0, "store": 0, "scalar": 0}
+    ops = {"vector": 0, "gather": 0, "blend": 0, "store": 0, "scalar": 0}
     one = literal(1.0)
     lines = ["// (x + iy)^m = C_m + i S_m"]
     C, S = {0: one, 1: "x"}, {1: "y"}
@@ -100,7 +100,7 @@ def lane_program(bands: int) -> dict:
             lines.append(f"h{k} = h{k} * z2 + {power(j)};")
             ops["vector"] += 1
         factors = _vector([C[m] if m >= 0 else S[-m] for _, m in lanes])
-        ops["shuffle"] += 1  # counted as one gather; the compiler builds it from the scalars
+        ops["gather"] += 1  # a vector of 8 scalars: gcc builds it with about 7 shuffles
         if all(odd_power):
             factors += " * zv"
             ops["vector"] += 1
@@ -108,7 +108,7 @@ def lane_program(bands: int) -> dict:
             pick = [W + i if p else i for i, p in enumerate(odd_power)]
             factors += f" * __builtin_shufflevector(ones, zv, {', '.join(map(str, pick))})"
             ops["vector"] += 1
-            ops["shuffle"] += 1
+            ops["blend"] += 1
         lines.append(f"lanes_store(out + {start}, h{k} * ({factors}));")
         ops["vector"] += 1
         ops["store"] += 1

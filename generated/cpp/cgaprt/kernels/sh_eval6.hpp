@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:8f921a5c4aead936
+// inputs-hash: sha256:34e874aca5af4b83
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 6 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -16,9 +16,9 @@ namespace kernels {
 
 namespace detail {
 // One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval_lanes.py):
-// 18 vector operations, 10 lane shuffles, 21 scalar operations and 5 stores, against
-// 94 scalar operations and 36 stores. eval() returns false where there is no lane form
-// (double, or no vector extension): the scalar code runs.
+// 18 vector operations, 5 blends, 5 vectors gathered from scalars, 21 scalar operations
+// and 5 stores, against 94 scalar operations and 36 stores. eval() returns false where
+// there is no lane form (double, or no vector extension): the scalar code runs.
 template <class T, bool CsPhase>
 struct sh_eval_6_lanes {
   static CGAPRT_KERNEL_INLINE bool eval(T, T, T, T*) { return false; }

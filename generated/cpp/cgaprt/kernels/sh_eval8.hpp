@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:8f921a5c4aead936
+// inputs-hash: sha256:34e874aca5af4b83
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 8 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -16,9 +16,9 @@ namespace kernels {
 
 namespace detail {
 // One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval_lanes.py):
-// 32 vector operations, 16 lane shuffles, 31 scalar operations and 8 stores, against
-// 176 scalar operations and 64 stores. eval() returns false where there is no lane form
-// (double, or no vector extension): the scalar code runs.
+// 32 vector operations, 8 blends, 8 vectors gathered from scalars, 31 scalar operations
+// and 8 stores, against 176 scalar operations and 64 stores. eval() returns false where
+// there is no lane form (double, or no vector extension): the scalar code runs.
 template <class T, bool CsPhase>
 struct sh_eval_8_lanes {
   static CGAPRT_KERNEL_INLINE bool eval(T, T, T, T*) { return false; }
