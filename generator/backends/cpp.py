@@ -10,6 +10,14 @@ def literal(value: float) -> str:
     return f"T({value!r})"
 
 
+def float_literal(value: float) -> str:
+    """A constant of code that is float only (the lane forms): 8 significant digits (within 5e-9 of the
+    value, a tenth of a float's half ulp; rarely a 1-ulp different float) and 0 for zero (the lane
+    vectors are mostly zeros), so the headers stay within the size budget of
+    tests/test_generator_cli.py."""
+    return "0" if value == 0 else f"T({value:.8g})"
+
+
 # Items (rotors, directions) per structure-of-arrays block of the batched kernels: 8 (one 256-bit float
 # vector) beat 16 by 10-20% for rotation here (bench/bench_rotate.cpp), the staging transposes being
 # the cost.

@@ -5,9 +5,10 @@ scalar store each; on a core with two multiply pipes that, not the arithmetic de
 direction. Here the n^2 outputs are computed W = 8 at a time, lane i of a window starting at s
 holding coefficient j = s + i = l(l+1) + m:
     Y_j = F_l^|m|(z) * T_m(x, y),   T_m = C_m (m > 0), S_|m| (m < 0), 1 (m = 0)
-- F: sh_eval.py's recurrence (legendre.py) expanded into z^p P(z^2), p = (l - |m|) mod 2; P by
-  Horner in z^2 over one constant vector per power (lane i: its coefficient), z^p by a blend of 1
-  and z;
+- F: sh_eval.py's recurrence (legendre.py) expanded into a polynomial in z, one constant vector
+  per power (lane i: its coefficient). Low-degree windows (HORNER_Z_*) run Horner in z over every
+  power. The others run Horner in z^2 on z^p P(z^2), p = (l - |m|) mod 2, times a blend of 1 and z
+  (gcc builds the blend from scalars): half the multiply-adds, and less cancellation at high degree;
 - T: C_m + i S_m = (x + iy)^m by the scalar recurrence (doubling for even m), gathered per window
   into one vector: the compiler builds each window's factors straight from the scalars (a table
   made opaque to it and then shuffled measured slower);
@@ -21,13 +22,20 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..backends.cpp import literal
+from ..backends.cpp import float_literal as literal
 from .legendre import legendre_factor
 
 W = 8
+# Horner in z (no z^p blend) for windows up to this degree, in kernels up to HORNER_Z_BANDS bands.
+# Measured side by side in one binary against Horner in z^2 with the blend everywhere (one direction
+# per call through sh_eval, 1024 directions, two runs): 0.74-0.83x at 3 bands, 0.81-0.83 at 4,
+# 0.88-0.93 at 5, 0.91-0.93 at 6; with it at 7 and 8 bands 1.02-1.04x, so they keep the blend.
+# Degree 5 and up stay in z^2 (at degree 7 Horner in z erred by 2.4e-6 against 1.9e-7).
+HORNER_Z_DEGREE = 4
+HORNER_Z_BANDS = 6
 
 
-def _factor_polynomials(bands: int) -> dict:
+def factor_polynomials(bands: int) -> dict:
     """(l, m) -> {power of z: coefficient} of F_l^m, m >= 0, expanded from the recurrence."""
     z = sp.Symbol("z", real=True)
     polys = {}
@@ -55,13 +63,23 @@ def windows(nc: int) -> tuple:
     return alone, starts
 
 
+def window_factor(bands: int, lanes: list, polys: dict) -> tuple:
+    """How F_l^|m|(z) of a window's lanes [(l, m)] is evaluated: (in z, not z^2; per lane the power
+    p of z left outside P; per lane {power: coefficient} of what Horner runs over)."""
+    if bands <= HORNER_Z_BANDS and max(max(polys[(l, abs(m))]) for l, m in lanes) <= HORNER_Z_DEGREE:
+        return True, [0] * len(lanes), [polys[(l, abs(m))] for l, m in lanes]  # the z^p factor is inside
+    odd_power = [(l - abs(m)) % 2 for l, m in lanes]
+    return False, odd_power, [{(e - p) // 2: c for e, c in polys[(l, abs(m))].items()}
+                              for (l, m), p in zip(lanes, odd_power)]
+
+
 def lane_program(bands: int) -> dict:
     """C++ statements evaluating the bands^2 SH at the unit (x, y, z) into out[0..bands^2), for a
     scope where T = float, V = W-lane float vector and CsPhase are defined; `ops` counts them."""
     if not 3 <= bands <= W:
         raise ValueError(f"the lane form of sh_eval needs 3 <= bands <= {W}, got {bands}")
     nc = bands * bands
-    polys = _factor_polynomials(bands)
+    polys = factor_polynomials(bands)
     lm = [(l, m) for l in range(bands) for m in range(-l, l + 1)]
     ops = {"vector": 0, "gather": 0, "blend": 0, "store": 0, "scalar": 0}
     one = literal(1.0)
@@ -75,41 +93,48 @@ def lane_program(bands: int) -> dict:
             lines.append(f"const T c{m} = {C[m - 1]} * x - {S[m - 1]} * y, s{m} = {C[m - 1]} * y + {S[m - 1]} * x;")
         C[m], S[m] = f"c{m}", f"s{m}"
         ops["scalar"] += 5
-    lines.append("const T z2 = z * z;")
-    lines.append("const V zv = V{} + z, ones = V{} + T(1.0);")
-    ops["scalar"] += 1
     alone, starts = windows(nc)
-    if alone:
-        lines.append(f"out[0] = {literal(polys[(0, 0)][0])};")
-        ops["store"] += 1
+    body, uses = [], set()
     for k, start in enumerate(starts):
         lanes = lm[start:start + W]
-        odd_power = [(l - abs(m)) % 2 for l, m in lanes]
-        coeffs = [{(e - p) // 2: c for e, c in polys[(l, abs(m))].items()} for (l, m), p in zip(lanes, odd_power)]
         odd_m = [abs(m) % 2 for _, m in lanes]
+        in_z, odd_power, coeffs = window_factor(bands, lanes, polys)
         degree = max(max(c) for c in coeffs)
 
-        def power(j):  # the coefficient vector of z^(2j) (CsPhase: odd m negated)
+        def power(j):  # the coefficient vector of the j-th power (CsPhase: odd m negated)
             plain = [literal(c.get(j, 0.0)) for c in coeffs]
             cs = [literal(-c.get(j, 0.0) if o else c.get(j, 0.0)) for c, o in zip(coeffs, odd_m)]
             return f"(CsPhase ? {_vector(cs)} : {_vector(plain)})" if any(odd_m) else _vector(plain)
 
-        lines.append(f"// out[{start}..{start + W}): (l, m) = " + " ".join(f"({l},{m})" for l, m in lanes))
-        lines.append(f"V h{k} = {power(degree)};")
+        step = "zv" if in_z else "z2"
+        uses.add(step)
+        body.append(f"// out[{start}..{start + W}): (l, m) = " + " ".join(f"({l},{m})" for l, m in lanes))
+        body.append(f"V h{k} = {power(degree)};")
         for j in range(degree - 1, -1, -1):
-            lines.append(f"h{k} = h{k} * z2 + {power(j)};")
+            body.append(f"h{k} = h{k} * {step} + {power(j)};")
             ops["vector"] += 1
         factors = _vector([C[m] if m >= 0 else S[-m] for _, m in lanes])
         ops["gather"] += 1  # a vector of 8 scalars: gcc builds it with about 7 shuffles
         if all(odd_power):
             factors += " * zv"
+            uses.add("zv")
             ops["vector"] += 1
         elif any(odd_power):
             pick = [W + i if p else i for i, p in enumerate(odd_power)]
             factors += f" * __builtin_shufflevector(ones, zv, {', '.join(map(str, pick))})"
+            uses |= {"zv", "ones"}
             ops["vector"] += 1
             ops["blend"] += 1
-        lines.append(f"lanes_store(out + {start}, h{k} * ({factors}));")
+        body.append(f"lanes_store(out + {start}, h{k} * ({factors}));")
         ops["vector"] += 1
         ops["store"] += 1
+    if "z2" in uses:
+        lines.append("const T z2 = z * z;")
+        ops["scalar"] += 1
+    lines.append("const V " + ", ".join(f"{v} = V{{}} + {'z' if v == 'zv' else literal(1.0)}"
+                                         for v in ("zv", "ones") if v in uses) + ";")
+    if alone:
+        lines.append(f"out[0] = {literal(polys[(0, 0)][0])};")
+        ops["store"] += 1
+    lines += body
     return {"lines": lines, "ops": ops, "lanes": W}

@@ -16,7 +16,8 @@ constant matrices computed here by exact-degree quadrature of the generator's ow
 zero-pruned. Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free select uses
 e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i gamma} = 1,
 which is exact there because only alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
-The single set, one channel, float, from 6 bands runs in lane vectors (sh_rotate_lanes.py).
+The single set, one channel, float, runs at 4 and 5 bands by re-evaluation at fixed points
+(sh_rotate_points.py) and from 6 bands in lane vectors (sh_rotate_lanes.py).
 Measured alternatives: docs/generator.md ("Exact rotation: three strategies measured").
 CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):
 the same kernel on the rotor (w, -x, -y, z) (checked bitwise against negating odd-m loads and stores).
@@ -35,8 +36,13 @@ from ..spec_eval import INPUT_COMPONENTS, Expanded, InputDecl
 from ..spec_parser import Pos
 from .sh_eval import numeric_sh
 from .sh_rotate_lanes import lane_program
+from .sh_rotate_points import point_program
 
 GIMBAL_EPS = sp.Float("1e-30")
+# The float single set, one channel, by re-evaluation at fixed points (sh_rotate_points.py): side by
+# side with the zyz single set 0.68-0.70x at 4 bands, 0.87x at 5, 0.97-0.98x at 6, 1.01-1.06x at 3
+# (docs/generator.md, "One set per call").
+POINT_BANDS = (4, 5)
 
 
 @dataclass
@@ -57,11 +63,15 @@ class RotationIR:
     cs_flips_xy: bool = True
     # The single set in lane vectors (sh_rotate_lanes.py), for the zyz kernels; None: scalar.
     lanes: dict | None = None
+    # The single set, one channel, by re-evaluation at fixed points (sh_rotate_points.py); None: not used.
+    points: dict | None = None
     # _soa in fixed blocks of sets rather than one loop over n (docs/generator.md, pitfall 9).
     soa_blocks: bool = True
     # The rotor part as a rotor set up once runs it (single set, one rotor for many sets), where it
     # differs from `setup`: same exports, a shorter dependent chain for more operations. None: `setup`.
     setup_once: list | None = None
+    # The paper's single set: its exports (the scale factors) in lane vectors (sh_rotate_paper_lanes.py).
+    scale_lanes: dict | None = None
 
     def exports(self) -> list:
         """Setup symbols the body uses (what a batched kernel keeps per rotor)."""
@@ -352,7 +362,16 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     # Blocks from 4 bands; up to 3 the body is small enough that the loop's remainder copies cost
     # little compile time, and blocks ran 9 % slower in double RGB (docs/generator.md, pitfall 9).
     return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs,
-                      lanes=lanes, soa_blocks=bands >= 4, setup_once=setup_once)
+                      lanes=lanes, soa_blocks=bands >= 4, setup_once=setup_once,
+                      points=_points(bands, expanded) if bands in POINT_BANDS else None)
+
+
+def _points(bands: int, expanded) -> dict:
+    """The point form (sh_rotate_points.py) with the spec's band-1 matrix, unnormalised."""
+    w, x, y, z = expanded.inputs[0].symbols
+    M = band1_matrix(expanded)
+    return point_program(bands, [[cpp.PRINTER(M[r][c]) for c in range(3)] for r in range(3)],
+                         cpp.PRINTER(w * w + x * x + y * y + z * z))
 
 
 MAX_STAGED_CHANNELS = 4  # batched shapes stage RGB(A) sets whole; more channels go set by set
@@ -374,7 +393,7 @@ def contexts(irs) -> tuple[list, list]:
             "cs_flips_xy": ir.cs_flips_xy and bool(ir.exports()),  # band 1 alone is the identity
             "lanes": ir.lanes, "soa_blocks": ir.soa_blocks,
             "setup_once": None if ir.setup_once is None else [(s.name, printer(e)) for s, e in ir.setup_once],
-            "setup_once_flops": ir.setup_once_flops(),
+            "setup_once_flops": ir.setup_once_flops(), "scale_lanes": ir.scale_lanes, "points": ir.points,
         }
     return [ctx(ir, cpp.PRINTER) for ir in irs], [ctx(ir, glsl.PRINTER) for ir in irs]
 

@@ -19,7 +19,7 @@ printed in the generated header.
 """
 from __future__ import annotations
 
-from ..backends.cpp import literal
+from ..backends.cpp import float_literal as literal
 
 
 def _trig_name(angle: str, kind: str) -> str:

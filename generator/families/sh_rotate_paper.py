@@ -17,10 +17,17 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from ..backends import cpp
 from ..simplify import simplify_outputs
 from .sh_eval import needed_temps, numeric_sh, sh_kernel
 from ..spec_parser import Pos
 from .sh_rotate import RotationIR, _Builder, check_outputs, live_setup, rotation_files, with_fixed_names
+from .sh_rotate_paper_lanes import lane_program
+
+# The single set's scale factors in lane vectors (sh_rotate_paper_lanes.py), float, from 4 bands:
+# against the scalar rotor part 0.19-0.52x at n = 4..8 with one channel; at 3 bands 0.99-1.01x with
+# one channel and 1.24x with RGB (docs/generator.md, "One set per call").
+LANE_BANDS = range(4, 9)
 
 
 def _argmax_meridian(Y, i: int, phi: float) -> np.ndarray:
@@ -89,11 +96,17 @@ def paper_ir(bands: int, expanded) -> RotationIR:
             B.setup += needed_temps(k, i)
             ratio = B.s(f"d{i}", k.outputs[i][1] * sp.Float(repr(float(1.0 / values_at_p[i, i]))))
             outputs.append(B.b(ratio * coeffs[i]))
+    lanes = None
+    if bands in LANE_BANDS:
+        defined = dict(B.setup)
+        prelude = [(inv, defined[inv])] + [(M[r][c], defined[M[r][c]]) for r in range(3) for c in range(3)]
+        lanes = lane_program(bands, P, values_at_p, [[M[r][c].name for c in range(3)] for r in range(3)])
+        lanes["prelude"] = [(sym.name, cpp.PRINTER(e)) for sym, e in prelude]
     doc = [f"The paper's method for {bands} band(s): c'_i = d_i c_i, d_i = Y_i(R p_i) / Y_i(p_i).",
            "NOT a rotation (README: the paper, checked); shipped to reproduce the paper's Table 2 and to measure against exact."]
     setup = live_setup(B.setup, B.body, outputs)
     return RotationIR(f"sh_rotate_paper_{bands}", bands, doc, list(R), coeffs, setup, B.body, outputs,
-                      cs_flips_xy=False, soa_blocks=False)
+                      cs_flips_xy=False, soa_blocks=False, scale_lanes=lanes)
 
 
 def build(expanded, stem: str, options):

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "cgaprt/kernels/sh_eval.hpp"
@@ -294,6 +295,47 @@ TEST_P(SingleSetRgb, EqualsEachChannelAloneAndWritesOnlyTheSet) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Bands, SingleSetRgb, ::testing::Range(1, cgaprt::kernels::max_bands + 1));
+
+// The float single set of both methods against the double kernel (from 4 bands one channel of the
+// exact rotation takes the point form at 4 and 5 bands and lane vectors from 6, and the paper's
+// factors come from lane vectors): every channel path, in place, both conventions, rotors far from
+// unit length.
+class FloatSingleSet : public ::testing::TestWithParam<int> {};
+
+TEST_P(FloatSingleSet, EqualsDoubleInEveryChannelPath) {
+  namespace k = cgaprt::kernels;
+  using SingleF = void (*)(int, bool, const float*, const float*, float*, int);
+  using SingleD = void (*)(int, bool, const double*, const double*, double*, int);
+  const std::pair<SingleF, SingleD> methods[] = {{k::sh_rotate<float>, k::sh_rotate<double>},
+                                                 {k::sh_rotate_paper<float>, k::sh_rotate_paper<double>}};
+  const int bands = GetParam(), n2 = bands * bands;
+  std::mt19937_64 rng(400 + bands);
+  std::normal_distribution<double> g;
+  for (const auto& method : methods)
+    for (bool cs : {false, true})
+      for (int channels : {1, 2, 3, 5})
+        for (double length : {0.01, 1.0, 50.0})
+          for (int trial = 0; trial < 10; ++trial) {
+            const Quat qr = random_rotor(rng);
+            const float qf[4] = {float(length * qr[0]), float(length * qr[1]), float(length * qr[2]), float(length * qr[3])};
+            const double q[4] = {qf[0], qf[1], qf[2], qf[3]};
+            std::vector<float> inf(n2 * channels), outf(inf.size());
+            for (float& v : inf) v = float(g(rng));
+            std::vector<double> in(inf.begin(), inf.end()), want(in.size());
+            method.second(bands, cs, q, in.data(), want.data(), channels);
+            method.first(bands, cs, qf, inf.data(), outf.data(), channels);
+            std::vector<float> inplace(inf);
+            method.first(bands, cs, qf, inplace.data(), inplace.data(), channels);
+            for (int e = 0; e < n2 * channels; ++e) {
+              ASSERT_NEAR(outf[e], want[e], 2e-5 * (1 + std::abs(want[e])))
+                  << (method.first == methods[0].first ? "exact" : "paper") << ": coefficient " << e / channels
+                  << " channel " << e % channels << " of " << channels << " cs " << cs << " |q| " << length;
+              ASSERT_EQ(inplace[e], outf[e]) << "in place, element " << e;
+            }
+          }
+}
+
+INSTANTIATE_TEST_SUITE_P(Bands, FloatSingleSet, ::testing::Range(1, cgaprt::kernels::max_bands + 1));
 
 TEST(PaperRotation, ReproducesTable2AndIsNotARotation) {
   // The paper's Table 2 (Condon-Shortley phase), 190 degrees about +y. The paper's method scales each

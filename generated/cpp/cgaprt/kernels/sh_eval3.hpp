@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:34e874aca5af4b83
+// inputs-hash: sha256:4e5fcea3bdb197bd
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 3 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -16,7 +16,7 @@ namespace kernels {
 
 namespace detail {
 // One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval_lanes.py):
-// 3 vector operations, 1 blends, 1 vectors gathered from scalars, 6 scalar operations
+// 3 vector operations, 0 blends, 1 vectors gathered from scalars, 5 scalar operations
 // and 2 stores, against 16 scalar operations and 9 stores. eval() returns false where
 // there is no lane form (double, or no vector extension): the scalar code runs.
 template <class T, bool CsPhase>
@@ -30,14 +30,14 @@ struct sh_eval_3_lanes<float, CsPhase> {
   typedef LaneVector<T, 8>::type V;
   static CGAPRT_KERNEL_INLINE bool eval(T x, T y, T z, T* out) {
     // (x + iy)^m = C_m + i S_m
-    const T c2 = x * x - y * y, s2 = T(2.0) * x * y;
-    const T z2 = z * z;
-    const V zv = V{} + z, ones = V{} + T(1.0);
-    out[0] = T(0.28209479177387814);
+    const T c2 = x * x - y * y, s2 = T(2) * x * y;
+    const V zv = V{} + z;
+    out[0] = T(0.28209479);
     // out[1..9): (l, m) = (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1) (2,2)
-    V h0 = (CsPhase ? V{T(-0.0), T(0.0), T(-0.0), T(0.0), T(-0.0), T(0.94617469575756), T(-0.0), T(0.0)} : V{T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.94617469575756), T(0.0), T(0.0)});
-    h0 = h0 * z2 + (CsPhase ? V{T(-0.4886025119029199), T(0.4886025119029199), T(-0.4886025119029199), T(0.5462742152960396), T(-1.0925484305920792), T(-0.31539156525252), T(-1.0925484305920792), T(0.5462742152960396)} : V{T(0.4886025119029199), T(0.4886025119029199), T(0.4886025119029199), T(0.5462742152960396), T(1.0925484305920792), T(-0.31539156525252), T(1.0925484305920792), T(0.5462742152960396)});
-    lanes_store(out + 1, h0 * (V{y, T(1.0), x, s2, y, T(1.0), x, c2} * __builtin_shufflevector(ones, zv, 0, 9, 2, 3, 12, 5, 14, 7)));
+    V h0 = (CsPhase ? V{0, 0, 0, 0, 0, T(0.9461747), 0, 0} : V{0, 0, 0, 0, 0, T(0.9461747), 0, 0});
+    h0 = h0 * zv + (CsPhase ? V{0, T(0.48860251), 0, 0, T(-1.0925484), 0, T(-1.0925484), 0} : V{0, T(0.48860251), 0, 0, T(1.0925484), 0, T(1.0925484), 0});
+    h0 = h0 * zv + (CsPhase ? V{T(-0.48860251), 0, T(-0.48860251), T(0.54627422), 0, T(-0.31539157), 0, T(0.54627422)} : V{T(0.48860251), 0, T(0.48860251), T(0.54627422), 0, T(-0.31539157), 0, T(0.54627422)});
+    lanes_store(out + 1, h0 * (V{y, T(1), x, s2, y, T(1), x, c2}));
     return true;
   }
 };

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:34e874aca5af4b83
+// inputs-hash: sha256:4e5fcea3bdb197bd
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 4 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -16,7 +16,7 @@ namespace kernels {
 
 namespace detail {
 // One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval_lanes.py):
-// 6 vector operations, 2 blends, 2 vectors gathered from scalars, 11 scalar operations
+// 7 vector operations, 0 blends, 2 vectors gathered from scalars, 10 scalar operations
 // and 2 stores, against 36 scalar operations and 16 stores. eval() returns false where
 // there is no lane form (double, or no vector extension): the scalar code runs.
 template <class T, bool CsPhase>
@@ -30,18 +30,20 @@ struct sh_eval_4_lanes<float, CsPhase> {
   typedef LaneVector<T, 8>::type V;
   static CGAPRT_KERNEL_INLINE bool eval(T x, T y, T z, T* out) {
     // (x + iy)^m = C_m + i S_m
-    const T c2 = x * x - y * y, s2 = T(2.0) * x * y;
+    const T c2 = x * x - y * y, s2 = T(2) * x * y;
     const T c3 = c2 * x - s2 * y, s3 = c2 * y + s2 * x;
-    const T z2 = z * z;
-    const V zv = V{} + z, ones = V{} + T(1.0);
+    const V zv = V{} + z;
     // out[0..8): (l, m) = (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1)
-    V h0 = (CsPhase ? V{T(0.0), T(-0.0), T(0.0), T(-0.0), T(0.0), T(-0.0), T(0.94617469575756), T(-0.0)} : V{T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.0), T(0.94617469575756), T(0.0)});
-    h0 = h0 * z2 + (CsPhase ? V{T(0.28209479177387814), T(-0.4886025119029199), T(0.4886025119029199), T(-0.4886025119029199), T(0.5462742152960396), T(-1.0925484305920792), T(-0.31539156525252), T(-1.0925484305920792)} : V{T(0.28209479177387814), T(0.4886025119029199), T(0.4886025119029199), T(0.4886025119029199), T(0.5462742152960396), T(1.0925484305920792), T(-0.31539156525252), T(1.0925484305920792)});
-    lanes_store(out + 0, h0 * (V{T(1.0), y, T(1.0), x, s2, y, T(1.0), x} * __builtin_shufflevector(ones, zv, 0, 1, 10, 3, 4, 13, 6, 15)));
+    V h0 = (CsPhase ? V{0, 0, 0, 0, 0, 0, T(0.9461747), 0} : V{0, 0, 0, 0, 0, 0, T(0.9461747), 0});
+    h0 = h0 * zv + (CsPhase ? V{0, 0, T(0.48860251), 0, 0, T(-1.0925484), 0, T(-1.0925484)} : V{0, 0, T(0.48860251), 0, 0, T(1.0925484), 0, T(1.0925484)});
+    h0 = h0 * zv + (CsPhase ? V{T(0.28209479), T(-0.48860251), 0, T(-0.48860251), T(0.54627422), 0, T(-0.31539157), 0} : V{T(0.28209479), T(0.48860251), 0, T(0.48860251), T(0.54627422), 0, T(-0.31539157), 0});
+    lanes_store(out + 0, h0 * (V{T(1), y, T(1), x, s2, y, T(1), x}));
     // out[8..16): (l, m) = (2,2) (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3)
-    V h1 = (CsPhase ? V{T(0.0), T(-0.0), T(0.0), T(-2.2852289973223288), T(1.865881662950577), T(-2.2852289973223288), T(0.0), T(-0.0)} : V{T(0.0), T(0.0), T(0.0), T(2.2852289973223288), T(1.865881662950577), T(2.2852289973223288), T(0.0), T(0.0)});
-    h1 = h1 * z2 + (CsPhase ? V{T(0.5462742152960396), T(-0.5900435899266435), T(1.4453057213202771), T(0.4570457994644657), T(-1.1195289977703462), T(0.4570457994644657), T(1.4453057213202771), T(-0.5900435899266435)} : V{T(0.5462742152960396), T(0.5900435899266435), T(1.4453057213202771), T(-0.4570457994644657), T(-1.1195289977703462), T(-0.4570457994644657), T(1.4453057213202771), T(0.5900435899266435)});
-    lanes_store(out + 8, h1 * (V{c2, s3, s2, y, T(1.0), x, c2, c3} * __builtin_shufflevector(ones, zv, 0, 1, 10, 3, 12, 5, 14, 7)));
+    V h1 = (CsPhase ? V{0, 0, 0, 0, T(1.8658817), 0, 0, 0} : V{0, 0, 0, 0, T(1.8658817), 0, 0, 0});
+    h1 = h1 * zv + (CsPhase ? V{0, 0, 0, T(-2.285229), 0, T(-2.285229), 0, 0} : V{0, 0, 0, T(2.285229), 0, T(2.285229), 0, 0});
+    h1 = h1 * zv + (CsPhase ? V{0, 0, T(1.4453057), 0, T(-1.119529), 0, T(1.4453057), 0} : V{0, 0, T(1.4453057), 0, T(-1.119529), 0, T(1.4453057), 0});
+    h1 = h1 * zv + (CsPhase ? V{T(0.54627422), T(-0.59004359), 0, T(0.4570458), 0, T(0.4570458), 0, T(-0.59004359)} : V{T(0.54627422), T(0.59004359), 0, T(-0.4570458), 0, T(-0.4570458), 0, T(0.59004359)});
+    lanes_store(out + 8, h1 * (V{c2, s3, s2, y, T(1), x, c2, c3}));
     return true;
   }
 };

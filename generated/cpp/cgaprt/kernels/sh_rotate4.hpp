@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:f6d779321edcc29d
+// inputs-hash: sha256:2b60013fdb056acd
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -283,6 +283,64 @@ CGAPRT_KERNEL_INLINE void sh_rotate_4_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
+// The float single set, one channel, re-evaluated at 8 fixed points (generator/families/
+// sh_rotate_points.py): 67 vector operations, 35 broadcasts, 2 stores. rotate() returns false
+// where there is no such form (double, or no vector extension): the zyz path runs.
+template <class T>
+struct sh_rotate_4_points {
+  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, const T*, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_4_points<float> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  // in may equal out: every read comes before the stores.
+  static CGAPRT_KERNEL_INLINE bool rotate(T R_w, T R_x, T R_y, T R_z, const T* in, T* out) {
+    const T n2 = (R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z), inv = T(1) / n2;
+    const T r2 = n2 * n2;
+    const T m00 = (R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z), m01 = -(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m02 = (T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z);
+    const T m10 = (T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m11 = (R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z), m12 = -(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z);
+    const T m20 = -(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z), m21 = (T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z), m22 = (R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z);
+    const T inv2 = inv * inv;
+    const T inv3 = inv2 * inv;
+    const V ex0 = V{T(-0.66295257), T(0.87032397), T(0.67971667), T(0.28870809), T(-0.45109963), T(-0.38145702), T(0.0048930908), T(-0.93020764)}, ey0 = V{T(0.28770173), T(0.33259771), T(-0.69014511), T(0.2847806), T(0.69533844), T(0.90483507), T(-0.21988517), T(0.039869065)}, ez0 = V{T(0.69117408), T(-0.36320097), T(0.2483646), T(0.91408295), T(-0.55947617), T(-0.1891138), T(0.97551349), T(-0.3648619)};
+    const V qx0 = ex0 * m00 + ey0 * m10 + ez0 * m20, qy0 = ex0 * m01 + ey0 * m11 + ez0 * m21, qz0 = ex0 * m02 + ey0 * m12 + ez0 * m22;
+    const V c2_0 = qx0 * qx0 - qy0 * qy0, s2_0 = qx0 * qy0 + qy0 * qx0;
+    const V c3_0 = c2_0 * qx0 - s2_0 * qy0, s3_0 = c2_0 * qy0 + s2_0 * qx0;
+    const V qzz0 = qz0 * qz0;
+    const V g1_0 = inv * ((in[1] * T(0.48860251) * qy0 + in[2] * T(0.48860251) * qz0) + in[3] * T(0.48860251) * qx0);
+    const V g2_0 = inv2 * (((in[4] * T(0.54627422) * s2_0 + in[5] * T(1.0925484) * qz0 * qy0) + in[6] * (T(0.9461747) * qzz0 + T(-0.31539157) * r2)) + (in[7] * T(1.0925484) * qz0 * qx0 + in[8] * T(0.54627422) * c2_0));
+    const V g3_0 = inv3 * (((in[9] * T(0.59004359) * s3_0 + in[10] * T(1.4453057) * qz0 * s2_0) + (in[11] * (T(2.285229) * qzz0 + T(-0.4570458) * r2) * qy0 + in[12] * (T(1.8658817) * qzz0 + T(-1.119529) * r2) * qz0)) + ((in[13] * (T(2.285229) * qzz0 + T(-0.4570458) * r2) * qx0 + in[14] * T(1.4453057) * qz0 * c2_0) + in[15] * T(0.59004359) * c3_0));
+    const V g1_0lo = __builtin_shufflevector(g1_0, g1_0, 0, 1, 2, 3, 0, 1, 2, 3);
+    const V b1_0 = __builtin_shufflevector(g1_0lo, g1_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b1_1 = __builtin_shufflevector(g1_0lo, g1_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b1_2 = __builtin_shufflevector(g1_0lo, g1_0lo, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V g2_0lo = __builtin_shufflevector(g2_0, g2_0, 0, 1, 2, 3, 0, 1, 2, 3);
+    const V b2_0 = __builtin_shufflevector(g2_0lo, g2_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b2_1 = __builtin_shufflevector(g2_0lo, g2_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b2_2 = __builtin_shufflevector(g2_0lo, g2_0lo, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V b2_3 = __builtin_shufflevector(g2_0lo, g2_0lo, 3, 3, 3, 3, 7, 7, 7, 7);
+    const V g2_0hi = __builtin_shufflevector(g2_0, g2_0, 4, 5, 6, 7, 4, 5, 6, 7);
+    const V b2_4 = __builtin_shufflevector(g2_0hi, g2_0hi, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V g3_0lo = __builtin_shufflevector(g3_0, g3_0, 0, 1, 2, 3, 0, 1, 2, 3);
+    const V b3_0 = __builtin_shufflevector(g3_0lo, g3_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b3_1 = __builtin_shufflevector(g3_0lo, g3_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b3_2 = __builtin_shufflevector(g3_0lo, g3_0lo, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V b3_3 = __builtin_shufflevector(g3_0lo, g3_0lo, 3, 3, 3, 3, 7, 7, 7, 7);
+    const V g3_0hi = __builtin_shufflevector(g3_0, g3_0, 4, 5, 6, 7, 4, 5, 6, 7);
+    const V b3_4 = __builtin_shufflevector(g3_0hi, g3_0hi, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b3_5 = __builtin_shufflevector(g3_0hi, g3_0hi, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b3_6 = __builtin_shufflevector(g3_0hi, g3_0hi, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V o0 = ((((V{in[0]} + V{0, T(1.5975181), T(2.8522976), T(0.57981443), 0, 0, 0, 0} * b1_0) + V{0, T(2.1889567), T(0.90385721), T(1.8922761), 0, 0, 0, 0} * b1_1) + (V{0, T(-1.2446697), T(1.6246319), T(1.1536419), 0, 0, 0, 0} * b1_2 + V{0, 0, 0, 0, T(-0.96815294), T(-0.16636729), T(1.0917727), T(-1.3339674)} * b2_0)) + ((V{0, 0, 0, 0, T(0.40505551), T(-0.97638931), T(0.1895951), T(0.51289786)} * b2_1 + V{0, 0, 0, 0, T(-1.184497), T(1.1891348), T(-1.395424), T(1.4864158)} * b2_2) + (V{0, 0, 0, 0, T(-0.2095663), T(0.19721695), T(1.1890857), T(1.3697816)} * b2_3 + V{0, 0, 0, 0, T(-0.23898396), T(-2.5266087), T(1.9096934), T(-0.57947627)} * b2_4)));
+    const V o1 = ((((V{T(0.089428767), 0, 0, 0, 0, 0, 0, 0} * b2_0 + V{T(2.7063559), 0, 0, 0, 0, 0, 0, 0} * b2_1) + V{T(2.2044687), 0, 0, 0, 0, 0, 0, 0} * b2_2) + ((V{T(2.241331), 0, 0, 0, 0, 0, 0, 0} * b2_3 + V{T(-0.26620145), 0, 0, 0, 0, 0, 0, 0} * b2_4) + V{0, T(0.67962191), T(-0.86540248), T(0.054971784), T(0.19919533), T(0.13918371), T(1.6851917), T(-0.094301063)} * b3_0)) + (((V{0, T(-0.058581155), T(-0.70505645), T(0.69132411), T(0.27543266), T(-0.49144855), T(-1.2866351), T(1.1692952)} * b3_1 + V{0, T(-1.8627786), T(-0.58795967), T(0.94319043), T(0.49828791), T(-0.9417697), T(-0.81159839), T(0.45397607)} * b3_2) + V{0, T(-0.036153317), T(-0.69767011), T(0.9427762), T(0.59557829), T(1.2499965), T(0.55001365), T(0.087836872)} * b3_3) + ((V{0, T(-0.359366), T(1.2072214), T(0.65314289), T(0.36616261), T(-1.5731281), T(-0.46362791), T(0.30443081)} * b3_4 + V{0, T(-1.0391437), T(-1.0734516), T(0.052501771), T(0.082834904), T(0.59352854), T(0.50294794), T(1.5657616)} * b3_5) + V{0, T(-0.015410768), T(0.11381522), T(-0.8753039), T(1.0982107), T(-0.32209466), T(0.4518901), T(-1.1105333)} * b3_6)));
+    lanes_store(out + 0, o0);
+    lanes_store(out + 8, o1);
+    return true;
+  }
+};
+#endif
+
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
 // per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
 // than three scalar passes). rotate() returns false where there is no such form (double, fewer
@@ -306,6 +364,7 @@ struct sh_rotate_4_rgb<float> {
 template <class T>
 void sh_rotate_4_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
+  if (channels == 1 && sh_rotate_4_points<T>::rotate(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], in, out)) return;
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3;
   sh_rotate_4_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3);
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler

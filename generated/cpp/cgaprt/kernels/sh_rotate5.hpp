@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:f6d779321edcc29d
+// inputs-hash: sha256:2b60013fdb056acd
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -367,6 +367,90 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
+// The float single set, one channel, re-evaluated at 16 fixed points (generator/families/
+// sh_rotate_points.py): 154 vector operations, 65 broadcasts, 4 stores. rotate() returns false
+// where there is no such form (double, or no vector extension): the zyz path runs.
+template <class T>
+struct sh_rotate_5_points {
+  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, const T*, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_5_points<float> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  // in may equal out: every read comes before the stores.
+  static CGAPRT_KERNEL_INLINE bool rotate(T R_w, T R_x, T R_y, T R_z, const T* in, T* out) {
+    const T c0 = in[0];
+    const T n2 = (R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z), inv = T(1) / n2;
+    const T r2 = n2 * n2, r4 = r2 * r2;
+    const T m00 = (R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z), m01 = -(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m02 = (T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z);
+    const T m10 = (T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m11 = (R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z), m12 = -(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z);
+    const T m20 = -(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z), m21 = (T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z), m22 = (R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z);
+    const T inv2 = inv * inv;
+    const T inv3 = inv2 * inv;
+    const T inv4 = inv3 * inv;
+    const V ex0 = V{T(-0.25523964), T(-0.41043878), T(-0.24376345), T(-0.99643868), T(0.86503196), T(-0.8822381), T(-0.74006164), T(-0.60423224)}, ey0 = V{T(0.0918444), T(-0.26179699), T(0.8895072), T(-0.083860061), T(-0.47545506), T(0.23305386), T(0.61011689), T(0.6006015)}, ez0 = V{T(-0.96250576), T(0.87350006), T(-0.38646647), T(-0.0088000772), T(0.16019425), T(0.40907436), T(0.28295964), T(-0.52362318)};
+    const V qx0 = ex0 * m00 + ey0 * m10 + ez0 * m20, qy0 = ex0 * m01 + ey0 * m11 + ez0 * m21, qz0 = ex0 * m02 + ey0 * m12 + ez0 * m22;
+    const V c2_0 = qx0 * qx0 - qy0 * qy0, s2_0 = qx0 * qy0 + qy0 * qx0;
+    const V c3_0 = c2_0 * qx0 - s2_0 * qy0, s3_0 = c2_0 * qy0 + s2_0 * qx0;
+    const V c4_0 = c3_0 * qx0 - s3_0 * qy0, s4_0 = c3_0 * qy0 + s3_0 * qx0;
+    const V qzz0 = qz0 * qz0;
+    const V g1_0 = inv * ((in[1] * T(0.48860251) * qy0 + in[2] * T(0.48860251) * qz0) + in[3] * T(0.48860251) * qx0);
+    const V g2_0 = inv2 * (((in[4] * T(0.54627422) * s2_0 + in[5] * T(1.0925484) * qz0 * qy0) + in[6] * (T(0.9461747) * qzz0 + T(-0.31539157) * r2)) + (in[7] * T(1.0925484) * qz0 * qx0 + in[8] * T(0.54627422) * c2_0));
+    const V g3_0 = inv3 * (((in[9] * T(0.59004359) * s3_0 + in[10] * T(1.4453057) * qz0 * s2_0) + (in[11] * (T(2.285229) * qzz0 + T(-0.4570458) * r2) * qy0 + in[12] * (T(1.8658817) * qzz0 + T(-1.119529) * r2) * qz0)) + ((in[13] * (T(2.285229) * qzz0 + T(-0.4570458) * r2) * qx0 + in[14] * T(1.4453057) * qz0 * c2_0) + in[15] * T(0.59004359) * c3_0));
+    const V g4_0 = inv4 * ((((in[16] * T(0.62583574) * s4_0 + in[17] * T(1.7701308) * qz0 * s3_0) + in[18] * (T(3.3116114) * qzz0 + T(-0.47308735) * r2) * s2_0) + (in[19] * (T(4.6833258) * qzz0 + T(-2.0071396) * r2) * qz0 * qy0 + in[20] * ((T(3.7024941) * qzz0 + T(-3.1735664) * r2) * qzz0 + T(0.31735664) * r4))) + ((in[21] * (T(4.6833258) * qzz0 + T(-2.0071396) * r2) * qz0 * qx0 + in[22] * (T(3.3116114) * qzz0 + T(-0.47308735) * r2) * c2_0) + (in[23] * T(1.7701308) * qz0 * c3_0 + in[24] * T(0.62583574) * c4_0)));
+    const V ex1 = V{T(0.4246315), T(0.49922144), T(0.26781944), T(0.13791739), T(-0.84996086), T(-0.88547908), T(0.019404944), T(-0.73218989)}, ey1 = V{T(-0.49037399), T(0.76692735), T(-0.1783336), T(0.53608423), T(0.28343733), T(-0.46213699), T(-0.60436078), T(0.21961854)}, ez1 = V{T(-0.76106599), T(0.40323739), T(0.94682093), T(-0.83282201), T(0.44410564), T(-0.048540828), T(-0.79647442), T(0.64472138)};
+    const V qx1 = ex1 * m00 + ey1 * m10 + ez1 * m20, qy1 = ex1 * m01 + ey1 * m11 + ez1 * m21, qz1 = ex1 * m02 + ey1 * m12 + ez1 * m22;
+    const V c2_1 = qx1 * qx1 - qy1 * qy1, s2_1 = qx1 * qy1 + qy1 * qx1;
+    const V c3_1 = c2_1 * qx1 - s2_1 * qy1, s3_1 = c2_1 * qy1 + s2_1 * qx1;
+    const V c4_1 = c3_1 * qx1 - s3_1 * qy1, s4_1 = c3_1 * qy1 + s3_1 * qx1;
+    const V qzz1 = qz1 * qz1;
+    const V g4_1 = inv4 * ((((in[16] * T(0.62583574) * s4_1 + in[17] * T(1.7701308) * qz1 * s3_1) + in[18] * (T(3.3116114) * qzz1 + T(-0.47308735) * r2) * s2_1) + (in[19] * (T(4.6833258) * qzz1 + T(-2.0071396) * r2) * qz1 * qy1 + in[20] * ((T(3.7024941) * qzz1 + T(-3.1735664) * r2) * qzz1 + T(0.31735664) * r4))) + ((in[21] * (T(4.6833258) * qzz1 + T(-2.0071396) * r2) * qz1 * qx1 + in[22] * (T(3.3116114) * qzz1 + T(-0.47308735) * r2) * c2_1) + (in[23] * T(1.7701308) * qz1 * c3_1 + in[24] * T(0.62583574) * c4_1)));
+    const V g1_0lo = __builtin_shufflevector(g1_0, g1_0, 0, 1, 2, 3, 0, 1, 2, 3);
+    const V b1_0 = __builtin_shufflevector(g1_0lo, g1_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b1_1 = __builtin_shufflevector(g1_0lo, g1_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b1_2 = __builtin_shufflevector(g1_0lo, g1_0lo, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V g2_0lo = __builtin_shufflevector(g2_0, g2_0, 0, 1, 2, 3, 0, 1, 2, 3);
+    const V b2_0 = __builtin_shufflevector(g2_0lo, g2_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b2_1 = __builtin_shufflevector(g2_0lo, g2_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b2_2 = __builtin_shufflevector(g2_0lo, g2_0lo, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V b2_3 = __builtin_shufflevector(g2_0lo, g2_0lo, 3, 3, 3, 3, 7, 7, 7, 7);
+    const V g2_0hi = __builtin_shufflevector(g2_0, g2_0, 4, 5, 6, 7, 4, 5, 6, 7);
+    const V b2_4 = __builtin_shufflevector(g2_0hi, g2_0hi, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V g3_0lo = __builtin_shufflevector(g3_0, g3_0, 0, 1, 2, 3, 0, 1, 2, 3);
+    const V b3_0 = __builtin_shufflevector(g3_0lo, g3_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b3_1 = __builtin_shufflevector(g3_0lo, g3_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b3_2 = __builtin_shufflevector(g3_0lo, g3_0lo, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V b3_3 = __builtin_shufflevector(g3_0lo, g3_0lo, 3, 3, 3, 3, 7, 7, 7, 7);
+    const V g3_0hi = __builtin_shufflevector(g3_0, g3_0, 4, 5, 6, 7, 4, 5, 6, 7);
+    const V b3_4 = __builtin_shufflevector(g3_0hi, g3_0hi, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b3_5 = __builtin_shufflevector(g3_0hi, g3_0hi, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b3_6 = __builtin_shufflevector(g3_0hi, g3_0hi, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V g4_0lo = __builtin_shufflevector(g4_0, g4_0, 0, 1, 2, 3, 0, 1, 2, 3);
+    const V b4_0 = __builtin_shufflevector(g4_0lo, g4_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b4_1 = __builtin_shufflevector(g4_0lo, g4_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b4_2 = __builtin_shufflevector(g4_0lo, g4_0lo, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V b4_3 = __builtin_shufflevector(g4_0lo, g4_0lo, 3, 3, 3, 3, 7, 7, 7, 7);
+    const V g4_0hi = __builtin_shufflevector(g4_0, g4_0, 4, 5, 6, 7, 4, 5, 6, 7);
+    const V b4_4 = __builtin_shufflevector(g4_0hi, g4_0hi, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V b4_5 = __builtin_shufflevector(g4_0hi, g4_0hi, 1, 1, 1, 1, 5, 5, 5, 5);
+    const V b4_6 = __builtin_shufflevector(g4_0hi, g4_0hi, 2, 2, 2, 2, 6, 6, 6, 6);
+    const V b4_7 = __builtin_shufflevector(g4_0hi, g4_0hi, 3, 3, 3, 3, 7, 7, 7, 7);
+    const V g4_1lo = __builtin_shufflevector(g4_1, g4_1, 0, 1, 2, 3, 0, 1, 2, 3);
+    const V b4_8 = __builtin_shufflevector(g4_1lo, g4_1lo, 0, 0, 0, 0, 4, 4, 4, 4);
+    const V o0 = (((V{T(-1.379611), T(-1.5925841), T(-2.5093737), 0, 0, 0, 0, 0} * b1_0 + V{T(-0.50492098), T(0.75989135), T(-3.0472303), 0, 0, 0, 0, 0} * b1_1) + (V{T(2.294727), T(0.38808815), T(-0.63775067), 0, 0, 0, 0, 0} * b1_2 + V{0, 0, 0, T(0.34571003), T(-0.69188176), T(0.91113481), T(1.5530579), T(0.44826979)} * b2_0)) + ((V{0, 0, 0, T(-0.44360612), T(-0.83936673), T(0.54298252), T(-1.5282448), T(0.42155725)} * b2_1 + V{0, 0, 0, T(0.73687675), T(-2.0536201), T(-0.66046234), T(0.77247156), T(-0.52228093)} * b2_2) + (V{0, 0, 0, T(1.8314218), T(-1.695307), T(-0.749162), T(1.0049228), T(1.0924094)} * b2_3 + V{0, 0, 0, T(-2.3774385), T(0.55837557), T(0.28591404), T(-0.6908646), T(0.58187951)} * b2_4)));
+    const V o1 = ((((V{T(-0.40636432), T(1.6011028), T(-0.72140021), T(-1.9393128), T(0.32581125), T(-0.15898169), T(0.27989853), 0} * b3_0 + V{T(-0.40362389), T(-0.10274008), T(-2.2544811), T(-0.13541828), T(-0.59463925), T(-0.25449638), T(-0.51746258), 0} * b3_1) + (V{T(-0.62397416), T(1.2530659), T(-0.48641577), T(-0.78564006), T(0.89180519), T(1.0032356), T(0.79830505), 0} * b3_2 + V{T(-1.4207291), T(0.48962847), T(-2.4415607), T(-1.3767948), T(1.1687966), T(-0.49491243), T(-0.63174451), 0} * b3_3)) + ((V{T(-1.1292238), T(-1.5269786), T(-0.34455947), T(0.022459014), T(-0.41360352), T(-0.014645331), T(-0.055655438), 0} * b3_4 + V{T(1.066207), T(-0.30987886), T(1.5084435), T(0.61493329), T(-0.60058248), T(1.5033112), T(-0.67300346), 0} * b3_5) + (V{T(-0.88894241), T(-0.6899625), T(-2.9039553), T(-1.3657395), T(0.80755341), T(-0.53629919), T(0.66826836), 0} * b3_6 + V{0, 0, 0, 0, 0, 0, 0, T(-0.083411406)} * b4_0))) + (((V{0, 0, 0, 0, 0, 0, 0, T(-0.10759949)} * b4_1 + V{0, 0, 0, 0, 0, 0, 0, T(0.41749298)} * b4_2) + (V{0, 0, 0, 0, 0, 0, 0, T(0.28507201)} * b4_3 + V{0, 0, 0, 0, 0, 0, 0, T(-0.97716538)} * b4_4)) + ((V{0, 0, 0, 0, 0, 0, 0, T(-0.9924111)} * b4_5 + V{0, 0, 0, 0, 0, 0, 0, T(0.49120398)} * b4_6) + (V{0, 0, 0, 0, 0, 0, 0, T(0.33226801)} * b4_7 + V{0, 0, 0, 0, 0, 0, 0, T(-0.59033407)} * b4_8))));
+    const V o2 = ((((V{T(0.1986076), T(-0.88367272), T(-0.0579799), T(1.6028633), T(-0.23818434), T(0.94281677), T(-0.32597982), T(-0.20575402)} * b4_0 + V{T(0.66829348), T(-0.52787274), T(-1.194742), T(0.80651071), T(-1.4060531), T(0.52525907), T(-0.61896366), T(-0.084971876)} * b4_1) + V{T(0.88834826), T(0.15230981), T(0.75286734), T(0.77206913), T(-0.4544007), T(0.29757371), T(-0.6176856), T(-0.3067022)} * b4_2) + (V{T(0.13671627), T(-0.41821491), T(-0.92480401), T(0.35314), T(-0.335964), T(-1.5754948), T(-0.47940345), T(0.10357623)} * b4_3 + V{T(0.10334209), T(0.17634844), T(0.85423746), T(0.79023953), T(-0.41641856), T(-0.020373913), T(0.018002738), T(-0.086962054)} * b4_4)) + ((V{T(0.58582126), T(-0.48148436), T(-0.56940844), T(-0.084112717), T(-0.23179498), T(0.20364026), T(-0.74629982), T(0.49472234)} * b4_5 + V{T(0.76770581), T(0.049186329), T(-0.86484644), T(0.11154959), T(-0.0366906), T(-1.2331537), T(-0.39429642), T(-1.195998)} * b4_6) + (V{T(-0.31501315), T(-0.72841008), T(-0.78845327), T(0.055038095), T(-0.2608996), T(-0.80415214), T(-1.238657), T(-0.85351144)} * b4_7 + V{T(0.84535205), T(-1.299966), T(-0.12631358), T(0.63889126), T(-1.0144943), T(0.41177847), T(0.26204739), T(-0.028619298)} * b4_8)));
+    out[0] = c0;
+    lanes_store(out + 1, o0);
+    lanes_store(out + 9, o1);
+    lanes_store(out + 17, o2);
+    return true;
+  }
+};
+#endif
+
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
 // per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
 // than three scalar passes). rotate() returns false where there is no such form (double, fewer
@@ -390,6 +474,7 @@ struct sh_rotate_5_rgb<float> {
 template <class T>
 void sh_rotate_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
+  if (channels == 1 && sh_rotate_5_points<T>::rotate(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], in, out)) return;
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
   sh_rotate_5_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler

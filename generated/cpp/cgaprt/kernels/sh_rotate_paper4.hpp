@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2c883d7ab4d58544
+// inputs-hash: sha256:2560eaff9c0f391d
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -171,6 +171,72 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_4_apply(T d1, T d2, T d3, T d4, T d5, 
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
+// The single set's factors d in lane vectors (generator/families/sh_rotate_paper_lanes.py), float:
+// 35 vector operations, 9 blends, 2 stores, against 229 scalar ones in _setup. scales()
+// returns false where there is no lane form (double, or no vector extension): _setup runs.
+template <class T>
+struct sh_rotate_paper_4_lanes {
+  static CGAPRT_KERNEL_INLINE bool scales(T, T, T, T, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_paper_4_lanes<float> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  // d[0..16): the factor of each coefficient (d[0] = 1).
+  static CGAPRT_KERNEL_INLINE bool scales(T R_w, T R_x, T R_y, T R_z, T* d) {
+    const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
+    const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
+    const T m01 = inv_n2 * (-(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m02 = inv_n2 * ((T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m10 = inv_n2 * ((T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m11 = inv_n2 * ((R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z));
+    const T m12 = inv_n2 * (-(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m20 = inv_n2 * (-(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m21 = inv_n2 * ((T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m22 = inv_n2 * ((R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z));
+    // d[0..8): (l, m) = (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1)
+    const V px0 = V{0, 0, 0, T(1), T(0.70710678), 0, 0, T(0.70710678)}, py0 = V{0, T(1), 0, 0, T(0.70710678), T(0.70710678), 0, 0}, pz0 = V{T(1), T(1.0536712e-08), T(1), T(1.0536712e-08), T(1.0536712e-08), T(0.70710678), T(1), T(0.70710678)};
+    const V rx0 = px0 * m00 + py0 * m01 + pz0 * m02;
+    const V ry0 = px0 * m10 + py0 * m11 + pz0 * m12;
+    const V rz0 = px0 * m20 + py0 * m21 + pz0 * m22;
+    V h0 = V{0, 0, 0, 0, 0, 0, T(1.5), 0};
+    h0 = h0 * rz0 + V{0, 0, T(1), 0, 0, T(2), 0, T(2)};
+    h0 = h0 * rz0 + V{T(1), T(1), 0, T(1), T(1), 0, T(-0.5), 0};
+    V t0 = V{} + T(1);
+    t0 = __builtin_shufflevector(t0, rx0, 0, 1, 2, 11, 4, 5, 6, 15);
+    t0 = __builtin_shufflevector(t0, ry0, 0, 9, 2, 3, 4, 13, 6, 7);
+    const V s2_0 = rx0 * ry0 + ry0 * rx0;
+    t0 = __builtin_shufflevector(t0, s2_0, 0, 1, 2, 3, 12, 5, 6, 7);
+    h0 = h0 * t0;
+    lanes_store(d + 0, h0);
+    // d[8..16): (l, m) = (2,2) (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3)
+    const V px1 = V{T(1), T(0.8660254), T(0.57735027), 0, 0, T(0.51639777), T(0.81649658), T(1)}, py1 = V{0, T(0.5), T(0.57735027), T(0.51639777), 0, 0, 0, 0}, pz1 = V{T(1.0536712e-08), T(1.0536712e-08), T(0.57735027), T(0.85634884), T(1), T(0.85634884), T(0.57735027), T(1.0536712e-08)};
+    const V rx1 = px1 * m00 + py1 * m01 + pz1 * m02;
+    const V ry1 = px1 * m10 + py1 * m11 + pz1 * m12;
+    const V rz1 = px1 * m20 + py1 * m21 + pz1 * m22;
+    V h1 = V{0, 0, 0, 0, T(2.5), 0, 0, 0};
+    h1 = h1 * rz1 + V{0, 0, 0, T(3.6309219), 0, T(3.6309219), 0, 0};
+    h1 = h1 * rz1 + V{0, 0, T(2.5980762), 0, T(-1.5), 0, T(2.5980762), 0};
+    h1 = h1 * rz1 + V{T(1), T(1), 0, T(-0.72618438), 0, T(-0.72618438), 0, T(1)};
+    V t1 = V{} + T(1);
+    t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 4, 13, 6, 7);
+    t1 = __builtin_shufflevector(t1, ry1, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c2_1 = rx1 * rx1 - ry1 * ry1;
+    const V s2_1 = rx1 * ry1 + ry1 * rx1;
+    t1 = __builtin_shufflevector(t1, c2_1, 8, 1, 2, 3, 4, 5, 14, 7);
+    t1 = __builtin_shufflevector(t1, s2_1, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c3_1 = c2_1 * rx1 - s2_1 * ry1;
+    const V s3_1 = c2_1 * ry1 + s2_1 * rx1;
+    t1 = __builtin_shufflevector(t1, c3_1, 0, 1, 2, 3, 4, 5, 6, 15);
+    t1 = __builtin_shufflevector(t1, s3_1, 0, 9, 2, 3, 4, 5, 6, 7);
+    h1 = h1 * t1;
+    lanes_store(d + 8, h1);
+    return true;
+  }
+};
+#endif
+
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
 // per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
 // than three scalar passes). rotate() returns false where there is no such form (double, fewer
@@ -195,6 +261,13 @@ template <class T>
 void sh_rotate_paper_4_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
+  {
+    T d[16];
+    if (sh_rotate_paper_4_lanes<T>::scales(q[0], q[1], q[2], q[3], d)) {
+      scale_each<16>(d, in, out, channels);
+      return;
+    }
+  }
   T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15;
   sh_rotate_paper_4_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15);
   if (channels == 3 && sh_rotate_paper_4_rgb<T>::rotate(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, in, out)) return;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2c883d7ab4d58544
+// inputs-hash: sha256:2560eaff9c0f391d
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -271,6 +271,102 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_5_apply(T d1, T d2, T d3, T d4, T d5, 
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
+// The single set's factors d in lane vectors (generator/families/sh_rotate_paper_lanes.py), float:
+// 63 vector operations, 18 blends, 4 stores, against 408 scalar ones in _setup. scales()
+// returns false where there is no lane form (double, or no vector extension): _setup runs.
+template <class T>
+struct sh_rotate_paper_5_lanes {
+  static CGAPRT_KERNEL_INLINE bool scales(T, T, T, T, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_paper_5_lanes<float> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  // d[0..25): the factor of each coefficient (d[0] = 1).
+  static CGAPRT_KERNEL_INLINE bool scales(T R_w, T R_x, T R_y, T R_z, T* d) {
+    const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
+    const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
+    const T m01 = inv_n2 * (-(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m02 = inv_n2 * ((T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m10 = inv_n2 * ((T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m11 = inv_n2 * ((R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z));
+    const T m12 = inv_n2 * (-(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m20 = inv_n2 * (-(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m21 = inv_n2 * ((T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m22 = inv_n2 * ((R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z));
+    d[0] = T(1);
+    // d[1..9): (l, m) = (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1) (2,2)
+    const V px0 = V{0, 0, T(1), T(0.70710678), 0, 0, T(0.70710678), T(1)}, py0 = V{T(1), 0, 0, T(0.70710678), T(0.70710678), 0, 0, 0}, pz0 = V{T(1.0536712e-08), T(1), T(1.0536712e-08), T(1.0536712e-08), T(0.70710678), T(1), T(0.70710678), T(1.0536712e-08)};
+    const V rx0 = px0 * m00 + py0 * m01 + pz0 * m02;
+    const V ry0 = px0 * m10 + py0 * m11 + pz0 * m12;
+    const V rz0 = px0 * m20 + py0 * m21 + pz0 * m22;
+    V h0 = V{0, 0, 0, 0, 0, T(1.5), 0, 0};
+    h0 = h0 * rz0 + V{0, T(1), 0, 0, T(2), 0, T(2), 0};
+    h0 = h0 * rz0 + V{T(1), 0, T(1), T(1), 0, T(-0.5), 0, T(1)};
+    V t0 = V{} + T(1);
+    t0 = __builtin_shufflevector(t0, rx0, 0, 1, 10, 3, 4, 5, 14, 7);
+    t0 = __builtin_shufflevector(t0, ry0, 8, 1, 2, 3, 12, 5, 6, 7);
+    const V c2_0 = rx0 * rx0 - ry0 * ry0;
+    const V s2_0 = rx0 * ry0 + ry0 * rx0;
+    t0 = __builtin_shufflevector(t0, c2_0, 0, 1, 2, 3, 4, 5, 6, 15);
+    t0 = __builtin_shufflevector(t0, s2_0, 0, 1, 2, 11, 4, 5, 6, 7);
+    h0 = h0 * t0;
+    lanes_store(d + 1, h0);
+    // d[9..17): (l, m) = (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3) (4,-4)
+    const V px1 = V{T(0.8660254), T(0.57735027), 0, 0, T(0.51639777), T(0.81649658), T(1), T(0.92387953)}, py1 = V{T(0.5), T(0.57735027), T(0.51639777), 0, 0, 0, 0, T(0.38268343)}, pz1 = V{T(1.0536712e-08), T(0.57735027), T(0.85634884), T(1), T(0.85634884), T(0.57735027), T(1.0536712e-08), T(1.0536712e-08)};
+    const V rx1 = px1 * m00 + py1 * m01 + pz1 * m02;
+    const V ry1 = px1 * m10 + py1 * m11 + pz1 * m12;
+    const V rz1 = px1 * m20 + py1 * m21 + pz1 * m22;
+    V h1 = V{0, 0, 0, T(2.5), 0, 0, 0, 0};
+    h1 = h1 * rz1 + V{0, 0, T(3.6309219), 0, T(3.6309219), 0, 0, 0};
+    h1 = h1 * rz1 + V{0, T(2.5980762), 0, T(-1.5), 0, T(2.5980762), 0, 0};
+    h1 = h1 * rz1 + V{T(1), 0, T(-0.72618438), 0, T(-0.72618438), 0, T(1), T(1)};
+    V t1 = V{} + T(1);
+    t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 12, 5, 6, 7);
+    t1 = __builtin_shufflevector(t1, ry1, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c2_1 = rx1 * rx1 - ry1 * ry1;
+    const V s2_1 = rx1 * ry1 + ry1 * rx1;
+    t1 = __builtin_shufflevector(t1, c2_1, 0, 1, 2, 3, 4, 13, 6, 7);
+    t1 = __builtin_shufflevector(t1, s2_1, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V c3_1 = c2_1 * rx1 - s2_1 * ry1;
+    const V s3_1 = c2_1 * ry1 + s2_1 * rx1;
+    t1 = __builtin_shufflevector(t1, c3_1, 0, 1, 2, 3, 4, 5, 14, 7);
+    t1 = __builtin_shufflevector(t1, s3_1, 8, 1, 2, 3, 4, 5, 6, 7);
+    const V s4_1 = c3_1 * ry1 + s3_1 * rx1;
+    t1 = __builtin_shufflevector(t1, s4_1, 0, 1, 2, 3, 4, 5, 6, 15);
+    h1 = h1 * t1;
+    lanes_store(d + 9, h1);
+    // d[17..25): (l, m) = (4,-3) (4,-2) (4,-1) (4,0) (4,1) (4,2) (4,3) (4,4)
+    const V px2 = V{T(0.75), T(0.46291005), 0, 0, T(0.40478769), T(0.65465367), T(0.8660254), T(1)}, py2 = V{T(0.4330127), T(0.46291005), T(0.40478769), 0, 0, 0, 0, 0}, pz2 = V{T(0.5), T(0.75592895), T(0.9144107), T(1), T(0.9144107), T(0.75592895), T(0.5), T(1.0536712e-08)};
+    const V rx2 = px2 * m00 + py2 * m01 + pz2 * m02;
+    const V ry2 = px2 * m10 + py2 * m11 + pz2 * m12;
+    const V rz2 = px2 * m20 + py2 * m21 + pz2 * m22;
+    V h2 = V{0, 0, 0, T(4.375), 0, 0, 0, 0};
+    h2 = h2 * rz2 + V{0, 0, T(6.6286233), 0, T(6.6286233), 0, 0, 0};
+    h2 = h2 * rz2 + V{0, T(5.4444444), 0, T(-3.75), 0, T(5.4444444), 0, 0};
+    h2 = h2 * rz2 + V{T(3.0792014), 0, T(-2.8408385), 0, T(-2.8408385), 0, T(3.0792014), 0};
+    h2 = h2 * rz2 + V{0, T(-0.77777778), 0, T(0.375), 0, T(-0.77777778), 0, T(1)};
+    V t2 = V{} + T(1);
+    t2 = __builtin_shufflevector(t2, rx2, 0, 1, 2, 3, 12, 5, 6, 7);
+    t2 = __builtin_shufflevector(t2, ry2, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c2_2 = rx2 * rx2 - ry2 * ry2;
+    const V s2_2 = rx2 * ry2 + ry2 * rx2;
+    t2 = __builtin_shufflevector(t2, c2_2, 0, 1, 2, 3, 4, 13, 6, 7);
+    t2 = __builtin_shufflevector(t2, s2_2, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V c3_2 = c2_2 * rx2 - s2_2 * ry2;
+    const V s3_2 = c2_2 * ry2 + s2_2 * rx2;
+    t2 = __builtin_shufflevector(t2, c3_2, 0, 1, 2, 3, 4, 5, 14, 7);
+    t2 = __builtin_shufflevector(t2, s3_2, 8, 1, 2, 3, 4, 5, 6, 7);
+    const V c4_2 = c3_2 * rx2 - s3_2 * ry2;
+    t2 = __builtin_shufflevector(t2, c4_2, 0, 1, 2, 3, 4, 5, 6, 15);
+    h2 = h2 * t2;
+    lanes_store(d + 17, h2);
+    return true;
+  }
+};
+#endif
+
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
 // per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
 // than three scalar passes). rotate() returns false where there is no such form (double, fewer
@@ -295,6 +391,13 @@ template <class T>
 void sh_rotate_paper_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
+  {
+    T d[25];
+    if (sh_rotate_paper_5_lanes<T>::scales(q[0], q[1], q[2], q[3], d)) {
+      scale_each<25>(d, in, out, channels);
+      return;
+    }
+  }
   T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24;
   sh_rotate_paper_5_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24);
   if (channels == 3 && sh_rotate_paper_5_rgb<T>::rotate(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, in, out)) return;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2c883d7ab4d58544
+// inputs-hash: sha256:2560eaff9c0f391d
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -410,6 +410,151 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_6_apply(T d1, T d2, T d3, T d4, T d5, 
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
+// The single set's factors d in lane vectors (generator/families/sh_rotate_paper_lanes.py), float:
+// 115 vector operations, 32 blends, 5 stores, against 683 scalar ones in _setup. scales()
+// returns false where there is no lane form (double, or no vector extension): _setup runs.
+template <class T>
+struct sh_rotate_paper_6_lanes {
+  static CGAPRT_KERNEL_INLINE bool scales(T, T, T, T, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_paper_6_lanes<float> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  // d[0..36): the factor of each coefficient (d[0] = 1).
+  static CGAPRT_KERNEL_INLINE bool scales(T R_w, T R_x, T R_y, T R_z, T* d) {
+    const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
+    const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
+    const T m01 = inv_n2 * (-(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m02 = inv_n2 * ((T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m10 = inv_n2 * ((T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m11 = inv_n2 * ((R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z));
+    const T m12 = inv_n2 * (-(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m20 = inv_n2 * (-(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m21 = inv_n2 * ((T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m22 = inv_n2 * ((R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z));
+    // d[0..8): (l, m) = (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1)
+    const V px0 = V{0, 0, 0, T(1), T(0.70710678), 0, 0, T(0.70710678)}, py0 = V{0, T(1), 0, 0, T(0.70710678), T(0.70710678), 0, 0}, pz0 = V{T(1), T(1.0536712e-08), T(1), T(1.0536712e-08), T(1.0536712e-08), T(0.70710678), T(1), T(0.70710678)};
+    const V rx0 = px0 * m00 + py0 * m01 + pz0 * m02;
+    const V ry0 = px0 * m10 + py0 * m11 + pz0 * m12;
+    const V rz0 = px0 * m20 + py0 * m21 + pz0 * m22;
+    V h0 = V{0, 0, 0, 0, 0, 0, T(1.5), 0};
+    h0 = h0 * rz0 + V{0, 0, T(1), 0, 0, T(2), 0, T(2)};
+    h0 = h0 * rz0 + V{T(1), T(1), 0, T(1), T(1), 0, T(-0.5), 0};
+    V t0 = V{} + T(1);
+    t0 = __builtin_shufflevector(t0, rx0, 0, 1, 2, 11, 4, 5, 6, 15);
+    t0 = __builtin_shufflevector(t0, ry0, 0, 9, 2, 3, 4, 13, 6, 7);
+    const V s2_0 = rx0 * ry0 + ry0 * rx0;
+    t0 = __builtin_shufflevector(t0, s2_0, 0, 1, 2, 3, 12, 5, 6, 7);
+    h0 = h0 * t0;
+    lanes_store(d + 0, h0);
+    // d[8..16): (l, m) = (2,2) (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3)
+    const V px1 = V{T(1), T(0.8660254), T(0.57735027), 0, 0, T(0.51639777), T(0.81649658), T(1)}, py1 = V{0, T(0.5), T(0.57735027), T(0.51639777), 0, 0, 0, 0}, pz1 = V{T(1.0536712e-08), T(1.0536712e-08), T(0.57735027), T(0.85634884), T(1), T(0.85634884), T(0.57735027), T(1.0536712e-08)};
+    const V rx1 = px1 * m00 + py1 * m01 + pz1 * m02;
+    const V ry1 = px1 * m10 + py1 * m11 + pz1 * m12;
+    const V rz1 = px1 * m20 + py1 * m21 + pz1 * m22;
+    V h1 = V{0, 0, 0, 0, T(2.5), 0, 0, 0};
+    h1 = h1 * rz1 + V{0, 0, 0, T(3.6309219), 0, T(3.6309219), 0, 0};
+    h1 = h1 * rz1 + V{0, 0, T(2.5980762), 0, T(-1.5), 0, T(2.5980762), 0};
+    h1 = h1 * rz1 + V{T(1), T(1), 0, T(-0.72618438), 0, T(-0.72618438), 0, T(1)};
+    V t1 = V{} + T(1);
+    t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 4, 13, 6, 7);
+    t1 = __builtin_shufflevector(t1, ry1, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c2_1 = rx1 * rx1 - ry1 * ry1;
+    const V s2_1 = rx1 * ry1 + ry1 * rx1;
+    t1 = __builtin_shufflevector(t1, c2_1, 8, 1, 2, 3, 4, 5, 14, 7);
+    t1 = __builtin_shufflevector(t1, s2_1, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c3_1 = c2_1 * rx1 - s2_1 * ry1;
+    const V s3_1 = c2_1 * ry1 + s2_1 * rx1;
+    t1 = __builtin_shufflevector(t1, c3_1, 0, 1, 2, 3, 4, 5, 6, 15);
+    t1 = __builtin_shufflevector(t1, s3_1, 0, 9, 2, 3, 4, 5, 6, 7);
+    h1 = h1 * t1;
+    lanes_store(d + 8, h1);
+    // d[16..24): (l, m) = (4,-4) (4,-3) (4,-2) (4,-1) (4,0) (4,1) (4,2) (4,3)
+    const V px2 = V{T(0.92387953), T(0.75), T(0.46291005), 0, 0, T(0.40478769), T(0.65465367), T(0.8660254)}, py2 = V{T(0.38268343), T(0.4330127), T(0.46291005), T(0.40478769), 0, 0, 0, 0}, pz2 = V{T(1.0536712e-08), T(0.5), T(0.75592895), T(0.9144107), T(1), T(0.9144107), T(0.75592895), T(0.5)};
+    const V rx2 = px2 * m00 + py2 * m01 + pz2 * m02;
+    const V ry2 = px2 * m10 + py2 * m11 + pz2 * m12;
+    const V rz2 = px2 * m20 + py2 * m21 + pz2 * m22;
+    V h2 = V{0, 0, 0, 0, T(4.375), 0, 0, 0};
+    h2 = h2 * rz2 + V{0, 0, 0, T(6.6286233), 0, T(6.6286233), 0, 0};
+    h2 = h2 * rz2 + V{0, 0, T(5.4444444), 0, T(-3.75), 0, T(5.4444444), 0};
+    h2 = h2 * rz2 + V{0, T(3.0792014), 0, T(-2.8408385), 0, T(-2.8408385), 0, T(3.0792014)};
+    h2 = h2 * rz2 + V{T(1), 0, T(-0.77777778), 0, T(0.375), 0, T(-0.77777778), 0};
+    V t2 = V{} + T(1);
+    t2 = __builtin_shufflevector(t2, rx2, 0, 1, 2, 3, 4, 13, 6, 7);
+    t2 = __builtin_shufflevector(t2, ry2, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c2_2 = rx2 * rx2 - ry2 * ry2;
+    const V s2_2 = rx2 * ry2 + ry2 * rx2;
+    t2 = __builtin_shufflevector(t2, c2_2, 0, 1, 2, 3, 4, 5, 14, 7);
+    t2 = __builtin_shufflevector(t2, s2_2, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c3_2 = c2_2 * rx2 - s2_2 * ry2;
+    const V s3_2 = c2_2 * ry2 + s2_2 * rx2;
+    t2 = __builtin_shufflevector(t2, c3_2, 0, 1, 2, 3, 4, 5, 6, 15);
+    t2 = __builtin_shufflevector(t2, s3_2, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V s4_2 = c3_2 * ry2 + s3_2 * rx2;
+    t2 = __builtin_shufflevector(t2, s4_2, 8, 1, 2, 3, 4, 5, 6, 7);
+    h2 = h2 * t2;
+    lanes_store(d + 16, h2);
+    // d[24..32): (l, m) = (4,4) (5,-5) (5,-4) (5,-3) (5,-2) (5,-1) (5,0) (5,1)
+    const V px3 = V{T(1), T(0.95105652), T(0.82634297), T(0.63245553), T(0.38372839), 0, 0, T(0.33241729)}, py3 = V{0, T(0.30901699), T(0.34228247), T(0.36514837), T(0.38372839), T(0.33241729), 0, 0}, pz3 = V{T(1.0536712e-08), T(1.0536712e-08), T(0.4472136), T(0.68313006), T(0.83994348), T(0.94313241), T(1), T(0.94313241)};
+    const V rx3 = px3 * m00 + py3 * m01 + pz3 * m02;
+    const V ry3 = px3 * m10 + py3 * m11 + pz3 * m12;
+    const V rz3 = px3 * m20 + py3 * m21 + pz3 * m22;
+    const V rz23 = rz3 * rz3;
+    V h3 = V{0, 0, 0, 0, 0, T(12.237289), T(7.875), T(12.237289)};
+    h3 = h3 * rz23 + V{0, 0, 0, T(7.2209517), T(10.862473), T(-8.1581927), T(-8.75), T(-8.1581927)};
+    h3 = h3 * rz23 + V{T(1), T(1), T(3.4938562), T(-0.80232797), T(-3.6208244), T(0.58272805), T(1.875), T(0.58272805)};
+    h3 = h3 * __builtin_shufflevector(V{} + T(1), rz3, 0, 1, 10, 3, 12, 5, 14, 7);
+    V t3 = V{} + T(1);
+    t3 = __builtin_shufflevector(t3, rx3, 0, 1, 2, 3, 4, 5, 6, 15);
+    t3 = __builtin_shufflevector(t3, ry3, 0, 1, 2, 3, 4, 13, 6, 7);
+    const V c2_3 = rx3 * rx3 - ry3 * ry3;
+    const V s2_3 = rx3 * ry3 + ry3 * rx3;
+    t3 = __builtin_shufflevector(t3, s2_3, 0, 1, 2, 3, 12, 5, 6, 7);
+    const V c3_3 = c2_3 * rx3 - s2_3 * ry3;
+    const V s3_3 = c2_3 * ry3 + s2_3 * rx3;
+    t3 = __builtin_shufflevector(t3, s3_3, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c4_3 = c3_3 * rx3 - s3_3 * ry3;
+    const V s4_3 = c3_3 * ry3 + s3_3 * rx3;
+    t3 = __builtin_shufflevector(t3, c4_3, 8, 1, 2, 3, 4, 5, 6, 7);
+    t3 = __builtin_shufflevector(t3, s4_3, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V s5_3 = c4_3 * ry3 + s4_3 * rx3;
+    t3 = __builtin_shufflevector(t3, s5_3, 0, 9, 2, 3, 4, 5, 6, 7);
+    h3 = h3 * t3;
+    lanes_store(d + 24, h3);
+    // d[28..36): (l, m) = (5,-2) (5,-1) (5,0) (5,1) (5,2) (5,3) (5,4) (5,5)
+    const V px4 = V{T(0.38372839), 0, 0, T(0.33241729), T(0.54267389), T(0.73029674), T(0.89442719), T(1)}, py4 = V{T(0.38372839), T(0.33241729), 0, 0, 0, 0, 0, 0}, pz4 = V{T(0.83994348), T(0.94313241), T(1), T(0.94313241), T(0.83994348), T(0.68313006), T(0.4472136), T(1.0536712e-08)};
+    const V rx4 = px4 * m00 + py4 * m01 + pz4 * m02;
+    const V ry4 = px4 * m10 + py4 * m11 + pz4 * m12;
+    const V rz4 = px4 * m20 + py4 * m21 + pz4 * m22;
+    const V rz24 = rz4 * rz4;
+    V h4 = V{0, T(12.237289), T(7.875), T(12.237289), 0, 0, 0, 0};
+    h4 = h4 * rz24 + V{T(10.862473), T(-8.1581927), T(-8.75), T(-8.1581927), T(10.862473), T(7.2209517), 0, 0};
+    h4 = h4 * rz24 + V{T(-3.6208244), T(0.58272805), T(1.875), T(0.58272805), T(-3.6208244), T(-0.80232797), T(3.4938562), T(1)};
+    h4 = h4 * __builtin_shufflevector(V{} + T(1), rz4, 8, 1, 10, 3, 12, 5, 14, 7);
+    V t4 = V{} + T(1);
+    t4 = __builtin_shufflevector(t4, rx4, 0, 1, 2, 11, 4, 5, 6, 7);
+    t4 = __builtin_shufflevector(t4, ry4, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V c2_4 = rx4 * rx4 - ry4 * ry4;
+    const V s2_4 = rx4 * ry4 + ry4 * rx4;
+    t4 = __builtin_shufflevector(t4, c2_4, 0, 1, 2, 3, 12, 5, 6, 7);
+    t4 = __builtin_shufflevector(t4, s2_4, 8, 1, 2, 3, 4, 5, 6, 7);
+    const V c3_4 = c2_4 * rx4 - s2_4 * ry4;
+    const V s3_4 = c2_4 * ry4 + s2_4 * rx4;
+    t4 = __builtin_shufflevector(t4, c3_4, 0, 1, 2, 3, 4, 13, 6, 7);
+    const V c4_4 = c3_4 * rx4 - s3_4 * ry4;
+    const V s4_4 = c3_4 * ry4 + s3_4 * rx4;
+    t4 = __builtin_shufflevector(t4, c4_4, 0, 1, 2, 3, 4, 5, 14, 7);
+    const V c5_4 = c4_4 * rx4 - s4_4 * ry4;
+    t4 = __builtin_shufflevector(t4, c5_4, 0, 1, 2, 3, 4, 5, 6, 15);
+    h4 = h4 * t4;
+    lanes_store(d + 28, h4);
+    return true;
+  }
+};
+#endif
+
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
 // per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
 // than three scalar passes). rotate() returns false where there is no such form (double, fewer
@@ -434,6 +579,13 @@ template <class T>
 void sh_rotate_paper_6_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
+  {
+    T d[36];
+    if (sh_rotate_paper_6_lanes<T>::scales(q[0], q[1], q[2], q[3], d)) {
+      scale_each<36>(d, in, out, channels);
+      return;
+    }
+  }
   T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35;
   sh_rotate_paper_6_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35);
   if (channels == 3 && sh_rotate_paper_6_rgb<T>::rotate(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, in, out)) return;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2c883d7ab4d58544
+// inputs-hash: sha256:2560eaff9c0f391d
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 7 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -594,6 +594,190 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_7_apply(T d1, T d2, T d3, T d4, T d5, 
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
+// The single set's factors d in lane vectors (generator/families/sh_rotate_paper_lanes.py), float:
+// 157 vector operations, 46 blends, 7 stores, against 1074 scalar ones in _setup. scales()
+// returns false where there is no lane form (double, or no vector extension): _setup runs.
+template <class T>
+struct sh_rotate_paper_7_lanes {
+  static CGAPRT_KERNEL_INLINE bool scales(T, T, T, T, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_paper_7_lanes<float> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  // d[0..49): the factor of each coefficient (d[0] = 1).
+  static CGAPRT_KERNEL_INLINE bool scales(T R_w, T R_x, T R_y, T R_z, T* d) {
+    const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
+    const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
+    const T m01 = inv_n2 * (-(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m02 = inv_n2 * ((T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m10 = inv_n2 * ((T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m11 = inv_n2 * ((R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z));
+    const T m12 = inv_n2 * (-(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m20 = inv_n2 * (-(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m21 = inv_n2 * ((T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m22 = inv_n2 * ((R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z));
+    d[0] = T(1);
+    // d[1..9): (l, m) = (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1) (2,2)
+    const V px0 = V{0, 0, T(1), T(0.70710678), 0, 0, T(0.70710678), T(1)}, py0 = V{T(1), 0, 0, T(0.70710678), T(0.70710678), 0, 0, 0}, pz0 = V{T(1.0536712e-08), T(1), T(1.0536712e-08), T(1.0536712e-08), T(0.70710678), T(1), T(0.70710678), T(1.0536712e-08)};
+    const V rx0 = px0 * m00 + py0 * m01 + pz0 * m02;
+    const V ry0 = px0 * m10 + py0 * m11 + pz0 * m12;
+    const V rz0 = px0 * m20 + py0 * m21 + pz0 * m22;
+    const V rz20 = rz0 * rz0;
+    V h0 = V{0, 0, 0, 0, 0, T(1.5), 0, 0};
+    h0 = h0 * rz20 + V{T(1), T(1), T(1), T(1), T(2), T(-0.5), T(2), T(1)};
+    h0 = h0 * __builtin_shufflevector(V{} + T(1), rz0, 0, 9, 2, 3, 12, 5, 14, 7);
+    V t0 = V{} + T(1);
+    t0 = __builtin_shufflevector(t0, rx0, 0, 1, 10, 3, 4, 5, 14, 7);
+    t0 = __builtin_shufflevector(t0, ry0, 8, 1, 2, 3, 12, 5, 6, 7);
+    const V c2_0 = rx0 * rx0 - ry0 * ry0;
+    const V s2_0 = rx0 * ry0 + ry0 * rx0;
+    t0 = __builtin_shufflevector(t0, c2_0, 0, 1, 2, 3, 4, 5, 6, 15);
+    t0 = __builtin_shufflevector(t0, s2_0, 0, 1, 2, 11, 4, 5, 6, 7);
+    h0 = h0 * t0;
+    lanes_store(d + 1, h0);
+    // d[9..17): (l, m) = (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3) (4,-4)
+    const V px1 = V{T(0.8660254), T(0.57735027), 0, 0, T(0.51639777), T(0.81649658), T(1), T(0.92387953)}, py1 = V{T(0.5), T(0.57735027), T(0.51639777), 0, 0, 0, 0, T(0.38268343)}, pz1 = V{T(1.0536712e-08), T(0.57735027), T(0.85634884), T(1), T(0.85634884), T(0.57735027), T(1.0536712e-08), T(1.0536712e-08)};
+    const V rx1 = px1 * m00 + py1 * m01 + pz1 * m02;
+    const V ry1 = px1 * m10 + py1 * m11 + pz1 * m12;
+    const V rz1 = px1 * m20 + py1 * m21 + pz1 * m22;
+    const V rz21 = rz1 * rz1;
+    V h1 = V{0, 0, T(3.6309219), T(2.5), T(3.6309219), 0, 0, 0};
+    h1 = h1 * rz21 + V{T(1), T(2.5980762), T(-0.72618438), T(-1.5), T(-0.72618438), T(2.5980762), T(1), T(1)};
+    h1 = h1 * __builtin_shufflevector(V{} + T(1), rz1, 0, 9, 2, 11, 4, 13, 6, 7);
+    V t1 = V{} + T(1);
+    t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 12, 5, 6, 7);
+    t1 = __builtin_shufflevector(t1, ry1, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c2_1 = rx1 * rx1 - ry1 * ry1;
+    const V s2_1 = rx1 * ry1 + ry1 * rx1;
+    t1 = __builtin_shufflevector(t1, c2_1, 0, 1, 2, 3, 4, 13, 6, 7);
+    t1 = __builtin_shufflevector(t1, s2_1, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V c3_1 = c2_1 * rx1 - s2_1 * ry1;
+    const V s3_1 = c2_1 * ry1 + s2_1 * rx1;
+    t1 = __builtin_shufflevector(t1, c3_1, 0, 1, 2, 3, 4, 5, 14, 7);
+    t1 = __builtin_shufflevector(t1, s3_1, 8, 1, 2, 3, 4, 5, 6, 7);
+    const V s4_1 = c3_1 * ry1 + s3_1 * rx1;
+    t1 = __builtin_shufflevector(t1, s4_1, 0, 1, 2, 3, 4, 5, 6, 15);
+    h1 = h1 * t1;
+    lanes_store(d + 9, h1);
+    // d[17..25): (l, m) = (4,-3) (4,-2) (4,-1) (4,0) (4,1) (4,2) (4,3) (4,4)
+    const V px2 = V{T(0.75), T(0.46291005), 0, 0, T(0.40478769), T(0.65465367), T(0.8660254), T(1)}, py2 = V{T(0.4330127), T(0.46291005), T(0.40478769), 0, 0, 0, 0, 0}, pz2 = V{T(0.5), T(0.75592895), T(0.9144107), T(1), T(0.9144107), T(0.75592895), T(0.5), T(1.0536712e-08)};
+    const V rx2 = px2 * m00 + py2 * m01 + pz2 * m02;
+    const V ry2 = px2 * m10 + py2 * m11 + pz2 * m12;
+    const V rz2 = px2 * m20 + py2 * m21 + pz2 * m22;
+    const V rz22 = rz2 * rz2;
+    V h2 = V{0, 0, 0, T(4.375), 0, 0, 0, 0};
+    h2 = h2 * rz22 + V{0, T(5.4444444), T(6.6286233), T(-3.75), T(6.6286233), T(5.4444444), 0, 0};
+    h2 = h2 * rz22 + V{T(3.0792014), T(-0.77777778), T(-2.8408385), T(0.375), T(-2.8408385), T(-0.77777778), T(3.0792014), T(1)};
+    h2 = h2 * __builtin_shufflevector(V{} + T(1), rz2, 8, 1, 10, 3, 12, 5, 14, 7);
+    V t2 = V{} + T(1);
+    t2 = __builtin_shufflevector(t2, rx2, 0, 1, 2, 3, 12, 5, 6, 7);
+    t2 = __builtin_shufflevector(t2, ry2, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c2_2 = rx2 * rx2 - ry2 * ry2;
+    const V s2_2 = rx2 * ry2 + ry2 * rx2;
+    t2 = __builtin_shufflevector(t2, c2_2, 0, 1, 2, 3, 4, 13, 6, 7);
+    t2 = __builtin_shufflevector(t2, s2_2, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V c3_2 = c2_2 * rx2 - s2_2 * ry2;
+    const V s3_2 = c2_2 * ry2 + s2_2 * rx2;
+    t2 = __builtin_shufflevector(t2, c3_2, 0, 1, 2, 3, 4, 5, 14, 7);
+    t2 = __builtin_shufflevector(t2, s3_2, 8, 1, 2, 3, 4, 5, 6, 7);
+    const V c4_2 = c3_2 * rx2 - s3_2 * ry2;
+    t2 = __builtin_shufflevector(t2, c4_2, 0, 1, 2, 3, 4, 5, 6, 15);
+    h2 = h2 * t2;
+    lanes_store(d + 17, h2);
+    // d[25..33): (l, m) = (5,-5) (5,-4) (5,-3) (5,-2) (5,-1) (5,0) (5,1) (5,2)
+    const V px3 = V{T(0.95105652), T(0.82634297), T(0.63245553), T(0.38372839), 0, 0, T(0.33241729), T(0.54267389)}, py3 = V{T(0.30901699), T(0.34228247), T(0.36514837), T(0.38372839), T(0.33241729), 0, 0, 0}, pz3 = V{T(1.0536712e-08), T(0.4472136), T(0.68313006), T(0.83994348), T(0.94313241), T(1), T(0.94313241), T(0.83994348)};
+    const V rx3 = px3 * m00 + py3 * m01 + pz3 * m02;
+    const V ry3 = px3 * m10 + py3 * m11 + pz3 * m12;
+    const V rz3 = px3 * m20 + py3 * m21 + pz3 * m22;
+    const V rz23 = rz3 * rz3;
+    V h3 = V{0, 0, 0, 0, T(12.237289), T(7.875), T(12.237289), 0};
+    h3 = h3 * rz23 + V{0, 0, T(7.2209517), T(10.862473), T(-8.1581927), T(-8.75), T(-8.1581927), T(10.862473)};
+    h3 = h3 * rz23 + V{T(1), T(3.4938562), T(-0.80232797), T(-3.6208244), T(0.58272805), T(1.875), T(0.58272805), T(-3.6208244)};
+    h3 = h3 * __builtin_shufflevector(V{} + T(1), rz3, 0, 9, 2, 11, 4, 13, 6, 15);
+    V t3 = V{} + T(1);
+    t3 = __builtin_shufflevector(t3, rx3, 0, 1, 2, 3, 4, 5, 14, 7);
+    t3 = __builtin_shufflevector(t3, ry3, 0, 1, 2, 3, 12, 5, 6, 7);
+    const V c2_3 = rx3 * rx3 - ry3 * ry3;
+    const V s2_3 = rx3 * ry3 + ry3 * rx3;
+    t3 = __builtin_shufflevector(t3, c2_3, 0, 1, 2, 3, 4, 5, 6, 15);
+    t3 = __builtin_shufflevector(t3, s2_3, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c3_3 = c2_3 * rx3 - s2_3 * ry3;
+    const V s3_3 = c2_3 * ry3 + s2_3 * rx3;
+    t3 = __builtin_shufflevector(t3, s3_3, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c4_3 = c3_3 * rx3 - s3_3 * ry3;
+    const V s4_3 = c3_3 * ry3 + s3_3 * rx3;
+    t3 = __builtin_shufflevector(t3, s4_3, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V s5_3 = c4_3 * ry3 + s4_3 * rx3;
+    t3 = __builtin_shufflevector(t3, s5_3, 8, 1, 2, 3, 4, 5, 6, 7);
+    h3 = h3 * t3;
+    lanes_store(d + 25, h3);
+    // d[33..41): (l, m) = (5,3) (5,4) (5,5) (6,-6) (6,-5) (6,-4) (6,-3) (6,-2)
+    const V px4 = V{T(0.73029674), T(0.89442719), T(1), T(0.96592583), T(0.86819185), T(0.71923924), T(0.54296063), T(0.32696325)}, py4 = V{0, 0, 0, T(0.25881905), T(0.28209263), T(0.29791865), T(0.31347847), T(0.32696325)}, pz4 = V{T(0.68313006), T(0.4472136), T(1.0536712e-08), T(1.0536712e-08), T(0.40824829), T(0.62764592), T(0.77905391), T(0.88667359)};
+    const V rx4 = px4 * m00 + py4 * m01 + pz4 * m02;
+    const V ry4 = px4 * m10 + py4 * m11 + pz4 * m12;
+    const V rz4 = px4 * m20 + py4 * m21 + pz4 * m22;
+    const V rz24 = rz4 * rz4;
+    V h4 = V{0, 0, 0, 0, 0, 0, 0, T(21.301257)};
+    h4 = h4 * rz24 + V{T(7.2209517), 0, 0, 0, 0, T(8.98425), T(15.585325), T(-11.618868)};
+    h4 = h4 * rz24 + V{T(-0.80232797), T(3.4938562), T(1), T(1), T(3.8639255), T(-0.81675), T(-4.2505431), T(0.64549265)};
+    h4 = h4 * __builtin_shufflevector(V{} + T(1), rz4, 0, 9, 2, 3, 12, 5, 14, 7);
+    V t4 = V{} + T(1);
+    const V c2_4 = rx4 * rx4 - ry4 * ry4;
+    const V s2_4 = rx4 * ry4 + ry4 * rx4;
+    t4 = __builtin_shufflevector(t4, s2_4, 0, 1, 2, 3, 4, 5, 6, 15);
+    const V c3_4 = c2_4 * rx4 - s2_4 * ry4;
+    const V s3_4 = c2_4 * ry4 + s2_4 * rx4;
+    t4 = __builtin_shufflevector(t4, c3_4, 8, 1, 2, 3, 4, 5, 6, 7);
+    t4 = __builtin_shufflevector(t4, s3_4, 0, 1, 2, 3, 4, 5, 14, 7);
+    const V c4_4 = c3_4 * rx4 - s3_4 * ry4;
+    const V s4_4 = c3_4 * ry4 + s3_4 * rx4;
+    t4 = __builtin_shufflevector(t4, c4_4, 0, 9, 2, 3, 4, 5, 6, 7);
+    t4 = __builtin_shufflevector(t4, s4_4, 0, 1, 2, 3, 4, 13, 6, 7);
+    const V c5_4 = c4_4 * rx4 - s4_4 * ry4;
+    const V s5_4 = c4_4 * ry4 + s4_4 * rx4;
+    t4 = __builtin_shufflevector(t4, c5_4, 0, 1, 10, 3, 4, 5, 6, 7);
+    t4 = __builtin_shufflevector(t4, s5_4, 0, 1, 2, 3, 12, 5, 6, 7);
+    const V s6_4 = c5_4 * ry4 + s5_4 * rx4;
+    t4 = __builtin_shufflevector(t4, s6_4, 0, 1, 2, 11, 4, 5, 6, 7);
+    h4 = h4 * t4;
+    lanes_store(d + 33, h4);
+    // d[41..49): (l, m) = (6,-1) (6,0) (6,1) (6,2) (6,3) (6,4) (6,5) (6,6)
+    const V px5 = V{0, 0, T(0.28185528), T(0.46239587), T(0.62695693), T(0.77849894), T(0.91287093), T(1)}, py5 = V{T(0.28185528), 0, 0, 0, 0, 0, 0, 0}, pz5 = V{T(0.95945693), T(1), T(0.95945693), T(0.88667359), T(0.77905391), T(0.62764591), T(0.40824829), T(1.0536712e-08)};
+    const V rx5 = px5 * m00 + py5 * m01 + pz5 * m02;
+    const V ry5 = px5 * m10 + py5 * m11 + pz5 * m12;
+    const V rz5 = px5 * m20 + py5 * m21 + pz5 * m22;
+    const V rz25 = rz5 * rz5;
+    V h5 = V{0, T(14.4375), 0, 0, 0, 0, 0, 0};
+    h5 = h5 * rz25 + V{T(22.816199), T(-19.6875), T(22.816199), T(21.301257), 0, 0, 0, 0};
+    h5 = h5 * rz25 + V{T(-20.741999), T(6.5625), T(-20.741999), T(-11.618868), T(15.585325), T(8.98425), 0, 0};
+    h5 = h5 * rz25 + V{T(3.4569998), T(-0.3125), T(3.4569998), T(0.64549265), T(-4.2505431), T(-0.81675), T(3.8639255), T(1)};
+    h5 = h5 * __builtin_shufflevector(V{} + T(1), rz5, 8, 1, 10, 3, 12, 5, 14, 7);
+    V t5 = V{} + T(1);
+    t5 = __builtin_shufflevector(t5, rx5, 0, 1, 10, 3, 4, 5, 6, 7);
+    t5 = __builtin_shufflevector(t5, ry5, 8, 1, 2, 3, 4, 5, 6, 7);
+    const V c2_5 = rx5 * rx5 - ry5 * ry5;
+    const V s2_5 = rx5 * ry5 + ry5 * rx5;
+    t5 = __builtin_shufflevector(t5, c2_5, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c3_5 = c2_5 * rx5 - s2_5 * ry5;
+    const V s3_5 = c2_5 * ry5 + s2_5 * rx5;
+    t5 = __builtin_shufflevector(t5, c3_5, 0, 1, 2, 3, 12, 5, 6, 7);
+    const V c4_5 = c3_5 * rx5 - s3_5 * ry5;
+    const V s4_5 = c3_5 * ry5 + s3_5 * rx5;
+    t5 = __builtin_shufflevector(t5, c4_5, 0, 1, 2, 3, 4, 13, 6, 7);
+    const V c5_5 = c4_5 * rx5 - s4_5 * ry5;
+    const V s5_5 = c4_5 * ry5 + s4_5 * rx5;
+    t5 = __builtin_shufflevector(t5, c5_5, 0, 1, 2, 3, 4, 5, 14, 7);
+    const V c6_5 = c5_5 * rx5 - s5_5 * ry5;
+    t5 = __builtin_shufflevector(t5, c6_5, 0, 1, 2, 3, 4, 5, 6, 15);
+    h5 = h5 * t5;
+    lanes_store(d + 41, h5);
+    return true;
+  }
+};
+#endif
+
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
 // per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
 // than three scalar passes). rotate() returns false where there is no such form (double, fewer
@@ -618,6 +802,13 @@ template <class T>
 void sh_rotate_paper_7_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
+  {
+    T d[49];
+    if (sh_rotate_paper_7_lanes<T>::scales(q[0], q[1], q[2], q[3], d)) {
+      scale_each<49>(d, in, out, channels);
+      return;
+    }
+  }
   T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48;
   sh_rotate_paper_7_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48);
   if (channels == 3 && sh_rotate_paper_7_rgb<T>::rotate(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, in, out)) return;

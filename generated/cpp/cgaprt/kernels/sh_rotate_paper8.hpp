@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2c883d7ab4d58544
+// inputs-hash: sha256:2560eaff9c0f391d
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -829,6 +829,247 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_8_apply(T d1, T d2, T d3, T d4, T d5, 
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
+// The single set's factors d in lane vectors (generator/families/sh_rotate_paper_lanes.py), float:
+// 219 vector operations, 61 blends, 8 stores, against 1601 scalar ones in _setup. scales()
+// returns false where there is no lane form (double, or no vector extension): _setup runs.
+template <class T>
+struct sh_rotate_paper_8_lanes {
+  static CGAPRT_KERNEL_INLINE bool scales(T, T, T, T, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_paper_8_lanes<float> {
+  typedef float T;
+  typedef LaneVector<T, 8>::type V;
+  // d[0..64): the factor of each coefficient (d[0] = 1).
+  static CGAPRT_KERNEL_INLINE bool scales(T R_w, T R_x, T R_y, T R_z, T* d) {
+    const T inv_n2 = (T(1.0) / ((R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z)));
+    const T m00 = inv_n2 * ((R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z));
+    const T m01 = inv_n2 * (-(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m02 = inv_n2 * ((T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m10 = inv_n2 * ((T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y));
+    const T m11 = inv_n2 * ((R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z));
+    const T m12 = inv_n2 * (-(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m20 = inv_n2 * (-(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z));
+    const T m21 = inv_n2 * ((T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z));
+    const T m22 = inv_n2 * ((R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z));
+    // d[0..8): (l, m) = (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1)
+    const V px0 = V{0, 0, 0, T(1), T(0.70710678), 0, 0, T(0.70710678)}, py0 = V{0, T(1), 0, 0, T(0.70710678), T(0.70710678), 0, 0}, pz0 = V{T(1), T(1.0536712e-08), T(1), T(1.0536712e-08), T(1.0536712e-08), T(0.70710678), T(1), T(0.70710678)};
+    const V rx0 = px0 * m00 + py0 * m01 + pz0 * m02;
+    const V ry0 = px0 * m10 + py0 * m11 + pz0 * m12;
+    const V rz0 = px0 * m20 + py0 * m21 + pz0 * m22;
+    const V rz20 = rz0 * rz0;
+    V h0 = V{0, 0, 0, 0, 0, 0, T(1.5), 0};
+    h0 = h0 * rz20 + V{T(1), T(1), T(1), T(1), T(1), T(2), T(-0.5), T(2)};
+    h0 = h0 * __builtin_shufflevector(V{} + T(1), rz0, 0, 1, 10, 3, 4, 13, 6, 15);
+    V t0 = V{} + T(1);
+    t0 = __builtin_shufflevector(t0, rx0, 0, 1, 2, 11, 4, 5, 6, 15);
+    t0 = __builtin_shufflevector(t0, ry0, 0, 9, 2, 3, 4, 13, 6, 7);
+    const V s2_0 = rx0 * ry0 + ry0 * rx0;
+    t0 = __builtin_shufflevector(t0, s2_0, 0, 1, 2, 3, 12, 5, 6, 7);
+    h0 = h0 * t0;
+    lanes_store(d + 0, h0);
+    // d[8..16): (l, m) = (2,2) (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3)
+    const V px1 = V{T(1), T(0.8660254), T(0.57735027), 0, 0, T(0.51639777), T(0.81649658), T(1)}, py1 = V{0, T(0.5), T(0.57735027), T(0.51639777), 0, 0, 0, 0}, pz1 = V{T(1.0536712e-08), T(1.0536712e-08), T(0.57735027), T(0.85634884), T(1), T(0.85634884), T(0.57735027), T(1.0536712e-08)};
+    const V rx1 = px1 * m00 + py1 * m01 + pz1 * m02;
+    const V ry1 = px1 * m10 + py1 * m11 + pz1 * m12;
+    const V rz1 = px1 * m20 + py1 * m21 + pz1 * m22;
+    const V rz21 = rz1 * rz1;
+    V h1 = V{0, 0, 0, T(3.6309219), T(2.5), T(3.6309219), 0, 0};
+    h1 = h1 * rz21 + V{T(1), T(1), T(2.5980762), T(-0.72618438), T(-1.5), T(-0.72618438), T(2.5980762), T(1)};
+    h1 = h1 * __builtin_shufflevector(V{} + T(1), rz1, 0, 1, 10, 3, 12, 5, 14, 7);
+    V t1 = V{} + T(1);
+    t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 4, 13, 6, 7);
+    t1 = __builtin_shufflevector(t1, ry1, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c2_1 = rx1 * rx1 - ry1 * ry1;
+    const V s2_1 = rx1 * ry1 + ry1 * rx1;
+    t1 = __builtin_shufflevector(t1, c2_1, 8, 1, 2, 3, 4, 5, 14, 7);
+    t1 = __builtin_shufflevector(t1, s2_1, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c3_1 = c2_1 * rx1 - s2_1 * ry1;
+    const V s3_1 = c2_1 * ry1 + s2_1 * rx1;
+    t1 = __builtin_shufflevector(t1, c3_1, 0, 1, 2, 3, 4, 5, 6, 15);
+    t1 = __builtin_shufflevector(t1, s3_1, 0, 9, 2, 3, 4, 5, 6, 7);
+    h1 = h1 * t1;
+    lanes_store(d + 8, h1);
+    // d[16..24): (l, m) = (4,-4) (4,-3) (4,-2) (4,-1) (4,0) (4,1) (4,2) (4,3)
+    const V px2 = V{T(0.92387953), T(0.75), T(0.46291005), 0, 0, T(0.40478769), T(0.65465367), T(0.8660254)}, py2 = V{T(0.38268343), T(0.4330127), T(0.46291005), T(0.40478769), 0, 0, 0, 0}, pz2 = V{T(1.0536712e-08), T(0.5), T(0.75592895), T(0.9144107), T(1), T(0.9144107), T(0.75592895), T(0.5)};
+    const V rx2 = px2 * m00 + py2 * m01 + pz2 * m02;
+    const V ry2 = px2 * m10 + py2 * m11 + pz2 * m12;
+    const V rz2 = px2 * m20 + py2 * m21 + pz2 * m22;
+    const V rz22 = rz2 * rz2;
+    V h2 = V{0, 0, 0, 0, T(4.375), 0, 0, 0};
+    h2 = h2 * rz22 + V{0, 0, T(5.4444444), T(6.6286233), T(-3.75), T(6.6286233), T(5.4444444), 0};
+    h2 = h2 * rz22 + V{T(1), T(3.0792014), T(-0.77777778), T(-2.8408385), T(0.375), T(-2.8408385), T(-0.77777778), T(3.0792014)};
+    h2 = h2 * __builtin_shufflevector(V{} + T(1), rz2, 0, 9, 2, 11, 4, 13, 6, 15);
+    V t2 = V{} + T(1);
+    t2 = __builtin_shufflevector(t2, rx2, 0, 1, 2, 3, 4, 13, 6, 7);
+    t2 = __builtin_shufflevector(t2, ry2, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c2_2 = rx2 * rx2 - ry2 * ry2;
+    const V s2_2 = rx2 * ry2 + ry2 * rx2;
+    t2 = __builtin_shufflevector(t2, c2_2, 0, 1, 2, 3, 4, 5, 14, 7);
+    t2 = __builtin_shufflevector(t2, s2_2, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c3_2 = c2_2 * rx2 - s2_2 * ry2;
+    const V s3_2 = c2_2 * ry2 + s2_2 * rx2;
+    t2 = __builtin_shufflevector(t2, c3_2, 0, 1, 2, 3, 4, 5, 6, 15);
+    t2 = __builtin_shufflevector(t2, s3_2, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V s4_2 = c3_2 * ry2 + s3_2 * rx2;
+    t2 = __builtin_shufflevector(t2, s4_2, 8, 1, 2, 3, 4, 5, 6, 7);
+    h2 = h2 * t2;
+    lanes_store(d + 16, h2);
+    // d[24..32): (l, m) = (4,4) (5,-5) (5,-4) (5,-3) (5,-2) (5,-1) (5,0) (5,1)
+    const V px3 = V{T(1), T(0.95105652), T(0.82634297), T(0.63245553), T(0.38372839), 0, 0, T(0.33241729)}, py3 = V{0, T(0.30901699), T(0.34228247), T(0.36514837), T(0.38372839), T(0.33241729), 0, 0}, pz3 = V{T(1.0536712e-08), T(1.0536712e-08), T(0.4472136), T(0.68313006), T(0.83994348), T(0.94313241), T(1), T(0.94313241)};
+    const V rx3 = px3 * m00 + py3 * m01 + pz3 * m02;
+    const V ry3 = px3 * m10 + py3 * m11 + pz3 * m12;
+    const V rz3 = px3 * m20 + py3 * m21 + pz3 * m22;
+    const V rz23 = rz3 * rz3;
+    V h3 = V{0, 0, 0, 0, 0, T(12.237289), T(7.875), T(12.237289)};
+    h3 = h3 * rz23 + V{0, 0, 0, T(7.2209517), T(10.862473), T(-8.1581927), T(-8.75), T(-8.1581927)};
+    h3 = h3 * rz23 + V{T(1), T(1), T(3.4938562), T(-0.80232797), T(-3.6208244), T(0.58272805), T(1.875), T(0.58272805)};
+    h3 = h3 * __builtin_shufflevector(V{} + T(1), rz3, 0, 1, 10, 3, 12, 5, 14, 7);
+    V t3 = V{} + T(1);
+    t3 = __builtin_shufflevector(t3, rx3, 0, 1, 2, 3, 4, 5, 6, 15);
+    t3 = __builtin_shufflevector(t3, ry3, 0, 1, 2, 3, 4, 13, 6, 7);
+    const V c2_3 = rx3 * rx3 - ry3 * ry3;
+    const V s2_3 = rx3 * ry3 + ry3 * rx3;
+    t3 = __builtin_shufflevector(t3, s2_3, 0, 1, 2, 3, 12, 5, 6, 7);
+    const V c3_3 = c2_3 * rx3 - s2_3 * ry3;
+    const V s3_3 = c2_3 * ry3 + s2_3 * rx3;
+    t3 = __builtin_shufflevector(t3, s3_3, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c4_3 = c3_3 * rx3 - s3_3 * ry3;
+    const V s4_3 = c3_3 * ry3 + s3_3 * rx3;
+    t3 = __builtin_shufflevector(t3, c4_3, 8, 1, 2, 3, 4, 5, 6, 7);
+    t3 = __builtin_shufflevector(t3, s4_3, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V s5_3 = c4_3 * ry3 + s4_3 * rx3;
+    t3 = __builtin_shufflevector(t3, s5_3, 0, 9, 2, 3, 4, 5, 6, 7);
+    h3 = h3 * t3;
+    lanes_store(d + 24, h3);
+    // d[32..40): (l, m) = (5,2) (5,3) (5,4) (5,5) (6,-6) (6,-5) (6,-4) (6,-3)
+    const V px4 = V{T(0.54267389), T(0.73029674), T(0.89442719), T(1), T(0.96592583), T(0.86819185), T(0.71923924), T(0.54296063)}, py4 = V{0, 0, 0, 0, T(0.25881905), T(0.28209263), T(0.29791865), T(0.31347847)}, pz4 = V{T(0.83994348), T(0.68313006), T(0.4472136), T(1.0536712e-08), T(1.0536712e-08), T(0.40824829), T(0.62764592), T(0.77905391)};
+    const V rx4 = px4 * m00 + py4 * m01 + pz4 * m02;
+    const V ry4 = px4 * m10 + py4 * m11 + pz4 * m12;
+    const V rz4 = px4 * m20 + py4 * m21 + pz4 * m22;
+    const V rz24 = rz4 * rz4;
+    V h4 = V{T(10.862473), T(7.2209517), 0, 0, 0, 0, T(8.98425), T(15.585325)};
+    h4 = h4 * rz24 + V{T(-3.6208244), T(-0.80232797), T(3.4938562), T(1), T(1), T(3.8639255), T(-0.81675), T(-4.2505431)};
+    h4 = h4 * __builtin_shufflevector(V{} + T(1), rz4, 8, 1, 10, 3, 4, 13, 6, 15);
+    V t4 = V{} + T(1);
+    const V c2_4 = rx4 * rx4 - ry4 * ry4;
+    const V s2_4 = rx4 * ry4 + ry4 * rx4;
+    t4 = __builtin_shufflevector(t4, c2_4, 8, 1, 2, 3, 4, 5, 6, 7);
+    const V c3_4 = c2_4 * rx4 - s2_4 * ry4;
+    const V s3_4 = c2_4 * ry4 + s2_4 * rx4;
+    t4 = __builtin_shufflevector(t4, c3_4, 0, 9, 2, 3, 4, 5, 6, 7);
+    t4 = __builtin_shufflevector(t4, s3_4, 0, 1, 2, 3, 4, 5, 6, 15);
+    const V c4_4 = c3_4 * rx4 - s3_4 * ry4;
+    const V s4_4 = c3_4 * ry4 + s3_4 * rx4;
+    t4 = __builtin_shufflevector(t4, c4_4, 0, 1, 10, 3, 4, 5, 6, 7);
+    t4 = __builtin_shufflevector(t4, s4_4, 0, 1, 2, 3, 4, 5, 14, 7);
+    const V c5_4 = c4_4 * rx4 - s4_4 * ry4;
+    const V s5_4 = c4_4 * ry4 + s4_4 * rx4;
+    t4 = __builtin_shufflevector(t4, c5_4, 0, 1, 2, 11, 4, 5, 6, 7);
+    t4 = __builtin_shufflevector(t4, s5_4, 0, 1, 2, 3, 4, 13, 6, 7);
+    const V s6_4 = c5_4 * ry4 + s5_4 * rx4;
+    t4 = __builtin_shufflevector(t4, s6_4, 0, 1, 2, 3, 12, 5, 6, 7);
+    h4 = h4 * t4;
+    lanes_store(d + 32, h4);
+    // d[40..48): (l, m) = (6,-2) (6,-1) (6,0) (6,1) (6,2) (6,3) (6,4) (6,5)
+    const V px5 = V{T(0.32696325), 0, 0, T(0.28185528), T(0.46239587), T(0.62695693), T(0.77849894), T(0.91287093)}, py5 = V{T(0.32696325), T(0.28185528), 0, 0, 0, 0, 0, 0}, pz5 = V{T(0.88667359), T(0.95945693), T(1), T(0.95945693), T(0.88667359), T(0.77905391), T(0.62764591), T(0.40824829)};
+    const V rx5 = px5 * m00 + py5 * m01 + pz5 * m02;
+    const V ry5 = px5 * m10 + py5 * m11 + pz5 * m12;
+    const V rz5 = px5 * m20 + py5 * m21 + pz5 * m22;
+    const V rz25 = rz5 * rz5;
+    V h5 = V{0, 0, T(14.4375), 0, 0, 0, 0, 0};
+    h5 = h5 * rz25 + V{T(21.301257), T(22.816199), T(-19.6875), T(22.816199), T(21.301257), 0, 0, 0};
+    h5 = h5 * rz25 + V{T(-11.618868), T(-20.741999), T(6.5625), T(-20.741999), T(-11.618868), T(15.585325), T(8.98425), 0};
+    h5 = h5 * rz25 + V{T(0.64549265), T(3.4569998), T(-0.3125), T(3.4569998), T(0.64549265), T(-4.2505431), T(-0.81675), T(3.8639255)};
+    h5 = h5 * __builtin_shufflevector(V{} + T(1), rz5, 0, 9, 2, 11, 4, 13, 6, 15);
+    V t5 = V{} + T(1);
+    t5 = __builtin_shufflevector(t5, rx5, 0, 1, 2, 11, 4, 5, 6, 7);
+    t5 = __builtin_shufflevector(t5, ry5, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V c2_5 = rx5 * rx5 - ry5 * ry5;
+    const V s2_5 = rx5 * ry5 + ry5 * rx5;
+    t5 = __builtin_shufflevector(t5, c2_5, 0, 1, 2, 3, 12, 5, 6, 7);
+    t5 = __builtin_shufflevector(t5, s2_5, 8, 1, 2, 3, 4, 5, 6, 7);
+    const V c3_5 = c2_5 * rx5 - s2_5 * ry5;
+    const V s3_5 = c2_5 * ry5 + s2_5 * rx5;
+    t5 = __builtin_shufflevector(t5, c3_5, 0, 1, 2, 3, 4, 13, 6, 7);
+    const V c4_5 = c3_5 * rx5 - s3_5 * ry5;
+    const V s4_5 = c3_5 * ry5 + s3_5 * rx5;
+    t5 = __builtin_shufflevector(t5, c4_5, 0, 1, 2, 3, 4, 5, 14, 7);
+    const V c5_5 = c4_5 * rx5 - s4_5 * ry5;
+    t5 = __builtin_shufflevector(t5, c5_5, 0, 1, 2, 3, 4, 5, 6, 15);
+    h5 = h5 * t5;
+    lanes_store(d + 40, h5);
+    // d[48..56): (l, m) = (6,6) (7,-7) (7,-6) (7,-5) (7,-4) (7,-3) (7,-2) (7,-1)
+    const V px6 = V{T(1), T(0.97492791), T(0.89427355), T(0.77225593), T(0.63245991), T(0.47448415), T(0.2845574), 0}, py6 = V{0, T(0.22252093), T(0.23961987), T(0.25092116), T(0.26197347), T(0.27394355), T(0.2845574), T(0.24458378)}, pz6 = V{T(1.0536712e-08), T(1.0536712e-08), T(0.37796447), T(0.5836603), T(0.72894743), T(0.83655228), T(0.91545299), T(0.96962816)};
+    const V rx6 = px6 * m00 + py6 * m01 + pz6 * m02;
+    const V ry6 = px6 * m10 + py6 * m11 + pz6 * m12;
+    const V rz6 = px6 * m20 + py6 * m21 + pz6 * m22;
+    const V rz26 = rz6 * rz6;
+    V h6 = V{0, 0, 0, 0, 0, 0, 0, T(42.885482)};
+    h6 = h6 * rz26 + V{0, 0, 0, 0, 0, T(32.38816), T(41.490263), T(-49.483248)};
+    h6 = h6 * rz26 + V{0, 0, 0, T(10.741267), T(20.780272), T(-14.948381), T(-31.915587), T(13.495431)};
+    h6 = h6 * rz26 + V{T(1), T(1), T(4.2013551), T(-0.82625129), T(-4.7954473), T(0.67947188), T(4.3521255), T(-0.49983079)};
+    h6 = h6 * __builtin_shufflevector(V{} + T(1), rz6, 0, 1, 10, 3, 12, 5, 14, 7);
+    V t6 = V{} + T(1);
+    t6 = __builtin_shufflevector(t6, ry6, 0, 1, 2, 3, 4, 5, 6, 15);
+    const V c2_6 = rx6 * rx6 - ry6 * ry6;
+    const V s2_6 = rx6 * ry6 + ry6 * rx6;
+    t6 = __builtin_shufflevector(t6, s2_6, 0, 1, 2, 3, 4, 5, 14, 7);
+    const V c3_6 = c2_6 * rx6 - s2_6 * ry6;
+    const V s3_6 = c2_6 * ry6 + s2_6 * rx6;
+    t6 = __builtin_shufflevector(t6, s3_6, 0, 1, 2, 3, 4, 13, 6, 7);
+    const V c4_6 = c3_6 * rx6 - s3_6 * ry6;
+    const V s4_6 = c3_6 * ry6 + s3_6 * rx6;
+    t6 = __builtin_shufflevector(t6, s4_6, 0, 1, 2, 3, 12, 5, 6, 7);
+    const V c5_6 = c4_6 * rx6 - s4_6 * ry6;
+    const V s5_6 = c4_6 * ry6 + s4_6 * rx6;
+    t6 = __builtin_shufflevector(t6, s5_6, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c6_6 = c5_6 * rx6 - s5_6 * ry6;
+    const V s6_6 = c5_6 * ry6 + s5_6 * rx6;
+    t6 = __builtin_shufflevector(t6, c6_6, 8, 1, 2, 3, 4, 5, 6, 7);
+    t6 = __builtin_shufflevector(t6, s6_6, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V s7_6 = c6_6 * ry6 + s6_6 * rx6;
+    t6 = __builtin_shufflevector(t6, s7_6, 0, 9, 2, 3, 4, 5, 6, 7);
+    h6 = h6 * t6;
+    lanes_store(d + 48, h6);
+    // d[56..64): (l, m) = (7,0) (7,1) (7,2) (7,3) (7,4) (7,5) (7,6) (7,7)
+    const V px7 = V{0, T(0.24458378), T(0.40242493), T(0.5478871), T(0.68456968), T(0.81199794), T(0.9258201), T(1)}, pz7 = V{T(1), T(0.96962816), T(0.91545299), T(0.83655228), T(0.72894743), T(0.5836603), T(0.37796447), T(1.0536712e-08)};
+    const V rx7 = px7 * m00 + pz7 * m02;
+    const V ry7 = px7 * m10 + pz7 * m12;
+    const V rz7 = px7 * m20 + pz7 * m22;
+    const V rz27 = rz7 * rz7;
+    V h7 = V{T(26.8125), T(42.885482), 0, 0, 0, 0, 0, 0};
+    h7 = h7 * rz27 + V{T(-43.3125), T(-49.483248), T(41.490263), T(32.38816), 0, 0, 0, 0};
+    h7 = h7 * rz27 + V{T(19.6875), T(13.495431), T(-31.915587), T(-14.948381), T(20.780272), T(10.741267), 0, 0};
+    h7 = h7 * rz27 + V{T(-2.1875), T(-0.49983079), T(4.3521255), T(0.67947188), T(-4.7954473), T(-0.82625129), T(4.2013551), T(1)};
+    h7 = h7 * __builtin_shufflevector(V{} + T(1), rz7, 8, 1, 10, 3, 12, 5, 14, 7);
+    V t7 = V{} + T(1);
+    t7 = __builtin_shufflevector(t7, rx7, 0, 9, 2, 3, 4, 5, 6, 7);
+    const V c2_7 = rx7 * rx7 - ry7 * ry7;
+    const V s2_7 = rx7 * ry7 + ry7 * rx7;
+    t7 = __builtin_shufflevector(t7, c2_7, 0, 1, 10, 3, 4, 5, 6, 7);
+    const V c3_7 = c2_7 * rx7 - s2_7 * ry7;
+    const V s3_7 = c2_7 * ry7 + s2_7 * rx7;
+    t7 = __builtin_shufflevector(t7, c3_7, 0, 1, 2, 11, 4, 5, 6, 7);
+    const V c4_7 = c3_7 * rx7 - s3_7 * ry7;
+    const V s4_7 = c3_7 * ry7 + s3_7 * rx7;
+    t7 = __builtin_shufflevector(t7, c4_7, 0, 1, 2, 3, 12, 5, 6, 7);
+    const V c5_7 = c4_7 * rx7 - s4_7 * ry7;
+    const V s5_7 = c4_7 * ry7 + s4_7 * rx7;
+    t7 = __builtin_shufflevector(t7, c5_7, 0, 1, 2, 3, 4, 13, 6, 7);
+    const V c6_7 = c5_7 * rx7 - s5_7 * ry7;
+    const V s6_7 = c5_7 * ry7 + s5_7 * rx7;
+    t7 = __builtin_shufflevector(t7, c6_7, 0, 1, 2, 3, 4, 5, 14, 7);
+    const V c7_7 = c6_7 * rx7 - s6_7 * ry7;
+    t7 = __builtin_shufflevector(t7, c7_7, 0, 1, 2, 3, 4, 5, 6, 15);
+    h7 = h7 * t7;
+    lanes_store(d + 56, h7);
+    return true;
+  }
+};
+#endif
+
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
 // per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
 // than three scalar passes). rotate() returns false where there is no such form (double, fewer
@@ -853,6 +1094,13 @@ template <class T>
 void sh_rotate_paper_8_single(const T* q, const T* in, T* out, int channels, bool cs) {
   (void)cs;
 
+  {
+    T d[64];
+    if (sh_rotate_paper_8_lanes<T>::scales(q[0], q[1], q[2], q[3], d)) {
+      scale_each<64>(d, in, out, channels);
+      return;
+    }
+  }
   T e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63;
   sh_rotate_paper_8_setup<T>(q[0], q[1], q[2], q[3], e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63);
   if (channels == 3 && sh_rotate_paper_8_rgb<T>::rotate(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, in, out)) return;

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:c12c0d758324ea4c
+// inputs-hash: sha256:fdbaf32912284f64
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -148,6 +148,23 @@ struct RgbOut {
   CGAPRT_KERNEL_INLINE Slot operator[](std::size_t k) const { return Slot{p + 3 * k, k + 1 == NC}; }
 };
 #endif
+
+// out[i][ch] = in[i][ch] * d[i], a set of NC coefficients of `channels` channels (in may equal out):
+// the paper's per-channel part where its factors d come from lane vectors (a loop the compiler
+// vectorises, with the channel counts engines use as constants).
+template <std::size_t NC, class T>
+CGAPRT_KERNEL_INLINE void scale_each(const T* d, const T* in, T* out, int channels) {
+  if (channels == 1) {
+    for (std::size_t i = 0; i < NC; ++i) out[i] = in[i] * d[i];
+  } else if (channels == 3) {
+    for (std::size_t i = 0; i < NC; ++i)
+      for (std::size_t ch = 0; ch < 3; ++ch) out[3 * i + ch] = in[3 * i + ch] * d[i];
+  } else {
+    const std::size_t c = std::size_t(channels);
+    for (std::size_t i = 0; i < NC; ++i)
+      for (std::size_t ch = 0; ch < c; ++ch) out[c * i + ch] = in[c * i + ch] * d[i];
+  }
+}
 
 }  // namespace detail
 }  // namespace kernels

@@ -1,0 +1,163 @@
+"""The exact single set by re-evaluation at fixed points: SIMD within ONE set, no Euler angles (C++, float).
+
+The zyz single set waits on one dependent chain: a square root, then cos/sin(m alpha), then five
+stages per band (docs/generator.md, "One set per call"). This form has no square root and one
+stage that mixes coefficients. With g(s) = f(M^T s) the rotated function (M the rotor's rotation
+matrix) and eta_j fixed unit points, band l satisfies
+    g_l(eta_j) = f_l(M^T eta_j)   and   c'_l = E_l^-1 g_l(eta),   E_l[j][m] = Y_lm(eta_j),
+so per set:
+- q_j = M^T eta_j for 8 points a vector (x, y, z: three vectors of multiply-adds), with M left
+  unnormalised (|q_j| = |R|^2): no division before the points;
+- f_l(q) = sum_m c_lm Y_lm(q) lane-wise, Y_lm = F_l^|m|(q_z) T_m(q_x, q_y) as in one direction of
+  sh_eval (sh_eval_lanes.factor_polynomials), made homogeneous (each z^k of F times |q|^(l-|m|-k),
+  scalars), then scaled by |R|^-2l, so non-unit rotors need no normalised points;
+- c'_l = E_l^-1 g_l: lane j of g_l broadcast, times the columns of E_l^-1 placed in the output
+  windows (sh_eval_lanes.windows), summed in balanced trees.
+Band l uses the first 2l + 1 points. They are the best of a fixed list of pseudo-random sets
+(numpy's legacy RandomState, whose stream is frozen, so regeneration is reproducible) by the worst
+condition number of the E_l. One channel only; which band counts use it was measured
+(sh_rotate.py, POINT_BANDS).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..backends.cpp import float_literal as literal
+from .sh_eval import numeric_sh
+from .sh_eval_lanes import W, factor_polynomials, windows
+
+SEED, TRIES = 3, 400
+
+
+def _vector(values) -> str:
+    return "V{" + ", ".join(literal(float(v)) for v in values) + "}"
+
+
+def _tree(terms: list) -> str:
+    """A balanced sum (gcc keeps the order written: a chain of n terms is n additions deep)."""
+    if len(terms) == 1:
+        return terms[0]
+    h = (len(terms) + 1) // 2
+    return f"({_tree(terms[:h])} + {_tree(terms[h:])})"
+
+
+def points(bands: int) -> tuple:
+    """(points, (K, 3); the worst condition number of the E_l) for bands 1..bands-1, K = 8 per vector."""
+    k = 8 * ((2 * bands - 1 + W - 1) // W)
+    Y, rng = numeric_sh(bands), np.random.RandomState(SEED)
+    best = None
+    for _ in range(TRIES):
+        P = rng.normal(size=(k, 3))
+        P /= np.linalg.norm(P, axis=1)[:, None]
+        E = Y(P)
+        cond = max(np.linalg.cond(E[:2 * l + 1, l * l:(l + 1) ** 2]) for l in range(1, bands))
+        if best is None or cond < best[1]:
+            best = (P, cond)
+    return best
+
+
+def point_program(bands: int, matrix: list, norm2: str) -> dict:
+    """C++ statements rotating one float set in[0..n^2) into out[0..n^2), for a scope where T = float,
+    V = W-lane float vector and the rotor's components are defined; `matrix`: the 3x3 C++ expressions
+    of the unnormalised rotation matrix (component r of R e_c ~R, the spec's sandwich), `norm2`: of
+    |R|^2. All reads precede the stores."""
+    nc = bands * bands
+    P, cond = points(bands)
+    E = numeric_sh(bands)(P)
+    polys = factor_polynomials(bands)
+    ops = {"vector": 0, "broadcast": 0, "store": 0}
+    lines = [f"const T n2 = {norm2}, inv = T(1) / n2;"]
+    # M unnormalised (|q_j| = |R|^2): no division before the points
+    lines += ["const T " + ", ".join(f"m{r}{c} = {matrix[r][c]}" for c in range(3)) + ";" for r in range(3)]
+    inv_powers = {1: "inv"}
+    for l in range(2, bands):
+        inv_powers[l] = f"inv{l}"
+        lines.append(f"const T inv{l} = inv{l - 1 if l > 2 else ''} * inv;")
+    used_r = set()
+    nv = len(P) // W
+    for v in range(nv):
+        S = P[W * v:W * (v + 1)]
+        lines.append(f"const V ex{v} = {_vector(S[:, 0])}, ey{v} = {_vector(S[:, 1])}, ez{v} = {_vector(S[:, 2])};")
+        # q = M^T eta
+        lines.append(f"const V qx{v} = ex{v} * m00 + ey{v} * m10 + ez{v} * m20, qy{v} = ex{v} * m01 + ey{v} * m11 + ez{v} * m21, "
+                     f"qz{v} = ex{v} * m02 + ey{v} * m12 + ez{v} * m22;")
+        ops["vector"] += 9
+        top = bands - 1
+        C, S_ = {1: f"qx{v}"}, {1: f"qy{v}"}
+        for m in range(2, top + 1):
+            lines.append(f"const V c{m}_{v} = {C[m - 1]} * qx{v} - {S_[m - 1]} * qy{v}, "
+                         f"s{m}_{v} = {C[m - 1]} * qy{v} + {S_[m - 1]} * qx{v};")
+            C[m], S_[m] = f"c{m}_{v}", f"s{m}_{v}"
+            ops["vector"] += 4
+        need_zz = False
+        zz_at = len(lines)
+        for l in range(1, bands):
+            if 2 * l + 1 <= W * v:
+                continue  # band l uses points 0..2l
+            terms = []
+            for m in range(-l, l + 1):
+                poly = polys[(l, abs(m))]  # F = q_z^p P(q_z^2), p = (l - |m|) mod 2
+                p = (l - abs(m)) % 2
+                top_j = (max(poly) - p) // 2
+
+                def coefficient(j):  # of q_z^(2j + p), times |q|^(l - |m| - 2j - p): homogeneous
+                    e = l - abs(m) - 2 * j - p
+                    if e:
+                        used_r.add(e)
+                    return literal(poly[2 * j + p]) + (f" * r{e}" if e else "")
+
+                h = coefficient(top_j)
+                for j in range(top_j - 1, -1, -1):
+                    h = f"{h if j == top_j - 1 else f'({h})'} * qzz{v} + {coefficient(j)}"
+                    ops["vector"] += 1
+                    need_zz = True
+                factors = ([f"qz{v}"] if p else []) + ([C[m] if m > 0 else S_[-m]] if m else [])
+                terms.append(" * ".join([f"in[{l * (l + 1) + m}] * " + (f"({h})" if top_j else h)] + factors))
+                ops["vector"] += len(factors) + (1 if top_j else 0)
+                ops["broadcast"] += 1
+            lines.append(f"const V g{l}_{v} = {inv_powers[l]} * {_tree(terms)};")
+            ops["vector"] += 1
+        if need_zz:
+            lines.insert(zz_at, f"const V qzz{v} = qz{v} * qz{v};")
+            ops["vector"] += 1
+    # |q|^e for the even e the homogeneous F use (|q|^2 = |R|^4), ahead of the points
+    powers = [f"r{e} = {'n2 * n2' if e == 2 else f'r{e - 2} * r2'}" for e in range(2, max(used_r, default=0) + 1, 2)]
+    if powers:
+        lines.insert(1, "const T " + ", ".join(powers) + ";")
+    halves = set()
+    alone, starts = windows(nc)
+    if alone:  # the windows start at 1; c_0 is read with the others, before any store
+        lines.insert(0, "const T c0 = in[0];")
+    sums = {s: ([f"V{{in[0]}}"] if s == 0 else []) for s in starts}
+    for l in range(1, bands):
+        k = 2 * l + 1
+        Q = np.linalg.inv(E[:k, l * l:(l + 1) ** 2])  # c'_l = Q g_l(eta_0..2l)
+        for j in range(k):
+            v, lane = divmod(j, W)
+            half = f"g{l}_{v}{'lo' if lane < 4 else 'hi'}"
+            if half not in halves:  # one 128-bit half in both: each lane's broadcast is then one in-lane shuffle
+                first = 0 if lane < 4 else 4
+                lines.append(f"const V {half} = __builtin_shufflevector(g{l}_{v}, g{l}_{v}, "
+                             f"{', '.join(str(first + i % 4) for i in range(W))});")
+                halves.add(half)
+                ops["broadcast"] += 1
+            idx = ", ".join([str(lane % 4)] * 4 + [str(lane % 4 + 4)] * 4)
+            lines.append(f"const V b{l}_{j} = __builtin_shufflevector({half}, {half}, {idx});")
+            ops["broadcast"] += 1
+            for s in starts:
+                col = np.zeros(W)
+                for mi in range(k):
+                    if s <= l * l + mi < s + W:
+                        col[l * l + mi - s] = Q[mi, j]
+                if np.any(col):
+                    sums[s].append(f"{_vector(col)} * b{l}_{j}")
+                    ops["vector"] += 1
+    for n, s in enumerate(starts):
+        lines.append(f"const V o{n} = {_tree(sums[s])};")
+    if alone:
+        lines.append("out[0] = c0;")
+        ops["store"] += 1
+    for n, s in enumerate(starts):
+        lines.append(f"lanes_store(out + {s}, o{n});")
+        ops["store"] += 1
+    return {"lines": lines, "ops": ops, "lanes": W, "points": len(P), "cond": float(cond)}
