@@ -413,6 +413,9 @@ def test_ctrl_c_cancels_the_bake(tmp_path):
 
     v, f, n = unit_sphere(5)  # 10k vertices x 8k samples: seconds of work, interrupted after 0.3 s
     out = tmp_path / "t.npz"
+    # Python maps SIGINT to KeyboardInterrupt only if it was not ignored at start-up, and a shell
+    # without job control starts background jobs (`pytest &`) with it ignored: set the mapping here.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     try:
@@ -420,6 +423,7 @@ def test_ctrl_c_cancels_the_bake(tmp_path):
             cgaprt.bake(v, f, n, mode="interreflected", bounces=3, samples=8192, progress=False, output=out)
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     assert list(tmp_path.iterdir()) == []
 
 

@@ -130,7 +130,9 @@ def test_ctrl_c_during_a_cluster_bake_leaves_no_file(client, tmp_path):
     p = subprocess.Popen([sys.executable, "-m", "cgaprt.cli", "bake", "builtin:sphere", "-o", str(out), "--mode",
                           "interreflected", "--bounces", "3", "--samples", "8192", "--chunk-size", "16",
                           "--scheduler", client.scheduler.address], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True)
+                         text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    # (SIGINT back to its default in the child: a shell without job control starts background jobs
+    # with it ignored, and Python then never turns it into KeyboardInterrupt.)
 
     def bake_tasks(dask_scheduler):
         return sum(str(k).startswith("cgaprt-direct-") for k in dask_scheduler.tasks)
