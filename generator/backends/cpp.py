@@ -18,6 +18,11 @@ def float_literal(value: float) -> str:
     return "0" if value == 0 else f"T({value:.8g})"
 
 
+def lane_vector(values) -> str:
+    """A lane vector V{...} of C++ expressions, one a lane (the lane forms' V = W-lane vector type)."""
+    return "V{" + ", ".join(values) + "}"
+
+
 # Items (rotors, directions) per structure-of-arrays block of the batched kernels: 8 (one 256-bit float
 # vector) beat 16 by 10-20% for rotation here (bench/bench_rotate.cpp), the staging transposes being
 # the cost.

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..backends.cpp import float_literal as literal
+from ..backends.cpp import float_literal as literal, lane_vector
 from .legendre import legendre_factor
 
 W = 8
@@ -46,10 +46,6 @@ def factor_polynomials(bands: int) -> dict:
             p = sp.Poly(F[l], z)
             polys[(l, m)] = {e[0]: float(c) for e, c in zip(p.monoms(), p.coeffs())}
     return polys
-
-
-def _vector(values) -> str:
-    return "V{" + ", ".join(values) + "}"
 
 
 def windows(nc: int) -> tuple:
@@ -104,7 +100,7 @@ def lane_program(bands: int) -> dict:
         def power(j):  # the coefficient vector of the j-th power (CsPhase: odd m negated)
             plain = [literal(c.get(j, 0.0)) for c in coeffs]
             cs = [literal(-c.get(j, 0.0) if o else c.get(j, 0.0)) for c, o in zip(coeffs, odd_m)]
-            return f"(CsPhase ? {_vector(cs)} : {_vector(plain)})" if any(odd_m) else _vector(plain)
+            return f"(CsPhase ? {lane_vector(cs)} : {lane_vector(plain)})" if any(odd_m) else lane_vector(plain)
 
         step = "zv" if in_z else "z2"
         uses.add(step)
@@ -113,7 +109,7 @@ def lane_program(bands: int) -> dict:
         for j in range(degree - 1, -1, -1):
             body.append(f"h{k} = h{k} * {step} + {power(j)};")
             ops["vector"] += 1
-        factors = _vector([C[m] if m >= 0 else S[-m] for _, m in lanes])
+        factors = lane_vector([C[m] if m >= 0 else S[-m] for _, m in lanes])
         ops["gather"] += 1  # a vector of 8 scalars: gcc builds it with about 7 shuffles
         if all(odd_power):
             factors += " * zv"

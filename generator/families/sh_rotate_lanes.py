@@ -19,7 +19,7 @@ printed in the generated header.
 """
 from __future__ import annotations
 
-from ..backends.cpp import float_literal as literal
+from ..backends.cpp import float_literal as literal, lane_vector
 
 
 def _trig_name(angle: str, kind: str) -> str:
@@ -56,10 +56,6 @@ class _Emitter:
             return a
         self.ops["shuffle"] += 1
         return f"__builtin_shufflevector({a}, {b or a}, {', '.join(map(str, idx))})"
-
-
-def _vector(values) -> str:
-    return "V{" + ", ".join(values) + "}"
 
 
 def lane_program(bands: int, x90: list, W: int) -> dict:
@@ -179,7 +175,7 @@ def lane_program(bands: int, x90: list, W: int) -> dict:
                     for t in range(max(len(e) for e in rows)):
                         idx = [e[t][0] if t < len(e) else j for j, e in enumerate(rows)]
                         coef = [literal(e[t][1]) if t < len(e) else "T(0)" for e in rows]
-                        terms.append(f"{_vector(coef)} * {E.shuffle(regs[rs], idx)}")
+                        terms.append(f"{lane_vector(coef)} * {E.shuffle(regs[rs], idx)}")
                         E.ops["vector"] += 1
                 out.append(E.let(" + ".join(terms), f"b{l}_"))
             return out

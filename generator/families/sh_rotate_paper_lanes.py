@@ -17,13 +17,8 @@ denominator), so there is one form.
 """
 from __future__ import annotations
 
-from ..backends.cpp import float_literal as literal
+from ..backends.cpp import float_literal as literal, lane_vector
 from .sh_eval_lanes import W, factor_polynomials, window_factor, windows
-
-
-
-def _vector(values) -> str:
-    return "V{" + ", ".join(values) + "}"
 
 
 def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:
@@ -47,7 +42,7 @@ def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:
         in_z, odd_power, coeffs = window_factor(bands, lanes, polys)
         # r = M p, the rotated lobes (component a of lane j); only the components the window uses
         cols = [c for c in range(3) if any(float(lobes[i][c]) for i in index)]
-        lines.append("const V " + ", ".join(f"p{'xyz'[c]}{k} = " + _vector([literal(float(lobes[i][c])) for i in index])
+        lines.append("const V " + ", ".join(f"p{'xyz'[c]}{k} = " + lane_vector([literal(float(lobes[i][c])) for i in index])
                                             for c in cols) + ";")
         for a, axis in enumerate("xyz"):
             if axis == "z" or top:
@@ -60,7 +55,7 @@ def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:
         degree = max(max(c) for c in coeffs)
 
         def power(j):
-            return _vector([literal(c.get(j, 0.0) * f) for c, f in zip(coeffs, scale)])
+            return lane_vector([literal(c.get(j, 0.0) * f) for c, f in zip(coeffs, scale)])
 
         step = f"rz{k}"
         if not in_z:

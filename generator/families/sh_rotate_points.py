@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..backends.cpp import float_literal as literal
+from ..backends.cpp import float_literal as literal, lane_vector
 from .sh_eval import numeric_sh
 from .sh_eval_lanes import W, factor_polynomials, windows
 
@@ -30,7 +30,8 @@ SEED, TRIES = 3, 400
 
 
 def _vector(values) -> str:
-    return "V{" + ", ".join(literal(float(v)) for v in values) + "}"
+    """Numbers as a lane vector of float constants."""
+    return lane_vector([literal(float(v)) for v in values])
 
 
 def _tree(terms: list) -> str:
@@ -128,7 +129,7 @@ def point_program(bands: int, matrix: list, norm2: str) -> dict:
     alone, starts = windows(nc)
     if alone:  # the windows start at 1; c_0 is read with the others, before any store
         lines.insert(0, "const T c0 = in[0];")
-    sums = {s: ([f"V{{in[0]}}"] if s == 0 else []) for s in starts}
+    sums = {s: (["V{in[0]}"] if s == 0 else []) for s in starts}
     for l in range(1, bands):
         k = 2 * l + 1
         Q = np.linalg.inv(E[:k, l * l:(l + 1) ** 2])  # c'_l = Q g_l(eta_0..2l)
