@@ -93,6 +93,22 @@ def test_lang_glsl_writes_only_glsl(tmp_path):
     assert sorted(p.relative_to(tmp_path).as_posix() for p in tmp_path.rglob("*") if p.is_file()) == ["glsl/sh_rotate.glsl"]
 
 
+def test_glsl_literals_are_the_same_floats():
+    """GLSL constants are printed short (backends/glsl.literal): each must read back, through double
+    as shader compilers parse, as the float of the full value, and keep GLSL's decimal point."""
+    import numpy as np
+
+    from cgaprt.generator.backends.glsl import literal
+
+    rng = np.random.default_rng(5)
+    values = np.concatenate([rng.normal(size=20000), rng.normal(size=2000) * 10.0 ** rng.integers(-30, 30, 2000),
+                             [0.0, 1.0, -2.0, 1e-30, 0.5, 1e7, 9.999e-5]])
+    for v in values:
+        text = literal(float(v))
+        assert np.float32(float(text)) == np.float32(v), (v, text)
+        assert "." in text.split("e")[0], text
+
+
 def test_generated_sizes_stay_lean():
     """Engines include these headers in every build: the committed set stays small, one band
     count's header a few tens of kilobytes (issue H's budget)."""

@@ -18,6 +18,13 @@ def float_literal(value: float) -> str:
     return "0" if value == 0 else f"T({value:.8g})"
 
 
+def splat(x: str) -> str:
+    """x in every lane of a V. Written x - 0, which is x exactly (x + 0 is not, for x = -0), so the
+    compiler emits one broadcast (from memory where x is loaded) and no addition (measured: one
+    direction of sh_eval at 3 bands 0.93-0.95x, the zyz single set at 6-8 bands 0.97-0.98x)."""
+    return f"({x} - V{{}})"
+
+
 def lane_vector(values) -> str:
     """A lane vector V{...} of C++ expressions, one a lane (the lane forms' V = W-lane vector type)."""
     return "V{" + ", ".join(values) + "}"

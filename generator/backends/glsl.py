@@ -3,6 +3,8 @@
 (GLSL ES 3.00 rejects `x + 1` for floats)."""
 from __future__ import annotations
 
+import numpy as np
+
 from ..ir import IRKernel
 from .printer import Printer
 
@@ -10,13 +12,13 @@ PREFIX = "cgaprt_"
 
 
 def literal(value: float) -> str:
-    text = repr(float(value))
-    if "e" in text and "." not in text.split("e")[0]:
-        mantissa, exp = text.split("e")
-        text = f"{mantissa}.0e{exp}"
-    elif "." not in text and "e" not in text:
-        text += ".0"
-    return text
+    """The shortest decimal that reads back as the same 32-bit float (GLSL's float): the shader
+    compiler rounds the exact value to that float too, so the code is unchanged and the snippets
+    smaller."""
+    f = np.float32(value)
+    if f == 0 or 1e-4 <= abs(f) < 1e7:
+        return np.format_float_positional(f, unique=True, trim="0")
+    return np.format_float_scientific(f, unique=True, trim="0")
 
 
 PRINTER = Printer(literal, {"sqrt": "sqrt", "abs": "abs", "max": "max", "min": "min"})

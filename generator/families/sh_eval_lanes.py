@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..backends.cpp import float_literal as literal, lane_vector
+from ..backends.cpp import float_literal as literal, lane_vector, splat
 from .legendre import legendre_factor
 
 W = 8
@@ -127,7 +127,7 @@ def lane_program(bands: int) -> dict:
     if "z2" in uses:
         lines.append("const T z2 = z * z;")
         ops["scalar"] += 1
-    lines.append("const V " + ", ".join(f"{v} = V{{}} + {'z' if v == 'zv' else literal(1.0)}"
+    lines.append("const V " + ", ".join(f"{v} = {splat('z' if v == 'zv' else literal(1.0))}"
                                          for v in ("zv", "ones") if v in uses) + ";")
     if alone:
         lines.append(f"out[0] = {literal(polys[(0, 0)][0])};")

@@ -370,7 +370,8 @@ def _points(bands: int, expanded) -> dict:
     """The point form (sh_rotate_points.py) with the spec's band-1 matrix, unnormalised."""
     w, x, y, z = expanded.inputs[0].symbols
     M = band1_matrix(expanded)
-    return point_program(bands, [[cpp.PRINTER(M[r][c]) for c in range(3)] for r in range(3)],
+    return point_program(bands, [cpp.PRINTER(c) for c in (w, x, y, z)], {cpp.PRINTER(x), cpp.PRINTER(y)},
+                         [[cpp.PRINTER(M[r][c]) for c in range(3)] for r in range(3)],
                          cpp.PRINTER(w * w + x * x + y * y + z * z))
 
 

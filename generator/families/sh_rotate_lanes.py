@@ -19,7 +19,7 @@ printed in the generated header.
 """
 from __future__ import annotations
 
-from ..backends.cpp import float_literal as literal, lane_vector
+from ..backends.cpp import float_literal as literal, lane_vector, splat
 
 
 def _trig_name(angle: str, kind: str) -> str:
@@ -79,12 +79,12 @@ def lane_program(bands: int, x90: list, W: int) -> dict:
     def select(c_true, c_false, mask):
         """Lane j: c_true where mask[j], else c_false (scalars or T literals), as a vector."""
         if all(mask):
-            return f"(V{{}} + {c_true})"
+            return splat(c_true)
         if not any(mask):
-            return f"(V{{}} + {c_false})" if c_false != "T(0)" else "V{}"
+            return splat(c_false) if c_false != "T(0)" else "V{}"
         E.ops["shuffle"] += 1
-        lo = f"V{{}} + {c_false}" if c_false != "T(0)" else "V{}"
-        return f"__builtin_shufflevector({lo}, V{{}} + {c_true}, {', '.join(str(j + W * bool(k)) for j, k in enumerate(mask))})"
+        lo = splat(c_false) if c_false != "T(0)" else "V{}"
+        return f"__builtin_shufflevector({lo}, {splat(c_true)}, {', '.join(str(j + W * bool(k)) for j, k in enumerate(mask))})"
 
     chunks = (top + W) // W
     for angle in "abg":

@@ -17,7 +17,7 @@ denominator), so there is one form.
 """
 from __future__ import annotations
 
-from ..backends.cpp import float_literal as literal, lane_vector
+from ..backends.cpp import float_literal as literal, lane_vector, splat
 from .sh_eval_lanes import W, factor_polynomials, window_factor, windows
 
 
@@ -68,13 +68,13 @@ def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:
             ops["vector"] += 1
         if any(odd_power):  # z on the lanes that keep it outside P
             pick = [W + j if p else j for j, p in enumerate(odd_power)]
-            lines.append(f"h{k} = h{k} * __builtin_shufflevector(V{{}} + {literal(1.0)}, rz{k}, {', '.join(map(str, pick))});")
+            lines.append(f"h{k} = h{k} * __builtin_shufflevector({splat(literal(1.0))}, rz{k}, {', '.join(map(str, pick))});")
             ops["vector"] += 1
             ops["blend"] += 1
         if top:
             # (r_x + i r_y)^q lane-wise, q = 1..top, blended into the lanes with |m| = q
             t = f"t{k}"
-            lines.append(f"V {t} = V{{}} + {literal(1.0)};")
+            lines.append(f"V {t} = {splat(literal(1.0))};")
             re, im = f"rx{k}", f"ry{k}"
             for q in range(1, top + 1):
                 if q > 1:  # the next power; at the top only the parts some lane takes

@@ -6,6 +6,9 @@ stage that mixes coefficients. With g(s) = f(M^T s) the rotated function (M the 
 matrix) and eta_j fixed unit points, band l satisfies
     g_l(eta_j) = f_l(M^T eta_j)   and   c'_l = E_l^-1 g_l(eta),   E_l[j][m] = Y_lm(eta_j),
 so per set:
+- the rotor part is computed in vectors whose lanes are all equal: the rotor's components and each
+  c_lm are broadcast from memory, which takes no arithmetic port (a scalar computed in a register
+  costs a shuffle to broadcast; measured 0.93x at 4 bands against the scalar rotor part);
 - q_j = M^T eta_j for 8 points a vector (x, y, z: three vectors of multiply-adds), with M left
   unnormalised (|q_j| = |R|^2): no division before the points;
 - f_l(q) = sum_m c_lm Y_lm(q) lane-wise, Y_lm = F_l^|m|(q_z) T_m(q_x, q_y) as in one direction of
@@ -22,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..backends.cpp import float_literal as literal, lane_vector
+from ..backends.cpp import float_literal as literal, lane_vector, splat
 from .sh_eval import numeric_sh
 from .sh_eval_lanes import W, factor_polynomials, windows
 
@@ -57,23 +60,26 @@ def points(bands: int) -> tuple:
     return best
 
 
-def point_program(bands: int, matrix: list, norm2: str) -> dict:
+def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: str) -> dict:
     """C++ statements rotating one float set in[0..n^2) into out[0..n^2), for a scope where T = float,
-    V = W-lane float vector and the rotor's components are defined; `matrix`: the 3x3 C++ expressions
-    of the unnormalised rotation matrix (component r of R e_c ~R, the spec's sandwich), `norm2`: of
-    |R|^2. All reads precede the stores."""
+    V = W-lane float vector and q (the rotor's components, in the order of `rotor`'s names) and cs
+    are defined; cs negates the components named in `flipped`. `matrix`: the 3x3 C++ expressions of
+    the unnormalised rotation matrix (component r of R e_c ~R, the spec's sandwich), `norm2`: of
+    |R|^2, both in those names. All reads precede the stores."""
     nc = bands * bands
     P, cond = points(bands)
     E = numeric_sh(bands)(P)
     polys = factor_polynomials(bands)
     ops = {"vector": 0, "broadcast": 0, "store": 0}
-    lines = [f"const T n2 = {norm2}, inv = T(1) / n2;"]
+    lines = ["const V " + ", ".join(f"{name} = " + (f"cs ? -{splat(f'q[{i}]')} : {splat(f'q[{i}]')}" if name in flipped
+                                                    else splat(f"q[{i}]")) for i, name in enumerate(rotor)) + ";",
+             f"const V n2 = {norm2}, inv = T(1) / n2;"]
     # M unnormalised (|q_j| = |R|^2): no division before the points
-    lines += ["const T " + ", ".join(f"m{r}{c} = {matrix[r][c]}" for c in range(3)) + ";" for r in range(3)]
+    lines += ["const V " + ", ".join(f"m{r}{c} = {matrix[r][c]}" for c in range(3)) + ";" for r in range(3)]
     inv_powers = {1: "inv"}
     for l in range(2, bands):
         inv_powers[l] = f"inv{l}"
-        lines.append(f"const T inv{l} = inv{l - 1 if l > 2 else ''} * inv;")
+        lines.append(f"const V inv{l} = inv{l - 1 if l > 2 else ''} * inv;")
     used_r = set()
     nv = len(P) // W
     for v in range(nv):
@@ -113,7 +119,7 @@ def point_program(bands: int, matrix: list, norm2: str) -> dict:
                     ops["vector"] += 1
                     need_zz = True
                 factors = ([f"qz{v}"] if p else []) + ([C[m] if m > 0 else S_[-m]] if m else [])
-                terms.append(" * ".join([f"in[{l * (l + 1) + m}] * " + (f"({h})" if top_j else h)] + factors))
+                terms.append(" * ".join([f"({h})" if top_j else h] + factors + [splat(f"in[{l * (l + 1) + m}]")]))
                 ops["vector"] += len(factors) + (1 if top_j else 0)
                 ops["broadcast"] += 1
             lines.append(f"const V g{l}_{v} = {inv_powers[l]} * {_tree(terms)};")
@@ -124,7 +130,7 @@ def point_program(bands: int, matrix: list, norm2: str) -> dict:
     # |q|^e for the even e the homogeneous F use (|q|^2 = |R|^4), ahead of the points
     powers = [f"r{e} = {'n2 * n2' if e == 2 else f'r{e - 2} * r2'}" for e in range(2, max(used_r, default=0) + 1, 2)]
     if powers:
-        lines.insert(1, "const T " + ", ".join(powers) + ";")
+        lines.insert(2, "const V " + ", ".join(powers) + ";")
     halves = set()
     alone, starts = windows(nc)
     if alone:  # the windows start at 1; c_0 is read with the others, before any store

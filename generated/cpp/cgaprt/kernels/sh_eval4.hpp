@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2bfc0bfa5d6d574b
+// inputs-hash: sha256:bbe5df16bd761751
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 4 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -32,7 +32,7 @@ struct sh_eval_4_lanes<float, CsPhase> {
     // (x + iy)^m = C_m + i S_m
     const T c2 = x * x - y * y, s2 = T(2) * x * y;
     const T c3 = c2 * x - s2 * y, s3 = c2 * y + s2 * x;
-    const V zv = V{} + z;
+    const V zv = (z - V{});
     // out[0..8): (l, m) = (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1)
     V h0 = (CsPhase ? V{0, 0, 0, 0, 0, 0, T(0.9461747), 0} : V{0, 0, 0, 0, 0, 0, T(0.9461747), 0});
     h0 = h0 * zv + (CsPhase ? V{0, 0, T(0.48860251), 0, 0, T(-1.0925484), 0, T(-1.0925484)} : V{0, 0, T(0.48860251), 0, 0, T(1.0925484), 0, T(1.0925484)});

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2bfc0bfa5d6d574b
+// inputs-hash: sha256:bbe5df16bd761751
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 5 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -33,7 +33,7 @@ struct sh_eval_5_lanes<float, CsPhase> {
     const T c2 = x * x - y * y, s2 = T(2) * x * y;
     const T c3 = c2 * x - s2 * y, s3 = c2 * y + s2 * x;
     const T c4 = c2 * c2 - s2 * s2, s4 = T(2) * c2 * s2;
-    const V zv = V{} + z;
+    const V zv = (z - V{});
     out[0] = T(0.28209479);
     // out[1..9): (l, m) = (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1) (2,2)
     V h0 = (CsPhase ? V{0, 0, 0, 0, 0, T(0.9461747), 0, 0} : V{0, 0, 0, 0, 0, T(0.9461747), 0, 0});

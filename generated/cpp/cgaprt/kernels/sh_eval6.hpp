@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2bfc0bfa5d6d574b
+// inputs-hash: sha256:bbe5df16bd761751
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 6 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -35,7 +35,7 @@ struct sh_eval_6_lanes<float, CsPhase> {
     const T c4 = c2 * c2 - s2 * s2, s4 = T(2) * c2 * s2;
     const T c5 = c4 * x - s4 * y, s5 = c4 * y + s4 * x;
     const T z2 = z * z;
-    const V zv = V{} + z, ones = V{} + T(1);
+    const V zv = (z - V{}), ones = (T(1) - V{});
     // out[0..8): (l, m) = (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1)
     V h0 = (CsPhase ? V{0, 0, 0, 0, 0, 0, T(0.9461747), 0} : V{0, 0, 0, 0, 0, 0, T(0.9461747), 0});
     h0 = h0 * zv + (CsPhase ? V{0, 0, T(0.48860251), 0, 0, T(-1.0925484), 0, T(-1.0925484)} : V{0, 0, T(0.48860251), 0, 0, T(1.0925484), 0, T(1.0925484)});

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:2bfc0bfa5d6d574b
+// inputs-hash: sha256:bbe5df16bd761751
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 7 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -36,7 +36,7 @@ struct sh_eval_7_lanes<float, CsPhase> {
     const T c5 = c4 * x - s4 * y, s5 = c4 * y + s4 * x;
     const T c6 = c3 * c3 - s3 * s3, s6 = T(2) * c3 * s3;
     const T z2 = z * z;
-    const V zv = V{} + z, ones = V{} + T(1);
+    const V zv = (z - V{}), ones = (T(1) - V{});
     out[0] = T(0.28209479);
     // out[1..9): (l, m) = (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1) (2,2)
     V h0 = (CsPhase ? V{0, 0, 0, 0, 0, T(0.9461747), 0, 0} : V{0, 0, 0, 0, 0, T(0.9461747), 0, 0});

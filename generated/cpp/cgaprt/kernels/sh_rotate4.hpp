@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:3280dd2c1dfb7cd5
+// inputs-hash: sha256:49ceff35274ee11e
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -288,30 +288,31 @@ CGAPRT_KERNEL_INLINE void sh_rotate_4_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // where there is no such form (double, or no vector extension): the zyz path runs.
 template <class T>
 struct sh_rotate_4_points {
-  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, const T*, T*) { return false; }
+  static CGAPRT_KERNEL_INLINE bool rotate(const T*, bool, const T*, T*) { return false; }
 };
 #if CGAPRT_LANE_VECTORS
 template <>
 struct sh_rotate_4_points<float> {
   typedef float T;
   typedef LaneVector<T, 8>::type V;
-  // in may equal out: every read comes before the stores.
-  static CGAPRT_KERNEL_INLINE bool rotate(T R_w, T R_x, T R_y, T R_z, const T* in, T* out) {
-    const T n2 = (R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z), inv = T(1) / n2;
-    const T r2 = n2 * n2;
-    const T m00 = (R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z), m01 = -(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m02 = (T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z);
-    const T m10 = (T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m11 = (R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z), m12 = -(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z);
-    const T m20 = -(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z), m21 = (T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z), m22 = (R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z);
-    const T inv2 = inv * inv;
-    const T inv3 = inv2 * inv;
+  // q = (w, x, y, z), cs negating x and y; in may equal out: every read comes before the stores.
+  static CGAPRT_KERNEL_INLINE bool rotate(const T* q, bool cs, const T* in, T* out) {
+    const V R_w = (q[0] - V{}), R_x = cs ? -(q[1] - V{}) : (q[1] - V{}), R_y = cs ? -(q[2] - V{}) : (q[2] - V{}), R_z = (q[3] - V{});
+    const V n2 = (R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z), inv = T(1) / n2;
+    const V r2 = n2 * n2;
+    const V m00 = (R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z), m01 = -(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m02 = (T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z);
+    const V m10 = (T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m11 = (R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z), m12 = -(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z);
+    const V m20 = -(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z), m21 = (T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z), m22 = (R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z);
+    const V inv2 = inv * inv;
+    const V inv3 = inv2 * inv;
     const V ex0 = V{T(-0.66295257), T(0.87032397), T(0.67971667), T(0.28870809), T(-0.45109963), T(-0.38145702), T(0.0048930908), T(-0.93020764)}, ey0 = V{T(0.28770173), T(0.33259771), T(-0.69014511), T(0.2847806), T(0.69533844), T(0.90483507), T(-0.21988517), T(0.039869065)}, ez0 = V{T(0.69117408), T(-0.36320097), T(0.2483646), T(0.91408295), T(-0.55947617), T(-0.1891138), T(0.97551349), T(-0.3648619)};
     const V qx0 = ex0 * m00 + ey0 * m10 + ez0 * m20, qy0 = ex0 * m01 + ey0 * m11 + ez0 * m21, qz0 = ex0 * m02 + ey0 * m12 + ez0 * m22;
     const V c2_0 = qx0 * qx0 - qy0 * qy0, s2_0 = qx0 * qy0 + qy0 * qx0;
     const V c3_0 = c2_0 * qx0 - s2_0 * qy0, s3_0 = c2_0 * qy0 + s2_0 * qx0;
     const V qzz0 = qz0 * qz0;
-    const V g1_0 = inv * ((in[1] * T(0.48860251) * qy0 + in[2] * T(0.48860251) * qz0) + in[3] * T(0.48860251) * qx0);
-    const V g2_0 = inv2 * (((in[4] * T(0.54627422) * s2_0 + in[5] * T(1.0925484) * qz0 * qy0) + in[6] * (T(0.9461747) * qzz0 + T(-0.31539157) * r2)) + (in[7] * T(1.0925484) * qz0 * qx0 + in[8] * T(0.54627422) * c2_0));
-    const V g3_0 = inv3 * (((in[9] * T(0.59004359) * s3_0 + in[10] * T(1.4453057) * qz0 * s2_0) + (in[11] * (T(2.285229) * qzz0 + T(-0.4570458) * r2) * qy0 + in[12] * (T(1.8658817) * qzz0 + T(-1.119529) * r2) * qz0)) + ((in[13] * (T(2.285229) * qzz0 + T(-0.4570458) * r2) * qx0 + in[14] * T(1.4453057) * qz0 * c2_0) + in[15] * T(0.59004359) * c3_0));
+    const V g1_0 = inv * ((T(0.48860251) * qy0 * (in[1] - V{}) + T(0.48860251) * qz0 * (in[2] - V{})) + T(0.48860251) * qx0 * (in[3] - V{}));
+    const V g2_0 = inv2 * (((T(0.54627422) * s2_0 * (in[4] - V{}) + T(1.0925484) * qz0 * qy0 * (in[5] - V{})) + (T(0.9461747) * qzz0 + T(-0.31539157) * r2) * (in[6] - V{})) + (T(1.0925484) * qz0 * qx0 * (in[7] - V{}) + T(0.54627422) * c2_0 * (in[8] - V{})));
+    const V g3_0 = inv3 * (((T(0.59004359) * s3_0 * (in[9] - V{}) + T(1.4453057) * qz0 * s2_0 * (in[10] - V{})) + ((T(2.285229) * qzz0 + T(-0.4570458) * r2) * qy0 * (in[11] - V{}) + (T(1.8658817) * qzz0 + T(-1.119529) * r2) * qz0 * (in[12] - V{}))) + (((T(2.285229) * qzz0 + T(-0.4570458) * r2) * qx0 * (in[13] - V{}) + T(1.4453057) * qz0 * c2_0 * (in[14] - V{})) + T(0.59004359) * c3_0 * (in[15] - V{})));
     const V g1_0lo = __builtin_shufflevector(g1_0, g1_0, 0, 1, 2, 3, 0, 1, 2, 3);
     const V b1_0 = __builtin_shufflevector(g1_0lo, g1_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
     const V b1_1 = __builtin_shufflevector(g1_0lo, g1_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
@@ -364,7 +365,7 @@ struct sh_rotate_4_rgb<float> {
 template <class T>
 void sh_rotate_4_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
-  if (channels == 1 && sh_rotate_4_points<T>::rotate(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], in, out)) return;
+  if (channels == 1 && sh_rotate_4_points<T>::rotate(q, cs, in, out)) return;
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3;
   sh_rotate_4_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_gc2, e_gs2, e_gc3, e_gs3, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3);
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler

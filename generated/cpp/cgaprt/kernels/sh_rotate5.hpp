@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:3280dd2c1dfb7cd5
+// inputs-hash: sha256:49ceff35274ee11e
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -372,41 +372,42 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // where there is no such form (double, or no vector extension): the zyz path runs.
 template <class T>
 struct sh_rotate_5_points {
-  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, const T*, T*) { return false; }
+  static CGAPRT_KERNEL_INLINE bool rotate(const T*, bool, const T*, T*) { return false; }
 };
 #if CGAPRT_LANE_VECTORS
 template <>
 struct sh_rotate_5_points<float> {
   typedef float T;
   typedef LaneVector<T, 8>::type V;
-  // in may equal out: every read comes before the stores.
-  static CGAPRT_KERNEL_INLINE bool rotate(T R_w, T R_x, T R_y, T R_z, const T* in, T* out) {
+  // q = (w, x, y, z), cs negating x and y; in may equal out: every read comes before the stores.
+  static CGAPRT_KERNEL_INLINE bool rotate(const T* q, bool cs, const T* in, T* out) {
     const T c0 = in[0];
-    const T n2 = (R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z), inv = T(1) / n2;
-    const T r2 = n2 * n2, r4 = r2 * r2;
-    const T m00 = (R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z), m01 = -(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m02 = (T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z);
-    const T m10 = (T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m11 = (R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z), m12 = -(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z);
-    const T m20 = -(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z), m21 = (T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z), m22 = (R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z);
-    const T inv2 = inv * inv;
-    const T inv3 = inv2 * inv;
-    const T inv4 = inv3 * inv;
+    const V R_w = (q[0] - V{}), R_x = cs ? -(q[1] - V{}) : (q[1] - V{}), R_y = cs ? -(q[2] - V{}) : (q[2] - V{}), R_z = (q[3] - V{});
+    const V n2 = (R_w * R_w) + (R_x * R_x) + (R_y * R_y) + (R_z * R_z), inv = T(1) / n2;
+    const V r2 = n2 * n2, r4 = r2 * r2;
+    const V m00 = (R_w * R_w) + (R_x * R_x) - (R_y * R_y) - (R_z * R_z), m01 = -(T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m02 = (T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z);
+    const V m10 = (T(2.0) * R_w * R_z) + (T(2.0) * R_x * R_y), m11 = (R_w * R_w) - (R_x * R_x) + (R_y * R_y) - (R_z * R_z), m12 = -(T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z);
+    const V m20 = -(T(2.0) * R_w * R_y) + (T(2.0) * R_x * R_z), m21 = (T(2.0) * R_w * R_x) + (T(2.0) * R_y * R_z), m22 = (R_w * R_w) - (R_x * R_x) - (R_y * R_y) + (R_z * R_z);
+    const V inv2 = inv * inv;
+    const V inv3 = inv2 * inv;
+    const V inv4 = inv3 * inv;
     const V ex0 = V{T(-0.25523964), T(-0.41043878), T(-0.24376345), T(-0.99643868), T(0.86503196), T(-0.8822381), T(-0.74006164), T(-0.60423224)}, ey0 = V{T(0.0918444), T(-0.26179699), T(0.8895072), T(-0.083860061), T(-0.47545506), T(0.23305386), T(0.61011689), T(0.6006015)}, ez0 = V{T(-0.96250576), T(0.87350006), T(-0.38646647), T(-0.0088000772), T(0.16019425), T(0.40907436), T(0.28295964), T(-0.52362318)};
     const V qx0 = ex0 * m00 + ey0 * m10 + ez0 * m20, qy0 = ex0 * m01 + ey0 * m11 + ez0 * m21, qz0 = ex0 * m02 + ey0 * m12 + ez0 * m22;
     const V c2_0 = qx0 * qx0 - qy0 * qy0, s2_0 = qx0 * qy0 + qy0 * qx0;
     const V c3_0 = c2_0 * qx0 - s2_0 * qy0, s3_0 = c2_0 * qy0 + s2_0 * qx0;
     const V c4_0 = c3_0 * qx0 - s3_0 * qy0, s4_0 = c3_0 * qy0 + s3_0 * qx0;
     const V qzz0 = qz0 * qz0;
-    const V g1_0 = inv * ((in[1] * T(0.48860251) * qy0 + in[2] * T(0.48860251) * qz0) + in[3] * T(0.48860251) * qx0);
-    const V g2_0 = inv2 * (((in[4] * T(0.54627422) * s2_0 + in[5] * T(1.0925484) * qz0 * qy0) + in[6] * (T(0.9461747) * qzz0 + T(-0.31539157) * r2)) + (in[7] * T(1.0925484) * qz0 * qx0 + in[8] * T(0.54627422) * c2_0));
-    const V g3_0 = inv3 * (((in[9] * T(0.59004359) * s3_0 + in[10] * T(1.4453057) * qz0 * s2_0) + (in[11] * (T(2.285229) * qzz0 + T(-0.4570458) * r2) * qy0 + in[12] * (T(1.8658817) * qzz0 + T(-1.119529) * r2) * qz0)) + ((in[13] * (T(2.285229) * qzz0 + T(-0.4570458) * r2) * qx0 + in[14] * T(1.4453057) * qz0 * c2_0) + in[15] * T(0.59004359) * c3_0));
-    const V g4_0 = inv4 * ((((in[16] * T(0.62583574) * s4_0 + in[17] * T(1.7701308) * qz0 * s3_0) + in[18] * (T(3.3116114) * qzz0 + T(-0.47308735) * r2) * s2_0) + (in[19] * (T(4.6833258) * qzz0 + T(-2.0071396) * r2) * qz0 * qy0 + in[20] * ((T(3.7024941) * qzz0 + T(-3.1735664) * r2) * qzz0 + T(0.31735664) * r4))) + ((in[21] * (T(4.6833258) * qzz0 + T(-2.0071396) * r2) * qz0 * qx0 + in[22] * (T(3.3116114) * qzz0 + T(-0.47308735) * r2) * c2_0) + (in[23] * T(1.7701308) * qz0 * c3_0 + in[24] * T(0.62583574) * c4_0)));
+    const V g1_0 = inv * ((T(0.48860251) * qy0 * (in[1] - V{}) + T(0.48860251) * qz0 * (in[2] - V{})) + T(0.48860251) * qx0 * (in[3] - V{}));
+    const V g2_0 = inv2 * (((T(0.54627422) * s2_0 * (in[4] - V{}) + T(1.0925484) * qz0 * qy0 * (in[5] - V{})) + (T(0.9461747) * qzz0 + T(-0.31539157) * r2) * (in[6] - V{})) + (T(1.0925484) * qz0 * qx0 * (in[7] - V{}) + T(0.54627422) * c2_0 * (in[8] - V{})));
+    const V g3_0 = inv3 * (((T(0.59004359) * s3_0 * (in[9] - V{}) + T(1.4453057) * qz0 * s2_0 * (in[10] - V{})) + ((T(2.285229) * qzz0 + T(-0.4570458) * r2) * qy0 * (in[11] - V{}) + (T(1.8658817) * qzz0 + T(-1.119529) * r2) * qz0 * (in[12] - V{}))) + (((T(2.285229) * qzz0 + T(-0.4570458) * r2) * qx0 * (in[13] - V{}) + T(1.4453057) * qz0 * c2_0 * (in[14] - V{})) + T(0.59004359) * c3_0 * (in[15] - V{})));
+    const V g4_0 = inv4 * ((((T(0.62583574) * s4_0 * (in[16] - V{}) + T(1.7701308) * qz0 * s3_0 * (in[17] - V{})) + (T(3.3116114) * qzz0 + T(-0.47308735) * r2) * s2_0 * (in[18] - V{})) + ((T(4.6833258) * qzz0 + T(-2.0071396) * r2) * qz0 * qy0 * (in[19] - V{}) + ((T(3.7024941) * qzz0 + T(-3.1735664) * r2) * qzz0 + T(0.31735664) * r4) * (in[20] - V{}))) + (((T(4.6833258) * qzz0 + T(-2.0071396) * r2) * qz0 * qx0 * (in[21] - V{}) + (T(3.3116114) * qzz0 + T(-0.47308735) * r2) * c2_0 * (in[22] - V{})) + (T(1.7701308) * qz0 * c3_0 * (in[23] - V{}) + T(0.62583574) * c4_0 * (in[24] - V{}))));
     const V ex1 = V{T(0.4246315), T(0.49922144), T(0.26781944), T(0.13791739), T(-0.84996086), T(-0.88547908), T(0.019404944), T(-0.73218989)}, ey1 = V{T(-0.49037399), T(0.76692735), T(-0.1783336), T(0.53608423), T(0.28343733), T(-0.46213699), T(-0.60436078), T(0.21961854)}, ez1 = V{T(-0.76106599), T(0.40323739), T(0.94682093), T(-0.83282201), T(0.44410564), T(-0.048540828), T(-0.79647442), T(0.64472138)};
     const V qx1 = ex1 * m00 + ey1 * m10 + ez1 * m20, qy1 = ex1 * m01 + ey1 * m11 + ez1 * m21, qz1 = ex1 * m02 + ey1 * m12 + ez1 * m22;
     const V c2_1 = qx1 * qx1 - qy1 * qy1, s2_1 = qx1 * qy1 + qy1 * qx1;
     const V c3_1 = c2_1 * qx1 - s2_1 * qy1, s3_1 = c2_1 * qy1 + s2_1 * qx1;
     const V c4_1 = c3_1 * qx1 - s3_1 * qy1, s4_1 = c3_1 * qy1 + s3_1 * qx1;
     const V qzz1 = qz1 * qz1;
-    const V g4_1 = inv4 * ((((in[16] * T(0.62583574) * s4_1 + in[17] * T(1.7701308) * qz1 * s3_1) + in[18] * (T(3.3116114) * qzz1 + T(-0.47308735) * r2) * s2_1) + (in[19] * (T(4.6833258) * qzz1 + T(-2.0071396) * r2) * qz1 * qy1 + in[20] * ((T(3.7024941) * qzz1 + T(-3.1735664) * r2) * qzz1 + T(0.31735664) * r4))) + ((in[21] * (T(4.6833258) * qzz1 + T(-2.0071396) * r2) * qz1 * qx1 + in[22] * (T(3.3116114) * qzz1 + T(-0.47308735) * r2) * c2_1) + (in[23] * T(1.7701308) * qz1 * c3_1 + in[24] * T(0.62583574) * c4_1)));
+    const V g4_1 = inv4 * ((((T(0.62583574) * s4_1 * (in[16] - V{}) + T(1.7701308) * qz1 * s3_1 * (in[17] - V{})) + (T(3.3116114) * qzz1 + T(-0.47308735) * r2) * s2_1 * (in[18] - V{})) + ((T(4.6833258) * qzz1 + T(-2.0071396) * r2) * qz1 * qy1 * (in[19] - V{}) + ((T(3.7024941) * qzz1 + T(-3.1735664) * r2) * qzz1 + T(0.31735664) * r4) * (in[20] - V{}))) + (((T(4.6833258) * qzz1 + T(-2.0071396) * r2) * qz1 * qx1 * (in[21] - V{}) + (T(3.3116114) * qzz1 + T(-0.47308735) * r2) * c2_1 * (in[22] - V{})) + (T(1.7701308) * qz1 * c3_1 * (in[23] - V{}) + T(0.62583574) * c4_1 * (in[24] - V{}))));
     const V g1_0lo = __builtin_shufflevector(g1_0, g1_0, 0, 1, 2, 3, 0, 1, 2, 3);
     const V b1_0 = __builtin_shufflevector(g1_0lo, g1_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
     const V b1_1 = __builtin_shufflevector(g1_0lo, g1_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
@@ -474,7 +475,7 @@ struct sh_rotate_5_rgb<float> {
 template <class T>
 void sh_rotate_5_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
-  if (channels == 1 && sh_rotate_5_points<T>::rotate(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], in, out)) return;
+  if (channels == 1 && sh_rotate_5_points<T>::rotate(q, cs, in, out)) return;
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4;
   sh_rotate_5_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4);
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler

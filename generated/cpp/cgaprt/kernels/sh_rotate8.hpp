@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:3280dd2c1dfb7cd5
+// inputs-hash: sha256:49ceff35274ee11e
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -724,12 +724,12 @@ struct sh_rotate_8_lanes<float> {
     V t[12];
     const T ac2 = ca * ca - sa * sa, as2 = T(2) * ca * sa;
     const T ac4 = ac2 * ac2 - as2 * as2, as4 = T(2) * ac2 * as2;
-    V ac_0 = __builtin_shufflevector(V{} + T(1), V{} + ca, 0, 9, 2, 11, 4, 13, 6, 15), as_0 = __builtin_shufflevector(V{}, V{} + sa, 0, 9, 2, 11, 4, 13, 6, 15);
-    const V ax2_0 = __builtin_shufflevector(V{} + T(1), V{} + ac2, 0, 1, 10, 11, 4, 5, 14, 15), ay2_0 = __builtin_shufflevector(V{}, V{} + as2, 0, 1, 10, 11, 4, 5, 14, 15);
+    V ac_0 = __builtin_shufflevector((T(1) - V{}), (ca - V{}), 0, 9, 2, 11, 4, 13, 6, 15), as_0 = __builtin_shufflevector(V{}, (sa - V{}), 0, 9, 2, 11, 4, 13, 6, 15);
+    const V ax2_0 = __builtin_shufflevector((T(1) - V{}), (ac2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15), ay2_0 = __builtin_shufflevector(V{}, (as2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15);
     const V an2_0 = ac_0 * ax2_0 - as_0 * ay2_0;
     as_0 = as_0 * ax2_0 + ac_0 * ay2_0;
     ac_0 = an2_0;
-    const V ax4_0 = __builtin_shufflevector(V{} + T(1), V{} + ac4, 0, 1, 2, 3, 12, 13, 14, 15), ay4_0 = __builtin_shufflevector(V{}, V{} + as4, 0, 1, 2, 3, 12, 13, 14, 15);
+    const V ax4_0 = __builtin_shufflevector((T(1) - V{}), (ac4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15), ay4_0 = __builtin_shufflevector(V{}, (as4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15);
     const V an4_0 = ac_0 * ax4_0 - as_0 * ay4_0;
     as_0 = as_0 * ax4_0 + ac_0 * ay4_0;
     ac_0 = an4_0;
@@ -739,12 +739,12 @@ struct sh_rotate_8_lanes<float> {
     t[3] = __builtin_shufflevector(-t[1], t[1], 0, 1, 2, 3, 8, 9, 10, 11);
     const T bc2 = cb * cb - sb * sb, bs2 = T(2) * cb * sb;
     const T bc4 = bc2 * bc2 - bs2 * bs2, bs4 = T(2) * bc2 * bs2;
-    V bc_0 = __builtin_shufflevector(V{} + T(1), V{} + cb, 0, 9, 2, 11, 4, 13, 6, 15), bs_0 = __builtin_shufflevector(V{}, V{} + sb, 0, 9, 2, 11, 4, 13, 6, 15);
-    const V bx2_0 = __builtin_shufflevector(V{} + T(1), V{} + bc2, 0, 1, 10, 11, 4, 5, 14, 15), by2_0 = __builtin_shufflevector(V{}, V{} + bs2, 0, 1, 10, 11, 4, 5, 14, 15);
+    V bc_0 = __builtin_shufflevector((T(1) - V{}), (cb - V{}), 0, 9, 2, 11, 4, 13, 6, 15), bs_0 = __builtin_shufflevector(V{}, (sb - V{}), 0, 9, 2, 11, 4, 13, 6, 15);
+    const V bx2_0 = __builtin_shufflevector((T(1) - V{}), (bc2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15), by2_0 = __builtin_shufflevector(V{}, (bs2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15);
     const V bn2_0 = bc_0 * bx2_0 - bs_0 * by2_0;
     bs_0 = bs_0 * bx2_0 + bc_0 * by2_0;
     bc_0 = bn2_0;
-    const V bx4_0 = __builtin_shufflevector(V{} + T(1), V{} + bc4, 0, 1, 2, 3, 12, 13, 14, 15), by4_0 = __builtin_shufflevector(V{}, V{} + bs4, 0, 1, 2, 3, 12, 13, 14, 15);
+    const V bx4_0 = __builtin_shufflevector((T(1) - V{}), (bc4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15), by4_0 = __builtin_shufflevector(V{}, (bs4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15);
     const V bn4_0 = bc_0 * bx4_0 - bs_0 * by4_0;
     bs_0 = bs_0 * bx4_0 + bc_0 * by4_0;
     bc_0 = bn4_0;
@@ -754,12 +754,12 @@ struct sh_rotate_8_lanes<float> {
     t[7] = __builtin_shufflevector(-t[5], t[5], 0, 1, 2, 3, 8, 9, 10, 11);
     const T gc2 = cg * cg - sg * sg, gs2 = T(2) * cg * sg;
     const T gc4 = gc2 * gc2 - gs2 * gs2, gs4 = T(2) * gc2 * gs2;
-    V gc_0 = __builtin_shufflevector(V{} + T(1), V{} + cg, 0, 9, 2, 11, 4, 13, 6, 15), gs_0 = __builtin_shufflevector(V{}, V{} + sg, 0, 9, 2, 11, 4, 13, 6, 15);
-    const V gx2_0 = __builtin_shufflevector(V{} + T(1), V{} + gc2, 0, 1, 10, 11, 4, 5, 14, 15), gy2_0 = __builtin_shufflevector(V{}, V{} + gs2, 0, 1, 10, 11, 4, 5, 14, 15);
+    V gc_0 = __builtin_shufflevector((T(1) - V{}), (cg - V{}), 0, 9, 2, 11, 4, 13, 6, 15), gs_0 = __builtin_shufflevector(V{}, (sg - V{}), 0, 9, 2, 11, 4, 13, 6, 15);
+    const V gx2_0 = __builtin_shufflevector((T(1) - V{}), (gc2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15), gy2_0 = __builtin_shufflevector(V{}, (gs2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15);
     const V gn2_0 = gc_0 * gx2_0 - gs_0 * gy2_0;
     gs_0 = gs_0 * gx2_0 + gc_0 * gy2_0;
     gc_0 = gn2_0;
-    const V gx4_0 = __builtin_shufflevector(V{} + T(1), V{} + gc4, 0, 1, 2, 3, 12, 13, 14, 15), gy4_0 = __builtin_shufflevector(V{}, V{} + gs4, 0, 1, 2, 3, 12, 13, 14, 15);
+    const V gx4_0 = __builtin_shufflevector((T(1) - V{}), (gc4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15), gy4_0 = __builtin_shufflevector(V{}, (gs4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15);
     const V gn4_0 = gc_0 * gx4_0 - gs_0 * gy4_0;
     gs_0 = gs_0 * gx4_0 + gc_0 * gy4_0;
     gc_0 = gn4_0;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4c7d30507bf1f402
+// inputs-hash: sha256:7a8cb88694f3f22a
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -203,7 +203,7 @@ struct sh_rotate_paper_4_lanes<float> {
     V h0 = V{0, 0, 0, 0, 0, 0, T(1.5), 0};
     h0 = h0 * rz0 + V{0, 0, T(1), 0, 0, T(2), 0, T(2)};
     h0 = h0 * rz0 + V{T(1), T(1), 0, T(1), T(1), 0, T(-0.5), 0};
-    V t0 = V{} + T(1);
+    V t0 = (T(1) - V{});
     t0 = __builtin_shufflevector(t0, rx0, 0, 1, 2, 11, 4, 5, 6, 15);
     t0 = __builtin_shufflevector(t0, ry0, 0, 9, 2, 3, 4, 13, 6, 7);
     const V s2_0 = rx0 * ry0 + ry0 * rx0;
@@ -219,7 +219,7 @@ struct sh_rotate_paper_4_lanes<float> {
     h1 = h1 * rz1 + V{0, 0, 0, T(3.6309219), 0, T(3.6309219), 0, 0};
     h1 = h1 * rz1 + V{0, 0, T(2.5980762), 0, T(-1.5), 0, T(2.5980762), 0};
     h1 = h1 * rz1 + V{T(1), T(1), 0, T(-0.72618438), 0, T(-0.72618438), 0, T(1)};
-    V t1 = V{} + T(1);
+    V t1 = (T(1) - V{});
     t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 4, 13, 6, 7);
     t1 = __builtin_shufflevector(t1, ry1, 0, 1, 2, 11, 4, 5, 6, 7);
     const V c2_1 = rx1 * rx1 - ry1 * ry1;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4c7d30507bf1f402
+// inputs-hash: sha256:7a8cb88694f3f22a
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -304,7 +304,7 @@ struct sh_rotate_paper_5_lanes<float> {
     V h0 = V{0, 0, 0, 0, 0, T(1.5), 0, 0};
     h0 = h0 * rz0 + V{0, T(1), 0, 0, T(2), 0, T(2), 0};
     h0 = h0 * rz0 + V{T(1), 0, T(1), T(1), 0, T(-0.5), 0, T(1)};
-    V t0 = V{} + T(1);
+    V t0 = (T(1) - V{});
     t0 = __builtin_shufflevector(t0, rx0, 0, 1, 10, 3, 4, 5, 14, 7);
     t0 = __builtin_shufflevector(t0, ry0, 8, 1, 2, 3, 12, 5, 6, 7);
     const V c2_0 = rx0 * rx0 - ry0 * ry0;
@@ -322,7 +322,7 @@ struct sh_rotate_paper_5_lanes<float> {
     h1 = h1 * rz1 + V{0, 0, T(3.6309219), 0, T(3.6309219), 0, 0, 0};
     h1 = h1 * rz1 + V{0, T(2.5980762), 0, T(-1.5), 0, T(2.5980762), 0, 0};
     h1 = h1 * rz1 + V{T(1), 0, T(-0.72618438), 0, T(-0.72618438), 0, T(1), T(1)};
-    V t1 = V{} + T(1);
+    V t1 = (T(1) - V{});
     t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 12, 5, 6, 7);
     t1 = __builtin_shufflevector(t1, ry1, 0, 1, 10, 3, 4, 5, 6, 7);
     const V c2_1 = rx1 * rx1 - ry1 * ry1;
@@ -347,7 +347,7 @@ struct sh_rotate_paper_5_lanes<float> {
     h2 = h2 * rz2 + V{0, T(5.4444444), 0, T(-3.75), 0, T(5.4444444), 0, 0};
     h2 = h2 * rz2 + V{T(3.0792014), 0, T(-2.8408385), 0, T(-2.8408385), 0, T(3.0792014), 0};
     h2 = h2 * rz2 + V{0, T(-0.77777778), 0, T(0.375), 0, T(-0.77777778), 0, T(1)};
-    V t2 = V{} + T(1);
+    V t2 = (T(1) - V{});
     t2 = __builtin_shufflevector(t2, rx2, 0, 1, 2, 3, 12, 5, 6, 7);
     t2 = __builtin_shufflevector(t2, ry2, 0, 1, 10, 3, 4, 5, 6, 7);
     const V c2_2 = rx2 * rx2 - ry2 * ry2;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4c7d30507bf1f402
+// inputs-hash: sha256:7a8cb88694f3f22a
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -442,7 +442,7 @@ struct sh_rotate_paper_6_lanes<float> {
     V h0 = V{0, 0, 0, 0, 0, 0, T(1.5), 0};
     h0 = h0 * rz0 + V{0, 0, T(1), 0, 0, T(2), 0, T(2)};
     h0 = h0 * rz0 + V{T(1), T(1), 0, T(1), T(1), 0, T(-0.5), 0};
-    V t0 = V{} + T(1);
+    V t0 = (T(1) - V{});
     t0 = __builtin_shufflevector(t0, rx0, 0, 1, 2, 11, 4, 5, 6, 15);
     t0 = __builtin_shufflevector(t0, ry0, 0, 9, 2, 3, 4, 13, 6, 7);
     const V s2_0 = rx0 * ry0 + ry0 * rx0;
@@ -458,7 +458,7 @@ struct sh_rotate_paper_6_lanes<float> {
     h1 = h1 * rz1 + V{0, 0, 0, T(3.6309219), 0, T(3.6309219), 0, 0};
     h1 = h1 * rz1 + V{0, 0, T(2.5980762), 0, T(-1.5), 0, T(2.5980762), 0};
     h1 = h1 * rz1 + V{T(1), T(1), 0, T(-0.72618438), 0, T(-0.72618438), 0, T(1)};
-    V t1 = V{} + T(1);
+    V t1 = (T(1) - V{});
     t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 4, 13, 6, 7);
     t1 = __builtin_shufflevector(t1, ry1, 0, 1, 2, 11, 4, 5, 6, 7);
     const V c2_1 = rx1 * rx1 - ry1 * ry1;
@@ -481,7 +481,7 @@ struct sh_rotate_paper_6_lanes<float> {
     h2 = h2 * rz2 + V{0, 0, T(5.4444444), 0, T(-3.75), 0, T(5.4444444), 0};
     h2 = h2 * rz2 + V{0, T(3.0792014), 0, T(-2.8408385), 0, T(-2.8408385), 0, T(3.0792014)};
     h2 = h2 * rz2 + V{T(1), 0, T(-0.77777778), 0, T(0.375), 0, T(-0.77777778), 0};
-    V t2 = V{} + T(1);
+    V t2 = (T(1) - V{});
     t2 = __builtin_shufflevector(t2, rx2, 0, 1, 2, 3, 4, 13, 6, 7);
     t2 = __builtin_shufflevector(t2, ry2, 0, 1, 2, 11, 4, 5, 6, 7);
     const V c2_2 = rx2 * rx2 - ry2 * ry2;
@@ -505,8 +505,8 @@ struct sh_rotate_paper_6_lanes<float> {
     V h3 = V{0, 0, 0, 0, 0, T(12.237289), T(7.875), T(12.237289)};
     h3 = h3 * rz23 + V{0, 0, 0, T(7.2209517), T(10.862473), T(-8.1581927), T(-8.75), T(-8.1581927)};
     h3 = h3 * rz23 + V{T(1), T(1), T(3.4938562), T(-0.80232797), T(-3.6208244), T(0.58272805), T(1.875), T(0.58272805)};
-    h3 = h3 * __builtin_shufflevector(V{} + T(1), rz3, 0, 1, 10, 3, 12, 5, 14, 7);
-    V t3 = V{} + T(1);
+    h3 = h3 * __builtin_shufflevector((T(1) - V{}), rz3, 0, 1, 10, 3, 12, 5, 14, 7);
+    V t3 = (T(1) - V{});
     t3 = __builtin_shufflevector(t3, rx3, 0, 1, 2, 3, 4, 5, 6, 15);
     t3 = __builtin_shufflevector(t3, ry3, 0, 1, 2, 3, 4, 13, 6, 7);
     const V c2_3 = rx3 * rx3 - ry3 * ry3;
@@ -532,8 +532,8 @@ struct sh_rotate_paper_6_lanes<float> {
     V h4 = V{0, T(12.237289), T(7.875), T(12.237289), 0, 0, 0, 0};
     h4 = h4 * rz24 + V{T(10.862473), T(-8.1581927), T(-8.75), T(-8.1581927), T(10.862473), T(7.2209517), 0, 0};
     h4 = h4 * rz24 + V{T(-3.6208244), T(0.58272805), T(1.875), T(0.58272805), T(-3.6208244), T(-0.80232797), T(3.4938562), T(1)};
-    h4 = h4 * __builtin_shufflevector(V{} + T(1), rz4, 8, 1, 10, 3, 12, 5, 14, 7);
-    V t4 = V{} + T(1);
+    h4 = h4 * __builtin_shufflevector((T(1) - V{}), rz4, 8, 1, 10, 3, 12, 5, 14, 7);
+    V t4 = (T(1) - V{});
     t4 = __builtin_shufflevector(t4, rx4, 0, 1, 2, 11, 4, 5, 6, 7);
     t4 = __builtin_shufflevector(t4, ry4, 0, 9, 2, 3, 4, 5, 6, 7);
     const V c2_4 = rx4 * rx4 - ry4 * ry4;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4c7d30507bf1f402
+// inputs-hash: sha256:7a8cb88694f3f22a
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 7 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -627,8 +627,8 @@ struct sh_rotate_paper_7_lanes<float> {
     const V rz20 = rz0 * rz0;
     V h0 = V{0, 0, 0, 0, 0, T(1.5), 0, 0};
     h0 = h0 * rz20 + V{T(1), T(1), T(1), T(1), T(2), T(-0.5), T(2), T(1)};
-    h0 = h0 * __builtin_shufflevector(V{} + T(1), rz0, 0, 9, 2, 3, 12, 5, 14, 7);
-    V t0 = V{} + T(1);
+    h0 = h0 * __builtin_shufflevector((T(1) - V{}), rz0, 0, 9, 2, 3, 12, 5, 14, 7);
+    V t0 = (T(1) - V{});
     t0 = __builtin_shufflevector(t0, rx0, 0, 1, 10, 3, 4, 5, 14, 7);
     t0 = __builtin_shufflevector(t0, ry0, 8, 1, 2, 3, 12, 5, 6, 7);
     const V c2_0 = rx0 * rx0 - ry0 * ry0;
@@ -645,8 +645,8 @@ struct sh_rotate_paper_7_lanes<float> {
     const V rz21 = rz1 * rz1;
     V h1 = V{0, 0, T(3.6309219), T(2.5), T(3.6309219), 0, 0, 0};
     h1 = h1 * rz21 + V{T(1), T(2.5980762), T(-0.72618438), T(-1.5), T(-0.72618438), T(2.5980762), T(1), T(1)};
-    h1 = h1 * __builtin_shufflevector(V{} + T(1), rz1, 0, 9, 2, 11, 4, 13, 6, 7);
-    V t1 = V{} + T(1);
+    h1 = h1 * __builtin_shufflevector((T(1) - V{}), rz1, 0, 9, 2, 11, 4, 13, 6, 7);
+    V t1 = (T(1) - V{});
     t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 12, 5, 6, 7);
     t1 = __builtin_shufflevector(t1, ry1, 0, 1, 10, 3, 4, 5, 6, 7);
     const V c2_1 = rx1 * rx1 - ry1 * ry1;
@@ -670,8 +670,8 @@ struct sh_rotate_paper_7_lanes<float> {
     V h2 = V{0, 0, 0, T(4.375), 0, 0, 0, 0};
     h2 = h2 * rz22 + V{0, T(5.4444444), T(6.6286233), T(-3.75), T(6.6286233), T(5.4444444), 0, 0};
     h2 = h2 * rz22 + V{T(3.0792014), T(-0.77777778), T(-2.8408385), T(0.375), T(-2.8408385), T(-0.77777778), T(3.0792014), T(1)};
-    h2 = h2 * __builtin_shufflevector(V{} + T(1), rz2, 8, 1, 10, 3, 12, 5, 14, 7);
-    V t2 = V{} + T(1);
+    h2 = h2 * __builtin_shufflevector((T(1) - V{}), rz2, 8, 1, 10, 3, 12, 5, 14, 7);
+    V t2 = (T(1) - V{});
     t2 = __builtin_shufflevector(t2, rx2, 0, 1, 2, 3, 12, 5, 6, 7);
     t2 = __builtin_shufflevector(t2, ry2, 0, 1, 10, 3, 4, 5, 6, 7);
     const V c2_2 = rx2 * rx2 - ry2 * ry2;
@@ -695,8 +695,8 @@ struct sh_rotate_paper_7_lanes<float> {
     V h3 = V{0, 0, 0, 0, T(12.237289), T(7.875), T(12.237289), 0};
     h3 = h3 * rz23 + V{0, 0, T(7.2209517), T(10.862473), T(-8.1581927), T(-8.75), T(-8.1581927), T(10.862473)};
     h3 = h3 * rz23 + V{T(1), T(3.4938562), T(-0.80232797), T(-3.6208244), T(0.58272805), T(1.875), T(0.58272805), T(-3.6208244)};
-    h3 = h3 * __builtin_shufflevector(V{} + T(1), rz3, 0, 9, 2, 11, 4, 13, 6, 15);
-    V t3 = V{} + T(1);
+    h3 = h3 * __builtin_shufflevector((T(1) - V{}), rz3, 0, 9, 2, 11, 4, 13, 6, 15);
+    V t3 = (T(1) - V{});
     t3 = __builtin_shufflevector(t3, rx3, 0, 1, 2, 3, 4, 5, 14, 7);
     t3 = __builtin_shufflevector(t3, ry3, 0, 1, 2, 3, 12, 5, 6, 7);
     const V c2_3 = rx3 * rx3 - ry3 * ry3;
@@ -722,8 +722,8 @@ struct sh_rotate_paper_7_lanes<float> {
     V h4 = V{0, 0, 0, 0, 0, 0, 0, T(21.301257)};
     h4 = h4 * rz24 + V{T(7.2209517), 0, 0, 0, 0, T(8.98425), T(15.585325), T(-11.618868)};
     h4 = h4 * rz24 + V{T(-0.80232797), T(3.4938562), T(1), T(1), T(3.8639255), T(-0.81675), T(-4.2505431), T(0.64549265)};
-    h4 = h4 * __builtin_shufflevector(V{} + T(1), rz4, 0, 9, 2, 3, 12, 5, 14, 7);
-    V t4 = V{} + T(1);
+    h4 = h4 * __builtin_shufflevector((T(1) - V{}), rz4, 0, 9, 2, 3, 12, 5, 14, 7);
+    V t4 = (T(1) - V{});
     const V c2_4 = rx4 * rx4 - ry4 * ry4;
     const V s2_4 = rx4 * ry4 + ry4 * rx4;
     t4 = __builtin_shufflevector(t4, s2_4, 0, 1, 2, 3, 4, 5, 6, 15);
@@ -753,8 +753,8 @@ struct sh_rotate_paper_7_lanes<float> {
     h5 = h5 * rz25 + V{T(22.816199), T(-19.6875), T(22.816199), T(21.301257), 0, 0, 0, 0};
     h5 = h5 * rz25 + V{T(-20.741999), T(6.5625), T(-20.741999), T(-11.618868), T(15.585325), T(8.98425), 0, 0};
     h5 = h5 * rz25 + V{T(3.4569998), T(-0.3125), T(3.4569998), T(0.64549265), T(-4.2505431), T(-0.81675), T(3.8639255), T(1)};
-    h5 = h5 * __builtin_shufflevector(V{} + T(1), rz5, 8, 1, 10, 3, 12, 5, 14, 7);
-    V t5 = V{} + T(1);
+    h5 = h5 * __builtin_shufflevector((T(1) - V{}), rz5, 8, 1, 10, 3, 12, 5, 14, 7);
+    V t5 = (T(1) - V{});
     t5 = __builtin_shufflevector(t5, rx5, 0, 1, 10, 3, 4, 5, 6, 7);
     t5 = __builtin_shufflevector(t5, ry5, 8, 1, 2, 3, 4, 5, 6, 7);
     const V c2_5 = rx5 * rx5 - ry5 * ry5;

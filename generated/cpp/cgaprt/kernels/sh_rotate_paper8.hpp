@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4c7d30507bf1f402
+// inputs-hash: sha256:7a8cb88694f3f22a
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -861,8 +861,8 @@ struct sh_rotate_paper_8_lanes<float> {
     const V rz20 = rz0 * rz0;
     V h0 = V{0, 0, 0, 0, 0, 0, T(1.5), 0};
     h0 = h0 * rz20 + V{T(1), T(1), T(1), T(1), T(1), T(2), T(-0.5), T(2)};
-    h0 = h0 * __builtin_shufflevector(V{} + T(1), rz0, 0, 1, 10, 3, 4, 13, 6, 15);
-    V t0 = V{} + T(1);
+    h0 = h0 * __builtin_shufflevector((T(1) - V{}), rz0, 0, 1, 10, 3, 4, 13, 6, 15);
+    V t0 = (T(1) - V{});
     t0 = __builtin_shufflevector(t0, rx0, 0, 1, 2, 11, 4, 5, 6, 15);
     t0 = __builtin_shufflevector(t0, ry0, 0, 9, 2, 3, 4, 13, 6, 7);
     const V s2_0 = rx0 * ry0 + ry0 * rx0;
@@ -877,8 +877,8 @@ struct sh_rotate_paper_8_lanes<float> {
     const V rz21 = rz1 * rz1;
     V h1 = V{0, 0, 0, T(3.6309219), T(2.5), T(3.6309219), 0, 0};
     h1 = h1 * rz21 + V{T(1), T(1), T(2.5980762), T(-0.72618438), T(-1.5), T(-0.72618438), T(2.5980762), T(1)};
-    h1 = h1 * __builtin_shufflevector(V{} + T(1), rz1, 0, 1, 10, 3, 12, 5, 14, 7);
-    V t1 = V{} + T(1);
+    h1 = h1 * __builtin_shufflevector((T(1) - V{}), rz1, 0, 1, 10, 3, 12, 5, 14, 7);
+    V t1 = (T(1) - V{});
     t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 4, 13, 6, 7);
     t1 = __builtin_shufflevector(t1, ry1, 0, 1, 2, 11, 4, 5, 6, 7);
     const V c2_1 = rx1 * rx1 - ry1 * ry1;
@@ -900,8 +900,8 @@ struct sh_rotate_paper_8_lanes<float> {
     V h2 = V{0, 0, 0, 0, T(4.375), 0, 0, 0};
     h2 = h2 * rz22 + V{0, 0, T(5.4444444), T(6.6286233), T(-3.75), T(6.6286233), T(5.4444444), 0};
     h2 = h2 * rz22 + V{T(1), T(3.0792014), T(-0.77777778), T(-2.8408385), T(0.375), T(-2.8408385), T(-0.77777778), T(3.0792014)};
-    h2 = h2 * __builtin_shufflevector(V{} + T(1), rz2, 0, 9, 2, 11, 4, 13, 6, 15);
-    V t2 = V{} + T(1);
+    h2 = h2 * __builtin_shufflevector((T(1) - V{}), rz2, 0, 9, 2, 11, 4, 13, 6, 15);
+    V t2 = (T(1) - V{});
     t2 = __builtin_shufflevector(t2, rx2, 0, 1, 2, 3, 4, 13, 6, 7);
     t2 = __builtin_shufflevector(t2, ry2, 0, 1, 2, 11, 4, 5, 6, 7);
     const V c2_2 = rx2 * rx2 - ry2 * ry2;
@@ -925,8 +925,8 @@ struct sh_rotate_paper_8_lanes<float> {
     V h3 = V{0, 0, 0, 0, 0, T(12.237289), T(7.875), T(12.237289)};
     h3 = h3 * rz23 + V{0, 0, 0, T(7.2209517), T(10.862473), T(-8.1581927), T(-8.75), T(-8.1581927)};
     h3 = h3 * rz23 + V{T(1), T(1), T(3.4938562), T(-0.80232797), T(-3.6208244), T(0.58272805), T(1.875), T(0.58272805)};
-    h3 = h3 * __builtin_shufflevector(V{} + T(1), rz3, 0, 1, 10, 3, 12, 5, 14, 7);
-    V t3 = V{} + T(1);
+    h3 = h3 * __builtin_shufflevector((T(1) - V{}), rz3, 0, 1, 10, 3, 12, 5, 14, 7);
+    V t3 = (T(1) - V{});
     t3 = __builtin_shufflevector(t3, rx3, 0, 1, 2, 3, 4, 5, 6, 15);
     t3 = __builtin_shufflevector(t3, ry3, 0, 1, 2, 3, 4, 13, 6, 7);
     const V c2_3 = rx3 * rx3 - ry3 * ry3;
@@ -951,8 +951,8 @@ struct sh_rotate_paper_8_lanes<float> {
     const V rz24 = rz4 * rz4;
     V h4 = V{T(10.862473), T(7.2209517), 0, 0, 0, 0, T(8.98425), T(15.585325)};
     h4 = h4 * rz24 + V{T(-3.6208244), T(-0.80232797), T(3.4938562), T(1), T(1), T(3.8639255), T(-0.81675), T(-4.2505431)};
-    h4 = h4 * __builtin_shufflevector(V{} + T(1), rz4, 8, 1, 10, 3, 4, 13, 6, 15);
-    V t4 = V{} + T(1);
+    h4 = h4 * __builtin_shufflevector((T(1) - V{}), rz4, 8, 1, 10, 3, 4, 13, 6, 15);
+    V t4 = (T(1) - V{});
     const V c2_4 = rx4 * rx4 - ry4 * ry4;
     const V s2_4 = rx4 * ry4 + ry4 * rx4;
     t4 = __builtin_shufflevector(t4, c2_4, 8, 1, 2, 3, 4, 5, 6, 7);
@@ -982,8 +982,8 @@ struct sh_rotate_paper_8_lanes<float> {
     h5 = h5 * rz25 + V{T(21.301257), T(22.816199), T(-19.6875), T(22.816199), T(21.301257), 0, 0, 0};
     h5 = h5 * rz25 + V{T(-11.618868), T(-20.741999), T(6.5625), T(-20.741999), T(-11.618868), T(15.585325), T(8.98425), 0};
     h5 = h5 * rz25 + V{T(0.64549265), T(3.4569998), T(-0.3125), T(3.4569998), T(0.64549265), T(-4.2505431), T(-0.81675), T(3.8639255)};
-    h5 = h5 * __builtin_shufflevector(V{} + T(1), rz5, 0, 9, 2, 11, 4, 13, 6, 15);
-    V t5 = V{} + T(1);
+    h5 = h5 * __builtin_shufflevector((T(1) - V{}), rz5, 0, 9, 2, 11, 4, 13, 6, 15);
+    V t5 = (T(1) - V{});
     t5 = __builtin_shufflevector(t5, rx5, 0, 1, 2, 11, 4, 5, 6, 7);
     t5 = __builtin_shufflevector(t5, ry5, 0, 9, 2, 3, 4, 5, 6, 7);
     const V c2_5 = rx5 * rx5 - ry5 * ry5;
@@ -1010,8 +1010,8 @@ struct sh_rotate_paper_8_lanes<float> {
     h6 = h6 * rz26 + V{0, 0, 0, 0, 0, T(32.38816), T(41.490263), T(-49.483248)};
     h6 = h6 * rz26 + V{0, 0, 0, T(10.741267), T(20.780272), T(-14.948381), T(-31.915587), T(13.495431)};
     h6 = h6 * rz26 + V{T(1), T(1), T(4.2013551), T(-0.82625129), T(-4.7954473), T(0.67947188), T(4.3521255), T(-0.49983079)};
-    h6 = h6 * __builtin_shufflevector(V{} + T(1), rz6, 0, 1, 10, 3, 12, 5, 14, 7);
-    V t6 = V{} + T(1);
+    h6 = h6 * __builtin_shufflevector((T(1) - V{}), rz6, 0, 1, 10, 3, 12, 5, 14, 7);
+    V t6 = (T(1) - V{});
     t6 = __builtin_shufflevector(t6, ry6, 0, 1, 2, 3, 4, 5, 6, 15);
     const V c2_6 = rx6 * rx6 - ry6 * ry6;
     const V s2_6 = rx6 * ry6 + ry6 * rx6;
@@ -1043,8 +1043,8 @@ struct sh_rotate_paper_8_lanes<float> {
     h7 = h7 * rz27 + V{T(-43.3125), T(-49.483248), T(41.490263), T(32.38816), 0, 0, 0, 0};
     h7 = h7 * rz27 + V{T(19.6875), T(13.495431), T(-31.915587), T(-14.948381), T(20.780272), T(10.741267), 0, 0};
     h7 = h7 * rz27 + V{T(-2.1875), T(-0.49983079), T(4.3521255), T(0.67947188), T(-4.7954473), T(-0.82625129), T(4.2013551), T(1)};
-    h7 = h7 * __builtin_shufflevector(V{} + T(1), rz7, 8, 1, 10, 3, 12, 5, 14, 7);
-    V t7 = V{} + T(1);
+    h7 = h7 * __builtin_shufflevector((T(1) - V{}), rz7, 8, 1, 10, 3, 12, 5, 14, 7);
+    V t7 = (T(1) - V{});
     t7 = __builtin_shufflevector(t7, rx7, 0, 9, 2, 3, 4, 5, 6, 7);
     const V c2_7 = rx7 * rx7 - ry7 * ry7;
     const V s2_7 = rx7 * ry7 + ry7 * rx7;

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:d7c276a2373d3699
+// inputs-hash: sha256:ed83366f4ac0b8a6
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -117,7 +117,7 @@ CGAPRT_KERNEL_INLINE void lanes_store(T* p, const V& v) {
 struct Rgb {
   typedef LaneVector<float, 4>::type V;
   V v;
-  CGAPRT_KERNEL_INLINE Rgb(float s) : v(V{} + s) {}
+  CGAPRT_KERNEL_INLINE Rgb(float s) : v(s - V{}) {}  // s - 0 is s: a plain broadcast (x + 0 is not, for -0)
   explicit CGAPRT_KERNEL_INLINE Rgb(V x) : v(x) {}
   friend CGAPRT_KERNEL_INLINE Rgb operator+(Rgb a, Rgb b) { return Rgb(a.v + b.v); }
   friend CGAPRT_KERNEL_INLINE Rgb operator-(Rgb a, Rgb b) { return Rgb(a.v - b.v); }
