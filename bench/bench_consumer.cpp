@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_consumer [--quick]  (got '%s')\n", argv[1]);
     return 2;
   }
-  const int rounds = quick ? 3 : 9, runs = quick ? 20 : 100;
+  const int rounds = quick ? 3 : 40, runs = quick ? 20 : 100;  // 40: the host is shared; 9 left single rows 1.2-1.3x apart
   consumer::Data d;
   float sink = 0;
   std::printf("{\n  \"benchmark\": \"consumer\",\n  \"sets\": %zu,\n", consumer::kSets);

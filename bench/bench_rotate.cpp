@@ -207,17 +207,25 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // The host is shared and slows down for seconds at a time: each row keeps its minimum over
+  // passes a few minutes apart (one pass left single-set rows up to 1.4x apart between runs).
+  const int passes = quick ? 1 : 2;
   std::vector<Row> rows;
-  if (sets) {
-    for (int bands = 3; bands <= 6; ++bands) run_sets(sets, bands, quick, rows);
-  } else {
-    for (int bands = 3; bands <= 8; ++bands) {
-      run<float>("float", bands, quick, rows);
-      run<double>("double", bands, quick, rows);
+  for (int p = 0; p < passes; ++p) {
+    std::vector<Row> pass;
+    if (sets) {
+      for (int bands = 3; bands <= 6; ++bands) run_sets(sets, bands, quick, pass);
+    } else {
+      for (int bands = 3; bands <= 8; ++bands) {
+        run<float>("float", bands, quick, pass);
+        run<double>("double", bands, quick, pass);
+      }
     }
+    if (rows.empty()) rows = pass;
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i].ns = std::fmin(rows[i].ns, pass[i].ns);
   }
   std::printf("{\n  \"benchmark\": \"sh_rotate\",\n  \"sets\": %zu,\n", sets ? sets : std::size_t{1024});
-  std::printf("  \"unit\": \"ns per rotation (one coefficient set of bands^2 x channels values), single thread, minimum of 9 runs\",\n");
+  std::printf("  \"unit\": \"ns per rotation (one coefficient set of bands^2 x channels values), single thread, minimum of %d runs in each of %d passes\",\n", quick ? 3 : 9, passes);
   std::printf("  \"notes\": \"batch_a: one rotor per set, 1024 sets; batch_b: one rotor for 1024 sets (generated one-rotor kernel); matrix_b: the same through the packed matrix, build "
               "included; *_soa: sets stored [coef][channel][set], rotors [4][set], leading dimension 1024 + 16; *_matrix_build: one packed matrix; random unit rotors; cs_phase=false\",\n");
   std::printf("  \"paper_table3_ns\": {\"rotation_matrices\": {\"3\": 9.7, \"4\": 16.1, \"5\": 31.2, \"6\": 49.8}, "
