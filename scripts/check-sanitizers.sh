@@ -5,15 +5,21 @@
 # tests (images, meshes, transfer files, the fuzz seeds and regressions): the readers' C++ as Python
 # calls it. Leak checking is off for Python (CPython keeps its objects to the end); the spec seeds
 # are pure Python and the generator is not in the package copy, so they are left out there.
-# Usage (after scripts/install-debian.sh): sh scripts/check-sanitizers.sh [BUILD_DIR]
+# Usage (after scripts/install-debian.sh): sh scripts/check-sanitizers.sh [BUILD_DIR [all|build|test]]
+# (build: only compile, test: only run a finished build; CI compiles while the test suite runs).
 set -eu
 cd "$(dirname "$0")/.."
 dir=${1:-build/sanitize}
-.venv/bin/python -m pip install -q "pybind11>=2.12"
-cmake -S . -B "$dir" -G Ninja -DCGAPRT_SANITIZE=address,undefined -DCGAPRT_REGENERATE=OFF \
-  -DCGAPRT_BUILD_BENCH=OFF -DCGAPRT_BUILD_TESTS=ON -DCGAPRT_BUILD_PYTHON=ON -DCMAKE_BUILD_TYPE=None \
-  -DPython3_EXECUTABLE="$PWD/.venv/bin/python" -Dpybind11_DIR="$(.venv/bin/python -m pybind11 --cmakedir)" >/dev/null
-cmake --build "$dir" -j2
+phase=${2:-all}
+case "$phase" in all|build|test) ;; *) echo "check-sanitizers.sh: phase must be all, build or test (got '$phase')" >&2; exit 2;; esac
+if [ "$phase" != test ]; then
+  .venv/bin/python -m pip install -q "pybind11>=2.12"
+  cmake -S . -B "$dir" -G Ninja -DCGAPRT_SANITIZE=address,undefined -DCGAPRT_REGENERATE=OFF \
+    -DCGAPRT_BUILD_BENCH=OFF -DCGAPRT_BUILD_TESTS=ON -DCGAPRT_BUILD_PYTHON=ON -DCMAKE_BUILD_TYPE=None \
+    -DPython3_EXECUTABLE="$PWD/.venv/bin/python" -Dpybind11_DIR="$(.venv/bin/python -m pybind11 --cmakedir)" >/dev/null
+  cmake --build "$dir" -j2
+fi
+[ "$phase" != build ] || exit 0
 log="$dir/ctest.log"
 rc=0
 ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
