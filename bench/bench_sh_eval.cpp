@@ -1,7 +1,7 @@
 // File: bench/bench_sh_eval.cpp
 // Purpose: ns per direction of the generated SH kernels, n = 2..8 bands, float and double: batched
 // (SoA) over 2^20 random unit directions, and one direction per call (sh_eval, as an engine calls it
-// per pixel or per probe) over 1024 directions in L1; best of several repetitions; JSON on stdout.
+// per pixel or per probe) over 1024 directions in L1, in two passes; best of several repetitions; JSON on stdout.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -64,12 +64,24 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_sh_eval [REPETITIONS]  (a positive integer, default 7; got '%s')\n", argv[1]);
     return 2;
   }
-  std::printf("{\"benchmark\": \"sh_eval_cpp\", \"directions\": %zu, \"repetitions\": %d, \"results\": [", n, reps);
+  // Per band count: batched float, double; one direction float, double. The one-direction rows take
+  // milliseconds, so a slow phase of the shared host spoils a whole row: they are measured again
+  // after the sweep (seconds later) and keep the minimum.
+  double ns[9][4];
   for (int bands = 2; bands <= 8; ++bands) {
-    std::printf("%s{\"bands\": %d, \"float_ns\": %.3f, \"double_ns\": %.3f, \"single_float_ns\": %.3f, "
-                "\"single_double_ns\": %.3f}", bands > 2 ? ", " : "", bands, ns_per_direction<float>(bands, n, reps),
-                ns_per_direction<double>(bands, n, reps), ns_per_call<float>(bands, reps), ns_per_call<double>(bands, reps));
-    std::fflush(stdout);
+    ns[bands][0] = ns_per_direction<float>(bands, n, reps);
+    ns[bands][1] = ns_per_direction<double>(bands, n, reps);
+    ns[bands][2] = ns_per_call<float>(bands, reps);
+    ns[bands][3] = ns_per_call<double>(bands, reps);
   }
+  for (int bands = 2; bands <= 8; ++bands) {
+    ns[bands][2] = std::min(ns[bands][2], ns_per_call<float>(bands, reps));
+    ns[bands][3] = std::min(ns[bands][3], ns_per_call<double>(bands, reps));
+  }
+  std::printf("{\"benchmark\": \"sh_eval_cpp\", \"directions\": %zu, \"repetitions\": %d, \"results\": [", n, reps);
+  for (int bands = 2; bands <= 8; ++bands)
+    std::printf("%s{\"bands\": %d, \"float_ns\": %.3f, \"double_ns\": %.3f, \"single_float_ns\": %.3f, "
+                "\"single_double_ns\": %.3f}", bands > 2 ? ", " : "", bands, ns[bands][0], ns[bands][1], ns[bands][2],
+                ns[bands][3]);
   std::printf("]}\n");
 }
