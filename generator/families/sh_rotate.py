@@ -40,8 +40,9 @@ from .sh_rotate_points import point_program
 
 GIMBAL_EPS = sp.Float("1e-30")
 # The float single set, one channel, by re-evaluation at fixed points (sh_rotate_points.py): side by
-# side with the zyz single set 0.68-0.70x at 4 bands, 0.87x at 5, 0.97-0.98x at 6, 1.01-1.06x at 3
-# (docs/generator.md, "One set per call").
+# side with the zyz single set a prototype took 0.68-0.70x at 4 bands, 0.87x at 5, 0.97-0.98x at 6,
+# 1.01-1.06x at 3, and the generated form 0.76-0.77x at 4, 0.83-0.85x at 5 (docs/generator.md, "One
+# set per call").
 POINT_BANDS = (4, 5)
 
 
