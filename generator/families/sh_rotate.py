@@ -17,7 +17,8 @@ zero-pruned. Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pi
 e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i gamma} = 1,
 which is exact there because only alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
 The single set, one channel, float, runs at 4 and 5 bands by re-evaluation at fixed points
-(sh_rotate_points.py) and from 6 bands in lane vectors (sh_rotate_lanes.py).
+(sh_rotate_points.py) and from 6 bands in lane vectors (sh_rotate_lanes.py), there with the same
+factors written Z(alpha - 90) Y90^T Z(beta) Y90 Z(gamma + 90), Y90 the quarter turn about y.
 Measured alternatives: docs/generator.md ("Exact rotation: three strategies measured").
 CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):
 the same kernel on the rotor (w, -x, -y, z) (checked bitwise against negating odd-m loads and stores).
@@ -117,10 +118,10 @@ def quadrature_matrix(bands: int, matrix: np.ndarray) -> np.ndarray:
     return (Y(s) * wt[:, None]).T @ Y(s @ matrix)
 
 
-def x90_blocks(bands: int) -> list:
-    """Per band l, the (2l+1)^2 block of the rotation by +90 degrees about x, zero-pruned."""
-    rx90 = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
-    D = quadrature_matrix(bands, rx90)
+def quarter_turn_blocks(bands: int, axis: str) -> list:
+    """Per band l, the (2l+1)^2 block of the rotation by +90 degrees about x or y, zero-pruned."""
+    turn = {"x": [[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]], "y": [[0, 0, 1.0], [0, 1.0, 0], [-1.0, 0, 0]]}[axis]
+    D = quadrature_matrix(bands, np.array(turn))
     D[np.abs(D) < 1e-13] = 0.0
     # Snap entries that are dyadic rationals (1, 1/2, 3/8, ...) up to quadrature rounding.
     dyadic = np.round(D * 64) / 64
@@ -329,12 +330,11 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         alpha = _angle_powers(B, "a", ca, sa, bands - 1)
         beta = _angle_powers(B, "b", cb, sb, bands - 1)
         gamma = _angle_powers(B, "g", cg, sg, bands - 1)
-        X = x90_blocks(bands)
+        X = quarter_turn_blocks(bands, "x")
         if bands >= 6:
-            # float only, one AVX register of 8 lanes, from 6 bands: measured against the scalar single
-            # set (docs/generator.md, "One set per call"), 5-20% faster at n = 6..8, 0-9% slower at
-            # n = 4, 5, and 0-13% slower in double (4 lanes).
-            lanes = lane_program(bands, X, 8)
+            # float, one AVX register of 8 lanes, from 6 bands (4 and 5 take the points form, which
+            # measured 0.65-0.71x the lane form's time there): docs/generator.md, "One set per call"
+            lanes = lane_program(bands, quarter_turn_blocks(bands, "y"))
         for l in range(2, bands):
             v = coeffs[l * l:(l + 1) * (l + 1)]
             v = _z_rotate(B, v, l, gamma)

@@ -1,47 +1,51 @@
-"""The single-set exact rotation in lane vectors: SIMD within ONE coefficient set (C++ only).
+"""The single-set exact rotation in lane vectors: SIMD within ONE coefficient set (C++, float).
 
-The batched shapes vectorise across sets; one set alone was scalar straight-line code. Here each
-band l >= 2 of the zyz factorisation (sh_rotate.py) lives in vectors of W lanes indexed by |m|
-(sh_rotate.py uses it for float, W = 8, one AVX register), so that the z-rotations are element-wise:
-  folded (l < W/2): one vector, lanes 0..W/2-1 hold m = 0, 1, .. and the upper half m = -0, -1, ..;
-      Z(t): v' = v * [cos m t | cos m t] + halfswap(v) * [-sin m t | sin m t]
-  paired: vectors P_i hold m = iW .. iW+W-1 and N_i hold -m for the same m;
-      Z(t): P' = P cos - N sin, N' = N cos + P sin (no shuffle).
-The cos/sin(m t) vectors (lane = m) are shared by every band and built in vector form from
-(cos t, sin t) by complex squaring. The constant X(+-90) blocks are sparse (at most 4 nonzeros a
-row for l <= 7): each is applied in ELL form, per (output vector, source vector) pair one lane
-shuffle and one multiply-add per nonzero of the row with the most. Unused lanes hold values of the
-band itself, so no coefficient of another band reaches an output. Loads are windows of W
-consecutive coefficients, one shuffle each; stores are windows of W consecutive outputs merged from
-the vectors that hold them, written after every load (in may equal out). One channel only (the
-measurements that decided it: docs/generator.md, "One set per call"). The counts per set are
-printed in the generated header.
+The batched shapes vectorise across sets; one set alone would be scalar straight-line code. Here
+bands l >= 1 are rotated in 8-lane vectors (one AVX register of float) as
+    D_l = Z(alpha - 90) Y90^T Z(beta) Y90 Z(gamma + 90)
+with Y90 the constant rotation by +90 degrees about y. These are sh_rotate.py's zyz factors
+Z(a) X(-90) Z(b) X(90) Z(c) with the quarter turn about x moved to y by quarter turns about z, which
+only shifts the outer angles. The reason: Y90 commutes with the mirror y -> -y, so it never mixes
+the cosine-type coefficients P (c_m, m >= 0) with the sine-type N (c_-m), and within P or N it
+couples m of one parity to m of one parity (the same for one of the two, the opposite for the
+other). So no constant stage needs a shuffle across the 128-bit halves of a vector if
+- bands l < 4 fold P (m = 0..3) into the low half and N (m = 0..3) into the high half of one
+  vector; the z-rotation then needs one half exchange: v' = v [cos | cos] + swap(v) [-sin | sin];
+- bands l >= 4 keep P and N in two vectors, both in the lane order m = 0, 2, 4, 6 | 1, 3, 5, 7; the
+  z-rotation is element-wise, P' = P cos - N sin, N' = N cos + P sin, and the one of P, N whose
+  Y90 block flips parity is half-exchanged once before each Y90 stage.
+Y90 stages are in ELL form within the halves: one in-lane shuffle (none for a row's own lane) and
+one multiply-add per nonzero of the row with the most, summed as a balanced tree. The cos/sin(m t)
+vectors are built once per angle from (cos t, sin t) by complex squaring, a factor per bit of m.
+Loads are windows of 8 consecutive coefficients, one shuffle per vector; stores merge the vectors
+of one window of 8 outputs (every read comes before any write: in may equal out). Unused lanes
+hold values of the band itself (or zeros), so no coefficient of another band reaches an output.
+One channel; the counts per set are printed in the generated header. Measurements that chose it:
+docs/generator.md, "One set per call".
 """
 from __future__ import annotations
 
 from ..backends.cpp import float_literal as literal, lane_vector, splat
 
+W, HALF = 8, 4
+SWAP = list(range(HALF, W)) + list(range(HALF))  # exchange the 128-bit halves
+PARITY_M = [0, 2, 4, 6, 1, 3, 5, 7]  # the m of each lane of P and N (l >= FOLD_BANDS)
+FOLD_BANDS = 4  # bands l < 4 fold P and N into one vector, P in the low half, N in the high one
 
-def _trig_name(angle: str, kind: str) -> str:
-    """The setup export of cos/sin t (sh_rotate.py: ca, sa, cb, sb, cg, sg)."""
-    return f"{kind}{angle}"
 
+def _layout(l: int) -> list:
+    """Per vector of band l, per lane, the (sign, m) held (c_m for +1, c_-m for -1; None: unused)."""
+    def lane(sign, m):
+        return (sign, m) if m <= l and (m or sign > 0) else None
 
-def _layout(l: int, W: int) -> list:
-    """Per vector of band l, per lane, the m held (None: an unused lane)."""
-    half = W // 2
-    if l < half:
-        return [[j if j <= l else None for j in range(half)] + [-j if 1 <= j <= l else None for j in range(half)]]
-    regs = []
-    for i in range((l + W) // W):
-        ms = range(i * W, (i + 1) * W)
-        regs += [[m if m <= l else None for m in ms], [-m if 1 <= m <= l else None for m in ms]]
-    return regs
+    if l < FOLD_BANDS:
+        return [[lane(1, m) for m in range(HALF)] + [lane(-1, m) for m in range(HALF)]]
+    return [[lane(1, m) for m in PARITY_M], [lane(-1, m) for m in PARITY_M]]
 
 
 class _Emitter:
-    def __init__(self, W: int):
-        self.W, self.lines, self.count = W, [], 0
+    def __init__(self):
+        self.lines, self.count = [], 0
         self.ops = {"vector": 0, "shuffle": 0, "load": 0, "store": 0, "scalar": 0}
 
     def let(self, expr, stem="v"):
@@ -52,44 +56,41 @@ class _Emitter:
 
     def shuffle(self, a, idx, b=None):
         """a (or a and b, lanes W.. of b) shuffled by idx; no shuffle for the identity."""
-        if b is None and idx == list(range(self.W)):
+        if b is None and idx == list(range(W)):
             return a
         self.ops["shuffle"] += 1
         return f"__builtin_shufflevector({a}, {b or a}, {', '.join(map(str, idx))})"
 
 
-def lane_program(bands: int, x90: list, W: int) -> dict:
-    """C++ statements of the lane-vector single set for one scalar type: `rotor` fills the cos/sin
-    vectors t[0..trig) from the setup's cos/sin of alpha, beta, gamma (ca, sa, cb, sb, cg, sg);
-    `channel` rotates one channel, src -> dst (both contiguous, nc values; every read comes before
-    any write, so they may be the same) given t and the band-1 matrix d1[9]; `ops` counts the
-    operations per set."""
-    if bands < 4:
-        raise ValueError("the lane program is for the zyz kernels (4 bands and more)")
-    half = W // 2
+def lane_program(bands: int, y90: list) -> dict:
+    """C++ statements of the lane-vector single set for float: `rotor` fills the cos/sin vectors
+    t[0..trig) from the setup's cos/sin of alpha, beta, gamma (ca, sa, cb, sb, cg, sg); `channel`
+    rotates one channel, src -> dst (both contiguous, nc values; every read comes before any write,
+    so they may be the same) given t; `ops` counts the operations per set."""
+    if not FOLD_BANDS < bands <= W:
+        raise ValueError(f"the lane program is for {FOLD_BANDS + 1}..{W} bands (the parity vectors hold m = 0..7)")
     nc = bands * bands
     top = bands - 1  # the largest m
-    E = _Emitter(W)
+    E = _Emitter()
     trig = {}
-
-    def let_trig(key, expr):
-        trig[key] = f"t[{len(trig)}]"
-        E.lines.append(f"{trig[key]} = {expr};")
+    # Z(alpha - 90) and Z(gamma + 90): e^{i(a - 90)} = (sin a, -cos a), e^{i(c + 90)} = (-sin c, cos c).
+    angles = {"a": ("sa", "-ca"), "b": ("cb", "sb"), "g": ("-sg", "cg")}
 
     def select(c_true, c_false, mask):
         """Lane j: c_true where mask[j], else c_false (scalars or T literals), as a vector."""
         if all(mask):
             return splat(c_true)
-        if not any(mask):
-            return splat(c_false) if c_false != "T(0)" else "V{}"
         E.ops["shuffle"] += 1
         lo = splat(c_false) if c_false != "T(0)" else "V{}"
         return f"__builtin_shufflevector({lo}, {splat(c_true)}, {', '.join(str(j + W * bool(k)) for j, k in enumerate(mask))})"
 
-    chunks = (top + W) // W
-    for angle in "abg":
-        c1, s1 = _trig_name(angle, "c"), _trig_name(angle, "s")
-        powers = {1: (c1, s1)}
+    def keep(key, expr):
+        trig[key] = f"t[{len(trig)}]"
+        E.lines.append(f"{trig[key]} = {expr};")
+
+    for angle, (c1, s1) in angles.items():
+        E.lines.append(f"const T {angle}c1 = {c1}, {angle}s1 = {s1};")
+        powers = {1: (f"{angle}c1", f"{angle}s1")}
         bit = 2
         while bit <= top:  # e^{i 2^b t} by complex squaring
             c, s = powers[bit // 2]
@@ -97,100 +98,107 @@ def lane_program(bands: int, x90: list, W: int) -> dict:
             E.lines.append(f"const T {angle}c{bit} = {c} * {c} - {s} * {s}, {angle}s{bit} = T(2) * {c} * {s};")
             E.ops["scalar"] += 4
             bit *= 2
-        for i in range(chunks):  # lanes m = iW..iW+W-1: lanes with m odd first, then a factor per bit
-            ms = list(range(i * W, (i + 1) * W))
-            cv, sv = f"{angle}c_{i}", f"{angle}s_{i}"
-            E.lines.append(f"V {cv} = {select(c1, 'T(1)', [m & 1 for m in ms])}, {sv} = {select(s1, 'T(0)', [m & 1 for m in ms])};")
-            bit = 2
-            while bit <= top:
-                mask = [bool(m & bit) for m in ms]
-                if any(mask):
-                    c, s = powers[bit]
-                    x, y = f"{angle}x{bit}_{i}", f"{angle}y{bit}_{i}"
-                    E.lines.append(f"const V {x} = {select(c, 'T(1)', mask)}, {y} = {select(s, 'T(0)', mask)};")
-                    E.lines.append(f"const V {angle}n{bit}_{i} = {cv} * {x} - {sv} * {y};")
-                    E.lines.append(f"{sv} = {sv} * {x} + {cv} * {y};")
-                    E.lines.append(f"{cv} = {angle}n{bit}_{i};")
-                    E.ops["vector"] += 4
-                bit *= 2
-            let_trig(f"{angle}c{i}", cv)
-            let_trig(f"{angle}s{i}", sv)
-        # folded form for l < W/2: [cos | cos], [-sin | sin]
-        if bands - 1 >= 2 and 2 < half:
-            let_trig(angle + "cf", E.shuffle(trig[angle + "c0"], list(range(half)) * 2))
-            let_trig(angle + "sf", E.shuffle(f"-{trig[angle + 's0']}", list(range(half)) + list(range(W, W + half)),
-                                             trig[angle + "s0"]))
-            E.ops["vector"] += 1
+        # cos/sin(m t) in the lane order PARITY_M: the lanes with m odd, then a factor per further bit of m
+        cv, sv = f"{angle}c_v", f"{angle}s_v"
+        odd = [bool(m & 1) for m in PARITY_M]
+        E.lines.append(f"V {cv} = {select(powers[1][0], 'T(1)', odd)}, {sv} = {select(powers[1][1], 'T(0)', odd)};")
+        bit = 2
+        while bit <= top:
+            mask = [bool(m & bit) for m in PARITY_M]
+            if any(mask):
+                c, s = powers[bit]
+                x, y = f"{angle}x{bit}", f"{angle}y{bit}"
+                E.lines.append(f"const V {x} = {select(c, 'T(1)', mask)}, {y} = {select(s, 'T(0)', mask)};")
+                E.lines.append(f"const V {angle}n{bit} = {cv} * {x} - {sv} * {y};")
+                E.lines.append(f"{sv} = {sv} * {x} + {cv} * {y};")
+                E.lines.append(f"{cv} = {angle}n{bit};")
+                E.ops["vector"] += 4
+            bit *= 2
+        keep(angle + "c", cv)
+        keep(angle + "s", sv)
+        # the folded bands' [cos | cos] and [-sin | sin] (lanes m = 0..3 twice) from the parity order
+        fold = [PARITY_M.index(m) for m in range(HALF)]
+        keep(angle + "cf", E.shuffle(cv, fold * 2))
+        keep(angle + "sf", E.shuffle(f"-{sv}", fold + [W + j for j in fold], sv))
+        E.ops["vector"] += 1
     rotor_lines, E.lines = E.lines, []
-    # Bands 0 and 1 (the 3x3 sandwich) scalar; every read before any write (in may equal out).
-    E.lines.append("const T s0 = src[0], s1 = src[1], s2 = src[2], s3 = src[3];")
-    tail = ["dst[0] = s0;"] + [f"dst[{1 + i}] = " + " + ".join(f"d1[{3 * i + j}] * s{1 + j}" for j in range(3)) + ";"
-                               for i in range(3)]
-    E.ops["scalar"] += 15
-    located = {}  # coefficient index -> (vector, lane) of the rotated value
-    for l in range(2, bands):
-        layout = _layout(l, W)
-        folded = len(layout) == 1
+    # c_0 is unchanged: read first (in may equal out), written after the windows that cover it.
+    E.lines.append("const T s0 = src[0];")
+    located = {0: None}  # coefficient index -> (vector, lane) of the rotated value
+    windows = {}  # window start -> its vector, shared by the vectors it holds
+    for l in range(1, bands):
         base = l * l + l  # coefficient index of m = 0
+        layout = _layout(l)
         regs = []
-        for lanes in layout:  # load: one window of W coefficients, one shuffle
-            first = next(m for m in lanes if m is not None)
-            ks = [base + (m if m is not None else first) for m in lanes]
-            s = min(min(ks), nc - W)
-            E.count += 1
-            w = f"w{E.count}"
-            E.lines.append(f"V {w};")
-            E.lines.append(f"lanes_load({w}, src + {s});")
-            E.ops["load"] += 1
-            regs.append(E.let(E.shuffle(w, [k - s for k in ks]), f"b{l}_"))
-        where = {m: (r, j) for r, lanes in enumerate(layout) for j, m in enumerate(lanes) if m is not None}
+        for lanes in layout:  # load: a window of 8 coefficients inside the set, one shuffle
+            ks = [base + e[0] * e[1] if e else base for e in lanes]
+            s = min(max(max(ks) - W + 1, 0), nc - W)
+            if s not in windows:
+                E.count += 1
+                windows[s] = f"w{E.count}"
+                E.lines.append(f"V {windows[s]};")
+                E.lines.append(f"lanes_load({windows[s]}, src + {s});")
+                E.ops["load"] += 1
+            regs.append(E.let(E.shuffle(windows[s], [k - s for k in ks]), f"b{l}_"))
 
         def z_rotate(regs, angle):
-            if folded:
-                swap = list(range(half, W)) + list(range(half))
+            if len(regs) == 1:
+                v = regs[0]
                 E.ops["vector"] += 2
-                return [E.let(f"{regs[0]} * {trig[angle + 'cf']} + {E.shuffle(regs[0], swap)} * {trig[angle + 'sf']}", f"b{l}_")]
-            out = []
-            for i in range(0, len(regs), 2):
-                p, n = regs[i], regs[i + 1]
-                c, s = trig[f"{angle}c{i // 2}"], trig[f"{angle}s{i // 2}"]
-                out += [E.let(f"{p} * {c} - {n} * {s}", f"b{l}_"), E.let(f"{n} * {c} + {p} * {s}", f"b{l}_")]
-                E.ops["vector"] += 4
-            return out
+                return [E.let(f"{v} * {trig[angle + 'cf']} + {E.shuffle(v, SWAP)} * {trig[angle + 'sf']}", f"b{l}_")]
+            p, n = regs
+            c, s = trig[angle + "c"], trig[angle + "s"]
+            E.ops["vector"] += 4
+            return [E.let(f"{p} * {c} - {n} * {s}", f"b{l}_"), E.let(f"{n} * {c} + {p} * {s}", f"b{l}_")]
 
-        def matvec(regs, M):
+        def y_rotate(regs, Y):
+            """out = Y v per vector, in ELL form within each 128-bit half: per source vector (as it
+            is, or with its halves exchanged) one in-lane shuffle and one multiply-add per nonzero
+            of the row with the most; the source lane a row takes first is its own (no shuffle)."""
+            swapped = {}
             out = []
-            for lanes in layout:
+            for lanes_out in layout:
                 terms = []
-                for rs in range(len(layout)):
-                    rows = []  # per output lane: [(source lane, coefficient)], own lane first
-                    for j, m in enumerate(lanes):
-                        entries = []
-                        if m is not None:
-                            for mc, (r, jc) in where.items():
-                                if r == rs and M[m + l, mc + l] != 0:
-                                    entries.append((jc, float(M[m + l, mc + l])))
-                        entries.sort(key=lambda e, j=j: e[0] != j)
-                        rows.append(entries)
-                    for t in range(max(len(e) for e in rows)):
-                        idx = [e[t][0] if t < len(e) else j for j, e in enumerate(rows)]
-                        coef = [literal(e[t][1]) if t < len(e) else "T(0)" for e in rows]
-                        terms.append(f"{lane_vector(coef)} * {E.shuffle(regs[rs], idx)}")
-                        E.ops["vector"] += 1
-                out.append(E.let(" + ".join(terms), f"b{l}_"))
+                for r, lanes_in in enumerate(layout):
+                    for swap in (False, True):
+                        rows = []  # per output lane: [(source lane, coefficient)]
+                        for j, e in enumerate(lanes_out):
+                            half = HALF * ((j >= HALF) != swap)  # where the source lanes sit in regs[r]
+                            entries = []
+                            for k in range(HALF):
+                                f = lanes_in[half + k]
+                                if e and f and Y[l + e[0] * e[1], l + f[0] * f[1]] != 0:
+                                    entries.append((k + HALF * (j >= HALF), float(Y[l + e[0] * e[1], l + f[0] * f[1]])))
+                            entries.sort(key=lambda x, j=j: x[0] != j)
+                            rows.append(entries)
+                        if not any(rows):
+                            continue
+                        if swap and r not in swapped:
+                            swapped[r] = E.let(E.shuffle(regs[r], SWAP), f"b{l}_")
+                        v = swapped[r] if swap else regs[r]
+                        for t in range(max(len(x) for x in rows)):
+                            idx = [x[t][0] if t < len(x) else j for j, x in enumerate(rows)]
+                            coef = [literal(x[t][1]) if t < len(x) else "T(0)" for x in rows]
+                            terms.append(f"{lane_vector(coef)} * {E.shuffle(v, idx)}")
+                            E.ops["vector"] += 1
+                while len(terms) > 1:  # a balanced sum: the stage's latency grows with log2 of the terms
+                    terms = [f"({a} + {b})" for a, b in zip(terms[::2], terms[1::2])] + terms[len(terms) // 2 * 2:]
+                out.append(E.let(terms[0], f"b{l}_"))
             return out
 
         regs = z_rotate(regs, "g")
-        regs = matvec(regs, x90[l])
+        regs = y_rotate(regs, y90[l])
         regs = z_rotate(regs, "b")
-        regs = matvec(regs, x90[l].T)
+        regs = y_rotate(regs, y90[l].T)
         regs = z_rotate(regs, "a")
-        for m, (r, j) in where.items():
-            located[base + m] = (regs[r], j)
+        for r, lanes in enumerate(layout):
+            for j, e in enumerate(lanes):
+                if e:
+                    located[base + e[0] * e[1]] = (regs[r], j)
     # Store: windows of W coefficients from 4 on (the last one ends at nc), each lane picked from
     # the vector that holds it; a window spanning several vectors merges them pairwise.
-    for s in sorted({min(s, nc - W) for s in range(4, nc, W)}):
-        picks = [located[k] for k in range(s, s + W)]
+    for s in sorted({min(s, nc - W) for s in range(0, nc, W)}):
+        picks = [located[k] or located[1] for k in range(s, s + W)]
         value, have = None, {}  # have: window lane -> lane of value holding it
         for reg in dict.fromkeys(r for r, _ in picks):
             if value is None:
@@ -202,5 +210,5 @@ def lane_program(bands: int, x90: list, W: int) -> dict:
         value = E.shuffle(value, [have[k] for k in range(W)])
         E.lines.append(f"lanes_store(dst + {s}, {value});")
         E.ops["store"] += 1
-    E.lines += tail
+    E.lines.append("dst[0] = s0;")
     return {"rotor": rotor_lines, "trig": len(trig), "channel": E.lines, "ops": E.ops, "lanes": W}

@@ -299,7 +299,8 @@ INSTANTIATE_TEST_SUITE_P(Bands, SingleSetRgb, ::testing::Range(1, cgaprt::kernel
 // The float single set of both methods against the double kernel (from 4 bands one channel of the
 // exact rotation takes the point form at 4 and 5 bands and lane vectors from 6, and the paper's
 // factors come from lane vectors): every channel path, in place, both conventions, rotors far from
-// unit length.
+// unit length, and the gimbal-locked rotors (|B| = 0: about z only; |A| = 0: a half turn about a
+// horizontal axis; the identity) that take the setup's fallback angles.
 class FloatSingleSet : public ::testing::TestWithParam<int> {};
 
 TEST_P(FloatSingleSet, EqualsDoubleInEveryChannelPath) {
@@ -315,8 +316,9 @@ TEST_P(FloatSingleSet, EqualsDoubleInEveryChannelPath) {
     for (bool cs : {false, true})
       for (int channels : {1, 2, 3, 5})
         for (double length : {0.01, 1.0, 50.0})
-          for (int trial = 0; trial < 10; ++trial) {
-            const Quat qr = random_rotor(rng);
+          for (int trial = 0; trial < 13; ++trial) {
+            const Quat locked[3] = {{0.8, 0, 0, 0.6}, {0, 0.6, -0.8, 0}, {1, 0, 0, 0}};
+            const Quat qr = trial < 10 ? random_rotor(rng) : locked[trial - 10];
             const float qf[4] = {float(length * qr[0]), float(length * qr[1]), float(length * qr[2]), float(length * qr[3])};
             const double q[4] = {qf[0], qf[1], qf[2], qf[3]};
             std::vector<float> inf(n2 * channels), outf(inf.size());

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:b34bc7ecf4e1b67a
+// inputs-hash: sha256:a0badbd393e0d5db
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -466,130 +466,145 @@ CGAPRT_KERNEL_INLINE void sh_rotate_6_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
 // The single set, one channel, in lane vectors: SIMD within the set (generator/families/
-// sh_rotate_lanes.py), for float (in double, 4 lanes, it was slower than the scalar form; RGB stays
-// scalar too, see there). Per set:
-// the cos/sin(m alpha, beta, gamma) vectors t (lane = m) from 24 scalar operations and 12 vectors; then
-// 111 vector multiply-adds, 80 lane shuffles (both parts), 6 loads and 4 stores of 8 lanes and 15 scalar
-// operations for bands 0 and 1, against the 483 scalar operations of _apply. rotate() returns false
-// where there is no lane form (double, or no vector extension): the scalar path runs.
+// sh_rotate_lanes.py: bands >= 1 as Z Y90^T Z Y90 Z, no shuffle across 128-bit halves in the
+// constant stages), for float (in double, 4 lanes, it was slower than the scalar form; RGB stays
+// scalar too, see there). Per set: 24 scalar operations and 101 vector multiply-adds, 76 lane
+// shuffles, 7 loads and 5 stores of 8 lanes (the cos/sin(m t) vectors t included), against the
+// 483 scalar operations of _apply. rotate() returns false where there is no lane form (double,
+// or no vector extension): the scalar path runs.
 template <class T>
 struct sh_rotate_6_lanes {
-  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, const T*, const T*, T*) { return false; }
+  static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, const T*, T*) { return false; }
 };
 #if CGAPRT_LANE_VECTORS
 template <>
 struct sh_rotate_6_lanes<float> {
   typedef float T;
   typedef LaneVector<T, 8>::type V;
-  // One channel, in -> out (contiguous; they may be the same); d1: the band-1 matrix.
-  static CGAPRT_KERNEL_INLINE bool rotate(T ca, T sa, T cb, T sb, T cg, T sg, const T* d1, const T* src, T* dst) {
+  // One channel, in -> out (contiguous; they may be the same).
+  static CGAPRT_KERNEL_INLINE bool rotate(T ca, T sa, T cb, T sb, T cg, T sg, const T* src, T* dst) {
     V t[12];
-    const T ac2 = ca * ca - sa * sa, as2 = T(2) * ca * sa;
+    const T ac1 = sa, as1 = -ca;
+    const T ac2 = ac1 * ac1 - as1 * as1, as2 = T(2) * ac1 * as1;
     const T ac4 = ac2 * ac2 - as2 * as2, as4 = T(2) * ac2 * as2;
-    V ac_0 = __builtin_shufflevector((T(1) - V{}), (ca - V{}), 0, 9, 2, 11, 4, 13, 6, 15), as_0 = __builtin_shufflevector(V{}, (sa - V{}), 0, 9, 2, 11, 4, 13, 6, 15);
-    const V ax2_0 = __builtin_shufflevector((T(1) - V{}), (ac2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15), ay2_0 = __builtin_shufflevector(V{}, (as2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15);
-    const V an2_0 = ac_0 * ax2_0 - as_0 * ay2_0;
-    as_0 = as_0 * ax2_0 + ac_0 * ay2_0;
-    ac_0 = an2_0;
-    const V ax4_0 = __builtin_shufflevector((T(1) - V{}), (ac4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15), ay4_0 = __builtin_shufflevector(V{}, (as4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15);
-    const V an4_0 = ac_0 * ax4_0 - as_0 * ay4_0;
-    as_0 = as_0 * ax4_0 + ac_0 * ay4_0;
-    ac_0 = an4_0;
-    t[0] = ac_0;
-    t[1] = as_0;
-    t[2] = __builtin_shufflevector(t[0], t[0], 0, 1, 2, 3, 0, 1, 2, 3);
-    t[3] = __builtin_shufflevector(-t[1], t[1], 0, 1, 2, 3, 8, 9, 10, 11);
-    const T bc2 = cb * cb - sb * sb, bs2 = T(2) * cb * sb;
+    V ac_v = __builtin_shufflevector((T(1) - V{}), (ac1 - V{}), 0, 1, 2, 3, 12, 13, 14, 15), as_v = __builtin_shufflevector(V{}, (as1 - V{}), 0, 1, 2, 3, 12, 13, 14, 15);
+    const V ax2 = __builtin_shufflevector((T(1) - V{}), (ac2 - V{}), 0, 9, 2, 11, 4, 13, 6, 15), ay2 = __builtin_shufflevector(V{}, (as2 - V{}), 0, 9, 2, 11, 4, 13, 6, 15);
+    const V an2 = ac_v * ax2 - as_v * ay2;
+    as_v = as_v * ax2 + ac_v * ay2;
+    ac_v = an2;
+    const V ax4 = __builtin_shufflevector((T(1) - V{}), (ac4 - V{}), 0, 1, 10, 11, 4, 5, 14, 15), ay4 = __builtin_shufflevector(V{}, (as4 - V{}), 0, 1, 10, 11, 4, 5, 14, 15);
+    const V an4 = ac_v * ax4 - as_v * ay4;
+    as_v = as_v * ax4 + ac_v * ay4;
+    ac_v = an4;
+    t[0] = ac_v;
+    t[1] = as_v;
+    t[2] = __builtin_shufflevector(ac_v, ac_v, 0, 4, 1, 5, 0, 4, 1, 5);
+    t[3] = __builtin_shufflevector(-as_v, as_v, 0, 4, 1, 5, 8, 12, 9, 13);
+    const T bc1 = cb, bs1 = sb;
+    const T bc2 = bc1 * bc1 - bs1 * bs1, bs2 = T(2) * bc1 * bs1;
     const T bc4 = bc2 * bc2 - bs2 * bs2, bs4 = T(2) * bc2 * bs2;
-    V bc_0 = __builtin_shufflevector((T(1) - V{}), (cb - V{}), 0, 9, 2, 11, 4, 13, 6, 15), bs_0 = __builtin_shufflevector(V{}, (sb - V{}), 0, 9, 2, 11, 4, 13, 6, 15);
-    const V bx2_0 = __builtin_shufflevector((T(1) - V{}), (bc2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15), by2_0 = __builtin_shufflevector(V{}, (bs2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15);
-    const V bn2_0 = bc_0 * bx2_0 - bs_0 * by2_0;
-    bs_0 = bs_0 * bx2_0 + bc_0 * by2_0;
-    bc_0 = bn2_0;
-    const V bx4_0 = __builtin_shufflevector((T(1) - V{}), (bc4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15), by4_0 = __builtin_shufflevector(V{}, (bs4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15);
-    const V bn4_0 = bc_0 * bx4_0 - bs_0 * by4_0;
-    bs_0 = bs_0 * bx4_0 + bc_0 * by4_0;
-    bc_0 = bn4_0;
-    t[4] = bc_0;
-    t[5] = bs_0;
-    t[6] = __builtin_shufflevector(t[4], t[4], 0, 1, 2, 3, 0, 1, 2, 3);
-    t[7] = __builtin_shufflevector(-t[5], t[5], 0, 1, 2, 3, 8, 9, 10, 11);
-    const T gc2 = cg * cg - sg * sg, gs2 = T(2) * cg * sg;
+    V bc_v = __builtin_shufflevector((T(1) - V{}), (bc1 - V{}), 0, 1, 2, 3, 12, 13, 14, 15), bs_v = __builtin_shufflevector(V{}, (bs1 - V{}), 0, 1, 2, 3, 12, 13, 14, 15);
+    const V bx2 = __builtin_shufflevector((T(1) - V{}), (bc2 - V{}), 0, 9, 2, 11, 4, 13, 6, 15), by2 = __builtin_shufflevector(V{}, (bs2 - V{}), 0, 9, 2, 11, 4, 13, 6, 15);
+    const V bn2 = bc_v * bx2 - bs_v * by2;
+    bs_v = bs_v * bx2 + bc_v * by2;
+    bc_v = bn2;
+    const V bx4 = __builtin_shufflevector((T(1) - V{}), (bc4 - V{}), 0, 1, 10, 11, 4, 5, 14, 15), by4 = __builtin_shufflevector(V{}, (bs4 - V{}), 0, 1, 10, 11, 4, 5, 14, 15);
+    const V bn4 = bc_v * bx4 - bs_v * by4;
+    bs_v = bs_v * bx4 + bc_v * by4;
+    bc_v = bn4;
+    t[4] = bc_v;
+    t[5] = bs_v;
+    t[6] = __builtin_shufflevector(bc_v, bc_v, 0, 4, 1, 5, 0, 4, 1, 5);
+    t[7] = __builtin_shufflevector(-bs_v, bs_v, 0, 4, 1, 5, 8, 12, 9, 13);
+    const T gc1 = -sg, gs1 = cg;
+    const T gc2 = gc1 * gc1 - gs1 * gs1, gs2 = T(2) * gc1 * gs1;
     const T gc4 = gc2 * gc2 - gs2 * gs2, gs4 = T(2) * gc2 * gs2;
-    V gc_0 = __builtin_shufflevector((T(1) - V{}), (cg - V{}), 0, 9, 2, 11, 4, 13, 6, 15), gs_0 = __builtin_shufflevector(V{}, (sg - V{}), 0, 9, 2, 11, 4, 13, 6, 15);
-    const V gx2_0 = __builtin_shufflevector((T(1) - V{}), (gc2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15), gy2_0 = __builtin_shufflevector(V{}, (gs2 - V{}), 0, 1, 10, 11, 4, 5, 14, 15);
-    const V gn2_0 = gc_0 * gx2_0 - gs_0 * gy2_0;
-    gs_0 = gs_0 * gx2_0 + gc_0 * gy2_0;
-    gc_0 = gn2_0;
-    const V gx4_0 = __builtin_shufflevector((T(1) - V{}), (gc4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15), gy4_0 = __builtin_shufflevector(V{}, (gs4 - V{}), 0, 1, 2, 3, 12, 13, 14, 15);
-    const V gn4_0 = gc_0 * gx4_0 - gs_0 * gy4_0;
-    gs_0 = gs_0 * gx4_0 + gc_0 * gy4_0;
-    gc_0 = gn4_0;
-    t[8] = gc_0;
-    t[9] = gs_0;
-    t[10] = __builtin_shufflevector(t[8], t[8], 0, 1, 2, 3, 0, 1, 2, 3);
-    t[11] = __builtin_shufflevector(-t[9], t[9], 0, 1, 2, 3, 8, 9, 10, 11);
-    const T s0 = src[0], s1 = src[1], s2 = src[2], s3 = src[3];
+    V gc_v = __builtin_shufflevector((T(1) - V{}), (gc1 - V{}), 0, 1, 2, 3, 12, 13, 14, 15), gs_v = __builtin_shufflevector(V{}, (gs1 - V{}), 0, 1, 2, 3, 12, 13, 14, 15);
+    const V gx2 = __builtin_shufflevector((T(1) - V{}), (gc2 - V{}), 0, 9, 2, 11, 4, 13, 6, 15), gy2 = __builtin_shufflevector(V{}, (gs2 - V{}), 0, 9, 2, 11, 4, 13, 6, 15);
+    const V gn2 = gc_v * gx2 - gs_v * gy2;
+    gs_v = gs_v * gx2 + gc_v * gy2;
+    gc_v = gn2;
+    const V gx4 = __builtin_shufflevector((T(1) - V{}), (gc4 - V{}), 0, 1, 10, 11, 4, 5, 14, 15), gy4 = __builtin_shufflevector(V{}, (gs4 - V{}), 0, 1, 10, 11, 4, 5, 14, 15);
+    const V gn4 = gc_v * gx4 - gs_v * gy4;
+    gs_v = gs_v * gx4 + gc_v * gy4;
+    gc_v = gn4;
+    t[8] = gc_v;
+    t[9] = gs_v;
+    t[10] = __builtin_shufflevector(gc_v, gc_v, 0, 4, 1, 5, 0, 4, 1, 5);
+    t[11] = __builtin_shufflevector(-gs_v, gs_v, 0, 4, 1, 5, 8, 12, 9, 13);
+    const T s0 = src[0];
     V w1;
-    lanes_load(w1, src + 4);
-    const V b2_2 = __builtin_shufflevector(w1, w1, 2, 3, 4, 2, 2, 1, 0, 2);
-    const V b2_3 = b2_2 * t[10] + __builtin_shufflevector(b2_2, b2_2, 4, 5, 6, 7, 0, 1, 2, 3) * t[11];
-    const V b2_4 = V{T(-0.5), T(1), T(0.5), T(0), T(0), T(-1), T(-1), T(0)} * __builtin_shufflevector(b2_3, b2_3, 0, 6, 2, 3, 4, 5, 1, 7) + V{T(-0.8660254), T(0), T(-0.8660254), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b2_3, b2_3, 2, 1, 0, 3, 4, 5, 6, 7);
-    const V b2_5 = b2_4 * t[6] + __builtin_shufflevector(b2_4, b2_4, 4, 5, 6, 7, 0, 1, 2, 3) * t[7];
-    const V b2_6 = V{T(-0.5), T(-1), T(0.5), T(0), T(0), T(-1), T(1), T(0)} * __builtin_shufflevector(b2_5, b2_5, 0, 6, 2, 3, 4, 5, 1, 7) + V{T(-0.8660254), T(0), T(-0.8660254), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b2_5, b2_5, 2, 1, 0, 3, 4, 5, 6, 7);
-    const V b2_7 = b2_6 * t[2] + __builtin_shufflevector(b2_6, b2_6, 4, 5, 6, 7, 0, 1, 2, 3) * t[3];
+    lanes_load(w1, src + 0);
+    const V b1_2 = __builtin_shufflevector(w1, w1, 2, 3, 2, 2, 2, 1, 2, 2);
+    const V b1_3 = b1_2 * t[10] + __builtin_shufflevector(b1_2, b1_2, 4, 5, 6, 7, 0, 1, 2, 3) * t[11];
+    const V b1_4 = V{T(-1), T(1), T(0), T(0), T(0), T(1), T(0), T(0)} * __builtin_shufflevector(b1_3, b1_3, 1, 0, 2, 3, 4, 5, 6, 7);
+    const V b1_5 = b1_4 * t[6] + __builtin_shufflevector(b1_4, b1_4, 4, 5, 6, 7, 0, 1, 2, 3) * t[7];
+    const V b1_6 = V{T(1), T(-1), T(0), T(0), T(0), T(1), T(0), T(0)} * __builtin_shufflevector(b1_5, b1_5, 1, 0, 2, 3, 4, 5, 6, 7);
+    const V b1_7 = b1_6 * t[2] + __builtin_shufflevector(b1_6, b1_6, 4, 5, 6, 7, 0, 1, 2, 3) * t[3];
     V w8;
-    lanes_load(w8, src + 9);
-    const V b3_9 = __builtin_shufflevector(w8, w8, 3, 4, 5, 6, 3, 2, 1, 0);
-    const V b3_10 = b3_9 * t[10] + __builtin_shufflevector(b3_9, b3_9, 4, 5, 6, 7, 0, 1, 2, 3) * t[11];
-    const V b3_11 = V{T(-0.61237244), T(-0.25), T(-0.79056942), T(0.25), T(0), T(0.61237244), T(-1), T(0.79056942)} * __builtin_shufflevector(b3_10, b3_10, 5, 1, 5, 3, 4, 0, 6, 0) + V{T(-0.79056942), T(-0.96824584), T(0.61237244), T(-0.96824584), T(0), T(0.79056942), T(0), T(-0.61237244)} * __builtin_shufflevector(b3_10, b3_10, 7, 3, 7, 1, 4, 2, 6, 2);
-    const V b3_12 = b3_11 * t[6] + __builtin_shufflevector(b3_11, b3_11, 4, 5, 6, 7, 0, 1, 2, 3) * t[7];
-    const V b3_13 = V{T(0.61237244), T(-0.25), T(0.79056942), T(0.25), T(0), T(-0.61237244), T(-1), T(-0.79056942)} * __builtin_shufflevector(b3_12, b3_12, 5, 1, 5, 3, 4, 0, 6, 0) + V{T(0.79056942), T(-0.96824584), T(-0.61237244), T(-0.96824584), T(0), T(-0.79056942), T(0), T(0.61237244)} * __builtin_shufflevector(b3_12, b3_12, 7, 3, 7, 1, 4, 2, 6, 2);
-    const V b3_14 = b3_13 * t[2] + __builtin_shufflevector(b3_13, b3_13, 4, 5, 6, 7, 0, 1, 2, 3) * t[3];
+    lanes_load(w8, src + 1);
+    const V b2_9 = __builtin_shufflevector(w8, w8, 5, 6, 7, 5, 5, 4, 3, 5);
+    const V b2_10 = b2_9 * t[10] + __builtin_shufflevector(b2_9, b2_9, 4, 5, 6, 7, 0, 1, 2, 3) * t[11];
+    const V b2_11 = (V{T(-0.5), T(-1), T(0.5), T(0), T(0), T(-1), T(1), T(0)} * __builtin_shufflevector(b2_10, b2_10, 0, 1, 2, 3, 4, 6, 5, 7) + V{T(0.8660254), T(0), T(0.8660254), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b2_10, b2_10, 2, 1, 0, 3, 4, 5, 6, 7));
+    const V b2_12 = b2_11 * t[6] + __builtin_shufflevector(b2_11, b2_11, 4, 5, 6, 7, 0, 1, 2, 3) * t[7];
+    const V b2_13 = (V{T(-0.5), T(-1), T(0.5), T(0), T(0), T(1), T(-1), T(0)} * __builtin_shufflevector(b2_12, b2_12, 0, 1, 2, 3, 4, 6, 5, 7) + V{T(0.8660254), T(0), T(0.8660254), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b2_12, b2_12, 2, 1, 0, 3, 4, 5, 6, 7));
+    const V b2_14 = b2_13 * t[2] + __builtin_shufflevector(b2_13, b2_13, 4, 5, 6, 7, 0, 1, 2, 3) * t[3];
     V w15;
-    lanes_load(w15, src + 20);
-    const V b4_16 = __builtin_shufflevector(w15, w15, 0, 1, 2, 3, 4, 0, 0, 0);
-    V w17;
-    lanes_load(w17, src + 16);
-    const V b4_18 = __builtin_shufflevector(w17, w17, 3, 3, 2, 1, 0, 3, 3, 3);
-    const V b4_19 = b4_16 * t[8] - b4_18 * t[9];
-    const V b4_20 = b4_18 * t[8] + b4_16 * t[9];
-    const V b4_21 = V{T(0.375), T(0), T(0.5), T(0), T(0.125), T(0), T(0), T(0)} * b4_19 + V{T(0.55901699), T(0), T(0.55901699), T(0), T(0.73950997), T(0), T(0), T(0)} * __builtin_shufflevector(b4_19, b4_19, 2, 1, 0, 3, 0, 5, 6, 7) + V{T(0.73950997), T(0), T(-0.66143783), T(0), T(-0.66143783), T(0), T(0), T(0)} * __builtin_shufflevector(b4_19, b4_19, 4, 1, 4, 3, 2, 5, 6, 7) + V{T(0), T(-0.35355339), T(0), T(-0.93541435), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_20, b4_20, 0, 2, 2, 2, 4, 5, 6, 7) + V{T(0), T(-0.93541435), T(0), T(0.35355339), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_20, b4_20, 0, 4, 2, 4, 4, 5, 6, 7);
-    const V b4_22 = V{T(0), T(0), T(0.35355339), T(0), T(0.93541435), T(0), T(0), T(0)} * __builtin_shufflevector(b4_19, b4_19, 0, 1, 1, 3, 1, 5, 6, 7) + V{T(0), T(0), T(0.93541435), T(0), T(-0.35355339), T(0), T(0), T(0)} * __builtin_shufflevector(b4_19, b4_19, 0, 1, 3, 3, 3, 5, 6, 7) + V{T(0), T(0.75), T(0), T(-0.75), T(0), T(0), T(0), T(0)} * b4_20 + V{T(0), T(0.66143783), T(0), T(0.66143783), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_20, b4_20, 0, 3, 2, 1, 4, 5, 6, 7);
-    const V b4_23 = b4_21 * t[4] - b4_22 * t[5];
-    const V b4_24 = b4_22 * t[4] + b4_21 * t[5];
-    const V b4_25 = V{T(0.375), T(0), T(0.5), T(0), T(0.125), T(0), T(0), T(0)} * b4_23 + V{T(0.55901699), T(0), T(0.55901699), T(0), T(0.73950997), T(0), T(0), T(0)} * __builtin_shufflevector(b4_23, b4_23, 2, 1, 0, 3, 0, 5, 6, 7) + V{T(0.73950997), T(0), T(-0.66143783), T(0), T(-0.66143783), T(0), T(0), T(0)} * __builtin_shufflevector(b4_23, b4_23, 4, 1, 4, 3, 2, 5, 6, 7) + V{T(0), T(0.35355339), T(0), T(0.93541435), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_24, b4_24, 0, 2, 2, 2, 4, 5, 6, 7) + V{T(0), T(0.93541435), T(0), T(-0.35355339), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_24, b4_24, 0, 4, 2, 4, 4, 5, 6, 7);
-    const V b4_26 = V{T(0), T(0), T(-0.35355339), T(0), T(-0.93541435), T(0), T(0), T(0)} * __builtin_shufflevector(b4_23, b4_23, 0, 1, 1, 3, 1, 5, 6, 7) + V{T(0), T(0), T(-0.93541435), T(0), T(0.35355339), T(0), T(0), T(0)} * __builtin_shufflevector(b4_23, b4_23, 0, 1, 3, 3, 3, 5, 6, 7) + V{T(0), T(0.75), T(0), T(-0.75), T(0), T(0), T(0), T(0)} * b4_24 + V{T(0), T(0.66143783), T(0), T(0.66143783), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_24, b4_24, 0, 3, 2, 1, 4, 5, 6, 7);
-    const V b4_27 = b4_25 * t[0] - b4_26 * t[1];
-    const V b4_28 = b4_26 * t[0] + b4_25 * t[1];
-    V w29;
-    lanes_load(w29, src + 28);
-    const V b5_30 = __builtin_shufflevector(w29, w29, 2, 3, 4, 5, 6, 7, 2, 2);
-    V w31;
-    lanes_load(w31, src + 25);
-    const V b5_32 = __builtin_shufflevector(w31, w31, 4, 4, 3, 2, 1, 0, 4, 4);
-    const V b5_33 = b5_30 * t[8] - b5_32 * t[9];
-    const V b5_34 = b5_32 * t[8] + b5_30 * t[9];
-    const V b5_35 = V{T(0), T(0.125), T(0), T(0.8125), T(0), T(0.0625), T(0), T(0)} * b5_33 + V{T(0), T(0.40504629), T(0), T(0.40504629), T(0), T(0.90571105), T(0), T(0)} * __builtin_shufflevector(b5_33, b5_33, 0, 3, 2, 1, 4, 1, 6, 7) + V{T(0), T(0.90571105), T(0), T(-0.41926275), T(0), T(-0.41926275), T(0), T(0)} * __builtin_shufflevector(b5_33, b5_33, 0, 5, 2, 5, 4, 3, 6, 7) + V{T(0.48412292), T(0), T(0.66143783), T(0), T(0.57282196), T(0), T(0), T(0)} * __builtin_shufflevector(b5_34, b5_34, 1, 1, 1, 3, 1, 5, 6, 7) + V{T(0.52291252), T(0), T(0.30618622), T(0), T(-0.79549513), T(0), T(0), T(0)} * __builtin_shufflevector(b5_34, b5_34, 3, 1, 3, 3, 3, 5, 6, 7) + V{T(0.70156076), T(0), T(-0.6846532), T(0), T(0.19764235), T(0), T(0), T(0)} * __builtin_shufflevector(b5_34, b5_34, 5, 1, 5, 3, 5, 5, 6, 7);
-    const V b5_36 = V{T(0), T(-0.48412292), T(0), T(-0.52291252), T(0), T(-0.70156076), T(0), T(0)} * __builtin_shufflevector(b5_33, b5_33, 0, 0, 2, 0, 4, 0, 6, 7) + V{T(0), T(-0.66143783), T(0), T(-0.30618622), T(0), T(0.6846532), T(0), T(0)} * __builtin_shufflevector(b5_33, b5_33, 0, 2, 2, 2, 4, 2, 6, 7) + V{T(0), T(-0.57282196), T(0), T(0.79549513), T(0), T(-0.19764235), T(0), T(0)} * __builtin_shufflevector(b5_33, b5_33, 0, 4, 2, 4, 4, 4, 6, 7) + V{T(0), T(0), T(0.5), T(0), T(-0.5), T(0), T(0), T(0)} * b5_34 + V{T(0), T(0), T(0.8660254), T(0), T(0.8660254), T(0), T(0), T(0)} * __builtin_shufflevector(b5_34, b5_34, 0, 1, 4, 3, 2, 5, 6, 7);
-    const V b5_37 = b5_35 * t[4] - b5_36 * t[5];
-    const V b5_38 = b5_36 * t[4] + b5_35 * t[5];
-    const V b5_39 = V{T(0), T(0.125), T(0), T(0.8125), T(0), T(0.0625), T(0), T(0)} * b5_37 + V{T(0), T(0.40504629), T(0), T(0.40504629), T(0), T(0.90571105), T(0), T(0)} * __builtin_shufflevector(b5_37, b5_37, 0, 3, 2, 1, 4, 1, 6, 7) + V{T(0), T(0.90571105), T(0), T(-0.41926275), T(0), T(-0.41926275), T(0), T(0)} * __builtin_shufflevector(b5_37, b5_37, 0, 5, 2, 5, 4, 3, 6, 7) + V{T(-0.48412292), T(0), T(-0.66143783), T(0), T(-0.57282196), T(0), T(0), T(0)} * __builtin_shufflevector(b5_38, b5_38, 1, 1, 1, 3, 1, 5, 6, 7) + V{T(-0.52291252), T(0), T(-0.30618622), T(0), T(0.79549513), T(0), T(0), T(0)} * __builtin_shufflevector(b5_38, b5_38, 3, 1, 3, 3, 3, 5, 6, 7) + V{T(-0.70156076), T(0), T(0.6846532), T(0), T(-0.19764235), T(0), T(0), T(0)} * __builtin_shufflevector(b5_38, b5_38, 5, 1, 5, 3, 5, 5, 6, 7);
-    const V b5_40 = V{T(0), T(0.48412292), T(0), T(0.52291252), T(0), T(0.70156076), T(0), T(0)} * __builtin_shufflevector(b5_37, b5_37, 0, 0, 2, 0, 4, 0, 6, 7) + V{T(0), T(0.66143783), T(0), T(0.30618622), T(0), T(-0.6846532), T(0), T(0)} * __builtin_shufflevector(b5_37, b5_37, 0, 2, 2, 2, 4, 2, 6, 7) + V{T(0), T(0.57282196), T(0), T(-0.79549513), T(0), T(0.19764235), T(0), T(0)} * __builtin_shufflevector(b5_37, b5_37, 0, 4, 2, 4, 4, 4, 6, 7) + V{T(0), T(0), T(0.5), T(0), T(-0.5), T(0), T(0), T(0)} * b5_38 + V{T(0), T(0), T(0.8660254), T(0), T(0.8660254), T(0), T(0), T(0)} * __builtin_shufflevector(b5_38, b5_38, 0, 1, 4, 3, 2, 5, 6, 7);
-    const V b5_41 = b5_39 * t[0] - b5_40 * t[1];
-    const V b5_42 = b5_40 * t[0] + b5_39 * t[1];
-    const V o43 = __builtin_shufflevector(b2_7, b3_14, 6, 5, 0, 1, 2, 15, 14, 13);
-    lanes_store(dst + 4, o43);
-    const V o44 = __builtin_shufflevector(b3_14, b4_28, 0, 1, 2, 3, 12, 11, 10, 9);
-    lanes_store(dst + 12, o44);
-    const V o45 = __builtin_shufflevector(b4_27, b5_42, 0, 1, 2, 3, 4, 13, 12, 11);
-    lanes_store(dst + 20, o45);
-    const V o46 = __builtin_shufflevector(b5_42, b5_41, 2, 1, 8, 9, 10, 11, 12, 13);
-    lanes_store(dst + 28, o46);
+    lanes_load(w15, src + 8);
+    const V b3_16 = __builtin_shufflevector(w15, w15, 4, 5, 6, 7, 4, 3, 2, 1);
+    const V b3_17 = b3_16 * t[10] + __builtin_shufflevector(b3_16, b3_16, 4, 5, 6, 7, 0, 1, 2, 3) * t[11];
+    const V b3_18 = (V{T(0.61237244), T(-0.61237244), T(-0.79056942), T(0.79056942), T(0), T(-0.25), T(-1), T(0.25)} * __builtin_shufflevector(b3_17, b3_17, 1, 0, 1, 0, 4, 5, 6, 7) + V{T(-0.79056942), T(0.79056942), T(-0.61237244), T(0.61237244), T(0), T(0.96824584), T(0), T(0.96824584)} * __builtin_shufflevector(b3_17, b3_17, 3, 2, 3, 2, 4, 7, 6, 5));
+    const V b3_19 = b3_18 * t[6] + __builtin_shufflevector(b3_18, b3_18, 4, 5, 6, 7, 0, 1, 2, 3) * t[7];
+    const V b3_20 = (V{T(-0.61237244), T(0.61237244), T(0.79056942), T(-0.79056942), T(0), T(-0.25), T(-1), T(0.25)} * __builtin_shufflevector(b3_19, b3_19, 1, 0, 1, 0, 4, 5, 6, 7) + V{T(0.79056942), T(-0.79056942), T(0.61237244), T(-0.61237244), T(0), T(0.96824584), T(0), T(0.96824584)} * __builtin_shufflevector(b3_19, b3_19, 3, 2, 3, 2, 4, 7, 6, 5));
+    const V b3_21 = b3_20 * t[2] + __builtin_shufflevector(b3_20, b3_20, 4, 5, 6, 7, 0, 1, 2, 3) * t[3];
+    V w22;
+    lanes_load(w22, src + 17);
+    const V b4_23 = __builtin_shufflevector(w22, w22, 3, 5, 7, 3, 4, 6, 3, 3);
+    V w24;
+    lanes_load(w24, src + 13);
+    const V b4_25 = __builtin_shufflevector(w24, w24, 7, 5, 3, 7, 6, 4, 7, 7);
+    const V b4_26 = b4_23 * t[8] - b4_25 * t[9];
+    const V b4_27 = b4_25 * t[8] + b4_23 * t[9];
+    const V b4_28 = ((V{T(0.375), T(0.5), T(0.125), T(0), T(0.75), T(-0.75), T(0), T(0)} * b4_26 + V{T(-0.55901699), T(-0.55901699), T(0.73950997), T(0), T(-0.66143783), T(-0.66143783), T(0), T(0)} * __builtin_shufflevector(b4_26, b4_26, 1, 0, 0, 3, 5, 4, 6, 7)) + V{T(0.73950997), T(0.66143783), T(0.66143783), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_26, b4_26, 2, 2, 1, 3, 4, 5, 6, 7));
+    const V b4_29 = __builtin_shufflevector(b4_27, b4_27, 4, 5, 6, 7, 0, 1, 2, 3);
+    const V b4_30 = (V{T(0), T(0.93541435), T(0.93541435), T(0), T(0.35355339), T(-0.93541435), T(0), T(0)} * __builtin_shufflevector(b4_29, b4_29, 0, 1, 0, 3, 5, 5, 6, 7) + V{T(0), T(-0.35355339), T(0.35355339), T(0), T(-0.93541435), T(-0.35355339), T(0), T(0)} * __builtin_shufflevector(b4_29, b4_29, 0, 0, 1, 3, 6, 6, 6, 7));
+    const V b4_31 = b4_28 * t[4] - b4_30 * t[5];
+    const V b4_32 = b4_30 * t[4] + b4_28 * t[5];
+    const V b4_33 = ((V{T(0.375), T(0.5), T(0.125), T(0), T(0.75), T(-0.75), T(0), T(0)} * b4_31 + V{T(-0.55901699), T(-0.55901699), T(0.73950997), T(0), T(-0.66143783), T(-0.66143783), T(0), T(0)} * __builtin_shufflevector(b4_31, b4_31, 1, 0, 0, 3, 5, 4, 6, 7)) + V{T(0.73950997), T(0.66143783), T(0.66143783), T(0), T(0), T(0), T(0), T(0)} * __builtin_shufflevector(b4_31, b4_31, 2, 2, 1, 3, 4, 5, 6, 7));
+    const V b4_34 = __builtin_shufflevector(b4_32, b4_32, 4, 5, 6, 7, 0, 1, 2, 3);
+    const V b4_35 = (V{T(0), T(-0.93541435), T(-0.93541435), T(0), T(-0.35355339), T(0.93541435), T(0), T(0)} * __builtin_shufflevector(b4_34, b4_34, 0, 1, 0, 3, 5, 5, 6, 7) + V{T(0), T(0.35355339), T(-0.35355339), T(0), T(0.93541435), T(0.35355339), T(0), T(0)} * __builtin_shufflevector(b4_34, b4_34, 0, 0, 1, 3, 6, 6, 6, 7));
+    const V b4_36 = b4_33 * t[0] - b4_35 * t[1];
+    const V b4_37 = b4_35 * t[0] + b4_33 * t[1];
+    V w38;
+    lanes_load(w38, src + 28);
+    const V b5_39 = __builtin_shufflevector(w38, w38, 2, 4, 6, 2, 3, 5, 7, 2);
+    V w40;
+    lanes_load(w40, src + 23);
+    const V b5_41 = __builtin_shufflevector(w40, w40, 7, 5, 3, 7, 6, 4, 2, 7);
+    const V b5_42 = b5_39 * t[8] - b5_41 * t[9];
+    const V b5_43 = b5_41 * t[8] + b5_39 * t[9];
+    const V b5_44 = __builtin_shufflevector(b5_42, b5_42, 4, 5, 6, 7, 0, 1, 2, 3);
+    const V b5_45 = ((V{T(-0.48412292), T(-0.30618622), T(-0.19764235), T(0), T(0.48412292), T(0.30618622), T(0.19764235), T(0)} * b5_44 + V{T(0.52291252), T(0.66143783), T(-0.57282196), T(0), T(-0.66143783), T(-0.52291252), T(0.70156076), T(0)} * __builtin_shufflevector(b5_44, b5_44, 1, 0, 0, 3, 5, 4, 4, 7)) + V{T(-0.70156076), T(-0.6846532), T(-0.79549513), T(0), T(0.57282196), T(0.79549513), T(0.6846532), T(0)} * __builtin_shufflevector(b5_44, b5_44, 2, 2, 1, 3, 6, 6, 5, 7));
+    const V b5_46 = ((V{T(0), T(0.5), T(-0.5), T(0), T(0.125), T(0.8125), T(0.0625), T(0)} * b5_43 + V{T(0), T(-0.8660254), T(-0.8660254), T(0), T(-0.40504629), T(-0.40504629), T(0.90571105), T(0)} * __builtin_shufflevector(b5_43, b5_43, 0, 2, 1, 3, 5, 4, 4, 7)) + V{T(0), T(0), T(0), T(0), T(0.90571105), T(0.41926275), T(0.41926275), T(0)} * __builtin_shufflevector(b5_43, b5_43, 0, 1, 2, 3, 6, 6, 5, 7));
+    const V b5_47 = b5_45 * t[4] - b5_46 * t[5];
+    const V b5_48 = b5_46 * t[4] + b5_45 * t[5];
+    const V b5_49 = __builtin_shufflevector(b5_47, b5_47, 4, 5, 6, 7, 0, 1, 2, 3);
+    const V b5_50 = ((V{T(0.48412292), T(0.30618622), T(0.19764235), T(0), T(-0.48412292), T(-0.30618622), T(-0.19764235), T(0)} * b5_49 + V{T(-0.52291252), T(-0.66143783), T(0.57282196), T(0), T(0.66143783), T(0.52291252), T(-0.70156076), T(0)} * __builtin_shufflevector(b5_49, b5_49, 1, 0, 0, 3, 5, 4, 4, 7)) + V{T(0.70156076), T(0.6846532), T(0.79549513), T(0), T(-0.57282196), T(-0.79549513), T(-0.6846532), T(0)} * __builtin_shufflevector(b5_49, b5_49, 2, 2, 1, 3, 6, 6, 5, 7));
+    const V b5_51 = ((V{T(0), T(0.5), T(-0.5), T(0), T(0.125), T(0.8125), T(0.0625), T(0)} * b5_48 + V{T(0), T(-0.8660254), T(-0.8660254), T(0), T(-0.40504629), T(-0.40504629), T(0.90571105), T(0)} * __builtin_shufflevector(b5_48, b5_48, 0, 2, 1, 3, 5, 4, 4, 7)) + V{T(0), T(0), T(0), T(0), T(0.90571105), T(0.41926275), T(0.41926275), T(0)} * __builtin_shufflevector(b5_48, b5_48, 0, 1, 2, 3, 6, 6, 5, 7));
+    const V b5_52 = b5_50 * t[0] - b5_51 * t[1];
+    const V b5_53 = b5_51 * t[0] + b5_50 * t[1];
+    const V o54 = __builtin_shufflevector(b1_7, b2_14, 5, 5, 0, 1, 14, 13, 8, 9);
+    lanes_store(dst + 0, o54);
+    const V o55 = __builtin_shufflevector(b2_14, b3_21, 2, 15, 14, 13, 8, 9, 10, 11);
+    lanes_store(dst + 8, o55);
+    const V o56 = __builtin_shufflevector(b4_37, b4_36, 2, 5, 1, 4, 8, 12, 9, 13);
+    lanes_store(dst + 16, o56);
+    const V o57 = __builtin_shufflevector(b4_36, b5_53, 2, 14, 10, 13, 9, 12, 0, 0);
+    const V o58 = __builtin_shufflevector(o57, b5_52, 0, 1, 2, 3, 4, 5, 8, 12);
+    lanes_store(dst + 24, o58);
+    const V o59 = __builtin_shufflevector(b5_53, b5_52, 1, 4, 8, 12, 9, 13, 10, 14);
+    lanes_store(dst + 28, o59);
     dst[0] = s0;
-    dst[1] = d1[0] * s1 + d1[1] * s2 + d1[2] * s3;
-    dst[2] = d1[3] * s1 + d1[4] * s2 + d1[5] * s3;
-    dst[3] = d1[6] * s1 + d1[7] * s2 + d1[8] * s3;
     return true;
   }
 };
@@ -620,10 +635,7 @@ void sh_rotate_6_single(const T* q, const T* in, T* out, int channels, bool cs) 
 
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5;
   sh_rotate_6_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5);
-  if (channels == 1) {
-    const T d1[9] = {e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22};
-    if (sh_rotate_6_lanes<T>::rotate(e_ca, e_sa, e_cb, e_sb, e_cg, e_sg, d1, in, out)) return;
-  }
+  if (channels == 1 && sh_rotate_6_lanes<T>::rotate(e_ca, e_sa, e_cb, e_sb, e_cg, e_sg, in, out)) return;
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler
   // vectorises within the set (measured: n = 8 double, 1 channel, 390 ns with the run-time stride,
   // 180 ns with it constant). The paper's diagonal map got slower that way (n = 5: 61 -> 291 ns).
