@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a0badbd393e0d5db
+// inputs-hash: sha256:6734f9b7c872c3fd
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -288,11 +288,13 @@ CGAPRT_KERNEL_INLINE void sh_rotate_4_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // where there is no such form (double, or no vector extension): the zyz path runs.
 template <class T>
 struct sh_rotate_4_points {
+  static constexpr bool available = false;
   static CGAPRT_KERNEL_INLINE bool rotate(const T*, bool, const T*, T*) { return false; }
 };
 #if CGAPRT_LANE_VECTORS
 template <>
 struct sh_rotate_4_points<float> {
+  static constexpr bool available = true;
   typedef float T;
   typedef LaneVector<T, 8>::type V;
   // q = (w, x, y, z), cs negating x and y; in may equal out: every read comes before the stores.

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a0badbd393e0d5db
+// inputs-hash: sha256:6734f9b7c872c3fd
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 7 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -586,11 +586,13 @@ CGAPRT_KERNEL_INLINE void sh_rotate_7_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // or no vector extension): the scalar path runs.
 template <class T>
 struct sh_rotate_7_lanes {
+  static constexpr bool available = false;
   static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, const T*, T*) { return false; }
 };
 #if CGAPRT_LANE_VECTORS
 template <>
 struct sh_rotate_7_lanes<float> {
+  static constexpr bool available = true;
   typedef float T;
   typedef LaneVector<T, 8>::type V;
   // One channel, in -> out (contiguous; they may be the same).
@@ -767,9 +769,16 @@ struct sh_rotate_7_rgb<float> {
 template <class T>
 void sh_rotate_7_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
+  // Its own rotor part, so that only the angles are computed: with the whole rotor part ahead of the
+  // branch (every channel path's exports), the compiled instance ran 1.17-1.20x slower at n = 6..8.
+  if (channels == 1 && sh_rotate_7_lanes<T>::available) {
+    T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6;
+    sh_rotate_7_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6);
+    sh_rotate_7_lanes<T>::rotate(e_ca, e_sa, e_cb, e_sb, e_cg, e_sg, in, out);
+    return;
+  }
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6;
   sh_rotate_7_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6);
-  if (channels == 1 && sh_rotate_7_lanes<T>::rotate(e_ca, e_sa, e_cb, e_sb, e_cg, e_sg, in, out)) return;
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler
   // vectorises within the set (measured: n = 8 double, 1 channel, 390 ns with the run-time stride,
   // 180 ns with it constant). The paper's diagonal map got slower that way (n = 5: 61 -> 291 ns).

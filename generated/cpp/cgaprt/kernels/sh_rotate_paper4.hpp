@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4d2c5313397ed5fa
+// inputs-hash: sha256:78a866cc1894ac5b
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -176,11 +176,13 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_4_apply(T d1, T d2, T d3, T d4, T d5, 
 // returns false where there is no lane form (double, or no vector extension): _setup runs.
 template <class T>
 struct sh_rotate_paper_4_lanes {
+  static constexpr bool available = false;
   static CGAPRT_KERNEL_INLINE bool scales(T, T, T, T, T*) { return false; }
 };
 #if CGAPRT_LANE_VECTORS
 template <>
 struct sh_rotate_paper_4_lanes<float> {
+  static constexpr bool available = true;
   typedef float T;
   typedef LaneVector<T, 8>::type V;
   // d[0..16): the factor of each coefficient (d[0] = 1).
