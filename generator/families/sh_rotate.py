@@ -333,7 +333,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         X = quarter_turn_blocks(bands, "x")
         if bands >= 6:
             # float, one AVX register of 8 lanes, from 6 bands (4 and 5 take the points form, which
-            # measured 0.65-0.71x the lane form's time there): docs/generator.md, "One set per call"
+            # measured 0.84x the lane form's time at 5 and 0.65x at 4): docs/generator.md, "One set per call"
             lanes = lane_program(bands, quarter_turn_blocks(bands, "y"))
         for l in range(2, bands):
             v = coeffs[l * l:(l + 1) * (l + 1)]
