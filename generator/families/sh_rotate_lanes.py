@@ -29,8 +29,8 @@ from ..backends.cpp import float_literal as literal, lane_vector, splat
 
 W, HALF = 8, 4
 SWAP = list(range(HALF, W)) + list(range(HALF))  # exchange the 128-bit halves
-PARITY_M = [0, 2, 4, 6, 1, 3, 5, 7]  # the m of each lane of P and N (l >= FOLD_BANDS)
-FOLD_BANDS = 4  # bands l < 4 fold P and N into one vector, P in the low half, N in the high one
+PARITY_M = [0, 2, 4, 6, 1, 3, 5, 7]  # the m of each lane of P and N (bands l >= FOLD_L)
+FOLD_L = 4  # bands l < FOLD_L fold P and N into one vector, P in the low half, N in the high one
 
 
 def _layout(l: int) -> list:
@@ -38,7 +38,7 @@ def _layout(l: int) -> list:
     def lane(sign, m):
         return (sign, m) if m <= l and (m or sign > 0) else None
 
-    if l < FOLD_BANDS:
+    if l < FOLD_L:
         return [[lane(1, m) for m in range(HALF)] + [lane(-1, m) for m in range(HALF)]]
     return [[lane(1, m) for m in PARITY_M], [lane(-1, m) for m in PARITY_M]]
 
@@ -67,8 +67,8 @@ def lane_program(bands: int, y90: list) -> dict:
     t[0..trig) from the setup's cos/sin of alpha, beta, gamma (ca, sa, cb, sb, cg, sg); `channel`
     rotates one channel, src -> dst (both contiguous, nc values; every read comes before any write,
     so they may be the same) given t; `ops` counts the operations per set."""
-    if not FOLD_BANDS < bands <= W:
-        raise ValueError(f"the lane program is for {FOLD_BANDS + 1}..{W} bands (the parity vectors hold m = 0..7)")
+    if not FOLD_L <= bands - 1 < W:  # some band in the parity vectors, whose lanes hold m = 0..7
+        raise ValueError(f"the lane program is for {FOLD_L + 1}..{W} bands")
     nc = bands * bands
     top = bands - 1  # the largest m
     E = _Emitter()
@@ -167,8 +167,9 @@ def lane_program(bands: int, y90: list) -> dict:
                             entries = []
                             for k in range(HALF):
                                 f = lanes_in[half + k]
-                                if e and f and Y[l + e[0] * e[1], l + f[0] * f[1]] != 0:
-                                    entries.append((k + HALF * (j >= HALF), float(Y[l + e[0] * e[1], l + f[0] * f[1]])))
+                                y = Y[l + e[0] * e[1], l + f[0] * f[1]] if e and f else 0.0
+                                if y != 0:
+                                    entries.append((k + HALF * (j >= HALF), float(y)))
                             entries.sort(key=lambda x, j=j: x[0] != j)
                             rows.append(entries)
                         if not any(rows):
@@ -195,8 +196,9 @@ def lane_program(bands: int, y90: list) -> dict:
             for j, e in enumerate(lanes):
                 if e:
                     located[base + e[0] * e[1]] = (regs[r], j)
-    # Store: windows of W coefficients from 4 on (the last one ends at nc), each lane picked from
-    # the vector that holds it; a window spanning several vectors merges them pairwise.
+    # Store: windows of W coefficients (the last one ends at nc), each lane picked from the vector
+    # that holds it; a window spanning several vectors merges them pairwise. Lane 0 of the first
+    # window (c_0, held by no vector) is rewritten after them.
     for s in sorted({min(s, nc - W) for s in range(0, nc, W)}):
         picks = [located[k] or located[1] for k in range(s, s + W)]
         value, have = None, {}  # have: window lane -> lane of value holding it

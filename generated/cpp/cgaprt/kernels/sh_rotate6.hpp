@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:dc16c88f3c786c96
+// inputs-hash: sha256:8fecfa1552aef437
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -470,7 +470,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_6_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // constant stages), for float (in double, 4 lanes, it was slower than the scalar form; RGB stays
 // scalar too, see there). Per set: 24 scalar operations and 101 vector multiply-adds, 76 lane
 // shuffles, 7 loads and 5 stores of 8 lanes (the cos/sin(m t) vectors t included), against the
-// 483 scalar operations of _apply. rotate() returns false where there is no lane form (double,
+// 483 scalar operations of _apply. `available` is false where there is no lane form (double,
 // or no vector extension): the scalar path runs.
 template <class T>
 struct sh_rotate_6_lanes {
@@ -636,7 +636,7 @@ template <class T>
 void sh_rotate_6_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
   // Its own rotor part, so that only the angles are computed: with the whole rotor part ahead of the
-  // branch (every channel path's exports), the compiled instance ran 1.17-1.20x slower at n = 6..8.
+  // branch (every channel path's exports), the compiled instance ran 1.18-1.20x slower at n = 6..8.
   if (channels == 1 && sh_rotate_6_lanes<T>::available) {
     T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5;
     sh_rotate_6_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5);
