@@ -38,8 +38,14 @@ from ..spec_parser import Pos
 from .sh_eval import numeric_sh
 from .sh_rotate_lanes import lane_program
 from .sh_rotate_points import point_program
+from .sh_rotate_rgb_lanes import rgb_lane_program
 
 GIMBAL_EPS = sp.Float("1e-30")
+# The float single set's RGB in lane vectors (sh_rotate_rgb_lanes.py) from 7 bands: side by side with
+# the per-channel part on Rgb (one process, alternating rounds) 0.94x the time at 7 bands and 0.78x at
+# 8, but 1.03-1.08x at 4..6 (docs/generator.md, "One set per call").
+RGB_LANE_BANDS = 7
+
 # The float single set, one channel, by re-evaluation at fixed points (sh_rotate_points.py): side by
 # side with the zyz single set a prototype took 0.68-0.70x at 4 bands, 0.87x at 5, 0.97-0.98x at 6,
 # 1.01-1.06x at 3, and the generated form 0.76-0.77x at 4, 0.83-0.85x at 5 (docs/generator.md, "One
@@ -67,6 +73,8 @@ class RotationIR:
     lanes: dict | None = None
     # The single set, one channel, by re-evaluation at fixed points (sh_rotate_points.py); None: not used.
     points: dict | None = None
+    # The single set's RGB in lane vectors (sh_rotate_rgb_lanes.py); None: the per-channel part on Rgb.
+    rgb_lanes: dict | None = None
     # _soa in fixed blocks of sets rather than one loop over n (docs/generator.md, pitfall 9).
     soa_blocks: bool = True
     # The rotor part as a rotor set up once runs it (single set, one rotor for many sets), where it
@@ -290,7 +298,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     w, x, y, z = expanded.inputs[0].symbols
     coeffs = [sp.Symbol(f"c{i}", real=True) for i in range(bands * bands)]
     B = _Builder()
-    lanes = None
+    lanes = rgb_lanes = None
     outputs = [coeffs[0]]
     if bands >= 2:
         n2 = B.s("n2", w * w + x * x + y * y + z * z)
@@ -335,6 +343,8 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
             # float, one AVX register of 8 lanes, from 6 bands (4 and 5 take the points form, which
             # measured 0.84x the lane form's time at 5 and 0.65x at 4): docs/generator.md, "One set per call"
             lanes = lane_program(bands, quarter_turn_blocks(bands, "y"))
+        if bands >= RGB_LANE_BANDS:
+            rgb_lanes = rgb_lane_program(bands, quarter_turn_blocks(bands, "y"))
         for l in range(2, bands):
             v = coeffs[l * l:(l + 1) * (l + 1)]
             v = _z_rotate(B, v, l, gamma)
@@ -363,7 +373,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
     # Blocks from 4 bands; up to 3 the body is small enough that the loop's remainder copies cost
     # little compile time, and blocks ran 9 % slower in double RGB (docs/generator.md, pitfall 9).
     return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs,
-                      lanes=lanes, soa_blocks=bands >= 4, setup_once=setup_once,
+                      lanes=lanes, rgb_lanes=rgb_lanes, soa_blocks=bands >= 4, setup_once=setup_once,
                       points=_points(bands, expanded) if bands in POINT_BANDS else None)
 
 
@@ -396,6 +406,7 @@ def contexts(irs) -> tuple[list, list]:
             "lanes": ir.lanes, "soa_blocks": ir.soa_blocks,
             "setup_once": None if ir.setup_once is None else [(s.name, printer(e)) for s, e in ir.setup_once],
             "setup_once_flops": ir.setup_once_flops(), "scale_lanes": ir.scale_lanes, "points": ir.points,
+            "rgb_lanes": ir.rgb_lanes,
         }
     return [ctx(ir, cpp.PRINTER) for ir in irs], [ctx(ir, glsl.PRINTER) for ir in irs]
 
