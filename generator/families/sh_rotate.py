@@ -41,10 +41,10 @@ from .sh_rotate_points import point_program
 from .sh_rotate_rgb_lanes import rgb_lane_program
 
 GIMBAL_EPS = sp.Float("1e-30")
-# The float single set's RGB in lane vectors (sh_rotate_rgb_lanes.py) from 7 bands: side by side with
-# the per-channel part on Rgb (one process, alternating rounds) 0.94x the time at 7 bands and 0.78x at
-# 8, but 1.03-1.08x at 4..6 (docs/generator.md, "One set per call").
-RGB_LANE_BANDS = 7
+# The float single set's RGB in lane vectors (sh_rotate_rgb_lanes.py) at 8 bands: side by side with
+# the per-channel part on Rgb (one process, alternating rounds) 0.77x the time there, but 0.92-0.96x
+# at 7 (not worth its 40 KB of header) and 1.03-1.08x at 4..6 (docs/generator.md, "One set per call").
+RGB_LANE_BANDS = 8
 
 # The float single set, one channel, by re-evaluation at fixed points (sh_rotate_points.py): side by
 # side with the zyz single set a prototype took 0.68-0.70x at 4 bands, 0.87x at 5, 0.97-0.98x at 6,

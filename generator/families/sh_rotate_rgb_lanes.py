@@ -15,7 +15,7 @@ printed in the generated header; measurements: docs/generator.md, "One set per c
 """
 from __future__ import annotations
 
-from ..backends.cpp import float_literal as literal, lane_vector, splat
+from ..backends.cpp import splat
 
 W, HALF = 8, 4
 
@@ -28,6 +28,16 @@ def _shifted(angle: str, m: int) -> tuple:
         return c, s
     turns = m % 4 if angle == "a" else (-m) % 4  # powers of -i: (c, s) -> (s, -c) per quarter
     return [(c, s), (s, f"-{c}"), (f"-{c}", f"-{s}"), (f"-{s}", c)][turns]
+
+
+def _pair(a: float, b: float) -> str:
+    """[a x4 | b x4] as a compact float constant (the headers' size budget: tests/test_generator_cli.py)."""
+    def lit(v):
+        t = f"{v:.8g}"
+        return "0" if not v else t + ("f" if "." in t or "e" in t else ".f")
+
+    x, y = lit(a), lit(b)
+    return "V{" + ",".join([x] * HALF + [y] * HALF) + "}"
 
 
 PAIRS = [(0, 2), (4, 6), (1, 3), (5, 7)]  # the m held by the two halves of a vector: equal parity
@@ -59,8 +69,8 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
             cs = [_shifted(angle, m) if 0 < m <= top else ("T(1)", "T(0)") for m in p]
             if p[0] == 0:
                 cs[0] = ("T(1)", "T(0)")
-            c = let(f"__builtin_shufflevector({splat(cs[0][0])}, {splat(cs[1][0])}, 0, 1, 2, 3, 12, 13, 14, 15)")
-            s = let(f"__builtin_shufflevector({splat(cs[0][1])}, {splat(cs[1][1])}, 0, 1, 2, 3, 12, 13, 14, 15)")
+            c = let(f"__builtin_shufflevector({splat(cs[0][0])}, {splat(cs[1][0])}, 0,1,2,3,12,13,14,15)")
+            s = let(f"__builtin_shufflevector({splat(cs[0][1])}, {splat(cs[1][1])}, 0,1,2,3,12,13,14,15)")
             ops["vector"] += 4
             ops["shuffle"] += 2
             factors[(angle, p)] = (c, s)
@@ -69,7 +79,9 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
         ops["load"] += 1
         return f"src[{k}].v"
 
-    zero = "Rgb(0.0f).v"
+    lines.append("typedef LaneVector<float, 4>::type V4;")
+    lines.append("const V4 z{};")
+    zero = "z"
     loaded = {}
     for l in range(1, bands):  # every load first: in may equal out
         base = l * l + l
@@ -78,14 +90,14 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
             if p[0] > l:
                 continue
             lo, hi = [(base + m if m <= l else None) for m in p]
-            P.append(let(f"__builtin_shufflevector({load(lo)}, {load(hi) if hi is not None else zero}, 0, 1, 2, 3, 4, 5, 6, 7)"))
+            P.append(let(f"__builtin_shufflevector({load(lo)}, {load(hi) if hi is not None else zero}, 0,1,2,3,4,5,6,7)"))
             nlo, nhi = [(base - m if 0 < m <= l else None) for m in p]
             if nlo is None and nhi is None:  # no c_-m in this pair (band 1, m = 0 and 2): zero throughout
                 N.append(None)
                 ops["shuffle"] += 1
                 continue
             N.append(let(f"__builtin_shufflevector({load(nlo) if nlo is not None else zero}, "
-                         f"{load(nhi) if nhi is not None else zero}, 0, 1, 2, 3, 4, 5, 6, 7)"))
+                         f"{load(nhi) if nhi is not None else zero}, 0,1,2,3,4,5,6,7)"))
             ops["shuffle"] += 2
         loaded[l] = (P, N)
 
@@ -120,9 +132,9 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
                     if (ji, h) not in dups:
                         ops["shuffle"] += 1
                         idx = [HALF * h + j for j in range(HALF)] * 2
-                        dups[(ji, h)] = let(f"__builtin_shufflevector({regs[ji]}, {regs[ji]}, {', '.join(map(str, idx))})")
+                        dups[(ji, h)] = let(f"__builtin_shufflevector({regs[ji]},{regs[ji]},{','.join(map(str, idx))})")
                     ops["vector"] += 1
-                    terms.append(f"{lane_vector([literal(coef[0])] * HALF + [literal(coef[1])] * HALF)} * {dups[(ji, h)]}")
+                    terms.append(f"{_pair(*coef)} * {dups[(ji, h)]}")
             while len(terms) > 1:  # balanced: the stage's latency grows with log2 of the terms
                 terms = [f"({a} + {b})" for a, b in zip(terms[::2], terms[1::2])] + terms[len(terms) // 2 * 2:]
             out.append(let(terms[0]) if terms else None)
@@ -152,8 +164,8 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
                     results[base - m] = (n, h)
     for k in range(1, nc):  # increasing k: each store overwrites the lane its predecessor spilled
         v, h = results[k]
-        idx = ", ".join(str(HALF * h + j) for j in range(HALF))
-        lines.append(f"dst[{k}] = Rgb(LaneVector<float, {HALF}>::type(__builtin_shufflevector({v}, {v}, {idx})));")
+        idx = ",".join(str(HALF * h + j) for j in range(HALF))
+        lines.append(f"dst[{k}] = Rgb(V4(__builtin_shufflevector({v},{v},{idx})));")
         ops["store"] += 1
         ops["shuffle"] += h
     lines.append("out[0] = s0r; out[1] = s0g; out[2] = s0b;")
