@@ -66,9 +66,7 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
     factors = {}
     for angle in "gba":
         for p in pairs:
-            cs = [_shifted(angle, m) if 0 < m <= top else ("T(1)", "T(0)") for m in p]
-            if p[0] == 0:
-                cs[0] = ("T(1)", "T(0)")
+            cs = [_shifted(angle, m) if 0 < m <= top else ("T(1)", "T(0)") for m in p]  # m = 0: identity
             c = let(f"__builtin_shufflevector({splat(cs[0][0])}, {splat(cs[1][0])}, 0,1,2,3,12,13,14,15)")
             s = let(f"__builtin_shufflevector({splat(cs[0][1])}, {splat(cs[1][1])}, 0,1,2,3,12,13,14,15)")
             ops["vector"] += 4
