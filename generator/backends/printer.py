@@ -48,10 +48,10 @@ class Printer:
             const, rest = e.as_independent(*e.free_symbols, as_Add=True)
             terms = sorted(sp.Add.make_args(rest), key=sp.default_sort_key)
             parts = []
-            for t in terms:
+            for i, t in enumerate(terms):
                 coeff, body = t.as_coeff_Mul()
-                if coeff < 0:
-                    parts.append(("-", self.expr(-t, 2)))
+                if coeff < 0:  # a leading -(a * b) keeps its parentheses: -a * b would be (-a) * b
+                    parts.append(("-", self.expr(-t, 3 if i == 0 else 2)))
                 else:
                     parts.append(("+", self.expr(t, 2)))
             if const != 0:
@@ -77,7 +77,9 @@ class Printer:
                 d = " * ".join(self.expr(f, 3) for f in den)
                 text = f"{text} / ({d})" if len(den) > 1 else f"{text} / {d}"
             text = ("-" + text) if neg else text
-            return f"({text})" if parent_prec > 1 or (neg and parent_prec > 0) else text
+            # a product needs no parentheses as a term of a sum (parent_prec 2): only inside another
+            # product, where they fix the order of evaluation
+            return f"({text})" if parent_prec > 2 or (neg and parent_prec > 0) else text
         if e.is_Pow:
             base, exp = e.base, e.exp
             if exp == sp.Rational(1, 2):
@@ -85,8 +87,8 @@ class Printer:
             if exp == -sp.Rational(1, 2):
                 return f"{self.literal(1.0)} / {self.functions['sqrt']}({self.expr(base)})"
             if exp.is_Integer and exp > 0:
-                b = self.expr(base, 3)
-                return "(" + " * ".join([b] * int(exp)) + ")"
+                text = " * ".join([self.expr(base, 3)] * int(exp))
+                return f"({text})" if parent_prec > 2 else text
             if exp.is_Integer and exp < 0:
                 return f"({self.literal(1.0)} / {self.expr(sp.Pow(base, -exp), 3)})"
             if exp.is_Rational and exp.q & (exp.q - 1) == 0:  # x^(p/2^k): nested sqrt (sqrt(sqrt(x)))

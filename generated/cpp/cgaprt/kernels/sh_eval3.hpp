@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:362c8ef34e358cfb
+// inputs-hash: sha256:a900d0a5a04bed5c
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 3 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -54,10 +54,10 @@ inline void sh_eval_3(T x, T y, T z, T* out) {
   (void)x; (void)y; (void)z;
   constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
   (void)odd;
-  const T c2 = (x * x) - (y * y);
+  const T c2 = x * x - y * y;
   const T s2 = T(2.0) * x * y;
   const T p1_0 = T(0.4886025119029199) * z;
-  const T p2_0 = (T(1.9364916731037085) * p1_0 * z) - T(0.31539156525252);
+  const T p2_0 = T(1.9364916731037085) * p1_0 * z - T(0.31539156525252);
   const T p2_1 = T(1.0925484305920792) * z;
   out[0 * Stride] = T(0.28209479177387814);
   out[1 * Stride] = odd * (T(0.4886025119029199) * y);

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:362c8ef34e358cfb
+// inputs-hash: sha256:a900d0a5a04bed5c
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 5 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -69,21 +69,21 @@ inline void sh_eval_5(T x, T y, T z, T* out) {
   (void)x; (void)y; (void)z;
   constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
   (void)odd;
-  const T c2 = (x * x) - (y * y);
+  const T c2 = x * x - y * y;
   const T s2 = T(2.0) * x * y;
-  const T c3 = (c2 * x) - (s2 * y);
-  const T s3 = (c2 * y) + (s2 * x);
-  const T c4 = (c3 * x) - (s3 * y);
-  const T s4 = (c3 * y) + (s3 * x);
+  const T c3 = c2 * x - s2 * y;
+  const T s3 = c2 * y + s2 * x;
+  const T c4 = c3 * x - s3 * y;
+  const T s4 = c3 * y + s3 * x;
   const T p1_0 = T(0.4886025119029199) * z;
-  const T p2_0 = (T(1.9364916731037085) * p1_0 * z) - T(0.31539156525252);
-  const T p3_0 = -(T(1.0183501544346312) * p1_0) + (T(1.9720265943665387) * p2_0 * z);
-  const T p4_0 = -(T(1.0062305898749053) * p2_0) + (T(1.984313483298443) * p3_0 * z);
+  const T p2_0 = T(1.9364916731037085) * p1_0 * z - T(0.31539156525252);
+  const T p3_0 = -(T(1.0183501544346312) * p1_0) + T(1.9720265943665387) * p2_0 * z;
+  const T p4_0 = -(T(1.0062305898749053) * p2_0) + T(1.984313483298443) * p3_0 * z;
   const T p2_1 = T(1.0925484305920792) * z;
-  const T p3_1 = (T(2.091650066335189) * p2_1 * z) - T(0.4570457994644657);
-  const T p4_1 = -(T(0.9797958971132712) * p2_1) + (T(2.04939015319192) * p3_1 * z);
+  const T p3_1 = T(2.091650066335189) * p2_1 * z - T(0.4570457994644657);
+  const T p4_1 = -(T(0.9797958971132712) * p2_1) + T(2.04939015319192) * p3_1 * z;
   const T p3_2 = T(1.4453057213202771) * z;
-  const T p4_2 = (T(2.29128784747792) * p3_2 * z) - T(0.47308734787878);
+  const T p4_2 = T(2.29128784747792) * p3_2 * z - T(0.47308734787878);
   const T p4_3 = T(1.7701307697799304) * z;
   out[0 * Stride] = T(0.28209479177387814);
   out[1 * Stride] = odd * (T(0.4886025119029199) * y);

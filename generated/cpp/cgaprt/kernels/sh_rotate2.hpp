@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:6320a260706941ff
+// inputs-hash: sha256:8e2d4e5aaa2a7913
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -23,10 +23,10 @@ namespace detail {
 // The rotor part: 45 operations; its 9 results are what the per-channel part needs.
 template <class T>
 CGAPRT_KERNEL_INLINE void sh_rotate_2_setup(T R_w, T R_x, T R_y, T R_z, T& d1_00_out, T& d1_01_out, T& d1_02_out, T& d1_10_out, T& d1_11_out, T& d1_12_out, T& d1_20_out, T& d1_21_out, T& d1_22_out) {
-  const T k0 = (R_x * R_x);
-  const T k1 = (R_z * R_z);
-  const T k2 = (R_w * R_w);
-  const T k3 = (R_y * R_y);
+  const T k0 = R_x * R_x;
+  const T k1 = R_z * R_z;
+  const T k2 = R_w * R_w;
+  const T k3 = R_y * R_y;
   const T k4 = k2 + k3;
   const T k5 = -k0;
   const T k6 = -k1;
@@ -39,13 +39,13 @@ CGAPRT_KERNEL_INLINE void sh_rotate_2_setup(T R_w, T R_x, T R_y, T R_z, T& d1_00
   const T n2 = k0 + k1 + k4;
   const T inv_n2 = (T(1.0) / n2);
   const T d1_00 = inv_n2 * (k4 + k5 + k6);
-  const T d1_01 = inv_n2 * (-k8 + (T(2.0) * R_y * R_z));
-  const T d1_02 = inv_n2 * (k9 + (R_x * k10));
-  const T d1_10 = inv_n2 * (k8 + (R_z * k10));
+  const T d1_01 = inv_n2 * (-k8 + T(2.0) * R_y * R_z);
+  const T d1_02 = inv_n2 * (k9 + R_x * k10);
+  const T d1_10 = inv_n2 * (k8 + R_z * k10);
   const T d1_11 = inv_n2 * (k1 + k11 + k5);
-  const T d1_12 = inv_n2 * (-k12 + (T(2.0) * R_x * R_z));
-  const T d1_20 = inv_n2 * (-k9 + (T(2.0) * R_x * R_y));
-  const T d1_21 = inv_n2 * (k12 + (T(2.0) * R_x * R_z));
+  const T d1_12 = inv_n2 * (-k12 + T(2.0) * R_x * R_z);
+  const T d1_20 = inv_n2 * (-k9 + T(2.0) * R_x * R_y);
+  const T d1_21 = inv_n2 * (k12 + T(2.0) * R_x * R_z);
   const T d1_22 = inv_n2 * (k0 + k11 + k6);
   d1_00_out = d1_00;
   d1_01_out = d1_01;
@@ -66,9 +66,9 @@ CGAPRT_KERNEL_INLINE void sh_rotate_2_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
   const T c1 = in[1];
   const T c2 = in[2];
   const T c3 = in[3];
-  const T v0 = (c1 * d1_00) + (c2 * d1_01) + (c3 * d1_02);
-  const T v1 = (c1 * d1_10) + (c2 * d1_11) + (c3 * d1_12);
-  const T v2 = (c1 * d1_20) + (c2 * d1_21) + (c3 * d1_22);
+  const T v0 = c1 * d1_00 + c2 * d1_01 + c3 * d1_02;
+  const T v1 = c1 * d1_10 + c2 * d1_11 + c3 * d1_12;
+  const T v2 = c1 * d1_20 + c2 * d1_21 + c3 * d1_22;
   out[0] = c0;
   out[1] = v0;
   out[2] = v1;
