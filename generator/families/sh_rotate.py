@@ -42,7 +42,7 @@ from .sh_rotate_rgb_lanes import rgb_lane_program
 
 GIMBAL_EPS = sp.Float("1e-30")
 # The float single set's RGB in lane vectors (sh_rotate_rgb_lanes.py) at 8 bands: side by side with
-# the per-channel part on Rgb (one process, alternating rounds) 0.77x the time there, but 0.92-0.96x
+# the per-channel part on Rgb (one process, alternating rounds) 0.74-0.77x the time there, but 0.92-0.96x
 # at 7 (not worth its 40 KB of header) and 1.03-1.08x at 4..6 (docs/generator.md, "One set per call").
 RGB_LANE_BANDS = 8
 
