@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:0623323043d3f976
+// inputs-hash: sha256:cd8516b00d87601b
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
