@@ -2,20 +2,27 @@
 templated on the scalar type T (float or double); no dependencies beyond <cmath>/<algorithm>."""
 from __future__ import annotations
 
+from ..exact import shortest_float32, to_double, to_float32
 from ..ir import IRKernel
 from .printer import Printer
 
 
-def literal(value: float) -> str:
-    return f"T({value!r})"
+def literal(value) -> str:
+    """The correctly rounded double of the exact value, as the shortest decimal that reads back as it
+    (Python's repr); T(...) converts it for T = float."""
+    return f"T({to_double(value)!r})"
 
 
-def float_literal(value: float) -> str:
-    """A constant of code that is float only (the lane forms): 8 significant digits (within 5e-9 of the
-    value, a tenth of a float's half ulp; rarely a 1-ulp different float) and 0 for zero (the lane
-    vectors are mostly zeros), so the headers stay within the size budget of
-    tests/test_generator_cli.py."""
-    return "0" if value == 0 else f"T({value:.8g})"
+def float_literal(value) -> str:
+    """A constant of code that is float only (the lane forms): the correctly rounded float of the exact
+    value, as the shortest decimal with an f suffix (read straight into a float, with no rounding to
+    double first), and 0 for zero (the lane vectors are mostly zeros; the size budget of
+    tests/test_generator_cli.py)."""
+    f = to_float32(value)
+    if f == 0:
+        return "0"
+    text = shortest_float32(f)
+    return f"T({text}{'f' if '.' in text or 'e' in text else '.f'})"
 
 
 def splat(x: str) -> str:

@@ -5,17 +5,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..exact import to_float32
 from ..ir import IRKernel
 from .printer import Printer
 
 PREFIX = "cgaprt_"
 
 
-def literal(value: float) -> str:
-    """The shortest decimal that reads back as the same 32-bit float (GLSL's float): the shader
-    compiler rounds the exact value to that float too, so the code is unchanged and the snippets
-    smaller."""
-    f = np.float32(value)
+def literal(value) -> str:
+    """The shortest decimal that reads back as the correctly rounded 32-bit float (GLSL's float) of the
+    exact value (numpy only formats that float: Dragon4, integer arithmetic)."""
+    f = np.float32(to_float32(value))
     if f == 0 or 1e-4 <= abs(f) < 1e7:
         return np.format_float_positional(f, unique=True, trim="0")
     return np.format_float_scientific(f, unique=True, trim="0")

@@ -1,7 +1,8 @@
 """Expression printing shared by the backends: sympy IR expressions -> C-family source text.
 
-Literals are printed by the backend's `literal` (C++: T(0.5) so nothing silently computes in
-double — docs/generator.md, pitfall 1; GLSL: always with a decimal point — pitfall 7).
+Literals are printed by the backend's `literal`, which receives the exact (or 50-digit) sympy number
+and prints its correctly rounded double or float (exact.py; C++: T(0.5) so nothing silently computes
+in double — docs/generator.md, pitfall 1; GLSL: always with a decimal point — pitfall 7).
 Integer powers become multiplications; constant sub-products are folded to one literal.
 """
 from __future__ import annotations
@@ -14,7 +15,8 @@ FLOAT_MAX = 3.4028234663852886e38  # kernels run in float (GLSL, T = float): lar
 
 
 def constant(e) -> float:
-    """An exact constant as the float the backends print (ValueError outside the float range)."""
+    """An approximate value of the exact constant e, for its sign and range (ValueError outside the
+    float range); what is printed is rounded from e itself (the backends' `literal`)."""
     try:
         value = float(sp.N(e, 30))
     except (TypeError, ValueError):
@@ -33,10 +35,9 @@ class Printer:
         return self.expr(e)
 
     def number(self, e) -> str:
-        value = constant(e)
-        if value < 0:
-            return "-" + self.literal(-value)
-        return self.literal(value)
+        if constant(e) < 0:
+            return "-" + self.literal(-e)
+        return self.literal(e)
 
     def expr(self, e, parent_prec: int = 0) -> str:
         if not e.free_symbols:
@@ -55,8 +56,8 @@ class Printer:
                 else:
                     parts.append(("+", self.expr(t, 2)))
             if const != 0:
-                c = constant(const)
-                parts.append(("-" if c < 0 else "+", self.literal(abs(c))))
+                negative = constant(const) < 0
+                parts.append(("-" if negative else "+", self.literal(-const if negative else const)))
             text = parts[0][1] if parts[0][0] == "+" else "-" + parts[0][1]
             for sign, p in parts[1:]:
                 text += f" {sign} {p}"

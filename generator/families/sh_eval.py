@@ -121,24 +121,3 @@ def needed_temps(kernel: IRKernel, index: int) -> list:
             keep.append((sym, e))
             need |= e.free_symbols
     return keep[::-1]
-
-
-def numeric_sh(bands: int):
-    """A float64 numpy evaluator of the generated SH (dirs (N, 3) unit -> (N, bands^2)): the
-    generator's own straight-line code run step by step, so derived constants never depend on the
-    compiled extension (and recurrences are not expanded into exponentially large trees)."""
-    import numpy as np
-
-    x, y, z = sp.symbols("x y z", real=True)
-    k = sh_kernel(bands, x, y, z, [])
-    steps = [(sym, sp.lambdify([x, y, z] + [t for t, _ in k.temps], e, "numpy")) for sym, e in k.temps]
-    outs = [sp.lambdify([x, y, z] + [t for t, _ in k.temps], e, "numpy") for _, e in k.outputs]
-
-    def evaluate(dirs):
-        d = np.asarray(dirs, dtype=float)
-        args = [d[:, 0], d[:, 1], d[:, 2]] + [np.zeros(len(d))] * len(k.temps)
-        for i, (_, f) in enumerate(steps):
-            args[3 + i] = np.broadcast_to(f(*args), d.shape[:1])
-        return np.stack([np.broadcast_to(f(*args), d.shape[:1]) for f in outs], axis=-1)
-
-    return evaluate

@@ -20,6 +20,8 @@ m <= W - 1, so bands <= W. Which band counts use it was measured (sh_eval.py, LA
 """
 from __future__ import annotations
 
+import functools
+
 import sympy as sp
 
 from ..backends.cpp import float_literal as literal, lane_vector, splat
@@ -35,8 +37,9 @@ HORNER_Z_DEGREE = 4
 HORNER_Z_BANDS = 6
 
 
+@functools.lru_cache(maxsize=None)
 def factor_polynomials(bands: int) -> dict:
-    """(l, m) -> {power of z: coefficient} of F_l^m, m >= 0, expanded from the recurrence."""
+    """(l, m) -> {power of z: exact coefficient} of F_l^m, m >= 0, expanded from the recurrence."""
     z = sp.Symbol("z", real=True)
     polys = {}
     for m in range(bands):
@@ -44,7 +47,7 @@ def factor_polynomials(bands: int) -> dict:
         for l in range(m, bands):
             F[l] = sp.expand(legendre_factor(l, m, z, F))
             p = sp.Poly(F[l], z)
-            polys[(l, m)] = {e[0]: float(c) for e, c in zip(p.monoms(), p.coeffs())}
+            polys[(l, m)] = {e[0]: c for e, c in zip(p.monoms(), p.coeffs())}  # exact: printed rounded once
     return polys
 
 

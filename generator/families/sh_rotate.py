@@ -12,8 +12,7 @@ n = 4, float-accurate):
     cos beta = (|A|^2 - |B|^2) / |R|^2,   sin beta = 2 |A| |B| / |R|^2,
     D_l = Z(alpha) X(-90) Z(beta) X(+90) Z(gamma)
 where Z(t) rotates about z (cos/sin of m t by complex powers, no trig calls) and X(+-90) are
-constant matrices computed here by exact-degree quadrature of the generator's own SH and
-zero-pruned. Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free select uses
+constant matrices, exact (Wigner's d at pi/2 in the real basis; quarter_turn_blocks). Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free select uses
 e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i gamma} = 1,
 which is exact there because only alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
 The single set, one channel, float, runs at 4 and 5 bands by re-evaluation at fixed points
@@ -27,15 +26,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
+import math
+
 import sympy as sp
 
 from ..backends import cpp, glsl
+from ..exact import real
 from ..ir import Artifact, count_ops
 from ..simplify import simplify_outputs
 from ..spec_eval import INPUT_COMPONENTS, Expanded, InputDecl
 from ..spec_parser import Pos
-from .sh_eval import numeric_sh
 from .sh_rotate_lanes import lane_program
 from .sh_rotate_points import point_program
 from .sh_rotate_rgb_lanes import rgb_lane_program
@@ -44,7 +44,10 @@ GIMBAL_EPS = sp.Float("1e-30")
 # The float single set's RGB in lane vectors (sh_rotate_rgb_lanes.py) at 8 bands: side by side with
 # the per-channel part on Rgb (one process, alternating rounds) 0.74-0.77x the time there, but 0.92-0.96x
 # at 7 (not worth its 40 KB of header) and 1.03-1.08x at 4..6 (docs/generator.md, "One set per call").
-RGB_LANE_BANDS = 8
+RGB_LANE_BANDS = (8,)
+# The single set, one channel, float, in lane vectors (sh_rotate_lanes.py) where it measured fastest;
+# other band counts take the general scalar form.
+LANE_BANDS = (6, 7, 8)
 
 # The float single set, one channel, by re-evaluation at fixed points (sh_rotate_points.py): side by
 # side with the zyz single set a prototype took 0.68-0.70x at 4 bands, 0.87x at 5, 0.97-0.98x at 6,
@@ -109,32 +112,63 @@ class RotationIR:
 
 
 def _l(i: int) -> int:
-    return int(np.sqrt(i))
+    return math.isqrt(i)
 
 
-def quadrature_matrix(bands: int, matrix: np.ndarray) -> np.ndarray:
-    """D_ij = integral of Y_i(s) Y_j(M^T s) ds for the function rotation by M, exact for SH up
-    to band `bands` - 1 (Gauss-Legendre in cos theta x uniform phi of sufficient degree)."""
-    n = bands + 2
-    x, w = np.polynomial.legendre.leggauss(n)
-    nphi = 2 * bands + 2
-    phi = (np.arange(nphi) + 0.5) * 2 * np.pi / nphi
-    ct, wt, ph = np.repeat(x, nphi), np.repeat(w, nphi) * 2 * np.pi / nphi, np.tile(phi, n)
-    st = np.sqrt(1 - ct * ct)
-    s = np.stack([st * np.cos(ph), st * np.sin(ph), ct], axis=1)
-    Y = numeric_sh(bands)
-    return (Y(s) * wt[:, None]).T @ Y(s @ matrix)
+def _wigner_d_half_turn(l: int) -> sp.Matrix:
+    """Wigner's small d^l_{m'm}(pi/2), exact (rows m' = -l..l, columns m): at beta = pi/2 each term's
+    cos(beta/2)^a sin(beta/2)^b (a + b = 2l) is 2^-l, so an entry is a rational sum times
+    sqrt((l+m')!(l-m')!(l+m)!(l-m)!) / 2^l."""
+    f = sp.factorial
+    d = sp.zeros(2 * l + 1)
+    for mp in range(-l, l + 1):
+        for m in range(-l, l + 1):
+            total = sum((sp.Integer(-1) ** (k - m + mp) / (f(l + m - k) * f(k) * f(l - mp - k) * f(k - m + mp))
+                         for k in range(max(0, m - mp), min(l + m, l - mp) + 1)), sp.Integer(0))
+            d[mp + l, m + l] = sp.sqrt(f(l + mp) * f(l - mp) * f(l + m) * f(l - m)) * total / 2 ** l
+    return d
+
+
+def _complex_to_real(l: int) -> sp.Matrix:
+    """U with Y_real = U Y_complex for cgaprt's real SH (no Condon-Shortley phase): for m > 0
+    Y_m = ((-1)^m Y^m + Y^-m)/sqrt 2, Y_-m = i (Y^-m - (-1)^m Y^m)/sqrt 2, Y_0 = Y^0."""
+    U, r = sp.zeros(2 * l + 1), 1 / sp.sqrt(2)
+    U[l, l] = 1
+    for m in range(1, l + 1):
+        U[l + m, l + m], U[l + m, l - m] = r * (-1) ** m, r
+        U[l - m, l + m], U[l - m, l - m] = -sp.I * r * (-1) ** m, sp.I * r
+    return U
+
+
+def _z_quarter(l: int, sign: int) -> sp.Matrix:
+    """The function rotation about z by sign * 90 degrees on band l (as _z_rotate), exact."""
+    Z = sp.zeros(2 * l + 1)
+    Z[l, l] = 1
+    for m in range(1, l + 1):
+        c, s = sp.cos(m * sign * sp.pi / 2), sp.sin(m * sign * sp.pi / 2)
+        Z[l + m, l + m], Z[l + m, l - m], Z[l - m, l - m], Z[l - m, l + m] = c, -s, c, s
+    return Z
+
+
+_BLOCKS: dict = {}
 
 
 def quarter_turn_blocks(bands: int, axis: str) -> list:
-    """Per band l, the (2l+1)^2 block of the rotation by +90 degrees about x or y, zero-pruned."""
-    turn = {"x": [[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]], "y": [[0, 0, 1.0], [0, 1.0, 0], [-1.0, 0, 0]]}[axis]
-    D = quadrature_matrix(bands, np.array(turn))
-    D[np.abs(D) < 1e-13] = 0.0
-    # Snap entries that are dyadic rationals (1, 1/2, 3/8, ...) up to quadrature rounding.
-    dyadic = np.round(D * 64) / 64
-    D = np.where(np.abs(D - dyadic) < 1e-13, dyadic, D)
-    return [D[l * l:(l + 1) * (l + 1), l * l:(l + 1) * (l + 1)] for l in range(bands)]
+    """Per band l, the exact (2l+1)^2 block (a sympy Matrix of square roots of rationals) of the
+    function rotation by +90 degrees about y (U d(pi/2) U^H in the real basis) or about x
+    (Z(-90) Y90 Z(+90)). tests/generator checks them against quadrature of the generated SH."""
+    key = (bands, axis)
+    if key not in _BLOCKS:
+        blocks = []
+        for l in range(bands):
+            U = _complex_to_real(l)
+            Y = (U * _wigner_d_half_turn(l) * U.H).applyfunc(sp.expand)
+            block = Y if axis == "y" else (_z_quarter(l, -1) * Y * _z_quarter(l, +1)).applyfunc(sp.expand)
+            if not all(e.is_real for e in block):
+                raise AssertionError(f"quarter-turn block {axis}, l = {l} is not real")
+            blocks.append(block)
+        _BLOCKS[key] = blocks
+    return _BLOCKS[key]
 
 
 class _Builder:
@@ -177,9 +211,9 @@ def _z_rotate(B: _Builder, v: list, l: int, cs) -> list:
     return out
 
 
-def _matvec(B: _Builder, M: np.ndarray, v: list) -> list:
+def _matvec(B: _Builder, M: sp.Matrix, v: list) -> list:
     def term(c, x):
-        return x if c == 1.0 else -x if c == -1.0 else sp.Float(repr(float(c))) * x
+        return x if c == 1 else -x if c == -1 else real(c) * x
 
     return [B.b(sp.Add(*[term(M[i, j], v[j]) for j in range(len(v)) if M[i, j] != 0])) for i in range(len(v))]
 
@@ -282,7 +316,7 @@ def _band2_quadratic(B: _Builder, v: list, D1: list) -> list:
     order (y, z, x); M is it in Cartesian order."""
     cart = (2, 0, 1)  # x, y, z -> SH band-1 index
     M = [[D1[cart[r]][cart[c]] for c in range(3)] for r in range(3)]
-    u = B.b(sp.Float(repr(float(1 / np.sqrt(3.0)))) * v[2])
+    u = B.b(real(1 / sp.sqrt(3)) * v[2])
     S = [[B.b(v[4] - u), v[0], v[3]], [v[0], B.b(-v[4] - u), v[1]], [v[3], v[1], B.b(2 * u)]]
     T = [[B.b(sp.Add(*[S[i][k] * M[j][k] for k in range(3)])) for j in range(3)] for i in range(3)]  # S M^T
 
@@ -291,7 +325,7 @@ def _band2_quadratic(B: _Builder, v: list, D1: list) -> list:
 
     xx, yy, xy, yz, xz = rotated(0, 0), rotated(1, 1), rotated(0, 1), rotated(1, 2), rotated(0, 2)
     # traceless: S'_zz = -(S'_xx + S'_yy); c_0 = S'_zz sqrt(3)/2, c_2 = (S'_xx - S'_yy)/2
-    return [xy, yz, B.b(sp.Float(repr(float(-np.sqrt(3.0) / 2))) * (xx + yy)), xz, B.b(sp.Float("0.5") * (xx - yy))]
+    return [xy, yz, B.b(real(-sp.sqrt(3) / 2) * (xx + yy)), xz, B.b(sp.Float("0.5") * (xx - yy))]
 
 
 def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
@@ -339,11 +373,11 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         beta = _angle_powers(B, "b", cb, sb, bands - 1)
         gamma = _angle_powers(B, "g", cg, sg, bands - 1)
         X = quarter_turn_blocks(bands, "x")
-        if bands >= 6:
-            # float, one AVX register of 8 lanes, from 6 bands (4 and 5 take the points form, which
-            # measured 0.84x the lane form's time at 5 and 0.65x at 4): docs/generator.md, "One set per call"
+        if bands in LANE_BANDS:
+            # float, one AVX register of 8 lanes (4 and 5 take the points form, which measured faster
+            # there): docs/generator.md, "One set per call"
             lanes = lane_program(bands, quarter_turn_blocks(bands, "y"))
-        if bands >= RGB_LANE_BANDS:
+        if bands in RGB_LANE_BANDS:
             rgb_lanes = rgb_lane_program(bands, quarter_turn_blocks(bands, "y"))
         for l in range(2, bands):
             v = coeffs[l * l:(l + 1) * (l + 1)]

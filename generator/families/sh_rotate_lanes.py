@@ -171,7 +171,7 @@ def lane_program(bands: int, y90: list) -> dict:
                                 f = lanes_in[half + k]
                                 y = Y[l + e[0] * e[1], l + f[0] * f[1]] if e and f else 0.0
                                 if y != 0:
-                                    entries.append((k + HALF * (j >= HALF), float(y)))
+                                    entries.append((k + HALF * (j >= HALF), y))
                             entries.sort(key=lambda x, j=j: x[0] != j)
                             rows.append(entries)
                         if not any(rows):

@@ -14,12 +14,15 @@ and the polar angle of the largest positive value of Y_l^m along that meridian, 
 """
 from __future__ import annotations
 
-import numpy as np
+import math
+
 import sympy as sp
 
 from ..backends import cpp
+from ..exact import DIGITS, real
 from ..simplify import simplify_outputs
-from .sh_eval import needed_temps, numeric_sh, sh_kernel
+from .sh_eval import needed_temps, sh_kernel
+from .sh_eval_lanes import factor_polynomials
 from ..spec_parser import Pos
 from .sh_rotate import RotationIR, _Builder, check_outputs, live_setup, rotation_files, with_fixed_names
 from .sh_rotate_paper_lanes import lane_program
@@ -30,45 +33,49 @@ from .sh_rotate_paper_lanes import lane_program
 LANE_BANDS = range(4, 9)
 
 
-def _argmax_meridian(Y, i: int, phi: float) -> np.ndarray:
-    """Unit direction of the largest value of Y_i along the meridian at azimuth phi (the one
-    nearest +z on ties): a dense grid, then golden-section refinement to ~1e-13 rad."""
-    def direction(t):
-        t = np.atleast_1d(t)
-        return np.stack([np.sin(t) * np.cos(phi), np.sin(t) * np.sin(phi), np.cos(t)], axis=1)
+def _lobe(l: int, m: int) -> tuple:
+    """(p_i as three DIGITS-digit Floats, Y_i(p_i)) for i = l(l+1) + m, m != 0. Along the chosen
+    meridian Y_l^m = F_l^|m|(z) sin^|m| theta, so the polar angle maximises g(z) = F(z) (1 - z^2)^(|m|/2):
+    an end point (g = 0) or a real root of F'(z)(1 - z^2) - |m| z F(z), an integer polynomial up to
+    F's constant factor, isolated exactly by sympy and evaluated to DIGITS digits."""
+    a = abs(m)
+    F = factor_polynomials(l + 1)[(l, a)]
+    z = sp.Symbol("z", real=True)
+    f = sp.Add(*[c * z ** e for e, c in F.items()])
+    h = sp.Poly(sp.expand((sp.diff(f, z) * (1 - z * z) - a * z * f) / F[max(F)]), z)  # monic: rational
+    work = DIGITS + 10
+    candidates = []
+    for root in h.real_roots():
+        z0 = sp.Float(root.evalf(work), work)
+        if -1 < z0 < 1:
+            candidates.append((sp.N(f.subs(z, z0) * sp.sqrt(1 - z0 * z0) ** a, work), z0))
+    best = max(v for v, _ in candidates)
+    # ties (the two lobes of an even F): the one nearest +z
+    value, z0 = max((c for c in candidates if abs(c[0] - best) <= sp.Float(10) ** -(DIGITS - 5) * abs(best)),
+                    key=lambda c: c[1])
+    phi = 0 if m > 0 else sp.pi / (2 * a)
+    sin_t = sp.sqrt(1 - z0 * z0)
+    return tuple(real(c) for c in (sin_t * sp.cos(phi), sin_t * sp.sin(phi), z0)), real(value)
 
-    grid = np.linspace(0.0, np.pi, 4001)
-    v = Y(direction(grid))[:, i]
-    k = int(np.argmax(v > v.max() - 1e-9 * max(1.0, abs(v.max()))))
-    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
-    g = (np.sqrt(5) - 1) / 2
-    for _ in range(80):
-        a, b = hi - g * (hi - lo), lo + g * (hi - lo)
-        va, vb = Y(direction(np.array([a, b])))[:, i]
-        if va >= vb:
-            hi = b
-        else:
-            lo = a
-    return direction(0.5 * (lo + hi))[0]
+
+def lobe_directions(bands: int) -> tuple:
+    """(bands^2 unit lobe directions p_i, as DIGITS-digit Floats (see the module docstring); the values
+    Y_i(p_i)); computed once per band."""
+    directions, values = [], []
+    for l in range(bands):
+        for m in range(-l, l + 1):
+            if m == 0:  # Y00 (any direction) and every m = 0: +z, where F_l^0(1) = sqrt((2l+1)/4pi)
+                p, v = (sp.Integer(0), sp.Integer(0), sp.Integer(1)), sp.sqrt(sp.Rational(2 * l + 1, 4) / sp.pi)
+            else:
+                if (l, m) not in _LOBES:
+                    _LOBES[(l, m)] = _lobe(l, m)
+                p, v = _LOBES[(l, m)]
+            directions.append(p)
+            values.append(v)
+    return directions, values
 
 
 _LOBES: dict = {}
-
-
-def lobe_directions(bands: int) -> np.ndarray:
-    """(bands^2, 3) unit lobe directions p_i (see the module docstring); computed once."""
-    if bands not in _LOBES:
-        Y = numeric_sh(bands)
-        out = np.zeros((bands * bands, 3))
-        out[:, 2] = 1.0  # Y00 (any direction) and every m = 0: +z
-        for l in range(1, bands):
-            for m in range(-l, l + 1):
-                if m:
-                    out[l * (l + 1) + m] = _argmax_meridian(Y, l * (l + 1) + m, 0.0 if m > 0 else np.pi / (2 * abs(m)))
-        # Exact zeros where the search lands within rounding of them (e.g. +x, (1,0,1)/sqrt 2).
-        out[np.abs(out) < 1e-12] = 0.0
-        _LOBES[bands] = out
-    return _LOBES[bands]
 
 
 def paper_ir(bands: int, expanded) -> RotationIR:
@@ -85,16 +92,15 @@ def paper_ir(bands: int, expanded) -> RotationIR:
         # The rotated line's direction is linear in p: dir = M p. Build M once (the same rotor
         # sandwich as the exact kernel's band 1), then each rotated lobe is M p_i.
         M = [[B.s(f"m{r}{c}", sp.expand(sp.diff(r_of_p[r], p[c])) * inv) for c in range(3)] for r in range(3)]
-        P = lobe_directions(max(bands, 2))[: bands * bands]
-        values_at_p = numeric_sh(bands)(P)
+        P, values_at_p = lobe_directions(bands)
         for i in range(1, bands * bands):
-            l = int(np.sqrt(i))
-            pi = dict(zip(p, [sp.Float(repr(float(v))) for v in P[i]]))
+            l = math.isqrt(i)
+            pi = dict(zip(p, P[i]))
             # The rotated lobe direction, then Y_i there by the SH recurrence (only what Y_i needs).
             r = [B.s(f"r{i}_{'xyz'[a]}", sp.Add(*[M[a][c] * pi[p[c]] for c in range(3)])) for a in range(3)]
             k = sh_kernel(l + 1, *r, [], prefix=f"y{i}_")
             B.setup += needed_temps(k, i)
-            ratio = B.s(f"d{i}", k.outputs[i][1] * sp.Float(repr(float(1.0 / values_at_p[i, i]))))
+            ratio = B.s(f"d{i}", k.outputs[i][1] * real(1 / values_at_p[i]))
             outputs.append(B.b(ratio * coeffs[i]))
     lanes = None
     if bands in LANE_BANDS:

@@ -41,15 +41,15 @@ def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:
         top = max(abs(m) for _, m in lanes)
         in_z, odd_power, coeffs = window_factor(bands, lanes, polys)
         # r = M p, the rotated lobes (component a of lane j); only the components the window uses
-        cols = [c for c in range(3) if any(float(lobes[i][c]) for i in index)]
-        lines.append("const V " + ", ".join(f"p{'xyz'[c]}{k} = " + lane_vector([literal(float(lobes[i][c])) for i in index])
+        cols = [c for c in range(3) if any(lobes[i][c] != 0 for i in index)]
+        lines.append("const V " + ", ".join(f"p{'xyz'[c]}{k} = " + lane_vector([literal(lobes[i][c]) for i in index])
                                             for c in cols) + ";")
         for a, axis in enumerate("xyz"):
             if axis == "z" or top:
                 terms = [f"p{'xyz'[c]}{k} * {matrix[a][c]}" for c in cols]
                 lines.append(f"const V r{axis}{k} = {' + '.join(terms)};")
                 ops["vector"] += len(terms)
-        scale = [1.0 / float(values_at_p[i, i]) for i in index]
+        scale = [1 / values_at_p[i] for i in index]
         if start == 0:  # d_0 = 1 exactly (Y_00 over itself)
             coeffs[0], scale[0] = {0: 1.0}, 1.0
         degree = max(max(c) for c in coeffs)

@@ -16,25 +16,72 @@ so per set:
   scalars), then scaled by |R|^-2l, so non-unit rotors need no normalised points;
 - c'_l = E_l^-1 g_l: lane j of g_l broadcast, times the columns of E_l^-1 placed in the output
   windows (sh_eval_lanes.windows), summed in balanced trees.
-Band l uses the first 2l + 1 points. They are the best of a fixed list of pseudo-random sets
-(numpy's legacy RandomState, whose stream is frozen, so regeneration is reproducible) by the worst
-condition number of the E_l. One channel only; which band counts use it was measured
-(sh_rotate.py, POINT_BANDS).
+Band l uses the first 2l + 1 points. They are candidate set POINT_SET[bands] of a fixed stream of
+pseudo-random sets: integer vectors from Python's random.Random(SEED) (integer arithmetic only, so
+the same on every machine), normalised exactly. E_l^-1 is computed by mpmath at DIGITS digits.
+The candidate was the best of TRIES by the worst condition number of the E_l; that search runs in
+float64 (best_candidate, numpy) and is not part of generation: tests/generator re-runs it. One
+channel only; which band counts use it was measured (sh_rotate.py, POINT_BANDS).
 """
 from __future__ import annotations
 
-import numpy as np
+import functools
+import random
+
+import mpmath
+import sympy as sp
 
 from ..backends.cpp import float_literal as literal, lane_vector, splat
-from .sh_eval import numeric_sh
+from ..exact import DIGITS
 from .sh_eval_lanes import W, factor_polynomials, windows
 
 SEED, TRIES = 3, 400
+# The candidate (index into candidate_points' stream) with the smallest worst condition number of the
+# E_l among the first TRIES (best_candidate), per band count that takes the point form.
+POINT_SET = {4: 207, 5: 238}
+_RANGE = 1 << 20
+
+
+def _integer_sets(bands: int, count: int) -> list:
+    """The first `count` candidate sets as integer vectors, K = 8 per vector points each, uniform in
+    direction (uniform in a ball, by rejection)."""
+    k = 8 * ((2 * bands - 1 + W - 1) // W)
+    rng = random.Random(SEED)
+    sets = []
+    while len(sets) < count:
+        pts = []
+        while len(pts) < k:
+            v = [rng.randint(-_RANGE, _RANGE) for _ in range(3)]
+            if 0 < sum(c * c for c in v) <= _RANGE * _RANGE:
+                pts.append(v)
+        sets.append(pts)
+    return sets
+
+
+def candidate_points(bands: int, index: int) -> list:
+    """Candidate set `index` for `bands` as exact unit points (sympy)."""
+    return [[sp.Integer(c) / sp.sqrt(sum(d * d for d in v)) for c in v] for v in _integer_sets(bands, index + 1)[index]]
+
+
+def sh_values(bands: int, p) -> list:
+    """The bands^2 SH values at the point p (sympy numbers) as mpf at the working precision, from
+    the exact polynomials of sh_eval_lanes.factor_polynomials (Y = F_l^|m|(z) T_m(x, y))."""
+    x, y, z = (mpmath.mpf(float(c)) if isinstance(c, float) else mpmath.mpf(sp.N(c, mpmath.mp.dps)) for c in p)
+    polys = _mp_polynomials(bands, mpmath.mp.dps)
+    C, S = [mpmath.mpf(1)], [mpmath.mpf(0)]
+    for _ in range(1, bands):
+        C, S = C + [C[-1] * x - S[-1] * y], S + [S[-1] * x + C[-1] * y]
+    out = [None] * (bands * bands)
+    for l in range(bands):
+        for m in range(-l, l + 1):
+            F = sum((c * z ** e for e, c in polys[(l, abs(m))].items()), mpmath.mpf(0))
+            out[l * (l + 1) + m] = F * (C[m] if m > 0 else S[-m] if m < 0 else 1)
+    return out
 
 
 def _vector(values) -> str:
     """Numbers as a lane vector of float constants."""
-    return lane_vector([literal(float(v)) for v in values])
+    return lane_vector([literal(v) for v in values])
 
 
 def _tree(terms: list) -> str:
@@ -45,19 +92,24 @@ def _tree(terms: list) -> str:
     return f"({_tree(terms[:h])} + {_tree(terms[h:])})"
 
 
-def points(bands: int) -> tuple:
-    """(points, (K, 3); the worst condition number of the E_l) for bands 1..bands-1, K = 8 per vector."""
-    k = 8 * ((2 * bands - 1 + W - 1) // W)
-    Y, rng = numeric_sh(bands), np.random.RandomState(SEED)
-    best = None
-    for _ in range(TRIES):
-        P = rng.normal(size=(k, 3))
+@functools.lru_cache(maxsize=None)
+def _mp_polynomials(bands: int, dps: int) -> dict:
+    return {key: {e: mpmath.mpf(sp.N(c, dps)) for e, c in poly.items()}
+            for key, poly in factor_polynomials(bands).items()}
+
+
+def best_candidate(bands: int) -> int:
+    """The search behind POINT_SET (float64; maintenance and tests only, not generation)."""
+    import numpy as np
+
+    worst = []
+    for pts in _integer_sets(bands, TRIES):
+        P = np.array(pts, dtype=float)
         P /= np.linalg.norm(P, axis=1)[:, None]
-        E = Y(P)
-        cond = max(np.linalg.cond(E[:2 * l + 1, l * l:(l + 1) ** 2]) for l in range(1, bands))
-        if best is None or cond < best[1]:
-            best = (P, cond)
-    return best
+        with mpmath.workdps(17):
+            E = np.array([[float(v) for v in sh_values(bands, p)] for p in P])
+        worst.append(max(np.linalg.cond(E[:2 * l + 1, l * l:(l + 1) ** 2]) for l in range(1, bands)))
+    return int(np.argmin(worst))
 
 
 def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: str) -> dict:
@@ -67,8 +119,9 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
     the unnormalised rotation matrix (component r of R e_c ~R, the spec's sandwich), `norm2`: of
     |R|^2, both in those names. All reads precede the stores."""
     nc = bands * bands
-    P, cond = points(bands)
-    E = numeric_sh(bands)(P)
+    P = candidate_points(bands, POINT_SET[bands])
+    with mpmath.workdps(DIGITS + 10):
+        E = mpmath.matrix([sh_values(bands, p) for p in P])
     polys = factor_polynomials(bands)
     ops = {"vector": 0, "broadcast": 0, "store": 0}
     lines = ["const V " + ", ".join(f"{name} = " + (f"cs ? -{splat(f'q[{i}]')} : {splat(f'q[{i}]')}" if name in flipped
@@ -84,7 +137,8 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
     nv = len(P) // W
     for v in range(nv):
         S = P[W * v:W * (v + 1)]
-        lines.append(f"const V ex{v} = {_vector(S[:, 0])}, ey{v} = {_vector(S[:, 1])}, ez{v} = {_vector(S[:, 2])};")
+        lines.append(f"const V ex{v} = {_vector(q[0] for q in S)}, ey{v} = {_vector(q[1] for q in S)}, "
+                     f"ez{v} = {_vector(q[2] for q in S)};")
         # q = M^T eta
         lines.append(f"const V qx{v} = ex{v} * m00 + ey{v} * m10 + ez{v} * m20, qy{v} = ex{v} * m01 + ey{v} * m11 + ez{v} * m21, "
                      f"qz{v} = ex{v} * m02 + ey{v} * m12 + ez{v} * m22;")
@@ -138,7 +192,8 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
     sums = {s: (["V{in[0]}"] if s == 0 else []) for s in starts}
     for l in range(1, bands):
         k = 2 * l + 1
-        Q = np.linalg.inv(E[:k, l * l:(l + 1) ** 2])  # c'_l = Q g_l(eta_0..2l)
+        with mpmath.workdps(DIGITS + 10):  # c'_l = Q g_l(eta_0..2l)
+            Q = mpmath.inverse(E[:k, l * l:(l + 1) ** 2])
         for j in range(k):
             v, lane = divmod(j, W)
             half = f"g{l}_{v}{'lo' if lane < 4 else 'hi'}"
@@ -152,11 +207,11 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
             lines.append(f"const V b{l}_{j} = __builtin_shufflevector({half}, {half}, {idx});")
             ops["broadcast"] += 1
             for s in starts:
-                col = np.zeros(W)
+                col = [0] * W
                 for mi in range(k):
                     if s <= l * l + mi < s + W:
                         col[l * l + mi - s] = Q[mi, j]
-                if np.any(col):
+                if any(col):
                     sums[s].append(f"{_vector(col)} * b{l}_{j}")
                     ops["vector"] += 1
     for n, s in enumerate(starts):
@@ -167,4 +222,4 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
     for n, s in enumerate(starts):
         lines.append(f"lanes_store(out + {s}, o{n});")
         ops["store"] += 1
-    return {"lines": lines, "ops": ops, "lanes": W, "points": len(P), "cond": float(cond)}
+    return {"lines": lines, "ops": ops, "lanes": W, "points": len(P)}

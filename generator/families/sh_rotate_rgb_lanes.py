@@ -16,6 +16,7 @@ printed in the generated header; measurements: docs/generator.md, "One set per c
 from __future__ import annotations
 
 from ..backends.cpp import splat
+from ..exact import shortest_float32, to_float32
 
 W, HALF = 8, 4
 
@@ -30,11 +31,13 @@ def _shifted(angle: str, m: int) -> tuple:
     return [(c, s), (s, f"-{c}"), (f"-{c}", f"-{s}"), (f"-{s}", c)][turns]
 
 
-def _pair(a: float, b: float) -> str:
-    """[a x4 | b x4] as a compact float constant (the headers' size budget: tests/test_generator_cli.py)."""
+def _pair(a, b) -> str:
+    """[a x4 | b x4] (exact values) as compact float constants, each the correctly rounded float (the
+    headers' size budget: tests/test_generator_cli.py)."""
     def lit(v):
-        t = f"{v:.8g}"
-        return "0" if not v else t + ("f" if "." in t or "e" in t else ".f")
+        f = to_float32(v)
+        t = shortest_float32(f)
+        return "0" if not f else t + ("f" if "." in t or "e" in t else ".f")
 
     x, y = lit(a), lit(b)
     return "V{" + ",".join([x] * HALF + [y] * HALF) + "}"
@@ -124,7 +127,7 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
             terms = []
             for ji, pi in enumerate(prs):
                 for h, mi in enumerate(pi):
-                    coef = [float(Y[l + sign * mo, l + sign * mi]) if ok(mo) and ok(mi) else 0.0 for mo in po]
+                    coef = [Y[l + sign * mo, l + sign * mi] if ok(mo) and ok(mi) else 0 for mo in po]
                     if not any(coef):
                         continue
                     if (ji, h) not in dups:

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:b865c4aff4dc6160
+// inputs-hash: sha256:233af7198cca6f47
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 3 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -30,14 +30,14 @@ struct sh_eval_3_lanes<float, CsPhase> {
   typedef LaneVector<T, 8>::type V;
   static CGAPRT_KERNEL_INLINE bool eval(T x, T y, T z, T* out) {
     // (x + iy)^m = C_m + i S_m
-    const T c2 = x * x - y * y, s2 = T(2) * x * y;
+    const T c2 = x * x - y * y, s2 = T(2.f) * x * y;
     const V zv = (z - V{});
-    out[0] = T(0.28209479);
+    out[0] = T(0.2820948f);
     // out[1..9): (l, m) = (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1) (2,2)
-    V h0 = (CsPhase ? V{0, 0, 0, 0, 0, T(0.9461747), 0, 0} : V{0, 0, 0, 0, 0, T(0.9461747), 0, 0});
-    h0 = h0 * zv + (CsPhase ? V{0, T(0.48860251), 0, 0, T(-1.0925484), 0, T(-1.0925484), 0} : V{0, T(0.48860251), 0, 0, T(1.0925484), 0, T(1.0925484), 0});
-    h0 = h0 * zv + (CsPhase ? V{T(-0.48860251), 0, T(-0.48860251), T(0.54627422), 0, T(-0.31539157), 0, T(0.54627422)} : V{T(0.48860251), 0, T(0.48860251), T(0.54627422), 0, T(-0.31539157), 0, T(0.54627422)});
-    lanes_store(out + 1, h0 * (V{y, T(1), x, s2, y, T(1), x, c2}));
+    V h0 = (CsPhase ? V{0, 0, 0, 0, 0, T(0.9461747f), 0, 0} : V{0, 0, 0, 0, 0, T(0.9461747f), 0, 0});
+    h0 = h0 * zv + (CsPhase ? V{0, T(0.48860252f), 0, 0, T(-1.0925485f), 0, T(-1.0925485f), 0} : V{0, T(0.48860252f), 0, 0, T(1.0925485f), 0, T(1.0925485f), 0});
+    h0 = h0 * zv + (CsPhase ? V{T(-0.48860252f), 0, T(-0.48860252f), T(0.54627424f), 0, T(-0.31539157f), 0, T(0.54627424f)} : V{T(0.48860252f), 0, T(0.48860252f), T(0.54627424f), 0, T(-0.31539157f), 0, T(0.54627424f)});
+    lanes_store(out + 1, h0 * (V{y, T(1.f), x, s2, y, T(1.f), x, c2}));
     return true;
   }
 };

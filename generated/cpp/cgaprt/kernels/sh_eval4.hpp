@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:b865c4aff4dc6160
+// inputs-hash: sha256:233af7198cca6f47
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // 4 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -30,20 +30,20 @@ struct sh_eval_4_lanes<float, CsPhase> {
   typedef LaneVector<T, 8>::type V;
   static CGAPRT_KERNEL_INLINE bool eval(T x, T y, T z, T* out) {
     // (x + iy)^m = C_m + i S_m
-    const T c2 = x * x - y * y, s2 = T(2) * x * y;
+    const T c2 = x * x - y * y, s2 = T(2.f) * x * y;
     const T c3 = c2 * x - s2 * y, s3 = c2 * y + s2 * x;
     const V zv = (z - V{});
     // out[0..8): (l, m) = (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1)
-    V h0 = (CsPhase ? V{0, 0, 0, 0, 0, 0, T(0.9461747), 0} : V{0, 0, 0, 0, 0, 0, T(0.9461747), 0});
-    h0 = h0 * zv + (CsPhase ? V{0, 0, T(0.48860251), 0, 0, T(-1.0925484), 0, T(-1.0925484)} : V{0, 0, T(0.48860251), 0, 0, T(1.0925484), 0, T(1.0925484)});
-    h0 = h0 * zv + (CsPhase ? V{T(0.28209479), T(-0.48860251), 0, T(-0.48860251), T(0.54627422), 0, T(-0.31539157), 0} : V{T(0.28209479), T(0.48860251), 0, T(0.48860251), T(0.54627422), 0, T(-0.31539157), 0});
-    lanes_store(out + 0, h0 * (V{T(1), y, T(1), x, s2, y, T(1), x}));
+    V h0 = (CsPhase ? V{0, 0, 0, 0, 0, 0, T(0.9461747f), 0} : V{0, 0, 0, 0, 0, 0, T(0.9461747f), 0});
+    h0 = h0 * zv + (CsPhase ? V{0, 0, T(0.48860252f), 0, 0, T(-1.0925485f), 0, T(-1.0925485f)} : V{0, 0, T(0.48860252f), 0, 0, T(1.0925485f), 0, T(1.0925485f)});
+    h0 = h0 * zv + (CsPhase ? V{T(0.2820948f), T(-0.48860252f), 0, T(-0.48860252f), T(0.54627424f), 0, T(-0.31539157f), 0} : V{T(0.2820948f), T(0.48860252f), 0, T(0.48860252f), T(0.54627424f), 0, T(-0.31539157f), 0});
+    lanes_store(out + 0, h0 * (V{T(1.f), y, T(1.f), x, s2, y, T(1.f), x}));
     // out[8..16): (l, m) = (2,2) (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3)
-    V h1 = (CsPhase ? V{0, 0, 0, 0, T(1.8658817), 0, 0, 0} : V{0, 0, 0, 0, T(1.8658817), 0, 0, 0});
-    h1 = h1 * zv + (CsPhase ? V{0, 0, 0, T(-2.285229), 0, T(-2.285229), 0, 0} : V{0, 0, 0, T(2.285229), 0, T(2.285229), 0, 0});
-    h1 = h1 * zv + (CsPhase ? V{0, 0, T(1.4453057), 0, T(-1.119529), 0, T(1.4453057), 0} : V{0, 0, T(1.4453057), 0, T(-1.119529), 0, T(1.4453057), 0});
-    h1 = h1 * zv + (CsPhase ? V{T(0.54627422), T(-0.59004359), 0, T(0.4570458), 0, T(0.4570458), 0, T(-0.59004359)} : V{T(0.54627422), T(0.59004359), 0, T(-0.4570458), 0, T(-0.4570458), 0, T(0.59004359)});
-    lanes_store(out + 8, h1 * (V{c2, s3, s2, y, T(1), x, c2, c3}));
+    V h1 = (CsPhase ? V{0, 0, 0, 0, T(1.8658817f), 0, 0, 0} : V{0, 0, 0, 0, T(1.8658817f), 0, 0, 0});
+    h1 = h1 * zv + (CsPhase ? V{0, 0, 0, T(-2.285229f), 0, T(-2.285229f), 0, 0} : V{0, 0, 0, T(2.285229f), 0, T(2.285229f), 0, 0});
+    h1 = h1 * zv + (CsPhase ? V{0, 0, T(1.4453057f), 0, T(-1.119529f), 0, T(1.4453057f), 0} : V{0, 0, T(1.4453057f), 0, T(-1.119529f), 0, T(1.4453057f), 0});
+    h1 = h1 * zv + (CsPhase ? V{T(0.54627424f), T(-0.5900436f), 0, T(0.4570458f), 0, T(0.4570458f), 0, T(-0.5900436f)} : V{T(0.54627424f), T(0.5900436f), 0, T(-0.4570458f), 0, T(-0.4570458f), 0, T(0.5900436f)});
+    lanes_store(out + 8, h1 * (V{c2, s3, s2, y, T(1.f), x, c2, c3}));
     return true;
   }
 };

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:938bc6c202916061
+// inputs-hash: sha256:1c60703f6d7c3991
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
 // 3 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -74,7 +74,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_3_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
   const T v0 = c1 * d1_00 + c2 * d1_01 + c3 * d1_02;
   const T v1 = c1 * d1_10 + c2 * d1_11 + c3 * d1_12;
   const T v2 = c1 * d1_20 + c2 * d1_21 + c3 * d1_22;
-  const T v3 = T(0.5773502691896258) * c6;
+  const T v3 = T(0.5773502691896257) * c6;
   const T v4 = c8 - v3;
   const T v5 = -c8 - v3;
   const T v6 = T(2.0) * v3;

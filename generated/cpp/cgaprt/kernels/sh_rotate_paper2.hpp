@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:5ef275f96dd29848
+// inputs-hash: sha256:b2d8982182a90ed2
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 2 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -20,21 +20,19 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// The rotor part: 55 operations; its 3 results are what the per-channel part needs.
+// The rotor part: 38 operations; its 3 results are what the per-channel part needs.
 template <class T>
 CGAPRT_KERNEL_INLINE void sh_rotate_paper_2_setup(T R_w, T R_x, T R_y, T R_z, T& d1_out, T& d2_out, T& d3_out) {
   const T inv_n2 = (T(1.0) / (R_w * R_w + R_x * R_x + R_y * R_y + R_z * R_z));
   const T m00 = inv_n2 * (R_w * R_w + R_x * R_x - R_y * R_y - R_z * R_z);
-  const T m02 = inv_n2 * (T(2.0) * R_w * R_y + T(2.0) * R_x * R_z);
   const T m11 = inv_n2 * (R_w * R_w - R_x * R_x + R_y * R_y - R_z * R_z);
-  const T m12 = inv_n2 * (-(T(2.0) * R_w * R_x) + T(2.0) * R_y * R_z);
   const T m22 = inv_n2 * (R_w * R_w - R_x * R_x - R_y * R_y + R_z * R_z);
-  const T r1_y = T(1.0) * m11 + T(1.05367120086277e-08) * m12;
+  const T r1_y = T(1.0) * m11;
   const T d1 = T(1.0) * r1_y;
-  const T r2_z = T(1.0) * m22;
+  const T r2_z = m22;
   const T y2_p1_0 = T(0.4886025119029199) * r2_z;
   const T d2 = T(2.046653415892977) * y2_p1_0;
-  const T r3_x = T(1.0) * m00 + T(1.05367120086277e-08) * m02;
+  const T r3_x = T(1.0) * m00;
   const T d3 = T(1.0) * r3_x;
   d1_out = d1;
   d2_out = d2;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:5ef275f96dd29848
+// inputs-hash: sha256:b2d8982182a90ed2
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 3 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -20,7 +20,7 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// The rotor part: 126 operations; its 8 results are what the per-channel part needs.
+// The rotor part: 112 operations; its 8 results are what the per-channel part needs.
 template <class T>
 CGAPRT_KERNEL_INLINE void sh_rotate_paper_3_setup(T R_w, T R_x, T R_y, T R_z, T& d1_out, T& d2_out, T& d3_out, T& d4_out, T& d5_out, T& d6_out, T& d7_out, T& d8_out) {
   const T inv_n2 = (T(1.0) / (R_w * R_w + R_x * R_x + R_y * R_y + R_z * R_z));
@@ -33,33 +33,33 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_3_setup(T R_w, T R_x, T R_y, T R_z, T&
   const T m20 = inv_n2 * (-(T(2.0) * R_w * R_y) + T(2.0) * R_x * R_z);
   const T m21 = inv_n2 * (T(2.0) * R_w * R_x + T(2.0) * R_y * R_z);
   const T m22 = inv_n2 * (R_w * R_w - R_x * R_x - R_y * R_y + R_z * R_z);
-  const T r1_y = T(1.0) * m11 + T(1.05367120086277e-08) * m12;
+  const T r1_y = T(1.0) * m11;
   const T d1 = T(1.0) * r1_y;
-  const T r2_z = T(1.0) * m22;
+  const T r2_z = m22;
   const T y2_p1_0 = T(0.4886025119029199) * r2_z;
   const T d2 = T(2.046653415892977) * y2_p1_0;
-  const T r3_x = T(1.0) * m00 + T(1.05367120086277e-08) * m02;
+  const T r3_x = T(1.0) * m00;
   const T d3 = T(1.0) * r3_x;
-  const T r4_x = T(0.7071067811865476) * m00 + T(0.7071067811865475) * m01 + T(1.05367120086277e-08) * m02;
-  const T r4_y = T(0.7071067811865476) * m10 + T(0.7071067811865475) * m11 + T(1.05367120086277e-08) * m12;
+  const T r4_x = T(0.7071067811865476) * m00 + T(0.7071067811865476) * m01;
+  const T r4_y = T(0.7071067811865476) * m10 + T(0.7071067811865476) * m11;
   const T y4_s2 = T(2.0) * r4_x * r4_y;
-  const T d4 = T(0.9999999999999999) * y4_s2;
-  const T r5_y = T(0.7071067779919928) * m11 + T(0.7071067843811022) * m12;
-  const T r5_z = T(0.7071067779919928) * m21 + T(0.7071067843811022) * m22;
+  const T d4 = T(1.0) * y4_s2;
+  const T r5_y = T(0.7071067811865476) * m11 + T(0.7071067811865476) * m12;
+  const T r5_z = T(0.7071067811865476) * m21 + T(0.7071067811865476) * m22;
   const T y5_p2_1 = T(1.0925484305920792) * r5_z;
-  const T d5 = T(1.8305824657275374) * y5_p2_1 * r5_y;
-  const T r6_z = T(1.0) * m22;
+  const T d5 = T(1.830582465727538) * y5_p2_1 * r5_y;
+  const T r6_z = m22;
   const T y6_p1_0 = T(0.4886025119029199) * r6_z;
   const T y6_p2_0 = T(1.9364916731037085) * y6_p1_0 * r6_z - T(0.31539156525252);
-  const T d6 = T(1.5853309190424045) * y6_p2_0;
-  const T r7_x = T(0.7071067779919928) * m00 + T(0.7071067843811022) * m02;
-  const T r7_z = T(0.7071067779919928) * m20 + T(0.7071067843811022) * m22;
+  const T d6 = T(1.5853309190424043) * y6_p2_0;
+  const T r7_x = T(0.7071067811865476) * m00 + T(0.7071067811865476) * m02;
+  const T r7_z = T(0.7071067811865476) * m20 + T(0.7071067811865476) * m22;
   const T y7_p2_1 = T(1.0925484305920792) * r7_z;
-  const T d7 = T(1.8305824657275374) * y7_p2_1 * r7_x;
-  const T r8_x = T(1.0) * m00 + T(1.05367120086277e-08) * m02;
-  const T r8_y = T(1.0) * m10 + T(1.05367120086277e-08) * m12;
+  const T d7 = T(1.830582465727538) * y7_p2_1 * r7_x;
+  const T r8_x = T(1.0) * m00;
+  const T r8_y = T(1.0) * m10;
   const T y8_c2 = r8_x * r8_x - r8_y * r8_y;
-  const T d8 = T(0.9999999999999999) * y8_c2;
+  const T d8 = T(1.0) * y8_c2;
   d1_out = d1;
   d2_out = d2;
   d3_out = d3;

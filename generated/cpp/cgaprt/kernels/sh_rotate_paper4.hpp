@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:5ef275f96dd29848
+// inputs-hash: sha256:b2d8982182a90ed2
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -20,7 +20,7 @@ namespace cgaprt {
 namespace kernels {
 namespace detail {
 
-// The rotor part: 229 operations; its 15 results are what the per-channel part needs.
+// The rotor part: 206 operations; its 15 results are what the per-channel part needs.
 template <class T>
 CGAPRT_KERNEL_INLINE void sh_rotate_paper_4_setup(T R_w, T R_x, T R_y, T R_z, T& d1_out, T& d2_out, T& d3_out, T& d4_out, T& d5_out, T& d6_out, T& d7_out, T& d8_out, T& d9_out, T& d10_out, T& d11_out, T& d12_out, T& d13_out, T& d14_out, T& d15_out) {
   const T inv_n2 = (T(1.0) / (R_w * R_w + R_x * R_x + R_y * R_y + R_z * R_z));
@@ -33,68 +33,68 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_4_setup(T R_w, T R_x, T R_y, T R_z, T&
   const T m20 = inv_n2 * (-(T(2.0) * R_w * R_y) + T(2.0) * R_x * R_z);
   const T m21 = inv_n2 * (T(2.0) * R_w * R_x + T(2.0) * R_y * R_z);
   const T m22 = inv_n2 * (R_w * R_w - R_x * R_x - R_y * R_y + R_z * R_z);
-  const T r1_y = T(1.0) * m11 + T(1.05367120086277e-08) * m12;
+  const T r1_y = T(1.0) * m11;
   const T d1 = T(1.0) * r1_y;
-  const T r2_z = T(1.0) * m22;
+  const T r2_z = m22;
   const T y2_p1_0 = T(0.4886025119029199) * r2_z;
   const T d2 = T(2.046653415892977) * y2_p1_0;
-  const T r3_x = T(1.0) * m00 + T(1.05367120086277e-08) * m02;
+  const T r3_x = T(1.0) * m00;
   const T d3 = T(1.0) * r3_x;
-  const T r4_x = T(0.7071067811865476) * m00 + T(0.7071067811865475) * m01 + T(1.05367120086277e-08) * m02;
-  const T r4_y = T(0.7071067811865476) * m10 + T(0.7071067811865475) * m11 + T(1.05367120086277e-08) * m12;
+  const T r4_x = T(0.7071067811865476) * m00 + T(0.7071067811865476) * m01;
+  const T r4_y = T(0.7071067811865476) * m10 + T(0.7071067811865476) * m11;
   const T y4_s2 = T(2.0) * r4_x * r4_y;
-  const T d4 = T(0.9999999999999999) * y4_s2;
-  const T r5_y = T(0.7071067779919928) * m11 + T(0.7071067843811022) * m12;
-  const T r5_z = T(0.7071067779919928) * m21 + T(0.7071067843811022) * m22;
+  const T d4 = T(1.0) * y4_s2;
+  const T r5_y = T(0.7071067811865476) * m11 + T(0.7071067811865476) * m12;
+  const T r5_z = T(0.7071067811865476) * m21 + T(0.7071067811865476) * m22;
   const T y5_p2_1 = T(1.0925484305920792) * r5_z;
-  const T d5 = T(1.8305824657275374) * y5_p2_1 * r5_y;
-  const T r6_z = T(1.0) * m22;
+  const T d5 = T(1.830582465727538) * y5_p2_1 * r5_y;
+  const T r6_z = m22;
   const T y6_p1_0 = T(0.4886025119029199) * r6_z;
   const T y6_p2_0 = T(1.9364916731037085) * y6_p1_0 * r6_z - T(0.31539156525252);
-  const T d6 = T(1.5853309190424045) * y6_p2_0;
-  const T r7_x = T(0.7071067779919928) * m00 + T(0.7071067843811022) * m02;
-  const T r7_z = T(0.7071067779919928) * m20 + T(0.7071067843811022) * m22;
+  const T d6 = T(1.5853309190424043) * y6_p2_0;
+  const T r7_x = T(0.7071067811865476) * m00 + T(0.7071067811865476) * m02;
+  const T r7_z = T(0.7071067811865476) * m20 + T(0.7071067811865476) * m22;
   const T y7_p2_1 = T(1.0925484305920792) * r7_z;
-  const T d7 = T(1.8305824657275374) * y7_p2_1 * r7_x;
-  const T r8_x = T(1.0) * m00 + T(1.05367120086277e-08) * m02;
-  const T r8_y = T(1.0) * m10 + T(1.05367120086277e-08) * m12;
+  const T d7 = T(1.830582465727538) * y7_p2_1 * r7_x;
+  const T r8_x = T(1.0) * m00;
+  const T r8_y = T(1.0) * m10;
   const T y8_c2 = r8_x * r8_x - r8_y * r8_y;
-  const T d8 = T(0.9999999999999999) * y8_c2;
-  const T r9_x = T(0.8660254037844387) * m00 + T(0.49999999999999994) * m01 + T(1.05367120086277e-08) * m02;
-  const T r9_y = T(0.8660254037844387) * m10 + T(0.49999999999999994) * m11 + T(1.05367120086277e-08) * m12;
+  const T d8 = T(1.0) * y8_c2;
+  const T r9_x = T(0.8660254037844386) * m00 + T(0.5) * m01;
+  const T r9_y = T(0.8660254037844386) * m10 + T(0.5) * m11;
   const T y9_c2 = r9_x * r9_x - r9_y * r9_y;
   const T y9_s2 = T(2.0) * r9_x * r9_y;
   const T y9_s3 = y9_s2 * r9_x + y9_c2 * r9_y;
   const T d9 = T(1.0) * y9_s3;
-  const T r10_x = T(0.5773502702557053) * m00 + T(0.5773502702557052) * m01 + T(0.577350267057467) * m02;
-  const T r10_y = T(0.5773502702557053) * m10 + T(0.5773502702557052) * m11 + T(0.577350267057467) * m12;
-  const T r10_z = T(0.5773502702557053) * m20 + T(0.5773502702557052) * m21 + T(0.577350267057467) * m22;
+  const T r10_x = T(0.5773502691896257) * m00 + T(0.5773502691896257) * m01 + T(0.5773502691896257) * m02;
+  const T r10_y = T(0.5773502691896257) * m10 + T(0.5773502691896257) * m11 + T(0.5773502691896257) * m12;
+  const T r10_z = T(0.5773502691896257) * m20 + T(0.5773502691896257) * m21 + T(0.5773502691896257) * m22;
   const T y10_s2 = T(2.0) * r10_x * r10_y;
   const T y10_p3_2 = T(1.4453057213202771) * r10_z;
-  const T d10 = T(1.7975962960832883) * y10_p3_2 * y10_s2;
-  const T r11_y = T(0.5163977729137021) * m11 + T(0.8563488425459385) * m12;
-  const T r11_z = T(0.5163977729137021) * m21 + T(0.8563488425459385) * m22;
+  const T d10 = T(1.7975962960832887) * y10_p3_2 * y10_s2;
+  const T r11_y = T(0.5163977794943223) * m11 + T(0.8563488385776753) * m12;
+  const T r11_z = T(0.5163977794943223) * m21 + T(0.8563488385776753) * m22;
   const T y11_p2_1 = T(1.0925484305920792) * r11_z;
   const T y11_p3_1 = T(2.091650066335189) * y11_p2_1 * r11_z - T(0.4570457994644657);
-  const T d11 = T(1.5888656634953933) * y11_p3_1 * r11_y;
-  const T r12_z = T(1.0) * m22;
+  const T d11 = T(1.588865663495393) * y11_p3_1 * r11_y;
+  const T r12_z = m22;
   const T y12_p1_0 = T(0.4886025119029199) * r12_z;
   const T y12_p2_0 = T(1.9364916731037085) * y12_p1_0 * r12_z - T(0.31539156525252);
   const T y12_p3_0 = -(T(1.0183501544346312) * y12_p1_0) + T(1.9720265943665387) * y12_p2_0 * r12_z;
   const T d12 = T(1.3398491713813576) * y12_p3_0;
-  const T r13_x = T(0.5163977729137021) * m00 + T(0.8563488425459385) * m02;
-  const T r13_z = T(0.5163977729137021) * m20 + T(0.8563488425459385) * m22;
+  const T r13_x = T(0.5163977794943223) * m00 + T(0.8563488385776753) * m02;
+  const T r13_z = T(0.5163977794943223) * m20 + T(0.8563488385776753) * m22;
   const T y13_p2_1 = T(1.0925484305920792) * r13_z;
   const T y13_p3_1 = T(2.091650066335189) * y13_p2_1 * r13_z - T(0.4570457994644657);
-  const T d13 = T(1.5888656634953933) * y13_p3_1 * r13_x;
-  const T r14_x = T(0.8164965837426785) * m00 + T(0.5773502652086818) * m02;
-  const T r14_y = T(0.8164965837426785) * m10 + T(0.5773502652086818) * m12;
-  const T r14_z = T(0.8164965837426785) * m20 + T(0.5773502652086818) * m22;
+  const T d13 = T(1.588865663495393) * y13_p3_1 * r13_x;
+  const T r14_x = T(0.816496580927726) * m00 + T(0.5773502691896257) * m02;
+  const T r14_y = T(0.816496580927726) * m10 + T(0.5773502691896257) * m12;
+  const T r14_z = T(0.816496580927726) * m20 + T(0.5773502691896257) * m22;
   const T y14_c2 = r14_x * r14_x - r14_y * r14_y;
   const T y14_p3_2 = T(1.4453057213202771) * r14_z;
-  const T d14 = T(1.7975962960832883) * y14_c2 * y14_p3_2;
-  const T r15_x = T(1.0) * m00 + T(1.05367120086277e-08) * m02;
-  const T r15_y = T(1.0) * m10 + T(1.05367120086277e-08) * m12;
+  const T d14 = T(1.7975962960832887) * y14_c2 * y14_p3_2;
+  const T r15_x = T(1.0) * m00;
+  const T r15_y = T(1.0) * m10;
   const T y15_c2 = r15_x * r15_x - r15_y * r15_y;
   const T y15_s2 = T(2.0) * r15_x * r15_y;
   const T y15_c3 = y15_c2 * r15_x - y15_s2 * r15_y;
@@ -172,7 +172,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_4_apply(T d1, T d2, T d3, T d4, T d5, 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
 // The single set's factors d in lane vectors (generator/families/sh_rotate_paper_lanes.py), float:
-// 35 vector operations, 9 blends, 2 stores, against 229 scalar ones in _setup. scales()
+// 35 vector operations, 9 blends, 2 stores, against 206 scalar ones in _setup. scales()
 // returns false where there is no lane form (double, or no vector extension): _setup runs.
 template <class T>
 struct sh_rotate_paper_4_lanes {
@@ -198,14 +198,14 @@ struct sh_rotate_paper_4_lanes<float> {
     const T m21 = inv_n2 * (T(2.0) * R_w * R_x + T(2.0) * R_y * R_z);
     const T m22 = inv_n2 * (R_w * R_w - R_x * R_x - R_y * R_y + R_z * R_z);
     // d[0..8): (l, m) = (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1)
-    const V px0 = V{0, 0, 0, T(1), T(0.70710678), 0, 0, T(0.70710678)}, py0 = V{0, T(1), 0, 0, T(0.70710678), T(0.70710678), 0, 0}, pz0 = V{T(1), T(1.0536712e-08), T(1), T(1.0536712e-08), T(1.0536712e-08), T(0.70710678), T(1), T(0.70710678)};
+    const V px0 = V{0, 0, 0, T(1.f), T(0.70710677f), 0, 0, T(0.70710677f)}, py0 = V{0, T(1.f), 0, 0, T(0.70710677f), T(0.70710677f), 0, 0}, pz0 = V{T(1.f), 0, T(1.f), 0, 0, T(0.70710677f), T(1.f), T(0.70710677f)};
     const V rx0 = px0 * m00 + py0 * m01 + pz0 * m02;
     const V ry0 = px0 * m10 + py0 * m11 + pz0 * m12;
     const V rz0 = px0 * m20 + py0 * m21 + pz0 * m22;
-    V h0 = V{0, 0, 0, 0, 0, 0, T(1.5), 0};
-    h0 = h0 * rz0 + V{0, 0, T(1), 0, 0, T(2), 0, T(2)};
-    h0 = h0 * rz0 + V{T(1), T(1), 0, T(1), T(1), 0, T(-0.5), 0};
-    V t0 = (T(1) - V{});
+    V h0 = V{0, 0, 0, 0, 0, 0, T(1.5f), 0};
+    h0 = h0 * rz0 + V{0, 0, T(1.f), 0, 0, T(2.f), 0, T(2.f)};
+    h0 = h0 * rz0 + V{T(1.f), T(1.f), 0, T(1.f), T(1.f), 0, T(-0.5f), 0};
+    V t0 = (T(1.f) - V{});
     t0 = __builtin_shufflevector(t0, rx0, 0, 1, 2, 11, 4, 5, 6, 15);
     t0 = __builtin_shufflevector(t0, ry0, 0, 9, 2, 3, 4, 13, 6, 7);
     const V s2_0 = rx0 * ry0 + ry0 * rx0;
@@ -213,15 +213,15 @@ struct sh_rotate_paper_4_lanes<float> {
     h0 = h0 * t0;
     lanes_store(d + 0, h0);
     // d[8..16): (l, m) = (2,2) (3,-3) (3,-2) (3,-1) (3,0) (3,1) (3,2) (3,3)
-    const V px1 = V{T(1), T(0.8660254), T(0.57735027), 0, 0, T(0.51639777), T(0.81649658), T(1)}, py1 = V{0, T(0.5), T(0.57735027), T(0.51639777), 0, 0, 0, 0}, pz1 = V{T(1.0536712e-08), T(1.0536712e-08), T(0.57735027), T(0.85634884), T(1), T(0.85634884), T(0.57735027), T(1.0536712e-08)};
+    const V px1 = V{T(1.f), T(0.8660254f), T(0.57735026f), 0, 0, T(0.5163978f), T(0.8164966f), T(1.f)}, py1 = V{0, T(0.5f), T(0.57735026f), T(0.5163978f), 0, 0, 0, 0}, pz1 = V{0, 0, T(0.57735026f), T(0.8563488f), T(1.f), T(0.8563488f), T(0.57735026f), 0};
     const V rx1 = px1 * m00 + py1 * m01 + pz1 * m02;
     const V ry1 = px1 * m10 + py1 * m11 + pz1 * m12;
     const V rz1 = px1 * m20 + py1 * m21 + pz1 * m22;
-    V h1 = V{0, 0, 0, 0, T(2.5), 0, 0, 0};
-    h1 = h1 * rz1 + V{0, 0, 0, T(3.6309219), 0, T(3.6309219), 0, 0};
-    h1 = h1 * rz1 + V{0, 0, T(2.5980762), 0, T(-1.5), 0, T(2.5980762), 0};
-    h1 = h1 * rz1 + V{T(1), T(1), 0, T(-0.72618438), 0, T(-0.72618438), 0, T(1)};
-    V t1 = (T(1) - V{});
+    V h1 = V{0, 0, 0, 0, T(2.5f), 0, 0, 0};
+    h1 = h1 * rz1 + V{0, 0, 0, T(3.6309218f), 0, T(3.6309218f), 0, 0};
+    h1 = h1 * rz1 + V{0, 0, T(2.598076f), 0, T(-1.5f), 0, T(2.598076f), 0};
+    h1 = h1 * rz1 + V{T(1.f), T(1.f), 0, T(-0.72618437f), 0, T(-0.72618437f), 0, T(1.f)};
+    V t1 = (T(1.f) - V{});
     t1 = __builtin_shufflevector(t1, rx1, 0, 1, 2, 3, 4, 13, 6, 7);
     t1 = __builtin_shufflevector(t1, ry1, 0, 1, 2, 11, 4, 5, 6, 7);
     const V c2_1 = rx1 * rx1 - ry1 * ry1;
