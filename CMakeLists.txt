@@ -6,7 +6,7 @@ project(cgaprt VERSION 0.1.0 LANGUAGES CXX)
 option(CGAPRT_BUILD_PYTHON "Build the pybind11 extension cgaprt._core" OFF)
 option(CGAPRT_BUILD_TESTS "Build GoogleTest tests (ctest)" ${PROJECT_IS_TOP_LEVEL})
 option(CGAPRT_BUILD_BENCH "Build the C++ benchmark binaries" ${PROJECT_IS_TOP_LEVEL})
-option(CGAPRT_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+option(CGAPRT_NATIVE "Compile for the build machine's CPU only (-march=native; not portable, opt-in)" OFF)
 # Kernels for 1..CGAPRT_BANDS bands (the committed generated/ holds 8; another value regenerates
 # into the build tree). The environment variable of the same name sets the default (pip install).
 if(DEFINED ENV{CGAPRT_BANDS} AND NOT "$ENV{CGAPRT_BANDS}" STREQUAL "")

@@ -1,7 +1,10 @@
 # File: bench/CMakeLists.txt
 # Purpose: C++ benchmark binaries; each prints JSON on stdout. They time the rotation kernels as
 # cgaprt::rotation compiles them (CGAPRT_EXTERN_KERNELS: linked, not recompiled per binary).
-set(_bench_flags -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
+# The level and floating-point flags cgaprt::runtime was built with (runtime/CMakeLists.txt): configure
+# with -DCGAPRT_ISA_LEVELS=avx2 to time the level the Python extension dispatches to on an AVX2 CPU,
+# with -DCGAPRT_NATIVE=ON for -march=native.
+set(_bench_flags -O3 -fno-math-errno ${CGAPRT_FP_FLAGS} ${CGAPRT_PRIMARY_FLAGS})
 file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 list(REMOVE_ITEM _bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/bench_consumer.cpp)
 foreach(_src ${_bench_sources})
@@ -20,4 +23,4 @@ target_compile_definitions(bench_consumer_isolated PRIVATE CGAPRT_EXTERN_KERNELS
 target_compile_options(bench_consumer_isolated PRIVATE ${_bench_flags})
 add_executable(bench_consumer bench_consumer.cpp $<TARGET_OBJECTS:bench_consumer_isolated>)
 target_link_libraries(bench_consumer PRIVATE cgaprt::rotation)
-target_compile_options(bench_consumer PRIVATE -O3 $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
+target_compile_options(bench_consumer PRIVATE -O3 ${CGAPRT_PRIMARY_FLAGS})

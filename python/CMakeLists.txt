@@ -1,5 +1,6 @@
 # File: python/CMakeLists.txt
-# Purpose: the private extension cgaprt._core and the pure-Python parts of the wheel.
+# Purpose: the private extension cgaprt._core (one build per instruction-set level) and the pure-Python
+# parts of the wheel.
 find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 file(GLOB _binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp)
@@ -9,10 +10,23 @@ file(GLOB _binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/binding
 if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 endif()
-pybind11_add_module(_core ${_binding_sources})
-target_link_libraries(_core PRIVATE cgaprt::runtime)
-target_compile_options(_core PRIVATE -O3 -fno-math-errno $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
-install(TARGETS _core DESTINATION .)
+# One extension per instruction-set level (runtime/CMakeLists.txt), cgaprt._core_<level>, each linking
+# the runtime built for that level; cgaprt/_core.py imports the best one the CPU runs (or CGAPRT_ISA).
+list(GET CGAPRT_ISA_LEVELS 0 _primary)
+foreach(_level ${CGAPRT_ISA_LEVELS})
+  set(_module _core_${_level})
+  pybind11_add_module(${_module} ${_binding_sources})
+  target_compile_definitions(${_module} PRIVATE CGAPRT_MODULE_NAME=${_module} CGAPRT_ISA_LEVEL="${_level}")
+  if(_level STREQUAL _primary)
+    target_link_libraries(${_module} PRIVATE cgaprt::runtime)
+  else()
+    target_link_libraries(${_module} PRIVATE cgaprt_runtime_${_level})
+  endif()
+  target_compile_options(${_module} PRIVATE -O3 -fno-math-errno ${CGAPRT_FP_FLAGS} ${CGAPRT_ISA_FLAGS_${_level}})
+  install(TARGETS ${_module} DESTINATION .)
+endforeach()
+pybind11_add_module(_cpu cpu_levels.cpp)
+install(TARGETS _cpu DESTINATION .)
 # The compiler and its inputs install as cgaprt/generator, cgaprt/templates, cgaprt/specs, so that
 # generator/../templates resolves the same way in the repository and in site-packages.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/generator/ DESTINATION generator PATTERN __pycache__ EXCLUDE)

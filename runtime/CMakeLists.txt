@@ -18,7 +18,41 @@ endif()
 # if-converts them only when floating-point operations may be speculated, otherwise the per-set
 # loop of _many keeps its control flow and stays scalar for n >= 4 (gcc -fopt-info-vec: "control
 # flow in loop"; bench_rotate exact_batch_a at n = 4 measured 44-87 ns scalar, not 6). Values are unchanged.
-set(_cgaprt_opt ${_cgaprt_level} -fno-math-errno -fno-trapping-math $<$<BOOL:${CGAPRT_NATIVE}>:-march=native>)
+# -ffp-contract=off: no fused multiply-adds unless written, so every instruction-set level below
+# rounds alike and gives bit-identical results (docs/portability.md). CGAPRT_NATIVE=ON (opt-in) builds
+# for this machine's CPU only, with contraction allowed: fastest here, results may differ elsewhere.
+set(_cgaprt_opt ${_cgaprt_level} -fno-math-errno -fno-trapping-math)
+# Instruction-set levels (x86-64 psABI levels; docs/portability.md): the C++ libraries cgaprt::rotation
+# and cgaprt::runtime are built for CGAPRT_ISA_FLAGS_<primary level>; the Python extension is built once
+# per level of CGAPRT_ISA_LEVELS and picks one at import (cgaprt/_core.py).
+set(CGAPRT_ISA_FLAGS_baseline "")
+set(CGAPRT_ISA_FLAGS_avx2 -march=x86-64-v3)
+set(CGAPRT_ISA_FLAGS_avx512 -march=x86-64-v4)
+set(CGAPRT_ISA_FLAGS_native -march=native)
+if(CGAPRT_NATIVE)
+  set(CGAPRT_ISA_LEVELS native)
+  set(CGAPRT_ISA_FLAGS_native -march=native -ffp-contract=fast)
+elseif(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(CGAPRT_ISA_LEVELS baseline)
+elseif(NOT DEFINED CGAPRT_ISA_LEVELS)
+  set(CGAPRT_ISA_LEVELS baseline avx2 avx512)
+endif()
+set(CGAPRT_ISA_LEVELS ${CGAPRT_ISA_LEVELS} PARENT_SCOPE)
+foreach(_level ${CGAPRT_ISA_LEVELS})
+  if(NOT DEFINED CGAPRT_ISA_FLAGS_${_level})
+    message(FATAL_ERROR "cgaprt: CGAPRT_ISA_LEVELS: unknown level '${_level}' (baseline, avx2, avx512)")
+  endif()
+  set(CGAPRT_ISA_FLAGS_${_level} ${CGAPRT_ISA_FLAGS_${_level}} PARENT_SCOPE)
+endforeach()
+list(GET CGAPRT_ISA_LEVELS 0 _primary)
+# The flags of the level cgaprt::rotation and cgaprt::runtime are built for (benchmarks, tests).
+set(CGAPRT_PRIMARY_FLAGS ${CGAPRT_ISA_FLAGS_${_primary}} PARENT_SCOPE)
+if(CGAPRT_NATIVE)
+  set(_cgaprt_fp "")
+else()
+  set(_cgaprt_fp -ffp-contract=off)
+endif()
+set(CGAPRT_FP_FLAGS ${_cgaprt_fp} PARENT_SCOPE)
 
 # kernel_instances.cpp.in holds the explicit instantiations of one (family, band count, type).
 set(_instances)
@@ -35,26 +69,40 @@ foreach(_family sh_rotate sh_rotate_paper)
   endforeach()
 endforeach()
 
-add_library(cgaprt_rotation STATIC src/sh_rotation_matrix.cpp src/ivanic.cpp src/parallel.cpp ${_instances})
-add_library(cgaprt::rotation ALIAS cgaprt_rotation)
-set_target_properties(cgaprt_rotation PROPERTIES EXPORT_NAME rotation)
-target_include_directories(cgaprt_rotation PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(cgaprt_rotation PUBLIC cgaprt::kernels Threads::Threads)
-target_compile_options(cgaprt_rotation PRIVATE ${_cgaprt_opt})
-
 find_package(embree 3 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 set(_runtime_sources src/envmap.cpp src/image_io.cpp src/irradiance.cpp src/mesh.cpp src/projection.cpp
     src/prt_bake.cpp src/prt_scene.cpp src/prt_shade.cpp src/sphere_samples.cpp)
-add_library(cgaprt_runtime STATIC ${_runtime_sources})
+
+# cgaprt_rotation<suffix> and cgaprt_runtime<suffix>, compiled with `flags`.
+function(cgaprt_add_libraries suffix)
+  set(_flags ${_cgaprt_opt} ${_cgaprt_fp} ${ARGN})
+  add_library(cgaprt_rotation${suffix} STATIC src/sh_rotation_matrix.cpp src/ivanic.cpp src/parallel.cpp ${_instances})
+  target_include_directories(cgaprt_rotation${suffix} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(cgaprt_rotation${suffix} PUBLIC cgaprt::kernels Threads::Threads)
+  target_compile_options(cgaprt_rotation${suffix} PRIVATE ${_flags})
+
+  add_library(cgaprt_runtime${suffix} STATIC ${_runtime_sources})
+  target_include_directories(cgaprt_runtime${suffix} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  # stb_image is header-only in Debian's libstb-dev (/usr/include/stb).
+  target_include_directories(cgaprt_runtime${suffix} PRIVATE /usr/include/stb)
+  target_link_libraries(cgaprt_runtime${suffix} PUBLIC cgaprt_rotation${suffix} cgaprt::kernels glm::glm Threads::Threads
+                                                PRIVATE embree OpenEXR::OpenEXR)
+  target_compile_options(cgaprt_runtime${suffix} PRIVATE ${_flags})
+endfunction()
+
+cgaprt_add_libraries("" ${CGAPRT_ISA_FLAGS_${_primary}})
+add_library(cgaprt::rotation ALIAS cgaprt_rotation)
 add_library(cgaprt::runtime ALIAS cgaprt_runtime)
+set_target_properties(cgaprt_rotation PROPERTIES EXPORT_NAME rotation)
 set_target_properties(cgaprt_runtime PROPERTIES EXPORT_NAME runtime)
-target_include_directories(cgaprt_runtime PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-# stb_image is header-only in Debian's libstb-dev (/usr/include/stb).
-target_include_directories(cgaprt_runtime PRIVATE /usr/include/stb)
-target_link_libraries(cgaprt_runtime PUBLIC cgaprt::rotation cgaprt::kernels glm::glm Threads::Threads
-                                     PRIVATE embree OpenEXR::OpenEXR)
-target_compile_options(cgaprt_runtime PRIVATE ${_cgaprt_opt})
+if(CGAPRT_BUILD_PYTHON)
+  foreach(_level ${CGAPRT_ISA_LEVELS})
+    if(NOT _level STREQUAL _primary)
+      cgaprt_add_libraries("_${_level}" ${CGAPRT_ISA_FLAGS_${_level}})
+    endif()
+  endforeach()
+endif()

@@ -1,8 +1,10 @@
 #!/bin/sh
 # Build cgaprt for another band count end to end and check it: CGAPRT_BANDS=N pip install (kernels
-# regenerated for 1..N at configure time, runtime, Python) into DIR/site, then, with that package
-# first on the path: cgaprt project at N bands, sh_eval against scipy and the exact rotation against
-# the Ivanic-Ruedenberg recurrence at N bands.
+# regenerated for 1..N at configure time, runtime, Python; one instruction-set level, baseline, to
+# keep the build short) into DIR/site, then, with that package first on the path, at N bands:
+# cgaprt project of an analytic light and of an image, sh_eval against scipy, the projection against
+# scipy's SH times the exact texel solid angles, and the exact rotation (double) against re-projection
+# of the rotated function and against the Ivanic-Ruedenberg recurrence.
 # Usage (from a clone, after scripts/install-debian.sh): sh scripts/check-bands.sh N [DIR]
 set -eu
 cd "$(dirname "$0")/.."
@@ -11,8 +13,16 @@ dir=${2:-build/bands$n}
 rm -rf "$dir/site"
 mkdir -p "$dir"
 CGAPRT_BANDS=$n CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
-  .venv/bin/python -m pip install -q --no-deps --target "$dir/site" .
+  .venv/bin/python -m pip install -q --no-deps --target "$dir/site" -C cmake.define.CGAPRT_ISA_LEVELS=baseline .
 PYTHONPATH="$PWD/$dir/site" .venv/bin/python -m cgaprt.cli project builtin:paper --bands "$n" -o "$dir/paper.json"
+PYTHONPATH="$PWD/$dir/site" .venv/bin/python -c "
+import numpy as np, sys
+h, w = 64, 128
+img = np.random.default_rng(3).random((h, w, 3), dtype=np.float32)
+with open(sys.argv[1], 'wb') as f:  # PFM: bottom row first
+    f.write(b'PF\\n%d %d\\n-1.0\\n' % (w, h)); f.write(img[::-1].astype('<f4').tobytes())
+" "$dir/noise.pfm"
+PYTHONPATH="$PWD/$dir/site" .venv/bin/python -m cgaprt.cli project "$dir/noise.pfm" --layout latlong --bands "$n" -o "$dir/noise.json"
 PYTHONPATH="$PWD/$dir/site" .venv/bin/python - "$n" <<'PY'
 import sys
 
@@ -35,5 +45,24 @@ c = rng.normal(size=(n * n, 3))
 q = cgaprt.Rotor.from_axis_angle([0.3, -0.5, 0.8], 1.1)
 rerr = np.abs(cgaprt.rotate(c, q) - cgaprt.rotate(c, q, method="ivanic")).max()
 assert rerr < 1e-9, f"exact rotation at {n} bands against Ivanic: max difference {rerr}"
-print(f"cgaprt at {n} bands ({cgaprt.__file__}): sh_eval vs scipy {err:.1e}, exact rotation vs Ivanic {rerr:.1e}")
+
+# re-projection: g(s) = f(R^-1 s) projected by a product rule exact for degree 2(n - 1)
+x, w = np.polynomial.legendre.leggauss(n + 1)
+nphi = 2 * n + 1
+phi = (np.arange(nphi) + 0.5) * 2 * np.pi / nphi
+ct, wt, ph = np.repeat(x, nphi), np.repeat(w, nphi) * 2 * np.pi / nphi, np.tile(phi, len(x))
+s = np.stack([np.sqrt(1 - ct * ct) * np.cos(ph), np.sqrt(1 - ct * ct) * np.sin(ph), ct], axis=1)
+g = real_sh_scipy(s @ q.matrix(), n) @ c  # f(M^T s): s @ M = (M^T s) row by row
+reproj = (real_sh_scipy(s, n) * wt[:, None]).T @ g
+perr = np.abs(cgaprt.rotate(c, q) - reproj).max()
+assert perr < 1e-10, f"exact rotation at {n} bands against re-projection: max difference {perr}"
+
+# projection: scipy's SH at the texel centres times the exact solid angles (subsamples=1)
+img = np.random.default_rng(3).random((64, 128, 3), dtype=np.float32)
+dirs, omega = cgaprt.envmap_texel_directions("latlong", 128, 64)
+ref_p = np.einsum("hwi,hwc,hw->ic", real_sh_scipy(dirs, n), img.astype(np.float64), omega)
+pe = np.abs(cgaprt.project_envmap(img, n, layout="latlong", subsamples=1) - ref_p).max()
+assert pe < 1e-10, f"project_envmap at {n} bands against scipy: max difference {pe}"
+print(f"cgaprt at {n} bands ({cgaprt.__file__}): sh_eval vs scipy {err:.1e}, exact rotation vs Ivanic {rerr:.1e}, "
+      f"vs re-projection {perr:.1e}, projection vs scipy {pe:.1e}")
 PY

@@ -5,6 +5,7 @@
 # tests (images, meshes, transfer files, the fuzz seeds and regressions): the readers' C++ as Python
 # calls it. Leak checking is off for Python (CPython keeps its objects to the end); the spec seeds
 # are pure Python and the generator is not in the package copy, so they are left out there.
+# One instruction-set level (baseline): the checks are the point, not the dispatch.
 # Usage (after scripts/install-debian.sh): sh scripts/check-sanitizers.sh [BUILD_DIR [all|build|test]]
 # (build: only compile, test: only run a finished build; CI compiles while the test suite runs).
 set -eu
@@ -15,7 +16,7 @@ case "$phase" in all|build|test) ;; *) echo "check-sanitizers.sh: phase must be 
 if [ "$phase" != test ]; then
   .venv/bin/python -m pip install -q "pybind11>=2.12"
   cmake -S . -B "$dir" -G Ninja -DCGAPRT_SANITIZE=address,undefined -DCGAPRT_REGENERATE=OFF \
-    -DCGAPRT_BUILD_BENCH=OFF -DCGAPRT_BUILD_TESTS=ON -DCGAPRT_BUILD_PYTHON=ON -DCMAKE_BUILD_TYPE=None \
+    -DCGAPRT_BUILD_BENCH=OFF -DCGAPRT_BUILD_TESTS=ON -DCGAPRT_BUILD_PYTHON=ON -DCMAKE_BUILD_TYPE=None -DCGAPRT_ISA_LEVELS=baseline \
     -DPython3_EXECUTABLE="$PWD/.venv/bin/python" -Dpybind11_DIR="$(.venv/bin/python -m pybind11 --cmakedir)" >/dev/null
   cmake --build "$dir" -j2
 fi
@@ -32,7 +33,7 @@ if [ "$rc" -ne 0 ]; then
 fi
 echo "sanitisers: address + undefined (halt_on_error), GoogleTest clean"
 rm -rf "$dir/site" && mkdir -p "$dir/site" && cp -r python/cgaprt "$dir/site/"
-cp "$dir"/python/_core*.so "$dir/site/cgaprt/"
+cp "$dir"/python/_core*.so "$dir"/python/_cpu*.so "$dir/site/cgaprt/"
 preload="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
 PYTHONPATH="$PWD/$dir/site" LD_PRELOAD="$preload" \
 ASAN_OPTIONS=halt_on_error=1:detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

@@ -1,9 +1,11 @@
 // File: python/bindings/module.cpp
-// Purpose: the private extension module cgaprt._core; the public API is re-exported by cgaprt/__init__.py.
+// Purpose: the private extension module cgaprt._core_<level>, one build per instruction-set level
+// (python/CMakeLists.txt); cgaprt/_core.py imports one, cgaprt/__init__.py re-exports the public API.
 #include "bindings.hpp"
 
-PYBIND11_MODULE(_core, m) {
+PYBIND11_MODULE(CGAPRT_MODULE_NAME, m) {
   m.doc() = "cgaprt private extension (use the cgaprt package, not this module)";
+  m.attr("ISA_LEVEL") = CGAPRT_ISA_LEVEL;
   cgaprt::python::bind_sh(m);
   cgaprt::python::bind_envmap(m);
   cgaprt::python::bind_rotate(m);

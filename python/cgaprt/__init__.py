@@ -9,6 +9,7 @@ from . import _core  # noqa: F401  (private extension; public names are re-expor
 
 __version__ = "0.1.0"
 MAX_BANDS = _core.max_bands  # band counts of the committed kernels: 1..MAX_BANDS
+ISA_LEVEL = _core.ISA_LEVEL  # the instruction-set level of the loaded extension (cgaprt/_core.py)
 from .conventions import cs_phase_signs, num_coeffs, sh_index  # noqa: E402
 from .sh import convert_convention, sh_eval  # noqa: E402
 from .mesh import Mesh, MeshPart, load_mesh, mesh_hash  # noqa: E402,F401

@@ -3,12 +3,31 @@
 Every mesh is z-up (the SH convention), returned as a TriMesh with vertices (V, 3) float64,
 faces (F, 3) int32 (counter-clockwise seen from outside) and unit vertex normals (V, 3). PRT is
 per vertex, so surfaces that should show shadows are finely tessellated.
+
+The meshes are the same bits on every CPU (issue N): their sines and cosines come from mpmath, not
+numpy or libm, whose results differ in the last bit between CPUs with and without FMA (measured
+under qemu-x86_64 -cpu Nehalem), and no product goes through BLAS.
 """
 from __future__ import annotations
 
 from typing import Callable, NamedTuple
 
+import mpmath
 import numpy as np
+
+
+def _elementwise(f, x) -> np.ndarray:
+    x = np.asarray(x, dtype=np.float64)
+    return np.array([float(f(mpmath.mpf(float(v)))) for v in x.ravel()]).reshape(x.shape)
+
+
+def _sin(x) -> np.ndarray:
+    """Correctly rounded sin, the same on every CPU (mpmath at double precision)."""
+    return _elementwise(mpmath.sin, x)
+
+
+def _cos(x) -> np.ndarray:
+    return _elementwise(mpmath.cos, x)
 
 
 class TriMesh(NamedTuple):
@@ -70,7 +89,8 @@ def uv_sphere(centre, radius: float, n_lon: int = 48, n_lat: int = 25):
 
     def fn(u, v):
         phi, theta = 2 * np.pi * u, np.pi * v
-        return c + radius * np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], -1)
+        st = _sin(theta)
+        return c + radius * np.stack([st * _cos(phi), st * _sin(phi), _cos(theta)], -1)
 
     v, f = parametric(fn, n_lon, n_lat, wrap_u=True)
     return v, f[:, ::-1].copy()  # (phi, theta) grid winds clockwise seen from outside: flip
@@ -80,7 +100,7 @@ def box(centre, size, angle_z_deg: float = 0.0, n: int = 11):
     """Axis box of edge lengths `size` rotated about z; each face its own n x n grid (sharp edges)."""
     c, s = np.asarray(centre, float), np.asarray(size, float) / 2
     a = np.radians(angle_z_deg)
-    rot = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+    ca, sa = float(_cos(a)), float(_sin(a))
     parts = []
     for axis in range(3):
         for sign in (1.0, -1.0):
@@ -93,7 +113,8 @@ def box(centre, size, angle_z_deg: float = 0.0, n: int = 11):
                 p[..., axis] = sign * s[axis]
                 p[..., o1] = (2 * u - 1) * s[o1]
                 p[..., o2] = (2 * v - 1) * s[o2]
-                return p @ rot.T + c
+                x, y = p[..., 0] * ca - p[..., 1] * sa, p[..., 0] * sa + p[..., 1] * ca  # about z, elementwise
+                return np.stack([x, y, p[..., 2]], -1) + c
 
             parts.append(parametric(fn, n, n))
     return _merge(parts)
@@ -105,8 +126,8 @@ def torus_knot(centre, p: int = 2, q: int = 3, scale: float = 0.25, tube: float 
     t = np.linspace(0, 2 * np.pi, n_u, endpoint=False)
 
     def curve(t):
-        r = 2 + np.cos(q * t)
-        return scale * np.stack([r * np.cos(p * t), r * np.sin(p * t), -np.sin(q * t)], -1)
+        r = 2 + _cos(q * t)
+        return scale * np.stack([r * _cos(p * t), r * _sin(p * t), -_sin(q * t)], -1)
 
     h = 1e-4
     pts = curve(t)
@@ -117,7 +138,7 @@ def torus_knot(centre, p: int = 2, q: int = 3, scale: float = 0.25, tube: float 
     bin_ /= np.linalg.norm(bin_, axis=1, keepdims=True)
     nor = np.cross(bin_, tan)
     ang = np.linspace(0, 2 * np.pi, n_v, endpoint=False)
-    ring = np.cos(ang)[None, :, None] * nor[:, None, :] + np.sin(ang)[None, :, None] * bin_[:, None, :]
+    ring = _cos(ang)[None, :, None] * nor[:, None, :] + _sin(ang)[None, :, None] * bin_[:, None, :]
     verts = (c + pts[:, None, :] + tube * ring).reshape(-1, 3)
     faces = _grid_faces(n_u, n_v, True, True)
     # The frame (nor, bin, tan) is right-handed, so this grid winds clockwise seen from outside: flip.

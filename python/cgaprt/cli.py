@@ -345,9 +345,10 @@ def cmd_reproduce(args) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     top = _Parser(prog="cgaprt", description="Precomputed radiance transfer with spherical harmonics and CGA rotors.", epilog=EPILOG)
-    from . import __version__
+    from . import ISA_LEVEL, MAX_BANDS, __version__
 
-    top.add_argument("--version", action="version", version=f"cgaprt {__version__}")
+    top.add_argument("--version", action="version",
+                     version=f"cgaprt {__version__} (bands 1..{MAX_BANDS}, instruction set {ISA_LEVEL})")
     sub = top.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
 

@@ -255,6 +255,38 @@ struct BakeContext::Impl {
     }
   }
 
+  // Barycentrics (w1, w2) of the hit of vertex v's ray along sample j on triangle f, recomputed here
+  // (Moller-Trumbore in double, clamped into the triangle) rather than taken from Embree: Embree's u, v
+  // come from approximate-reciprocal instructions whose last bits differ between CPUs (AMD, Intel,
+  // emulators), while these depend only on which triangle was hit (docs/portability.md).
+  void hit_barycentrics(std::size_t v, std::uint32_t j, const std::uint32_t* f, float& w1, float& w2) const {
+    const float* p = mesh.positions.data() + 3 * v;
+    const float* e = mesh.offset_normals.data() + 3 * v;
+    const double o[3] = {double(p[0] + offset * e[0]), double(p[1] + offset * e[1]), double(p[2] + offset * e[2])};
+    const double d[3] = {st.x[j], st.y[j], st.z[j]};
+    const float* q0 = mesh.positions.data() + 3 * std::size_t(f[0]);
+    const float* q1 = mesh.positions.data() + 3 * std::size_t(f[1]);
+    const float* q2 = mesh.positions.data() + 3 * std::size_t(f[2]);
+    double e1[3], e2[3], tv[3];
+    for (int c = 0; c < 3; ++c) {
+      e1[c] = double(q1[c]) - q0[c];
+      e2[c] = double(q2[c]) - q0[c];
+      tv[c] = o[c] - q0[c];
+    }
+    const double pv[3] = {d[1] * e2[2] - d[2] * e2[1], d[2] * e2[0] - d[0] * e2[2], d[0] * e2[1] - d[1] * e2[0]};
+    const double qv[3] = {tv[1] * e1[2] - tv[2] * e1[1], tv[2] * e1[0] - tv[0] * e1[2], tv[0] * e1[1] - tv[1] * e1[0]};
+    const double det = e1[0] * pv[0] + e1[1] * pv[1] + e1[2] * pv[2];
+    double b1 = 0.0, b2 = 0.0;
+    if (det != 0.0) {
+      b1 = (tv[0] * pv[0] + tv[1] * pv[1] + tv[2] * pv[2]) / det;
+      b2 = (d[0] * qv[0] + d[1] * qv[1] + d[2] * qv[2]) / det;
+    }
+    b1 = std::min(std::max(b1, 0.0), 1.0);
+    b2 = std::min(std::max(b2, 0.0), 1.0 - b1);
+    w1 = float(b1);
+    w2 = float(b2);
+  }
+
   // A bounce: gather the previous pass's transfer at the hit points of the blocked rays.
   void bounce_vertex(std::size_t v, const float* prev, float* T, Scratch& s) const {
     std::fill(T, T + nc, 0.0f);
@@ -272,7 +304,9 @@ struct BakeContext::Impl {
       const std::uint32_t j = s.idx[k];
       const std::size_t h = std::size_t(s.prim[k]);
       const std::uint32_t* f = tri + 3 * h;
-      const float w1 = s.u[k], w2 = s.v[k], w0 = 1.0f - w1 - w2;
+      float w1, w2;
+      hit_barycentrics(v, j, f, w1, w2);
+      const float w0 = 1.0f - w1 - w2;
       const float* g = face_normals.data() + 3 * h;
       const bool back = g[0] * st.x[j] + g[1] * st.y[j] + g[2] * st.z[j] > 0.0f;
       if (back && !mesh.two_sided[h]) continue;

@@ -1,0 +1,49 @@
+"""Digests of every kind of kernel output, for comparing instruction-set levels and CPUs (issue N).
+
+Run as a script (`python tests/isa_digest.py`, with CGAPRT_ISA set or not, natively or under
+qemu-x86_64 -cpu ...): prints one JSON object {"level": ..., output name: sha256 of its bytes}.
+Inputs are fixed and small, so it runs in seconds natively and in a minute or two under qemu.
+"""
+import hashlib
+import json
+
+import numpy as np
+
+import cgaprt
+from cgaprt import assets
+
+
+def _digest(a) -> str:
+    return hashlib.sha256(np.ascontiguousarray(a).tobytes()).hexdigest()[:24]
+
+
+def digests() -> dict:
+    rng = np.random.default_rng(7)
+    out = {"level": cgaprt.ISA_LEVEL}
+    d = rng.normal(size=(1000, 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    for bands in (3, 5, 8):
+        out[f"sh_eval_{bands}"] = _digest(cgaprt.sh_eval(d, bands))
+    q = rng.normal(size=(257, 4))
+    for dtype in (np.float32, np.float64):
+        for bands in (3, 4, 5, 6, 8):
+            c = rng.normal(size=(257, bands * bands, 3)).astype(dtype)
+            for method in ("exact", "paper"):
+                name = f"rotate_{method}_{bands}_{np.dtype(dtype).name}"
+                out[name + "_batch"] = _digest(cgaprt.rotate(c, q.astype(dtype), method=method))
+                out[name + "_one"] = _digest(cgaprt.rotate(c[0, :, 0], q[0].astype(dtype), method=method))
+                out[name + "_one_rgb"] = _digest(cgaprt.rotate(c[0], q[0].astype(dtype), method=method))
+    image = rng.random((32, 64, 3)).astype(np.float32)
+    light = cgaprt.project_envmap(image, 3, layout="latlong")
+    out["project_envmap"] = _digest(light)
+    mesh = assets.demo_scene()
+    for mode, bounces in (("unshadowed", 1), ("shadowed", 1), ("interreflected", 1)):
+        t = cgaprt.bake(mesh.vertices, mesh.faces, mesh.normals, bands=3, mode=mode, samples=64, bounces=bounces,
+                        progress=False, threads=2)
+        out[f"bake_{mode}"] = _digest(t)
+        out[f"shade_{mode}"] = _digest(cgaprt.shade(t, light))
+    return out
+
+
+if __name__ == "__main__":
+    print(json.dumps(digests()))

@@ -1,0 +1,67 @@
+"""Issue N: one build runs on every x86-64 CPU, dispatches to the best level it runs, and every level
+(and every CPU) gives the same bits (docs/portability.md)."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import cgaprt
+from cgaprt import _cpu
+
+HERE = Path(__file__).resolve().parent
+DIGEST = [sys.executable, str(HERE / "isa_digest.py")]
+LEVELS = [level for level in ("baseline", "avx2", "avx512") if _cpu.runs(level)]
+pytestmark = pytest.mark.skipif(cgaprt.ISA_LEVEL == "native", reason="a CGAPRT_NATIVE=ON build has one level")
+
+
+def _digests(env_extra: dict, prefix=()) -> dict:
+    env = dict(os.environ, **env_extra)
+    r = subprocess.run([*prefix, *DIGEST], env=env, capture_output=True, text=True, timeout=1500)
+    assert r.returncode == 0, r.stderr[-3000:]
+    return json.loads(r.stdout)
+
+
+@pytest.fixture(scope="module")
+def native_digests():
+    return _digests({})
+
+
+def test_import_picks_the_best_level_this_cpu_runs():
+    assert cgaprt.ISA_LEVEL == (os.environ.get("CGAPRT_ISA") or LEVELS[-1])
+    r = subprocess.run([sys.executable, "-m", "cgaprt.cli", "--version"], capture_output=True, text=True)
+    assert f"instruction set {cgaprt.ISA_LEVEL}" in r.stdout
+
+
+@pytest.mark.parametrize("level", LEVELS)
+def test_every_level_gives_the_same_bits(level, native_digests):
+    forced = _digests({"CGAPRT_ISA": level})
+    assert forced.pop("level") == level
+    expected = dict(native_digests)
+    expected.pop("level")
+    assert {k: v for k, v in forced.items() if expected[k] != v} == {}
+
+
+@pytest.mark.parametrize("value,message", [("sse9", "CGAPRT_ISA='sse9': expected one of baseline, avx2, avx512")])
+def test_a_bad_level_is_refused_in_one_line(value, message):
+    r = subprocess.run([sys.executable, "-c", "import cgaprt"], env=dict(os.environ, CGAPRT_ISA=value),
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and message in r.stderr
+
+
+QEMU = shutil.which("qemu-x86_64")
+
+
+@pytest.mark.skipif(QEMU is None, reason="qemu-user (apt-packages.txt) is not installed")
+@pytest.mark.parametrize("cpu,level", [("Nehalem", "baseline"), ("Haswell", "avx2")])
+def test_older_cpus_load_their_level_and_match(cpu, level, native_digests):
+    """Under qemu-user as an older CPU: the import picks that CPU's level (no SIGILL) and every output
+    has this machine's bits."""
+    emulated = _digests({}, prefix=(QEMU, "-cpu", cpu))
+    assert emulated.pop("level") == level
+    expected = dict(native_digests)
+    expected.pop("level")
+    assert {k: v for k, v in emulated.items() if expected[k] != v} == {}
