@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import cgaprt
@@ -65,3 +66,25 @@ def test_older_cpus_load_their_level_and_match(cpu, level, native_digests):
     expected = dict(native_digests)
     expected.pop("level")
     assert {k: v for k, v in emulated.items() if expected[k] != v} == {}
+
+
+@pytest.mark.skipif(len(LEVELS) < 2, reason="this CPU runs one level only")
+def test_a_cluster_of_workers_at_different_levels_bakes_the_local_bits():
+    """Dask workers forcing different levels (a farm of mixed CPUs) give the local bake's bits."""
+    distributed = pytest.importorskip("distributed")
+    from cgaprt import assets
+
+    workers = {f"w-{level}": {"cls": distributed.Nanny,
+                              "options": {"nthreads": 1, "env": {"CGAPRT_ISA": level}}} for level in LEVELS}
+    scheduler = {"cls": distributed.Scheduler, "options": {"dashboard_address": None}}
+    v, f = assets._merge([assets.plane(1.5, 21), assets.uv_sphere((0, 0, 0.6), 0.5, 24, 13)])
+    kw = dict(bands=3, mode="interreflected", bounces=2, samples=64, seed=3, progress=False)
+    local = cgaprt.bake(v, f, **kw)
+    with distributed.SpecCluster(scheduler=scheduler, workers=workers) as cluster, distributed.Client(cluster) as client:
+        client.wait_for_workers(len(LEVELS))
+        levels = client.run(lambda: __import__("cgaprt").ISA_LEVEL)
+        assert sorted(levels.values()) == sorted(LEVELS)
+        with distributed.get_task_stream(client) as tasks:
+            remote = cgaprt.bake(v, f, scheduler=client, chunk_size=100, **kw)
+    assert len({t["worker"] for t in tasks.data}) == len(LEVELS), "every level's worker baked chunks"
+    assert np.array_equal(local, remote)
