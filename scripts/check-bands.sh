@@ -2,9 +2,9 @@
 # Build cgaprt for another band count end to end and check it: CGAPRT_BANDS=N pip install (kernels
 # regenerated for 1..N at configure time, runtime, Python; one instruction-set level, baseline, to
 # keep the build short) into DIR/site, then, with that package first on the path, at N bands:
-# cgaprt project of an analytic light and of an image, sh_eval against scipy, the projection against
-# scipy's SH times the exact texel solid angles, and the exact rotation (double) against re-projection
-# of the rotated function and against the Ivanic-Ruedenberg recurrence.
+# cgaprt project of an analytic light and of an image, sh_eval against scipy, the projection of known
+# coefficients (re-projection) and of an image (its 8-band prefix), and the exact rotation (double)
+# against re-projection of the rotated function and against the Ivanic-Ruedenberg recurrence.
 # Usage (from a clone, after scripts/install-debian.sh): sh scripts/check-bands.sh N [DIR]
 set -eu
 cd "$(dirname "$0")/.."
@@ -57,12 +57,16 @@ reproj = (real_sh_scipy(s, n) * wt[:, None]).T @ g
 perr = np.abs(cgaprt.rotate(c, q) - reproj).max()
 assert perr < 1e-10, f"exact rotation at {n} bands against re-projection: max difference {perr}"
 
-# projection: scipy's SH at the texel centres times the exact solid angles (subsamples=1)
+# projection: of a band-limited function by quadrature, exact (re-projection of known coefficients);
+# of an image, its first 8 bands equal the committed kernels' 8-band projection
+c = rng.normal(size=(n * n, 3))
+pf = cgaprt.project_function(lambda d: real_sh_scipy(d, n) @ c, n, samples=4 * n * n * 4)
+pe = np.abs(pf - c).max()
+assert pe < 1e-10, f"project_function at {n} bands against the projected coefficients: max difference {pe}"
 img = np.random.default_rng(3).random((64, 128, 3), dtype=np.float32)
-dirs, omega = cgaprt.envmap_texel_directions("latlong", 128, 64)
-ref_p = np.einsum("hwi,hwc,hw->ic", real_sh_scipy(dirs, n), img.astype(np.float64), omega)
-pe = np.abs(cgaprt.project_envmap(img, n, layout="latlong", subsamples=1) - ref_p).max()
-assert pe < 1e-10, f"project_envmap at {n} bands against scipy: max difference {pe}"
+p8 = cgaprt.project_envmap(img, 8, layout="latlong")
+pi = np.abs(cgaprt.project_envmap(img, n, layout="latlong")[:64] - p8).max()
+assert pi < 1e-12, f"project_envmap at {n} bands: its first 8 bands differ from the 8-band projection by {pi}"
 print(f"cgaprt at {n} bands ({cgaprt.__file__}): sh_eval vs scipy {err:.1e}, exact rotation vs Ivanic {rerr:.1e}, "
-      f"vs re-projection {perr:.1e}, projection vs scipy {pe:.1e}")
+      f"vs re-projection {perr:.1e}; projection of known coefficients {pe:.1e}, image prefix {pi:.1e}")
 PY

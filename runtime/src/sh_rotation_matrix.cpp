@@ -50,47 +50,58 @@ void rotate_one(RotationMethod method, int bands, bool cs_phase, const T q[4], c
 
 // Path (b) on up to 8 sets (one staging block of the generated kernels): transpose them into
 // [coef * channel][set] with the kernels' staging transposes, multiply by the blocks with the 8 sets
-// as one vector, transpose back. The block is read whole before it is written, so in == out is
-// fine; a short block (rows < 8) computes its sets exactly as a full one does.
-template <class T, int C>  // C > 0: channel count known at compile time (1, 3), accumulators in registers
-void apply_rows(int bands, const T* packed, std::size_t rows, const T* in, T* out, int channels, T (*tin)[8],
-                T (*tout)[8]) {
-  using kernels::staging::kRows;
-  static_assert(kRows == 8, "tin/tout rows are 8 sets wide");
-  // GCC/Clang vector extension: one row of 8 sets (AVX: one float or two double registers). Written
-  // explicitly because the auto-vectoriser, given a fixed-length inner loop, vectorised the j loop
-  // instead (gathers; 3-4x slower for one channel).
-  typedef T vec __attribute__((vector_size(kRows * sizeof(T))));
-  const int c = C > 0 ? C : channels, count = bands * bands * c;
+// as 256-bit vectors (apply_lanes), transpose back. The block is read whole before it is written, so
+// in == out is fine; a short block (rows < 8) computes its sets exactly as a full one does.
+// Lanes [Off, Off + W) of every staged row through the blocks, one W-lane vector a row (GCC/Clang
+// vector extension). Written explicitly because the auto-vectoriser, given a fixed-length inner loop,
+// vectorised the j loop instead (gathers; 3-4x slower for one channel).
+template <class T, int C, int W, int Off>  // C > 0: channel count known at compile time (1, 3)
+void apply_lanes(int bands, const T* packed, int c, T (*tin)[8], T (*tout)[8]) {
+  typedef T vec __attribute__((vector_size(W * sizeof(T))));
   auto row = [&](int r) {
     vec v;
-    std::memcpy(&v, tin[r], sizeof v);
+    std::memcpy(&v, tin[r] + Off, sizeof v);
     return v;
   };
-  kernels::staging::load_rows(in, std::size_t(count), rows, count, tin);
   for (int k = 0; k < c; ++k) {
     const vec v = packed[0] * row(k);  // band 0
-    std::memcpy(tout[k], &v, sizeof v);
+    std::memcpy(tout[k] + Off, &v, sizeof v);
   }
   for (int l = 1; l < bands; ++l) {
     const int size = 2 * l + 1, base = l * l;
     const T* block = packed + sh_rotation_block_offset(l);
     for (int i = 0; i < size; ++i) {
-      if constexpr (C > 0) {
+      if constexpr (C > 0) {  // accumulators in registers
         vec acc[C] = {};
         for (int j = 0; j < size; ++j) {
           const T d = block[i * size + j];
           for (int k = 0; k < C; ++k) acc[k] += d * row((base + j) * C + k);
         }
-        for (int k = 0; k < C; ++k) std::memcpy(tout[(base + i) * C + k], &acc[k], sizeof acc[k]);
+        for (int k = 0; k < C; ++k) std::memcpy(tout[(base + i) * C + k] + Off, &acc[k], sizeof acc[k]);
       } else {
         for (int k = 0; k < c; ++k) {
           vec acc{};
           for (int j = 0; j < size; ++j) acc += block[i * size + j] * row((base + j) * c + k);
-          std::memcpy(tout[(base + i) * c + k], &acc, sizeof acc);
+          std::memcpy(tout[(base + i) * c + k] + Off, &acc, sizeof acc);
         }
       }
     }
+  }
+}
+
+template <class T, int C>
+void apply_rows(int bands, const T* packed, std::size_t rows, const T* in, T* out, int channels, T (*tin)[8],
+                T (*tout)[8]) {
+  using kernels::staging::kRows;
+  static_assert(kRows == 8, "tin/tout rows are 8 sets wide");
+  const int c = C > 0 ? C : channels, count = bands * bands * c;
+  kernels::staging::load_rows(in, std::size_t(count), rows, count, tin);
+  if constexpr (sizeof(T) == 4) {
+    apply_lanes<T, C, 8, 0>(bands, packed, c, tin, tout);
+  } else {  // two halves: a row of 8 doubles as one 512-bit vector spilled its accumulators in the
+            // AVX2 build (1.2x the -march=native time at 3 channels; 0.15-0.2x of that split)
+    apply_lanes<T, C, 4, 0>(bands, packed, c, tin, tout);
+    apply_lanes<T, C, 4, 4>(bands, packed, c, tin, tout);
   }
   kernels::staging::store_rows(tout, count, out, std::size_t(count), rows);
 }
