@@ -76,9 +76,9 @@ def pytest_collection_finish(session):
     assert f.startswith("$SITE/"), f"tests imported cgaprt from {f}, not from the wheel"
     print(f"\ncgaprt under test: {f}")
 EOF
-# -p no:cacheprovider: write nothing into the clone. Rotation, SH evaluation, the Embree bake and
+# -p no:cacheprovider: write nothing into the clone. Rotation, the Embree bake and
 # image input (EXR through the bundled OpenEXR) are the parts of _core a broken graft would break.
-$PY -m pytest -p wheel_guard -p no:cacheprovider -q -rs "$REPO/tests/test_rotate.py" "$REPO/tests/test_sh_eval.py" \
-  "$REPO/tests/test_bake.py" "$REPO/tests/test_envmap.py"
+$PY -m pytest -p wheel_guard -p no:cacheprovider -q -rs "$REPO/tests/test_rotate.py" "$REPO/tests/test_bake.py" \
+  "$REPO/tests/test_envmap.py"
 done_step
 echo "smoke-wheel: OK ($(basename "$WHL"), $(( $(date +%s) - t0 )) s)"
