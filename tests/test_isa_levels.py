@@ -26,6 +26,11 @@ def _digests(env_extra: dict, prefix=()) -> dict:
     return json.loads(r.stdout)
 
 
+def _differing(got: dict, expected: dict) -> dict:
+    """The outputs whose digests differ (the level names aside)."""
+    return {k: v for k, v in got.items() if k != "level" and expected[k] != v}
+
+
 @pytest.fixture(scope="module")
 def native_digests():
     return _digests({})
@@ -40,10 +45,8 @@ def test_import_picks_the_best_level_this_cpu_runs():
 @pytest.mark.parametrize("level", LEVELS)
 def test_every_level_gives_the_same_bits(level, native_digests):
     forced = _digests({"CGAPRT_ISA": level})
-    assert forced.pop("level") == level
-    expected = dict(native_digests)
-    expected.pop("level")
-    assert {k: v for k, v in forced.items() if expected[k] != v} == {}
+    assert forced["level"] == level
+    assert _differing(forced, native_digests) == {}
 
 
 @pytest.mark.parametrize("value,message", [("sse9", "CGAPRT_ISA='sse9': expected one of baseline, avx2, avx512")])
@@ -62,10 +65,8 @@ def test_older_cpus_load_their_level_and_match(cpu, level, native_digests):
     """Under qemu-user as an older CPU: the import picks that CPU's level (no SIGILL) and every output
     has this machine's bits."""
     emulated = _digests({}, prefix=(QEMU, "-cpu", cpu))
-    assert emulated.pop("level") == level
-    expected = dict(native_digests)
-    expected.pop("level")
-    assert {k: v for k, v in emulated.items() if expected[k] != v} == {}
+    assert emulated["level"] == level
+    assert _differing(emulated, native_digests) == {}
 
 
 @pytest.mark.skipif(len(LEVELS) < 2, reason="this CPU runs one level only")
