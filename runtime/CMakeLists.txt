@@ -19,7 +19,7 @@ endif()
 # loop of _many keeps its control flow and stays scalar for n >= 4 (gcc -fopt-info-vec: "control
 # flow in loop"; bench_rotate exact_batch_a at n = 4 measured 44-87 ns scalar, not 6). Values are unchanged.
 # -ffp-contract=off: no fused multiply-adds unless written, so every instruction-set level below
-# rounds alike and gives bit-identical results (docs/portability.md). CGAPRT_NATIVE=ON (opt-in) builds
+# rounds alike (rotation excepted: cgaprt_rotation_fp_flags). CGAPRT_NATIVE=ON (opt-in) builds
 # for this machine's CPU only, with contraction allowed: fastest here, results may differ elsewhere.
 set(_cgaprt_opt ${_cgaprt_level} -fno-math-errno -fno-trapping-math)
 # Instruction-set levels (x86-64 psABI levels; docs/portability.md): the C++ libraries cgaprt::rotation
@@ -82,7 +82,7 @@ function(cgaprt_add_libraries suffix)
   target_include_directories(cgaprt_rotation${suffix} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
   target_link_libraries(cgaprt_rotation${suffix} PUBLIC cgaprt::kernels Threads::Threads)
-  target_compile_options(cgaprt_rotation${suffix} PRIVATE ${_flags})
+  target_compile_options(cgaprt_rotation${suffix} PRIVATE ${_flags} ${CGAPRT_ROTATION_FP_FLAGS})
 
   add_library(cgaprt_runtime${suffix} STATIC ${_runtime_sources})
   target_include_directories(cgaprt_runtime${suffix} PUBLIC
@@ -94,6 +94,19 @@ function(cgaprt_add_libraries suffix)
   target_compile_options(cgaprt_runtime${suffix} PRIVATE ${_flags})
 endfunction()
 
+# Rotation (cgaprt::rotation) fuses a*b+c into one rounding where the level has FMA: up to 1.5x
+# faster, and rounds differently from baseline, within a tested bound. The runtime (projection,
+# bake, shading) never fuses, so the baked transfer is bit-identical at every level (the rule:
+# docs/portability.md).
+function(cgaprt_rotation_fp_flags level out)
+  if(NOT CGAPRT_NATIVE AND level MATCHES "^(avx2|avx512)$")
+    set(${out} -ffp-contract=fast PARENT_SCOPE)
+  else()
+    set(${out} "" PARENT_SCOPE)
+  endif()
+endfunction()
+
+cgaprt_rotation_fp_flags(${_primary} CGAPRT_ROTATION_FP_FLAGS)
 cgaprt_add_libraries("" ${CGAPRT_ISA_FLAGS_${_primary}})
 add_library(cgaprt::rotation ALIAS cgaprt_rotation)
 add_library(cgaprt::runtime ALIAS cgaprt_runtime)
@@ -102,6 +115,7 @@ set_target_properties(cgaprt_runtime PROPERTIES EXPORT_NAME runtime)
 if(CGAPRT_BUILD_PYTHON)
   foreach(_level ${CGAPRT_ISA_LEVELS})
     if(NOT _level STREQUAL _primary)
+      cgaprt_rotation_fp_flags(${_level} CGAPRT_ROTATION_FP_FLAGS)
       cgaprt_add_libraries("_${_level}" ${CGAPRT_ISA_FLAGS_${_level}})
     endif()
   endforeach()

@@ -1,11 +1,13 @@
 """Digests of every kind of kernel output, for comparing instruction-set levels and CPUs (issue N).
 
-Run as a script (`python tests/isa_digest.py`, with CGAPRT_ISA set or not, natively or under
-qemu-x86_64 -cpu ...): prints one JSON object {"level": ..., output name: sha256 of its bytes}.
-Inputs are fixed and small, so it runs in seconds natively and in a minute or two under qemu.
+Run as a script (`python tests/isa_digest.py [SAVE.npz]`, with CGAPRT_ISA set or not, natively or
+under qemu-x86_64 -cpu ...): prints one JSON object {"level": ..., output name: sha256 of its bytes};
+with SAVE.npz, also writes the rotation outputs there (they may differ between levels within a
+bound: ``FUSED`` below). Inputs are fixed and small: seconds natively, a minute or two under qemu.
 """
 import hashlib
 import json
+import sys
 
 import numpy as np
 
@@ -17,7 +19,18 @@ def _digest(a) -> str:
     return hashlib.sha256(np.ascontiguousarray(a).tobytes()).hexdigest()[:24]
 
 
-def digests() -> dict:
+# The rounding rule (docs/portability.md): the generated rotation kernels fuse multiply-adds at the
+# levels that have FMA, so rotation outputs agree bit for bit among those levels and differ from
+# baseline within ROTATION_BOUND; every other output is bit-identical at every level.
+FUSED = {"baseline": False, "avx2": True, "avx512": True}
+
+
+def is_rotation(name: str) -> bool:
+    return name.startswith("rotate_")
+
+
+def digests(saved=None) -> dict:
+    """{"level": ..., name: digest}; rotation outputs also go into ``saved`` (a dict) when given."""
     rng = np.random.default_rng(7)
     out = {"level": cgaprt.ISA_LEVEL}
     d = rng.normal(size=(1000, 3))
@@ -30,9 +43,12 @@ def digests() -> dict:
             c = rng.normal(size=(257, bands * bands, 3)).astype(dtype)
             for method in ("exact", "paper"):
                 name = f"rotate_{method}_{bands}_{np.dtype(dtype).name}"
-                out[name + "_batch"] = _digest(cgaprt.rotate(c, q.astype(dtype), method=method))
-                out[name + "_one"] = _digest(cgaprt.rotate(c[0, :, 0], q[0].astype(dtype), method=method))
-                out[name + "_one_rgb"] = _digest(cgaprt.rotate(c[0], q[0].astype(dtype), method=method))
+                for suffix, coeffs, rotor in (("_batch", c, q), ("_one", c[0, :, 0], q[0]), ("_one_rgb", c[0], q[0])):
+                    rotated = cgaprt.rotate(coeffs, rotor.astype(dtype), method=method)
+                    out[name + suffix] = _digest(rotated)
+                    if saved is not None:
+                        saved[name + suffix] = rotated
+                        saved[name + suffix + "_input"] = coeffs
     image = rng.random((32, 64, 3)).astype(np.float32)
     light = cgaprt.project_envmap(image, 3, layout="latlong")
     out["project_envmap"] = _digest(light)
@@ -46,4 +62,7 @@ def digests() -> dict:
 
 
 if __name__ == "__main__":
-    print(json.dumps(digests()))
+    arrays = {} if len(sys.argv) > 1 else None
+    print(json.dumps(digests(arrays)))
+    if arrays is not None:
+        np.savez(sys.argv[1], **arrays)

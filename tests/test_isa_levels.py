@@ -1,5 +1,6 @@
 """Issue N: one build runs on every x86-64 CPU, dispatches to the best level it runs, and every level
-(and every CPU) gives the same bits (docs/portability.md)."""
+(and every CPU) gives the same bits, except rotation between levels with and without FMA, which
+stays within a bound (the rule: docs/portability.md, isa_digest.FUSED)."""
 import json
 import os
 import shutil
@@ -12,28 +13,61 @@ import pytest
 
 import cgaprt
 from cgaprt import _cpu
+from isa_digest import FUSED, is_rotation
 
 HERE = Path(__file__).resolve().parent
 DIGEST = [sys.executable, str(HERE / "isa_digest.py")]
+# Rotation with and without fused multiply-adds: per set, the largest difference in any coefficient,
+# in units of the float type's epsilon times that set's coefficient norm. Measured at most 10.3
+# (exact, double, 8 bands, batched); 32 leaves room and is still ~1e-14 in double, 4e-6 in float.
+ROTATION_BOUND_EPS = 32
 LEVELS = [level for level in ("baseline", "avx2", "avx512") if _cpu.runs(level)]
 pytestmark = pytest.mark.skipif(cgaprt.ISA_LEVEL == "native", reason="a CGAPRT_NATIVE=ON build has one level")
 
 
-def _digests(env_extra: dict, prefix=()) -> dict:
+class Run(dict):
+    """One run of isa_digest.py: its digests, and the file with its rotation outputs."""
+
+    def __init__(self, digests: dict, arrays: Path):
+        super().__init__(digests)
+        self.arrays = arrays
+
+
+def _digests(env_extra: dict, tmp: Path, prefix=()) -> Run:
     env = dict(os.environ, **env_extra)
-    r = subprocess.run([*prefix, *DIGEST], env=env, capture_output=True, text=True, timeout=1500)
+    arrays = tmp / f"rotations-{len(list(tmp.glob('*.npz')))}.npz"
+    r = subprocess.run([*prefix, *DIGEST, str(arrays)], env=env, capture_output=True, text=True, timeout=1500)
     assert r.returncode == 0, r.stderr[-3000:]
-    return json.loads(r.stdout)
+    return Run(json.loads(r.stdout), arrays)
 
 
-def _differing(got: dict, expected: dict) -> dict:
-    """The outputs whose digests differ (the level names aside)."""
-    return {k: v for k, v in got.items() if k != "level" and expected[k] != v}
+def _rotation_excess(got: Run, expected: Run, names) -> dict:
+    """Rotation outputs farther apart than ROTATION_BOUND_EPS, with their distance in those units."""
+    a, b = np.load(got.arrays), np.load(expected.arrays)
+    out = {}
+    for name in names:
+        x, y, c = a[name].astype(np.float64), b[name].astype(np.float64), b[name + "_input"].astype(np.float64)
+        axis = -2 if c.ndim == 3 else 0  # the coefficient axis: (sets, n^2, channels), (n^2, channels), (n^2,)
+        norm = np.sqrt((c * c).sum(axis=axis, keepdims=True))
+        units = float((np.abs(x - y) / (norm * np.finfo(b[name].dtype).eps)).max())
+        if units > ROTATION_BOUND_EPS:
+            out[name] = units
+    return out
+
+
+def _differing(got: Run, expected: Run) -> dict:
+    """The outputs that break the rule: digests that differ where bits must agree, and rotation
+    outputs beyond the bound where FMA use differs between the two levels."""
+    same_rounding = FUSED[got["level"]] == FUSED[expected["level"]]
+    differ = {k for k, v in got.items() if k != "level" and expected[k] != v}
+    broken = {k: got[k] for k in differ if not (is_rotation(k) and not same_rounding)}
+    broken.update(_rotation_excess(got, expected, sorted(k for k in differ if is_rotation(k) and not same_rounding)))
+    return broken
 
 
 @pytest.fixture(scope="module")
-def native_digests():
-    return _digests({})
+def native_digests(tmp_path_factory):
+    return _digests({}, tmp_path_factory.mktemp("isa"))
 
 
 def test_import_picks_the_best_level_this_cpu_runs():
@@ -44,7 +78,7 @@ def test_import_picks_the_best_level_this_cpu_runs():
 
 @pytest.mark.parametrize("level", LEVELS)
 def test_every_level_gives_the_same_bits(level, native_digests):
-    forced = _digests({"CGAPRT_ISA": level})
+    forced = _digests({"CGAPRT_ISA": level}, native_digests.arrays.parent)
     assert forced["level"] == level
     assert _differing(forced, native_digests) == {}
 
@@ -63,8 +97,8 @@ QEMU = shutil.which("qemu-x86_64")
 @pytest.mark.parametrize("cpu,level", [("Nehalem", "baseline"), ("Haswell", "avx2")])
 def test_older_cpus_load_their_level_and_match(cpu, level, native_digests):
     """Under qemu-user as an older CPU: the import picks that CPU's level (no SIGILL) and every output
-    has this machine's bits."""
-    emulated = _digests({}, prefix=(QEMU, "-cpu", cpu))
+    has this machine's bits, under the rule."""
+    emulated = _digests({}, native_digests.arrays.parent, prefix=(QEMU, "-cpu", cpu))
     assert emulated["level"] == level
     assert _differing(emulated, native_digests) == {}
 
