@@ -6,7 +6,10 @@
 from __future__ import annotations
 
 import hashlib
+import io
+import re
 import sys
+import tokenize
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -108,17 +111,46 @@ def _with_includes(env: jinja2.Environment, names) -> set:
     return seen
 
 
+def python_fingerprint(source: str) -> str:
+    """What of a generator module can change the output: its tokens without comments, line layout
+    or indentation width, nor statements that are a bare string (docstrings). Editing those
+    restamps nothing. Tokens, not the syntax tree: ast.dump differs between Python versions."""
+    kept, line = [], []
+    for tok in tokenize.generate_tokens(io.StringIO(source).readline):
+        if tok.type in (tokenize.COMMENT, tokenize.NL):
+            continue
+        if tok.type in (tokenize.INDENT, tokenize.DEDENT):  # block structure, not its width
+            kept.append(">" if tok.type == tokenize.INDENT else "<")
+        elif tok.type in (tokenize.NEWLINE, tokenize.ENDMARKER):
+            if not (len(line) == 1 and line[0].type == tokenize.STRING):
+                kept += [t.string for t in line] + ["\n"]
+            line = []
+        else:
+            line.append(tok)
+    return " ".join(kept)
+
+
+# A {# #} comment prints nothing; with trim_blocks it also takes the newline after it, and with
+# lstrip_blocks the indentation before it when it starts a line (_environment).
+_JINJA_COMMENT = re.compile(r"^[ \t]*\{#.*?#\}\n?|\{#.*?#\}\n?", re.S | re.M)
+
+
+def template_fingerprint(source: str) -> str:
+    """A template without its {# ... #} comments, as jinja reads it (_JINJA_COMMENT)."""
+    return _JINJA_COMMENT.sub("", source)
+
+
 def _inputs_hash(env: jinja2.Environment, spec_text: str, template_names, options: Options) -> str:
     """Everything a generated file depends on: the spec, the templates it renders (with their
-    includes), the options and the generator's own sources."""
+    includes), the options and the generator's own code (python_fingerprint, template_fingerprint)."""
     h = hashlib.sha256()
     h.update(f"cgaprt-gen {__version__}\nmax_bands={options.max_bands}\n".encode())
     h.update(spec_text.encode())
     for name in sorted(_with_includes(env, set(template_names) | {"stamp.j2"})):
-        h.update((TEMPLATE_DIR / name).read_bytes())
+        h.update(template_fingerprint((TEMPLATE_DIR / name).read_text()).encode())
     for path in sorted(GENERATOR_DIR.rglob("*.py")):
         h.update(path.relative_to(GENERATOR_DIR).as_posix().encode())
-        h.update(path.read_bytes())
+        h.update(python_fingerprint(path.read_text()).encode())
     return "sha256:" + h.hexdigest()[:16]
 
 
