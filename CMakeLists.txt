@@ -1,18 +1,24 @@
 # File: CMakeLists.txt
 # Purpose: top-level build; delegates to generated/ (kernels), runtime/, python/, tests/cpp, bench/.
 cmake_minimum_required(VERSION 3.20)
-project(cgaprt VERSION 0.1.0 LANGUAGES CXX)
+# The version is written once, in the file VERSION (also read by pyproject.toml and the packages).
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" _cgaprt_version LIMIT_COUNT 1)
+project(cgaprt VERSION ${_cgaprt_version} LANGUAGES CXX)
 
 option(CGAPRT_BUILD_PYTHON "Build the pybind11 extension cgaprt._core" OFF)
 option(CGAPRT_BUILD_TESTS "Build GoogleTest tests (ctest)" ${PROJECT_IS_TOP_LEVEL})
 option(CGAPRT_BUILD_BENCH "Build the C++ benchmark binaries" ${PROJECT_IS_TOP_LEVEL})
 option(CGAPRT_NATIVE "Compile for the build machine's CPU only (-march=native; not portable, opt-in)" OFF)
-# Kernels for 1..CGAPRT_BANDS bands (the committed generated/ holds 8; another value regenerates
+# Kernels for 1..CGAPRT_BANDS bands (the committed generated/ holds CGAPRT_COMMITTED_BANDS; another value regenerates
 # into the build tree). The environment variable of the same name sets the default (pip install).
+# CGAPRT_COMMITTED_BANDS, the band count of generated/, is written once: DEFAULT_MAX_BANDS in
+# generator/pipeline.py.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/generator/pipeline.py" _committed REGEX "^DEFAULT_MAX_BANDS = [0-9]+")
+string(REGEX MATCH "[0-9]+" CGAPRT_COMMITTED_BANDS "${_committed}")
 if(DEFINED ENV{CGAPRT_BANDS} AND NOT "$ENV{CGAPRT_BANDS}" STREQUAL "")
   set(_bands_default $ENV{CGAPRT_BANDS})
 else()
-  set(_bands_default 8)
+  set(_bands_default ${CGAPRT_COMMITTED_BANDS})
 endif()
 set(CGAPRT_BANDS ${_bands_default} CACHE STRING "SH band counts 1..N to generate and build")
 if(NOT CGAPRT_BANDS MATCHES "^[0-9]+$" OR CGAPRT_BANDS LESS 1 OR CGAPRT_BANDS GREATER 32)

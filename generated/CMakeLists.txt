@@ -1,6 +1,6 @@
 # File: generated/CMakeLists.txt
 # Purpose: cgaprt::kernels, the generated headers (header-only, no dependencies). The committed ones
-# hold 1..8 bands; CGAPRT_BANDS=N (another band count) generates 1..N into the build tree at configure
+# hold 1..CGAPRT_COMMITTED_BANDS bands; CGAPRT_BANDS=N (another band count) generates 1..N into the build tree at configure
 # time. Top-level builds also regenerate generated/ when a spec, template or generator source changes.
 add_library(cgaprt_kernels INTERFACE)
 add_library(cgaprt::kernels ALIAS cgaprt_kernels)
@@ -37,7 +37,7 @@ function(cgaprt_check_generator_python)
 endfunction()
 
 set(_gen_fix "pass -DPython3_EXECUTABLE=/path/to/python with numpy, sympy and jinja2 (e.g. the .venv of scripts/install-debian.sh, or: pip install numpy sympy jinja2)")
-if(CGAPRT_BANDS EQUAL 8)
+if(CGAPRT_BANDS EQUAL CGAPRT_COMMITTED_BANDS)
   set(CGAPRT_KERNEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
   set(CGAPRT_GLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/glsl)
 else()
@@ -62,7 +62,7 @@ target_include_directories(cgaprt_kernels INTERFACE
   $<BUILD_INTERFACE:${CGAPRT_KERNEL_DIR}> $<INSTALL_INTERFACE:include>)
 
 option(CGAPRT_REGENERATE "Regenerate generated/ when specs, templates or the generator change" ${PROJECT_IS_TOP_LEVEL})
-if(CGAPRT_REGENERATE AND NOT SKBUILD AND CGAPRT_BANDS EQUAL 8)
+if(CGAPRT_REGENERATE AND NOT SKBUILD AND CGAPRT_BANDS EQUAL CGAPRT_COMMITTED_BANDS)
   cgaprt_check_generator_python()
   if(_cgaprt_gen_missing)
     # The committed headers are used as they are; only editing specs or templates needs the generator.

@@ -2,4 +2,7 @@
 
 Stages (one function each, see pipeline.py): parse -> expand -> simplify -> CSE -> IR -> backend -> templates.
 """
-__version__ = "0.1.0"
+from pathlib import Path
+
+# VERSION sits beside generator/: at the repository root, and in site-packages/cgaprt when installed.
+__version__ = (Path(__file__).resolve().parent.parent / "VERSION").read_text().strip()

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:1c7e8ff37e0fe015
+// inputs-hash: sha256:288f43e2dc63cc89
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
 // Every band count 1..8 behind one run-time `bands` argument; include sh_evalN.hpp
