@@ -13,8 +13,8 @@ import sympy as sp
 
 from cgaprt.generator import exact
 from cgaprt.generator.cli import main
-from cgaprt.generator.families import sh_rotate_paper, sh_rotate_points
-from cgaprt.generator.families.sh_rotate import quarter_turn_blocks
+from cgaprt.generator.families.rotation import paper, points
+from cgaprt.generator.families.rotation.exact import quarter_turn_blocks
 from sh_reference import real_sh_scipy
 
 REPO = Path(__file__).resolve().parent.parent
@@ -103,8 +103,8 @@ def test_quarter_turn_blocks_are_the_rotation(axis, turn):
 
 
 def test_point_sets_are_the_best_candidates():
-    for bands, index in sh_rotate_points.POINT_SET.items():
-        assert sh_rotate_points.best_candidate(bands) == index
+    for bands, index in points.POINT_SET.items():
+        assert points.best_candidate(bands) == index
 
 
 def _numeric_lobe(l: int, m: int) -> np.ndarray:
@@ -131,7 +131,7 @@ def _numeric_lobe(l: int, m: int) -> np.ndarray:
 
 def test_paper_lobes_match_a_numeric_search():
     bands = 9
-    directions, values = sh_rotate_paper.lobe_directions(bands)
+    directions, values = paper.lobe_directions(bands)
     for l in range(1, bands):
         for m in range(-l, l + 1):
             if m == 0:

@@ -1,14 +1,15 @@
 """Kernel families: how one spec becomes generated files. A spec file's stem selects its family
-(specs/<stem>.cga -> families/<stem>.py); specs without one use the plain family."""
+(specs/<stem>.cga -> FAMILIES[stem]); specs without one use the plain family."""
 from __future__ import annotations
 
-from . import plain, sh_eval, sh_rotate, sh_rotate_paper
-
+from . import plain
+from .rotation import exact, paper
+from .sh_eval import family as sh_eval
 
 FAMILIES = {
     "sh_eval": sh_eval.build,
-    "sh_rotate": sh_rotate.build,
-    "sh_rotate_paper": sh_rotate_paper.build,
+    "sh_rotate": exact.build,
+    "sh_rotate_paper": paper.build,
 }
 
 

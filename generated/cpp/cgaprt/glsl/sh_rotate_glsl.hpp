@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:71ba454e0381e279
+// inputs-hash: sha256:fde3aadc25b49f2f
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // The GLSL snippet sh_rotate.glsl as C++ strings, for engines that compile shaders at run time. The
 // text is split at line ends into 4 piece(s) of at most 16000 characters (compilers need
@@ -15,9 +15,9 @@ namespace glsl {
 
 constexpr const char* sh_rotate_pieces[] = {
     R"cgaprt_glsl(// generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:71ba454e0381e279
+// inputs-hash: sha256:fde3aadc25b49f2f
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
-// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
+// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
 // cgaprt_sh_rotateN(q, c, r): rotates N bands of coefficients c into r by the rotor q, packed
 // (w, x, y, z) in q[0..3] (R = w - x e23 - y e31 - z e12; the function is rotated, g(s) = f(R^-1 s)).

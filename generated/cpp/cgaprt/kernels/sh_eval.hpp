@@ -1,7 +1,7 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:288f43e2dc63cc89
+// inputs-hash: sha256:31232faf24323c3c
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
-// Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
+// Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // Every band count 1..8 behind one run-time `bands` argument; include sh_evalN.hpp
 // instead for one band count. Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a unit
 // vector. CsPhase = false: no Condon-Shortley phase (Y_1^-1 = +0.4886 y; the CGA construction,

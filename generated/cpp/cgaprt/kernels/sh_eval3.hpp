@@ -1,7 +1,7 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:288f43e2dc63cc89
+// inputs-hash: sha256:31232faf24323c3c
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
-// Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py).
+// Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 3 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
 // unit vector. CsPhase = false: no Condon-Shortley phase (Y_1^-1 = +0.4886 y; the CGA construction,
 // three.js, sphericart); CsPhase = true: with it (odd m negated; DirectXMath, the paper's Table 2).
@@ -15,7 +15,7 @@ namespace cgaprt {
 namespace kernels {
 
 namespace detail {
-// One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval_lanes.py):
+// One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval/lanes.py):
 // 3 vector operations, 0 blends, 1 vectors gathered from scalars, 5 scalar operations
 // and 2 stores, against 16 scalar operations and 9 stores. eval() returns false where
 // there is no lane form (double, or no vector extension): the scalar code runs.

@@ -1,7 +1,7 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:71ba454e0381e279
+// inputs-hash: sha256:fde3aadc25b49f2f
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
-// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
+// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
 // q = (w, x, y, z) is R = w - x e23 - y e31 - z e12 (the quaternion; the paper's [a, b, c, d]); the
 // function is rotated, g(s) = f(R^-1 s). Coefficients are [coef][channel]; in may equal out.

@@ -1,7 +1,7 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:71ba454e0381e279
+// inputs-hash: sha256:fde3aadc25b49f2f
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
-// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
+// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
 // q = (w, x, y, z) is R = w - x e23 - y e31 - z e12 (the quaternion; the paper's [a, b, c, d]); the
 // function is rotated, g(s) = f(R^-1 s). Coefficients are [coef][channel]; in may equal out.
@@ -368,7 +368,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
 // The float single set, one channel, re-evaluated at 16 fixed points (generator/families/
-// sh_rotate_points.py): 154 vector operations, 65 broadcasts, 4 stores. rotate() returns false
+// rotation/points.py): 154 vector operations, 65 broadcasts, 4 stores. rotate() returns false
 // where there is no such form (double, or no vector extension): the zyz path runs.
 template <class T>
 struct sh_rotate_5_points {

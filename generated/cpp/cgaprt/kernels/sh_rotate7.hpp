@@ -1,7 +1,7 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:71ba454e0381e279
+// inputs-hash: sha256:fde3aadc25b49f2f
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
-// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
+// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 7 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
 // q = (w, x, y, z) is R = w - x e23 - y e31 - z e12 (the quaternion; the paper's [a, b, c, d]); the
 // function is rotated, g(s) = f(R^-1 s). Coefficients are [coef][channel]; in may equal out.
@@ -578,7 +578,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_7_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
 // The single set, one channel, in lane vectors: SIMD within the set (generator/families/
-// sh_rotate_lanes.py: bands >= 1 as Z Y90^T Z Y90 Z, no shuffle across 128-bit halves in the
+// rotation/lanes.py: bands >= 1 as Z Y90^T Z Y90 Z, no shuffle across 128-bit halves in the
 // constant stages), for float (in double, 4 lanes, it was slower than the scalar form; RGB stays
 // scalar too, see there). Per set: 24 scalar operations and 127 vector multiply-adds, 94 lane
 // shuffles, 9 loads and 7 stores of 8 lanes (the cos/sin(m t) vectors t included), against the

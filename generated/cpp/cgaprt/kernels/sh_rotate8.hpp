@@ -1,7 +1,7 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:71ba454e0381e279
+// inputs-hash: sha256:fde3aadc25b49f2f
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
-// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py).
+// Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
 // q = (w, x, y, z) is R = w - x e23 - y e31 - z e12 (the quaternion; the paper's [a, b, c, d]); the
 // function is rotated, g(s) = f(R^-1 s). Coefficients are [coef][channel]; in may equal out.
@@ -704,7 +704,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_8_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
 // The single set, one channel, in lane vectors: SIMD within the set (generator/families/
-// sh_rotate_lanes.py: bands >= 1 as Z Y90^T Z Y90 Z, no shuffle across 128-bit halves in the
+// rotation/lanes.py: bands >= 1 as Z Y90^T Z Y90 Z, no shuffle across 128-bit halves in the
 // constant stages), for float (in double, 4 lanes, it was slower than the scalar form; RGB stays
 // scalar too, see there). Per set: 24 scalar operations and 155 vector multiply-adds, 111 lane
 // shuffles, 11 loads and 8 stores of 8 lanes (the cos/sin(m t) vectors t included), against the
@@ -903,7 +903,7 @@ struct sh_rotate_8_rgb {
 template <>
 struct sh_rotate_8_rgb<float> {
   static CGAPRT_KERNEL_INLINE bool rotate(float e_d1_01, float e_d1_02, float e_d1_10, float e_d1_11, float e_d1_12, float e_d1_20, float e_d1_21, float e_d1_22, float e_cb, float e_sb, float e_sa, float e_cg, float e_sg, float e_bc2, float e_bs2, float e_bc3, float e_bs3, float e_bc4, float e_bs4, float e_bc5, float e_bs5, float e_bc6, float e_bs6, float e_bc7, float e_bs7, float e_gc2, float e_gs2, float e_gc3, float e_gs3, float e_gc4, float e_gs4, float e_gc5, float e_gs5, float e_gc6, float e_gs6, float e_gc7, float e_gs7, float e_d1_00, float e_ca, float e_ac2, float e_as2, float e_ac3, float e_as3, float e_ac4, float e_as4, float e_ac5, float e_as5, float e_ac6, float e_as6, float e_ac7, float e_as7, const float* in, float* out) {
-    // Two m of one parity per 8-lane vector, R, G, B in each half (sh_rotate_rgb_lanes.py): 505 vector operations,
+    // Two m of one parity per 8-lane vector, R, G, B in each half (rotation/rgb_lanes.py): 505 vector operations,
     // 219 shuffles, 63 loads and 64 stores per set.
     (void)e_d1_01; (void)e_d1_02; (void)e_d1_10; (void)e_d1_11; (void)e_d1_12; (void)e_d1_20; (void)e_d1_21; (void)e_d1_22; (void)e_d1_00;
     typedef LaneVector<float, 8>::type V;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:58e8c7c2dad783ea
+// inputs-hash: sha256:780281acb7d70887
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -410,7 +410,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_paper_6_apply(T d1, T d2, T d3, T d4, T d5, 
 
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
-// The single set's factors d in lane vectors (generator/families/sh_rotate_paper_lanes.py), float:
+// The single set's factors d in lane vectors (generator/families/rotation/paper_lanes.py), float:
 // 115 vector operations, 32 blends, 5 stores, against 642 scalar ones in _setup. scales()
 // returns false where there is no lane form (double, or no vector extension): _setup runs.
 template <class T>

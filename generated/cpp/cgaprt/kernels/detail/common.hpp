@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:493f4dee7d573e55
+// inputs-hash: sha256:fece04ecb0b4b824
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -85,7 +85,7 @@ struct Staged<V, 0> {
 };
 
 // Lane vectors for SIMD within one coefficient set (the single-set exact rotation,
-// generator/families/sh_rotate_lanes.py): the GCC/Clang vector extension with
+// generator/families/rotation/lanes.py): the GCC/Clang vector extension with
 // __builtin_shufflevector (gcc >= 12, clang). Elsewhere the kernels use their scalar form.
 #if defined(__has_builtin) && (defined(__GNUC__) || defined(__clang__))
 #if __has_builtin(__builtin_shufflevector)

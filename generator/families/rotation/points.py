@@ -12,10 +12,10 @@ so per set:
 - q_j = M^T eta_j for 8 points a vector (x, y, z: three vectors of multiply-adds), with M left
   unnormalised (|q_j| = |R|^2): no division before the points;
 - f_l(q) = sum_m c_lm Y_lm(q) lane-wise, Y_lm = F_l^|m|(q_z) T_m(q_x, q_y) as in one direction of
-  sh_eval (sh_eval_lanes.factor_polynomials), made homogeneous (each z^k of F times |q|^(l-|m|-k),
+  sh_eval (sh_eval.lanes.factor_polynomials), made homogeneous (each z^k of F times |q|^(l-|m|-k),
   scalars), then scaled by |R|^-2l, so non-unit rotors need no normalised points;
 - c'_l = E_l^-1 g_l: lane j of g_l broadcast, times the columns of E_l^-1 placed in the output
-  windows (sh_eval_lanes.windows), summed in balanced trees.
+  windows (sh_eval.lanes.windows), summed in balanced trees.
 Band l uses the first 2l + 1 points. They are candidate set POINT_SET[bands] of a fixed stream of
 pseudo-random sets: integer vectors from Python's random.Random(SEED) (integer arithmetic only, so
 the same on every machine), normalised exactly. E_l^-1 is computed by mpmath at DIGITS digits.
@@ -31,9 +31,9 @@ import random
 import mpmath
 import sympy as sp
 
-from ..backends.cpp import float_literal as literal, lane_vector, splat
-from ..exact import DIGITS
-from .sh_eval_lanes import W, factor_polynomials, windows
+from ...backends.cpp import float_literal as literal, lane_vector, splat
+from ...exact import DIGITS
+from ..sh_eval.lanes import W, factor_polynomials, windows
 
 SEED, TRIES = 3, 400
 # The candidate (index into candidate_points' stream) with the smallest worst condition number of the
@@ -65,7 +65,7 @@ def candidate_points(bands: int, index: int) -> list:
 
 def sh_values(bands: int, p) -> list:
     """The bands^2 SH values at the point p (sympy numbers) as mpf at the working precision, from
-    the exact polynomials of sh_eval_lanes.factor_polynomials (Y = F_l^|m|(z) T_m(x, y))."""
+    the exact polynomials of sh_eval.lanes.factor_polynomials (Y = F_l^|m|(z) T_m(x, y))."""
     x, y, z = (mpmath.mpf(float(c)) if isinstance(c, float) else mpmath.mpf(sp.N(c, mpmath.mp.dps)) for c in p)
     polys = _mp_polynomials(bands, mpmath.mp.dps)
     C, S = [mpmath.mpf(1)], [mpmath.mpf(0)]

@@ -19,12 +19,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..backends import cpp, glsl
-from ..ir import Artifact, IRInput, IRKernel
-from ..spec_parser import Pos
+from ...backends import cpp, glsl
+from ...ir import Artifact, IRInput, IRKernel
+from ...spec_parser import Pos
 from .legendre import legendre_factor
-from .plain import kernel_files, plain_kernel
-from .sh_eval_lanes import lane_program
+from ..plain import kernel_files, plain_kernel
+from .lanes import lane_program
 
 
 def band1_coordinates(expanded):
@@ -50,7 +50,7 @@ def band1_coordinates(expanded):
     return kernel, coords
 
 
-# One direction in lane vectors (sh_eval_lanes.py), float, where it measured faster than the scalar
+# One direction in lane vectors (sh_eval/lanes.py), float, where it measured faster than the scalar
 # recurrence (docs/generator.md, "One direction per call").
 LANE_BANDS = (3, 4, 5, 6, 7, 8)
 
@@ -93,7 +93,7 @@ def build(expanded, stem: str, options):
     inputs = [IRInput("dir", "unit vector", [sx, sy, sz])]
     kernels = [sh_kernel(n, sx, sy, sz, inputs) for n in range(1, options.max_bands + 1)]
     odd = [[i for i in range(n * n) if (i - (int(i ** 0.5)) * (int(i ** 0.5) + 1)) % 2] for n in range(1, options.max_bands + 1)]
-    purpose = "Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval.py)."
+    purpose = "Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py)."
     cpp_kernels = [dict(cpp.kernel_context(k), bands=n, odd=odd[n - 1], lanes=lane_program(n) if n in LANE_BANDS else None)
                    for n, k in enumerate(kernels, start=1)]
     glsl_kernels = [dict(glsl.kernel_context(k), bands=n, odd=odd[n - 1]) for n, k in enumerate(kernels, start=1)]

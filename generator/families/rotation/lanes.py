@@ -25,8 +25,8 @@ docs/generator.md, "One set per call".
 """
 from __future__ import annotations
 
-from ..backends.cpp import float_literal as literal, lane_vector, splat
-from ..backends.schedule import by_level
+from ...backends.cpp import float_literal as literal, lane_vector, splat
+from ...backends.schedule import by_level
 
 W, HALF = 8, 4
 SWAP = list(range(HALF, W)) + list(range(HALF))  # exchange the 128-bit halves

@@ -5,7 +5,7 @@ scalar store each; on a core with two multiply pipes that, not the arithmetic de
 direction. Here the n^2 outputs are computed W = 8 at a time, lane i of a window starting at s
 holding coefficient j = s + i = l(l+1) + m:
     Y_j = F_l^|m|(z) * T_m(x, y),   T_m = C_m (m > 0), S_|m| (m < 0), 1 (m = 0)
-- F: sh_eval.py's recurrence (legendre.py) expanded into a polynomial in z, one constant vector
+- F: family.py's recurrence (legendre.py) expanded into a polynomial in z, one constant vector
   per power (lane i: its coefficient). Low-degree windows (HORNER_Z_*) run Horner in z over every
   power. The others run Horner in z^2 on z^p P(z^2), p = (l - |m|) mod 2, times a blend of 1 and z
   (gcc builds the blend from scalars): half the multiply-adds, and less cancellation at high degree;
@@ -24,7 +24,7 @@ import functools
 
 import sympy as sp
 
-from ..backends.cpp import float_literal as literal, lane_vector, splat
+from ...backends.cpp import float_literal as literal, lane_vector, splat
 from .legendre import legendre_factor
 
 W = 8

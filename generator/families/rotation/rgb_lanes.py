@@ -1,6 +1,6 @@
 """The single set's RGB in 8-lane vectors (C++, float): two m of one parity in one register.
 
-Band l is rotated as D_l = Z(alpha - 90) Y90^T Z(beta) Y90 Z(gamma + 90), as in sh_rotate_lanes.py.
+Band l is rotated as D_l = Z(alpha - 90) Y90^T Z(beta) Y90 Z(gamma + 90), as in rotation/lanes.py.
 Each 128-bit half holds one coefficient's R, G, B (and an unused lane); a vector holds two m of the
 same parity (PAIRS), one vector for c_m (P) and one for c_-m (N) per pair, zeros where m > l or,
 in N, m = 0. Y90 never mixes P with N (it commutes with the mirror y -> -y) and couples m of one
@@ -15,8 +15,8 @@ printed in the generated header; measurements: docs/generator.md, "One set per c
 """
 from __future__ import annotations
 
-from ..backends.cpp import splat
-from ..exact import shortest_float32, to_float32
+from ...backends.cpp import splat
+from ...exact import shortest_float32, to_float32
 
 W, HALF = 8, 4
 

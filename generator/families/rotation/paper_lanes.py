@@ -5,20 +5,20 @@ rotor part evaluates one basis function at one rotated lobe per coefficient: abo
 recurrence) operations in a row, the whole cost of one set. Here lane j of a window starting at s
 holds coefficient i = s + j = l(l+1) + m:
 - r = M p_i: three vectors, one multiply-add per nonzero column of the lobes' constant vectors;
-- F_l^|m|(r_z) by sh_eval_lanes.py's polynomials and its choice of Horner form (window_factor),
+- F_l^|m|(r_z) by sh_eval/lanes.py's polynomials and its choice of Horner form (window_factor),
   each lane's coefficients divided by Y_i(p_i);
 - T_m(r_x, r_y) = C_|m| or S_|m| of (r_x + i r_y)^|m|, per lane: lane-wise complex products up to
   the window's largest |m|, each power blended into the lanes that take it;
 - d = F T, stored; where n^2 = 8k + 1 the windows start at 1 and d_0 = 1 is a constant, at n = 6 the
-  last window overlaps the one before (sh_eval_lanes.windows). The template's single set then
+  last window overlaps the one before (sh_eval.lanes.windows). The template's single set then
   multiplies every channel by d (detail::scale_each), so every channel count takes this form.
 The Condon-Shortley phase does not change d (each basis function scaled by +-1 in numerator and
 denominator), so there is one form.
 """
 from __future__ import annotations
 
-from ..backends.cpp import float_literal as literal, lane_vector, splat
-from .sh_eval_lanes import W, factor_polynomials, window_factor, windows
+from ...backends.cpp import float_literal as literal, lane_vector, splat
+from ..sh_eval.lanes import W, factor_polynomials, window_factor, windows
 
 
 def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:

@@ -18,16 +18,16 @@ import math
 
 import sympy as sp
 
-from ..backends import cpp
-from ..exact import DIGITS, real
-from ..simplify import simplify_outputs
-from .sh_eval import needed_temps, sh_kernel
-from .sh_eval_lanes import factor_polynomials
-from ..spec_parser import Pos
-from .sh_rotate import RotationIR, _Builder, check_outputs, live_setup, rotation_files, with_fixed_names
-from .sh_rotate_paper_lanes import lane_program
+from ...backends import cpp
+from ...exact import DIGITS, real
+from ...simplify import simplify_outputs
+from ..sh_eval.family import needed_temps, sh_kernel
+from ..sh_eval.lanes import factor_polynomials
+from ...spec_parser import Pos
+from .exact import RotationIR, _Builder, check_outputs, live_setup, rotation_files, with_fixed_names
+from .paper_lanes import lane_program
 
-# The single set's scale factors in lane vectors (sh_rotate_paper_lanes.py), float, from 4 bands:
+# The single set's scale factors in lane vectors (rotation/paper_lanes.py), float, from 4 bands:
 # against the scalar rotor part 0.19-0.52x at n = 4..8 with one channel; at 3 bands 0.99-1.01x with
 # one channel and 1.24x with RGB (docs/generator.md, "One set per call").
 LANE_BANDS = range(4, 9)

@@ -11,7 +11,7 @@ def _norm(l: int, m: int):
 def legendre_factor(l: int, m: int, z, F: dict):
     """F_l^m = N_l^m Q_l^m(z) (sh_eval.py's module doc) from F[l - 1], F[l - 2] of the same m: the one place
     the recurrence is written (the scalar kernel keeps each as a temporary, the lane form expands
-    them into polynomials, sh_eval_lanes.py)."""
+    them into polynomials, sh_eval/lanes.py)."""
     if l == m:
         return _norm(l, m) * (sp.factorial2(2 * m - 1) if m else 1)
     if l == m + 1:

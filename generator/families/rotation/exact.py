@@ -16,7 +16,7 @@ constant matrices, exact (Wigner's d at pi/2 in the real basis; quarter_turn_blo
 e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i gamma} = 1,
 which is exact there because only alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
 The single set, one channel, float, runs at 4 and 5 bands by re-evaluation at fixed points
-(sh_rotate_points.py) and from 6 bands in lane vectors (sh_rotate_lanes.py), there with the same
+(points.py) and from 6 bands in lane vectors (lanes.py), there with the same
 factors written Z(alpha - 90) Y90^T Z(beta) Y90 Z(gamma + 90), Y90 the quarter turn about y.
 Measured alternatives: docs/generator.md ("Exact rotation: three strategies measured").
 CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):
@@ -30,26 +30,26 @@ import math
 
 import sympy as sp
 
-from ..backends import cpp, glsl
-from ..exact import real
-from ..ir import Artifact, count_ops
-from ..simplify import simplify_outputs
-from ..spec_eval import INPUT_COMPONENTS, Expanded, InputDecl
-from ..spec_parser import Pos
-from .sh_rotate_lanes import lane_program
-from .sh_rotate_points import point_program
-from .sh_rotate_rgb_lanes import rgb_lane_program
+from ...backends import cpp, glsl
+from ...exact import real
+from ...ir import Artifact, count_ops
+from ...simplify import simplify_outputs
+from ...spec_eval import INPUT_COMPONENTS, Expanded, InputDecl
+from ...spec_parser import Pos
+from .lanes import lane_program
+from .points import point_program
+from .rgb_lanes import rgb_lane_program
 
 GIMBAL_EPS = sp.Float("1e-30")
-# The float single set's RGB in lane vectors (sh_rotate_rgb_lanes.py) at 8 bands: side by side with
+# The float single set's RGB in lane vectors (rotation/rgb_lanes.py) at 8 bands: side by side with
 # the per-channel part on Rgb (one process, alternating rounds) 0.74-0.77x the time there, but 0.92-0.96x
 # at 7 (not worth its 40 KB of header) and 1.03-1.08x at 4..6 (docs/generator.md, "One set per call").
 RGB_LANE_BANDS = (8,)
-# The single set, one channel, float, in lane vectors (sh_rotate_lanes.py) where it measured fastest;
+# The single set, one channel, float, in lane vectors (lanes.py) where it measured fastest;
 # other band counts take the general scalar form.
 LANE_BANDS = (6, 7, 8)
 
-# The float single set, one channel, by re-evaluation at fixed points (sh_rotate_points.py): side by
+# The float single set, one channel, by re-evaluation at fixed points (points.py): side by
 # side with the zyz single set a prototype took 0.68-0.70x at 4 bands, 0.87x at 5, 0.97-0.98x at 6,
 # 1.01-1.06x at 3, and the generated form 0.76-0.77x at 4, 0.83-0.85x at 5 (docs/generator.md, "One
 # set per call").
@@ -72,18 +72,18 @@ class RotationIR:
     # The Condon-Shortley variant C D C as the rotor (w, -x, -y, z) (a rotation: C = D(half turn about
     # z)); False where the map is diagonal and C D C = D (the paper's method).
     cs_flips_xy: bool = True
-    # The single set in lane vectors (sh_rotate_lanes.py), for the zyz kernels; None: scalar.
+    # The single set in lane vectors (lanes.py), for the zyz kernels; None: scalar.
     lanes: dict | None = None
-    # The single set, one channel, by re-evaluation at fixed points (sh_rotate_points.py); None: not used.
+    # The single set, one channel, by re-evaluation at fixed points (points.py); None: not used.
     points: dict | None = None
-    # The single set's RGB in lane vectors (sh_rotate_rgb_lanes.py); None: the per-channel part on Rgb.
+    # The single set's RGB in lane vectors (rotation/rgb_lanes.py); None: the per-channel part on Rgb.
     rgb_lanes: dict | None = None
     # _soa in fixed blocks of sets rather than one loop over n (docs/generator.md, pitfall 9).
     soa_blocks: bool = True
     # The rotor part as a rotor set up once runs it (single set, one rotor for many sets), where it
     # differs from `setup`: same exports, a shorter dependent chain for more operations. None: `setup`.
     setup_once: list | None = None
-    # The paper's single set: its exports (the scale factors) in lane vectors (sh_rotate_paper_lanes.py).
+    # The paper's single set: its exports (the scale factors) in lane vectors (rotation/paper_lanes.py).
     scale_lanes: dict | None = None
 
     def exports(self) -> list:
@@ -412,7 +412,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
 
 
 def _points(bands: int, expanded) -> dict:
-    """The point form (sh_rotate_points.py) with the spec's band-1 matrix, unnormalised."""
+    """The point form (points.py) with the spec's band-1 matrix, unnormalised."""
     w, x, y, z = expanded.inputs[0].symbols
     M = band1_matrix(expanded)
     return point_program(bands, [cpp.PRINTER(c) for c in (w, x, y, z)], {cpp.PRINTER(x), cpp.PRINTER(y)},
@@ -469,5 +469,5 @@ def build(expanded, stem: str, options):
     check_outputs(expanded, ("col_x", "col_y", "col_z"), "sh_rotate")
     expanded = with_fixed_names(expanded, {expanded.inputs[0].name: "R"})
     irs = [rotation_ir(n, expanded) for n in range(1, options.max_bands + 1)]
-    purpose = "Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/sh_rotate.py)."
+    purpose = "Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py)."
     return rotation_files(stem, irs, purpose, options.max_bands, "sh_rotate"), irs
