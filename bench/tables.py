@@ -1,13 +1,25 @@
 #!/usr/bin/env python3
-"""Markdown tables for the README from bench/results/*.json (written by bench/run_all.sh).
+"""The tables of docs/benchmarks.md, from bench/results/ (written by bench/run_all.sh and the
+bench_*.py scripts).
 
-    python bench/tables.py [bench/results]
+    python bench/tables.py            # rewrite the tables in docs/benchmarks.md
+    python bench/tables.py --check    # exit 1 if docs/benchmarks.md is not what the results give
+
+Each table sits between `<!-- tables.py: NAME -->` and `<!-- /tables.py -->`; the prose around
+them is written by hand.
 """
 from __future__ import annotations
 
+import argparse
 import json
+import os
+import re
 import sys
+import tempfile
 from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+DOC = ROOT / "docs" / "benchmarks.md"
 
 
 def _load(d: Path, name: str):
@@ -128,23 +140,61 @@ def rotation_python(r: dict) -> str:
     return "\n".join(out)
 
 
-def main() -> None:
-    d = Path(sys.argv[1] if len(sys.argv) > 1 else "bench/results")
-    for title, name, fn in [("Rotation", "rotate.json", rotation), ("Rotation, one set per call", "rotate.json", rotation_per_call),
-                            ("Kernels called from a consumer's code", "consumer.json", consumer),
-                            ("Rotation through Python", "rotate_python.json", rotation_python),
-                            ("SH evaluation", "sh_eval.json", sh_eval),
-                            ("Projection of a 1024×512 environment map", "projection.json", projection)]:
-        r = _load(d, name)
-        if r is not None:
-            print(f"### {title}\n\n{fn(r)}\n")
-    bake = d / "bake.md"
-    if bake.exists():
-        print("### PRT bake\n\n" + bake.read_text())
-    cluster = d / "distributed.md"
-    if cluster.exists():
-        print("### PRT bake on a Dask cluster\n\n" + cluster.read_text())
+# name: (results file, the function that renders it; None: the file is Markdown already)
+BLOCKS = {
+    "rotation": ("rotate.json", rotation),
+    "rotation_per_call": ("rotate.json", rotation_per_call),
+    "consumer": ("consumer.json", consumer),
+    "rotation_python": ("rotate_python.json", rotation_python),
+    "sh_eval": ("sh_eval.json", sh_eval),
+    "projection": ("projection.json", projection),
+    "bake": ("bake.md", None),
+    "cluster": ("distributed.md", None),
+}
+_BLOCK = re.compile(r"(<!-- tables\.py: (\w+) -->\n)(.*?)(\n<!-- /tables\.py -->)", re.S)
+
+
+def render(results: Path, name: str) -> str:
+    file, fn = BLOCKS[name]
+    if fn is None:
+        return (results / file).read_text().strip()
+    return fn(json.loads((results / file).read_text())).strip()
+
+
+def updated(doc: str, results: Path) -> str:
+    """`doc` with every table block re-rendered from `results`."""
+    found = set()
+
+    def block(m):
+        if m.group(2) not in BLOCKS:
+            sys.exit(f"{DOC}: unknown table block {m.group(2)!r} (known: {', '.join(BLOCKS)})")
+        found.add(m.group(2))
+        return m.group(1) + render(results, m.group(2)) + m.group(4)
+
+    out = _BLOCK.sub(block, doc)
+    if found != set(BLOCKS):
+        sys.exit(f"{DOC}: no block for {', '.join(sorted(set(BLOCKS) - found))}")
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", type=Path, default=ROOT / "bench" / "results")
+    ap.add_argument("--check", action="store_true", help="compare, do not write")
+    args = ap.parse_args(argv)
+    doc = DOC.read_text()
+    new = updated(doc, args.results)
+    if args.check:
+        if new != doc:
+            print(f"{DOC} is stale: run `python bench/tables.py` and commit", file=sys.stderr)
+            return 1
+        return 0
+    fd, tmp = tempfile.mkstemp(dir=DOC.parent, prefix=".benchmarks-", suffix=".md")
+    with os.fdopen(fd, "w") as f:
+        f.write(new)
+    os.replace(tmp, DOC)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -323,3 +323,18 @@ def test_readme_glsl_calls_exist_in_the_generated_snippets():
     defined = set(re.findall(r"^\w+\s+(cgaprt_\w+)\s*\(", snippets, re.M))
     called = {name for text in blocks for name in re.findall(r"\b(cgaprt_\w+)\s*\(", text)}
     assert called and called <= defined, f"not in generated/glsl: {sorted(called - defined)}"
+
+
+def test_readme_lists_every_file_the_demo_writes():
+    from test_demo import DEMO_FILES
+
+    readme = (REPO / "README.md").read_text()
+    quick_start = readme.split("## Conventions")[0]
+    for name in DEMO_FILES:
+        assert f"`{name}`" in quick_start, name
+
+
+def test_benchmark_tables_are_what_the_results_give():
+    """docs/benchmarks.md's tables are rendered from bench/results/ by bench/tables.py."""
+    r = subprocess.run([sys.executable, str(REPO / "bench" / "tables.py"), "--check"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
