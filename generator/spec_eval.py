@@ -27,7 +27,8 @@ INPUT_COMPONENTS = {
     "rotor": ("w", "x", "y", "z"),  # R = w - x e23 - y e31 - z e12 (README: the paper, checked)
 }
 BASIS_WORDS = ("e1", "e2", "e3", "ep", "em", "e0", "einf")
-# One unit of work is about 2-7 us of sympy here (1,500,000 units: 3-10 s): an operation costs 6,
+# A unit of work is a few microseconds of sympy (docs/generator-experiments.md, "Smaller choices"):
+# an operation costs 6,
 # an expression node of a result 1, a product 10 per pair of terms it multiplies or 1 per 25
 # pairs of nodes of its factors, whichever is more (a division also the square of the divisor's
 # nodes), each node of a builtin's argument 10 (sqrt factors it). specs/sh_eval.cga, the largest

@@ -5,10 +5,10 @@
 #                     needs only the kernels and threads (no Embree, GLM or OpenEXR);
 #   cgaprt::runtime   projection, image input, irradiance, the Embree PRT bake (links cgaprt::rotation).
 find_package(Threads REQUIRED)
-# -fno-math-errno: sqrt with errno blocks loop vectorisation (measured: without it the batched kernels do not vectorise).
+# -fno-math-errno: sqrt with errno blocks loop vectorisation (without it the batched kernels do not vectorise).
 # A sanitised build (CGAPRT_SANITIZE) compiles at -O0: the checks are the point, and optimising the
-# instrumented straight-line kernels took 4x longer (sh_rotate4 float: 1.6 s at -O0, 5.9 s at -O1,
-# with -g1; full -g tripled that again).
+# instrumented straight-line kernels takes several times longer (docs/generator-experiments.md,
+# "Smaller choices").
 if(CGAPRT_SANITIZE)
   set(_cgaprt_level -O0)
 else()
@@ -17,7 +17,7 @@ endif()
 # -fno-trapping-math: the rotor part's selects (gimbal lock, dominant term) compute both arms; gcc
 # if-converts them only when floating-point operations may be speculated, otherwise the per-set
 # loop of _many keeps its control flow and stays scalar for n >= 4 (gcc -fopt-info-vec: "control
-# flow in loop"; bench_rotate exact_batch_a at n = 4 measured 44-87 ns scalar, not 6). Values are unchanged.
+# flow in loop"; docs/generator-experiments.md, "Smaller choices"). Values are unchanged.
 # -ffp-contract=off: no fused multiply-adds unless written, so every instruction-set level below
 # rounds alike (rotation excepted: cgaprt_rotation_fp_flags). CGAPRT_NATIVE=ON (opt-in) builds
 # for this machine's CPU only, with contraction allowed: fastest here, results may differ elsewhere.
@@ -94,8 +94,8 @@ function(cgaprt_add_libraries suffix)
   target_compile_options(cgaprt_runtime${suffix} PRIVATE ${_flags})
 endfunction()
 
-# Rotation (cgaprt::rotation) fuses a*b+c into one rounding where the level has FMA: up to 1.5x
-# faster, and rounds differently from baseline, within a tested bound. The runtime (projection,
+# Rotation (cgaprt::rotation) fuses a*b+c into one rounding where the level has FMA: faster
+# (docs/portability.md), and rounds differently from baseline, within a tested bound. The runtime (projection,
 # bake, shading) never fuses, so the baked transfer is bit-identical at every level (the rule:
 # docs/portability.md).
 function(cgaprt_rotation_fp_flags level out)

@@ -27,8 +27,8 @@ def float_literal(value) -> str:
 
 def splat(x: str) -> str:
     """x in every lane of a V. Written x - 0, which is x exactly (x + 0 is not, for x = -0), so the
-    compiler emits one broadcast (from memory where x is loaded) and no addition (measured: one
-    direction of sh_eval at 3 bands 0.93-0.95x, the zyz single set at 6-8 bands 0.97-0.98x)."""
+    compiler emits one broadcast (from memory where x is loaded) and no addition (faster:
+    docs/generator.md, "One set per call")."""
     return f"({x} - V{{}})"
 
 

@@ -6,9 +6,9 @@ it has fetched: on Zen 3 about a hundred vector operations wait at a time. The s
 form, written band by band, fills that window with one band's five dependent stages, and the
 bands run almost one after another. Written level by level (every band's first stage, then every
 band's second, ...), the waiting operations come from independent bands and run side by side:
-the lane form then took 0.85-0.92x the time at 6..8 bands (docs/generator.md, "One set per
-call"). The point, scalar and Rgb forms measured no faster this way and the 8-band RGB form 1.5x
-slower (more live vectors than registers), so they keep the order they are written in.
+the lane form is then faster at 6..8 bands (docs/generator-experiments.md, "Smaller choices").
+The point, scalar and Rgb forms were no faster this way and the 8-band RGB form slower (more live
+vectors than registers), so they keep the order they are written in.
 """
 from __future__ import annotations
 

@@ -41,18 +41,15 @@ from .points import point_program
 from .rgb_lanes import rgb_lane_program
 
 GIMBAL_EPS = sp.Float("1e-30")
-# The float single set's RGB in lane vectors (rotation/rgb_lanes.py) at 8 bands: side by side with
-# the per-channel part on Rgb (one process, alternating rounds) 0.74-0.77x the time there, but 0.92-0.96x
-# at 7 (not worth its 40 KB of header) and 1.03-1.08x at 4..6 (docs/generator.md, "One set per call").
+# The float single set's RGB in lane vectors (rotation/rgb_lanes.py) only at 8 bands, where it beat
+# the per-channel part on Rgb clearly (docs/generator-experiments.md, "RGB").
 RGB_LANE_BANDS = (8,)
 # The single set, one channel, float, in lane vectors (lanes.py) where it measured fastest;
 # other band counts take the general scalar form.
 LANE_BANDS = (6, 7, 8)
 
-# The float single set, one channel, by re-evaluation at fixed points (points.py): side by
-# side with the zyz single set a prototype took 0.68-0.70x at 4 bands, 0.87x at 5, 0.97-0.98x at 6,
-# 1.01-1.06x at 3, and the generated form 0.76-0.77x at 4, 0.83-0.85x at 5 (docs/generator.md, "One
-# set per call").
+# The float single set, one channel, by re-evaluation at fixed points (points.py) at 4 and 5 bands,
+# where it beat the zyz single set (docs/generator-experiments.md, "The points form, 4 and 5 bands").
 POINT_BANDS = (4, 5)
 
 
@@ -374,8 +371,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         gamma = _angle_powers(B, "g", cg, sg, bands - 1)
         X = quarter_turn_blocks(bands, "x")
         if bands in LANE_BANDS:
-            # float, one AVX register of 8 lanes (4 and 5 take the points form, which measured faster
-            # there): docs/generator.md, "One set per call"
+            # float, one AVX register of 8 lanes (4 and 5 take the points form, faster there)
             lanes = lane_program(bands, quarter_turn_blocks(bands, "y"))
         if bands in RGB_LANE_BANDS:
             rgb_lanes = rgb_lane_program(bands, quarter_turn_blocks(bands, "y"))

@@ -75,7 +75,7 @@ def lane_program(bands: int, y90: list) -> dict:
     E = _Emitter()
     trig = {}
     # Z(alpha - 90) and Z(gamma + 90): e^{i(a - 90)} = (sin a, -cos a), e^{i(c + 90)} = (-sin c, cos c).
-    # gamma first, as every band's first stage needs it (0.93-0.97x the time of alpha first).
+    # gamma first, as every band's first stage needs it (faster: docs/generator-experiments.md).
     angles = {"g": ("-sg", "cg"), "b": ("cb", "sb"), "a": ("sa", "-ca")}
 
     def select(c_true, c_false, mask):
@@ -199,7 +199,7 @@ def lane_program(bands: int, y90: list) -> dict:
                 if e:
                     located[base + e[0] * e[1]] = (regs[r], j)
     # Level by level, not band by band: the out-of-order window then holds independent bands' stages
-    # (backends/schedule.py; 0.85-0.92x the time at 6..8 bands).
+    # (backends/schedule.py; faster at 6..8 bands: docs/generator-experiments.md).
     E.lines = by_level(E.lines)
     # Store: windows of W coefficients (the last one ends at nc), each lane picked from the vector
     # that holds it; a window spanning several vectors merges them pairwise. Lane 0 of the first

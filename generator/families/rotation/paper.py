@@ -27,9 +27,9 @@ from ...spec_parser import Pos
 from .exact import RotationIR, _Builder, check_outputs, live_setup, rotation_files, with_fixed_names
 from .paper_lanes import lane_program
 
-# The single set's scale factors in lane vectors (rotation/paper_lanes.py), float, from 4 bands:
-# against the scalar rotor part 0.19-0.52x at n = 4..8 with one channel; at 3 bands 0.99-1.01x with
-# one channel and 1.24x with RGB (docs/generator.md, "One set per call").
+# The single set's scale factors in lane vectors (rotation/paper_lanes.py), float, from 4 bands,
+# where they beat the scalar rotor part; at 3 bands they did not (docs/generator-experiments.md,
+# "The paper's single set in lane vectors").
 LANE_BANDS = range(4, 9)
 
 

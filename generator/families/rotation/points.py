@@ -8,7 +8,7 @@ matrix) and eta_j fixed unit points, band l satisfies
 so per set:
 - the rotor part is computed in vectors whose lanes are all equal: the rotor's components and each
   c_lm are broadcast from memory, which takes no arithmetic port (a scalar computed in a register
-  costs a shuffle to broadcast; measured 0.95-0.97x at 4 and 5 bands against the scalar rotor part);
+  costs a shuffle to broadcast; faster than the scalar rotor part: docs/generator.md);
 - q_j = M^T eta_j for 8 points a vector (x, y, z: three vectors of multiply-adds), with M left
   unnormalised (|q_j| = |R|^2): no division before the points;
 - f_l(q) = sum_m c_lm Y_lm(q) lane-wise, Y_lm = F_l^|m|(q_z) T_m(q_x, q_y) as in one direction of

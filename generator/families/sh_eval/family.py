@@ -50,8 +50,8 @@ def band1_coordinates(expanded):
     return kernel, coords
 
 
-# One direction in lane vectors (sh_eval/lanes.py), float, where it measured faster than the scalar
-# recurrence (docs/generator.md, "One direction per call").
+# One direction in lane vectors (sh_eval/lanes.py), float, at the band counts where it was faster
+# than the scalar recurrence (docs/generator.md, "One direction per call").
 LANE_BANDS = (3, 4, 5, 6, 7, 8)
 
 

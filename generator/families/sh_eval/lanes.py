@@ -29,10 +29,9 @@ from .legendre import legendre_factor
 
 W = 8
 # Horner in z (no z^p blend) for windows up to this degree, in kernels up to HORNER_Z_BANDS bands.
-# Measured side by side in one binary against Horner in z^2 with the blend everywhere (one direction
-# per call through sh_eval, 1024 directions, two runs): 0.74-0.83x at 3 bands, 0.81-0.83 at 4,
-# 0.88-0.93 at 5, 0.91-0.93 at 6; with it at 7 and 8 bands 1.02-1.04x, so they keep the blend.
-# Degree 5 and up stay in z^2 (at degree 7 Horner in z erred by 2.4e-6 against 1.9e-7).
+# Faster than Horner in z^2 with the blend up to 6 bands, slower at 7 and 8, which keep the blend;
+# degree 5 and up stay in z^2, which is more accurate there (docs/generator.md, "One direction
+# per call").
 HORNER_Z_DEGREE = 4
 HORNER_Z_BANDS = 6
 

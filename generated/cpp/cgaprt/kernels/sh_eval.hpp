@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:31232faf24323c3c
+// inputs-hash: sha256:90aa8513ab397002
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // Every band count 1..8 behind one run-time `bands` argument; include sh_evalN.hpp
@@ -27,15 +27,15 @@ namespace kernels {
 constexpr int max_bands = 8;
 
 namespace detail {
-// The check inline, the message out of line (throw_bands): clang did not inline the whole (a call
-// per direction; 0.69-0.86x the time at n = 3..8 once split).
+// The check inline, the message out of line (throw_bands): clang did not inline the whole, a call
+// per direction (docs/generator.md, "One direction per call").
 CGAPRT_KERNEL_INLINE void check_bands(int bands) {
   if (bands < 1 || bands > max_bands) throw_bands(bands, max_bands);
 }
 }  // namespace detail
 
 // Runtime dispatch over band count and convention; out receives bands^2 values. Always inline (as
-// gcc does anyway): clang kept it out of line, a call per direction, 1.07-1.43x the time at n = 2..7.
+// gcc does anyway): clang kept it out of line, a call per direction (docs/generator-experiments.md).
 template <class T>
 CGAPRT_KERNEL_INLINE void sh_eval(int bands, bool cs_phase, T x, T y, T z, T* out) {
   detail::check_bands(bands);

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:31232faf24323c3c
+// inputs-hash: sha256:90aa8513ab397002
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 8 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -202,8 +202,8 @@ inline void sh_eval_8(T x, T y, T z, T* out) {
 
 namespace detail {
 // One direction as the dispatching sh_eval calls it: out of line from 8 bands, its code generation its
-// own wherever the caller is. Below, the lane form is small and inline measured faster (n = 5: 0.84-0.90x
-// the out-of-line call, 6: 0.99, 7: 0.95; n = 8: 1.04-1.06x, so 8 keeps the call).
+// own wherever the caller is. Below 8 bands the lane form is small, and inline it was faster
+// (docs/generator.md, "One direction per call").
 template <class T, bool CsPhase>
 CGAPRT_KERNEL_NOINLINE void sh_eval_8_call(T x, T y, T z, T* out) {
   sh_eval_8<T, CsPhase>(x, y, z, out);

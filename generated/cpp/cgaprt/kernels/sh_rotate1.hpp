@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:fde3aadc25b49f2f
+// inputs-hash: sha256:37c97f23a6778be9
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -36,8 +36,8 @@ CGAPRT_KERNEL_INLINE void sh_rotate_1_apply(In in, Out out) {
 // The Condon-Shortley phase does not change this map: it scales each coefficient, and C d C = d for
 // a diagonal d (cs is accepted for a uniform API).
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
-// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
-// than three scalar passes). rotate() returns false where there is no such form (double, fewer
+// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2, three scalar passes were
+// faster: docs/generator.md). rotate() returns false where there is no such form (double, fewer
 // bands, or no vector extension): the per-channel loop runs.
 template <class T>
 struct sh_rotate_1_rgb {

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:fde3aadc25b49f2f
+// inputs-hash: sha256:37c97f23a6778be9
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 3 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -109,8 +109,8 @@ CGAPRT_KERNEL_INLINE void sh_rotate_3_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
-// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
-// than three scalar passes). rotate() returns false where there is no such form (double, fewer
+// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2, three scalar passes were
+// faster: docs/generator.md). rotate() returns false where there is no such form (double, fewer
 // bands, or no vector extension): the per-channel loop runs.
 template <class T>
 struct sh_rotate_3_rgb {
@@ -134,8 +134,8 @@ CGAPRT_KERNEL_INLINE void sh_rotate_3_single(const T* q, const T* in, T* out, in
   T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
   sh_rotate_3_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler
-  // vectorises within the set (measured: n = 8 double, 1 channel, 390 ns with the run-time stride,
-  // 180 ns with it constant). The paper's diagonal map got slower that way (n = 5: 61 -> 291 ns).
+  // vectorises within the set; the paper's diagonal map got slower that way, so it keeps the
+  // run-time stride (docs/generator-experiments.md, "Smaller choices").
   if (channels == 1) {
     sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Strided<const T>{in, 1}, Strided<T>{out, 1});
     return;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:fde3aadc25b49f2f
+// inputs-hash: sha256:37c97f23a6778be9
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 6 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -613,8 +613,8 @@ struct sh_rotate_6_lanes<float> {
 #endif
 
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
-// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
-// than three scalar passes). rotate() returns false where there is no such form (double, fewer
+// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2, three scalar passes were
+// faster: docs/generator.md). rotate() returns false where there is no such form (double, fewer
 // bands, or no vector extension): the per-channel loop runs.
 template <class T>
 struct sh_rotate_6_rgb {
@@ -636,7 +636,7 @@ template <class T>
 void sh_rotate_6_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
   // Its own rotor part, so that only the angles are computed: with the whole rotor part ahead of the
-  // branch (every channel path's exports), the compiled instance ran 1.18-1.20x slower at n = 6..8.
+  // branch (every channel path's exports), the compiled instance ran slower (docs/generator-experiments.md).
   if (channels == 1 && sh_rotate_6_lanes<T>::available) {
     T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5;
     sh_rotate_6_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5);
@@ -646,8 +646,8 @@ void sh_rotate_6_single(const T* q, const T* in, T* out, int channels, bool cs) 
   T e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5;
   sh_rotate_6_setup_once<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5);
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler
-  // vectorises within the set (measured: n = 8 double, 1 channel, 390 ns with the run-time stride,
-  // 180 ns with it constant). The paper's diagonal map got slower that way (n = 5: 61 -> 291 ns).
+  // vectorises within the set; the paper's diagonal map got slower that way, so it keeps the
+  // run-time stride (docs/generator-experiments.md, "Smaller choices").
   if (channels == 1) {
     sh_rotate_6_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, Strided<const T>{in, 1}, Strided<T>{out, 1});
     return;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:780281acb7d70887
+// inputs-hash: sha256:f27770a5d0b5e80d
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -1073,8 +1073,8 @@ struct sh_rotate_paper_8_lanes<float> {
 #endif
 
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
-// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2 it measured 1.2-1.3x slower
-// than three scalar passes). rotate() returns false where there is no such form (double, fewer
+// per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2, three scalar passes were
+// faster: docs/generator.md). rotate() returns false where there is no such form (double, fewer
 // bands, or no vector extension): the per-channel loop runs.
 template <class T>
 struct sh_rotate_paper_8_rgb {
