@@ -71,14 +71,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_consumer [--quick]  (got '%s')\n", argv[1]);
     return 2;
   }
-  const int rounds = quick ? 3 : 40, runs = quick ? 20 : 100;  // 40: the host is shared; 9 left single rows 1.2-1.3x apart
+  const int rounds = quick ? 3 : 40,
+            runs = quick ? 20 : 100;  // 40: the host is shared; 9 left single rows 1.2-1.3x apart
   consumer::Data d;
   float sink = 0;
   std::printf("{\n  \"benchmark\": \"consumer\",\n  \"sets\": %zu,\n", consumer::kSets);
-  std::printf("  \"unit\": \"ns per set (rotation) or per direction (sh_eval), float, 1 channel, single thread, minimum\",\n");
-  std::printf("  \"notes\": \"in_frame: called from one frame function of a TU built with -O3 (-march=native) without -fno-math-errno / -fno-trapping-math, "
-              "kernels linked from cgaprt::rotation where instantiated there; isolated: the same call alone in a loop, built with the benchmarks' flags; "
-              "%d rounds alternating the two, %d frames or loops each\",\n", rounds, runs);
+  std::printf(
+      "  \"unit\": \"ns per set (rotation) or per direction (sh_eval), float, 1 channel, single thread, minimum\",\n");
+  std::printf(
+      "  \"notes\": \"in_frame: called from one frame function of a TU built with -O3 (-march=native) without -fno-math-errno / -fno-trapping-math, "
+      "kernels linked from cgaprt::rotation where instantiated there; isolated: the same call alone in a loop, built with the benchmarks' flags; "
+      "%d rounds alternating the two, %d frames or loops each\",\n",
+      rounds, runs);
   std::printf("  \"results\": [\n");
   for (int bands = consumer::kMinBands; bands <= consumer::kMaxBands; ++bands) {
     double in_frame[consumer::kKernels], alone[consumer::kKernels];
@@ -90,9 +94,10 @@ int main(int argc, char** argv) {
         alone[i] = std::min(alone[i], consumer::isolated(consumer::Kernel(i), bands, d, runs));
     }
     for (int i = 0; i < consumer::kKernels; ++i)
-      std::printf("    {\"kernel\": \"%s\", \"bands\": %d, \"in_frame_ns\": %.3f, \"isolated_ns\": %.3f, \"ratio\": %.3f}%s\n",
-                  consumer::kKernelNames[i], bands, in_frame[i], alone[i], in_frame[i] / alone[i],
-                  bands == consumer::kMaxBands && i + 1 == consumer::kKernels ? "" : ",");
+      std::printf(
+          "    {\"kernel\": \"%s\", \"bands\": %d, \"in_frame_ns\": %.3f, \"isolated_ns\": %.3f, \"ratio\": %.3f}%s\n",
+          consumer::kKernelNames[i], bands, in_frame[i], alone[i], in_frame[i] / alone[i],
+          bands == consumer::kMaxBands && i + 1 == consumer::kKernels ? "" : ",");
   }
   std::printf("  ],\n  \"checksum\": %.6g\n}\n", double(sink));
   return 0;

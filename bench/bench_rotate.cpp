@@ -29,7 +29,8 @@ namespace {
 
 double g_sink = 0;  // keeps results observable
 
-// Minimum over `repeats` runs (the machine is shared; the minimum is the least disturbed run) of the time per item of fn(), each run at least `min_seconds` long.
+// Minimum over `repeats` runs (the machine is shared; the minimum is the least disturbed run) of the time per item of
+// fn(), each run at least `min_seconds` long.
 double ns_per_item(const std::function<void()>& fn, std::size_t items_per_call, int repeats, double min_seconds) {
   using clock = std::chrono::steady_clock;
   fn();  // warm up
@@ -90,43 +91,71 @@ void run(const char* type, int bands, bool quick, std::vector<Row>& rows) {
       rows.push_back({method, type, bands, channels, ns});
     };
 
-    add("exact_single", [&] { return ns_per_item([&] {
-          for (std::size_t s = 0; s < sets; ++s)
-            cgaprt::kernels::sh_rotate<T>(bands, false, &q[4 * s], &in[per * s], &out[per * s], channels);
-          sink();
-        }, sets, repeats, min_s); });
-    add("exact_batch_a", [&] { return ns_per_item([&] {
-          cgaprt::sh_rotate_batch(cgaprt::RotationMethod::exact, bands, false, sets, q.data(), in.data(), out.data(),
-                                  channels, 1);
-          sink();
-        }, sets, repeats, min_s); });
+    add("exact_single", [&] {
+      return ns_per_item(
+          [&] {
+            for (std::size_t s = 0; s < sets; ++s)
+              cgaprt::kernels::sh_rotate<T>(bands, false, &q[4 * s], &in[per * s], &out[per * s], channels);
+            sink();
+          },
+          sets, repeats, min_s);
+    });
+    add("exact_batch_a", [&] {
+      return ns_per_item(
+          [&] {
+            cgaprt::sh_rotate_batch(cgaprt::RotationMethod::exact, bands, false, sets, q.data(), in.data(), out.data(),
+                                    channels, 1);
+            sink();
+          },
+          sets, repeats, min_s);
+    });
     // (b), one rotor for all sets: the generated one-rotor kernel (what sh_rotate_sets runs), and the
     // packed matrix built once per call (included) and applied to all sets.
-    add("exact_batch_b", [&] { return ns_per_item([&] {
-          cgaprt::sh_rotate_sets(cgaprt::RotationMethod::exact, bands, false, 1, q.data(), sets, in.data(), out.data(),
-                                 channels, 1);
-          sink();
-        }, sets, repeats, min_s); });
+    add("exact_batch_b", [&] {
+      return ns_per_item(
+          [&] {
+            cgaprt::sh_rotate_sets(cgaprt::RotationMethod::exact, bands, false, 1, q.data(), sets, in.data(),
+                                   out.data(), channels, 1);
+            sink();
+          },
+          sets, repeats, min_s);
+    });
     std::vector<T> packed(cgaprt::sh_rotation_packed_size(bands));
-    add("exact_matrix_b", [&] { return ns_per_item([&] {
-          cgaprt::sh_rotation_matrix(cgaprt::RotationMethod::exact, bands, false, q.data(), packed.data());
-          cgaprt::apply_sh_rotation_matrix(bands, packed.data(), sets, in.data(), out.data(), channels, 1);
-          sink();
-        }, sets, repeats, min_s); });
-    add("exact_matrix_b_apply_only", [&] { return ns_per_item([&] {
-          cgaprt::apply_sh_rotation_matrix(bands, packed.data(), sets, in.data(), out.data(), channels, 1);
-          sink();
-        }, sets, repeats, min_s); });
-    add("paper_single", [&] { return ns_per_item([&] {
-          for (std::size_t s = 0; s < sets; ++s)
-            cgaprt::kernels::sh_rotate_paper<T>(bands, false, &q[4 * s], &in[per * s], &out[per * s], channels);
-          sink();
-        }, sets, repeats, min_s); });
-    add("paper_batch_a", [&] { return ns_per_item([&] {
-          cgaprt::sh_rotate_batch(cgaprt::RotationMethod::paper, bands, false, sets, q.data(), in.data(), out.data(),
-                                  channels, 1);
-          sink();
-        }, sets, repeats, min_s); });
+    add("exact_matrix_b", [&] {
+      return ns_per_item(
+          [&] {
+            cgaprt::sh_rotation_matrix(cgaprt::RotationMethod::exact, bands, false, q.data(), packed.data());
+            cgaprt::apply_sh_rotation_matrix(bands, packed.data(), sets, in.data(), out.data(), channels, 1);
+            sink();
+          },
+          sets, repeats, min_s);
+    });
+    add("exact_matrix_b_apply_only", [&] {
+      return ns_per_item(
+          [&] {
+            cgaprt::apply_sh_rotation_matrix(bands, packed.data(), sets, in.data(), out.data(), channels, 1);
+            sink();
+          },
+          sets, repeats, min_s);
+    });
+    add("paper_single", [&] {
+      return ns_per_item(
+          [&] {
+            for (std::size_t s = 0; s < sets; ++s)
+              cgaprt::kernels::sh_rotate_paper<T>(bands, false, &q[4 * s], &in[per * s], &out[per * s], channels);
+            sink();
+          },
+          sets, repeats, min_s);
+    });
+    add("paper_batch_a", [&] {
+      return ns_per_item(
+          [&] {
+            cgaprt::sh_rotate_batch(cgaprt::RotationMethod::paper, bands, false, sets, q.data(), in.data(), out.data(),
+                                    channels, 1);
+            sink();
+          },
+          sets, repeats, min_s);
+    });
     // (a) with the sets stored structure-of-arrays ([coef][channel][set], rotors [4][set]): no transposes.
     // The leading dimension is padded: with ld = 1024 sets every coefficient row starts at the same 4 KB
     // offset and the loads and stores of one set alias in L1, which doubles the time here.
@@ -137,32 +166,53 @@ void run(const char* type, int bands, bool quick, std::vector<Row>& rows) {
       for (std::size_t e = 0; e < per; ++e) in_soa[e * ld + s] = in[per * s + e];
     }
     auto sink_soa = [&] { g_sink += double(out_soa[0]) + double(out_soa[out_soa.size() - 1]); };
-    add("exact_batch_a_soa", [&] { return ns_per_item([&] {
-          cgaprt::kernels::sh_rotate_soa<T>(bands, false, sets, ld, q_soa.data(), in_soa.data(), out_soa.data(),
-                                            channels);
-          sink_soa();
-        }, sets, repeats, min_s); });
-    add("paper_batch_a_soa", [&] { return ns_per_item([&] {
-          cgaprt::kernels::sh_rotate_paper_soa<T>(bands, false, sets, ld, q_soa.data(), in_soa.data(),
-                                                  out_soa.data(), channels);
-          sink_soa();
-        }, sets, repeats, min_s); });
-    add("ivanic_single", [&] { return ns_per_item([&] {
-          for (std::size_t s = 0; s < sets; ++s)
-            cgaprt::sh_rotate_ivanic<T>(bands, false, &q[4 * s], &in[per * s], &out[per * s], channels, packed.data());
-          sink();
-        }, sets, repeats, min_s); });
+    add("exact_batch_a_soa", [&] {
+      return ns_per_item(
+          [&] {
+            cgaprt::kernels::sh_rotate_soa<T>(bands, false, sets, ld, q_soa.data(), in_soa.data(), out_soa.data(),
+                                              channels);
+            sink_soa();
+          },
+          sets, repeats, min_s);
+    });
+    add("paper_batch_a_soa", [&] {
+      return ns_per_item(
+          [&] {
+            cgaprt::kernels::sh_rotate_paper_soa<T>(bands, false, sets, ld, q_soa.data(), in_soa.data(), out_soa.data(),
+                                                    channels);
+            sink_soa();
+          },
+          sets, repeats, min_s);
+    });
+    add("ivanic_single", [&] {
+      return ns_per_item(
+          [&] {
+            for (std::size_t s = 0; s < sets; ++s)
+              cgaprt::sh_rotate_ivanic<T>(bands, false, &q[4 * s], &in[per * s], &out[per * s], channels,
+                                          packed.data());
+            sink();
+          },
+          sets, repeats, min_s);
+    });
     if (channels == 1) {  // building the matrix alone (what path (b) pays once)
-      add("exact_matrix_build", [&] { return ns_per_item([&] {
-            cgaprt::sh_rotation_matrix(cgaprt::RotationMethod::exact, bands, false, q.data(), packed.data());
-            g_sink += double(packed[packed.size() - 1]);
-          }, 1, repeats, min_s); });
-      add("ivanic_matrix_build", [&] { return ns_per_item([&] {
-            T m[9];
-            cgaprt::Rotor<T>::from_array(q.data()).matrix(m);
-            cgaprt::ivanic_rotation_blocks(bands, false, m, packed.data());
-            g_sink += double(packed[packed.size() - 1]);
-          }, 1, repeats, min_s); });
+      add("exact_matrix_build", [&] {
+        return ns_per_item(
+            [&] {
+              cgaprt::sh_rotation_matrix(cgaprt::RotationMethod::exact, bands, false, q.data(), packed.data());
+              g_sink += double(packed[packed.size() - 1]);
+            },
+            1, repeats, min_s);
+      });
+      add("ivanic_matrix_build", [&] {
+        return ns_per_item(
+            [&] {
+              T m[9];
+              cgaprt::Rotor<T>::from_array(q.data()).matrix(m);
+              cgaprt::ivanic_rotation_blocks(bands, false, m, packed.data());
+              g_sink += double(packed[packed.size() - 1]);
+            },
+            1, repeats, min_s);
+      });
     }
   }
 }
@@ -180,16 +230,22 @@ void run_sets(std::size_t sets, int bands, bool quick, std::vector<Row>& rows) {
   for (auto& v : in) v = T(g(rng));
   const int repeats = quick ? 3 : 9;
   const double min_s = quick ? 0.02 : 0.1;
-  rows.push_back({"exact_batch_a", "float", bands, 1, ns_per_item([&] {
-                    cgaprt::sh_rotate_batch(cgaprt::RotationMethod::exact, bands, false, sets, q.data(), in.data(),
-                                            out.data(), 1, 1);
-                    g_sink += double(out[0]);
-                  }, sets, repeats, min_s)});
-  rows.push_back({"exact_batch_b", "float", bands, 1, ns_per_item([&] {
-                    cgaprt::sh_rotate_sets(cgaprt::RotationMethod::exact, bands, false, 1, q.data(), sets, in.data(),
-                                           out.data(), 1, 1);
-                    g_sink += double(out[0]);
-                  }, sets, repeats, min_s)});
+  rows.push_back({"exact_batch_a", "float", bands, 1,
+                  ns_per_item(
+                      [&] {
+                        cgaprt::sh_rotate_batch(cgaprt::RotationMethod::exact, bands, false, sets, q.data(), in.data(),
+                                                out.data(), 1, 1);
+                        g_sink += double(out[0]);
+                      },
+                      sets, repeats, min_s)});
+  rows.push_back({"exact_batch_b", "float", bands, 1,
+                  ns_per_item(
+                      [&] {
+                        cgaprt::sh_rotate_sets(cgaprt::RotationMethod::exact, bands, false, 1, q.data(), sets,
+                                               in.data(), out.data(), 1, 1);
+                        g_sink += double(out[0]);
+                      },
+                      sets, repeats, min_s)});
 }
 
 }  // namespace
@@ -225,11 +281,15 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < rows.size(); ++i) rows[i].ns = std::fmin(rows[i].ns, pass[i].ns);
   }
   std::printf("{\n  \"benchmark\": \"sh_rotate\",\n  \"sets\": %zu,\n", sets ? sets : std::size_t{1024});
-  std::printf("  \"unit\": \"ns per rotation (one coefficient set of bands^2 x channels values), single thread, minimum of %d runs in each of %d passes\",\n", quick ? 3 : 9, passes);
-  std::printf("  \"notes\": \"batch_a: one rotor per set, 1024 sets; batch_b: one rotor for 1024 sets (generated one-rotor kernel); matrix_b: the same through the packed matrix, build "
-              "included; *_soa: sets stored [coef][channel][set], rotors [4][set], leading dimension 1024 + 16; *_matrix_build: one packed matrix; random unit rotors; cs_phase=false\",\n");
-  std::printf("  \"paper_table3_ns\": {\"rotation_matrices\": {\"3\": 9.7, \"4\": 16.1, \"5\": 31.2, \"6\": 49.8}, "
-              "\"rotor_method\": {\"3\": 2.2, \"4\": 3.2, \"5\": 5.0, \"6\": 6.1}},\n");
+  std::printf(
+      "  \"unit\": \"ns per rotation (one coefficient set of bands^2 x channels values), single thread, minimum of %d runs in each of %d passes\",\n",
+      quick ? 3 : 9, passes);
+  std::printf(
+      "  \"notes\": \"batch_a: one rotor per set, 1024 sets; batch_b: one rotor for 1024 sets (generated one-rotor kernel); matrix_b: the same through the packed matrix, build "
+      "included; *_soa: sets stored [coef][channel][set], rotors [4][set], leading dimension 1024 + 16; *_matrix_build: one packed matrix; random unit rotors; cs_phase=false\",\n");
+  std::printf(
+      "  \"paper_table3_ns\": {\"rotation_matrices\": {\"3\": 9.7, \"4\": 16.1, \"5\": 31.2, \"6\": 49.8}, "
+      "\"rotor_method\": {\"3\": 2.2, \"4\": 3.2, \"5\": 5.0, \"6\": 6.1}},\n");
   std::printf("  \"results\": [\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
@@ -238,9 +298,10 @@ int main(int argc, char** argv) {
       std::snprintf(ns, sizeof ns, "%.3f", r.ns);
       std::snprintf(per, sizeof per, "%.3f", r.ns / r.channels);
     }
-    std::printf("    {\"method\": \"%s\", \"type\": \"%s\", \"bands\": %d, \"channels\": %d, \"ns_per_rotation\": %s, "
-                "\"ns_per_rotation_per_channel\": %s}%s\n",
-                r.method.c_str(), r.type.c_str(), r.bands, r.channels, ns, per, i + 1 < rows.size() ? "," : "");
+    std::printf(
+        "    {\"method\": \"%s\", \"type\": \"%s\", \"bands\": %d, \"channels\": %d, \"ns_per_rotation\": %s, "
+        "\"ns_per_rotation_per_channel\": %s}%s\n",
+        r.method.c_str(), r.type.c_str(), r.bands, r.channels, ns, per, i + 1 < rows.size() ? "," : "");
   }
   std::printf("  ],\n  \"checksum\": %.6g\n}\n", g_sink);
   return 0;

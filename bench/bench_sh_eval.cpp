@@ -60,7 +60,8 @@ static double ns_per_call(int bands, int reps) {
 int main(int argc, char** argv) {
   const std::size_t n = std::size_t(1) << 20;
   int reps = 7;
-  if (argc > 2 || (argc == 2 && ((reps = std::atoi(argv[1])) < 1 || std::strspn(argv[1], "0123456789") != std::strlen(argv[1])))) {
+  if (argc > 2 ||
+      (argc == 2 && ((reps = std::atoi(argv[1])) < 1 || std::strspn(argv[1], "0123456789") != std::strlen(argv[1])))) {
     std::fprintf(stderr, "usage: bench_sh_eval [REPETITIONS]  (a positive integer, default 7; got '%s')\n", argv[1]);
     return 2;
   }
@@ -80,8 +81,9 @@ int main(int argc, char** argv) {
   }
   std::printf("{\"benchmark\": \"sh_eval_cpp\", \"directions\": %zu, \"repetitions\": %d, \"results\": [", n, reps);
   for (int bands = 2; bands <= 8; ++bands)
-    std::printf("%s{\"bands\": %d, \"float_ns\": %.3f, \"double_ns\": %.3f, \"single_float_ns\": %.3f, "
-                "\"single_double_ns\": %.3f}", bands > 2 ? ", " : "", bands, ns[bands][0], ns[bands][1], ns[bands][2],
-                ns[bands][3]);
+    std::printf(
+        "%s{\"bands\": %d, \"float_ns\": %.3f, \"double_ns\": %.3f, \"single_float_ns\": %.3f, "
+        "\"single_double_ns\": %.3f}",
+        bands > 2 ? ", " : "", bands, ns[bands][0], ns[bands][1], ns[bands][2], ns[bands][3]);
   std::printf("]}\n");
 }

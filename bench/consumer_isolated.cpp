@@ -20,7 +20,8 @@ Data::Data() : q(4 * kSets), in(64 * kSets), out(64 * kSets), x(kSets), y(kSets)
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g;
   for (std::size_t s = 0; s < kSets; ++s) {
-    cgaprt::Rotor<float>::from_quaternion(float(g(rng)), float(g(rng)), float(g(rng)), float(g(rng))).to_array(&q[4 * s]);
+    cgaprt::Rotor<float>::from_quaternion(float(g(rng)), float(g(rng)), float(g(rng)), float(g(rng)))
+        .to_array(&q[4 * s]);
     const double a = g(rng), b = g(rng), c = g(rng), r = std::sqrt(a * a + b * b + c * c);
     x[s] = float(a / r), y[s] = float(b / r), z[s] = float(c / r);
   }
@@ -35,16 +36,14 @@ double isolated(Kernel kernel, int bands, Data& d, int runs) {
     const auto t0 = std::chrono::steady_clock::now();
     switch (kernel) {
       case rotate_single:
-        for (std::size_t s = 0; s < kSets; ++s) k::sh_rotate<float>(bands, false, &d.q[4 * s], &d.in[nc * s], &d.out[nc * s], 1);
+        for (std::size_t s = 0; s < kSets; ++s)
+          k::sh_rotate<float>(bands, false, &d.q[4 * s], &d.in[nc * s], &d.out[nc * s], 1);
         break;
-      case rotate_many:
-        k::sh_rotate_many<float>(bands, false, kSets, d.q.data(), d.in.data(), d.out.data(), 1);
-        break;
+      case rotate_many: k::sh_rotate_many<float>(bands, false, kSets, d.q.data(), d.in.data(), d.out.data(), 1); break;
       case eval_single:
         for (std::size_t s = 0; s < kSets; ++s) k::sh_eval<float>(bands, false, d.x[s], d.y[s], d.z[s], &d.sh[nc * s]);
         break;
-      default:
-        k::sh_eval_batch<float>(bands, false, kSets, d.x.data(), d.y.data(), d.z.data(), d.sh.data());
+      default: k::sh_eval_batch<float>(bands, false, kSets, d.x.data(), d.y.data(), d.z.data(), d.sh.data());
     }
     const auto t1 = std::chrono::steady_clock::now();
     best = std::min(best, std::chrono::duration<double, std::nano>(t1 - t0).count() / double(kSets));

@@ -19,5 +19,6 @@ bool runs(const std::string& level) {
 }  // namespace
 
 PYBIND11_MODULE(_cpu, m) {
-  m.def("runs", &runs, "Whether this CPU runs code built for the level (baseline, avx2 = x86-64-v3, avx512 = x86-64-v4).");
+  m.def("runs", &runs,
+        "Whether this CPU runs code built for the level (baseline, avx2 = x86-64-v3, avx512 = x86-64-v4).");
 }

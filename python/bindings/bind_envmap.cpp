@@ -100,7 +100,8 @@ template <class T>
 py::array_t<T> irradiance_at_py(const carray<T>& normals, const carray<T>& coeffs, int bands, bool cs_phase,
                                 const std::string& window, double width, int threads) {
   require(normals.ndim() == 2 && normals.shape(1) == 3, "normals must have shape (N, 3)");
-  require(coeffs.ndim() == 2 && coeffs.shape(0) == py::ssize_t(bands) * bands, "coeffs must have shape (n^2, channels)");
+  require(coeffs.ndim() == 2 && coeffs.shape(0) == py::ssize_t(bands) * bands,
+          "coeffs must have shape (n^2, channels)");
   const py::ssize_t n = normals.shape(0), nc = coeffs.shape(1);
   py::array_t<T> out({n, nc});
   T* o = out.mutable_data();

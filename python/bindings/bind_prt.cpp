@@ -168,10 +168,12 @@ py::tuple bake(const PreparedMesh& mesh, int bands, bool cs_phase, const std::st
   py::array_t<float> out({py::ssize_t(mesh.vertex_count), py::ssize_t(bands * bands)});
   float* out_ptr = out.mutable_data();
   opt.progress_interval = 256;  // cheap: only an atomic store; the Python-side throttle is in run_cancellable
-  const BakeStats stats = run_cancellable([&](const BakeProgress& cb) {
-    opt.progress = cb;
-    return bake_transfer(mesh, opt, out_ptr);
-  }, progress, progress_interval);
+  const BakeStats stats = run_cancellable(
+      [&](const BakeProgress& cb) {
+        opt.progress = cb;
+        return bake_transfer(mesh, opt, out_ptr);
+      },
+      progress, progress_interval);
   return py::make_tuple(out, stats_dict(stats));
 }
 
@@ -194,8 +196,8 @@ class PyBakeContext {
   py::tuple direct(std::size_t begin, std::size_t end, py::object progress, std::size_t progress_interval) const {
     py::array_t<float> out = rows(begin, end);
     float* o = out.mutable_data();
-    const std::size_t rays = run_cancellable(
-        [&](const BakeProgress& cb) { return ctx_->direct(begin, end, o, cb); }, progress, progress_interval);
+    const std::size_t rays = run_cancellable([&](const BakeProgress& cb) { return ctx_->direct(begin, end, o, cb); },
+                                             progress, progress_interval);
     return py::make_tuple(out, rays);
   }
 
@@ -277,7 +279,8 @@ PreparedMesh mesh_from_state(const py::tuple& t) {
 
 template <class T>
 py::array_t<T> shade(carray<T> transfer, carray<double> light, int threads) {
-  if (transfer.ndim() != 2) throw py::value_error("transfer: expected shape (V, n^2), got ndim=" + std::to_string(transfer.ndim()));
+  if (transfer.ndim() != 2)
+    throw py::value_error("transfer: expected shape (V, n^2), got ndim=" + std::to_string(transfer.ndim()));
   if (light.ndim() != 2 || light.shape(1) != 3 || light.shape(0) != transfer.shape(1))
     throw py::value_error("light: expected shape (" + std::to_string(transfer.shape(1)) +
                           ", 3) to match the transfer's coefficients");
@@ -307,33 +310,39 @@ void bind_prt(py::module_& m) {
       .def_readonly("folded_vertices", &PreparedMesh::folded_vertices)
       .def_readonly("bbox_diagonal", &PreparedMesh::bbox_diagonal)
       .def_property_readonly("triangle_count", &PreparedMesh::triangle_count)
-      .def_property_readonly("normals", [](py::object self) {
-        const auto& pm = self.cast<const PreparedMesh&>();
-        return view_rows(self, pm.normals.data(), pm.vertex_count, 3);
-      })
-      .def_property_readonly("offset_normals", [](py::object self) {
-        const auto& pm = self.cast<const PreparedMesh&>();
-        return view_rows(self, pm.offset_normals.data(), pm.vertex_count, 3);
-      })
-      .def_property_readonly("two_sided", [](const PreparedMesh& pm) {
-        py::array_t<bool> a(py::ssize_t(pm.two_sided.size()));
-        std::copy(pm.two_sided.begin(), pm.two_sided.end(), a.mutable_data());
-        return a;
-      })
-      .def_property_readonly("positions", [](py::object self) {
-        const auto& pm = self.cast<const PreparedMesh&>();
-        return view_rows(self, pm.positions.data(), pm.vertex_count, 3);
-      })
-      .def_property_readonly("triangles", [](const PreparedMesh& pm) {
-        py::array_t<std::int64_t> a({py::ssize_t(pm.triangle_count()), py::ssize_t(3)});
-        std::copy(pm.triangles.begin(), pm.triangles.end(), a.mutable_data());
-        return a;
-      })
-      .def_property_readonly("face_ids", [](const PreparedMesh& pm) {
-        py::array_t<std::int64_t> a(py::ssize_t(pm.face_ids.size()));
-        std::copy(pm.face_ids.begin(), pm.face_ids.end(), a.mutable_data());
-        return a;
-      })
+      .def_property_readonly("normals",
+                             [](py::object self) {
+                               const auto& pm = self.cast<const PreparedMesh&>();
+                               return view_rows(self, pm.normals.data(), pm.vertex_count, 3);
+                             })
+      .def_property_readonly("offset_normals",
+                             [](py::object self) {
+                               const auto& pm = self.cast<const PreparedMesh&>();
+                               return view_rows(self, pm.offset_normals.data(), pm.vertex_count, 3);
+                             })
+      .def_property_readonly("two_sided",
+                             [](const PreparedMesh& pm) {
+                               py::array_t<bool> a(py::ssize_t(pm.two_sided.size()));
+                               std::copy(pm.two_sided.begin(), pm.two_sided.end(), a.mutable_data());
+                               return a;
+                             })
+      .def_property_readonly("positions",
+                             [](py::object self) {
+                               const auto& pm = self.cast<const PreparedMesh&>();
+                               return view_rows(self, pm.positions.data(), pm.vertex_count, 3);
+                             })
+      .def_property_readonly("triangles",
+                             [](const PreparedMesh& pm) {
+                               py::array_t<std::int64_t> a({py::ssize_t(pm.triangle_count()), py::ssize_t(3)});
+                               std::copy(pm.triangles.begin(), pm.triangles.end(), a.mutable_data());
+                               return a;
+                             })
+      .def_property_readonly("face_ids",
+                             [](const PreparedMesh& pm) {
+                               py::array_t<std::int64_t> a(py::ssize_t(pm.face_ids.size()));
+                               std::copy(pm.face_ids.begin(), pm.face_ids.end(), a.mutable_data());
+                               return a;
+                             })
       .def(py::pickle(&mesh_state, &mesh_from_state));
 
   m.def("prepare_mesh", &prepare, py::arg("vertices"), py::arg("faces"), py::arg("normals") = py::none(),
@@ -341,9 +350,9 @@ void bind_prt(py::module_& m) {
         "Validate a mesh: float32 (V, 3) vertices, int64 (F, 3) faces, optional (V, 3) normals, (V,) uint32 weld "
         "representatives, (F,) uint8 two-sided flags (cgaprt/mesh.hpp MeshHints).");
 
-  m.def("prt_bake", &bake, py::arg("mesh"), py::arg("bands"), py::arg("cs_phase"), py::arg("mode"),
-        py::arg("samples"), py::arg("seed"), py::arg("bounces"), py::arg("albedo"), py::arg("ray_offset"),
-        py::arg("threads"), py::arg("ray_query"), py::arg("progress"), py::arg("progress_interval"),
+  m.def("prt_bake", &bake, py::arg("mesh"), py::arg("bands"), py::arg("cs_phase"), py::arg("mode"), py::arg("samples"),
+        py::arg("seed"), py::arg("bounces"), py::arg("albedo"), py::arg("ray_offset"), py::arg("threads"),
+        py::arg("ray_query"), py::arg("progress"), py::arg("progress_interval"),
         "Bake transfer vectors; returns ((V, n^2) float32, stats dict). Use cgaprt.bake.");
 
   py::class_<PyBakeContext>(m, "BakeContext",
@@ -357,7 +366,8 @@ void bind_prt(py::module_& m) {
       .def_property_readonly("passes", [](const PyBakeContext& c) { return c.ctx().passes(); })
       .def_property_readonly("threads", [](const PyBakeContext& c) { return c.ctx().threads(); })
       .def_property_readonly("ray_offset", [](const PyBakeContext& c) { return c.ctx().ray_offset(); })
-      .def_property_readonly("scene_build_seconds", [](const PyBakeContext& c) { return c.ctx().scene_build_seconds(); })
+      .def_property_readonly("scene_build_seconds",
+                             [](const PyBakeContext& c) { return c.ctx().scene_build_seconds(); })
       .def("direct", &PyBakeContext::direct, py::arg("begin"), py::arg("end"), py::arg("progress") = py::none(),
            py::arg("progress_interval") = 4096,
            "Pass 0 of vertices [begin, end): ((end - begin, n^2) float32 rows, occlusion rays cast).")
@@ -367,38 +377,44 @@ void bind_prt(py::module_& m) {
 
   py::class_<RayScene>(m, "RayScene", "Bare Embree 3 scene of a PreparedMesh (visibility queries)")
       .def(py::init<const PreparedMesh&>(), py::arg("mesh"), py::keep_alive<1, 2>())
-      .def("occluded", [](const RayScene& s, carray<float> org, carray<float> dir, float tnear, float tfar,
-                          int threads, const std::string& query) {
-        check_rows3(org, "origins");
-        check_rows3(dir, "directions");
-        if (org.shape(0) != dir.shape(0)) throw py::value_error("origins and directions differ in length");
-        const RayQuery q = ray_query_from_string(query);
-        py::array_t<bool> out(org.shape(0));
-        auto* o = reinterpret_cast<std::uint8_t*>(out.mutable_data());
-        py::gil_scoped_release release;
-        s.occluded(org.data(), dir.data(), std::size_t(org.shape(0)), tnear, tfar, o, threads, q);
-        return out;
-      }, py::arg("origins"), py::arg("directions"), py::arg("tnear") = 0.0f,
-         py::arg("tfar") = std::numeric_limits<float>::infinity(), py::arg("threads") = 0,
-         py::arg("query") = "stream")
-      .def("intersect", [](const RayScene& s, carray<float> org, carray<float> dir, float tnear, float tfar,
-                           int threads, const std::string& query) {
-        const RayQuery q = ray_query_from_string(query);
-        check_rows3(org, "origins");
-        check_rows3(dir, "directions");
-        if (org.shape(0) != dir.shape(0)) throw py::value_error("origins and directions differ in length");
-        const py::ssize_t n = org.shape(0);
-        py::array_t<std::int64_t> prim(n);
-        py::array_t<float> t(n), u(n), v(n);
-        auto *pp = prim.mutable_data(); auto *tp = t.mutable_data(), *up = u.mutable_data(), *vp = v.mutable_data();
-        {
-          py::gil_scoped_release release;
-          s.intersect(org.data(), dir.data(), std::size_t(n), tnear, tfar, pp, tp, up, vp, threads, q);
-        }
-        return py::make_tuple(prim, t, u, v);
-      }, py::arg("origins"), py::arg("directions"), py::arg("tnear") = 0.0f,
-         py::arg("tfar") = std::numeric_limits<float>::infinity(), py::arg("threads") = 0,
-         py::arg("query") = "stream");
+      .def(
+          "occluded",
+          [](const RayScene& s, carray<float> org, carray<float> dir, float tnear, float tfar, int threads,
+             const std::string& query) {
+            check_rows3(org, "origins");
+            check_rows3(dir, "directions");
+            if (org.shape(0) != dir.shape(0)) throw py::value_error("origins and directions differ in length");
+            const RayQuery q = ray_query_from_string(query);
+            py::array_t<bool> out(org.shape(0));
+            auto* o = reinterpret_cast<std::uint8_t*>(out.mutable_data());
+            py::gil_scoped_release release;
+            s.occluded(org.data(), dir.data(), std::size_t(org.shape(0)), tnear, tfar, o, threads, q);
+            return out;
+          },
+          py::arg("origins"), py::arg("directions"), py::arg("tnear") = 0.0f,
+          py::arg("tfar") = std::numeric_limits<float>::infinity(), py::arg("threads") = 0, py::arg("query") = "stream")
+      .def(
+          "intersect",
+          [](const RayScene& s, carray<float> org, carray<float> dir, float tnear, float tfar, int threads,
+             const std::string& query) {
+            const RayQuery q = ray_query_from_string(query);
+            check_rows3(org, "origins");
+            check_rows3(dir, "directions");
+            if (org.shape(0) != dir.shape(0)) throw py::value_error("origins and directions differ in length");
+            const py::ssize_t n = org.shape(0);
+            py::array_t<std::int64_t> prim(n);
+            py::array_t<float> t(n), u(n), v(n);
+            auto* pp = prim.mutable_data();
+            auto *tp = t.mutable_data(), *up = u.mutable_data(), *vp = v.mutable_data();
+            {
+              py::gil_scoped_release release;
+              s.intersect(org.data(), dir.data(), std::size_t(n), tnear, tfar, pp, tp, up, vp, threads, q);
+            }
+            return py::make_tuple(prim, t, u, v);
+          },
+          py::arg("origins"), py::arg("directions"), py::arg("tnear") = 0.0f,
+          py::arg("tfar") = std::numeric_limits<float>::infinity(), py::arg("threads") = 0,
+          py::arg("query") = "stream");
 
   m.def("prt_shade", &shade<float>, py::arg("transfer").noconvert(), py::arg("light"), py::arg("threads") = 0);
   m.def("prt_shade", &shade<double>, py::arg("transfer"), py::arg("light"), py::arg("threads") = 0,

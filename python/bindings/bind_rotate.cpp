@@ -88,7 +88,8 @@ bool all_finite(const float* p, std::size_t n) {
   }
   const __m256i largest_finite = _mm256_set1_epi32(0x7f7fffff);
   const __m256i m = _mm256_max_epu32(_mm256_max_epu32(m0, m1), _mm256_max_epu32(m2, m3));
-  const bool finite = _mm256_movemask_epi8(_mm256_cmpeq_epi32(_mm256_max_epu32(m, largest_finite), largest_finite)) == -1;
+  const bool finite =
+      _mm256_movemask_epi8(_mm256_cmpeq_epi32(_mm256_max_epu32(m, largest_finite), largest_finite)) == -1;
   return finite && all_finite<float>(p + i, n - i);
 }
 #endif
@@ -104,7 +105,8 @@ template <class R>
 bool rotors_ready(const R* q, std::size_t n) {
   int bad = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const R n2 = q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] + q[4 * i + 3] * q[4 * i + 3];
+    const R n2 =
+        q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] + q[4 * i + 3] * q[4 * i + 3];
     bad |= !((n2 >= R(1.0 / 4096)) & (n2 <= R(4096)));  // & not &&: no branch, so it vectorises
   }
   return bad == 0;
@@ -173,8 +175,8 @@ template <class R>
 // any non-zero length). sh_rotate_sets picks the kernel path: one rotor for many sets (b), else
 // one rotor per set (a).
 template <class T, class R>
-py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const std::string& method_name,
-                      bool cs_phase, int threads, const py::object& out_arg) {
+py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const std::string& method_name, bool cs_phase,
+                      int threads, const py::object& out_arg) {
   if (coeffs.ndim() != 3) throw std::invalid_argument("coeffs must be (N, n^2, channels)");
   if (rotors.ndim() != 2 || rotors.shape(1) != 4) throw std::invalid_argument("rotor must be (N, 4)");
   if (threads < 0) throw std::invalid_argument("threads must be >= 0, got " + std::to_string(threads));
@@ -196,7 +198,8 @@ py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const st
     const bool fits = out.dtype().is(py::dtype::of<T>()) && out.ndim() == 3 && out.shape(0) == coeffs.shape(0) &&
                       out.shape(1) == coeffs.shape(1) && out.shape(2) == coeffs.shape(2) &&
                       (out.flags() & py::array::c_style) && out.writeable();
-    if (!fits) throw std::invalid_argument("out must be a writeable C-contiguous array of the coefficients' shape and dtype");
+    if (!fits)
+      throw std::invalid_argument("out must be a writeable C-contiguous array of the coefficients' shape and dtype");
   }
   const T* in = coeffs.data();
   const R* q = rotors.data();
@@ -311,13 +314,13 @@ void bind_rotate(py::module_& m) {
         if (is_float32(coeffs))
           return r32 ? rotate_sets<float, float>(coeffs.cast<carray<float>>(), rotors.cast<carray<float>>(), method,
                                                  cs_phase, threads, out)
-                     : rotate_sets<float, double>(coeffs.cast<carray<float>>(), rotors.cast<carray<double>>(),
-                                                  method, cs_phase, threads, out);
+                     : rotate_sets<float, double>(coeffs.cast<carray<float>>(), rotors.cast<carray<double>>(), method,
+                                                  cs_phase, threads, out);
         if (is_float64(coeffs))
-          return r32 ? rotate_sets<double, float>(coeffs.cast<carray<double>>(), rotors.cast<carray<float>>(),
-                                                  method, cs_phase, threads, out)
-                     : rotate_sets<double, double>(coeffs.cast<carray<double>>(), rotors.cast<carray<double>>(),
-                                                   method, cs_phase, threads, out);
+          return r32 ? rotate_sets<double, float>(coeffs.cast<carray<double>>(), rotors.cast<carray<float>>(), method,
+                                                  cs_phase, threads, out)
+                     : rotate_sets<double, double>(coeffs.cast<carray<double>>(), rotors.cast<carray<double>>(), method,
+                                                   cs_phase, threads, out);
         throw std::invalid_argument("coeffs must be float32 or float64");
       },
       py::arg("coeffs"), py::arg("rotors"), py::arg("method"), py::arg("cs_phase"), py::arg("threads"),
@@ -335,9 +338,10 @@ void bind_rotate(py::module_& m) {
       "Packed block-diagonal SH rotation matrix (layout: cgaprt/sh_rotation_matrix.hpp).");
   m.def("ivanic_blocks", &ivanic_blocks, py::arg("bands"), py::arg("matrix"), py::arg("cs_phase"),
         "Ivanic-Ruedenberg packed blocks from a 3x3 rotation matrix (float64).");
-  m.def("rotation_max_bands",
-        [](const std::string& method) { return rotation_max_bands(rotation_method_from_string(method)); },
-        py::arg("method"));
+  m.def(
+      "rotation_max_bands",
+      [](const std::string& method) { return rotation_max_bands(rotation_method_from_string(method)); },
+      py::arg("method"));
 }
 
 }  // namespace cgaprt::python

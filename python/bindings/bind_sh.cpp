@@ -23,8 +23,7 @@ namespace {
 // need unit vectors); a zero or non-finite direction is an error naming its row. threads: 0 = all cores.
 template <class T>
 py::array_t<T> sh_eval_impl(py::array_t<T, py::array::c_style> dirs, int bands, bool cs_phase, int threads) {
-  if (dirs.ndim() != 2 || dirs.shape(1) != 3)
-    throw std::invalid_argument("dirs must have shape (N, 3)");
+  if (dirs.ndim() != 2 || dirs.shape(1) != 3) throw std::invalid_argument("dirs must have shape (N, 3)");
   kernels::detail::check_bands(bands);
   const auto n = static_cast<std::size_t>(dirs.shape(0));
   const std::size_t nc = static_cast<std::size_t>(bands) * bands;
@@ -60,8 +59,8 @@ py::array_t<T> sh_eval_impl(py::array_t<T, py::array::c_style> dirs, int bands, 
   {
     py::gil_scoped_release release;
     constexpr std::size_t min_per_thread = 1 << 15;
-    const int workers = static_cast<int>(std::min<std::size_t>(
-        std::max<std::size_t>(1, n / min_per_thread), threads > 0 ? threads : default_thread_count()));
+    const int workers = static_cast<int>(std::min<std::size_t>(std::max<std::size_t>(1, n / min_per_thread),
+                                                               threads > 0 ? threads : default_thread_count()));
     if (workers <= 1) {
       bad = run(0, n);
     } else {
@@ -90,9 +89,11 @@ py::array_t<double> sh_band1_impl(py::array_t<double, py::array::c_style> dirs) 
 
 void bind_sh(py::module_& m) {
   m.attr("max_bands") = kernels::max_bands;
-  m.def("sh_eval_f64", &sh_eval_impl<double>, py::arg("dirs"), py::arg("bands"), py::arg("cs_phase"), py::arg("threads") = 0);
+  m.def("sh_eval_f64", &sh_eval_impl<double>, py::arg("dirs"), py::arg("bands"), py::arg("cs_phase"),
+        py::arg("threads") = 0);
   m.def("sh_band1_f64", &sh_band1_impl, py::arg("dirs"));
-  m.def("sh_eval_f32", &sh_eval_impl<float>, py::arg("dirs"), py::arg("bands"), py::arg("cs_phase"), py::arg("threads") = 0);
+  m.def("sh_eval_f32", &sh_eval_impl<float>, py::arg("dirs"), py::arg("bands"), py::arg("cs_phase"),
+        py::arg("threads") = 0);
 }
 
 }  // namespace cgaprt::python

@@ -40,12 +40,36 @@ std::string shape_text(std::size_t w, std::size_t h) { return std::to_string(w) 
 // OpenGL cube-map table (envmap.hpp), not normalised.
 void cube_face_direction(int face, double sc, double tc, double d[3]) {
   switch (face) {
-    case 0: d[0] = 1; d[1] = -tc; d[2] = -sc; break;
-    case 1: d[0] = -1; d[1] = -tc; d[2] = sc; break;
-    case 2: d[0] = sc; d[1] = 1; d[2] = tc; break;
-    case 3: d[0] = sc; d[1] = -1; d[2] = -tc; break;
-    case 4: d[0] = sc; d[1] = -tc; d[2] = 1; break;
-    default: d[0] = -sc; d[1] = -tc; d[2] = -1; break;
+    case 0:
+      d[0] = 1;
+      d[1] = -tc;
+      d[2] = -sc;
+      break;
+    case 1:
+      d[0] = -1;
+      d[1] = -tc;
+      d[2] = sc;
+      break;
+    case 2:
+      d[0] = sc;
+      d[1] = 1;
+      d[2] = tc;
+      break;
+    case 3:
+      d[0] = sc;
+      d[1] = -1;
+      d[2] = -tc;
+      break;
+    case 4:
+      d[0] = sc;
+      d[1] = -tc;
+      d[2] = 1;
+      break;
+    default:
+      d[0] = -sc;
+      d[1] = -tc;
+      d[2] = -1;
+      break;
   }
 }
 
@@ -55,9 +79,9 @@ double cube_corner_area(double a, double b) { return std::atan2(a * b, std::sqrt
 struct Geometry {
   EnvLayout layout = EnvLayout::latlong;
   std::size_t width = 0, height = 0, face = 0;  // face = S for cube layouts
-  std::vector<double> gx, gw;       // k-point Gauss-Legendre on [-1, 1]
-  std::vector<double> px, pw;       // 4-point rule for the probe's rim pieces
-  std::vector<double> cphi, sphi, wphi;  // lat-long: cos, sin and weight of the k phi nodes of each column
+  std::vector<double> gx, gw;                   // k-point Gauss-Legendre on [-1, 1]
+  std::vector<double> px, pw;                   // 4-point rule for the probe's rim pieces
+  std::vector<double> cphi, sphi, wphi;         // lat-long: cos, sin and weight of the k phi nodes of each column
 };
 
 Geometry make_geometry(EnvLayout layout, std::size_t width, std::size_t height, int subsamples, int bands) {
@@ -75,7 +99,8 @@ Geometry make_geometry(EnvLayout layout, std::size_t width, std::size_t height, 
   if (layout == EnvLayout::latlong) {
     const std::size_t k = g.gx.size();
     for (std::size_t j = 0; j < width; ++j) {
-      const double p0 = kPi - 2.0 * kPi * double(j + 1) / double(width), p1 = kPi - 2.0 * kPi * double(j) / double(width);
+      const double p0 = kPi - 2.0 * kPi * double(j + 1) / double(width),
+                   p1 = kPi - 2.0 * kPi * double(j) / double(width);
       for (std::size_t b = 0; b < k; ++b) {
         const double p = 0.5 * (p0 + p1) + 0.5 * (p1 - p0) * g.gx[b];
         g.cphi.push_back(std::cos(p));
@@ -244,8 +269,8 @@ void unit_nodes(const Geometry& g, std::size_t unit, Nodes& nodes, std::vector<T
   const double b0 = -1.0 + 2.0 * double(i) / double(S), b1 = -1.0 + 2.0 * double(i + 1) / double(S);
   for (std::size_t j = 0; j < S; ++j) {
     const double a0 = -1.0 + 2.0 * double(j) / double(S), a1 = -1.0 + 2.0 * double(j + 1) / double(S);
-    const double exact = cube_corner_area(a1, b1) - cube_corner_area(a0, b1) - cube_corner_area(a1, b0) +
-                         cube_corner_area(a0, b0);
+    const double exact =
+        cube_corner_area(a1, b1) - cube_corner_area(a0, b1) - cube_corner_area(a1, b0) + cube_corner_area(a0, b0);
     const std::size_t begin = nodes.size();
     double sum = 0.0;
     for (std::size_t p = 0; p < k; ++p)
@@ -366,7 +391,8 @@ void check_layout_shape(EnvLayout layout, std::size_t width, std::size_t height,
       return;
     case EnvLayout::cube_faces:
       if (height != 6 * width)
-        throw std::invalid_argument(what + ": cube_faces needs 6 square faces (S x 6S, i.e. a (6, S, S, 3) array), got " + shape);
+        throw std::invalid_argument(
+            what + ": cube_faces needs 6 square faces (S x 6S, i.e. a (6, S, S, 3) array), got " + shape);
       return;
     case EnvLayout::cube_cross_horizontal:
       if (3 * width != 4 * height || width % 4 != 0)

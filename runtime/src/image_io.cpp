@@ -221,13 +221,15 @@ void validate_rgbe(const std::string& path, const Bytes& d, const ImageReadOptio
         if (pos >= d.size()) fail(path, "truncated Radiance raster at scanline " + std::to_string(j));
         const unsigned count = d[pos++];
         if (count > 128) {
-          if (count - 128 > width - i) fail(path, "corrupt Radiance raster: run past the end of scanline " + std::to_string(j));
+          if (count - 128 > width - i)
+            fail(path, "corrupt Radiance raster: run past the end of scanline " + std::to_string(j));
           if (pos >= d.size()) fail(path, "truncated Radiance raster at scanline " + std::to_string(j));
           ++pos;
           i += count - 128;
         } else {
           if (count == 0) fail(path, "corrupt Radiance raster: zero-length run in scanline " + std::to_string(j));
-          if (count > width - i) fail(path, "corrupt Radiance raster: dump past the end of scanline " + std::to_string(j));
+          if (count > width - i)
+            fail(path, "corrupt Radiance raster: dump past the end of scanline " + std::to_string(j));
           if (d.size() - pos < count) fail(path, "truncated Radiance raster at scanline " + std::to_string(j));
           pos += count;
           i += count;
@@ -249,7 +251,8 @@ Image decode_hdr(const std::string& path, const Bytes& d, const ImageReadOptions
   img.height = std::size_t(h);
   img.rgb.assign(data, data + std::size_t(w) * std::size_t(h) * 3);
   stbi_image_free(data);
-  if (img.width != width || img.height != height) fail(path, "stb_image decoded a different size than the header gives");
+  if (img.width != width || img.height != height)
+    fail(path, "stb_image decoded a different size than the header gives");
   check_finite(path, img, o);
   return img;
 }
@@ -301,13 +304,13 @@ void check_line_offsets(const std::string& path, const Bytes& d, std::size_t tab
     std::uint64_t at;
     std::memcpy(&at, d.data() + table + 8 * c, 8);
     if (at < first || at > d.size() || d.size() - at < 8)
-      fail(path, "truncated or corrupt OpenEXR file (chunk " + std::to_string(c) + " has offset " +
-                     std::to_string(at) + ", outside the file's " + std::to_string(d.size()) + " bytes)");
+      fail(path, "truncated or corrupt OpenEXR file (chunk " + std::to_string(c) + " has offset " + std::to_string(at) +
+                     ", outside the file's " + std::to_string(d.size()) + " bytes)");
     std::int32_t size;
     std::memcpy(&size, d.data() + at + 4, 4);
     if (size < 0 || std::uint64_t(size) > d.size() - at - 8)
-      fail(path, "truncated or corrupt OpenEXR file (chunk " + std::to_string(c) + " declares " +
-                     std::to_string(size) + " bytes, the file has " + std::to_string(d.size() - at - 8) + " left)");
+      fail(path, "truncated or corrupt OpenEXR file (chunk " + std::to_string(c) + " declares " + std::to_string(size) +
+                     " bytes, the file has " + std::to_string(d.size() - at - 8) + " left)");
   }
 }
 
@@ -317,8 +320,8 @@ void check_line_offsets(const std::string& path, const Bytes& d, std::size_t tab
 // declared size must fit in the file; the dataWindow and the tile size must be within the limits.
 void exr_precheck(const std::string& path, const Bytes& d, const ImageReadOptions& o) {
   if (d.size() < 8) fail(path, "truncated OpenEXR file (no version field)");
-  const std::uint32_t version = std::uint32_t(d[4]) | std::uint32_t(d[5]) << 8 | std::uint32_t(d[6]) << 16 |
-                                std::uint32_t(d[7]) << 24;
+  const std::uint32_t version =
+      std::uint32_t(d[4]) | std::uint32_t(d[5]) << 8 | std::uint32_t(d[6]) << 16 | std::uint32_t(d[7]) << 24;
   if ((version & 0xff) != 2) fail(path, "unsupported OpenEXR file version " + std::to_string(version & 0xff));
   if (version & 0x800) fail(path, "deep OpenEXR images are not environment maps (deep data flag set)");
   const bool multipart = (version & 0x1000) != 0;

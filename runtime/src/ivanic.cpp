@@ -108,7 +108,8 @@ void ivanic_rotation_blocks(int bands, bool cs_phase, const T m[9], T* packed) {
 
 template <class T>
 void sh_rotate_ivanic(int bands, bool cs_phase, const T q[4], const T* in, T* out, int channels, T* workspace) {
-  if (channels < 1) throw std::invalid_argument("sh_rotate_ivanic: channels must be >= 1, got " + std::to_string(channels));
+  if (channels < 1)
+    throw std::invalid_argument("sh_rotate_ivanic: channels must be >= 1, got " + std::to_string(channels));
   std::vector<T> own;
   if (!workspace) {
     own.resize(sh_rotation_packed_size(bands < 1 ? 1 : bands));

@@ -70,8 +70,8 @@ bool unfold(double d[3], const std::vector<double>& u, const std::uint32_t* face
 
 }  // namespace
 
-std::size_t area_weighted_normals(const float* vertices, std::size_t vertex_count,
-                                  const std::uint32_t* triangles, std::size_t triangle_count, float* out) {
+std::size_t area_weighted_normals(const float* vertices, std::size_t vertex_count, const std::uint32_t* triangles,
+                                  std::size_t triangle_count, float* out) {
   // The cross product's length is twice the triangle area, so summing raw cross products weights each
   // face normal by its area (float64 so that large meshes do not lose small faces).
   std::vector<double> acc(3 * vertex_count, 0.0);

@@ -12,8 +12,7 @@ namespace cgaprt {
 
 int default_thread_count() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-void parallel_for(std::size_t n, int threads,
-                  const std::function<void(std::size_t, std::size_t, int)>& body) {
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t, std::size_t, int)>& body) {
   if (threads <= 0) threads = default_thread_count();
   const std::size_t t = std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1));
   if (t <= 1) {

@@ -52,8 +52,8 @@ std::vector<double> reduce(const std::vector<double>& partial, std::size_t block
 }  // namespace
 
 template <class T>
-std::vector<double> project_samples(int bands, bool cs_phase, std::size_t n, const double* dirs,
-                                    const double* weights, const T* values, int channels, int threads) {
+std::vector<double> project_samples(int bands, bool cs_phase, std::size_t n, const double* dirs, const double* weights,
+                                    const T* values, int channels, int threads) {
   check_args(bands, channels);
   const std::size_t size = std::size_t(bands) * std::size_t(bands) * std::size_t(channels);
   const std::size_t blocks = (n + projection_block - 1) / projection_block;
@@ -66,8 +66,8 @@ std::vector<double> project_samples(int bands, bool cs_phase, std::size_t n, con
       for (std::size_t i = 0; i < m; ++i) {
         x[i] = dirs[3 * (i0 + i)], y[i] = dirs[3 * (i0 + i) + 1], z[i] = dirs[3 * (i0 + i) + 2];
       }
-      accumulate_block(bands, cs_phase, m, x.data(), y.data(), z.data(), weights + i0, values + i0 * std::size_t(channels),
-                       channels, sh, &partial[b * size]);
+      accumulate_block(bands, cs_phase, m, x.data(), y.data(), z.data(), weights + i0,
+                       values + i0 * std::size_t(channels), channels, sh, &partial[b * size]);
     }
   });
   return reduce(partial, blocks, size);
@@ -102,8 +102,8 @@ std::vector<double> project_function(
     std::vector<double> sh;
     for (std::size_t b = begin; b < end; ++b) {
       const std::size_t i0 = b * projection_block, m = std::min(projection_block, n - i0);
-      accumulate_block(bands, cs_phase, m, &s.x[i0], &s.y[i0], &s.z[i0], &s.weight[i0], &values[i0 * nc], channels,
-                       sh, &partial[b * size]);
+      accumulate_block(bands, cs_phase, m, &s.x[i0], &s.y[i0], &s.z[i0], &s.weight[i0], &values[i0 * nc], channels, sh,
+                       &partial[b * size]);
     }
   });
   return reduce(partial, blocks, size);

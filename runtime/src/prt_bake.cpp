@@ -226,8 +226,12 @@ struct BakeContext::Impl {
     const float ox = p[0] + offset * e[0], oy = p[1] + offset * e[1], oz = p[2] + offset * e[2];
     return [this, &s, ox, oy, oz](std::size_t k, float org[3], float dir[3]) {
       const std::uint32_t j = s.idx[k];
-      org[0] = ox; org[1] = oy; org[2] = oz;
-      dir[0] = st.x[j]; dir[1] = st.y[j]; dir[2] = st.z[j];
+      org[0] = ox;
+      org[1] = oy;
+      org[2] = oz;
+      dir[0] = st.x[j];
+      dir[1] = st.y[j];
+      dir[2] = st.z[j];
     };
   }
 
@@ -295,7 +299,8 @@ struct BakeContext::Impl {
     if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
     const std::size_t count = select_hemisphere(st, n, s);
     detail::intersect_batch(scene->impl().scene, count, 0.0f, std::numeric_limits<float>::infinity(), opt.query,
-                            hemisphere_rays(v, s), s.prim.data(), s.t.data(), s.u.data(), s.v.data(), s.rays.stream_hits);
+                            hemisphere_rays(v, s), s.prim.data(), s.t.data(), s.u.data(), s.v.data(),
+                            s.rays.stream_hits);
     s.intersection_rays += count;
     const float scale = float(double(rho) / kPi);
     const std::uint32_t* tri = mesh.triangles.data();

@@ -25,33 +25,64 @@ struct RayScene::Impl {
 namespace detail {
 
 // Packet types by width (Embree's RTCRayN structs are SoA with fixed widths).
-template <int W> struct PacketTraits;
-template <> struct PacketTraits<4> {
-  using ray = RTCRay4; using rayhit = RTCRayHit4;
+template <int W>
+struct PacketTraits;
+template <>
+struct PacketTraits<4> {
+  using ray = RTCRay4;
+  using rayhit = RTCRayHit4;
   static void occluded(const int* valid, RTCScene s, RTCIntersectContext* c, ray* r) { rtcOccluded4(valid, s, c, r); }
-  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, rayhit* r) { rtcIntersect4(valid, s, c, r); }
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, rayhit* r) {
+    rtcIntersect4(valid, s, c, r);
+  }
 };
-template <> struct PacketTraits<8> {
-  using ray = RTCRay8; using rayhit = RTCRayHit8;
+template <>
+struct PacketTraits<8> {
+  using ray = RTCRay8;
+  using rayhit = RTCRayHit8;
   static void occluded(const int* valid, RTCScene s, RTCIntersectContext* c, ray* r) { rtcOccluded8(valid, s, c, r); }
-  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, rayhit* r) { rtcIntersect8(valid, s, c, r); }
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, rayhit* r) {
+    rtcIntersect8(valid, s, c, r);
+  }
 };
-template <> struct PacketTraits<16> {
-  using ray = RTCRay16; using rayhit = RTCRayHit16;
+template <>
+struct PacketTraits<16> {
+  using ray = RTCRay16;
+  using rayhit = RTCRayHit16;
   static void occluded(const int* valid, RTCScene s, RTCIntersectContext* c, ray* r) { rtcOccluded16(valid, s, c, r); }
-  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, rayhit* r) { rtcIntersect16(valid, s, c, r); }
+  static void intersect(const int* valid, RTCScene s, RTCIntersectContext* c, rayhit* r) {
+    rtcIntersect16(valid, s, c, r);
+  }
 };
 
 template <class R>
 inline void fill_ray(R& r, int lane, const float o[3], const float d[3], float tnear, float tfar) {
-  r.org_x[lane] = o[0]; r.org_y[lane] = o[1]; r.org_z[lane] = o[2]; r.tnear[lane] = tnear;
-  r.dir_x[lane] = d[0]; r.dir_y[lane] = d[1]; r.dir_z[lane] = d[2]; r.time[lane] = 0.0f;
-  r.tfar[lane] = tfar; r.mask[lane] = 0xFFFFFFFFu; r.id[lane] = unsigned(lane); r.flags[lane] = 0;
+  r.org_x[lane] = o[0];
+  r.org_y[lane] = o[1];
+  r.org_z[lane] = o[2];
+  r.tnear[lane] = tnear;
+  r.dir_x[lane] = d[0];
+  r.dir_y[lane] = d[1];
+  r.dir_z[lane] = d[2];
+  r.time[lane] = 0.0f;
+  r.tfar[lane] = tfar;
+  r.mask[lane] = 0xFFFFFFFFu;
+  r.id[lane] = unsigned(lane);
+  r.flags[lane] = 0;
 }
 inline void fill_ray1(RTCRay& r, const float o[3], const float d[3], float tnear, float tfar) {
-  r.org_x = o[0]; r.org_y = o[1]; r.org_z = o[2]; r.tnear = tnear;
-  r.dir_x = d[0]; r.dir_y = d[1]; r.dir_z = d[2]; r.time = 0.0f;
-  r.tfar = tfar; r.mask = 0xFFFFFFFFu; r.id = 0; r.flags = 0;
+  r.org_x = o[0];
+  r.org_y = o[1];
+  r.org_z = o[2];
+  r.tnear = tnear;
+  r.dir_x = d[0];
+  r.dir_y = d[1];
+  r.dir_z = d[2];
+  r.time = 0.0f;
+  r.tfar = tfar;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
 }
 
 // Per-thread buffer for the stream query (reused between calls).

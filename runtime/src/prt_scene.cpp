@@ -58,7 +58,9 @@ RayScene::RayScene(const PreparedMesh& mesh) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.triangles = mesh.triangles;
   s.device = rtcNewDevice("verbose=0");
-  if (!s.device) throw std::runtime_error("Embree: rtcNewDevice failed (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+  if (!s.device)
+    throw std::runtime_error("Embree: rtcNewDevice failed (error " + std::to_string(int(rtcGetDeviceError(nullptr))) +
+                             ")");
   s.scene = rtcNewScene(s.device);
   // High build quality: the bake casts ~N/2 rays per vertex, so tracing dominates the build by far.
   rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_HIGH);
@@ -90,14 +92,17 @@ RayScene::~RayScene() {
   }
 }
 
-void RayScene::occluded(const float* org, const float* dir, std::size_t n, float tnear, float tfar,
-                        std::uint8_t* out, int threads, RayQuery query) const {
+void RayScene::occluded(const float* org, const float* dir, std::size_t n, float tnear, float tfar, std::uint8_t* out,
+                        int threads, RayQuery query) const {
   RTCScene scene = impl_->scene;
   parallel_for(n, threads, [&](std::size_t begin, std::size_t end, int) {
     detail::RayScratch scratch;
     auto ray = [&](std::size_t k, float o[3], float d[3]) {
       const std::size_t i = begin + k;
-      for (int c = 0; c < 3; ++c) { o[c] = org[3 * i + c]; d[c] = dir[3 * i + c]; }
+      for (int c = 0; c < 3; ++c) {
+        o[c] = org[3 * i + c];
+        d[c] = dir[3 * i + c];
+      }
     };
     // Chunks of 4096 keep the stream buffer small.
     for (std::size_t b = begin; b < end; b += 4096) {
@@ -108,17 +113,20 @@ void RayScene::occluded(const float* org, const float* dir, std::size_t n, float
   });
 }
 
-void RayScene::intersect(const float* org, const float* dir, std::size_t n, float tnear, float tfar,
-                         std::int64_t* prim, float* t, float* u, float* v, int threads, RayQuery query) const {
+void RayScene::intersect(const float* org, const float* dir, std::size_t n, float tnear, float tfar, std::int64_t* prim,
+                         float* t, float* u, float* v, int threads, RayQuery query) const {
   RTCScene scene = impl_->scene;
   parallel_for(n, threads, [&](std::size_t begin, std::size_t end, int) {
     auto ray = [&](std::size_t k, float o[3], float d[3]) {
       const std::size_t i = begin + k;
-      for (int c = 0; c < 3; ++c) { o[c] = org[3 * i + c]; d[c] = dir[3 * i + c]; }
+      for (int c = 0; c < 3; ++c) {
+        o[c] = org[3 * i + c];
+        d[c] = dir[3 * i + c];
+      }
     };
     std::vector<RTCRayHit> stream;
-    detail::intersect_batch(scene, end - begin, tnear, tfar, query, ray, prim + begin, t + begin, u + begin,
-                            v + begin, stream);
+    detail::intersect_batch(scene, end - begin, tnear, tfar, query, ray, prim + begin, t + begin, u + begin, v + begin,
+                            stream);
   });
 }
 

@@ -9,8 +9,7 @@
 namespace cgaprt {
 
 template <class T>
-void shade_transfer(const T* transfer, std::size_t vertex_count, int coeffs, const double* light, T* rgb,
-                    int threads) {
+void shade_transfer(const T* transfer, std::size_t vertex_count, int coeffs, const double* light, T* rgb, int threads) {
   if (coeffs < 1) throw std::invalid_argument("transfer: needs at least one coefficient per vertex");
   // The light in the transfer's precision: float transfer -> float math (the GPU does the same).
   std::vector<T> L(light, light + 3 * std::size_t(coeffs));

@@ -194,14 +194,14 @@ void apply_sh_rotation_matrix(int bands, const T* packed, std::size_t sets, cons
     std::vector<T> tin(per_set * kRows), tout(per_set * kRows);
     for (std::size_t s = begin; s < end; s += kRows)
       apply_rows_any(bands, packed, std::min(kRows, end - s), in + s * per_set, out + s * per_set, channels,
-                 reinterpret_cast<T(*)[kRows]>(tin.data()), reinterpret_cast<T(*)[kRows]>(tout.data()));
+                     reinterpret_cast<T(*)[kRows]>(tin.data()), reinterpret_cast<T(*)[kRows]>(tout.data()));
   };
   for_set_blocks(sets, threads, 1024, body);  // small batches are not worth a thread start
 }
 
 template <class T>
-void sh_rotate_batch(RotationMethod method, int bands, bool cs_phase, std::size_t sets, const T* q, const T* in,
-                     T* out, int channels, int threads) {
+void sh_rotate_batch(RotationMethod method, int bands, bool cs_phase, std::size_t sets, const T* q, const T* in, T* out,
+                     int channels, int threads) {
   check_args(method, bands, channels, "sh_rotate_batch");
   const std::size_t per_set = static_cast<std::size_t>(bands) * bands * channels;
   // exact / paper: the generated batch entries, which transpose blocks of 8 rotors into
@@ -213,11 +213,14 @@ void sh_rotate_batch(RotationMethod method, int bands, bool cs_phase, std::size_
     T* ob = out + per_set * begin;
     switch (method) {
       case RotationMethod::exact: kernels::sh_rotate_many<T>(bands, cs_phase, count, qb, ib, ob, channels); return;
-      case RotationMethod::paper: kernels::sh_rotate_paper_many<T>(bands, cs_phase, count, qb, ib, ob, channels); return;
+      case RotationMethod::paper:
+        kernels::sh_rotate_paper_many<T>(bands, cs_phase, count, qb, ib, ob, channels);
+        return;
       case RotationMethod::ivanic: {
         std::vector<T> scratch, blocks;
         for (std::size_t s = 0; s < count; ++s)
-          rotate_one(method, bands, cs_phase, qb + 4 * s, ib + s * per_set, ob + s * per_set, channels, scratch, blocks);
+          rotate_one(method, bands, cs_phase, qb + 4 * s, ib + s * per_set, ob + s * per_set, channels, scratch,
+                     blocks);
         return;
       }
     }
@@ -237,7 +240,8 @@ void sh_rotate_sets(RotationMethod method, int bands, bool cs_phase, std::size_t
   if (rotors == 1 && method != RotationMethod::ivanic) {  // the generated one-rotor kernels: rotor part once
     const std::size_t per_set = static_cast<std::size_t>(bands) * bands * channels;
     auto body = [&](std::size_t begin, std::size_t end) {
-      auto kernel = method == RotationMethod::exact ? kernels::sh_rotate_one_rotor<T> : kernels::sh_rotate_paper_one_rotor<T>;
+      auto kernel =
+          method == RotationMethod::exact ? kernels::sh_rotate_one_rotor<T> : kernels::sh_rotate_paper_one_rotor<T>;
       kernel(bands, cs_phase, end - begin, q, in + per_set * begin, out + per_set * begin, channels);
     };
     for_set_blocks(sets, threads, 256, body);
@@ -258,12 +262,13 @@ void sh_rotate_sets(RotationMethod method, int bands, bool cs_phase, std::size_t
   sh_rotate_batch(method, bands, cs_phase, sets, q, in, out, channels, threads);
 }
 
-#define CGAPRT_INSTANTIATE(T)                                                                                \
-  template void sh_rotate<T>(RotationMethod, int, bool, const T*, const T*, T*, int);                       \
-  template void sh_rotation_matrix<T>(RotationMethod, int, bool, const T*, T*);                             \
-  template void apply_sh_rotation_matrix<T>(int, const T*, std::size_t, const T*, T*, int, int);            \
-  template void sh_rotate_batch<T>(RotationMethod, int, bool, std::size_t, const T*, const T*, T*, int, int); \
-  template void sh_rotate_sets<T>(RotationMethod, int, bool, std::size_t, const T*, std::size_t, const T*, T*, int, int);
+#define CGAPRT_INSTANTIATE(T)                                                                                       \
+  template void sh_rotate<T>(RotationMethod, int, bool, const T*, const T*, T*, int);                               \
+  template void sh_rotation_matrix<T>(RotationMethod, int, bool, const T*, T*);                                     \
+  template void apply_sh_rotation_matrix<T>(int, const T*, std::size_t, const T*, T*, int, int);                    \
+  template void sh_rotate_batch<T>(RotationMethod, int, bool, std::size_t, const T*, const T*, T*, int, int);       \
+  template void sh_rotate_sets<T>(RotationMethod, int, bool, std::size_t, const T*, std::size_t, const T*, T*, int, \
+                                  int);
 CGAPRT_INSTANTIATE(float)
 CGAPRT_INSTANTIATE(double)
 #undef CGAPRT_INSTANTIATE

@@ -48,7 +48,10 @@ SphereSamples stratified_sphere_samples(std::size_t samples, std::uint64_t seed)
   const std::size_t rows = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(double(samples))));
   SplitMix64 rng{seed};
   SphereSamples s;
-  s.x.reserve(samples); s.y.reserve(samples); s.z.reserve(samples); s.weight.reserve(samples);
+  s.x.reserve(samples);
+  s.y.reserve(samples);
+  s.z.reserve(samples);
+  s.weight.reserve(samples);
   const double w = 4.0 * kPi / double(samples);
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t begin = row_start(samples, rows, r), end = row_start(samples, rows, r + 1);
@@ -97,7 +100,8 @@ SphereSamples quadrature_sphere_samples(std::size_t samples) {
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t count = row_start(samples, rows, r + 1) - row_start(samples, rows, r);
     for (std::size_t c = 0; c < count; ++c)
-      push_direction(s, nodes[r], 2.0 * kPi * (double(c) + 0.5) / double(count), weights[r] * 2.0 * kPi / double(count));
+      push_direction(s, nodes[r], 2.0 * kPi * (double(c) + 0.5) / double(count),
+                     weights[r] * 2.0 * kPi / double(count));
   }
   return s;
 }

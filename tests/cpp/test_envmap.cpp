@@ -62,7 +62,8 @@ TEST(EnvMap, ConstantMapProjectsToDcOnly) {
       EXPECT_NEAR(c[0], dc, 1e-9);
       EXPECT_NEAR(c[1], 2 * dc, 1e-9);
       EXPECT_NEAR(c[2], 0.5 * dc, 1e-9);
-      for (std::size_t i = 3; i < c.size(); ++i) EXPECT_NEAR(c[i], 0.0, 1e-8) << cgaprt::layout_name(s.layout) << " " << i;
+      for (std::size_t i = 3; i < c.size(); ++i)
+        EXPECT_NEAR(c[i], 0.0, 1e-8) << cgaprt::layout_name(s.layout) << " " << i;
     }
   }
 }

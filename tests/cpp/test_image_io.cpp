@@ -54,7 +54,7 @@ TEST(ImageIO, PfmRoundTripFlipsRowsToTopFirst) {
   ASSERT_EQ(img.width, 3u);
   ASSERT_EQ(img.height, 2u);
   for (int c = 0; c < 9; ++c) {
-    EXPECT_EQ(img.rgb[c], bottom_up[9 + c]);   // top row = last stored row
+    EXPECT_EQ(img.rgb[c], bottom_up[9 + c]);  // top row = last stored row
     EXPECT_EQ(img.rgb[9 + c], bottom_up[c]);
   }
   std::remove(p.c_str());
@@ -88,7 +88,8 @@ TEST(ImageIO, ErrorsNameTheFile) {
   expect_error_naming(write_file("text.pfm", "not an image at all"), "not a supported image file");
   expect_error_naming(write_file("absurd.pfm", "PF\n4000000000 2\n-1\n"), "absurd");
   expect_error_naming(write_file("trunc.pfm", pfm_bytes(4, 4, std::vector<float>(20, 1.0f))), "truncated");
-  expect_error_naming(write_file("absurd.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 99999999 +X 99999999\n"), "absurd");
+  expect_error_naming(write_file("absurd.hdr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 99999999 +X 99999999\n"),
+                      "absurd");
   expect_error_naming(write_file("magic.exr", std::string("\x76\x2f\x31\x01", 4)), "truncated");
   expect_error_naming(temp_path("does_not_exist.hdr"), "cannot open");
   std::vector<float> nan_px(3 * 4, 1.0f);

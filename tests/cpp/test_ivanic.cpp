@@ -58,7 +58,8 @@ TEST(Ivanic, OrthogonalHomomorphismInverseIdentity) {
   for (bool cs : {false, true}) {
     for (int k = 0; k < 20; ++k) {
       const auto r1 = random_rotor(rng), r2 = random_rotor(rng);
-      const auto d1 = cgaprt::ivanic_rotation_blocks(kBands, cs, r1), d2 = cgaprt::ivanic_rotation_blocks(kBands, cs, r2);
+      const auto d1 = cgaprt::ivanic_rotation_blocks(kBands, cs, r1),
+                 d2 = cgaprt::ivanic_rotation_blocks(kBands, cs, r2);
       EXPECT_LT(product_error(d1, d1, id, true), 1e-12) << "D D^T = I";
       EXPECT_LT(product_error(d1, d2, cgaprt::ivanic_rotation_blocks(kBands, cs, r1 * r2)), 1e-12) << "D(R1 R2)";
       EXPECT_LT(product_error(d1, cgaprt::ivanic_rotation_blocks(kBands, cs, r1.inverse()), id), 1e-12) << "D(~R)";
@@ -78,8 +79,7 @@ TEST(Ivanic, BandOneIsThePermutedMatrix) {
     for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(d[1 + i * 3 + j], m[axis[i] * 3 + axis[j]]);
   const auto dcs = cgaprt::ivanic_rotation_blocks(2, true, r);
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      EXPECT_DOUBLE_EQ(dcs[1 + i * 3 + j], ((i + j) % 2 ? -1 : 1) * m[axis[i] * 3 + axis[j]]);
+    for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(dcs[1 + i * 3 + j], ((i + j) % 2 ? -1 : 1) * m[axis[i] * 3 + axis[j]]);
 }
 
 TEST(Ivanic, BandTwoUnderAQuarterTurnAboutZ) {
@@ -142,8 +142,8 @@ TEST(RotationPaths, BatchedAndMatrixPathsEqualPerSetRotation) {
     cgaprt::sh_rotate_batch(RotationMethod::ivanic, bands, false, sets, q.data(), in.data(), out.data(), channels,
                             threads);
     for (std::size_t s = 0; s < sets; s += 37) {
-      const auto ref = rotate_by_hand(bands, cgaprt::ivanic_rotation_blocks(bands, false, Rotord::from_array(&q[4 * s])),
-                                      &in[per * s], channels);
+      const auto ref = rotate_by_hand(
+          bands, cgaprt::ivanic_rotation_blocks(bands, false, Rotord::from_array(&q[4 * s])), &in[per * s], channels);
       for (std::size_t i = 0; i < per; ++i) EXPECT_NEAR(out[per * s + i], ref[i], 1e-13);
     }
     // Path (b): one rotor for every set; in place.

@@ -15,8 +15,9 @@ TEST(ParallelFor, CoversEveryIndexOnce) {
 }
 
 TEST(ParallelFor, RethrowsWorkerErrors) {
-  EXPECT_THROW(cgaprt::parallel_for(10, 2, [](std::size_t b, std::size_t, int) {
-                 if (b > 0) throw std::runtime_error("boom");
-               }),
+  EXPECT_THROW(cgaprt::parallel_for(10, 2,
+                                    [](std::size_t b, std::size_t, int) {
+                                      if (b > 0) throw std::runtime_error("boom");
+                                    }),
                std::runtime_error);
 }

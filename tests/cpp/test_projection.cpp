@@ -17,7 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 void paper_light(std::size_t n, const double* x, const double* y, const double* z, double* out) {
   for (std::size_t i = 0; i < n; ++i) {
     const double theta = std::acos(std::clamp(z[i], -1.0, 1.0)), phi = std::atan2(y[i], x[i]);
-    out[i] = std::max(0.0, 5 * std::cos(theta) - 4) + std::max(0.0, -4 * std::sin(theta - kPi) * std::cos(phi - 2.5) - 3);
+    out[i] =
+        std::max(0.0, 5 * std::cos(theta) - 4) + std::max(0.0, -4 * std::sin(theta - kPi) * std::cos(phi - 2.5) - 3);
   }
 }
 }  // namespace

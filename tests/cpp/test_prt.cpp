@@ -94,8 +94,8 @@ TEST(PrtMesh, ZeroAndFlippedGivenNormalsAreRecomputedUnlessTold) {
   std::vector<std::int64_t> f;
   octahedron(v, f);
   std::vector<float> n(v);
-  n[0] = n[1] = n[2] = 0.0f;       // vertex 0: no normal
-  n[3 * 4 + 2] = -1.0f;            // vertex 4 (top): points into the octahedron
+  n[0] = n[1] = n[2] = 0.0f;  // vertex 0: no normal
+  n[3 * 4 + 2] = -1.0f;       // vertex 4 (top): points into the octahedron
   const auto repaired = cgaprt::prepare_mesh(v.data(), 6, f.data(), 8, n.data());
   EXPECT_EQ(repaired.normals_recomputed, 2u);
   EXPECT_EQ(repaired.vertices_without_normal, 0u);

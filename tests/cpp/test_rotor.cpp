@@ -80,7 +80,8 @@ TEST(Rotor, EulerXyzIsExtrinsic) {
                    Rotord::from_axis_angle({1, 0, 0}, ax);
   expect_same_rotation(e, ref, 1e-15);
   // Known value (scipy Rotation.from_euler("xyz", [0.3, -1.1, 2.0]).as_quat(), scalar last).
-  expect_same_rotation(e, Rotord::from_quaternion(0.389721891593, 0.503721700657, -0.172034837243, 0.751521995869), 1e-9);
+  expect_same_rotation(e, Rotord::from_quaternion(0.389721891593, 0.503721700657, -0.172034837243, 0.751521995869),
+                       1e-9);
 }
 
 TEST(Rotor, FromMatrixRoundTrip) {

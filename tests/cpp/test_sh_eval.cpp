@@ -49,7 +49,8 @@ void check_directions(double tolerance) {
         cgaprt::kernels::sh_eval<T>(bands, cs, x, y, z, got.data());
         for (std::size_t k = 0; k < want.size(); ++k)
           ASSERT_NEAR(double(got[k]), double(want[k]), tolerance)
-              << "bands " << bands << " cs " << cs << " coefficient " << k << " at (" << x << ", " << y << ", " << z << ")";
+              << "bands " << bands << " cs " << cs << " coefficient " << k << " at (" << x << ", " << y << ", " << z
+              << ")";
         for (std::size_t k = want.size(); k < got.size(); ++k) ASSERT_EQ(got[k], T(12345)) << "bands " << bands;
       }
 }
@@ -74,7 +75,8 @@ TEST(ShEvalOneDirection, AgreesWithTheBatchedKernel) {
     cgaprt::kernels::sh_eval_batch<float>(bands, false, n, x.data(), y.data(), z.data(), batch.data());
     for (std::size_t i = 0; i < n; ++i) {
       cgaprt::kernels::sh_eval<float>(bands, false, x[i], y[i], z[i], one.data());
-      for (std::size_t k = 0; k < nc; ++k) ASSERT_NEAR(one[k], batch[i * nc + k], 4e-6f) << "bands " << bands << " direction " << i;
+      for (std::size_t k = 0; k < nc; ++k)
+        ASSERT_NEAR(one[k], batch[i * nc + k], 4e-6f) << "bands " << bands << " direction " << i;
     }
   }
 }
@@ -87,7 +89,8 @@ TEST(ShEvalOneDirection, BandsOutsideTheGeneratedRangeThrow) {
       cgaprt::kernels::sh_eval<float>(bands, false, 0.f, 0.f, 1.f, out);
       ADD_FAILURE() << "bands " << bands << " did not throw";
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("bands=" + std::to_string(bands) + " is outside"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bands=" + std::to_string(bands) + " is outside"), std::string::npos)
+          << e.what();
     }
   }
 }

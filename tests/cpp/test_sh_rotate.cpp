@@ -38,9 +38,9 @@ Quat mul(const Quat& a, const Quat& b) {  // Hamilton product: (a b) applies b f
 // Rotation matrix of a unit quaternion (the textbook formula, independent of the generator).
 std::array<double, 9> matrix(const Quat& q) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
-  return {1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-          2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-          2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)};
+  return {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
+          2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+          2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
 }
 
 Mat rotation_of(int bands, bool cs, const Quat& q) {  // column j = rotated unit vector e_j
@@ -137,9 +137,10 @@ TEST_P(ExactRotation, GroupLaws) {
     I[i * n2 + i] = 1;
     for (int j = 0; j < n2; ++j) T[i * n2 + j] = D1[j * n2 + i];
   }
-  EXPECT_LT(max_diff(matmul(D1, T, n2), I), 1e-13);                                          // orthogonal
+  EXPECT_LT(max_diff(matmul(D1, T, n2), I), 1e-13);                                           // orthogonal
   EXPECT_LT(max_diff(rotation_of(bands, false, {q1[0], -q1[1], -q1[2], -q1[3]}), T), 1e-13);  // D(~R) = D(R)^T
-  EXPECT_LT(max_diff(rotation_of(bands, false, {1, 0, 0, 0}), I), 1e-14);                     // identity (X(90) blocks carry ~1e-16 rounding)
+  EXPECT_LT(max_diff(rotation_of(bands, false, {1, 0, 0, 0}), I),
+            1e-14);  // identity (X(90) blocks carry ~1e-16 rounding)
   // A non-unit rotor is normalised: scaling q changes nothing.
   EXPECT_LT(max_diff(rotation_of(bands, false, {3 * q1[0], 3 * q1[1], 3 * q1[2], 3 * q1[3]}), D1), 1e-13);
 }
@@ -161,7 +162,8 @@ void expect_batched_equal_single(int bands, int channels) {
   std::vector<float> qf(q.begin(), q.end()), inf(in.begin(), in.end()), outf(in.size());
   cgaprt::kernels::sh_rotate_many<float>(bands, true, sets, qf.data(), inf.data(), outf.data(), channels);
   for (int r = 0; r < sets; ++r) {
-    cgaprt::kernels::sh_rotate<double>(bands, true, q.data() + 4 * r, in.data() + r * n2 * channels, one.data(), channels);
+    cgaprt::kernels::sh_rotate<double>(bands, true, q.data() + 4 * r, in.data() + r * n2 * channels, one.data(),
+                                       channels);
     for (int k = 0; k < n2 * channels; ++k) {
       // Relative: from 4 bands the single set's rotor part is setup_once (the same values, rounded
       // in another order: a few ulp).
@@ -170,11 +172,13 @@ void expect_batched_equal_single(int bands, int channels) {
     }
     for (bool cs : {true, false}) {
       std::vector<double> ref(n2 * channels);
-      cgaprt::kernels::sh_rotate<double>(bands, cs, q.data() + 4 * r, in.data() + r * n2 * channels, ref.data(), channels);
+      cgaprt::kernels::sh_rotate<double>(bands, cs, q.data() + 4 * r, in.data() + r * n2 * channels, ref.data(),
+                                         channels);
       std::vector<float> onef(inf.begin() + r * n2 * channels, inf.begin() + (r + 1) * n2 * channels);
       cgaprt::kernels::sh_rotate<float>(bands, cs, qf.data() + 4 * r, onef.data(), onef.data(), channels);
       for (int k = 0; k < n2 * channels; ++k)
-        ASSERT_NEAR(onef[k], ref[k], 2e-5 * (1 + std::abs(ref[k]))) << "float single, channels=" << channels << " cs=" << cs;
+        ASSERT_NEAR(onef[k], ref[k], 2e-5 * (1 + std::abs(ref[k])))
+            << "float single, channels=" << channels << " cs=" << cs;
     }
   }
 }
@@ -288,7 +292,8 @@ TEST_P(SingleSetRgb, EqualsEachChannelAloneAndWritesOnlyTheSet) {
           for (int e = 0; e < n2; ++e) {
             ASSERT_NEAR(out[guard + 3 * e + ch], rotated[e], 2e-5f * (1 + std::abs(rotated[e])))
                 << "channel " << ch << " coefficient " << e << " cs " << cs;
-            ASSERT_EQ(inplace[3 * e + ch], out[guard + 3 * e + ch]) << "in place, channel " << ch << " coefficient " << e;
+            ASSERT_EQ(inplace[3 * e + ch], out[guard + 3 * e + ch])
+                << "in place, channel " << ch << " coefficient " << e;
           }
         }
       }
@@ -319,7 +324,8 @@ TEST_P(FloatSingleSet, EqualsDoubleInEveryChannelPath) {
           for (int trial = 0; trial < 13; ++trial) {
             const Quat locked[3] = {{0.8, 0, 0, 0.6}, {0, 0.6, -0.8, 0}, {1, 0, 0, 0}};
             const Quat qr = trial < 10 ? random_rotor(rng) : locked[trial - 10];
-            const float qf[4] = {float(length * qr[0]), float(length * qr[1]), float(length * qr[2]), float(length * qr[3])};
+            const float qf[4] = {float(length * qr[0]), float(length * qr[1]), float(length * qr[2]),
+                                 float(length * qr[3])};
             const double q[4] = {qf[0], qf[1], qf[2], qf[3]};
             std::vector<float> inf(n2 * channels), outf(inf.size());
             for (float& v : inf) v = float(g(rng));
@@ -341,7 +347,8 @@ INSTANTIATE_TEST_SUITE_P(Bands, FloatSingleSet, ::testing::Range(1, cgaprt::kern
 
 TEST(PaperRotation, ReproducesTable2AndIsNotARotation) {
   // The paper's Table 2 (Condon-Shortley phase), 190 degrees about +y. The paper's method scales each
-  // coefficient by Y_i(R p_i)/Y_i(p_i): NOT a rotation (the README ("The paper, checked")) — this test only pins the reproduction.
+  // coefficient by Y_i(R p_i)/Y_i(p_i): NOT a rotation (the README ("The paper, checked")) — this test only pins the
+  // reproduction.
   const double in[9] = {0.39809, -0.21072, 0.28598, 0.28165, -0.31430, -0.00145, 0.13110, 0.00041, 0.09321};
   const double printed[9] = {0.39809, -0.21072, -0.28164, -0.27737, 0.309526, 0.001428, 0.12517, 0.00038, 0.09039};
   const double half = 190.0 * M_PI / 360.0;

@@ -103,7 +103,7 @@ struct EnvProjectOptions {
 // Returns [bands^2][3] doubles in l(l+1)+m order. The sums are kept in double. A non-finite texel that
 // the layout uses is a std::invalid_argument naming its row and column.
 template <class T>
-std::vector<double> project_envmap(const T* rgb, std::size_t width, std::size_t height, EnvLayout layout,
-                                   int bands, bool cs_phase, const EnvProjectOptions& options = {});
+std::vector<double> project_envmap(const T* rgb, std::size_t width, std::size_t height, EnvLayout layout, int bands,
+                                   bool cs_phase, const EnvProjectOptions& options = {});
 
 }  // namespace cgaprt

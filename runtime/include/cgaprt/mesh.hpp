@@ -64,7 +64,7 @@ PreparedMesh prepare_mesh(const float* vertices, std::size_t vertex_count, const
 
 // Area-weighted vertex normals of the given (non-degenerate) triangles: out[3 * vertex_count].
 // Vertices no triangle uses get (0, 0, 0). Returns the number of such zero normals.
-std::size_t area_weighted_normals(const float* vertices, std::size_t vertex_count,
-                                  const std::uint32_t* triangles, std::size_t triangle_count, float* out);
+std::size_t area_weighted_normals(const float* vertices, std::size_t vertex_count, const std::uint32_t* triangles,
+                                  std::size_t triangle_count, float* out);
 
 }  // namespace cgaprt

@@ -12,7 +12,6 @@ int default_thread_count();
 
 // Calls body(begin, end, thread_index) on contiguous chunks of [0, n); chunk boundaries depend only on
 // n and threads. Exceptions thrown by a body are rethrown (the first one) after all threads join.
-void parallel_for(std::size_t n, int threads,
-                  const std::function<void(std::size_t, std::size_t, int)>& body);
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t, std::size_t, int)>& body);
 
 }  // namespace cgaprt

@@ -25,8 +25,8 @@ inline constexpr std::size_t projection_block = 4096;
 // (T = float or double); returns [bands^2][channels] doubles. cs_phase as in the SH kernels (false: no
 // Condon-Shortley phase). Throws std::invalid_argument on bad bands / channels or a non-finite value.
 template <class T>
-std::vector<double> project_samples(int bands, bool cs_phase, std::size_t n, const double* dirs,
-                                    const double* weights, const T* values, int channels, int threads = 0);
+std::vector<double> project_samples(int bands, bool cs_phase, std::size_t n, const double* dirs, const double* weights,
+                                    const T* values, int channels, int threads = 0);
 
 // Projects a C++ function. f(n, x, y, z, out) fills out[n][channels] for n directions (structure of
 // arrays); it is called from one thread at a time, on blocks of at most projection_block directions.

@@ -63,18 +63,18 @@ class BakeCancelled : public std::runtime_error {
 using BakeProgress = std::function<bool(std::size_t done, std::size_t total)>;
 
 struct BakeOptions {
-  int bands = 3;                          // transfer has bands^2 coefficients per vertex
-  bool cs_phase = false;                  // SH convention of the transfer (see above)
+  int bands = 3;          // transfer has bands^2 coefficients per vertex
+  bool cs_phase = false;  // SH convention of the transfer (see above)
   TransferMode mode = TransferMode::unshadowed;
-  std::size_t samples = 1024;             // stratified sphere samples (the whole sphere)
-  std::uint64_t seed = 0;                 // seed of the sample set
-  int bounces = 1;                        // interreflected only: indirect bounces (>= 0)
-  float albedo = 1.0f;                    // rho for every vertex, unless albedo_per_vertex is set
+  std::size_t samples = 1024;                // stratified sphere samples (the whole sphere)
+  std::uint64_t seed = 0;                    // seed of the sample set
+  int bounces = 1;                           // interreflected only: indirect bounces (>= 0)
+  float albedo = 1.0f;                       // rho for every vertex, unless albedo_per_vertex is set
   const float* albedo_per_vertex = nullptr;  // [vertex_count], finite and >= 0
-  double ray_offset = -1.0;               // < 0: 1e-4 * bounding-box diagonal
-  int threads = 0;                        // 0: default_thread_count()
+  double ray_offset = -1.0;                  // < 0: 1e-4 * bounding-box diagonal
+  int threads = 0;                           // 0: default_thread_count()
   RayQuery query = RayQuery::stream;
-  BakeProgress progress;                  // may be empty
+  BakeProgress progress;  // may be empty
   std::size_t progress_interval = 4096;
 };
 
@@ -83,7 +83,7 @@ struct BakeStats {
   std::size_t intersection_rays = 0;  // rays cast with rtcIntersect* (one set per bounce)
   double seconds = 0.0;               // wall time of bake_transfer, scene build included
   double scene_build_seconds = 0.0;
-  double ray_offset = 0.0;            // the offset actually used
+  double ray_offset = 0.0;  // the offset actually used
   int threads = 0;
   int passes = 0;
 };
@@ -110,10 +110,10 @@ class BakeContext {
   BakeContext& operator=(const BakeContext&) = delete;
 
   std::size_t vertex_count() const;
-  int coeffs() const;                 // bands^2
-  int passes() const;                 // 1, or 1 + bounces for interreflected
-  int threads() const;                // threads each call uses
-  float ray_offset() const;           // the offset actually used
+  int coeffs() const;        // bands^2
+  int passes() const;        // 1, or 1 + bounces for interreflected
+  int threads() const;       // threads each call uses
+  float ray_offset() const;  // the offset actually used
   double scene_build_seconds() const;
 
   // Pass 0 (direct transfer) of vertices [begin, end) into out[end - begin][coeffs]; returns the

@@ -38,10 +38,16 @@ struct Rotor {
     // Scale before squaring so huge/tiny components neither overflow nor underflow.
     const T s = std::fmax(std::fmax(std::fabs(w), std::fabs(x)), std::fmax(std::fabs(y), std::fabs(z)));
     if (!(s > 0)) throw std::invalid_argument("rotor: all components are zero (a zero rotor is not a rotation)");
-    w /= s; x /= s; y /= s; z /= s;
+    w /= s;
+    x /= s;
+    y /= s;
+    z /= s;
     const T n = std::sqrt(w * w + x * x + y * y + z * z);
     Rotor r;
-    r.w = w / n; r.x = x / n; r.y = y / n; r.z = z / n;
+    r.w = w / n;
+    r.x = x / n;
+    r.y = y / n;
+    r.z = z / n;
     return r;
   }
   static Rotor from_array(const T q[4]) { return from_quaternion(q[0], q[1], q[2], q[3]); }
@@ -73,8 +79,8 @@ struct Rotor {
         T d = m[0 * 3 + i] * m[0 * 3 + j] + m[1 * 3 + i] * m[1 * 3 + j] + m[2 * 3 + i] * m[2 * 3 + j];
         err = std::fmax(err, std::fabs(d - (i == j ? T(1) : T(0))));
       }
-    const T det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
-                  m[2] * (m[3] * m[7] - m[4] * m[6]);
+    const T det =
+        m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
     if (err > tolerance)
       throw std::invalid_argument("rotor: matrix is not orthonormal (max |M^T M - I| = " + std::to_string(err) + ")");
     if (std::fabs(det - 1) > tolerance)
@@ -127,7 +133,10 @@ struct Rotor {
   // Reverse ~R (= inverse of a unit rotor, = quaternion conjugate).
   Rotor inverse() const {
     Rotor r;
-    r.w = w; r.x = -x; r.y = -y; r.z = -z;
+    r.w = w;
+    r.x = -x;
+    r.y = -y;
+    r.z = -z;
     return r;
   }
   Rotor normalised() const { return from_quaternion(w, x, y, z); }
@@ -137,7 +146,13 @@ struct Rotor {
   static Rotor slerp(const Rotor& a, Rotor b, T t) {
     if (!std::isfinite(t)) throw std::invalid_argument("rotor slerp: t must be finite");
     T d = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
-    if (d < 0) { b.w = -b.w; b.x = -b.x; b.y = -b.y; b.z = -b.z; d = -d; }
+    if (d < 0) {
+      b.w = -b.w;
+      b.x = -b.x;
+      b.y = -b.y;
+      b.z = -b.z;
+      d = -d;
+    }
     T ka = 1 - t, kb = t;
     if (d < T(1) - T(16) * std::numeric_limits<T>::epsilon()) {  // else nearly equal: lerp is exact enough
       const T theta = std::acos(std::fmin(d, T(1)));
@@ -150,11 +165,16 @@ struct Rotor {
 
   // The rotation matrix of v -> R v ~R, row-major, acting on column vectors.
   void matrix(T m[9]) const {
-    const T xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y,
-            wz = w * z;
-    m[0] = 1 - 2 * (yy + zz); m[1] = 2 * (xy - wz);     m[2] = 2 * (xz + wy);
-    m[3] = 2 * (xy + wz);     m[4] = 1 - 2 * (xx + zz); m[5] = 2 * (yz - wx);
-    m[6] = 2 * (xz - wy);     m[7] = 2 * (yz + wx);     m[8] = 1 - 2 * (xx + yy);
+    const T xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
+    m[0] = 1 - 2 * (yy + zz);
+    m[1] = 2 * (xy - wz);
+    m[2] = 2 * (xz + wy);
+    m[3] = 2 * (xy + wz);
+    m[4] = 1 - 2 * (xx + zz);
+    m[5] = 2 * (yz - wx);
+    m[6] = 2 * (xz - wy);
+    m[7] = 2 * (yz + wx);
+    m[8] = 1 - 2 * (xx + yy);
   }
   std::array<T, 9> matrix() const {
     std::array<T, 9> m;
@@ -168,7 +188,12 @@ struct Rotor {
             m[6] * v[0] + m[7] * v[1] + m[8] * v[2]};
   }
   std::array<T, 4> as_array() const { return {w, x, y, z}; }
-  void to_array(T q[4]) const { q[0] = w; q[1] = x; q[2] = y; q[3] = z; }
+  void to_array(T q[4]) const {
+    q[0] = w;
+    q[1] = x;
+    q[2] = y;
+    q[3] = z;
+  }
 
  private:
   static T norm3(const std::array<T, 3>& v, const char* what) {

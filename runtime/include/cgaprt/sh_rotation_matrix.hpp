@@ -43,8 +43,7 @@ int rotation_max_bands(RotationMethod method);
 
 // One set: out = rotation of in by the unit rotor q. in == out is allowed.
 template <class T>
-void sh_rotate(RotationMethod method, int bands, bool cs_phase, const T q[4], const T* in, T* out,
-               int channels);
+void sh_rotate(RotationMethod method, int bands, bool cs_phase, const T q[4], const T* in, T* out, int channels);
 
 // The packed blocks (layout above) of the rotation by the unit rotor q. For exact and paper they are
 // read off the kernel by rotating the bands^2 unit basis vectors in one call (channels = bands^2), so
@@ -68,8 +67,8 @@ void apply_sh_rotation_matrix(int bands, const T* packed, std::size_t sets, cons
 // Path (a), one rotor per set: q is [sets][4] (unit rotors), in/out [set][coef][channel].
 // in == out is allowed.
 template <class T>
-void sh_rotate_batch(RotationMethod method, int bands, bool cs_phase, std::size_t sets, const T* q, const T* in,
-                     T* out, int channels, int threads = 1);
+void sh_rotate_batch(RotationMethod method, int bands, bool cs_phase, std::size_t sets, const T* q, const T* in, T* out,
+                     int channels, int threads = 1);
 
 // Either path, chosen for the caller: `rotors` is 1 (the same rotor for every set) or `sets`.
 // One rotor, exact or paper: the generated one-rotor kernels (kernels::sh_rotate_one_rotor: the
