@@ -54,7 +54,7 @@ using bits_of = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>
 
 // Branch-free so it vectorises: the largest magnitude (sign bit cleared, compared as an integer)
 // reaches the all-ones exponent only for inf or NaN. A max-reduction is one operation per vector;
-// testing each exponent for equality took twice as long (0.71 vs 0.37 ns per 9-float set, AVX2).
+// testing each exponent for equality took twice as long (docs/generator-experiments.md, "Runtime choices").
 template <class T>
 bool all_finite(const T* p, std::size_t n) {
   using U = bits_of<T>;
@@ -72,7 +72,7 @@ bool all_finite(const T* p, std::size_t n) {
 
 #if defined(__AVX2__)
 // float with AVX2: four independent maxima (gcc's loop above keeps one dependency chain, one
-// vector a cycle): 0.45 ns a set less at n = 3 in the per-set call (bench_rotate_python.py).
+// vector a cycle): faster in the per-set call (docs/generator-experiments.md, "Runtime choices").
 bool all_finite(const float* p, std::size_t n) {
   const __m256i magnitude = _mm256_set1_epi32(0x7fffffff);
   __m256i m0 = _mm256_setzero_si256(), m1 = m0, m2 = m0, m3 = m0;
@@ -114,8 +114,8 @@ bool rotors_ready(const R* q, std::size_t n) {
 
 #if defined(__AVX__)
 // float rotors with AVX, 8 at a time: squares, then three horizontal adds give the 8 squared
-// lengths. gcc's vectorisation of the template above shuffles the stride-4 loads and took 0.95 ns
-// a rotor; this takes 0.29 (alone, the two checks took a quarter of the per-set call's time at n = 3).
+// lengths. gcc's vectorisation of the template above shuffles the stride-4 loads and was a third as
+// fast (docs/generator-experiments.md, "Runtime choices").
 bool rotors_ready(const float* q, std::size_t n) {
   const __m256 lo = _mm256_set1_ps(1.0f / 4096), hi = _mm256_set1_ps(4096.0f);
   __m256 ok = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
@@ -223,8 +223,8 @@ py::array rotate_sets(const carray<T>& coeffs, const carray<R>& rotors, const st
       }
       const T* qc = one;
       // Rotors of the coefficients' type are checked after the kernel has read them (then they
-      // are in L1; a pass before the kernel was the first to touch them in memory and cost 0.6 ns
-      // a set at n = 3, float, a tenth of the call). A chunk with a rotor that needs scaling runs
+      // are in L1; a pass before the kernel was the first to touch them in memory, and cost a tenth
+      // of the call at 3 bands). A chunk with a rotor that needs scaling runs
       // again from scaled copies; one with a bad rotor is an error anyway. In place, the input is
       // gone after the kernel, so the rotors are checked before it.
       bool rotors_after = false;

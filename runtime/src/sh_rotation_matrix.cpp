@@ -54,7 +54,7 @@ void rotate_one(RotationMethod method, int bands, bool cs_phase, const T q[4], c
 // in == out is fine; a short block (rows < 8) computes its sets exactly as a full one does.
 // Lanes [Off, Off + W) of every staged row through the blocks, one W-lane vector a row (GCC/Clang
 // vector extension). Written explicitly because the auto-vectoriser, given a fixed-length inner loop,
-// vectorised the j loop instead (gathers; 3-4x slower for one channel).
+// vectorised the j loop instead (gathers: several times slower for one channel).
 template <class T, int C, int W, int Off>  // C > 0: channel count known at compile time (1, 3)
 void apply_lanes(int bands, const T* packed, int c, T (*tin)[8], T (*tout)[8]) {
   typedef T vec __attribute__((vector_size(W * sizeof(T))));
@@ -99,7 +99,7 @@ void apply_rows(int bands, const T* packed, std::size_t rows, const T* in, T* ou
   if constexpr (sizeof(T) == 4) {
     apply_lanes<T, C, 8, 0>(bands, packed, c, tin, tout);
   } else {  // two halves: a row of 8 doubles as one 512-bit vector spilled its accumulators in the
-            // AVX2 build (1.2x the -march=native time at 3 channels; 0.15-0.2x of that split)
+            // AVX2 build (docs/portability.md)
     apply_lanes<T, C, 4, 0>(bands, packed, c, tin, tout);
     apply_lanes<T, C, 4, 4>(bands, packed, c, tin, tout);
   }

@@ -45,8 +45,7 @@ const char* to_string(TransferMode mode);
 
 // How rays are handed to Embree (all give the same answers; speed differs, see bench/bench_bake.py).
 // stream (rtcOccluded1M / rtcIntersect1M with the incoherent flag, one vertex's hemisphere per call) is
-// the default: on the bunny at 1024 samples, one thread, it cast 12.8-13.8 M rays/s against 9-10 M for
-// packet16 and 7 M for single rays (the coherent flag made streams 3x slower).
+// the default: it was the fastest, and the coherent flag made streams slower (docs/benchmarks.md).
 enum class RayQuery { single, packet4, packet8, packet16, stream };
 RayQuery ray_query_from_string(const std::string& name);  // "single", "packet4", ..., "stream"
 const char* to_string(RayQuery query);

@@ -72,8 +72,8 @@ void sh_rotate_batch(RotationMethod method, int bands, bool cs_phase, std::size_
 
 // Either path, chosen for the caller: `rotors` is 1 (the same rotor for every set) or `sets`.
 // One rotor, exact or paper: the generated one-rotor kernels (kernels::sh_rotate_one_rotor: the
-// rotor part once, the per-channel part vectorised across sets), 1.5-2x faster here than applying
-// the packed matrix (bench/bench_rotate.cpp: exact_batch_b against exact_matrix_b). One rotor,
+// rotor part once, the per-channel part vectorised across sets), faster than applying the packed
+// matrix (docs/benchmarks.md: exact (b) one rotor against exact (b) packed matrix). One rotor,
 // ivanic: the packed matrix for at least matrix_path_min_sets(bands) sets (building it costs about
 // bands^2 single-channel rotations), path (a) with the rotor repeated below that. Otherwise path (a).
 std::size_t matrix_path_min_sets(int bands);
