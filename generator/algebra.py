@@ -12,6 +12,7 @@ Basis (README.md, "Conventions" and "The paper, checked"):
 Blades are bitmaps over (e1, e2, e3, ep, em): bit k set means basis vector k is a factor, in
 increasing bit order (e.g. 0b00011 = e1^e2 = e12). The pseudoscalar is I = e1 e2 e3 ep em.
 """
+
 from __future__ import annotations
 
 from fractions import Fraction
@@ -90,5 +91,6 @@ def reverse_sign(blade: int) -> int:
     return -1 if (g * (g - 1) // 2) & 1 else 1
 
 
-# I^-1 = I / (I I): I I = -1 in G(4,1), so I^-1 = -I. Dual: X* = X I^-1 (README: the paper, checked).
+# I^-1 = I / (I I): I I = -1 in G(4,1), so I^-1 = -I. Dual: X* = X I^-1 (README: the paper,
+# checked).
 PSEUDOSCALAR_SQUARE = GEOMETRIC_PRODUCT[PSEUDOSCALAR][PSEUDOSCALAR][0]

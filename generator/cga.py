@@ -5,6 +5,7 @@
 (generator/spec_eval.py: SymbolicAlgebra) and the numeric reference (cgaprt/reference.py) both do.
 Facts and sign conventions are from README.md ("The paper, checked").
 """
+
 from __future__ import annotations
 
 
@@ -14,7 +15,8 @@ def up(alg, x):
 
 
 def down(alg, X):
-    """Euclidean point of a (not necessarily normalised) conformal point: the e1..e3 part of X / (-einf . X)."""
+    """Euclidean point of a (not necessarily normalised) conformal point: the e1..e3 part of X /
+    (-einf . X)."""
     w = -(alg.einf | X).scalar_part()
     return alg.euclidean_part(X) * alg.reciprocal(w)
 
@@ -30,7 +32,8 @@ def line(alg, a, b):
 
 
 def point_pair(alg, S, L):
-    """Meet of an IPNS sphere and an OPNS line as an IPNS point pair: S ^ L* (README: the paper, checked, step 3;
+    """Meet of an IPNS sphere and an OPNS line as an IPNS point pair: S ^ L* (README: the paper,
+    checked, step 3;
     the paper's equation 15 as printed, L ^ S, is a plane)."""
     return S ^ L.dual()
 
@@ -38,7 +41,8 @@ def point_pair(alg, S, L):
 def point_pair_point(alg, Pp):
     """One point of an IPNS point pair, the paper's equation 16 on the dual bivector B = Pp*:
     P = (-sqrt(B.B) + B)(einf.B)^-1, the square-root argument clamped at 0 (float rounding near
-    tangency makes it slightly negative; the README's 'The paper, checked'). Returned unnormalised (use down())."""
+    tangency makes it slightly negative; the README's 'The paper, checked'). Returned unnormalised
+    (use down())."""
     B = Pp.dual()
     root = alg.sqrt_clamped((B | B).scalar_part())
     return (B - root) * (alg.einf | B).inverse()
@@ -51,7 +55,8 @@ def rotor(alg, axis, angle):
 
 
 def rotor_from_components(alg, w, x, y, z):
-    """The rotor of quaternion (w, x, y, z): R = w - x e23 - y e31 - z e12 (the README's 'The paper, checked': the paper's
+    """The rotor of quaternion (w, x, y, z): R = w - x e23 - y e31 - z e12 (the README's 'The paper,
+    checked': the paper's
     [a, b, c, d]); for a unit axis n and angle t, (w, x, y, z) = (cos t/2, sin t/2 n)."""
     e1, e2, e3 = alg.basis("e1"), alg.basis("e2"), alg.basis("e3")
     return alg.scalar_mv(w) - (e2 * e3) * x - (e3 * e1) * y - (e1 * e2) * z

@@ -7,6 +7,7 @@
 Exit codes: 0 success, 1 --check found differences, 2 bad usage or a spec error (one
 `file:line:col: message` line on stderr, no file written).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -28,15 +29,31 @@ os.umask(_UMASK)
 
 
 def _parser(prog: str) -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog=prog, description="Compile CGA kernel specs to straight-line C++ and GLSL.")
+    p = argparse.ArgumentParser(
+        prog=prog, description="Compile CGA kernel specs to straight-line C++ and GLSL."
+    )
     p.add_argument("specs", nargs="*", type=Path, help="kernel spec files (.cga)")
     p.add_argument("--out", type=Path, help="output directory (receives cpp/ and glsl/)")
-    p.add_argument("--bands", type=int, default=DEFAULT_MAX_BANDS,
-                   help=f"generate SH kernels for 1..N bands (default {DEFAULT_MAX_BANDS})")
-    p.add_argument("--lang", default="cpp,glsl", help="comma-separated backends: cpp, glsl (default both)")
-    p.add_argument("--check", action="store_true", help="regenerate generated/ into a temporary folder and compare")
-    p.add_argument("--regenerate", action="store_true", help="rewrite generated/ from specs/ (repository root)")
-    p.add_argument("-v", "--verbose", action="store_true", help="print per-kernel timings and operation counts")
+    p.add_argument(
+        "--bands",
+        type=int,
+        default=DEFAULT_MAX_BANDS,
+        help=f"generate SH kernels for 1..N bands (default {DEFAULT_MAX_BANDS})",
+    )
+    p.add_argument(
+        "--lang", default="cpp,glsl", help="comma-separated backends: cpp, glsl (default both)"
+    )
+    p.add_argument(
+        "--check",
+        action="store_true",
+        help="regenerate generated/ into a temporary folder and compare",
+    )
+    p.add_argument(
+        "--regenerate", action="store_true", help="rewrite generated/ from specs/ (repository root)"
+    )
+    p.add_argument(
+        "-v", "--verbose", action="store_true", help="print per-kernel timings and operation counts"
+    )
     p.add_argument("--version", action="version", version=f"{prog} {__version__}")
     return p
 
@@ -51,7 +68,10 @@ def _compile_all(specs, options: Options, verbose: bool) -> dict[str, str]:
         result = compile_spec(spec, display, options)
         for path in result.files:
             if writer.get(path, display) != display:
-                raise SpecError(f"{display}:1:1: writes {path}, which {writer[path]} also writes (same kernel name)")
+                raise SpecError(
+                    f"{display}:1:1: writes {path}, which {writer[path]} also writes (same kernel "
+                    "name)"
+                )
             writer[path] = display
         files.update(result.files)
         umbrellas += result.umbrellas
@@ -77,53 +97,89 @@ def _write_atomically(out: Path, files: dict[str, str]) -> None:
 
 
 def _generated_files(root: Path) -> set[str]:
-    return {p.relative_to(root).as_posix() for p in root.rglob("*") if p.is_file() and p.suffix in (".hpp", ".glsl")}
+    return {
+        p.relative_to(root).as_posix()
+        for p in root.rglob("*")
+        if p.is_file() and p.suffix in (".hpp", ".glsl")
+    }
 
 
 def _check(options: Options, verbose: bool) -> int:
     if not GENERATED.is_dir() or not Path("specs").is_dir():
-        print("cgaprt-gen: error: --check must run from the repository root (no generated/ or specs/ here)", file=sys.stderr)
+        print(
+            "cgaprt-gen: error: --check must run from the repository root (no generated/ or specs/ "
+            "here)",
+            file=sys.stderr,
+        )
         return 2
     specs = sorted(Path("specs").glob("*.cga"))
     files = _compile_all(specs, options, verbose)
     with tempfile.TemporaryDirectory(prefix="cgaprt-gen-check-") as tmp:
         _write_atomically(Path(tmp), files)
         fresh, committed = _generated_files(Path(tmp)), _generated_files(GENERATED)
-        stale = sorted(f for f in fresh & committed if not filecmp.cmp(Path(tmp) / f, GENERATED / f, shallow=False))
+        stale = sorted(
+            f
+            for f in fresh & committed
+            if not filecmp.cmp(Path(tmp) / f, GENERATED / f, shallow=False)
+        )
         missing, extra = sorted(fresh - committed), sorted(committed - fresh)
-    for label, names in (("differs", stale), ("missing", missing), ("not produced by any spec", extra)):
+    for label, names in (
+        ("differs", stale),
+        ("missing", missing),
+        ("not produced by any spec", extra),
+    ):
         for name in names:
             print(f"cgaprt-gen --check: generated/{name} {label}", file=sys.stderr)
     if stale or missing or extra:
-        print("cgaprt-gen --check: generated/ is stale; run `cgaprt-gen --regenerate` and commit", file=sys.stderr)
+        print(
+            "cgaprt-gen --check: generated/ is stale; run `cgaprt-gen --regenerate` and commit",
+            file=sys.stderr,
+        )
         return 1
     print(f"cgaprt-gen --check: generated/ is fresh ({len(fresh)} files)")
     return 0
 
 
 def main(argv=None, prog: str = "cgaprt-gen") -> int:
-    """prog: the name usage lines and errors give (`cgaprt generate` runs this as "cgaprt generate")."""
+    """prog: the name usage lines and errors give (`cgaprt generate` runs this as "cgaprt
+    generate")."""
     args = _parser(prog).parse_args(argv)
     langs = tuple(x.strip() for x in args.lang.split(",") if x.strip())
     bad = [x for x in langs if x not in BACKENDS]
     if bad or not langs:
-        print(f"{prog}: error: --lang: unknown backend(s) {', '.join(bad) or '(none)'}; expected {', '.join(BACKENDS)}", file=sys.stderr)
+        print(
+            f"{prog}: error: --lang: unknown backend(s) {', '.join(bad) or '(none)'}; expected "
+            f"{', '.join(BACKENDS)}",
+            file=sys.stderr,
+        )
         return 2
     if args.bands < 1 or args.bands > 32:
         print(f"{prog}: error: --bands {args.bands}: expected 1..32", file=sys.stderr)
         return 2
-    options = Options(max_bands=args.bands, langs=langs, out=str(args.out) if args.out else "generated")
+    options = Options(
+        max_bands=args.bands, langs=langs, out=str(args.out) if args.out else "generated"
+    )
     try:
         if args.check:
             return _check(Options(), args.verbose)
         if args.regenerate:
             if not Path("specs").is_dir():
-                print(f"{prog}: error: --regenerate must run from the repository root (no specs/ here)", file=sys.stderr)
+                print(
+                    f"{prog}: error: --regenerate must run from the repository root (no specs/ "
+                    "here)",
+                    file=sys.stderr,
+                )
                 return 2
-            _write_atomically(GENERATED, _compile_all(sorted(Path("specs").glob("*.cga")), Options(), args.verbose))
+            _write_atomically(
+                GENERATED,
+                _compile_all(sorted(Path("specs").glob("*.cga")), Options(), args.verbose),
+            )
             return 0
         if not args.specs or args.out is None:
-            print(f"{prog}: error: give SPEC... and --out DIR (or --check / --regenerate)", file=sys.stderr)
+            print(
+                f"{prog}: error: give SPEC... and --out DIR (or --check / --regenerate)",
+                file=sys.stderr,
+            )
             return 2
         for spec in args.specs:
             if not spec.is_file():

@@ -7,6 +7,7 @@ Floats; the backends print the correctly rounded double or float of that value. 
 floating point (numpy, BLAS, libm) is on the way from spec to text, so generation gives the same
 bytes on every CPU. mpmath's arithmetic is integer-based and platform-independent.
 """
+
 from __future__ import annotations
 
 from contextlib import contextmanager
@@ -56,7 +57,8 @@ def to_float32(e) -> float:
 
 
 def shortest_float32(f: float) -> str:
-    """The shortest %g decimal that a correctly rounding reader (a C++ float literal with an f suffix,
+    """The shortest %g decimal that a correctly rounding reader (a C++ float literal with an f
+    suffix,
     a GLSL float literal) turns back into the float f."""
     for digits in range(1, 10):
         text = f"{f:.{digits}g}"

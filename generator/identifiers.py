@@ -6,23 +6,31 @@ an identifier, not a keyword or reserved word of either language, not a macro of
 kernels include, and none of the reserved patterns (a double underscore, a leading underscore
 followed by a capital, the gl_ prefix of GLSL; cgaprt_/CGAPRT_ are the generated code's own).
 """
+
 from __future__ import annotations
 
 import re
 
-CPP_KEYWORDS = frozenset("""
-alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t char16_t char32_t
+CPP_KEYWORDS = frozenset(
+    """
+alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t char16_t
+char32_t
 class compl concept const consteval constexpr constinit const_cast continue co_await co_return
 co_yield decltype default delete do double dynamic_cast else enum explicit export extern false float
 for friend goto if inline int long mutable namespace new noexcept not not_eq nullptr operator or
 or_eq private protected public register reinterpret_cast requires return short signed sizeof static
 static_assert static_cast struct switch template this thread_local throw true try typedef typeid
-typename union unsigned using virtual void volatile wchar_t while xor xor_eq final override import module
-""".split())
+typename union unsigned using virtual void volatile wchar_t while xor xor_eq final override import
+module
+""".split()
+)
 
-# Reserved words of GLSL 4.60 and GLSL ES 3.00 (keywords, type names, words reserved for the future).
-GLSL_KEYWORDS = frozenset("""
-attribute const uniform varying buffer shared coherent volatile restrict readonly writeonly atomic_uint
+# Reserved words of GLSL 4.60 and GLSL ES 3.00 (keywords, type names, words reserved for the
+# future).
+GLSL_KEYWORDS = frozenset(
+    """
+attribute const uniform varying buffer shared coherent volatile restrict readonly writeonly
+atomic_uint
 layout centroid flat smooth noperspective patch sample invariant precise break continue do for while
 switch case default if else subroutine in out inout int void bool true false float double discard
 return lowp mediump highp precision struct common partition active asm class union enum typedef
@@ -43,18 +51,22 @@ imageCubeArray image2DRect imageBuffer image2DMS image2DMSArray iimage1D iimage2
 iimageCube iimage1DArray iimage2DArray iimageCubeArray iimage2DRect iimageBuffer iimage2DMS
 iimage2DMSArray uimage1D uimage2D uimage3D uimageCube uimage1DArray uimage2DArray uimageCubeArray
 uimage2DRect uimageBuffer uimage2DMS uimage2DMSArray samplerExternalOES sampler texture1D
-""".split())
+""".split()
+)
 
 # Macros of <cmath>, <cerrno> and <algorithm> (glibc; g++ defaults to GNU mode), the template
 # parameter of every C++ kernel, the namespace the rotation kernels share, and the functions the
 # printers call (a GLSL variable of that name hides the function).
-GENERATED_CODE_NAMES = frozenset("""
+GENERATED_CODE_NAMES = frozenset(
+    """
 T detail std sqrt abs max min
 NAN INFINITY HUGE_VAL HUGE_VALF HUGE_VALL FP_NAN FP_INFINITE FP_ZERO FP_SUBNORMAL FP_NORMAL
-FP_FAST_FMA FP_FAST_FMAF FP_FAST_FMAL FP_ILOGB0 FP_ILOGBNAN MATH_ERRNO MATH_ERREXCEPT math_errhandling
+FP_FAST_FMA FP_FAST_FMAF FP_FAST_FMAL FP_ILOGB0 FP_ILOGBNAN MATH_ERRNO MATH_ERREXCEPT
+math_errhandling
 errno EDOM ERANGE EILSEQ assert linux unix i386
 M_E M_LOG2E M_LOG10E M_LN2 M_LN10 M_PI M_PI_2 M_PI_4 M_1_PI M_2_PI M_2_SQRTPI M_SQRT2 M_SQRT1_2
-""".split())
+""".split()
+)
 
 MAX_LENGTH = 200  # GLSL ES 3.00 allows 1024 characters; derived names add a few
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
@@ -71,7 +83,10 @@ def problem(name: str) -> str | None:
     if name in GLSL_KEYWORDS:
         return "is a GLSL reserved word"
     if name in GENERATED_CODE_NAMES:
-        return "is a name the generated code uses (a macro of its headers, T, std, detail, sqrt, abs, max, min)"
+        return (
+            "is a name the generated code uses"
+            " (a macro of its headers, T, std, detail, sqrt, abs, max, min)"
+        )
     if "__" in name:
         return "contains '__' (reserved in C++ and GLSL)"
     if re.match(r"_[A-Z]", name):

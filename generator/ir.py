@@ -3,6 +3,7 @@
 Every right-hand side is a sympy expression over input components and earlier temporaries;
 numbers stay exact (Rational, sqrt(3)/sqrt(pi), ...) until a backend prints them.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -50,7 +51,12 @@ def count_ops(e) -> int:
     if e.is_Add:
         const, rest = e.as_independent(*e.free_symbols, as_Add=True)
         terms = sp.Add.make_args(rest)
-        return len(terms) - 1 + (const != 0) + sum(count_ops(-t if t.as_coeff_Mul()[0] < 0 else t) for t in terms)
+        return (
+            len(terms)
+            - 1
+            + (const != 0)
+            + sum(count_ops(-t if t.as_coeff_Mul()[0] < 0 else t) for t in terms)
+        )
     if e.is_Mul:
         const, rest = e.as_independent(*e.free_symbols, as_Add=False)
         factors = sp.Mul.make_args(rest)
@@ -80,13 +86,22 @@ def _collect_linear(expr, symbols):
     return sp.collect(sp.expand(expr), symbols) if symbols else expr
 
 
-def cse_kernel(name: str, doc: list[str], inputs: list[IRInput], outputs: list[tuple[str, sp.Expr]],
-               collect_symbols=()) -> IRKernel:
+def cse_kernel(
+    name: str,
+    doc: list[str],
+    inputs: list[IRInput],
+    outputs: list[tuple[str, sp.Expr]],
+    collect_symbols=(),
+) -> IRKernel:
     """Stage 4: common-subexpression elimination into straight-line IR."""
     exprs = [_collect_linear(e, list(collect_symbols)) for _, e in outputs]
-    taken = {n for n, _ in outputs} | {i.name for i in inputs} | {c.name for i in inputs for c in i.components}
+    taken = (
+        {n for n, _ in outputs}
+        | {i.name for i in inputs}
+        | {c.name for i in inputs for c in i.components}
+    )
     prefix = "t"  # temporaries t0, t1, ...; tt0, ... if the spec already uses such a name
-    while any(n.startswith(prefix) and n[len(prefix):].isdigit() for n in taken):
+    while any(n.startswith(prefix) and n[len(prefix) :].isdigit() for n in taken):
         prefix += "t"
     temps, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(prefix), order="none")
     return IRKernel(name, doc, inputs, list(temps), [(n, e) for (n, _), e in zip(outputs, reduced)])

@@ -3,6 +3,7 @@
 A Multivector maps blade bitmaps to sympy expressions; products expand and drop zero blades as
 they go, so an expression is "expanded whole" before simplification.
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -24,7 +25,12 @@ class Multivector:
     @staticmethod
     def basis(name: str) -> "Multivector":
         if name in algebra.NULL_VECTORS:
-            return Multivector({b: sp.Rational(c.numerator, c.denominator) for b, c in algebra.NULL_VECTORS[name].items()})
+            return Multivector(
+                {
+                    b: sp.Rational(c.numerator, c.denominator)
+                    for b, c in algebra.NULL_VECTORS[name].items()
+                }
+            )
         return Multivector({1 << algebra.BASIS_NAMES.index(name): sp.Integer(1)})
 
     @staticmethod

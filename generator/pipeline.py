@@ -1,16 +1,17 @@
 """The compiler facade: one small function per stage (as Gaalop's).
 
-    parse_spec -> expand_spec -> simplify_outputs -> (family) -> cse_kernel -> IR
-               -> backend.kernel_context -> render (jinja2, StrictUndefined) -> stamped files
+parse_spec -> expand_spec -> simplify_outputs -> (family) -> cse_kernel -> IR
+           -> backend.kernel_context -> render (jinja2, StrictUndefined) -> stamped files
 """
+
 from __future__ import annotations
 
 import hashlib
 import io
 import re
 import sys
-import tokenize
 import time
+import tokenize
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -52,7 +53,8 @@ RECURSION_LIMIT = 20_000  # nesting is bounded (spec_parser.MAX_NESTING); sympy 
 
 
 def read_spec(spec_path: Path, display: str) -> str:
-    """The spec's text (a SpecError naming the file for anything but UTF-8 text of at most 1 MiB)."""
+    """The spec's text (a SpecError naming the file for anything but UTF-8 text of at most 1
+    MiB)."""
     data = spec_path.read_bytes()
     if len(data) > MAX_SPEC_BYTES:
         raise Pos(display, 1, 1).error(f"spec is {len(data):,} bytes (at most {MAX_SPEC_BYTES:,})")
@@ -61,7 +63,9 @@ def read_spec(spec_path: Path, display: str) -> str:
     except UnicodeDecodeError as exc:
         line = data.count(b"\n", 0, exc.start) + 1
         col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise Pos(display, line, col).error(f"expected UTF-8 text, found the byte 0x{data[exc.start]:02x}") from None
+        raise Pos(display, line, col).error(
+            f"expected UTF-8 text, found the byte 0x{data[exc.start]:02x}"
+        ) from None
 
 
 def load_and_expand(spec_path: Path, display: str) -> tuple[str, Expanded]:
@@ -70,12 +74,15 @@ def load_and_expand(spec_path: Path, display: str) -> tuple[str, Expanded]:
 
 
 def kernel_name(spec_path: Path, display: str) -> str:
-    """A plain spec's file name is its kernel's name, so it must be a legal C++ and GLSL identifier."""
+    """A plain spec's file name is its kernel's name, so it must be a legal C++ and GLSL
+    identifier."""
     stem = spec_path.stem
     why = identifiers.problem(stem)
     if why:
-        raise Pos(display, 1, 1).error(f"the file name gives the kernel's name, and '{stem}' {why}: rename the "
-                                       "file (e.g. my_kernel.cga)")
+        raise Pos(display, 1, 1).error(
+            f"the file name gives the kernel's name, and '{stem}' {why}: rename the "
+            "file (e.g. my_kernel.cga)"
+        )
     return stem
 
 
@@ -142,7 +149,8 @@ def template_fingerprint(source: str) -> str:
 
 def _inputs_hash(env: jinja2.Environment, spec_text: str, template_names, options: Options) -> str:
     """Everything a generated file depends on: the spec, the templates it renders (with their
-    includes), the options and the generator's own code (python_fingerprint, template_fingerprint)."""
+    includes), the options and the generator's own code (python_fingerprint,
+    template_fingerprint)."""
     h = hashlib.sha256()
     h.update(f"cgaprt-gen {__version__}\nmax_bands={options.max_bands}\n".encode())
     h.update(spec_text.encode())
@@ -162,7 +170,10 @@ def split_lines(text: str, limit: int) -> list[str]:
     pieces, current = [], ""
     for line in text.splitlines(keepends=True):
         if len(line) > limit:
-            raise ValueError(f"a generated line of {len(line)} characters exceeds the {limit}-character piece limit")
+            raise ValueError(
+                f"a generated line of {len(line)} characters exceeds the {limit}-character piece "
+                "limit"
+            )
         if len(current) + len(line) > limit:
             pieces.append(current)
             current = ""
@@ -178,8 +189,14 @@ def _regenerate_line(sources: str, options: Options) -> str:
 def _render(env, artifacts, source: str, stamp_hash: str, regenerate: str) -> dict:
     files = {}
     for a in artifacts:
-        ctx = dict(a.context, source=source, version=__version__, inputs_hash=stamp_hash, comment="//",
-                   regenerate=regenerate)
+        ctx = dict(
+            a.context,
+            source=source,
+            version=__version__,
+            inputs_hash=stamp_hash,
+            comment="//",
+            regenerate=regenerate,
+        )
         if "glsl_template" in ctx:  # the GLSL text itself, embedded as C++ raw strings
             text = env.get_template(ctx["glsl_template"]).render(dict(ctx, **ctx["glsl_context"]))
             ctx["glsl_chunks"], ctx["chunk_limit"] = split_lines(text, GLSL_CHUNK), GLSL_CHUNK
@@ -230,13 +247,21 @@ def compile_support(umbrellas: list, options: Options) -> dict:
     if "cpp" not in options.langs:
         return {}
     includes = sorted(p.removeprefix("cpp/") for p in umbrellas)
-    artifacts = [Artifact(path, template, {"batch_lanes": cpp.BATCH_LANES}) for path, template in SUPPORT.items()]
-    artifacts.append(Artifact("cpp/cgaprt/cgaprt.hpp", "cpp_everything.hpp.j2", {"includes": includes}))
+    artifacts = [
+        Artifact(path, template, {"batch_lanes": cpp.BATCH_LANES})
+        for path, template in SUPPORT.items()
+    ]
+    artifacts.append(
+        Artifact("cpp/cgaprt/cgaprt.hpp", "cpp_everything.hpp.j2", {"includes": includes})
+    )
     env = _environment()
     stamp_hash = _inputs_hash(env, "\n".join(includes), [a.template for a in artifacts], options)
-    return _render(env, artifacts, "the cgaprt-gen templates", stamp_hash, _regenerate_line("SPEC...", options))
+    return _render(
+        env, artifacts, "the cgaprt-gen templates", stamp_hash, _regenerate_line("SPEC...", options)
+    )
 
 
 def _lang_of(path: str) -> str:
-    """glsl/ holds the GLSL snippets; everything under cpp/ is C++ (the GLSL raw-string headers too)."""
+    """glsl/ holds the GLSL snippets; everything under cpp/ is C++ (the GLSL raw-string headers
+    too)."""
     return path.split("/")[0]

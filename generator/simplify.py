@@ -8,6 +8,7 @@ Plain sympy simplification does not reduce the band-1 CGA-SH distance to the coo
     and once with u < 0; when both branches are the same expression, that expression is exact
     for every u (u = 0 by continuity), so it replaces the original. No branch is emitted.
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -104,5 +105,9 @@ def _nodes(expr, cap: int = SIMPLIFY_MAX_NODES + 1) -> int:
 
 def simplify_outputs(outputs: dict, unit_groups, light: bool = False) -> dict:
     """Stage 3: {name: Multivector} -> {name: Multivector} with zero blades pruned."""
-    return {name: Multivector({b: simplify_coefficient(c, unit_groups, light) for b, c in mv.terms.items()})
-            for name, mv in outputs.items()}
+    return {
+        name: Multivector(
+            {b: simplify_coefficient(c, unit_groups, light) for b, c in mv.terms.items()}
+        )
+        for name, mv in outputs.items()
+    }

@@ -9,6 +9,7 @@ Expansion is bounded so that a hostile spec is refused in seconds: macros may no
 the work (see MAX_WORK; a product's is counted before it is computed) is bounded, so
 expansion stops within about 10 s.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -17,7 +18,21 @@ import sympy as sp
 
 from . import cga
 from .multivector import Multivector
-from .spec_parser import MAX_NESTING, Assign, Binary, Call, Constant, Input, Macro, MarkOutput, Name, Num, Pos, Spec, Unary
+from .spec_parser import (
+    MAX_NESTING,
+    Assign,
+    Binary,
+    Call,
+    Constant,
+    Input,
+    Macro,
+    MarkOutput,
+    Name,
+    Num,
+    Pos,
+    Spec,
+    Unary,
+)
 
 # Component names of each input kind, in the order the generated code takes them.
 INPUT_COMPONENTS = {
@@ -82,7 +97,8 @@ class SymbolicAlgebra:
 
     @staticmethod
     def terms(mv) -> int:
-        """Terms of a multivector's coefficients (kept expanded): a product multiplies them pairwise."""
+        """Terms of a multivector's coefficients (kept expanded): a product multiplies them
+        pairwise."""
         return sum(len(sp.Add.make_args(c)) for c in mv.terms.values())
 
     @staticmethod
@@ -170,8 +186,13 @@ class _Interpreter:
             elif isinstance(st, Constant):
                 self._check_new(st.name, st.pos)
                 value = self.eval(st.expr)
-                if not value.is_scalar() or (hasattr(value.scalar_part(), "free_symbols") and value.scalar_part().free_symbols):
-                    raise st.pos.error(f"expected a number for constant '{st.name}' (it may not depend on inputs)")
+                if not value.is_scalar() or (
+                    hasattr(value.scalar_part(), "free_symbols")
+                    and value.scalar_part().free_symbols
+                ):
+                    raise st.pos.error(
+                        f"expected a number for constant '{st.name}' (it may not depend on inputs)"
+                    )
                 self.env[st.name] = value
             elif isinstance(st, Macro):
                 self._check_new(st.name, st.pos)
@@ -190,7 +211,13 @@ class _Interpreter:
         return result
 
     def _check_new(self, name: str, pos: Pos):
-        if name in self.env or name in self.macros or name in BASIS_WORDS or name in BUILTINS or name == "pi":
+        if (
+            name in self.env
+            or name in self.macros
+            or name in BASIS_WORDS
+            or name in BUILTINS
+            or name == "pi"
+        ):
             raise pos.error(f"'{name}' is already defined")
 
     def _check_assignable(self, st: Assign):
@@ -202,8 +229,12 @@ class _Interpreter:
     def _spend(self, pos: Pos, units: int):
         self.work += units
         if self.work > MAX_WORK:
-            raise pos.error(f"the spec needs more than {MAX_WORK:,} units of work to expand (about 10 s: operations, "
-                            "polynomial terms, term pairs of products; macros expand at every call): simplify it")
+            raise pos.error(
+                f"the spec needs more than {MAX_WORK:,} units of work to expand (about 10 s: "
+                "operations, "
+                "polynomial terms, term pairs of products; macros expand at every call): simplify "
+                "it"
+            )
 
     # expressions -----------------------------------------------------------------------------
     def eval(self, node):
@@ -212,7 +243,9 @@ class _Interpreter:
             while isinstance(node, Binary):
                 chain.append(node)
                 node = node.left
-            terms = [self.eval(node)]  # a run of + and - is summed at once (one sympy Add per blade)
+            terms = [
+                self.eval(node)
+            ]  # a run of + and - is summed at once (one sympy Add per blade)
             for b in reversed(chain):
                 right = self.eval(b.right)
                 if b.op in "+-":
@@ -237,12 +270,20 @@ class _Interpreter:
 
     def _product_work(self, a, b) -> int:
         # expand multiplies the terms pairwise, and its time grows with the nodes of both factors
-        return max(PRODUCT_PAIR_WORK * self.alg.terms(a) * self.alg.terms(b), self.size(a) * self.size(b) // NODE_PAIRS)
+        return max(
+            PRODUCT_PAIR_WORK * self.alg.terms(a) * self.alg.terms(b),
+            self.size(a) * self.size(b) // NODE_PAIRS,
+        )
 
     def _binary(self, node: Binary, a, b):
-        """A product (geometric, outer, inner or division); its cost is counted before it is computed."""
-        if self.size:  # division forms b ~b and divides by it: rational functions, where expand can explode
-            self._spend(node.pos, self._product_work(a, b) + (self.size(b) ** 2 if node.op == "/" else 0))
+        """A product (geometric, outer, inner or division); its cost is counted before it is
+        computed."""
+        if (
+            self.size
+        ):  # division forms b ~b and divides by it: rational functions, where expand can explode
+            self._spend(
+                node.pos, self._product_work(a, b) + (self.size(b) ** 2 if node.op == "/" else 0)
+            )
         self._spend(node.pos, OPERATION_WORK)
         if node.op == "*":
             return a * b
@@ -253,7 +294,9 @@ class _Interpreter:
         try:  # "/"
             return a * b.inverse()
         except (ValueError, ZeroDivisionError) as exc:
-            raise node.pos.error(f"cannot divide: the right operand has no versor inverse ({exc})") from None
+            raise node.pos.error(
+                f"cannot divide: the right operand has no versor inverse ({exc})"
+            ) from None
 
     def _eval(self, node):
         alg = self.alg
@@ -278,20 +321,31 @@ class _Interpreter:
         if node.name == "_P":
             if not self.args_stack:
                 raise node.pos.error("_P(k) is only allowed inside a macro")
-            if len(node.args) != 1 or not isinstance(node.args[0], Num) or not node.args[0].value.isdigit():
+            if (
+                len(node.args) != 1
+                or not isinstance(node.args[0], Num)
+                or not node.args[0].value.isdigit()
+            ):
                 raise node.pos.error("expected _P(k) with an integer k >= 1")
             k, args = int(node.args[0].value), self.args_stack[-1]
             if not 1 <= k <= len(args):
-                raise node.pos.error(f"_P({k}) but the macro was called with {len(args)} argument(s)")
+                raise node.pos.error(
+                    f"_P({k}) but the macro was called with {len(args)} argument(s)"
+                )
             return args[k - 1]
         if node.name in self.macros:
             if node.name in self.expanding:
-                cycle = " -> ".join(self.expanding[self.expanding.index(node.name):] + [node.name])
-                raise node.pos.error(f"macro '{node.name}' calls itself ({cycle}): macros are expanded inline "
-                                     "and cannot recurse")
+                cycle = " -> ".join(self.expanding[self.expanding.index(node.name) :] + [node.name])
+                raise node.pos.error(
+                    f"macro '{node.name}' calls itself ({cycle}): macros are expanded inline "
+                    "and cannot recurse"
+                )
             if len(self.expanding) >= MAX_NESTING:
-                raise node.pos.error(f"macro calls nest more than {MAX_NESTING} deep here ({self.expanding[0]} -> ... -> "
-                                     f"{node.name})")
+                raise node.pos.error(
+                    f"macro calls nest more than {MAX_NESTING} deep here ({self.expanding[0]} -> "
+                    "... -> "
+                    f"{node.name})"
+                )
             macro = self.macros[node.name]
             args = [self.eval(a) for a in node.args]
             saved = dict(self.env)
@@ -310,7 +364,9 @@ class _Interpreter:
             raise node.pos.error(f"undefined function '{node.name}'")
         arity, fn = BUILTINS[node.name]
         if len(node.args) != arity:
-            raise node.pos.error(f"expected {arity} argument(s) for {node.name}(), got {len(node.args)}")
+            raise node.pos.error(
+                f"expected {arity} argument(s) for {node.name}(), got {len(node.args)}"
+            )
         args = [self.eval(a) for a in node.args]
         for a, arg_node in zip(args, node.args):
             self._check_arg(node, a, arg_node)
@@ -321,9 +377,14 @@ class _Interpreter:
     def _check_arg(self, node: Call, value, arg_node):
         need = BUILTIN_ARG_KIND[node.name]
         if need == "scalar" and not value.is_scalar():
-            raise arg_node_pos(arg_node).error(f"expected a scalar argument for {node.name}(), {_describe(arg_node, self.kinds)}")
+            raise arg_node_pos(arg_node).error(
+                f"expected a scalar argument for {node.name}(), {_describe(arg_node, self.kinds)}"
+            )
         if need == "euclidean vector" and any(b not in (1, 2, 4) for b in value.terms):
-            raise arg_node_pos(arg_node).error(f"expected a Euclidean vector argument for {node.name}(), {_describe(arg_node, self.kinds)}")
+            raise arg_node_pos(arg_node).error(
+                f"expected a Euclidean vector argument for {node.name}(), "
+                f"{_describe(arg_node, self.kinds)}"
+            )
 
 
 def arg_node_pos(node) -> Pos:

@@ -10,7 +10,8 @@ Grammar (precedence from low to high; all binary operators are left-associative)
     expr      := sum;   sum := product (('+' | '-') product)*
     product   := outer (('*' | '/') outer)*                 geometric product, division by a versor
     outer     := inner ('^' inner)*
-    inner     := unary ('.' unary)*                         inner product (Hestenes, as clifford's |)
+    inner     := unary ('.' unary)*                         inner product (Hestenes, as clifford's
+    |)
     unary     := ('-' | '~' | '*') unary | call             '~' reverse, prefix '*' dual
     call      := NAME '(' [expr (',' expr)*] ')' | NAME | NUMBER | '(' expr ')'
 Comments run from '//' to the end of the line. Errors are SpecError('file:line:col: ...').
@@ -21,6 +22,7 @@ expressions (and macro calls) nest at most MAX_NESTING levels (parentheses, pref
 call arguments);
 input and output names must be legal C++ and GLSL identifiers (generator/identifiers.py).
 """
+
 from __future__ import annotations
 
 import re
@@ -210,14 +212,22 @@ class _Parser:
                 unit, self.i = True, self.i + 1
             kind_tok = self.tok
             if kind_tok.kind != "name" or kind_tok.text not in KINDS:
-                raise kind_tok.pos.error(f"expected an input kind (scalar, vector, unit vector, rotor), found {self._found()}")
+                raise kind_tok.pos.error(
+                    "expected an input kind (scalar, vector, unit vector, rotor), found "
+                    f"{self._found()}"
+                )
             self.i += 1
             if unit and kind_tok.text != "vector":
-                raise kind_tok.pos.error("expected 'vector' after 'unit' (only vectors can be declared unit)")
+                raise kind_tok.pos.error(
+                    "expected 'vector' after 'unit' (only vectors can be declared unit)"
+                )
             self.expect(";", "';' after the input declaration")
             if kind_tok.text != "scalar" and name.endswith("_"):
-                raise pos.error(f"input name '{name}' ends with '_', so its components ({name}_x, ...) would contain "
-                                "'__' (reserved in C++ and GLSL)")
+                raise pos.error(
+                    f"input name '{name}' ends with '_', so its components ({name}_x, ...) would "
+                    "contain "
+                    "'__' (reserved in C++ and GLSL)"
+                )
             return Input(name, ("unit " if unit else "") + kind_tok.text, pos)
         if self.at("constant"):
             self.i += 1
@@ -239,7 +249,10 @@ class _Parser:
         self.expect("=", "'=' after the name")
         if self.at("{"):
             if output or not allow_macro:
-                raise self.tok.pos.error("expected an expression (macros are only allowed at top level and cannot be outputs)")
+                raise self.tok.pos.error(
+                    "expected an expression (macros are only allowed at top level and cannot be "
+                    "outputs)"
+                )
             return self.macro(name, pos)
         expr = self.expr()
         self.expect(";", "';' at the end of the statement")
@@ -253,8 +266,11 @@ class _Parser:
             if self.tok.kind == "eof":
                 raise self.tok.pos.error("expected '}' to close the macro")
             if self.at("?") or self.at("input") or self.at("constant"):
-                raise self.tok.pos.error(f"expected NAME = expression; or the macro's result expression, found {self._found()}"
-                                         " (inputs, constants and outputs are declared at top level)")
+                raise self.tok.pos.error(
+                    "expected NAME = expression; or the macro's result expression, found "
+                    f"{self._found()}"
+                    " (inputs, constants and outputs are declared at top level)"
+                )
             if self.tok.kind == "name" and self.peek().kind == "op" and self.peek().text == "=":
                 body.append(self.statement(allow_macro=False))
                 continue
@@ -283,8 +299,10 @@ class _Parser:
     def _enter(self):
         self.depth += 1
         if self.depth > MAX_NESTING:
-            raise self.tok.pos.error(f"expressions nest more than {MAX_NESTING} levels deep here "
-                                     "(parentheses, prefix operators and call arguments count)")
+            raise self.tok.pos.error(
+                f"expressions nest more than {MAX_NESTING} levels deep here "
+                "(parentheses, prefix operators and call arguments count)"
+            )
 
     def product(self):
         return self._binary(("*", "/"), self.outer)
@@ -310,16 +328,22 @@ class _Parser:
         if tok.kind == "num":
             self.i += 1
             if len(tok.text) > MAX_LITERAL:
-                raise tok.pos.error(f"number literal of {len(tok.text)} characters (at most {MAX_LITERAL})")
+                raise tok.pos.error(
+                    f"number literal of {len(tok.text)} characters (at most {MAX_LITERAL})"
+                )
             try:  # exact, whatever the exponent; an exponent beyond Decimal's own limits raises
                 value = Decimal(tok.text)
-                in_range = value.is_zero() or (-39 <= value.adjusted() <= 39 and FLOAT_MIN <= abs(value) <= FLOAT_MAX)
+                in_range = value.is_zero() or (
+                    -39 <= value.adjusted() <= 39 and FLOAT_MIN <= abs(value) <= FLOAT_MAX
+                )
             except DecimalException:
                 in_range = False
             if not in_range:
                 shown = tok.text if len(tok.text) <= 30 else tok.text[:27] + "..."
-                raise tok.pos.error(f"number {shown} is out of range: literals are 0 or between 1.2e-38 and 3.4e38 "
-                                    "in magnitude (the normal float range; the kernels run in float and GLSL)")
+                raise tok.pos.error(
+                    f"number {shown} is out of range: literals are 0 or between 1.2e-38 and 3.4e38 "
+                    "in magnitude (the normal float range; the kernels run in float and GLSL)"
+                )
             return Num(tok.text, tok.pos)
         if tok.kind == "name" and tok.text not in KEYWORDS:
             self.i += 1
@@ -347,7 +371,9 @@ def _check_identifier(tok: Token, what: str) -> None:
     why = problem(tok.text)
     if why:
         shown = tok.text if len(tok.text) <= 40 else tok.text[:37] + "..."
-        raise tok.pos.error(f"{what} name '{shown}' {why}; inputs and outputs must be legal C++ and GLSL names")
+        raise tok.pos.error(
+            f"{what} name '{shown}' {why}; inputs and outputs must be legal C++ and GLSL names"
+        )
 
 
 def parse_spec(text: str, file: str) -> Spec:

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Compile every generated GLSL snippet with glslangValidator inside a trivial fragment shader,
 as GLSL 330 core, 450 and 300 es (the three targets the snippets promise). Exit 1 on any error."""
+
 import subprocess
 import sys
 import tempfile
@@ -28,7 +29,9 @@ def main() -> int:
                 text = header + snippet.read_text() + snippet.read_text() + MAIN
                 shader = Path(tmp) / "test.frag"
                 shader.write_text(text)
-                r = subprocess.run(["glslangValidator", str(shader)], capture_output=True, text=True)
+                r = subprocess.run(
+                    ["glslangValidator", str(shader)], capture_output=True, text=True
+                )
                 ok = r.returncode == 0
                 failures += not ok
                 print(f"{'ok  ' if ok else 'FAIL'} {snippet.name} as GLSL {version}")

@@ -1,4 +1,5 @@
 """Backends turn IR into template context (strings); registered by name as Gaalop's plugins are."""
+
 from . import cpp, glsl
 
 BACKENDS = {"cpp": cpp, "glsl": glsl}

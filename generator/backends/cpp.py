@@ -1,5 +1,6 @@
 """C++ backend: IR -> template context for header-only kernels in namespace cgaprt::kernels,
 templated on the scalar type T (float or double); no dependencies beyond <cmath>/<algorithm>."""
+
 from __future__ import annotations
 
 from ..exact import shortest_float32, to_double, to_float32
@@ -8,13 +9,15 @@ from .printer import Printer
 
 
 def literal(value) -> str:
-    """The correctly rounded double of the exact value, as the shortest decimal that reads back as it
+    """The correctly rounded double of the exact value, as the shortest decimal that reads back as
+    it
     (Python's repr); T(...) converts it for T = float."""
     return f"T({to_double(value)!r})"
 
 
 def float_literal(value) -> str:
-    """A constant of code that is float only (the lane forms): the correctly rounded float of the exact
+    """A constant of code that is float only (the lane forms): the correctly rounded float of the
+    exact
     value, as the shortest decimal with an f suffix (read straight into a float, with no rounding to
     double first), and 0 for zero (the lane vectors are mostly zeros; the size budget of
     tests/test_generator_cli.py)."""
@@ -33,16 +36,20 @@ def splat(x: str) -> str:
 
 
 def lane_vector(values) -> str:
-    """A lane vector V{...} of C++ expressions, one a lane (the lane forms' V = W-lane vector type)."""
+    """A lane vector V{...} of C++ expressions, one a lane (the lane forms' V = W-lane vector
+    type)."""
     return "V{" + ", ".join(values) + "}"
 
 
-# Items (rotors, directions) per structure-of-arrays block of the batched kernels: 8 (one 256-bit float
+# Items (rotors, directions) per structure-of-arrays block of the batched kernels: 8 (one 256-bit
+# float
 # vector) beat 16 by 10-20% for rotation here (bench/bench_rotate.cpp), the staging transposes being
 # the cost.
 BATCH_LANES = 8
 
-PRINTER = Printer(literal, {"sqrt": "std::sqrt", "abs": "std::abs", "max": "std::max", "min": "std::min"})
+PRINTER = Printer(
+    literal, {"sqrt": "std::sqrt", "abs": "std::abs", "max": "std::max", "min": "std::min"}
+)
 
 
 def kernel_context(k: IRKernel) -> dict:

@@ -1,6 +1,7 @@
 """GLSL backend: IR -> template context for guarded, concatenable snippets valid as GLSL 330 core,
 450 and 300 es. Every symbol is prefixed cgaprt_; float literals always carry a decimal point
 (GLSL ES 3.00 rejects `x + 1` for floats)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -13,7 +14,8 @@ PREFIX = "cgaprt_"
 
 
 def literal(value) -> str:
-    """The shortest decimal that reads back as the correctly rounded 32-bit float (GLSL's float) of the
+    """The shortest decimal that reads back as the correctly rounded 32-bit float (GLSL's float) of
+    the
     exact value (numpy only formats that float: Dragon4, integer arithmetic)."""
     f = np.float32(to_float32(value))
     if f == 0 or 1e-4 <= abs(f) < 1e7:

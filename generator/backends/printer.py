@@ -5,13 +5,15 @@ and prints its correctly rounded double or float (exact.py; C++: T(0.5) so nothi
 in double — docs/generator.md, pitfall 1; GLSL: always with a decimal point — pitfall 7).
 Integer powers become multiplications; constant sub-products are folded to one literal.
 """
+
 from __future__ import annotations
 
 import math
 
 import sympy as sp
 
-FLOAT_MAX = 3.4028234663852886e38  # kernels run in float (GLSL, T = float): larger constants cannot be emitted
+# kernels run in float (GLSL, T = float): larger constants cannot be emitted
+FLOAT_MAX = 3.4028234663852886e38
 
 
 def constant(e) -> float:
@@ -22,7 +24,9 @@ def constant(e) -> float:
     except (TypeError, ValueError):
         raise ValueError(f"the constant {e} is not a finite real number") from None
     if not math.isfinite(value) or abs(value) > FLOAT_MAX:
-        raise ValueError(f"the constant {sp.N(e, 3)} is outside the float range (magnitude at most 3.4e38)")
+        raise ValueError(
+            f"the constant {sp.N(e, 3)} is outside the float range (magnitude at most 3.4e38)"
+        )
     return value
 
 
@@ -57,7 +61,9 @@ class Printer:
                     parts.append(("+", self.expr(t, 2)))
             if const != 0:
                 negative = constant(const) < 0
-                parts.append(("-" if negative else "+", self.literal(-const if negative else const)))
+                parts.append(
+                    ("-" if negative else "+", self.literal(-const if negative else const))
+                )
             text = parts[0][1] if parts[0][0] == "+" else "-" + parts[0][1]
             for sign, p in parts[1:]:
                 text += f" {sign} {p}"
@@ -92,9 +98,15 @@ class Printer:
                 return f"({text})" if parent_prec > 2 else text
             if exp.is_Integer and exp < 0:
                 return f"({self.literal(1.0)} / {self.expr(sp.Pow(base, -exp), 3)})"
-            if exp.is_Rational and exp.q & (exp.q - 1) == 0:  # x^(p/2^k): nested sqrt (sqrt(sqrt(x)))
-                return self.expr(sp.Pow(sp.Pow(base, exp * 2, evaluate=False), sp.Rational(1, 2), evaluate=False),
-                                 parent_prec)
+            if (
+                exp.is_Rational and exp.q & (exp.q - 1) == 0
+            ):  # x^(p/2^k): nested sqrt (sqrt(sqrt(x)))
+                return self.expr(
+                    sp.Pow(
+                        sp.Pow(base, exp * 2, evaluate=False), sp.Rational(1, 2), evaluate=False
+                    ),
+                    parent_prec,
+                )
             raise ValueError(f"cannot print power {e}")
         if isinstance(e, sp.Abs):
             return f"{self.functions['abs']}({self.expr(e.args[0])})"
@@ -111,7 +123,12 @@ class Printer:
         raise ValueError(f"backend cannot print {type(e).__name__}: {e}")
 
     def cond(self, c) -> str:
-        ops = {sp.StrictGreaterThan: ">", sp.GreaterThan: ">=", sp.StrictLessThan: "<", sp.LessThan: "<="}
+        ops = {
+            sp.StrictGreaterThan: ">",
+            sp.GreaterThan: ">=",
+            sp.StrictLessThan: "<",
+            sp.LessThan: "<=",
+        }
         for cls, op in ops.items():
             if isinstance(c, cls):
                 return f"{self.expr(c.lhs)} {op} {self.expr(c.rhs)}"

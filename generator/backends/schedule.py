@@ -10,6 +10,7 @@ the lane form is then faster at 6..8 bands (docs/generator-experiments.md, "Smal
 The point, scalar and Rgb forms were no faster this way and the 8-band RGB form slower (more live
 vectors than registers), so they keep the order they are written in.
 """
+
 from __future__ import annotations
 
 import re
@@ -25,7 +26,7 @@ def _statements(lines: list) -> list:
     while i < len(lines):
         m = _DECLARED.match(lines[i])
         if m and i + 1 < len(lines) and lines[i + 1].startswith(f"lanes_load({m.group(1)},"):
-            out.append((lines[i:i + 2], {m.group(1)}))
+            out.append((lines[i : i + 2], {m.group(1)}))
             i += 2
             continue
         out.append(([lines[i]], set(_DEFINED.findall(lines[i]))))
@@ -39,7 +40,9 @@ def by_level(lines: list) -> list:
     level, keyed = {}, []
     for k, (stmt, defs) in enumerate(_statements(lines)):
         if defs & level.keys():
-            raise ValueError(f"redefined {sorted(defs & level.keys())}: statements must define each name once")
+            raise ValueError(
+                f"redefined {sorted(defs & level.keys())}: statements must define each name once"
+            )
         used = set(_NAME.findall(" ".join(stmt))) - defs
         lv = 1 + max((level[u] for u in used if u in level), default=0)
         level.update(dict.fromkeys(defs, lv))

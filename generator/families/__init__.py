@@ -1,5 +1,6 @@
 """Kernel families: how one spec becomes generated files. A spec file's stem selects its family
 (specs/<stem>.cga -> FAMILIES[stem]); specs without one use the plain family."""
+
 from __future__ import annotations
 
 from . import plain

@@ -1,4 +1,5 @@
 """The plain family: one kernel per spec, its outputs exactly the spec's outputs."""
+
 from __future__ import annotations
 
 from .. import identifiers
@@ -19,7 +20,9 @@ def plain_kernel(expanded, name: str, doc: list[str]) -> IRKernel:
             try:
                 printer(e)
             except ValueError as exc:
-                raise _position(expanded, spec_name).error(f"cannot emit output '{name_}': {exc}") from None
+                raise _position(expanded, spec_name).error(
+                    f"cannot emit output '{name_}': {exc}"
+                ) from None
     return cse_kernel(name, doc, inputs, [c for _, c in outputs])
 
 
@@ -34,7 +37,9 @@ def _check_names(expanded, inputs, outputs) -> None:
     for inp in inputs:
         for ident in {inp.name} | {c.name for c in inp.components}:
             if ident in owner:
-                raise Pos(expanded.file, 1, 1).error(f"input '{inp.name}' and {owner[ident]} both use the identifier '{ident}'")
+                raise Pos(expanded.file, 1, 1).error(
+                    f"input '{inp.name}' and {owner[ident]} both use the identifier '{ident}'"
+                )
             owner[ident] = f"input '{inp.name}'"
     for spec_name, (ident, _) in outputs:
         pos = _position(expanded, spec_name)
@@ -42,7 +47,10 @@ def _check_names(expanded, inputs, outputs) -> None:
         if why:
             raise pos.error(f"output '{spec_name}' becomes the identifier '{ident}', which {why}")
         if ident in owner:
-            raise pos.error(f"output '{spec_name}' becomes the identifier '{ident}', which {owner[ident]} also uses")
+            raise pos.error(
+                f"output '{spec_name}' becomes the identifier '{ident}', which {owner[ident]} also "
+                "uses"
+            )
         owner[ident] = f"output '{spec_name}'"
 
 
@@ -53,13 +61,28 @@ def build(expanded, stem: str, options):
 
 def kernel_files(stem: str, kernels, purpose: str) -> list[Artifact]:
     """The three files of a list of IR kernels: C++ header, GLSL snippet, GLSL as a C++ string."""
-    glsl_ctx = {"purpose": purpose, "guard": f"CGAPRT_{stem.upper()}_GLSL",
-                "kernels": [glsl.kernel_context(k) for k in kernels]}
+    glsl_ctx = {
+        "purpose": purpose,
+        "guard": f"CGAPRT_{stem.upper()}_GLSL",
+        "kernels": [glsl.kernel_context(k) for k in kernels],
+    }
     return [
-        Artifact(f"cpp/cgaprt/kernels/{stem}.hpp", "cpp_kernels.hpp.j2",
-                 {"purpose": purpose, "kernels": [cpp.kernel_context(k) for k in kernels]}, umbrella=True),
+        Artifact(
+            f"cpp/cgaprt/kernels/{stem}.hpp",
+            "cpp_kernels.hpp.j2",
+            {"purpose": purpose, "kernels": [cpp.kernel_context(k) for k in kernels]},
+            umbrella=True,
+        ),
         Artifact(f"glsl/{stem}.glsl", "glsl_kernels.glsl.j2", glsl_ctx),
-        Artifact(f"cpp/cgaprt/glsl/{stem}_glsl.hpp", "glsl_raw_string.hpp.j2",
-                 {"glsl_file": f"{stem}.glsl", "variable": stem, "glsl_template": "glsl_kernels.glsl.j2",
-                  "glsl_context": glsl_ctx}, umbrella=True),
+        Artifact(
+            f"cpp/cgaprt/glsl/{stem}_glsl.hpp",
+            "glsl_raw_string.hpp.j2",
+            {
+                "glsl_file": f"{stem}.glsl",
+                "variable": stem,
+                "glsl_template": "glsl_kernels.glsl.j2",
+                "glsl_context": glsl_ctx,
+            },
+            umbrella=True,
+        ),
     ]

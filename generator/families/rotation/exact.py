@@ -12,21 +12,24 @@ n = 4, float-accurate):
     cos beta = (|A|^2 - |B|^2) / |R|^2,   sin beta = 2 |A| |B| / |R|^2,
     D_l = Z(alpha) X(-90) Z(beta) X(+90) Z(gamma)
 where Z(t) rotates about z (cos/sin of m t by complex powers, no trig calls) and X(+-90) are
-constant matrices, exact (Wigner's d at pi/2 in the real basis; quarter_turn_blocks). Near gimbal lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free select uses
-e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i gamma} = 1,
+constant matrices, exact (Wigner's d at pi/2 in the real basis; quarter_turn_blocks). Near gimbal
+lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free select uses
+e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i
+gamma} = 1,
 which is exact there because only alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
 The single set, one channel, float, runs at 4 and 5 bands by re-evaluation at fixed points
 (points.py) and from 6 bands in lane vectors (lanes.py), there with the same
 factors written Z(alpha - 90) Y90^T Z(beta) Y90 Z(gamma + 90), Y90 the quarter turn about y.
 Measured alternatives: docs/generator.md ("Exact rotation: three strategies measured").
 CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):
-the same kernel on the rotor (w, -x, -y, z) (checked bitwise against negating odd-m loads and stores).
+the same kernel on the rotor (w, -x, -y, z) (checked bitwise against negating odd-m loads and
+stores).
 """
+
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import math
+from dataclasses import dataclass, field
 
 import sympy as sp
 
@@ -49,7 +52,8 @@ RGB_LANE_BANDS = (8,)
 LANE_BANDS = (6, 7, 8)
 
 # The float single set, one channel, by re-evaluation at fixed points (points.py) at 4 and 5 bands,
-# where it beat the zyz single set (docs/generator-experiments.md, "The points form, 4 and 5 bands").
+# where it beat the zyz single set (docs/generator-experiments.md, "The points form, 4 and 5
+# bands").
 POINT_BANDS = (4, 5)
 
 
@@ -66,21 +70,25 @@ class RotationIR:
     setup: list = field(default_factory=list)
     body: list = field(default_factory=list)
     outputs: list = field(default_factory=list)
-    # The Condon-Shortley variant C D C as the rotor (w, -x, -y, z) (a rotation: C = D(half turn about
+    # The Condon-Shortley variant C D C as the rotor (w, -x, -y, z) (a rotation: C = D(half turn
+    # about
     # z)); False where the map is diagonal and C D C = D (the paper's method).
     cs_flips_xy: bool = True
     # The single set in lane vectors (lanes.py), for the zyz kernels; None: scalar.
     lanes: dict | None = None
     # The single set, one channel, by re-evaluation at fixed points (points.py); None: not used.
     points: dict | None = None
-    # The single set's RGB in lane vectors (rotation/rgb_lanes.py); None: the per-channel part on Rgb.
+    # The single set's RGB in lane vectors (rotation/rgb_lanes.py); None: the per-channel part on
+    # Rgb.
     rgb_lanes: dict | None = None
     # _soa in fixed blocks of sets rather than one loop over n (docs/generator.md, pitfall 9).
     soa_blocks: bool = True
     # The rotor part as a rotor set up once runs it (single set, one rotor for many sets), where it
-    # differs from `setup`: same exports, a shorter dependent chain for more operations. None: `setup`.
+    # differs from `setup`: same exports, a shorter dependent chain for more operations. None:
+    # `setup`.
     setup_once: list | None = None
-    # The paper's single set: its exports (the scale factors) in lane vectors (rotation/paper_lanes.py).
+    # The paper's single set: its exports (the scale factors) in lane vectors
+    # (rotation/paper_lanes.py).
     scale_lanes: dict | None = None
 
     def exports(self) -> list:
@@ -113,16 +121,23 @@ def _l(i: int) -> int:
 
 
 def _wigner_d_half_turn(l: int) -> sp.Matrix:
-    """Wigner's small d^l_{m'm}(pi/2), exact (rows m' = -l..l, columns m): at beta = pi/2 each term's
+    """Wigner's small d^l_{m'm}(pi/2), exact (rows m' = -l..l, columns m): at beta = pi/2 each
+    term's
     cos(beta/2)^a sin(beta/2)^b (a + b = 2l) is 2^-l, so an entry is a rational sum times
     sqrt((l+m')!(l-m')!(l+m)!(l-m)!) / 2^l."""
     f = sp.factorial
     d = sp.zeros(2 * l + 1)
     for mp in range(-l, l + 1):
         for m in range(-l, l + 1):
-            total = sum((sp.Integer(-1) ** (k - m + mp) / (f(l + m - k) * f(k) * f(l - mp - k) * f(k - m + mp))
-                         for k in range(max(0, m - mp), min(l + m, l - mp) + 1)), sp.Integer(0))
-            d[mp + l, m + l] = sp.sqrt(f(l + mp) * f(l - mp) * f(l + m) * f(l - m)) * total / 2 ** l
+            total = sum(
+                (
+                    sp.Integer(-1) ** (k - m + mp)
+                    / (f(l + m - k) * f(k) * f(l - mp - k) * f(k - m + mp))
+                    for k in range(max(0, m - mp), min(l + m, l - mp) + 1)
+                ),
+                sp.Integer(0),
+            )
+            d[mp + l, m + l] = sp.sqrt(f(l + mp) * f(l - mp) * f(l + m) * f(l - m)) * total / 2**l
     return d
 
 
@@ -153,14 +168,19 @@ _BLOCKS: dict = {}
 def quarter_turn_blocks(bands: int, axis: str) -> list:
     """Per band l, the exact (2l+1)^2 block (a sympy Matrix of square roots of rationals) of the
     function rotation by +90 degrees about y (U d(pi/2) U^H in the real basis) or about x
-    (Z(-90) Y90 Z(+90)). tests/test_exact_constants.py checks them against quadrature of scipy's SH."""
+    (Z(-90) Y90 Z(+90)). tests/test_exact_constants.py checks them against quadrature of scipy's
+    SH."""
     key = (bands, axis)
     if key not in _BLOCKS:
         blocks = []
         for l in range(bands):
             U = _complex_to_real(l)
             Y = (U * _wigner_d_half_turn(l) * U.H).applyfunc(sp.expand)
-            block = Y if axis == "y" else (_z_quarter(l, -1) * Y * _z_quarter(l, +1)).applyfunc(sp.expand)
+            block = (
+                Y
+                if axis == "y"
+                else (_z_quarter(l, -1) * Y * _z_quarter(l, +1)).applyfunc(sp.expand)
+            )
             if not all(e.is_real for e in block):
                 raise AssertionError(f"quarter-turn block {axis}, l = {l} is not real")
             blocks.append(block)
@@ -188,7 +208,8 @@ class _Builder:
 
 def _angle_powers(B: _Builder, name: str, c1, s1, top: int):
     """cos(m t), sin(m t) for m = 1..top from (cos t, sin t) by complex multiplication, e^{imt} =
-    e^{iat} e^{ibt} with a = m // 2, b = m - a: a chain of depth log2(top) instead of top - 1 for the
+    e^{iat} e^{ibt} with a = m // 2, b = m - a: a chain of depth log2(top) instead of top - 1 for
+    the
     same operations (the single set waits on this chain: docs/generator.md, "One set per call")."""
     cs = {1: (c1, s1)}
     for m in range(2, top + 1):
@@ -212,11 +233,15 @@ def _matvec(B: _Builder, M: sp.Matrix, v: list) -> list:
     def term(c, x):
         return x if c == 1 else -x if c == -1 else real(c) * x
 
-    return [B.b(sp.Add(*[term(M[i, j], v[j]) for j in range(len(v)) if M[i, j] != 0])) for i in range(len(v))]
+    return [
+        B.b(sp.Add(*[term(M[i, j], v[j]) for j in range(len(v)) if M[i, j] != 0]))
+        for i in range(len(v))
+    ]
 
 
 def with_fixed_names(expanded, names: dict):
-    """`expanded` with each input's symbols renamed {spec name: generated name} (e.g. R_w, R_x, ...), so
+    """`expanded` with each input's symbols renamed {spec name: generated name} (e.g. R_w, R_x,
+    ...), so
     the generated code never depends on (or clashes with) the names a spec chose."""
     subs = {}
     inputs = []
@@ -231,14 +256,19 @@ def with_fixed_names(expanded, names: dict):
 
 
 def check_outputs(expanded, names, what: str) -> None:
-    """The family reads these outputs, each a Euclidean vector (a SpecError naming them otherwise)."""
+    """The family reads these outputs, each a Euclidean vector (a SpecError naming them
+    otherwise)."""
     for name in names:
         mv = expanded.outputs.get(name)
         if mv is None or any(b not in (1, 2, 4) for b in mv.terms):
             found = ", ".join(f"?{n}" for n in expanded.outputs)
             pos = expanded.positions.get(name, Pos(expanded.file, 1, 1))
-            raise pos.error(f"the {what} family expects the outputs {', '.join('?' + n for n in names)}, each a "
-                            f"Euclidean vector; " + (f"?{name} is not one" if mv is not None else f"found {found}"))
+            raise pos.error(
+                f"the {what} family expects the outputs {', '.join('?' + n for n in names)}, each "
+                "a "
+                f"Euclidean vector; "
+                + (f"?{name} is not one" if mv is not None else f"found {found}")
+            )
 
 
 def band1_matrix(expanded) -> list:
@@ -254,9 +284,12 @@ def band1_matrix(expanded) -> list:
 def cse_setup(setup: list) -> list:
     """Common subexpressions of the per-rotor setup (the rotor products w*w, w*x, ... that the
     sandwich entries and the zyz terms share), keeping every named setup symbol."""
-    plain = [i for i, (_, e) in enumerate(setup) if not e.has(sp.Piecewise, sp.Max)]  # selects stay as written
-    temps, reduced = sp.cse([setup[i][1] for i in plain], symbols=sp.numbered_symbols("k", real=True),
-                            order="none")
+    plain = [
+        i for i, (_, e) in enumerate(setup) if not e.has(sp.Piecewise, sp.Max)
+    ]  # selects stay as written
+    temps, reduced = sp.cse(
+        [setup[i][1] for i in plain], symbols=sp.numbered_symbols("k", real=True), order="none"
+    )
     out = list(setup)
     for i, e in zip(plain, reduced):
         out[i] = (setup[i][0], e)
@@ -315,7 +348,9 @@ def _band2_quadratic(B: _Builder, v: list, D1: list) -> list:
     M = [[D1[cart[r]][cart[c]] for c in range(3)] for r in range(3)]
     u = B.b(real(1 / sp.sqrt(3)) * v[2])
     S = [[B.b(v[4] - u), v[0], v[3]], [v[0], B.b(-v[4] - u), v[1]], [v[3], v[1], B.b(2 * u)]]
-    T = [[B.b(sp.Add(*[S[i][k] * M[j][k] for k in range(3)])) for j in range(3)] for i in range(3)]  # S M^T
+    T = [
+        [B.b(sp.Add(*[S[i][k] * M[j][k] for k in range(3)])) for j in range(3)] for i in range(3)
+    ]  # S M^T
 
     def rotated(i, j):  # (M S M^T)_ij
         return B.b(sp.Add(*[M[i][k] * T[k][j] for k in range(3)]))
@@ -355,15 +390,24 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         outputs += _band2_quadratic(B, coeffs[4:9], D1)
     elif bands >= 3:
         locked = B.s("locked", sp.Piecewise((1, prod <= eps), (0, True)))
-        cb, sb = B.s("cb", (a2 - b2) * inv), B.s("sb", 2 * prod * rs * inv)  # sin beta = 2|A||B|/|R|^2
-        # fallback e^{i alpha} (e^{i gamma} = 1): (A^2 + B^2)/|R|^2. When locked, min(|A|^2, |B|^2) <=
+        cb, sb = (
+            B.s("cb", (a2 - b2) * inv),
+            B.s("sb", 2 * prod * rs * inv),
+        )  # sin beta = 2|A||B|/|R|^2
+        # fallback e^{i alpha} (e^{i gamma} = 1): (A^2 + B^2)/|R|^2. When locked, min(|A|^2, |B|^2)
+        # <=
         # 1e-15 |R|^2, so this is A^2/|A|^2 (beta = 0) or B^2/|B|^2 (beta = pi) to that relative
-        # error, the order of what setting gamma = 0 there costs anyway; no select on which one dominates
+        # error, the order of what setting gamma = 0 there costs anyway; no select on which one
+        # dominates
         # (a data-dependent branch in the single set: half the random rotors mispredicted it).
         fa_re = B.s("fa_re", (w * w - z * z + y * y - x * x) * inv)
         fa_im = B.s("fa_im", (2 * w * z - 2 * x * y) * inv)
-        ca = B.s("ca", sp.Piecewise((fa_re, locked > sp.Rational(1, 2)), ((w * y + z * x) * rs, True)))
-        sa = B.s("sa", sp.Piecewise((fa_im, locked > sp.Rational(1, 2)), ((z * y - w * x) * rs, True)))
+        ca = B.s(
+            "ca", sp.Piecewise((fa_re, locked > sp.Rational(1, 2)), ((w * y + z * x) * rs, True))
+        )
+        sa = B.s(
+            "sa", sp.Piecewise((fa_im, locked > sp.Rational(1, 2)), ((z * y - w * x) * rs, True))
+        )
         cg = B.s("cg", sp.Piecewise((1, locked > sp.Rational(1, 2)), ((w * y - z * x) * rs, True)))
         sg = B.s("sg", sp.Piecewise((0, locked > sp.Rational(1, 2)), ((z * y + w * x) * rs, True)))
         alpha = _angle_powers(B, "a", ca, sa, bands - 1)
@@ -376,7 +420,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         if bands in RGB_LANE_BANDS:
             rgb_lanes = rgb_lane_program(bands, quarter_turn_blocks(bands, "y"))
         for l in range(2, bands):
-            v = coeffs[l * l:(l + 1) * (l + 1)]
+            v = coeffs[l * l : (l + 1) * (l + 1)]
             v = _z_rotate(B, v, l, gamma)
             v = _matvec(B, X[l], v)
             v = _z_rotate(B, v, l, beta)
@@ -392,28 +436,55 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         pm = sp.Max(prod, eps)
         inv_pm = sp.Symbol("inv_pm", real=True)
         once = [e for e in B.setup if e[0].name != "inv_n2_ab"]
-        once = [(sym, 1 / n2 if sym.name == "inv_n2" else root * inv_pm if sym.name == "inv_ab" else e)
-                for sym, e in once]
+        once = [
+            (sym, 1 / n2 if sym.name == "inv_n2" else root * inv_pm if sym.name == "inv_ab" else e)
+            for sym, e in once
+        ]
         setup_once = live_setup(cse_setup(_topological([(inv_pm, 1 / pm)] + once)), B.body, outputs)
-    doc = [f"Exact rotation of {bands} band(s) ({bands * bands} coefficients) by the rotor q = (w, x, y, z):",
-           "rotates the function, g(s) = f(R^-1 s). q need not be unit (normalised by |q|^2)."]
+    doc = [
+        f"Exact rotation of {bands} band(s) ({bands * bands} coefficients) by the rotor q = (w, x, "
+        "y, z):",
+        "rotates the function, g(s) = f(R^-1 s). q need not be unit (normalised by |q|^2).",
+    ]
     if bands >= 3:
-        doc.append("Band 1: the rotor sandwich; bands l >= 2: " + ("band 2 as the quadratic form M S M^T."
-                   if not zyz else "zyz factorisation from the rotor."))
+        doc.append(
+            "Band 1: the rotor sandwich; bands l >= 2: "
+            + (
+                "band 2 as the quadratic form M S M^T."
+                if not zyz
+                else "zyz factorisation from the rotor."
+            )
+        )
     # Blocks from 4 bands; up to 3 the body is small enough that the loop's remainder copies cost
     # little compile time, and blocks ran 9 % slower in double RGB (docs/generator.md, pitfall 9).
-    return RotationIR(f"sh_rotate_{bands}", bands, doc, [w, x, y, z], coeffs, setup, B.body, outputs,
-                      lanes=lanes, rgb_lanes=rgb_lanes, soa_blocks=bands >= 4, setup_once=setup_once,
-                      points=_points(bands, expanded) if bands in POINT_BANDS else None)
+    return RotationIR(
+        f"sh_rotate_{bands}",
+        bands,
+        doc,
+        [w, x, y, z],
+        coeffs,
+        setup,
+        B.body,
+        outputs,
+        lanes=lanes,
+        rgb_lanes=rgb_lanes,
+        soa_blocks=bands >= 4,
+        setup_once=setup_once,
+        points=_points(bands, expanded) if bands in POINT_BANDS else None,
+    )
 
 
 def _points(bands: int, expanded) -> dict:
     """The point form (points.py) with the spec's band-1 matrix, unnormalised."""
     w, x, y, z = expanded.inputs[0].symbols
     M = band1_matrix(expanded)
-    return point_program(bands, [cpp.PRINTER(c) for c in (w, x, y, z)], {cpp.PRINTER(x), cpp.PRINTER(y)},
-                         [[cpp.PRINTER(M[r][c]) for c in range(3)] for r in range(3)],
-                         cpp.PRINTER(w * w + x * x + y * y + z * z))
+    return point_program(
+        bands,
+        [cpp.PRINTER(c) for c in (w, x, y, z)],
+        {cpp.PRINTER(x), cpp.PRINTER(y)},
+        [[cpp.PRINTER(M[r][c]) for c in range(3)] for r in range(3)],
+        cpp.PRINTER(w * w + x * x + y * y + z * z),
+    )
 
 
 MAX_STAGED_CHANNELS = 4  # batched shapes stage RGB(A) sets whole; more channels go set by set
@@ -421,23 +492,35 @@ MAX_STAGED_CHANNELS = 4  # batched shapes stage RGB(A) sets whole; more channels
 
 def contexts(irs) -> tuple[list, list]:
     """Template contexts of a list of RotationIR for the C++ and GLSL backends."""
+
     def ctx(ir, printer):
         used = set().union(*[e.free_symbols for _, e in ir.setup])
         return {
-            "name": ir.name, "bands": ir.bands, "nc": ir.bands * ir.bands, "doc": ir.doc,
+            "name": ir.name,
+            "bands": ir.bands,
+            "nc": ir.bands * ir.bands,
+            "doc": ir.doc,
             "rotor_params": [f"T {s.name}" if s in used else "T" for s in ir.rotor],
             "rotor_unpack": [(s.name, f"q[{i}]") for i, s in enumerate(ir.rotor) if s in used],
             "setup": [(s.name, printer(e)) for s, e in ir.setup],
             "exports": [s.name for s in ir.exports()],
             "body": [(s.name, printer(e)) for s, e in ir.body],
             "outputs": [printer(e) for e in ir.outputs],
-            "odd": ir.odd(), "setup_flops": ir.setup_flops(), "body_flops": ir.body_flops(),
+            "odd": ir.odd(),
+            "setup_flops": ir.setup_flops(),
+            "body_flops": ir.body_flops(),
             "cs_flips_xy": ir.cs_flips_xy and bool(ir.exports()),  # band 1 alone is the identity
-            "lanes": ir.lanes, "soa_blocks": ir.soa_blocks,
-            "setup_once": None if ir.setup_once is None else [(s.name, printer(e)) for s, e in ir.setup_once],
-            "setup_once_flops": ir.setup_once_flops(), "scale_lanes": ir.scale_lanes, "points": ir.points,
+            "lanes": ir.lanes,
+            "soa_blocks": ir.soa_blocks,
+            "setup_once": None
+            if ir.setup_once is None
+            else [(s.name, printer(e)) for s, e in ir.setup_once],
+            "setup_once_flops": ir.setup_once_flops(),
+            "scale_lanes": ir.scale_lanes,
+            "points": ir.points,
             "rgb_lanes": ir.rgb_lanes,
         }
+
     return [ctx(ir, cpp.PRINTER) for ir in irs], [ctx(ir, glsl.PRINTER) for ir in irs]
 
 
@@ -445,17 +528,44 @@ def rotation_files(stem: str, irs, purpose: str, max_bands: int, api: str) -> li
     """Per band count one C++ header with every shape (stem + N), the dispatching umbrella header,
     the GLSL snippet and the GLSL as a C++ string."""
     cpp_k, glsl_k = contexts(irs)
-    glsl_ctx = {"purpose": purpose, "guard": f"CGAPRT_{stem.upper()}_GLSL", "kernels": glsl_k, "api": api}
-    bands = [Artifact(f"cpp/cgaprt/kernels/{stem}{k['bands']}.hpp", "cpp_sh_rotate_band.hpp.j2",
-                      {"purpose": purpose, "k": k, "batch_lanes": cpp.BATCH_LANES,
-                       "max_staged_channels": MAX_STAGED_CHANNELS}) for k in cpp_k]
+    glsl_ctx = {
+        "purpose": purpose,
+        "guard": f"CGAPRT_{stem.upper()}_GLSL",
+        "kernels": glsl_k,
+        "api": api,
+    }
+    bands = [
+        Artifact(
+            f"cpp/cgaprt/kernels/{stem}{k['bands']}.hpp",
+            "cpp_sh_rotate_band.hpp.j2",
+            {
+                "purpose": purpose,
+                "k": k,
+                "batch_lanes": cpp.BATCH_LANES,
+                "max_staged_channels": MAX_STAGED_CHANNELS,
+            },
+        )
+        for k in cpp_k
+    ]
     return bands + [
-        Artifact(f"cpp/cgaprt/kernels/{stem}.hpp", "cpp_sh_rotate.hpp.j2",
-                 {"purpose": purpose, "kernels": cpp_k, "max_bands": max_bands, "api": api}, umbrella=True),
+        Artifact(
+            f"cpp/cgaprt/kernels/{stem}.hpp",
+            "cpp_sh_rotate.hpp.j2",
+            {"purpose": purpose, "kernels": cpp_k, "max_bands": max_bands, "api": api},
+            umbrella=True,
+        ),
         Artifact(f"glsl/{stem}.glsl", "glsl_sh_rotate.glsl.j2", glsl_ctx),
-        Artifact(f"cpp/cgaprt/glsl/{stem}_glsl.hpp", "glsl_raw_string.hpp.j2",
-                 {"glsl_file": f"{stem}.glsl", "variable": stem, "glsl_template": "glsl_sh_rotate.glsl.j2",
-                  "glsl_context": glsl_ctx}, umbrella=True),
+        Artifact(
+            f"cpp/cgaprt/glsl/{stem}_glsl.hpp",
+            "glsl_raw_string.hpp.j2",
+            {
+                "glsl_file": f"{stem}.glsl",
+                "variable": stem,
+                "glsl_template": "glsl_sh_rotate.glsl.j2",
+                "glsl_context": glsl_ctx,
+            },
+            umbrella=True,
+        ),
     ]
 
 
@@ -465,5 +575,8 @@ def build(expanded, stem: str, options):
     check_outputs(expanded, ("col_x", "col_y", "col_z"), "sh_rotate")
     expanded = with_fixed_names(expanded, {expanded.inputs[0].name: "R"})
     irs = [rotation_ir(n, expanded) for n in range(1, options.max_bands + 1)]
-    purpose = "Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py)."
+    purpose = (
+        "Exact SH rotation from a rotor"
+        " (specs/sh_rotate.cga, generator/families/rotation/exact.py)."
+    )
     return rotation_files(stem, irs, purpose, options.max_bands, "sh_rotate"), irs

@@ -23,9 +23,11 @@ hold values of the band itself (or zeros), so no coefficient of another band rea
 One channel; the counts per set are printed in the generated header. Measurements that chose it:
 docs/generator.md, "One set per call".
 """
+
 from __future__ import annotations
 
-from ...backends.cpp import float_literal as literal, lane_vector, splat
+from ...backends.cpp import float_literal as literal
+from ...backends.cpp import lane_vector, splat
 from ...backends.schedule import by_level
 
 W, HALF = 8, 4
@@ -35,7 +37,9 @@ FOLD_L = 4  # bands l < FOLD_L fold P and N into one vector, P in the low half, 
 
 
 def _layout(l: int) -> list:
-    """Per vector of band l, per lane, the (sign, m) held (c_m for +1, c_-m for -1; None: unused)."""
+    """Per vector of band l, per lane, the (sign, m) held (c_m for +1, c_-m for -1; None:
+    unused)."""
+
     def lane(sign, m):
         return (sign, m) if m <= l and (m or sign > 0) else None
 
@@ -74,7 +78,8 @@ def lane_program(bands: int, y90: list) -> dict:
     top = bands - 1  # the largest m
     E = _Emitter()
     trig = {}
-    # Z(alpha - 90) and Z(gamma + 90): e^{i(a - 90)} = (sin a, -cos a), e^{i(c + 90)} = (-sin c, cos c).
+    # Z(alpha - 90) and Z(gamma + 90): e^{i(a - 90)} = (sin a, -cos a), e^{i(c + 90)} = (-sin c, cos
+    # c).
     # gamma first, as every band's first stage needs it (faster: docs/generator-experiments.md).
     angles = {"g": ("-sg", "cg"), "b": ("cb", "sb"), "a": ("sa", "-ca")}
 
@@ -84,7 +89,8 @@ def lane_program(bands: int, y90: list) -> dict:
             return splat(c_true)
         E.ops["shuffle"] += 1
         lo = splat(c_false) if c_false != "T(0)" else "V{}"
-        return f"__builtin_shufflevector({lo}, {splat(c_true)}, {', '.join(str(j + W * bool(k)) for j, k in enumerate(mask))})"
+        picks = ", ".join(str(j + W * bool(k)) for j, k in enumerate(mask))
+        return f"__builtin_shufflevector({lo}, {splat(c_true)}, {picks})"
 
     def keep(key, expr):
         trig[key] = f"t[{len(trig)}]"
@@ -97,20 +103,28 @@ def lane_program(bands: int, y90: list) -> dict:
         while bit <= top:  # e^{i 2^b t} by complex squaring
             c, s = powers[bit // 2]
             powers[bit] = (f"{angle}c{bit}", f"{angle}s{bit}")
-            E.lines.append(f"const T {angle}c{bit} = {c} * {c} - {s} * {s}, {angle}s{bit} = T(2) * {c} * {s};")
+            E.lines.append(
+                f"const T {angle}c{bit} = {c} * {c} - {s} * {s}, {angle}s{bit} = T(2) * {c} * {s};"
+            )
             E.ops["scalar"] += 4
             bit *= 2
-        # cos/sin(m t) in the lane order PARITY_M: the lanes with m odd, then a factor per further bit of m
+        # cos/sin(m t) in the lane order PARITY_M: the lanes with m odd, then a factor per further
+        # bit of m
         cv, sv = f"{angle}c_v", f"{angle}s_v"
         odd = [bool(m & 1) for m in PARITY_M]
-        E.lines.append(f"V {cv} = {select(powers[1][0], 'T(1)', odd)}, {sv} = {select(powers[1][1], 'T(0)', odd)};")
+        E.lines.append(
+            f"V {cv} = {select(powers[1][0], 'T(1)', odd)}, {sv} = "
+            f"{select(powers[1][1], 'T(0)', odd)};"
+        )
         bit = 2
         while bit <= top:
             mask = [bool(m & bit) for m in PARITY_M]
             if any(mask):
                 c, s = powers[bit]
                 x, y = f"{angle}x{bit}", f"{angle}y{bit}"
-                E.lines.append(f"const V {x} = {select(c, 'T(1)', mask)}, {y} = {select(s, 'T(0)', mask)};")
+                E.lines.append(
+                    f"const V {x} = {select(c, 'T(1)', mask)}, {y} = {select(s, 'T(0)', mask)};"
+                )
                 E.lines.append(f"const V {angle}n{bit} = {cv} * {x} - {sv} * {y};")
                 E.lines.append(f"{sv} = {sv} * {x} + {cv} * {y};")
                 E.lines.append(f"{cv} = {angle}n{bit};")
@@ -118,7 +132,8 @@ def lane_program(bands: int, y90: list) -> dict:
             bit *= 2
         keep(angle + "c", cv)
         keep(angle + "s", sv)
-        # the folded bands' [cos | cos] and [-sin | sin] (lanes m = 0..3 twice) from the parity order
+        # the folded bands' [cos | cos] and [-sin | sin] (lanes m = 0..3 twice) from the parity
+        # order
         fold = [PARITY_M.index(m) for m in range(HALF)]
         keep(angle + "cf", E.shuffle(cv, fold * 2))
         keep(angle + "sf", E.shuffle(f"-{sv}", fold + [W + j for j in fold], sv))
@@ -147,11 +162,19 @@ def lane_program(bands: int, y90: list) -> dict:
             if len(regs) == 1:
                 v = regs[0]
                 E.ops["vector"] += 2
-                return [E.let(f"{v} * {trig[angle + 'cf']} + {E.shuffle(v, SWAP)} * {trig[angle + 'sf']}", f"b{l}_")]
+                return [
+                    E.let(
+                        f"{v} * {trig[angle + 'cf']} + {E.shuffle(v, SWAP)} * {trig[angle + 'sf']}",
+                        f"b{l}_",
+                    )
+                ]
             p, n = regs
             c, s = trig[angle + "c"], trig[angle + "s"]
             E.ops["vector"] += 4
-            return [E.let(f"{p} * {c} - {n} * {s}", f"b{l}_"), E.let(f"{n} * {c} + {p} * {s}", f"b{l}_")]
+            return [
+                E.let(f"{p} * {c} - {n} * {s}", f"b{l}_"),
+                E.let(f"{n} * {c} + {p} * {s}", f"b{l}_"),
+            ]
 
         def y_rotate(regs, Y):
             """out = Y v per vector, in ELL form within each 128-bit half: per source vector (as it
@@ -165,7 +188,9 @@ def lane_program(bands: int, y90: list) -> dict:
                     for swap in (False, True):
                         rows = []  # per output lane: [(source lane, coefficient)]
                         for j, e in enumerate(lanes_out):
-                            half = HALF * ((j >= HALF) != swap)  # where the source lanes sit in regs[r]
+                            half = HALF * (
+                                (j >= HALF) != swap
+                            )  # where the source lanes sit in regs[r]
                             entries = []
                             for k in range(HALF):
                                 f = lanes_in[half + k]
@@ -184,8 +209,12 @@ def lane_program(bands: int, y90: list) -> dict:
                             coef = [literal(x[t][1]) if t < len(x) else "T(0)" for x in rows]
                             terms.append(f"{lane_vector(coef)} * {E.shuffle(v, idx)}")
                             E.ops["vector"] += 1
-                while len(terms) > 1:  # a balanced sum: the stage's latency grows with log2 of the terms
-                    terms = [f"({a} + {b})" for a, b in zip(terms[::2], terms[1::2])] + terms[len(terms) // 2 * 2:]
+                while (
+                    len(terms) > 1
+                ):  # a balanced sum: the stage's latency grows with log2 of the terms
+                    terms = [f"({a} + {b})" for a, b in zip(terms[::2], terms[1::2])] + terms[
+                        len(terms) // 2 * 2 :
+                    ]
                 out.append(E.let(terms[0], f"b{l}_"))
             return out
 
@@ -211,7 +240,10 @@ def lane_program(bands: int, y90: list) -> dict:
             if value is None:
                 value, have = reg, {k: j for k, (r, j) in enumerate(picks) if r == reg}
                 continue
-            idx = [have[k] if k in have else (W + j if r == reg else 0) for k, (r, j) in enumerate(picks)]
+            idx = [
+                have[k] if k in have else (W + j if r == reg else 0)
+                for k, (r, j) in enumerate(picks)
+            ]
             value = E.let(E.shuffle(value, idx, reg), "o")
             have = {k: k for k, (r, _) in enumerate(picks) if k in have or r == reg}
         value = E.shuffle(value, [have[k] for k in range(W)])

@@ -1,4 +1,5 @@
-"""The paper's single set in lane vectors: its scale factors d_i computed W = 8 at a time (C++, float).
+"""The paper's single set in lane vectors: its scale factors d_i computed W = 8 at a time (C++,
+float).
 
 The paper's map is c'_i = d_i c_i with d_i = Y_i(M p_i) / Y_i(p_i) (sh_rotate_paper.py). The scalar
 rotor part evaluates one basis function at one rotated lobe per coefficient: about n^2 (9 + the SH
@@ -15,9 +16,11 @@ holds coefficient i = s + j = l(l+1) + m:
 The Condon-Shortley phase does not change d (each basis function scaled by +-1 in numerator and
 denominator), so there is one form.
 """
+
 from __future__ import annotations
 
-from ...backends.cpp import float_literal as literal, lane_vector, splat
+from ...backends.cpp import float_literal as literal
+from ...backends.cpp import lane_vector, splat
 from ..sh_eval.lanes import W, factor_polynomials, window_factor, windows
 
 
@@ -35,15 +38,23 @@ def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:
         lines.append(f"d[0] = {literal(1.0)};")
         ops["store"] += 1
     for k, start in enumerate(starts):
-        lanes = lm[start:start + W]
+        lanes = lm[start : start + W]
         index = range(start, start + W)
-        lines.append(f"// d[{start}..{start + W}): (l, m) = " + " ".join(f"({l},{m})" for l, m in lanes))
+        lines.append(
+            f"// d[{start}..{start + W}): (l, m) = " + " ".join(f"({l},{m})" for l, m in lanes)
+        )
         top = max(abs(m) for _, m in lanes)
         in_z, odd_power, coeffs = window_factor(bands, lanes, polys)
         # r = M p, the rotated lobes (component a of lane j); only the components the window uses
         cols = [c for c in range(3) if any(lobes[i][c] != 0 for i in index)]
-        lines.append("const V " + ", ".join(f"p{'xyz'[c]}{k} = " + lane_vector([literal(lobes[i][c]) for i in index])
-                                            for c in cols) + ";")
+        lines.append(
+            "const V "
+            + ", ".join(
+                f"p{'xyz'[c]}{k} = " + lane_vector([literal(lobes[i][c]) for i in index])
+                for c in cols
+            )
+            + ";"
+        )
         for a, axis in enumerate("xyz"):
             if axis == "z" or top:
                 terms = [f"p{'xyz'[c]}{k} * {matrix[a][c]}" for c in cols]
@@ -68,7 +79,10 @@ def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:
             ops["vector"] += 1
         if any(odd_power):  # z on the lanes that keep it outside P
             pick = [W + j if p else j for j, p in enumerate(odd_power)]
-            lines.append(f"h{k} = h{k} * __builtin_shufflevector({splat(literal(1.0))}, rz{k}, {', '.join(map(str, pick))});")
+            lines.append(
+                f"h{k} = h{k} * __builtin_shufflevector({splat(literal(1.0))}, rz{k}, "
+                f"{', '.join(map(str, pick))});"
+            )
             ops["vector"] += 1
             ops["blend"] += 1
         if top:
@@ -78,7 +92,10 @@ def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:
             re, im = f"rx{k}", f"ry{k}"
             for q in range(1, top + 1):
                 if q > 1:  # the next power; at the top only the parts some lane takes
-                    wanted = [(f"c{q}_{k}", f"{re} * rx{k} - {im} * ry{k}", q), (f"s{q}_{k}", f"{re} * ry{k} + {im} * rx{k}", -q)]
+                    wanted = [
+                        (f"c{q}_{k}", f"{re} * rx{k} - {im} * ry{k}", q),
+                        (f"s{q}_{k}", f"{re} * ry{k} + {im} * rx{k}", -q),
+                    ]
                     for name, expr, m in wanted:
                         if q < top or any(mm == m for _, mm in lanes):
                             lines.append(f"const V {name} = {expr};")
@@ -87,7 +104,10 @@ def lane_program(bands: int, lobes, values_at_p, matrix: list) -> dict:
                 for part, sign in ((re, 1), (im, -1)):
                     pick = [W + j if m == sign * q else j for j, (_, m) in enumerate(lanes)]
                     if pick != list(range(W)):
-                        lines.append(f"{t} = __builtin_shufflevector({t}, {part}, {', '.join(map(str, pick))});")
+                        lines.append(
+                            f"{t} = __builtin_shufflevector({t}, {part}, "
+                            f"{', '.join(map(str, pick))});"
+                        )
                         ops["blend"] += 1
             lines.append(f"h{k} = h{k} * {t};")
             ops["vector"] += 1

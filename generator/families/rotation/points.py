@@ -1,4 +1,5 @@
-"""The exact single set by re-evaluation at fixed points: SIMD within ONE set, no Euler angles (C++, float).
+"""The exact single set by re-evaluation at fixed points: SIMD within ONE set, no Euler angles (C++,
+float).
 
 The zyz single set waits on one dependent chain: a square root, then cos/sin(m alpha), then five
 stages per band (docs/generator.md, "One set per call"). This form has no square root and one
@@ -20,9 +21,11 @@ Band l uses the first 2l + 1 points. They are candidate set POINT_SET[bands] of 
 pseudo-random sets: integer vectors from Python's random.Random(SEED) (integer arithmetic only, so
 the same on every machine), normalised exactly. E_l^-1 is computed by mpmath at DIGITS digits.
 The candidate was the best of TRIES by the worst condition number of the E_l; that search runs in
-float64 (best_candidate, numpy) and is not part of generation: tests/test_exact_constants.py re-runs it. One
+float64 (best_candidate, numpy) and is not part of generation: tests/test_exact_constants.py re-runs
+it. One
 channel only; which band counts use it was measured (sh_rotate.py, POINT_BANDS).
 """
+
 from __future__ import annotations
 
 import functools
@@ -31,12 +34,14 @@ import random
 import mpmath
 import sympy as sp
 
-from ...backends.cpp import float_literal as literal, lane_vector, splat
+from ...backends.cpp import float_literal as literal
+from ...backends.cpp import lane_vector, splat
 from ...exact import DIGITS
 from ..sh_eval.lanes import W, factor_polynomials, windows
 
 SEED, TRIES = 3, 400
-# The candidate (index into candidate_points' stream) with the smallest worst condition number of the
+# The candidate (index into candidate_points' stream) with the smallest worst condition number of
+# the
 # E_l among the first TRIES (best_candidate), per band count that takes the point form.
 POINT_SET = {4: 207, 5: 238}
 _RANGE = 1 << 20
@@ -60,13 +65,19 @@ def _integer_sets(bands: int, count: int) -> list:
 
 def candidate_points(bands: int, index: int) -> list:
     """Candidate set `index` for `bands` as exact unit points (sympy)."""
-    return [[sp.Integer(c) / sp.sqrt(sum(d * d for d in v)) for c in v] for v in _integer_sets(bands, index + 1)[index]]
+    return [
+        [sp.Integer(c) / sp.sqrt(sum(d * d for d in v)) for c in v]
+        for v in _integer_sets(bands, index + 1)[index]
+    ]
 
 
 def sh_values(bands: int, p) -> list:
     """The bands^2 SH values at the point p (sympy numbers) as mpf at the working precision, from
     the exact polynomials of sh_eval.lanes.factor_polynomials (Y = F_l^|m|(z) T_m(x, y))."""
-    x, y, z = (mpmath.mpf(float(c)) if isinstance(c, float) else mpmath.mpf(sp.N(c, mpmath.mp.dps)) for c in p)
+    x, y, z = (
+        mpmath.mpf(float(c)) if isinstance(c, float) else mpmath.mpf(sp.N(c, mpmath.mp.dps))
+        for c in p
+    )
     polys = _mp_polynomials(bands, mpmath.mp.dps)
     C, S = [mpmath.mpf(1)], [mpmath.mpf(0)]
     for _ in range(1, bands):
@@ -74,7 +85,7 @@ def sh_values(bands: int, p) -> list:
     out = [None] * (bands * bands)
     for l in range(bands):
         for m in range(-l, l + 1):
-            F = sum((c * z ** e for e, c in polys[(l, abs(m))].items()), mpmath.mpf(0))
+            F = sum((c * z**e for e, c in polys[(l, abs(m))].items()), mpmath.mpf(0))
             out[l * (l + 1) + m] = F * (C[m] if m > 0 else S[-m] if m < 0 else 1)
     return out
 
@@ -94,8 +105,10 @@ def _tree(terms: list) -> str:
 
 @functools.lru_cache(maxsize=None)
 def _mp_polynomials(bands: int, dps: int) -> dict:
-    return {key: {e: mpmath.mpf(sp.N(c, dps)) for e, c in poly.items()}
-            for key, poly in factor_polynomials(bands).items()}
+    return {
+        key: {e: mpmath.mpf(sp.N(c, dps)) for e, c in poly.items()}
+        for key, poly in factor_polynomials(bands).items()
+    }
 
 
 def best_candidate(bands: int) -> int:
@@ -108,12 +121,15 @@ def best_candidate(bands: int) -> int:
         P /= np.linalg.norm(P, axis=1)[:, None]
         with mpmath.workdps(17):
             E = np.array([[float(v) for v in sh_values(bands, p)] for p in P])
-        worst.append(max(np.linalg.cond(E[:2 * l + 1, l * l:(l + 1) ** 2]) for l in range(1, bands)))
+        worst.append(
+            max(np.linalg.cond(E[: 2 * l + 1, l * l : (l + 1) ** 2]) for l in range(1, bands))
+        )
     return int(np.argmin(worst))
 
 
 def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: str) -> dict:
-    """C++ statements rotating one float set in[0..n^2) into out[0..n^2), for a scope where T = float,
+    """C++ statements rotating one float set in[0..n^2) into out[0..n^2), for a scope where T =
+    float,
     V = W-lane float vector and q (the rotor's components, in the order of `rotor`'s names) and cs
     are defined; cs negates the components named in `flipped`. `matrix`: the 3x3 C++ expressions of
     the unnormalised rotation matrix (component r of R e_c ~R, the spec's sandwich), `norm2`: of
@@ -124,11 +140,25 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
         E = mpmath.matrix([sh_values(bands, p) for p in P])
     polys = factor_polynomials(bands)
     ops = {"vector": 0, "broadcast": 0, "store": 0}
-    lines = ["const V " + ", ".join(f"{name} = " + (f"cs ? -{splat(f'q[{i}]')} : {splat(f'q[{i}]')}" if name in flipped
-                                                    else splat(f"q[{i}]")) for i, name in enumerate(rotor)) + ";",
-             f"const V n2 = {norm2}, inv = T(1) / n2;"]
+    lines = [
+        "const V "
+        + ", ".join(
+            f"{name} = "
+            + (
+                f"cs ? -{splat(f'q[{i}]')} : {splat(f'q[{i}]')}"
+                if name in flipped
+                else splat(f"q[{i}]")
+            )
+            for i, name in enumerate(rotor)
+        )
+        + ";",
+        f"const V n2 = {norm2}, inv = T(1) / n2;",
+    ]
     # M unnormalised (|q_j| = |R|^2): no division before the points
-    lines += ["const V " + ", ".join(f"m{r}{c} = {matrix[r][c]}" for c in range(3)) + ";" for r in range(3)]
+    lines += [
+        "const V " + ", ".join(f"m{r}{c} = {matrix[r][c]}" for c in range(3)) + ";"
+        for r in range(3)
+    ]
     inv_powers = {1: "inv"}
     for l in range(2, bands):
         inv_powers[l] = f"inv{l}"
@@ -136,18 +166,25 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
     used_r = set()
     nv = len(P) // W
     for v in range(nv):
-        S = P[W * v:W * (v + 1)]
-        lines.append(f"const V ex{v} = {_vector(q[0] for q in S)}, ey{v} = {_vector(q[1] for q in S)}, "
-                     f"ez{v} = {_vector(q[2] for q in S)};")
+        S = P[W * v : W * (v + 1)]
+        lines.append(
+            f"const V ex{v} = {_vector(q[0] for q in S)}, ey{v} = {_vector(q[1] for q in S)}, "
+            f"ez{v} = {_vector(q[2] for q in S)};"
+        )
         # q = M^T eta
-        lines.append(f"const V qx{v} = ex{v} * m00 + ey{v} * m10 + ez{v} * m20, qy{v} = ex{v} * m01 + ey{v} * m11 + ez{v} * m21, "
-                     f"qz{v} = ex{v} * m02 + ey{v} * m12 + ez{v} * m22;")
+        lines.append(
+            f"const V qx{v} = ex{v} * m00 + ey{v} * m10 + ez{v} * m20, qy{v} = ex{v} * m01 + ey{v} "
+            f"* m11 + ez{v} * m21, "
+            f"qz{v} = ex{v} * m02 + ey{v} * m12 + ez{v} * m22;"
+        )
         ops["vector"] += 9
         top = bands - 1
         C, S_ = {1: f"qx{v}"}, {1: f"qy{v}"}
         for m in range(2, top + 1):
-            lines.append(f"const V c{m}_{v} = {C[m - 1]} * qx{v} - {S_[m - 1]} * qy{v}, "
-                         f"s{m}_{v} = {C[m - 1]} * qy{v} + {S_[m - 1]} * qx{v};")
+            lines.append(
+                f"const V c{m}_{v} = {C[m - 1]} * qx{v} - {S_[m - 1]} * qy{v}, "
+                f"s{m}_{v} = {C[m - 1]} * qy{v} + {S_[m - 1]} * qx{v};"
+            )
             C[m], S_[m] = f"c{m}_{v}", f"s{m}_{v}"
             ops["vector"] += 4
         need_zz = False
@@ -173,7 +210,11 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
                     ops["vector"] += 1
                     need_zz = True
                 factors = ([f"qz{v}"] if p else []) + ([C[m] if m > 0 else S_[-m]] if m else [])
-                terms.append(" * ".join([f"({h})" if top_j else h] + factors + [splat(f"in[{l * (l + 1) + m}]")]))
+                terms.append(
+                    " * ".join(
+                        [f"({h})" if top_j else h] + factors + [splat(f"in[{l * (l + 1) + m}]")]
+                    )
+                )
                 ops["vector"] += len(factors) + (1 if top_j else 0)
                 ops["broadcast"] += 1
             lines.append(f"const V g{l}_{v} = {inv_powers[l]} * {_tree(terms)};")
@@ -182,7 +223,10 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
             lines.insert(zz_at, f"const V qzz{v} = qz{v} * qz{v};")
             ops["vector"] += 1
     # |q|^e for the even e the homogeneous F use (|q|^2 = |R|^4), ahead of the points
-    powers = [f"r{e} = {'n2 * n2' if e == 2 else f'r{e - 2} * r2'}" for e in range(2, max(used_r, default=0) + 1, 2)]
+    powers = [
+        f"r{e} = {'n2 * n2' if e == 2 else f'r{e - 2} * r2'}"
+        for e in range(2, max(used_r, default=0) + 1, 2)
+    ]
     if powers:
         lines.insert(2, "const V " + ", ".join(powers) + ";")
     halves = set()
@@ -193,14 +237,18 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
     for l in range(1, bands):
         k = 2 * l + 1
         with mpmath.workdps(DIGITS + 10):  # c'_l = Q g_l(eta_0..2l)
-            Q = mpmath.inverse(E[:k, l * l:(l + 1) ** 2])
+            Q = mpmath.inverse(E[:k, l * l : (l + 1) ** 2])
         for j in range(k):
             v, lane = divmod(j, W)
             half = f"g{l}_{v}{'lo' if lane < 4 else 'hi'}"
-            if half not in halves:  # one 128-bit half in both: each lane's broadcast is then one in-lane shuffle
+            if (
+                half not in halves
+            ):  # one 128-bit half in both: each lane's broadcast is then one in-lane shuffle
                 first = 0 if lane < 4 else 4
-                lines.append(f"const V {half} = __builtin_shufflevector(g{l}_{v}, g{l}_{v}, "
-                             f"{', '.join(str(first + i % 4) for i in range(W))});")
+                lines.append(
+                    f"const V {half} = __builtin_shufflevector(g{l}_{v}, g{l}_{v}, "
+                    f"{', '.join(str(first + i % 4) for i in range(W))});"
+                )
                 halves.add(half)
                 ops["broadcast"] += 1
             idx = ", ".join([str(lane % 4)] * 4 + [str(lane % 4 + 4)] * 4)

@@ -13,6 +13,7 @@ patterns. Loads and stores are the RGB accessors' (detail/common.hpp, RgbIn/RgbO
 comes before any write, and the stores run in increasing coefficient order. The counts per set are
 printed in the generated header; measurements: docs/generator.md, "One set per call".
 """
+
 from __future__ import annotations
 
 from ...backends.cpp import splat
@@ -32,8 +33,10 @@ def _shifted(angle: str, m: int) -> tuple:
 
 
 def _pair(a, b) -> str:
-    """[a x4 | b x4] (exact values) as compact float constants, each the correctly rounded float (the
+    """[a x4 | b x4] (exact values) as compact float constants, each the correctly rounded float
+    (the
     headers' size budget: tests/test_generator_cli.py)."""
+
     def lit(v):
         f = to_float32(v)
         t = shortest_float32(f)
@@ -56,8 +59,11 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
     top = bands - 1
     pairs = [p for p in PAIRS if p[0] <= top]
     ops = {"vector": 0, "shuffle": 0, "load": 0, "store": 0}
-    lines = ["const RgbIn<%d> src{in};" % nc, "const RgbOut<%d> dst{out};" % nc,
-             "const float s0r = in[0], s0g = in[1], s0b = in[2];"]
+    lines = [
+        "const RgbIn<%d> src{in};" % nc,
+        "const RgbOut<%d> dst{out};" % nc,
+        "const float s0r = in[0], s0g = in[1], s0b = in[2];",
+    ]
     count = [0]
 
     def let(expr):
@@ -69,9 +75,17 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
     factors = {}
     for angle in "gba":
         for p in pairs:
-            cs = [_shifted(angle, m) if 0 < m <= top else ("T(1)", "T(0)") for m in p]  # m = 0: identity
-            c = let(f"__builtin_shufflevector({splat(cs[0][0])}, {splat(cs[1][0])}, 0,1,2,3,12,13,14,15)")
-            s = let(f"__builtin_shufflevector({splat(cs[0][1])}, {splat(cs[1][1])}, 0,1,2,3,12,13,14,15)")
+            cs = [
+                _shifted(angle, m) if 0 < m <= top else ("T(1)", "T(0)") for m in p
+            ]  # m = 0: identity
+            c = let(
+                f"__builtin_shufflevector({splat(cs[0][0])}, {splat(cs[1][0])}, "
+                "0,1,2,3,12,13,14,15)"
+            )
+            s = let(
+                f"__builtin_shufflevector({splat(cs[0][1])}, {splat(cs[1][1])}, "
+                "0,1,2,3,12,13,14,15)"
+            )
             ops["vector"] += 4
             ops["shuffle"] += 2
             factors[(angle, p)] = (c, s)
@@ -91,14 +105,25 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
             if p[0] > l:
                 continue
             lo, hi = [(base + m if m <= l else None) for m in p]
-            P.append(let(f"__builtin_shufflevector({load(lo)}, {load(hi) if hi is not None else zero}, 0,1,2,3,4,5,6,7)"))
+            P.append(
+                let(
+                    f"__builtin_shufflevector({load(lo)}, {load(hi) if hi is not None else zero}, "
+                    "0,1,2,3,4,5,6,7)"
+                )
+            )
             nlo, nhi = [(base - m if 0 < m <= l else None) for m in p]
-            if nlo is None and nhi is None:  # no c_-m in this pair (band 1, m = 0 and 2): zero throughout
+            if (
+                nlo is None and nhi is None
+            ):  # no c_-m in this pair (band 1, m = 0 and 2): zero throughout
                 N.append(None)
                 ops["shuffle"] += 1
                 continue
-            N.append(let(f"__builtin_shufflevector({load(nlo) if nlo is not None else zero}, "
-                         f"{load(nhi) if nhi is not None else zero}, 0,1,2,3,4,5,6,7)"))
+            N.append(
+                let(
+                    f"__builtin_shufflevector({load(nlo) if nlo is not None else zero}, "
+                    f"{load(nhi) if nhi is not None else zero}, 0,1,2,3,4,5,6,7)"
+                )
+            )
             ops["shuffle"] += 2
         loaded[l] = (P, N)
 
@@ -127,17 +152,24 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
             terms = []
             for ji, pi in enumerate(prs):
                 for h, mi in enumerate(pi):
-                    coef = [Y[l + sign * mo, l + sign * mi] if ok(mo) and ok(mi) else 0 for mo in po]
+                    coef = [
+                        Y[l + sign * mo, l + sign * mi] if ok(mo) and ok(mi) else 0 for mo in po
+                    ]
                     if not any(coef):
                         continue
                     if (ji, h) not in dups:
                         ops["shuffle"] += 1
                         idx = [HALF * h + j for j in range(HALF)] * 2
-                        dups[(ji, h)] = let(f"__builtin_shufflevector({regs[ji]},{regs[ji]},{','.join(map(str, idx))})")
+                        picks = ",".join(map(str, idx))
+                        dups[(ji, h)] = let(
+                            f"__builtin_shufflevector({regs[ji]},{regs[ji]},{picks})"
+                        )
                     ops["vector"] += 1
                     terms.append(f"{_pair(*coef)} * {dups[(ji, h)]}")
             while len(terms) > 1:  # balanced: the stage's latency grows with log2 of the terms
-                terms = [f"({a} + {b})" for a, b in zip(terms[::2], terms[1::2])] + terms[len(terms) // 2 * 2:]
+                terms = [f"({a} + {b})" for a, b in zip(terms[::2], terms[1::2])] + terms[
+                    len(terms) // 2 * 2 :
+                ]
             out.append(let(terms[0]) if terms else None)
         return out
 
@@ -145,7 +177,9 @@ def rgb_lane_program(bands: int, y90: list) -> dict:
         for m in range(l + 1):
             for k in range(1, l + 1):
                 if Y[l + m, l - k] != 0 or Y[l - k, l + m] != 0:
-                    raise ValueError("Y90 mixes c_m and c_-k")  # cannot happen: it commutes with y -> -y
+                    raise ValueError(
+                        "Y90 mixes c_m and c_-k"
+                    )  # cannot happen: it commutes with y -> -y
         return y_block(P, Y, l, 1), y_block(N, Y, l, -1)
 
     results = {}

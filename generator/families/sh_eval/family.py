@@ -2,7 +2,8 @@
 
 specs/sh_eval.cga gives Y_1^{-1,0,1} through the paper's sphere-line construction; after
 simplification each is sqrt(3/4pi) times a coordinate of s (checked here, or generation fails).
-Every higher band is a polynomial in those coordinates (README: the paper, checked), generated here from the
+Every higher band is a polynomial in those coordinates (README: the paper, checked), generated here
+from the
 associated-Legendre recurrences rather than typed from the paper's Table 1 (which has typos):
 
     Y_l^m  = N_l^|m| Q_l^|m|(z) * C_m(x, y)  (m > 0),   * S_|m|(x, y)  (m < 0),   m = 0: no factor
@@ -11,10 +12,12 @@ associated-Legendre recurrences rather than typed from the paper's Table 1 (whic
     Q_l^m = ((2l-1) z Q_{l-1}^m - (l+m-1) Q_{l-2}^m) / (l-m)       (|s| = 1 used to drop r^2)
     N_l^m = sqrt((2 - delta_m0) (2l+1)/(4pi) (l-m)!/(l+m)!)
 with the normalisation folded into the recurrence (F_l^m = N_l^m Q_l^m) so each coefficient costs
-about four operations (docs/generator.md, "Higher SH bands": the recurrence beats expanded polynomials + CSE in
+about four operations (docs/generator.md, "Higher SH bands": the recurrence beats expanded
+polynomials + CSE in
 flops and float accuracy). Convention: orthonormal, index l(l+1)+m, z-up, no Condon-Shortley phase;
 the CS variants negate odd m at the store.
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -22,18 +25,25 @@ import sympy as sp
 from ...backends import cpp, glsl
 from ...ir import Artifact, IRInput, IRKernel
 from ...spec_parser import Pos
-from .legendre import legendre_factor
 from ..plain import kernel_files, plain_kernel
 from .lanes import lane_program
+from .legendre import legendre_factor
 
 
 def band1_coordinates(expanded):
     """The band-1 kernel and (x, y, z) as the coordinates its outputs reduce to (or a SpecError)."""
-    kernel = plain_kernel(expanded, "sh_band1", [
-        "Band-1 CGA-SH values (the paper's Section 3.1, specs/sh_eval.cga): y1m1, y10, y11 =",
-        "Y_1^-1, Y_1^0, Y_1^1 at the unit direction s; no Condon-Shortley phase; z-up."])
+    kernel = plain_kernel(
+        expanded,
+        "sh_band1",
+        [
+            "Band-1 CGA-SH values (the paper's Section 3.1, specs/sh_eval.cga): y1m1, y10, y11 =",
+            "Y_1^-1, Y_1^0, Y_1^1 at the unit direction s; no Condon-Shortley phase; z-up.",
+        ],
+    )
     if len(expanded.inputs) != 1 or expanded.inputs[0].kind != "unit vector":
-        raise Pos(expanded.file, 1, 1).error("expected exactly one input, a unit vector (the direction)")
+        raise Pos(expanded.file, 1, 1).error(
+            "expected exactly one input, a unit vector (the direction)"
+        )
     sx, sy, sz = expanded.inputs[0].symbols
     k = sp.sqrt(sp.Rational(3, 4) / sp.pi)
     values = dict(kernel.outputs)
@@ -45,7 +55,8 @@ def band1_coordinates(expanded):
         v = sp.simplify(values[name].subs(subs) / k)
         if sp.simplify(v - expected) != 0:
             raise Pos(expanded.file, 1, 1).error(
-                f"output {name} must reduce to sqrt(3/4pi) * {expected}, got sqrt(3/4pi) * ({v})")
+                f"output {name} must reduce to sqrt(3/4pi) * {expected}, got sqrt(3/4pi) * ({v})"
+            )
         coords.append(v)
     return kernel, coords
 
@@ -80,34 +91,75 @@ def sh_kernel(bands: int, x, y, z, inputs, prefix: str = "") -> IRKernel:
             else:
                 outputs[l * (l + 1) + m] = F[l] * C[m]
                 outputs[l * (l + 1) - m] = F[l] * S[m]
-    doc = [f"Real orthonormal SH of {bands} band(s) at the unit direction (x, y, z): out[l(l+1)+m], {bands * bands} values.",
-           "z-up; no Condon-Shortley phase (cs=true: odd m negated)."]
-    return IRKernel(f"sh_eval_{bands}", doc, inputs, temps, [(f"y{i}", e) for i, e in enumerate(outputs)])
+    doc = [
+        f"Real orthonormal SH of {bands} band(s) at the unit direction (x, y, z): out[l(l+1)+m], "
+        f"{bands * bands} values.",
+        "z-up; no Condon-Shortley phase (cs=true: odd m negated).",
+    ]
+    return IRKernel(
+        f"sh_eval_{bands}", doc, inputs, temps, [(f"y{i}", e) for i, e in enumerate(outputs)]
+    )
 
 
 def build(expanded, stem: str, options):
     band1, (x, y, z) = band1_coordinates(expanded)
-    files = kernel_files("sh_band1", [band1], "The paper's band-1 CGA-SH values (specs/sh_eval.cga).")
+    files = kernel_files(
+        "sh_band1", [band1], "The paper's band-1 CGA-SH values (specs/sh_eval.cga)."
+    )
     # The higher bands take the direction as plain x, y, z: band 1 reduced to exactly these.
     sx, sy, sz = sp.symbols("x y z", real=True)
     inputs = [IRInput("dir", "unit vector", [sx, sy, sz])]
     kernels = [sh_kernel(n, sx, sy, sz, inputs) for n in range(1, options.max_bands + 1)]
-    odd = [[i for i in range(n * n) if (i - (int(i ** 0.5)) * (int(i ** 0.5) + 1)) % 2] for n in range(1, options.max_bands + 1)]
+    odd = [
+        [i for i in range(n * n) if (i - (int(i**0.5)) * (int(i**0.5) + 1)) % 2]
+        for n in range(1, options.max_bands + 1)
+    ]
     purpose = "Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py)."
-    cpp_kernels = [dict(cpp.kernel_context(k), bands=n, odd=odd[n - 1], lanes=lane_program(n) if n in LANE_BANDS else None)
-                   for n, k in enumerate(kernels, start=1)]
-    glsl_kernels = [dict(glsl.kernel_context(k), bands=n, odd=odd[n - 1]) for n, k in enumerate(kernels, start=1)]
-    glsl_ctx = {"purpose": "Real spherical harmonics (specs/sh_eval.cga).", "guard": "CGAPRT_SH_EVAL_GLSL",
-                "kernels": glsl_kernels}
-    files += [Artifact(f"cpp/cgaprt/kernels/sh_eval{k['bands']}.hpp", "cpp_sh_eval_band.hpp.j2",
-                       {"purpose": purpose, "k": k, "batch_lanes": cpp.BATCH_LANES}) for k in cpp_kernels]
+    cpp_kernels = [
+        dict(
+            cpp.kernel_context(k),
+            bands=n,
+            odd=odd[n - 1],
+            lanes=lane_program(n) if n in LANE_BANDS else None,
+        )
+        for n, k in enumerate(kernels, start=1)
+    ]
+    glsl_kernels = [
+        dict(glsl.kernel_context(k), bands=n, odd=odd[n - 1])
+        for n, k in enumerate(kernels, start=1)
+    ]
+    glsl_ctx = {
+        "purpose": "Real spherical harmonics (specs/sh_eval.cga).",
+        "guard": "CGAPRT_SH_EVAL_GLSL",
+        "kernels": glsl_kernels,
+    }
     files += [
-        Artifact("cpp/cgaprt/kernels/sh_eval.hpp", "cpp_sh_eval.hpp.j2",
-                 {"purpose": purpose, "max_bands": options.max_bands, "kernels": cpp_kernels}, umbrella=True),
+        Artifact(
+            f"cpp/cgaprt/kernels/sh_eval{k['bands']}.hpp",
+            "cpp_sh_eval_band.hpp.j2",
+            {"purpose": purpose, "k": k, "batch_lanes": cpp.BATCH_LANES},
+        )
+        for k in cpp_kernels
+    ]
+    files += [
+        Artifact(
+            "cpp/cgaprt/kernels/sh_eval.hpp",
+            "cpp_sh_eval.hpp.j2",
+            {"purpose": purpose, "max_bands": options.max_bands, "kernels": cpp_kernels},
+            umbrella=True,
+        ),
         Artifact("glsl/sh_eval.glsl", "glsl_sh_eval.glsl.j2", glsl_ctx),
-        Artifact("cpp/cgaprt/glsl/sh_eval_glsl.hpp", "glsl_raw_string.hpp.j2",
-                 {"glsl_file": "sh_eval.glsl", "variable": "sh_eval", "glsl_template": "glsl_sh_eval.glsl.j2",
-                  "glsl_context": glsl_ctx}, umbrella=True),
+        Artifact(
+            "cpp/cgaprt/glsl/sh_eval_glsl.hpp",
+            "glsl_raw_string.hpp.j2",
+            {
+                "glsl_file": "sh_eval.glsl",
+                "variable": "sh_eval",
+                "glsl_template": "glsl_sh_eval.glsl.j2",
+                "glsl_context": glsl_ctx,
+            },
+            umbrella=True,
+        ),
     ]
     return files, [band1] + kernels
 

@@ -18,13 +18,15 @@ holding coefficient j = s + i = l(l+1) + m:
 The Condon-Shortley variant negates the odd-m lanes' coefficient vectors (no extra operation).
 m <= W - 1, so bands <= W. Which band counts use it was measured (sh_eval.py, LANE_BANDS).
 """
+
 from __future__ import annotations
 
 import functools
 
 import sympy as sp
 
-from ...backends.cpp import float_literal as literal, lane_vector, splat
+from ...backends.cpp import float_literal as literal
+from ...backends.cpp import lane_vector, splat
 from .legendre import legendre_factor
 
 W = 8
@@ -46,7 +48,9 @@ def factor_polynomials(bands: int) -> dict:
         for l in range(m, bands):
             F[l] = sp.expand(legendre_factor(l, m, z, F))
             p = sp.Poly(F[l], z)
-            polys[(l, m)] = {e[0]: c for e, c in zip(p.monoms(), p.coeffs())}  # exact: printed rounded once
+            polys[(l, m)] = {
+                e[0]: c for e, c in zip(p.monoms(), p.coeffs())
+            }  # exact: printed rounded once
     return polys
 
 
@@ -64,11 +68,24 @@ def windows(nc: int) -> tuple:
 def window_factor(bands: int, lanes: list, polys: dict) -> tuple:
     """How F_l^|m|(z) of a window's lanes [(l, m)] is evaluated: (in z, not z^2; per lane the power
     p of z left outside P; per lane {power: coefficient} of what Horner runs over)."""
-    if bands <= HORNER_Z_BANDS and max(max(polys[(l, abs(m))]) for l, m in lanes) <= HORNER_Z_DEGREE:
-        return True, [0] * len(lanes), [polys[(l, abs(m))] for l, m in lanes]  # the z^p factor is inside
+    if (
+        bands <= HORNER_Z_BANDS
+        and max(max(polys[(l, abs(m))]) for l, m in lanes) <= HORNER_Z_DEGREE
+    ):
+        return (
+            True,
+            [0] * len(lanes),
+            [polys[(l, abs(m))] for l, m in lanes],
+        )  # the z^p factor is inside
     odd_power = [(l - abs(m)) % 2 for l, m in lanes]
-    return False, odd_power, [{(e - p) // 2: c for e, c in polys[(l, abs(m))].items()}
-                              for (l, m), p in zip(lanes, odd_power)]
+    return (
+        False,
+        odd_power,
+        [
+            {(e - p) // 2: c for e, c in polys[(l, abs(m))].items()}
+            for (l, m), p in zip(lanes, odd_power)
+        ],
+    )
 
 
 def lane_program(bands: int) -> dict:
@@ -86,15 +103,21 @@ def lane_program(bands: int) -> dict:
     for m in range(2, bands):
         if m % 2 == 0:  # doubling: a shorter chain than the recurrence
             h = m // 2
-            lines.append(f"const T c{m} = {C[h]} * {C[h]} - {S[h]} * {S[h]}, s{m} = {literal(2.0)} * {C[h]} * {S[h]};")
+            lines.append(
+                f"const T c{m} = {C[h]} * {C[h]} - {S[h]} * {S[h]}, s{m} = {literal(2.0)} * {C[h]} "
+                f"* {S[h]};"
+            )
         else:
-            lines.append(f"const T c{m} = {C[m - 1]} * x - {S[m - 1]} * y, s{m} = {C[m - 1]} * y + {S[m - 1]} * x;")
+            lines.append(
+                f"const T c{m} = {C[m - 1]} * x - {S[m - 1]} * y, s{m} = {C[m - 1]} * y + "
+                f"{S[m - 1]} * x;"
+            )
         C[m], S[m] = f"c{m}", f"s{m}"
         ops["scalar"] += 5
     alone, starts = windows(nc)
     body, uses = [], set()
     for k, start in enumerate(starts):
-        lanes = lm[start:start + W]
+        lanes = lm[start : start + W]
         odd_m = [abs(m) % 2 for _, m in lanes]
         in_z, odd_power, coeffs = window_factor(bands, lanes, polys)
         degree = max(max(c) for c in coeffs)
@@ -102,11 +125,17 @@ def lane_program(bands: int) -> dict:
         def power(j):  # the coefficient vector of the j-th power (CsPhase: odd m negated)
             plain = [literal(c.get(j, 0.0)) for c in coeffs]
             cs = [literal(-c.get(j, 0.0) if o else c.get(j, 0.0)) for c, o in zip(coeffs, odd_m)]
-            return f"(CsPhase ? {lane_vector(cs)} : {lane_vector(plain)})" if any(odd_m) else lane_vector(plain)
+            return (
+                f"(CsPhase ? {lane_vector(cs)} : {lane_vector(plain)})"
+                if any(odd_m)
+                else lane_vector(plain)
+            )
 
         step = "zv" if in_z else "z2"
         uses.add(step)
-        body.append(f"// out[{start}..{start + W}): (l, m) = " + " ".join(f"({l},{m})" for l, m in lanes))
+        body.append(
+            f"// out[{start}..{start + W}): (l, m) = " + " ".join(f"({l},{m})" for l, m in lanes)
+        )
         body.append(f"V h{k} = {power(degree)};")
         for j in range(degree - 1, -1, -1):
             body.append(f"h{k} = h{k} * {step} + {power(j)};")
@@ -129,8 +158,15 @@ def lane_program(bands: int) -> dict:
     if "z2" in uses:
         lines.append("const T z2 = z * z;")
         ops["scalar"] += 1
-    lines.append("const V " + ", ".join(f"{v} = {splat('z' if v == 'zv' else literal(1.0))}"
-                                         for v in ("zv", "ones") if v in uses) + ";")
+    lines.append(
+        "const V "
+        + ", ".join(
+            f"{v} = {splat('z' if v == 'zv' else literal(1.0))}"
+            for v in ("zv", "ones")
+            if v in uses
+        )
+        + ";"
+    )
     if alone:
         lines.append(f"out[0] = {literal(polys[(0, 0)][0])};")
         ops["store"] += 1

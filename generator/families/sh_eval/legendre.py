@@ -1,15 +1,23 @@
 """The normalised associated-Legendre recurrence of the real SH (sh_eval.py's module doc)."""
+
 from __future__ import annotations
 
 import sympy as sp
 
 
 def _norm(l: int, m: int):
-    return sp.sqrt((2 if m else 1) * sp.Rational(2 * l + 1, 4) / sp.pi * sp.factorial(l - m) / sp.factorial(l + m))
+    return sp.sqrt(
+        (2 if m else 1)
+        * sp.Rational(2 * l + 1, 4)
+        / sp.pi
+        * sp.factorial(l - m)
+        / sp.factorial(l + m)
+    )
 
 
 def legendre_factor(l: int, m: int, z, F: dict):
-    """F_l^m = N_l^m Q_l^m(z) (sh_eval.py's module doc) from F[l - 1], F[l - 2] of the same m: the one place
+    """F_l^m = N_l^m Q_l^m(z) (sh_eval.py's module doc) from F[l - 1], F[l - 2] of the same m: the
+    one place
     the recurrence is written (the scalar kernel keeps each as a temporary, the lane form expands
     them into polynomials, sh_eval/lanes.py)."""
     if l == m:
