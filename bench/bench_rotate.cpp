@@ -19,11 +19,11 @@
 #include <string>
 #include <vector>
 
-#include "cgaprt/ivanic.hpp"
+#include "cgaprt/rotation/ivanic.hpp"
 #include "cgaprt/kernels/sh_rotate.hpp"
 #include "cgaprt/kernels/sh_rotate_paper.hpp"
-#include "cgaprt/rotor.hpp"
-#include "cgaprt/sh_rotation_matrix.hpp"
+#include "cgaprt/rotation/rotor.hpp"
+#include "cgaprt/rotation/sh_rotation_matrix.hpp"
 
 namespace {
 

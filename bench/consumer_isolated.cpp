@@ -9,7 +9,7 @@
 
 #include "cgaprt/kernels/sh_eval.hpp"
 #include "cgaprt/kernels/sh_rotate.hpp"
-#include "cgaprt/rotor.hpp"
+#include "cgaprt/rotation/rotor.hpp"
 #include "consumer_kernels.hpp"
 
 namespace consumer {

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:bb1c1b32a9022efe
+// inputs-hash: sha256:5a9ffc98ca220bae
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.
@@ -20,7 +20,7 @@ void cgaprt_sh1_cs(vec3 dir, out float sh[1]) {
   cgaprt_sh1(dir, sh);
 }
 
-// PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
+// PRT shading (runtime/include/cgaprt/prt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
 // albedo and 1/pi already inside the transfer vector t; t and light in the same SH convention.
 vec3 cgaprt_prt_shade1(float t[1], vec3 light[1]) {
   return t[0] * light[0];
@@ -43,7 +43,7 @@ void cgaprt_sh2_cs(vec3 dir, out float sh[4]) {
   sh[3] = -sh[3];
 }
 
-// PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
+// PRT shading (runtime/include/cgaprt/prt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
 // albedo and 1/pi already inside the transfer vector t; t and light in the same SH convention.
 vec3 cgaprt_prt_shade2(float t[4], vec3 light[4]) {
   return t[0] * light[0]      + t[1] * light[1]      + t[2] * light[2]      + t[3] * light[3];
@@ -77,7 +77,7 @@ void cgaprt_sh3_cs(vec3 dir, out float sh[9]) {
   sh[7] = -sh[7];
 }
 
-// PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
+// PRT shading (runtime/include/cgaprt/prt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
 // albedo and 1/pi already inside the transfer vector t; t and light in the same SH convention.
 vec3 cgaprt_prt_shade3(float t[9], vec3 light[9]) {
   return t[0] * light[0]      + t[1] * light[1]      + t[2] * light[2]      + t[3] * light[3]      + t[4] * light[4]      + t[5] * light[5]      + t[6] * light[6]      + t[7] * light[7]      + t[8] * light[8];
@@ -127,7 +127,7 @@ void cgaprt_sh4_cs(vec3 dir, out float sh[16]) {
   sh[15] = -sh[15];
 }
 
-// PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
+// PRT shading (runtime/include/cgaprt/prt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
 // albedo and 1/pi already inside the transfer vector t; t and light in the same SH convention.
 vec3 cgaprt_prt_shade4(float t[16], vec3 light[16]) {
   return t[0] * light[0]      + t[1] * light[1]      + t[2] * light[2]      + t[3] * light[3]      + t[4] * light[4]      + t[5] * light[5]      + t[6] * light[6]      + t[7] * light[7]      + t[8] * light[8]      + t[9] * light[9]      + t[10] * light[10]      + t[11] * light[11]      + t[12] * light[12]      + t[13] * light[13]      + t[14] * light[14]      + t[15] * light[15];
@@ -196,7 +196,7 @@ void cgaprt_sh5_cs(vec3 dir, out float sh[25]) {
   sh[23] = -sh[23];
 }
 
-// PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
+// PRT shading (runtime/include/cgaprt/prt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
 // albedo and 1/pi already inside the transfer vector t; t and light in the same SH convention.
 vec3 cgaprt_prt_shade5(float t[25], vec3 light[25]) {
   return t[0] * light[0]      + t[1] * light[1]      + t[2] * light[2]      + t[3] * light[3]      + t[4] * light[4]      + t[5] * light[5]      + t[6] * light[6]      + t[7] * light[7]      + t[8] * light[8]      + t[9] * light[9]      + t[10] * light[10]      + t[11] * light[11]      + t[12] * light[12]      + t[13] * light[13]      + t[14] * light[14]      + t[15] * light[15]      + t[16] * light[16]      + t[17] * light[17]      + t[18] * light[18]      + t[19] * light[19]      + t[20] * light[20]      + t[21] * light[21]      + t[22] * light[22]      + t[23] * light[23]      + t[24] * light[24];
@@ -289,7 +289,7 @@ void cgaprt_sh6_cs(vec3 dir, out float sh[36]) {
   sh[35] = -sh[35];
 }
 
-// PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
+// PRT shading (runtime/include/cgaprt/prt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
 // albedo and 1/pi already inside the transfer vector t; t and light in the same SH convention.
 vec3 cgaprt_prt_shade6(float t[36], vec3 light[36]) {
   return t[0] * light[0]      + t[1] * light[1]      + t[2] * light[2]      + t[3] * light[3]      + t[4] * light[4]      + t[5] * light[5]      + t[6] * light[6]      + t[7] * light[7]      + t[8] * light[8]      + t[9] * light[9]      + t[10] * light[10]      + t[11] * light[11]      + t[12] * light[12]      + t[13] * light[13]      + t[14] * light[14]      + t[15] * light[15]      + t[16] * light[16]      + t[17] * light[17]      + t[18] * light[18]      + t[19] * light[19]      + t[20] * light[20]      + t[21] * light[21]      + t[22] * light[22]      + t[23] * light[23]      + t[24] * light[24]      + t[25] * light[25]      + t[26] * light[26]      + t[27] * light[27]      + t[28] * light[28]      + t[29] * light[29]      + t[30] * light[30]      + t[31] * light[31]      + t[32] * light[32]      + t[33] * light[33]      + t[34] * light[34]      + t[35] * light[35];
@@ -409,7 +409,7 @@ void cgaprt_sh7_cs(vec3 dir, out float sh[49]) {
   sh[47] = -sh[47];
 }
 
-// PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
+// PRT shading (runtime/include/cgaprt/prt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
 // albedo and 1/pi already inside the transfer vector t; t and light in the same SH convention.
 vec3 cgaprt_prt_shade7(float t[49], vec3 light[49]) {
   return t[0] * light[0]      + t[1] * light[1]      + t[2] * light[2]      + t[3] * light[3]      + t[4] * light[4]      + t[5] * light[5]      + t[6] * light[6]      + t[7] * light[7]      + t[8] * light[8]      + t[9] * light[9]      + t[10] * light[10]      + t[11] * light[11]      + t[12] * light[12]      + t[13] * light[13]      + t[14] * light[14]      + t[15] * light[15]      + t[16] * light[16]      + t[17] * light[17]      + t[18] * light[18]      + t[19] * light[19]      + t[20] * light[20]      + t[21] * light[21]      + t[22] * light[22]      + t[23] * light[23]      + t[24] * light[24]      + t[25] * light[25]      + t[26] * light[26]      + t[27] * light[27]      + t[28] * light[28]      + t[29] * light[29]      + t[30] * light[30]      + t[31] * light[31]      + t[32] * light[32]      + t[33] * light[33]      + t[34] * light[34]      + t[35] * light[35]      + t[36] * light[36]      + t[37] * light[37]      + t[38] * light[38]      + t[39] * light[39]      + t[40] * light[40]      + t[41] * light[41]      + t[42] * light[42]      + t[43] * light[43]      + t[44] * light[44]      + t[45] * light[45]      + t[46] * light[46]      + t[47] * light[47]      + t[48] * light[48];
@@ -561,7 +561,7 @@ void cgaprt_sh8_cs(vec3 dir, out float sh[64]) {
   sh[63] = -sh[63];
 }
 
-// PRT shading (runtime/include/cgaprt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
+// PRT shading (runtime/include/cgaprt/prt/prt.hpp, cgaprt.shade): rgb = sum_i t[i] * light[i], with the
 // albedo and 1/pi already inside the transfer vector t; t and light in the same SH convention.
 vec3 cgaprt_prt_shade8(float t[64], vec3 light[64]) {
   return t[0] * light[0]      + t[1] * light[1]      + t[2] * light[2]      + t[3] * light[3]      + t[4] * light[4]      + t[5] * light[5]      + t[6] * light[6]      + t[7] * light[7]      + t[8] * light[8]      + t[9] * light[9]      + t[10] * light[10]      + t[11] * light[11]      + t[12] * light[12]      + t[13] * light[13]      + t[14] * light[14]      + t[15] * light[15]      + t[16] * light[16]      + t[17] * light[17]      + t[18] * light[18]      + t[19] * light[19]      + t[20] * light[20]      + t[21] * light[21]      + t[22] * light[22]      + t[23] * light[23]      + t[24] * light[24]      + t[25] * light[25]      + t[26] * light[26]      + t[27] * light[27]      + t[28] * light[28]      + t[29] * light[29]      + t[30] * light[30]      + t[31] * light[31]      + t[32] * light[32]      + t[33] * light[33]      + t[34] * light[34]      + t[35] * light[35]      + t[36] * light[36]      + t[37] * light[37]      + t[38] * light[38]      + t[39] * light[39]      + t[40] * light[40]      + t[41] * light[41]      + t[42] * light[42]      + t[43] * light[43]      + t[44] * light[44]      + t[45] * light[45]      + t[46] * light[46]      + t[47] * light[47]      + t[48] * light[48]      + t[49] * light[49]      + t[50] * light[50]      + t[51] * light[51]      + t[52] * light[52]      + t[53] * light[53]      + t[54] * light[54]      + t[55] * light[55]      + t[56] * light[56]      + t[57] * light[57]      + t[58] * light[58]      + t[59] * light[59]      + t[60] * light[60]      + t[61] * light[61]      + t[62] * light[62]      + t[63] * light[63];

@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "cgaprt/envmap.hpp"
-#include "cgaprt/image.hpp"
-#include "cgaprt/irradiance.hpp"
-#include "cgaprt/projection.hpp"
+#include "cgaprt/io/envmap.hpp"
+#include "cgaprt/io/image.hpp"
+#include "cgaprt/prt/irradiance.hpp"
+#include "cgaprt/prt/projection.hpp"
 
 namespace py = pybind11;
 

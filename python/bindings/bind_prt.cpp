@@ -18,9 +18,9 @@
 #include <string>
 
 #include "bindings.hpp"
-#include "cgaprt/mesh.hpp"
-#include "cgaprt/prt.hpp"
-#include "cgaprt/sphere_samples.hpp"
+#include "cgaprt/prt/mesh.hpp"
+#include "cgaprt/prt/prt.hpp"
+#include "cgaprt/prt/sphere_samples.hpp"
 
 namespace py = pybind11;
 
@@ -299,7 +299,7 @@ py::array_t<T> shade(carray<T> transfer, carray<double> light, int threads) {
 void bind_prt(py::module_& m) {
   py::register_exception<BakeCancelled>(m, "BakeCancelled", PyExc_RuntimeError);
 
-  py::class_<PreparedMesh>(m, "PreparedMesh", "A validated triangle mesh (see cgaprt/mesh.hpp)")
+  py::class_<PreparedMesh>(m, "PreparedMesh", "A validated triangle mesh (see cgaprt/prt/mesh.hpp)")
       .def_readonly("vertex_count", &PreparedMesh::vertex_count)
       .def_readonly("input_face_count", &PreparedMesh::input_face_count)
       .def_readonly("degenerate_faces", &PreparedMesh::degenerate_faces)
@@ -348,7 +348,7 @@ void bind_prt(py::module_& m) {
   m.def("prepare_mesh", &prepare, py::arg("vertices"), py::arg("faces"), py::arg("normals") = py::none(),
         py::arg("weld") = py::none(), py::arg("two_sided") = py::none(), py::arg("repair_normals") = true,
         "Validate a mesh: float32 (V, 3) vertices, int64 (F, 3) faces, optional (V, 3) normals, (V,) uint32 weld "
-        "representatives, (F,) uint8 two-sided flags (cgaprt/mesh.hpp MeshHints).");
+        "representatives, (F,) uint8 two-sided flags (cgaprt/prt/mesh.hpp MeshHints).");
 
   m.def("prt_bake", &bake, py::arg("mesh"), py::arg("bands"), py::arg("cs_phase"), py::arg("mode"), py::arg("samples"),
         py::arg("seed"), py::arg("bounces"), py::arg("albedo"), py::arg("ray_offset"), py::arg("threads"),
@@ -356,7 +356,7 @@ void bind_prt(py::module_& m) {
         "Bake transfer vectors; returns ((V, n^2) float32, stats dict). Use cgaprt.bake.");
 
   py::class_<PyBakeContext>(m, "BakeContext",
-                            "The bake's passes over vertex ranges (cgaprt/prt.hpp BakeContext); use cgaprt.cluster")
+                            "The bake's passes over vertex ranges (cgaprt/prt/prt.hpp BakeContext); use cgaprt.cluster")
       .def(py::init<py::object, int, bool, const std::string&, std::size_t, std::uint64_t, int, py::object, double, int,
                     const std::string&>(),
            py::arg("mesh"), py::arg("bands"), py::arg("cs_phase"), py::arg("mode"), py::arg("samples"), py::arg("seed"),

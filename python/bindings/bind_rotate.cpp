@@ -1,7 +1,7 @@
 // File: python/bindings/bind_rotate.cpp
 // Purpose: cgaprt._core entry points for SH rotation (exact / paper / Ivanic), wrapped by
 // python/cgaprt/rotate.py, which does the shape handling; rotor and coefficient checks are here.
-// Conventions: see runtime/include/cgaprt/sh_rotation_matrix.hpp (rotors (w, x, y, z) unit,
+// Conventions: see runtime/include/cgaprt/rotation/sh_rotation_matrix.hpp (rotors (w, x, y, z) unit,
 // coefficients [set][coef][channel], rotations rotate the function).
 #include <pybind11/numpy.h>
 
@@ -20,9 +20,9 @@
 #endif
 
 #include "bindings.hpp"
-#include "cgaprt/ivanic.hpp"
-#include "cgaprt/parallel.hpp"
-#include "cgaprt/sh_rotation_matrix.hpp"
+#include "cgaprt/rotation/ivanic.hpp"
+#include "cgaprt/rotation/parallel.hpp"
+#include "cgaprt/rotation/sh_rotation_matrix.hpp"
 
 namespace py = pybind11;
 
@@ -335,7 +335,7 @@ void bind_rotate(py::module_& m) {
         throw std::invalid_argument("rotor must be float32 or float64");
       },
       py::arg("bands"), py::arg("rotor"), py::arg("method"), py::arg("cs_phase"),
-      "Packed block-diagonal SH rotation matrix (layout: cgaprt/sh_rotation_matrix.hpp).");
+      "Packed block-diagonal SH rotation matrix (layout: cgaprt/rotation/sh_rotation_matrix.hpp).");
   m.def("ivanic_blocks", &ivanic_blocks, py::arg("bands"), py::arg("matrix"), py::arg("cs_phase"),
         "Ivanic-Ruedenberg packed blocks from a 3x3 rotation matrix (float64).");
   m.def(

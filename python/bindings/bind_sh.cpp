@@ -12,7 +12,7 @@
 #include "bindings.hpp"
 #include "cgaprt/kernels/sh_band1.hpp"
 #include "cgaprt/kernels/sh_eval.hpp"
-#include "cgaprt/parallel.hpp"
+#include "cgaprt/rotation/parallel.hpp"
 
 namespace py = pybind11;
 

@@ -2,7 +2,7 @@
 // Purpose: environment-map layouts, exact texel solid angles and SH projection of images (envmap.hpp).
 // Work is split into fixed units (one texel row, or one face row of a cube); each unit's partial sums
 // are stored and then added in unit order, so results do not depend on the thread count.
-#include "cgaprt/envmap.hpp"
+#include "cgaprt/io/envmap.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +12,8 @@
 #include <string>
 
 #include "cgaprt/kernels/sh_eval.hpp"
-#include "cgaprt/parallel.hpp"
-#include "cgaprt/sphere_samples.hpp"
+#include "cgaprt/rotation/parallel.hpp"
+#include "cgaprt/prt/sphere_samples.hpp"
 
 namespace cgaprt {
 namespace {

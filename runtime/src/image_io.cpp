@@ -1,7 +1,7 @@
 // File: runtime/src/image_io.cpp
 // Purpose: Radiance .hdr (stb_image, after our own header + RLE validation), OpenEXR (OpenEXR 3 from an
 // in-memory stream, after our own dataWindow check) and PFM readers into cgaprt::Image (image.hpp).
-#include "cgaprt/image.hpp"
+#include "cgaprt/io/image.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -30,7 +30,7 @@
 #define STBI_FAILURE_USERMSG
 #include <stb_image.h>
 
-#include "cgaprt/parallel.hpp"
+#include "cgaprt/rotation/parallel.hpp"
 
 namespace cgaprt {
 namespace {

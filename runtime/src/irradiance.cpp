@@ -1,6 +1,6 @@
 // File: runtime/src/irradiance.cpp
 // Purpose: cosine-lobe convolution, SH windows and irradiance at normals (irradiance.hpp).
-#include "cgaprt/irradiance.hpp"
+#include "cgaprt/prt/irradiance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cgaprt/kernels/sh_eval.hpp"
-#include "cgaprt/parallel.hpp"
+#include "cgaprt/rotation/parallel.hpp"
 
 namespace cgaprt {
 namespace {

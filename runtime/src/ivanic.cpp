@@ -12,7 +12,7 @@
 //                                     R^1_{i,1} R^{l-1}_{a,l-1} - R^1_{i,-1} R^{l-1}_{a,1-l}  for b = l,
 //                                     R^1_{i,1} R^{l-1}_{a,1-l} + R^1_{i,-1} R^{l-1}_{a,l-1}  for b = -l.
 // The errata concern the m < 0 branches of V and W (signs and which factor gets sqrt(1 + delta)).
-#include "cgaprt/ivanic.hpp"
+#include "cgaprt/rotation/ivanic.hpp"
 
 #include <cmath>
 #include <stdexcept>

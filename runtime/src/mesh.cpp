@@ -1,7 +1,7 @@
 // File: runtime/src/mesh.cpp
 // Purpose: mesh validation, degenerate-face removal, area-weighted normals over weld groups and the
 // directions rays leave the vertices along (see mesh.hpp).
-#include "cgaprt/mesh.hpp"
+#include "cgaprt/prt/mesh.hpp"
 
 #include <algorithm>
 #include <cmath>

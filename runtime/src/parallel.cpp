@@ -1,6 +1,6 @@
 // File: runtime/src/parallel.cpp
 // Purpose: implementation of cgaprt::parallel_for (see parallel.hpp).
-#include "cgaprt/parallel.hpp"
+#include "cgaprt/rotation/parallel.hpp"
 
 #include <algorithm>
 #include <exception>

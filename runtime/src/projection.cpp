@@ -1,7 +1,7 @@
 // File: runtime/src/projection.cpp
 // Purpose: SH projection of sampled functions (projection.hpp): blocks of samples evaluated with the
 // generated SH kernels, per-block partial sums in double, reduced in block order.
-#include "cgaprt/projection.hpp"
+#include "cgaprt/prt/projection.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "cgaprt/kernels/sh_eval.hpp"
-#include "cgaprt/parallel.hpp"
+#include "cgaprt/rotation/parallel.hpp"
 
 namespace cgaprt {
 namespace {

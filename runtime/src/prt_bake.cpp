@@ -22,8 +22,8 @@
 #include <string>
 
 #include "cgaprt/kernels/sh_eval.hpp"
-#include "cgaprt/parallel.hpp"
-#include "cgaprt/sphere_samples.hpp"
+#include "cgaprt/rotation/parallel.hpp"
+#include "cgaprt/prt/sphere_samples.hpp"
 #include "prt_embree.hpp"
 
 namespace cgaprt {

@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "cgaprt/prt.hpp"
+#include "cgaprt/prt/prt.hpp"
 
 namespace cgaprt {
 

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "cgaprt/parallel.hpp"
+#include "cgaprt/rotation/parallel.hpp"
 #include "prt_embree.hpp"
 
 namespace cgaprt {

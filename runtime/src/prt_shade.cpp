@@ -3,8 +3,8 @@
 // are inside T (see the bake), so this is a plain (V x n^2) by (n^2 x 3) product.
 #include <string>
 
-#include "cgaprt/parallel.hpp"
-#include "cgaprt/prt.hpp"
+#include "cgaprt/rotation/parallel.hpp"
+#include "cgaprt/prt/prt.hpp"
 
 namespace cgaprt {
 

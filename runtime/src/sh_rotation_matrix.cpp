@@ -3,18 +3,18 @@
 // The generated kernels are compiled once, in the per-band instance translation units
 // (runtime/src/kernel_instances.cpp.in); this file only calls them.
 #define CGAPRT_EXTERN_KERNELS
-#include "cgaprt/sh_rotation_matrix.hpp"
+#include "cgaprt/rotation/sh_rotation_matrix.hpp"
 
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
 
-#include "cgaprt/ivanic.hpp"
+#include "cgaprt/rotation/ivanic.hpp"
 #include "cgaprt/kernels/sh_eval.hpp"  // kernels::max_bands (the rotation headers share the generated range)
 #include "cgaprt/kernels/sh_rotate.hpp"
 #include "cgaprt/kernels/sh_rotate_paper.hpp"
-#include "cgaprt/parallel.hpp"
+#include "cgaprt/rotation/parallel.hpp"
 
 namespace cgaprt {
 namespace {

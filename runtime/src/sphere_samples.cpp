@@ -1,6 +1,6 @@
 // File: runtime/src/sphere_samples.cpp
 // Purpose: stratified and Gauss-Legendre sphere sample sets (see sphere_samples.hpp).
-#include "cgaprt/sphere_samples.hpp"
+#include "cgaprt/prt/sphere_samples.hpp"
 
 #include <algorithm>
 #include <cmath>

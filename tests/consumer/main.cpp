@@ -7,8 +7,8 @@
 #include "cgaprt/kernels/sh_eval.hpp"
 #include "cgaprt/kernels/sh_rotate.hpp"
 #include "cgaprt/kernels/sh_rotate_paper.hpp"
-#include "cgaprt/sh_rotation_matrix.hpp"
-#include "cgaprt/sphere_samples.hpp"
+#include "cgaprt/rotation/sh_rotation_matrix.hpp"
+#include "cgaprt/prt/sphere_samples.hpp"
 
 double every_kernel();  // every_kernel.cpp
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cgaprt/envmap.hpp"
+#include "cgaprt/io/envmap.hpp"
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;

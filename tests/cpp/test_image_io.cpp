@@ -13,7 +13,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "cgaprt/image.hpp"
+#include "cgaprt/io/image.hpp"
 
 namespace {
 std::string temp_path(const std::string& name) {

@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "cgaprt/ivanic.hpp"
-#include "cgaprt/sh_rotation_matrix.hpp"
+#include "cgaprt/rotation/ivanic.hpp"
+#include "cgaprt/rotation/sh_rotation_matrix.hpp"
 
 namespace {
 using cgaprt::Rotord;

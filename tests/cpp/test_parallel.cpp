@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cgaprt/parallel.hpp"
+#include "cgaprt/rotation/parallel.hpp"
 
 TEST(ParallelFor, CoversEveryIndexOnce) {
   std::vector<std::atomic<int>> hits(1001);

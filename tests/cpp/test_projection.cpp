@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "cgaprt/irradiance.hpp"
-#include "cgaprt/projection.hpp"
+#include "cgaprt/prt/irradiance.hpp"
+#include "cgaprt/prt/projection.hpp"
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "cgaprt/mesh.hpp"
-#include "cgaprt/prt.hpp"
+#include "cgaprt/prt/mesh.hpp"
+#include "cgaprt/prt/prt.hpp"
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;

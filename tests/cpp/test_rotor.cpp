@@ -7,7 +7,7 @@
 #include <limits>
 #include <random>
 
-#include "cgaprt/rotor.hpp"
+#include "cgaprt/rotation/rotor.hpp"
 
 namespace {
 using cgaprt::Rotord;

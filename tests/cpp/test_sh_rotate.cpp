@@ -15,7 +15,7 @@
 #include "cgaprt/kernels/sh_eval.hpp"
 #include "cgaprt/kernels/sh_rotate.hpp"
 #include "cgaprt/kernels/sh_rotate_paper.hpp"
-#include "cgaprt/sphere_samples.hpp"
+#include "cgaprt/prt/sphere_samples.hpp"
 #include "rotation_fixtures.hpp"
 
 namespace {

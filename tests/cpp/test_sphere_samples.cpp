@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "cgaprt/sphere_samples.hpp"
+#include "cgaprt/prt/sphere_samples.hpp"
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;

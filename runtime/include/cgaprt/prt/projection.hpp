@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/projection.hpp
+// File: runtime/include/cgaprt/prt/projection.hpp
 // Purpose: SH projection of functions sampled on the sphere: c_i = sum_n w_n f(s_n) Y_i(s_n), the
 // quadrature form of c_i = integral of f Y_i over the sphere (real orthonormal SH, l(l+1)+m order,
 // z-up). Used with the sample sets of sphere_samples.hpp (stratified Monte-Carlo or Gauss-Legendre).
@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "cgaprt/sphere_samples.hpp"
+#include "cgaprt/prt/sphere_samples.hpp"
 
 namespace cgaprt {
 

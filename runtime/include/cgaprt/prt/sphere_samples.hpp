@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/sphere_samples.hpp
+// File: runtime/include/cgaprt/prt/sphere_samples.hpp
 // Purpose: direction sets with quadrature weights over the unit sphere, shared by SH projection and the
 // PRT bake. z-up: theta from +z, phi from +x towards +y. Weights sum to 4*pi, so
 // sum_i w_i f(s_i) approximates the integral of f over the sphere.

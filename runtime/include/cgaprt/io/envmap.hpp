@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/envmap.hpp
+// File: runtime/include/cgaprt/io/envmap.hpp
 // Purpose: environment-map layouts (texel <-> direction, exact texel solid angles) and their projection
 // onto real SH. All directions are in cgaprt's frame: z-up, theta from +z, phi from +x towards +y.
 //

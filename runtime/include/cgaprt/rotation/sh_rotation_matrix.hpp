@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/sh_rotation_matrix.hpp
+// File: runtime/include/cgaprt/rotation/sh_rotation_matrix.hpp
 // Purpose: rotating many SH coefficient sets: the packed block-diagonal rotation matrix (one rotor,
 // many sets: probes, SH-coloured splats) and the batched one-rotor-per-set path (per-frame lights,
 // probe grids), for the exact kernel, the paper's method and the Ivanic-Ruedenberg baseline.

@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/rotor.hpp
+// File: runtime/include/cgaprt/rotation/rotor.hpp
 // Purpose: the rotor type every rotation API of cgaprt takes (header-only, float or double).
 //
 // Convention (README.md, "Conventions" and "The paper, checked"):

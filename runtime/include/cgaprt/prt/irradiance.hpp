@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/irradiance.hpp
+// File: runtime/include/cgaprt/prt/irradiance.hpp
 // Purpose: irradiance from SH radiance by cosine-lobe convolution (Funk-Hecke), with optional windowing.
 //
 // Units and factors, written out because engines differ here:

@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/image.hpp
+// File: runtime/include/cgaprt/io/image.hpp
 // Purpose: reading high-dynamic-range images (Radiance .hdr, OpenEXR .exr, PFM) into one float RGB
 // layout for environment-map projection. Every error is a std::runtime_error whose message starts
 // with the file name; nothing is allocated for an image before its header has been checked.

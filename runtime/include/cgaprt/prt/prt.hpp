@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/prt.hpp
+// File: runtime/include/cgaprt/prt/prt.hpp
 // Purpose: PRT precompute for diffuse surfaces (the paper's equations 23-25; Sloan, Kautz and Snyder 2002)
 // with Embree 3 visibility, and batched shading from transfer vectors.
 //
@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "cgaprt/mesh.hpp"
+#include "cgaprt/prt/mesh.hpp"
 
 namespace cgaprt {
 

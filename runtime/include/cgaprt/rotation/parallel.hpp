@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/parallel.hpp
+// File: runtime/include/cgaprt/rotation/parallel.hpp
 // Purpose: the one thread-pool-free parallel loop of the runtime (projection, bake): static chunking
 // over std::thread, so results are deterministic for a given thread count.
 #pragma once

@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/ivanic.hpp
+// File: runtime/include/cgaprt/rotation/ivanic.hpp
 // Purpose: the Ivanic-Ruedenberg SH rotation (J. Phys. Chem. 100, 6342 (1996), with the errata of
 // J. Phys. Chem. A 102, 9099 (1998)), written plainly for any band count: the baseline the
 // generated rotor kernels are measured against, and an independent second reference for them.
@@ -13,8 +13,8 @@
 
 #include <vector>
 
-#include "cgaprt/rotor.hpp"
-#include "cgaprt/sh_rotation_matrix.hpp"
+#include "cgaprt/rotation/rotor.hpp"
+#include "cgaprt/rotation/sh_rotation_matrix.hpp"
 
 namespace cgaprt {
 

@@ -1,4 +1,4 @@
-// File: runtime/include/cgaprt/mesh.hpp
+// File: runtime/include/cgaprt/prt/mesh.hpp
 // Purpose: triangle-mesh input for the PRT bake: validation (clear errors), degenerate-triangle removal,
 // area-weighted vertex normals (over welded seams), the direction rays leave each vertex along, and
 // which faces are two-sided. Positions are float32 xyz, faces index triples (counter-clockwise seen from
