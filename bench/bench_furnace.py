@@ -23,7 +23,7 @@ import numpy as np
 
 import cgaprt
 from cgaprt import _core
-from cgaprt.mesh_checks import check_mesh
+from cgaprt.mesh_checks import surface_checks
 from cgaprt.reproduce import default_data_dir
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
@@ -61,7 +61,7 @@ def furnace(mesh, albedo: float, pt_vertices: int, pt_paths: int) -> dict:
     picked = np.random.default_rng(0).choice(np.flatnonzero(used), size=min(pt_vertices, int(used.sum())),
                                              replace=False)
     rho = cgaprt.bake(mesh, albedo=albedo, **BAKE)
-    checks = check_mesh(mesh.vertices, mesh.faces)
+    checks = surface_checks(mesh.vertices, mesh.faces)
     pm = _core.prepare_mesh(mesh.vertices, checks.faces, mesh.normals, weld=checks.weld,
                             two_sided=checks.two_sided)
     normals = np.asarray(pm.normals, dtype=np.float64)

@@ -1,4 +1,4 @@
-"""The numeric reference (cgaprt.reference) against the `clifford` package, and the symbolic
+"""The numeric reference (tests/ga_reference.py) against the `clifford` package, and the symbolic
 engine (generator.multivector) against the reference."""
 import functools
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from cgaprt import reference as ref
+import ga_reference as ref
 from cgaprt.generator import algebra, cga
 from cgaprt.generator.multivector import Multivector
 

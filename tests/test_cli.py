@@ -117,14 +117,18 @@ def test_rotate_matches_the_reference_and_keeps_the_convention(capsys, tmp_path,
 
 
 def test_euler_xyz_is_extrinsic():
-    from cgaprt.backend import rotor_from_euler_xyz, rotor_matrix
+    from cgaprt import Rotor
+    from cgaprt.cli.args import euler_arg
+
+    def rotor_matrix(q):
+        return Rotor.from_array(q).matrix()
 
     a, b, c = 30.0, -50.0, 120.0
     rx, ry, rz = (rotor_matrix(ref_q) for ref_q in (
         [np.cos(np.radians(a / 2)), np.sin(np.radians(a / 2)), 0, 0],
         [np.cos(np.radians(b / 2)), 0, np.sin(np.radians(b / 2)), 0],
         [np.cos(np.radians(c / 2)), 0, 0, np.sin(np.radians(c / 2))]))
-    np.testing.assert_allclose(rotor_matrix(rotor_from_euler_xyz(a, b, c)), rz @ ry @ rx, atol=1e-12)
+    np.testing.assert_allclose(rotor_matrix(euler_arg(f"{a},{b},{c}")), rz @ ry @ rx, atol=1e-12)
     np.testing.assert_allclose(rotor_matrix([np.cos(0.3), 0, 0, np.sin(0.3)]), ref.rot_matrix([np.cos(0.3), 0, 0, np.sin(0.3)]), atol=1e-15)
 
 
@@ -201,7 +205,7 @@ def test_bad_meshes(capsys, tmp_path, api, content, name):  # noqa: F811
 
 
 def test_check_mesh_rejects_out_of_range_faces():
-    from cgaprt.backend import check_mesh
+    from cgaprt.mesh import checked_mesh as check_mesh
 
     v = np.zeros((3, 3))
     with pytest.raises(ValueError, match="out of range"):
@@ -313,3 +317,84 @@ def test_bake_reports_its_mesh_checks(capsys, tmp_path):
     rc, out, err = run(capsys, "bake", obj, "-o", tmp_path / "n.npz", "--samples", "16", "--no-progress", "--no-repair")
     assert rc == 0, err
     assert "  winding: inconsistent; 1 face would be flipped (--no-repair" in out
+
+
+# --- one API: the command line and the Python functions share defaults, units, options and files
+# (each test here is one item a new user ran into)
+
+def _subparser(name):
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    return sub.choices[name]
+
+
+def _defaults(parser):
+    return {a.dest: a.default for a in parser._actions if a.dest != "help"}
+
+
+def test_bake_defaults_are_the_same_in_python_and_on_the_command_line():
+    import inspect
+
+    import cgaprt
+
+    python = inspect.signature(cgaprt.bake).parameters
+    command = _defaults(_subparser("bake"))
+    for name in ("bands", "mode", "samples", "bounces", "albedo", "seed"):
+        assert python[name].default == command[name], name
+    assert python["mode"].default == "shadowed"
+
+
+def test_angles_radians_in_python_degrees_on_the_command_line_and_both_explicit():
+    import inspect
+
+    import cgaprt
+    from cgaprt.cli.args import rotor_of
+
+    by_radians = cgaprt.Rotor.from_axis_angle([0, 1, 0], np.pi / 2)
+    by_degrees = cgaprt.Rotor.from_axis_angle([0, 1, 0], 90, degrees=True)
+    np.testing.assert_allclose(by_degrees.as_array(), by_radians.as_array(), atol=1e-15)
+    args = cli.build_parser().parse_args(["rotate", "c.json", "-o", "o.json", "--axis-angle", "0,1,0,90"])
+    np.testing.assert_allclose(rotor_of(args), by_degrees.as_array(), atol=1e-15)
+    args = cli.build_parser().parse_args(["rotate", "c.json", "-o", "o.json", "--euler-xyz", "10,20,30"])
+    np.testing.assert_allclose(rotor_of(args), cgaprt.Rotor.from_euler_xyz(10, 20, 30, degrees=True).as_array(),
+                               atol=1e-15)
+    doc = inspect.getdoc(cgaprt.conventions)
+    assert "radians" in doc and "degrees" in doc  # the one place that says which
+
+
+@pytest.mark.parametrize("command", ["visualize", "demo", "reproduce"])
+def test_every_command_has_a_description(command):
+    assert _subparser(command).description
+
+
+def test_bake_arguments_have_help():
+    helps = {a.dest: a.help for a in _subparser("bake")._actions}
+    for name in ("mesh", "bands", "seed", "mode"):
+        assert helps[name], name
+
+
+def test_generate_help_names_cgaprt_generate():
+    from conftest import cli_process
+
+    r = cli_process("generate", "--help")
+    assert r.returncode == 0 and r.stdout.startswith("usage: cgaprt generate"), r.stdout
+    r = cli_process("generate", "--bands", "0", "specs/sh_eval.cga", "--out", "x")
+    assert r.returncode == 2 and r.stderr.startswith("cgaprt generate: error:"), r.stderr
+
+
+def test_visualize_without_matplotlib_names_the_extra(tmp_path):
+    code = ("import sys; sys.modules['matplotlib'] = None; from cgaprt import cli; "
+            f"sys.exit(cli.main(['visualize', '-o', {str(tmp_path / 'v')!r}]))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 1 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert r.stderr.startswith("cgaprt visualize: error:") and "pip install 'cgaprt[plots]'" in r.stderr
+    assert not (tmp_path / "v").exists()
+
+
+def test_plots_extra_is_declared():
+    import re
+
+    from conftest import REPO
+
+    text = (REPO / "pyproject.toml").read_text()
+    assert re.search(r'^plots = \["matplotlib', text, re.M)

@@ -16,7 +16,7 @@ pytestmark = [pytest.mark.gl, requires_gl]
 SIZE = (320, 240)
 DEMO_FILES = ("contact_sheet.png", "difference.png", "rotated_exact.png", "rotated_paper.png", "unrotated.png",
               "light.json", "light_rotated_exact.json", "light_rotated_paper.json", "report.md", "scene.glb",
-              "transfer.npz")  # the README's quick start names each (tests/test_one_api.py)
+              "transfer.npz")  # the README's quick start names each (tests/test_docs.py)
 
 
 def _png(path):

@@ -191,11 +191,10 @@ def test_bake_many_reports_a_broken_entry_and_finishes_the_others(client, tmp_pa
         assert entries[name]["seconds"] > 0 and entries[name]["occlusion_rays"] > 0
     assert entries["glow"]["intersection_rays"] > 0
     # each transfer is what a local bake of the entry's mesh and fields gives
-    from cgaprt import backend
-
     glow = cgaprt.load_transfer(out / "glow.npz")
-    mesh = backend.to_z_up(backend.load_mesh(tmp_path / "scene.ply"), "y")
-    expected = backend.bake(mesh, 3, "interreflected", 64, bounces=2, seed=3, progress=False, repair=False)
+    mesh = cgaprt.load_mesh(tmp_path / "scene.ply", up="y")
+    expected = cgaprt.bake(mesh.vertices, mesh.faces, mesh.normals, bands=3, mode="interreflected", samples=64,
+                           bounces=2, seed=3, progress=False, repair=False)
     assert np.array_equal(glow.coeffs, expected) and glow.info["mesh_up"] == "y"
     assert entries["glow"]["repair"] is False and not glow.info["mesh_checks"]["repaired"]
 

@@ -205,12 +205,14 @@ def test_cs_phase_must_be_a_bool(call):
 
 
 def test_tiny_and_huge_rotors_are_one_rule_in_python_and_the_cli(tmp_path):
-    from cgaprt import backend
+    import argparse
+
+    from cgaprt.cli.args import rotor_arg
 
     for q in ([1e-320, 0, 0, 0], [1e308, 1e308, 0, 0]):
-        np.testing.assert_allclose(backend.normalise_rotor(q), cgaprt.Rotor(*q).as_array())
-    with pytest.raises(ValueError, match="zero"):
-        backend.normalise_rotor([0, 0, 0, 0])
+        np.testing.assert_allclose(rotor_arg(",".join(map(repr, q))), cgaprt.Rotor(*q).as_array())
+    with pytest.raises(argparse.ArgumentTypeError, match="zero"):
+        rotor_arg("0,0,0,0")
 
 
 def test_cli_rotor_of_huge_components_leaks_no_numpy_warning(tmp_path):

@@ -134,3 +134,25 @@ def test_truncated_ascii_ply_is_refused(tmp_path):
         (tmp_path / "cut.ply").write_bytes(data[: data.rindex(b"\n", 0, int(len(data) * cut)) + 1])
         with pytest.raises(ValueError, match="cut.ply: the header declares 642 vertices.*truncated or corrupt"):
             cgaprt.load_mesh(tmp_path / "cut.ply")
+
+
+def test_load_mesh_up_matches_bake_up(tmp_path):
+    """bake(load_mesh(p, up="y")) is the CLI's `bake p --up y`: same mesh hash, same transfer
+    (a new user ran into it)."""
+    from conftest import cli_process
+
+    trimesh.creation.icosphere(subdivisions=1).export(tmp_path / "ball.obj")
+    r = cli_process("bake", tmp_path / "ball.obj", "-o", tmp_path / "cli.npz", "--up", "y", "--samples", "64",
+                    "--no-progress")
+    assert r.returncode == 0, r.stderr
+    mesh = cgaprt.load_mesh(tmp_path / "ball.obj", up="y")
+    assert mesh.up == "y"
+    t = cgaprt.bake(mesh, samples=64, progress=False, return_info=True)
+    from_cli = cgaprt.load_transfer(tmp_path / "cli.npz", mesh)
+    assert t.info["mesh_hash"] == from_cli.info["mesh_hash"] and t.info["mesh_up"] == from_cli.info["mesh_up"] == "y"
+    np.testing.assert_array_equal(t.coeffs, from_cli.coeffs)
+    as_stored = cgaprt.load_mesh(tmp_path / "ball.obj")
+    np.testing.assert_array_equal(as_stored.vertices[:, 1], mesh.vertices[:, 2])  # y-up -> z-up
+    with pytest.raises(ValueError, match="up: the file's up axis must be one of"):
+        cgaprt.load_mesh(tmp_path / "ball.obj", up="x")
+    assert cgaprt.mesh.default_up("scene.glb") == "y" and cgaprt.mesh.default_up("ball.obj") == "z"

@@ -5,7 +5,7 @@ import pytest
 from sh_reference import random_directions
 
 import cgaprt
-from cgaprt import reference as ref
+import ga_reference as ref
 
 
 def _grades(mv):

@@ -4,7 +4,7 @@ import pytest
 from sh_reference import random_directions, real_sh_scipy
 
 import cgaprt
-from cgaprt import reference as ref
+import ga_reference as ref
 from cgaprt.generator.pipeline import SPEC_DIR
 
 

@@ -9,13 +9,14 @@ The environment variable CGAPRT_ISA (baseline, avx2, avx512), read once here, fo
 import importlib
 import os
 import sys
+from importlib.util import find_spec
+
+from . import _cpu
 
 LEVELS = ("avx512", "avx2", "baseline")  # best first
 
 
 def _built() -> list:
-    from importlib.util import find_spec
-
     return [level for level in ("native",) + LEVELS if find_spec(f"{__package__}._core_{level}") is not None]
 
 
@@ -23,8 +24,6 @@ def _choose() -> str:
     built = _built()
     if built == ["native"]:
         return "native"
-    from . import _cpu
-
     forced = os.environ.get("CGAPRT_ISA", "").strip()
     if forced:
         if forced not in LEVELS:

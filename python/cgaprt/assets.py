@@ -1,6 +1,6 @@
 """Built-in procedural meshes (no download needed): the demo scene and a few primitives.
 
-Every mesh is z-up (the SH convention), returned as a TriMesh with vertices (V, 3) float64,
+Every mesh is z-up (the SH convention), returned as a cgaprt.Mesh with vertices (V, 3) float64,
 faces (F, 3) int32 (counter-clockwise seen from outside) and unit vertex normals (V, 3). PRT is
 per vertex, so surfaces that should show shadows are finely tessellated.
 
@@ -10,10 +10,12 @@ under qemu-x86_64 -cpu Nehalem), and no product goes through BLAS.
 """
 from __future__ import annotations
 
-from typing import Callable, NamedTuple
+from typing import Callable
 
 import mpmath
 import numpy as np
+
+from .mesh import Mesh
 
 
 def _elementwise(f, x) -> np.ndarray:
@@ -28,12 +30,6 @@ def _sin(x) -> np.ndarray:
 
 def _cos(x) -> np.ndarray:
     return _elementwise(mpmath.cos, x)
-
-
-class TriMesh(NamedTuple):
-    vertices: np.ndarray
-    faces: np.ndarray
-    normals: np.ndarray
 
 
 def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -67,7 +63,7 @@ def parametric(fn: Callable[[np.ndarray, np.ndarray], np.ndarray], nu: int, nv: 
     return fn(uu, vv).reshape(-1, 3), _grid_faces(nu, nv, wrap_u, wrap_v)
 
 
-def _finish(parts: list[tuple[np.ndarray, np.ndarray]]) -> TriMesh:
+def _finish(parts: list[tuple[np.ndarray, np.ndarray]]) -> Mesh:
     verts, faces, off = [], [], 0
     for v, f in parts:
         verts.append(v)
@@ -75,7 +71,7 @@ def _finish(parts: list[tuple[np.ndarray, np.ndarray]]) -> TriMesh:
         off += len(v)
     v = np.concatenate(verts).astype(np.float64)
     f = np.concatenate(faces).astype(np.int32)
-    return TriMesh(v, f, vertex_normals(v, f))
+    return Mesh(v, f, vertex_normals(v, f))
 
 
 def plane(half: float = 1.0, n: int = 65, z: float = 0.0):
@@ -154,7 +150,7 @@ def _merge(parts):
     return np.concatenate(verts), np.concatenate(faces)
 
 
-def demo_scene(detail: int = 1) -> TriMesh:
+def demo_scene(detail: int = 1) -> Mesh:
     """The demo's scene: a ground plane with a sphere, a rotated box and a floating torus knot,
     which cast shadows on the ground and (the knot) on themselves. About 15k vertices at detail 1."""
     d = max(1, int(detail))
@@ -166,6 +162,6 @@ def demo_scene(detail: int = 1) -> TriMesh:
     ])
 
 
-def unit_sphere(subdiv_lon: int = 64, subdiv_lat: int = 33) -> TriMesh:
+def unit_sphere(subdiv_lon: int = 64, subdiv_lat: int = 33) -> Mesh:
     """A unit sphere at the origin (for tests and irradiance previews)."""
     return _finish([uv_sphere((0.0, 0.0, 0.0), 1.0, subdiv_lon, subdiv_lat)])

@@ -37,8 +37,11 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core, validate
+from ._meta import __version__
+from .cluster import bake_on_cluster
 from .mesh import Mesh, as_mesh_arrays, mesh_hash
 from .mesh_checks import prepare
+from .progress import progress_bar
 from .transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
 
 __all__ = ["bake", "BakeCancelled", "MODES", "DEFAULT_MODE"]
@@ -62,8 +65,6 @@ def _progress_callback(progress, mode: str):
     if callable(progress):
         return progress, None
     if progress is True:
-        from .progress import progress_bar
-
         bar = progress_bar(total=None, desc=f"cgaprt bake ({mode})", unit="vtx", unit_scale=True, leave=False)
 
     def update(done, total):
@@ -144,8 +145,6 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
         raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
     checks, prepared = prepare(v, f, n, repair=repair)
     if scheduler is not None:
-        from .cluster import bake_on_cluster
-
         _check_progress(progress)
         coeffs, stats = bake_on_cluster(prepared, bands=bands, cs_phase=cs_phase, mode=mode, samples=samples,
                                         seed=seed, bounces=bounces, albedo=albedo_arg, ray_offset=offset,
@@ -166,8 +165,6 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
 
     if not return_info and output is None:
         return coeffs
-    from . import __version__
-
     info = {
         "format": FORMAT,
         "format_version": FORMAT_VERSION,

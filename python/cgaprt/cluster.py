@@ -30,6 +30,7 @@ from contextlib import contextmanager
 from typing import Any, Callable, Iterator
 
 import numpy as np
+from tqdm import tqdm
 
 from . import _core
 
@@ -163,8 +164,6 @@ class _ClusterProgress:
         self.callback = progress if callable(progress) else None
         self.bar = None
         if progress is True:
-            from tqdm import tqdm
-
             self.bar = tqdm(total=total, desc=f"cgaprt bake ({mode}, cluster)", unit="vtx", unit_scale=True,
                             leave=False, disable=not sys.stderr.isatty())
 

@@ -21,11 +21,17 @@ from pathlib import Path
 
 import numpy as np
 
-from . import assets, atomic, backend, lights, paper_data, render
+from . import assets, atomic, lights, paper_data, render
+from .bake import bake
 from .conventions import cs_phase_signs, lm_of_index
 from .gltf import export_gltf
-from .io_json import Coefficients, write_coefficients
+from .io_json import Coefficients, as_rgb, write_coefficients
 from .mesh import Mesh
+from .progress import progress_bar
+from .projection import project_function
+from .rotate import rotate
+from .rotor import Rotor
+from .transfer import save_transfer
 
 BANDS = 3
 ROTATION_AXIS = (0.0, 1.0, 0.0)
@@ -48,7 +54,7 @@ def _timeit(fn, min_time=0.2, max_calls=20000):
 
 def contact_sheet(images: list[np.ndarray], labels: list[str], columns: int = 2) -> np.ndarray:
     """Tile (H, W, 3) uint8 images with a caption strip above each."""
-    from PIL import Image, ImageDraw, ImageFont
+    from PIL import Image, ImageDraw, ImageFont  # pillow: imported when a sheet is drawn
 
     h, w = images[0].shape[:2]
     cap = max(18, h // 16)
@@ -73,8 +79,6 @@ def _fmt(v) -> str:
 def rotated_lobe() -> dict:
     """Where the exact rotation takes the paper light's horizon lobe (azimuth 2.5 rad, on the
     equator; lights.paper_light), and its azimuth difference from the demo camera, in degrees."""
-    from .rotor import Rotor
-
     d = Rotor.from_axis_angle(ROTATION_AXIS, np.radians(ROTATION_DEG)).apply([np.cos(2.5), np.sin(2.5), 0.0])
     az = float(np.degrees(np.arctan2(d[1], d[0])))
     delta = abs((az - VIEW["azimuth_deg"] + 180.0) % 360.0 - 180.0)
@@ -162,8 +166,6 @@ def run(out_dir: str | os.PathLike, size=(640, 480), samples: int = 1024, progre
     light coefficients, scene and transfer when keep_arrays=True, for tests)."""
     t_start = time.perf_counter()
     timings: dict[str, float] = {}
-    from .progress import progress_bar
-
     steps = progress_bar(progress, total=6, desc="cgaprt demo", unit="step")
 
     def step(name):
@@ -178,23 +180,26 @@ def run(out_dir: str | os.PathLike, size=(640, 480), samples: int = 1024, progre
 
         step("project")
         t = time.perf_counter()
-        light = backend.project_function(lights.paper_light, BANDS, cs_phase=False, samples=200_000)
+        light = as_rgb(project_function(lights.paper_light, BANDS, cs_phase=False, samples=lights.PAPER_LIGHT_SAMPLES),
+                       "projected coefficients")
         timings["project"] = time.perf_counter() - t
         steps.update()
 
         step("bake")
         t = time.perf_counter()
-        baked = backend.bake(scene, BANDS, "shadowed", samples, progress=progress, return_info=True)
+        baked = bake(scene.vertices, scene.faces, normals=scene.normals, bands=BANDS, mode="shadowed", samples=samples,
+                     progress=bool(progress), return_info=True)
         transfer = np.asarray(baked.coeffs)
         timings["bake"] = time.perf_counter() - t
         steps.update()
 
         step("rotate")
-        q = backend.rotor_from_axis_angle(ROTATION_AXIS, ROTATION_DEG)
-        exact = backend.rotate(light, q, method="exact")
-        paper = backend.rotate(light, q, method="paper")
-        timings["rotate_exact_us"] = _timeit(lambda: backend.rotate(light, q, method="exact")) * 1e6
-        timings["rotate_paper_us"] = _timeit(lambda: backend.rotate(light, q, method="paper")) * 1e6
+        q = Rotor.from_axis_angle(ROTATION_AXIS, ROTATION_DEG, degrees=True).as_array()
+        rotor = Rotor.from_array(q)
+        exact = rotate(light, rotor, method="exact")
+        paper = rotate(light, rotor, method="paper")
+        timings["rotate_exact_us"] = _timeit(lambda: rotate(light, rotor, method="exact")) * 1e6
+        timings["rotate_paper_us"] = _timeit(lambda: rotate(light, rotor, method="paper")) * 1e6
         steps.update()
 
         step("render")
@@ -220,7 +225,7 @@ def run(out_dir: str | os.PathLike, size=(640, 480), samples: int = 1024, progre
         c_cs, exact_cs, paper_cs = (light[:, 0] * signs, exact[:, 0] * signs, paper[:, 0] * signs)
         src = "builtin:paper (the paper's equation 29, corrected)"
         write_coefficients(stage / "light.json", Coefficients(light, False, src))
-        backend.save_transfer(stage / "transfer.npz", baked)
+        save_transfer(stage / "transfer.npz", baked)
         mesh = Mesh(vertices=np.asarray(scene.vertices, np.float32), faces=np.asarray(scene.faces, np.int64),
                     normals=None if scene.normals is None else np.asarray(scene.normals, np.float32), source="builtin:demo")
         export_gltf(stage / "scene.glb", mesh, baked, Coefficients(light, False, src), name="demo")

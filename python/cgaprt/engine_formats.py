@@ -30,22 +30,21 @@ from typing import Any
 
 import numpy as np
 
-from .conventions import num_coeffs
+from .conventions import Y_UP_MATRIX, num_coeffs
 from .io_json import Coefficients, as_rgb, from_dict, to_dict
+from .rotate import rotate
 
 __all__ = ["FORMATS", "Y_UP_MATRIX", "Y_UP_ROTOR", "to_y_up", "from_y_up", "to_format", "from_format", "detect_format"]
 
 FORMATS = ("cgaprt", "threejs", "webxr")
 THREE_BANDS = 3  # three's SphericalHarmonics3 and WebXR hold exactly l <= 2
 
-Y_UP_MATRIX = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])  # (x, y, z) -> (x, z, -y)
+# Y_UP_MATRIX (x, y, z) -> (x, z, -y) is defined in cgaprt/conventions.py (the inverse of Z_UP_FROM_Y_UP).
 # The rotor of Y_UP_MATRIX, (w, x, y, z) = (cos 45, -sin 45, 0, 0): -90 degrees about x.
 Y_UP_ROTOR = np.array([math.sqrt(0.5), -math.sqrt(0.5), 0.0, 0.0])
 
 
 def _rotate(coeffs: np.ndarray, rotor: np.ndarray, cs_phase: bool) -> np.ndarray:
-    from .rotate import rotate
-
     return rotate(coeffs, rotor, method="exact", cs_phase=cs_phase)
 
 

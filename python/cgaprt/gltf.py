@@ -37,10 +37,12 @@ from typing import Any
 import numpy as np
 
 from . import atomic
-from .conventions import Z_UP_FROM_Y_UP, bands_from_count
-from .engine_formats import Y_UP_MATRIX, to_y_up
+from ._meta import __version__
+from .conventions import Y_UP_MATRIX, Z_UP_FROM_Y_UP, bands_from_count
+from .engine_formats import to_y_up
 from .io_json import Coefficients
-from .mesh import Mesh, MeshPart, mesh_hash
+from .mesh import Mesh, MeshPart, mesh_hash, to_z_up
+from .mesh_checks import prepare
 from .transfer import Transfer
 
 __all__ = ["export_gltf", "read_gltf", "PRT_ATTRIBUTE_PREFIX"]
@@ -116,11 +118,8 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
         raise ValueError("mesh: expected a cgaprt.Mesh (cgaprt.load_mesh)")
     if not isinstance(transfer, Transfer):
         raise ValueError("transfer: expected a cgaprt.Transfer (cgaprt.load_transfer or bake(return_info=True))")
-    from .backend import to_z_up
-    from .assets import TriMesh
-
     up = transfer.info.get("mesh_up", "z")
-    z_up = to_z_up(TriMesh(np.asarray(mesh.vertices, np.float64), mesh.faces, mesh.normals), up)
+    z_up = to_z_up(Mesh(np.asarray(mesh.vertices, np.float64), mesh.faces, mesh.normals), up)
     if z_up.vertices.shape[0] != transfer.vertex_count:
         raise ValueError(f"transfer: baked for {transfer.vertex_count} vertices, the mesh has {z_up.vertices.shape[0]}")
     h = mesh_hash(z_up.vertices, z_up.faces)
@@ -134,8 +133,6 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
     bands = bands_from_count(transfer.coeffs.shape[1], "transfer")
     # The normals the bake used: the runtime's own (the file's, else area-weighted from the faces), after
     # the bake's repairs when it made them (older transfer files record none: as given).
-    from .mesh_checks import prepare
-
     _, prepared = prepare(np.ascontiguousarray(z_up.vertices, np.float32), np.ascontiguousarray(z_up.faces, np.int64),
                           None if z_up.normals is None else np.ascontiguousarray(z_up.normals, np.float32),
                           repair=bool(transfer.info.get("mesh_checks", {}).get("repaired", False)))
@@ -202,8 +199,6 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
     scene: dict[str, Any] = {"nodes": list(range(len(nodes)))}
     if light is not None:
         scene["extras"] = {"cgaprt_light": _light_doc(light)}
-    from . import __version__
-
     doc: dict[str, Any] = {
         "asset": {"version": "2.0", "generator": f"cgaprt {__version__}"},
         "scene": 0,
@@ -225,7 +220,7 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
 
 
 def _up_rotation(up: str) -> np.ndarray:
-    """The rotation the bake applied to the file's vertices (cgaprt.backend.to_z_up)."""
+    """The rotation the bake applied to the file's vertices (cgaprt.mesh.to_z_up)."""
     return np.eye(3) if up == "z" else Z_UP_FROM_Y_UP
 
 

@@ -3,6 +3,10 @@ from __future__ import annotations
 
 import numpy as np
 
+# The paper's light has sharp edges: many quadrature directions keep its projection accurate to ~1e-5
+# (the command line's builtin:paper, the demo and `cgaprt reproduce`).
+PAPER_LIGHT_SAMPLES = 200_000
+
 
 def paper_light(dirs: np.ndarray) -> np.ndarray:
     """The paper's test light (its equation 29, as corrected in README.md ("The paper, checked")):

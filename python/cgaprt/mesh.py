@@ -16,6 +16,7 @@ glTF ``NORMAL``); otherwise ``normals`` is None and the bake computes area-weigh
 """
 from __future__ import annotations
 
+import dataclasses
 import gzip
 import hashlib
 import io
@@ -26,9 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .conventions import z_up_from_y_up
+from .conventions import UP_AXES, z_up_from_y_up
 
-__all__ = ["Mesh", "MeshPart", "load_mesh", "mesh_hash", "as_mesh_arrays"]
+__all__ = ["Mesh", "MeshPart", "load_mesh", "mesh_hash", "as_mesh_arrays", "checked_mesh", "to_z_up", "default_up"]
 
 _TRIMESH_TYPES = {"obj", "ply", "stl", "glb", "gltf", "off"}
 MAX_GZ_BYTES = 4 << 30  # a gzip bomb is refused once this much is decompressed
@@ -59,11 +60,14 @@ class MeshPart:
 
 @dataclass(frozen=True, eq=False)
 class Mesh:
-    """A loaded triangle mesh. ``normals`` is None when the file had none (the bake computes them)."""
+    """A triangle mesh: the one mesh type of cgaprt (load_mesh, the built-in meshes of cgaprt.assets,
+    the command line's mesh arguments). ``normals`` is None when the file had none (the bake computes
+    them). load_mesh gives float32 vertices and normals and int64 faces; the built-in meshes are
+    float64 with int32 faces (the bake and mesh_hash convert)."""
 
-    vertices: np.ndarray  # (V, 3) float32
-    faces: np.ndarray  # (F, 3) int64
-    normals: np.ndarray | None = None  # (V, 3) float32 or None
+    vertices: np.ndarray  # (V, 3) float32 (load_mesh) or float64
+    faces: np.ndarray  # (F, 3) int64 (load_mesh) or int32
+    normals: np.ndarray | None = None  # (V, 3) or None
     source: str | None = None  # the file it came from
     parts: tuple = ()  # MeshPart per geometry instance of a scene file (empty for a single mesh)
     up: str = "z"  # the file's up axis; "y": vertices and normals were turned z-up (load_mesh(up="y"))
@@ -90,6 +94,45 @@ def mesh_hash(vertices, faces) -> str:
     h.update(np.asarray(f.shape, dtype="<i8").tobytes())
     h.update(f.tobytes())
     return "sha256:" + h.hexdigest()
+
+
+def checked_mesh(vertices, faces, normals=None, what: str = "mesh") -> Mesh:
+    """A Mesh of float64 vertices, int64 faces and float64 normals (or None) after checking every value
+    (the command line's check of a mesh it reads): vertices (V, 3), V > 0, finite; faces (F, 3) triangles,
+    F > 0, integers (integral floats accepted) in range; normals finite of the vertices' shape. ValueError
+    starting with `what` otherwise. (as_mesh_arrays below is the bake's shape and dtype check.)"""
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces)
+    if v.ndim != 2 or v.shape[1] != 3 or v.shape[0] == 0:
+        raise ValueError(f"{what}: vertices must have shape (V, 3) with V > 0, got {v.shape}")
+    if f.ndim != 2 or f.shape[1] != 3 or f.shape[0] == 0:
+        raise ValueError(f"{what}: faces must be triangles, shape (F, 3) with F > 0, got {f.shape}")
+    if not np.issubdtype(f.dtype, np.integer):
+        if not np.all(np.isfinite(f)) or np.any(f != np.round(f)):
+            raise ValueError(f"{what}: face indices must be integers")
+        f = f.astype(np.int64)
+    if f.min() < 0 or f.max() >= len(v):
+        raise ValueError(f"{what}: face indices out of range: found {int(f.min())}..{int(f.max())}, mesh has {len(v)} vertices")
+    if not np.all(np.isfinite(v)):
+        raise ValueError(f"{what}: vertices contain NaN or infinite coordinates")
+    n = None
+    if normals is not None:
+        n = np.asarray(normals, dtype=np.float64)
+        if n.shape != v.shape or not np.all(np.isfinite(n)):
+            raise ValueError(f"{what}: normals must be finite with shape {v.shape}, got {n.shape}")
+    return Mesh(v, f.astype(np.int64), n)
+
+
+def to_z_up(mesh: Mesh, up: str) -> Mesh:
+    """The mesh in cgaprt's z-up frame (the frame of the light's SH) from a file whose up axis is `up`:
+    "z" returns it unchanged; a y-up mesh (OBJ, PLY and glTF files usually are) is rotated +90 degrees
+    about x, (x, y, z) -> (x, -z, y) (conventions.z_up_from_y_up), vertices and normals."""
+    if up == "z":
+        return mesh
+    if up not in UP_AXES:
+        raise ValueError(f"up axis must be {' or '.join(map(repr, UP_AXES))}, got {up!r}")
+    normals = None if mesh.normals is None else z_up_from_y_up(np.asarray(mesh.normals))
+    return dataclasses.replace(mesh, vertices=z_up_from_y_up(np.asarray(mesh.vertices)), normals=normals, up=up)
 
 
 def as_mesh_arrays(vertices, faces, normals=None):
@@ -186,9 +229,6 @@ def _check_ply_counts(path: Path, data: bytes, vertices: int, faces: int) -> Non
     if declared.get("vertex", vertices) != vertices or faces < declared.get("face", 0):
         raise ValueError(f"{path}: the header declares {declared.get('vertex')} vertices and {declared.get('face', 0)} faces, "
                          f"the file holds {vertices} and {faces}: truncated or corrupt")
-
-
-UP_AXES = ("z", "y")
 
 
 def default_up(path) -> str:

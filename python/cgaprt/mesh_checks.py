@@ -32,7 +32,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["MeshChecks", "check_mesh", "prepare", "report_lines"]
+from . import _core
+
+__all__ = ["MeshChecks", "surface_checks", "prepare", "report_lines"]
 
 
 @dataclass(frozen=True)
@@ -58,9 +60,10 @@ def _orientation_flipped(before: np.ndarray, after: np.ndarray) -> np.ndarray:
     return ~same
 
 
-def check_mesh(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> MeshChecks | None:
-    """Runs the checks of this module on float32 (V, 3) vertices and int64 (F, 3) faces (shapes checked
-    by as_mesh_arrays) and returns what the bake needs (see the module docstring); None for a mesh that
+def surface_checks(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> MeshChecks | None:
+    """Runs the surface checks of this module (seams, winding, duplicates, open surfaces) on float32
+    (V, 3) vertices and int64 (F, 3) faces (shapes checked by as_mesh_arrays; the values by
+    prepare_mesh, and on the command line by cgaprt.mesh.checked_mesh) and returns what the bake needs (see the module docstring); None for a mesh that
     prepare_mesh refuses (a face index out of range, a non-finite vertex), which names the problem."""
     import trimesh
 
@@ -113,9 +116,7 @@ def check_mesh(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> 
 def prepare(vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray | None, repair: bool = True):
     """(MeshChecks, _core.PreparedMesh): the checks, then the mesh as the bake traces it (the one place
     both are made, for the bake and for glTF export's normals). Arrays as as_mesh_arrays returns them."""
-    from . import _core
-
-    checks = check_mesh(vertices, faces, repair=repair)
+    checks = surface_checks(vertices, faces, repair=repair)
     if checks is None:
         _core.prepare_mesh(vertices, faces, normals)  # raises, naming the bad index or coordinate
     return checks, _core.prepare_mesh(vertices, checks.faces, normals, weld=checks.weld, two_sided=checks.two_sided,

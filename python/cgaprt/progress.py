@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import sys
 
+from tqdm import tqdm
+
 
 def writes_to_terminal() -> bool:
     isatty = getattr(sys.stderr, "isatty", None)
@@ -13,6 +15,4 @@ def writes_to_terminal() -> bool:
 
 def progress_bar(enabled: bool = True, **tqdm_options):
     """A tqdm bar on stderr, disabled unless `enabled` and stderr is a terminal."""
-    from tqdm import tqdm
-
     return tqdm(disable=not (enabled and writes_to_terminal()), **tqdm_options)

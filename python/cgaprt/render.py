@@ -134,7 +134,8 @@ def frame_mesh(
     return camera(dist)
 
 
-def _check_mesh(vertices, faces):
+def _gl_buffers(vertices, faces):
+    """The vertex (float32) and index (uint32) buffers of a mesh, its values checked for drawing."""
     v = np.ascontiguousarray(vertices, dtype=np.float32)
     f = np.ascontiguousarray(faces)
     if v.ndim != 2 or v.shape[1] != 3 or v.shape[0] == 0:
@@ -233,7 +234,7 @@ def render_prt(vertices, faces, transfer, light, size=(640, 480), camera: Camera
 
     vertices (V, 3), faces (F, 3), transfer (V, n^2), light (n^2, 3) or (n^2,) (same cs_phase as
     the transfer). Returns linear RGBA float32 (H, W, 4), alpha = coverage."""
-    v, f = _check_mesh(vertices, faces)
+    v, f = _gl_buffers(vertices, faces)
     size = _check_size(size)
     t = np.asarray(transfer, dtype=np.float32)
     if t.ndim != 2 or t.shape[0] != v.shape[0]:
@@ -257,7 +258,7 @@ def render_prt(vertices, faces, transfer, light, size=(640, 480), camera: Camera
 
 def render_colors(vertices, faces, colors, size=(640, 480), camera: Camera | None = None, **frame_kw) -> np.ndarray:
     """Render given per-vertex linear RGB colours (V, 3), interpolated. Returns (H, W, 4) float32."""
-    v, f = _check_mesh(vertices, faces)
+    v, f = _gl_buffers(vertices, faces)
     size = _check_size(size)
     c = np.asarray(colors, dtype=np.float32)
     if c.shape != v.shape:

@@ -28,8 +28,15 @@ from pathlib import Path
 
 import numpy as np
 
-from . import atomic, backend, lights, paper_data
+from . import atomic, lights, paper_data
 from .conventions import cs_phase_signs, lm_of_index
+from .envmap import project_envmap
+from .io_json import as_rgb
+from .plotting import pyplot
+from .progress import progress_bar
+from .projection import project_function
+from .rotate import rotate
+from .rotor import Rotor
 
 BANDS_RANGE = (3, 4, 5, 6)
 PROBES = ("probes/grace_probe.hdr", "probes/stpetersangular.hdr", "probes/uffizi.hdr")
@@ -50,6 +57,16 @@ def _window_light(d: np.ndarray) -> np.ndarray:
     return np.stack([a + 0.3 * b, a * 0.8 + b * 0.7, a * 0.6 + b], -1)
 
 
+def _project(f, bands: int) -> np.ndarray:
+    """(n^2, 3) coefficients of a built-in light (a function of directions)."""
+    return as_rgb(project_function(f, bands, samples=lights.PAPER_LIGHT_SAMPLES), "projected coefficients")
+
+
+def _rotate(coeffs: np.ndarray, q, method: str) -> np.ndarray:
+    """(n^2, 3) coefficients rotated by the rotor q (w, x, y, z; normalised as cgaprt.Rotor)."""
+    return as_rgb(rotate(as_rgb(coeffs), Rotor.from_array(q), method=method), f"rotated coefficients ({method})")
+
+
 def _lights(data_dir: str | None, bands: int) -> dict[str, np.ndarray]:
     """name -> (n^2, 3) coefficients without the CS phase, at `bands` bands."""
     out: dict[str, np.ndarray] = {}
@@ -57,11 +74,11 @@ def _lights(data_dir: str | None, bands: int) -> dict[str, np.ndarray]:
         for rel in PROBES:
             path = os.path.join(data_dir, "env", rel)
             if os.path.isfile(path):
-                out[Path(rel).stem] = backend.project_envmap(path, bands)
+                out[Path(rel).stem] = as_rgb(project_envmap(path, bands), f"coefficients of {path!r}")
     if len(out) < 3:
-        out["paper light (eq. 29)"] = backend.project_function(lights.paper_light, bands, samples=200_000)
-        out["built-in sun and sky"] = backend.project_function(_sun_and_sky, bands, samples=200_000)
-        out["built-in windows"] = backend.project_function(_window_light, bands, samples=200_000)
+        out["paper light (eq. 29)"] = _project(lights.paper_light, bands)
+        out["built-in sun and sky"] = _project(_sun_and_sky, bands)
+        out["built-in windows"] = _project(_window_light, bands)
     return dict(list(out.items())[:3])
 
 
@@ -74,12 +91,12 @@ def _fmt(v) -> str:
 
 
 def table2() -> tuple[list[str], dict]:
-    light = backend.project_function(lights.paper_light, 3, samples=200_000)
-    q = backend.rotor_from_axis_angle((0, 1, 0), 190.0)
+    light = _project(lights.paper_light, 3)
+    q = Rotor.from_axis_angle((0, 1, 0), 190.0, degrees=True).as_array()
     signs = cs_phase_signs(3)
     c = light[:, 0] * signs
-    paper = backend.rotate(light, q, "paper")[:, 0] * signs
-    exact = backend.rotate(light, q, "exact")[:, 0] * signs
+    paper = _rotate(light, q, "paper")[:, 0] * signs
+    exact = _rotate(light, q, "exact")[:, 0] * signs
     lines = [
         "## Table 2: light coefficients of equation 29 (3 bands, WITH the Condon-Shortley phase, as printed)",
         "",
@@ -118,8 +135,6 @@ def _find_bench(root: Path) -> Path | None:
 
 
 def table3(quick: bool, progress: bool) -> tuple[list[str], dict]:
-    from .progress import progress_bar
-
     rng = np.random.default_rng(3)
     min_time = 0.05 if quick else 0.3
     batch = 1000 if quick else 20000
@@ -127,17 +142,15 @@ def table3(quick: bool, progress: bool) -> tuple[list[str], dict]:
     methods = ("exact", "paper", "ivanic")
     for bands in progress_bar(progress, iterable=BANDS_RANGE, desc="Table 3 timings"):
         c = rng.normal(size=(bands * bands, 3))
-        q = backend.normalise_rotor(rng.normal(size=4))
-        single = {m: _time_per_call(lambda m=m: backend.rotate(c, q, m), min_time) * 1e3 for m in methods}
+        q = Rotor.from_array(rng.normal(size=4)).as_array()
+        single = {m: _time_per_call(lambda m=m: _rotate(c, q, m), min_time) * 1e3 for m in methods}
         batched = {}
-        import cgaprt
-
         many = rng.normal(size=(batch, bands * bands, 3))
         qs = rng.normal(size=(batch, 4))
         qs /= np.linalg.norm(qs, axis=1, keepdims=True)
         for m in methods:
             try:
-                batched[m] = _time_per_call(lambda m=m: cgaprt.rotate(many, qs, method=m), min_time) * 1e3 / batch
+                batched[m] = _time_per_call(lambda m=m: rotate(many, qs, method=m), min_time) * 1e3 / batch
             except Exception:  # batched rotors not supported by this build's rotate
                 batched[m] = float("nan")
         results[bands] = {"single_ms": single, "batched_ms": batched}
@@ -184,8 +197,8 @@ def table7(light_sets: dict[str, np.ndarray]) -> tuple[list[str], dict]:
     ]
     out = {}
     for rotor, printed in paper_data.TABLE7:
-        q = backend.normalise_rotor(rotor)
-        vals = [mse_percent(backend.rotate(light_sets[n], q, "paper"), backend.rotate(light_sets[n], q, "exact")) for n in names]
+        q = Rotor.from_array(rotor).as_array()
+        vals = [mse_percent(_rotate(light_sets[n], q, "paper"), _rotate(light_sets[n], q, "exact")) for n in names]
         out[str(rotor)] = vals
         # + 0.0: a printed -0 component reads as "0" (the rotor is the same)
         lines.append(f"| [{', '.join(f'{v + 0.0:g}' for v in rotor)}] | {printed:g} | " + " | ".join(f"{v:.2f}" for v in vals) + " |")
@@ -194,8 +207,6 @@ def table7(light_sets: dict[str, np.ndarray]) -> tuple[list[str], dict]:
 
 
 def axis_tables(data_dir, quick: bool, progress: bool) -> tuple[list[str], dict]:
-    from .progress import progress_bar
-
     step = 10 if quick else 1
     angles = np.arange(0, 361, step, dtype=float)
     axes = {"y": (0.0, 1.0, 0.0), "x": (1.0, 0.0, 0.0), "z": (0.0, 0.0, 1.0)}
@@ -211,8 +222,8 @@ def axis_tables(data_dir, quick: bool, progress: bool) -> tuple[list[str], dict]
                 light = light_by_bands[bands][name]
                 vals = []
                 for a in angles:
-                    q = backend.rotor_from_axis_angle(axis, a)
-                    vals.append(mse_percent(backend.rotate(light, q, "paper"), backend.rotate(light, q, "exact")))
+                    q = Rotor.from_axis_angle(axis, a, degrees=True).as_array()
+                    vals.append(mse_percent(_rotate(light, q, "paper"), _rotate(light, q, "exact")))
                 curves[(ax_name, bands, k)] = np.array(vals)
                 bar.update()
     bar.close()
@@ -239,8 +250,6 @@ def axis_tables(data_dir, quick: bool, progress: bool) -> tuple[list[str], dict]
 
 
 def _plot(path: Path, t2: dict, axis_data: dict) -> None:
-    from .plotting import pyplot
-
     plt = pyplot()
 
     fig, axs = plt.subplots(1, 4, figsize=(18, 4.2))
@@ -284,8 +293,6 @@ def run(out_dir: str | os.PathLike, data_dir: str | None = None, progress: bool 
     if data_dir is not None and not os.path.isdir(os.path.join(data_dir, "env")):
         raise ValueError(f"data: {data_dir} has no env/ folder of light probes (omit it for the built-in lights)")
     data_dir = None if builtin_lights else default_data_dir() if data_dir is None else data_dir
-    from .plotting import pyplot
-
     pyplot()  # before any work: a missing matplotlib is one line, not minutes then a failure
     with atomic.staged_directory(out_dir) as stage:
         l2, t2 = table2()

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core, validate
+from ._meta import MAX_BANDS
 from .conventions import bands_from_count, cs_phase_signs
 
 
@@ -27,8 +28,8 @@ def sh_eval(dirs, bands: int, cs_phase: bool = False, threads: int = 0) -> np.nd
     The kernel is generated from specs/sh_eval.cga for 1..cgaprt.MAX_BANDS bands. threads: worker
     threads for large inputs (0: all cores; inputs under 65,536 directions use one).
     """
-    if isinstance(bands, bool) or not isinstance(bands, (int, np.integer)) or not 1 <= bands <= _core.max_bands:
-        raise ValueError(f"bands must be an integer in 1..{_core.max_bands}, got {bands!r}")
+    if isinstance(bands, bool) or not isinstance(bands, (int, np.integer)) or not 1 <= bands <= MAX_BANDS:
+        raise ValueError(f"bands must be an integer in 1..{MAX_BANDS}, got {bands!r}")
     if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 0:
         raise ValueError(f"threads must be a non-negative integer (0: all cores), got {threads!r}")
     d = _float_array(dirs, "dirs")

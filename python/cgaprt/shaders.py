@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from importlib import resources
 
+from .conventions import bands_from_count
+
 # The PRT vertex shader: the generated snippet (generated/glsl/sh_eval.glsl, from specs/sh_eval.cga)
 # provides cgaprt_prt_shadeN(t, light) = sum_i t[i] * light[i]; only the buffer fetch is written here.
 _PRT_VERT = """
@@ -59,8 +61,6 @@ def generated_snippet(name: str) -> str:
 
 def prt_program(n2: int) -> tuple[str, str]:
     """(vertex, fragment) source of the PRT program for n2 = bands^2 coefficients."""
-    from .conventions import bands_from_count
-
     bands = bands_from_count(n2, "transfer vector")
     return _PRT_VERT.format(snippet=generated_snippet("sh_eval.glsl"), n2=n2, bands=bands), _FRAG
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 import numbers
 import os
 
+from ._meta import MAX_BANDS
+
 # More threads than this is a typo, not a machine: each thread reserves its stack up front.
 MAX_THREADS = 1024
 # Bake sphere samples: past a million the shared sample table (n^2 + 4 floats per sample) alone is
@@ -31,9 +33,7 @@ def integer(name: str, value, lo: int, hi: int | None = None, why: str = "") -> 
 
 def bands(value, max_bands: int | None = None) -> int:
     """A band count this build has kernels for (1..cgaprt.MAX_BANDS)."""
-    if max_bands is None:
-        from . import MAX_BANDS as max_bands
-    return integer("bands", value, 1, max_bands,
+    return integer("bands", value, 1, MAX_BANDS if max_bands is None else max_bands,
                    " (this build's kernels; rebuild with CGAPRT_BANDS for more)")
 
 

@@ -18,8 +18,12 @@ import webbrowser
 from importlib import resources
 from pathlib import Path
 
+from typing import Callable
+
 import numpy as np
 
+from . import render, shading
+from .engine_formats import to_y_up
 from .gltf import read_gltf
 
 __all__ = ["ViewerServer", "view_config", "DEFAULT_SIZE", "DEFAULT_VIEW"]
@@ -34,8 +38,6 @@ _PAGE = {"/": ("index.html", "text/html; charset=utf-8"), "/index.html": ("index
 def view_config(scene: dict, light: np.ndarray, size=DEFAULT_SIZE, view=DEFAULT_VIEW, exposure: float | None = None,
                 tonemap: str = "clamp", background: str = "env") -> dict:
     """The page's config.json for a read_gltf() scene and a (n^2, 3) light in the glTF frame."""
-    from . import render, shading
-
     bands = int(scene["info"]["bands"])
     cam = render.frame_mesh(scene["positions"], size, azimuth_deg=view[0], elevation_deg=view[1], up="y")
     vp = cam.mvp()
@@ -58,13 +60,11 @@ def view_config(scene: dict, light: np.ndarray, size=DEFAULT_SIZE, view=DEFAULT_
     }
 
 
-def _light_of(scene: dict, env: str | None, path: Path) -> np.ndarray:
-    """(n^2, 3) light in the glTF frame: --env (projected), else the file's cgaprt_light."""
-    from . import backend, engine_formats
-
+def _light_of(scene: dict, light: Callable[[int], np.ndarray] | None, path: Path) -> np.ndarray:
+    """(n^2, 3) light in the glTF frame: light(bands) (z-up, turned y-up here), else the file's cgaprt_light."""
     bands = int(scene["info"]["bands"])
-    if env is not None:
-        return engine_formats.to_y_up(backend.project_light(env, bands)[0])
+    if light is not None:
+        return to_y_up(light(bands))
     doc = scene["light"]
     if doc is None:
         raise ValueError(f"{path}: holds no light (export it with --coeffs or --env), and no --env was given")
@@ -83,17 +83,21 @@ class _Server(http.server.ThreadingHTTPServer):
 
 
 class ViewerServer:
-    """The viewer's HTTP server on 127.0.0.1 (``port=0``: any free port). ``url`` once started."""
+    """The viewer's HTTP server on 127.0.0.1 (``port=0``: any free port). ``url`` once started.
 
-    def __init__(self, glb, env: str | None = None, port: int = 8123, size=DEFAULT_SIZE, view=DEFAULT_VIEW,
-                 exposure: float | None = None, tonemap: str = "clamp", background: str = "env"):
+    light: None shows the light stored in the .glb; otherwise a function of the scene's band count
+    giving (n^2, 3) radiance coefficients in cgaprt's z-up frame without the Condon-Shortley phase
+    (`cgaprt view --env` passes the projection of its environment)."""
+
+    def __init__(self, glb, light: Callable[[int], np.ndarray] | None = None, port: int = 8123, size=DEFAULT_SIZE,
+                 view=DEFAULT_VIEW, exposure: float | None = None, tonemap: str = "clamp", background: str = "env"):
         path = Path(os.fspath(glb))
         if path.suffix.lower() != ".glb":
             raise ValueError(f"{path}: the viewer reads .glb files (write one with cgaprt export -o SCENE.glb)")
         scene = read_gltf(path)  # ValueError naming the file if it is not a cgaprt export
         self._glb = path.read_bytes()
-        light = _light_of(scene, env, path)
-        self.config = view_config(scene, light, size, view, exposure, tonemap, background)
+        rgb = _light_of(scene, light, path)
+        self.config = view_config(scene, rgb, size, view, exposure, tonemap, background)
         self._files = {name: resources.files("cgaprt").joinpath("web", name).read_bytes() for name, _ in _PAGE.values()}
         self._glsl = {n: resources.files("cgaprt").joinpath("glsl", f"{n}.glsl").read_bytes() for n in _GLSL}
         handler = self._handler()

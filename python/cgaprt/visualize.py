@@ -23,10 +23,13 @@ from pathlib import Path
 
 import numpy as np
 
-from . import atomic, backend
+from . import atomic
 from .conventions import lm_of_index
+from .plotting import pyplot
+from .rotor import Rotor
+from .sh import sh_eval
 
-DEFAULT_ROTOR = backend.rotor_from_axis_angle((0.0, 1.0, 0.0), 190.0)
+DEFAULT_ROTOR = Rotor.from_axis_angle((0.0, 1.0, 0.0), 190.0, degrees=True).as_array()
 BAND1_AXES = {-1: np.array([0.0, 1.0, 0.0]), 0: np.array([0.0, 0.0, 1.0]), 1: np.array([1.0, 0.0, 0.0])}  # a = e2, e3, e1
 
 
@@ -38,10 +41,15 @@ def lobe_directions(bands: int) -> np.ndarray:
         l, m = lm_of_index(i)
         phi = 0.0 if m >= 0 else np.pi / (2 * abs(m))
         dirs = np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], -1)
-        vals = backend.sh_eval(dirs, l + 1)[:, i]
+        vals = _sh(dirs, l + 1)[:, i]
         out[i] = dirs[int(np.argmax(vals))]
     out[0] = (0.0, 0.0, 1.0)  # Y00 is constant: any direction; +z by convention
     return out
+
+
+def _sh(dirs: np.ndarray, bands: int) -> np.ndarray:
+    """(N, 3) unit directions -> (N, n^2) real orthonormal SH values (no Condon-Shortley phase)."""
+    return np.asarray(sh_eval(np.ascontiguousarray(dirs, dtype=np.float64), int(bands)))
 
 
 def _sphere_grid(n_theta=48, n_phi=96):
@@ -51,8 +59,6 @@ def _sphere_grid(n_theta=48, n_phi=96):
 
 
 def _figure():
-    from .plotting import pyplot
-
     return pyplot()
 
 
@@ -74,7 +80,7 @@ def _style(ax, lim, title):
 
 def band1_spheres(path: Path, rotor: np.ndarray) -> None:
     plt = _figure()
-    rmat = backend.rotor_matrix(rotor)
+    rmat = Rotor.from_array(rotor).matrix()
     dirs = _sphere_grid(24, 48)
     fig = plt.figure(figsize=(12, 4.4))
     for k, m in enumerate((-1, 0, 1)):
@@ -105,11 +111,11 @@ def lobes(path: Path, bands: int, rotor: np.ndarray | None) -> None:
     flat = dirs.reshape(-1, 3)
     p = lobe_directions(bands)
     if rotor is not None:
-        rmat = backend.rotor_matrix(rotor)
-        y = backend.sh_eval(flat @ rmat, bands)  # Y_i(R^-1 s): rows s, R^-1 s = s R
+        rmat = Rotor.from_array(rotor).matrix()
+        y = _sh(flat @ rmat, bands)  # Y_i(R^-1 s): rows s, R^-1 s = s R
         lines = p @ rmat.T
     else:
-        y = backend.sh_eval(flat, bands)
+        y = _sh(flat, bands)
         lines = p
     cols = 2 * bands - 1
     fig = plt.figure(figsize=(1.9 * cols, 1.9 * bands + 0.5))
@@ -136,7 +142,7 @@ def run(out_dir: str | os.PathLike, bands: int = 3, rotor=None, method: str | No
     command line's shared rotation options and only named in the figures' notes."""
     if not 1 <= int(bands) <= 8:
         raise ValueError(f"visualize draws 1 to 8 bands, got {bands}")
-    q = DEFAULT_ROTOR if rotor is None else backend.normalise_rotor(rotor)
+    q = DEFAULT_ROTOR if rotor is None else Rotor.from_array(rotor).as_array()
     # "overflow encountered in dot" was raised inside this drawing in two of five full test runs
     # (never alone; cause not found); plotting is not numerics cgaprt reports, so floating-point
     # warnings are not errors here.

@@ -28,7 +28,13 @@ import time
 from contextlib import nullcontext
 from pathlib import Path
 
-from . import atomic
+from .. import atomic
+from .._meta import MAX_BANDS
+from ..bake import DEFAULT_MODE, MODES
+from ..cluster import connect
+from ..conventions import UP_AXES
+from .errors import one_line
+from .inputs import bake_mesh_file
 
 try:
     import tomllib
@@ -39,7 +45,7 @@ __all__ = ["run", "FIELDS"]
 
 FIELDS = {"name": str, "mesh": str, "mode": str, "bands": int, "samples": int, "bounces": int, "albedo": float,
           "up": str, "seed": int, "repair": bool}
-DEFAULTS = {"mode": "shadowed", "bands": 3, "samples": 1024, "bounces": 1, "albedo": 1.0, "up": None, "seed": 0,
+DEFAULTS = {"mode": DEFAULT_MODE, "bands": 3, "samples": 1024, "bounces": 1, "albedo": 1.0, "up": None, "seed": 0,
             "repair": True}
 
 
@@ -91,9 +97,6 @@ def load_job(path: str | os.PathLike) -> list[dict]:
 
 
 def _check_entry(e: dict) -> None:
-    from . import MAX_BANDS
-    from .bake import MODES
-
     for key, kind in FIELDS.items():
         value = e[key]
         accepted = (int, float) if kind is float else kind  # TOML writes 1 for 1.0
@@ -109,16 +112,13 @@ def _check_entry(e: dict) -> None:
     for key, low in (("samples", 1), ("bounces", 1), ("seed", 0)):
         if e[key] < low:
             raise ValueError(f"{key}: must be >= {low}, got {e[key]}")
-    if e["up"] not in (None, "z", "y"):
-        raise ValueError(f"up: must be 'z' or 'y', got {e['up']!r}")
+    if e["up"] is not None and e["up"] not in UP_AXES:
+        raise ValueError(f"up: must be {' or '.join(map(repr, UP_AXES))}, got {e['up']!r}")
 
 
 def run(job: str | os.PathLike, out_dir: str | os.PathLike, scheduler=None, progress: bool = True) -> dict:
     """Bake every entry of `job` into `out_dir` (created if missing) and write summary.json there;
     returns the summary. scheduler: as cgaprt.bake (one connection for the whole job)."""
-    from . import backend
-    from .cli import _one_line
-
     entries = load_job(job)
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
@@ -128,8 +128,6 @@ def run(job: str | os.PathLike, out_dir: str | os.PathLike, scheduler=None, prog
     t_job = time.perf_counter()
     connection = nullcontext(None)
     if scheduler is not None:
-        from .cluster import connect
-
         connection = connect(scheduler)
     records = []
     with connection as client:
@@ -140,9 +138,9 @@ def run(job: str | os.PathLike, out_dir: str | os.PathLike, scheduler=None, prog
             t0 = time.perf_counter()
             try:
                 _check_entry(e)
-                t, mesh, _ = backend.bake_mesh_file(e["mesh"], out / rec["output"], e["bands"], e["mode"], e["samples"],
-                                                    bounces=e["bounces"], albedo=e["albedo"], seed=e["seed"], up=e["up"],
-                                                    progress=progress, scheduler=client, repair=e["repair"])
+                t, mesh, _ = bake_mesh_file(e["mesh"], out / rec["output"], e["bands"], e["mode"], e["samples"],
+                                            bounces=e["bounces"], albedo=e["albedo"], seed=e["seed"], up=e["up"],
+                                            progress=progress, scheduler=client, repair=e["repair"])
                 rays = int(t.info["occlusion_rays"]) + int(t.info["intersection_rays"])
                 rec.update(up=t.info["mesh_up"], vertices=len(mesh.vertices), occlusion_rays=int(t.info["occlusion_rays"]),
                            intersection_rays=int(t.info["intersection_rays"]), bake_seconds=float(t.info["seconds"]),
@@ -151,7 +149,7 @@ def run(job: str | os.PathLike, out_dir: str | os.PathLike, scheduler=None, prog
             except Exception as exc:  # reported by name; the other entries still run
                 if os.environ.get("CGAPRT_DEBUG"):
                     raise
-                rec.update(status="error", output=None, error=_one_line(exc))
+                rec.update(status="error", output=None, error=one_line(exc))
                 print(f"{e['name']}: error: {rec['error']}", flush=True)
             rec["seconds"] = time.perf_counter() - t0
             records.append(rec)

@@ -1,4 +1,5 @@
-"""A plain numeric reference implementation of G(4,1) — the tests' ground truth.
+"""A plain numeric reference implementation of G(4,1) — the tests' ground truth (a test helper, not
+part of the package; it uses the installed kernel generator's algebra tables, cgaprt.generator).
 
 Dense: a multivector is a float64 array of shape (..., 32) indexed by blade bitmap (the tables of
 cgaprt/generator/algebra.py; cross-checked against the `clifford` package in the tests). Every
@@ -9,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .generator import algebra, cga
+from cgaprt.generator import algebra, cga
 
 N = algebra.BLADE_COUNT
 
@@ -189,8 +190,8 @@ def evaluate_spec(path, inputs: dict) -> dict:
     rotors via NumericAlgebra.rotor). Returns {output name: MV}."""
     from pathlib import Path
 
-    from .generator.spec_eval import expand_spec
-    from .generator.spec_parser import parse_spec
+    from cgaprt.generator.spec_eval import expand_spec
+    from cgaprt.generator.spec_parser import parse_spec
 
     text = Path(path).read_text(encoding="utf-8")
     return expand_spec(parse_spec(text, str(path)), NumericAlgebra, inputs).outputs
