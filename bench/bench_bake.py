@@ -25,7 +25,7 @@ import numpy as np
 
 import cgaprt
 from cgaprt import _core
-from cgaprt.reproduce import default_data_dir
+from cgaprt.apps.reproduce import default_data_dir
 
 DATA = Path(default_data_dir()) / "mesh"
 MESHES = {"bunny": "glmark2-bunny.obj", "dragon": "dragon_vrip_res2.ply.gz"}

@@ -8,7 +8,7 @@ Measures, per row, native minimum, dispatched minimum and the ratio dispatched /
 the dispatched build is slower):
 - rotation: every row of ``bench_rotate --quick`` (ns per rotation);
 - evaluation: every row of ``bench_sh_eval`` (ns per direction; batched and one call per direction);
-- bake: cgaprt.bake of cgaprt.assets.demo_scene(), bands 3, shadowed and interreflected (1 bounce),
+- bake: cgaprt.bake of cgaprt.apps.assets.demo_scene(), bands 3, shadowed and interreflected (1 bounce),
   on 2 threads and on 1 (info["seconds"], the C++ bake including the Embree scene build), best of
   --bake-repeat per process.
 The C++ rows come from two CMake trees configured with -DCGAPRT_NATIVE=ON (-march=native, FP
@@ -32,7 +32,7 @@ BUILDS = ("native", "dispatched")
 BAKE_CHILD = r"""
 import json, sys
 import cgaprt
-from cgaprt import assets
+from cgaprt.apps import assets
 cfg = json.loads(sys.argv[1])
 m = assets.demo_scene()
 out = {"isa_level": cgaprt.ISA_LEVEL, "rows": {}}

@@ -1,4 +1,4 @@
-"""Benchmark of the bake on a Dask cluster (cgaprt.cluster) against the local bake, and a model of big bakes.
+"""Benchmark of the bake on a Dask cluster (cgaprt.prt.cluster) against the local bake, and a model of big bakes.
 
 For each mesh (bunny, dragon) and mode (shadowed; interreflected with 1 bounce, albedo 0.8) the same bake
 runs locally on 1 and 2 threads and on LocalClusters of 1 and 2 worker processes (one task slot and one
@@ -31,8 +31,8 @@ from pathlib import Path
 import numpy as np
 
 import cgaprt
-from cgaprt.cluster import auto_chunk_size
-from cgaprt.reproduce import default_data_dir
+from cgaprt.prt.cluster import auto_chunk_size
+from cgaprt.apps.reproduce import default_data_dir
 
 DATA = Path(default_data_dir()) / "mesh"
 MESHES = {"bunny": "glmark2-bunny.obj", "dragon": "dragon_vrip_res2.ply.gz"}

@@ -23,8 +23,8 @@ import numpy as np
 
 import cgaprt
 from cgaprt import _core
-from cgaprt.mesh_checks import surface_checks
-from cgaprt.reproduce import default_data_dir
+from cgaprt.io.mesh_checks import surface_checks
+from cgaprt.apps.reproduce import default_data_dir
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
 from path_tracer import trace  # noqa: E402

@@ -1,6 +1,6 @@
 """Benchmark: SH projection of a 1024 x 512 lat-long environment map (EXR).
 
-Uses <data>/env/blender/*.exr (<data> = $CGAPRT_DATA, else the data folder beside the clone: cgaprt.reproduce.default_data_dir)
+Uses <data>/env/blender/*.exr (<data> = $CGAPRT_DATA, else the data folder beside the clone: cgaprt.apps.reproduce.default_data_dir)
 when present, else writes a synthetic 1024 x 512 DWAB EXR (OpenEXR package) or uses a
 synthetic array. Prints one JSON object: load and projection times in milliseconds (median of
 `--repeat` runs) per file, band count and thread count.
@@ -22,7 +22,7 @@ import time
 import numpy as np
 
 import cgaprt
-from cgaprt.reproduce import default_data_dir
+from cgaprt.apps.reproduce import default_data_dir
 
 
 def blender_maps() -> list[str]:

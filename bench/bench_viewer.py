@@ -52,7 +52,7 @@ def _two_bunnies(d: Path) -> Path | None:
 def measure(glb: Path, seconds: float, size, screenshot: Path | None = None) -> dict:
     from playwright.sync_api import sync_playwright
 
-    from cgaprt.view import ViewerServer
+    from cgaprt.render.viewer import ViewerServer
 
     server = ViewerServer(glb, port=0, size=size).start()
     try:
@@ -89,7 +89,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         d = Path(tmp)
         _cgaprt("demo", "-o", d / "demo", "--size", "64x48", "--samples", "256", "--no-progress")
-        from cgaprt.gltf import read_gltf
+        from cgaprt.io.gltf import read_gltf
 
         for name, glb in (("demo scene", d / "demo" / "scene.glb"), ("two bunnies", _two_bunnies(d))):
             if glb is None:

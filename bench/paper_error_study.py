@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 import cgaprt
-from cgaprt.reproduce import default_data_dir
+from cgaprt.apps.reproduce import default_data_dir
 
 DEFAULT_MAPS = ["probes/uffizi.hdr", "probes/pisa.hdr", "blender/city.exr", "blender/courtyard.exr", "pmndrs/venice.exr"]
 AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}

@@ -20,7 +20,7 @@ def api():
 
 
 def gl_available() -> bool:
-    from cgaprt import render
+    from cgaprt.render import renderer as render
 
     try:
         render.gl_context()

@@ -12,7 +12,7 @@ import sys
 import numpy as np
 
 import cgaprt
-from cgaprt import assets
+from cgaprt.apps import assets
 
 
 def _digest(a) -> str:

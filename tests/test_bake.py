@@ -9,7 +9,7 @@ import pytest
 import trimesh
 
 import cgaprt
-from cgaprt.conventions import cs_phase_signs, lm_of_index
+from cgaprt.core.conventions import cs_phase_signs, lm_of_index
 from sh_reference import real_sh_scipy
 
 
@@ -283,7 +283,7 @@ def test_ray_queries_agree(query):
 
 
 def test_progress_callback_and_bar(capsys, monkeypatch):
-    from cgaprt import progress
+    from cgaprt.prt import progress
 
     v, f, n = unit_sphere(3)
     calls = []

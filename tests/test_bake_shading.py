@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import cgaprt
-from cgaprt.conventions import cs_phase_signs
+from cgaprt.core.conventions import cs_phase_signs
 
 
 @pytest.mark.parametrize("dtype", [np.float32, np.float64])

@@ -11,9 +11,10 @@ import sys
 import numpy as np
 import pytest
 
-from cgaprt import cli, lights
-from cgaprt.conventions import cs_phase_signs
-from cgaprt.io_json import read_coefficients
+from cgaprt import cli
+from cgaprt.apps import lights
+from cgaprt.core.conventions import cs_phase_signs
+from cgaprt.io.coefficients import read_coefficients
 from cli_fixtures import api, requires_gl  # noqa: F401  (fixture)
 import cli_reference as ref
 
@@ -205,7 +206,7 @@ def test_bad_meshes(capsys, tmp_path, api, content, name):  # noqa: F811
 
 
 def test_check_mesh_rejects_out_of_range_faces():
-    from cgaprt.mesh import checked_mesh as check_mesh
+    from cgaprt.io.mesh import checked_mesh as check_mesh
 
     v = np.zeros((3, 3))
     with pytest.raises(ValueError, match="out of range"):
@@ -276,7 +277,7 @@ def test_bake_and_render_builtin(capsys, tmp_path, api):  # noqa: F811
 def test_bake_up_y_rotates_a_y_up_mesh_into_the_light_frame(capsys, tmp_path, api):  # noqa: F811
     """A y-up file baked with --up y gives the transfer of the same scene stored z-up; render takes
     the axis from the transfer and refuses a different one."""
-    from cgaprt import assets
+    from cgaprt.apps import assets
 
     scene = assets.demo_scene()
     v = np.asarray(scene.vertices)
@@ -358,7 +359,7 @@ def test_angles_radians_in_python_degrees_on_the_command_line_and_both_explicit(
     args = cli.build_parser().parse_args(["rotate", "c.json", "-o", "o.json", "--euler-xyz", "10,20,30"])
     np.testing.assert_allclose(rotor_of(args), cgaprt.Rotor.from_euler_xyz(10, 20, 30, degrees=True).as_array(),
                                atol=1e-15)
-    doc = inspect.getdoc(cgaprt.conventions)
+    doc = inspect.getdoc(cgaprt.core.conventions)
     assert "radians" in doc and "degrees" in doc  # the one place that says which
 
 

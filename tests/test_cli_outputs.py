@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from cgaprt import cli, visualize
+from cgaprt import cli
+from cgaprt.apps import visualize
 from cli_fixtures import DATA, api, requires_gl  # noqa: F401  (fixture)
 from conftest import NO_DATA_REASON
 
@@ -52,7 +53,7 @@ def test_visualize_refuses_a_png_name(capsys, tmp_path):
 
 
 def test_sh_index_labels_print_as_plain_numbers():
-    from cgaprt.conventions import lm_of_index
+    from cgaprt.core.conventions import lm_of_index
 
     assert f"{lm_of_index(np.int64(5))}" == "(2, -1)"  # the reproduce.png tick labels
 

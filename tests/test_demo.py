@@ -7,7 +7,9 @@ import pytest
 from PIL import Image
 
 import cgaprt
-from cgaprt import cli, demo, lights, paper_data, render
+from cgaprt import cli
+from cgaprt.apps import demo, lights, paper_data
+from cgaprt.render import renderer as render
 from cli_fixtures import api, requires_gl  # noqa: F401  (fixture)
 import cli_reference as ref
 

@@ -1,4 +1,4 @@
-"""The bake on a Dask cluster (cgaprt.cluster): bit-identical to the local bake for every mode, chunk
+"""The bake on a Dask cluster (cgaprt.prt.cluster): bit-identical to the local bake for every mode, chunk
 size and a worker killed mid-bake; clear errors for a bad scheduler; bake-many with a broken entry.
 One LocalCluster of 2 worker processes (1 task slot each) serves the whole module."""
 import json

@@ -1,4 +1,4 @@
-"""SH light in engine conventions (cgaprt/engine_formats.py), checked by three.js's own code under node
+"""SH light in engine conventions (cgaprt/io/engine_formats.py), checked by three.js's own code under node
 and by the independent scipy SH reference."""
 import json
 
@@ -8,8 +8,8 @@ import pytest
 import cgaprt
 from conftest import cli_process
 import node_tools
-from cgaprt.engine_formats import FORMATS, Y_UP_MATRIX, Y_UP_ROTOR, detect_format, from_format, from_y_up, to_format, to_y_up
-from cgaprt.io_json import Coefficients, write_coefficients
+from cgaprt.io.engine_formats import FORMATS, Y_UP_MATRIX, Y_UP_ROTOR, detect_format, from_format, from_y_up, to_format, to_y_up
+from cgaprt.io.coefficients import Coefficients, write_coefficients
 from sh_reference import random_directions, real_sh_scipy
 
 # three.js's SphericalHarmonics3.getAt uses these 6-digit constants for Y_0 .. Y_8 (no CS phase).

@@ -16,7 +16,7 @@ from conftest import NO_DATA_REASON, SHARED_DATA
 from sh_reference import real_sh_scipy
 
 import cgaprt
-from cgaprt.conventions import cs_phase_signs
+from cgaprt.core.conventions import cs_phase_signs
 
 SHARED_ENV = str(SHARED_DATA / "env") if (SHARED_DATA / "env").is_dir() else None
 LAYOUT_SHAPES = {  # (width, height) of small test maps

@@ -1,4 +1,4 @@
-"""glTF 2.0 export (cgaprt/gltf.py, `cgaprt export`): validated by the Khronos glTF-Validator, read by
+"""glTF 2.0 export (cgaprt/io/gltf.py, `cgaprt export`): validated by the Khronos glTF-Validator, read by
 three.js's GLTFLoader, shaded the same in the y-up frame, and refusing bad input cleanly."""
 import json
 
@@ -8,8 +8,8 @@ import pytest
 import cgaprt
 from conftest import cli_process
 import node_tools
-from cgaprt.engine_formats import Y_UP_MATRIX, to_format
-from cgaprt.io_json import Coefficients, write_coefficients
+from cgaprt.io.engine_formats import Y_UP_MATRIX, to_format
+from cgaprt.io.coefficients import Coefficients, write_coefficients
 
 
 def _torus_on_plane():
@@ -76,7 +76,7 @@ def test_five_bands_pack_into_vec4_groups(tmp_path):
     g = cgaprt.read_gltf(cgaprt.export_gltf(tmp_path / "tri.glb", mesh, t))
     assert g["info"]["attributes"] == [f"_PRT_T{k}" for k in range(7)]  # 25 = 6 x 4 + 1
     z = np.array(t.coeffs, np.float64)
-    back = cgaprt.engine_formats.from_y_up(g["transfer"])
+    back = cgaprt.io.engine_formats.from_y_up(g["transfer"])
     assert np.allclose(back, z, atol=1e-6)
 
 
@@ -189,7 +189,7 @@ def test_gltf_scene_bakes_as_one_scene_and_exports_the_same_nodes(tmp_path):
     assert np.allclose(g["positions"], file_frame.vertices, atol=1e-5)  # world positions in the file's own frame
     box_in = trimesh_node_matrix(tmp_path / "in.glb", "box")
     assert np.allclose(g["meshes"][names.index("box")]["matrix"], box_in, atol=1e-6)
-    assert np.allclose(g["transfer"], cgaprt.engine_formats.to_y_up(t.coeffs.astype(np.float64)), atol=1e-6)
+    assert np.allclose(g["transfer"], cgaprt.io.engine_formats.to_y_up(t.coeffs.astype(np.float64)), atol=1e-6)
     if node_tools.available() is None:
         (report,) = node_tools.validate(tmp_path / "out.glb")
         assert (report["errors"], report["warnings"]) == (0, 0), report["messages"]

@@ -119,7 +119,7 @@ def test_arguments_are_checked_before_any_work(call, message):
 @requires_gl
 def test_render_size_the_renderer_cannot_allocate_is_a_clean_error():
     r = run_limited("""
-        from cgaprt import render
+        from cgaprt.render import renderer as render
         v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
         try:
             render.render_colors(v, np.array([[0, 1, 2]]), np.ones((3, 3)), size=(8192, 8192))

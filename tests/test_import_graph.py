@@ -1,5 +1,6 @@
 """The import graph of the Python package (python/cgaprt/**/*.py, read with ast, nothing imported):
-no cycle, no module importing the package root, no import of a cgaprt module hidden in a function.
+no cycle, no module importing the package root, no import of a cgaprt module hidden in a function,
+and the layer order of cgaprt/__init__.py: a module imports only from its own layer and the ones below.
 
 A module is named as Python names it (cgaprt.cli.args; a package by its __init__.py); relative
 imports are resolved. ``from X import n`` is an import of the module X.n when that is a module of
@@ -22,6 +23,19 @@ LAZY_THIRD_PARTY = {"matplotlib", "dask", "distributed", "trimesh", "moderngl", 
 # Compiled modules python/CMakeLists.txt installs at the top of the package (cgaprt/_core.py loads
 # the _core_<level> ones by name): leaves, outside the graph.
 EXTENSIONS = {"cgaprt._cpu"}
+
+
+# The layers, lowest first (cgaprt/__init__.py's docstring says what each holds).
+LAYERS = (("cgaprt._meta", "cgaprt._core"), ("cgaprt.core",), ("cgaprt.io",), ("cgaprt.prt",), ("cgaprt.render",),
+          ("cgaprt.apps",), ("cgaprt.cli",))
+MAX_CLI_LINES = 300  # the command line is split into modules no longer than this
+
+
+def _layer(module: str) -> int:
+    for level, prefixes in enumerate(LAYERS):
+        if any(module == p or module.startswith(p + ".") for p in prefixes):
+            return level
+    raise LookupError(f"{module} is in no layer of LAYERS")
 
 
 def _module_name(path: Path) -> str:
@@ -113,7 +127,7 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
 
 
 def test_the_scan_sees_the_package():
-    assert {"cgaprt", "cgaprt._meta", "cgaprt._core", "cgaprt.cli"} <= set(MODULES)
+    assert {"cgaprt", "cgaprt._meta", "cgaprt._core", "cgaprt.cli", "cgaprt.core.conventions"} <= set(MODULES)
     assert "cgaprt._meta" in _graph(False)["cgaprt"]  # the root's re-exports are edges too
 
 
@@ -165,3 +179,33 @@ def test_the_root_only_re_exports_and_lists_them():
     imported = {a.asname or a.name for n in body if isinstance(n, ast.ImportFrom) for a in n.names}
     all_names = next(n.value for n in body if isinstance(n, ast.Assign))
     assert set(ast.literal_eval(all_names)) == imported
+
+
+def test_every_module_is_in_a_layer():
+    stray = []
+    for name in MODULES:
+        if name == ROOT:
+            continue
+        try:
+            _layer(name)
+        except LookupError as exc:
+            stray.append(str(exc))
+    assert stray == []
+
+
+def test_modules_import_only_from_their_own_layer_and_below():
+    """core < io < prt < render < apps < cli, with _meta and the compiled _core beneath them all."""
+    upward = []
+    for name, targets in _graph(with_functions=True).items():
+        if name == ROOT:  # the root re-exports from every layer
+            continue
+        for target in sorted(targets):
+            if _layer(target) > _layer(name):
+                upward.append(f"{name} (layer {_layer(name)}) imports {target} (layer {_layer(target)})")
+    assert upward == []
+
+
+def test_no_command_line_module_is_longer_than_300_lines():
+    long = {n: len(MODULES[n].read_text(encoding="utf-8").splitlines()) for n in MODULES
+            if n != ROOT and _layer(n) == len(LAYERS) - 1}
+    assert {n: count for n, count in long.items() if count > MAX_CLI_LINES} == {}

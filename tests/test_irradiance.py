@@ -9,7 +9,7 @@ from scipy.special import eval_legendre
 from sh_reference import random_directions, real_sh_scipy
 
 import cgaprt
-from cgaprt.conventions import cs_phase_signs
+from cgaprt.core.conventions import cs_phase_signs
 
 
 def test_cosine_lobe_known_values():

@@ -107,7 +107,7 @@ def test_older_cpus_load_their_level_and_match(cpu, level, native_digests):
 def test_a_cluster_of_workers_at_different_levels_bakes_the_local_bits():
     """Dask workers forcing different levels (a farm of mixed CPUs) give the local bake's bits."""
     distributed = pytest.importorskip("distributed")
-    from cgaprt import assets
+    from cgaprt.apps import assets
 
     workers = {f"w-{level}": {"cls": distributed.Nanny,
                               "options": {"nthreads": 1, "env": {"CGAPRT_ISA": level}}} for level in LEVELS}

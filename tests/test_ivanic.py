@@ -6,7 +6,7 @@ from rotation_reference import reproject_rotated
 
 import cgaprt
 from cgaprt import Rotor, _core
-from cgaprt.rotate import unpack_blocks
+from cgaprt.core.rotate import unpack_blocks
 
 RNG = np.random.default_rng(7)
 

@@ -8,8 +8,8 @@ import zipfile
 import numpy as np
 import pytest
 
-from cgaprt.mesh import load_mesh
-from cgaprt.transfer import load_transfer
+from cgaprt.io.mesh import load_mesh
+from cgaprt.io.transfer import load_transfer
 
 TETRA = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
 

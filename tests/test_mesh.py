@@ -155,4 +155,4 @@ def test_load_mesh_up_matches_bake_up(tmp_path):
     np.testing.assert_array_equal(as_stored.vertices[:, 1], mesh.vertices[:, 2])  # y-up -> z-up
     with pytest.raises(ValueError, match="up: the file's up axis must be one of"):
         cgaprt.load_mesh(tmp_path / "ball.obj", up="x")
-    assert cgaprt.mesh.default_up("scene.glb") == "y" and cgaprt.mesh.default_up("ball.obj") == "z"
+    assert cgaprt.io.mesh.default_up("scene.glb") == "y" and cgaprt.io.mesh.default_up("ball.obj") == "z"

@@ -7,8 +7,8 @@ import pytest
 from sh_reference import random_directions, real_sh_scipy
 
 import cgaprt
-from cgaprt.conventions import cs_phase_signs
-from cgaprt.lights import paper_light
+from cgaprt.core.conventions import cs_phase_signs
+from cgaprt.apps.lights import paper_light
 
 # Green 2003, "Spherical Harmonic Lighting: the gritty details": exact coefficients of the light (with
 # the Condon-Shortley phase).

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cgaprt import assets, render
+from cgaprt.apps import assets
+from cgaprt.render import renderer as render
 from cli_fixtures import requires_gl
 import cli_reference as ref
 

@@ -7,7 +7,7 @@ from rotation_reference import reproject_rotated
 
 import cgaprt
 from cgaprt import Rotor
-from cgaprt.conventions import cs_phase_signs
+from cgaprt.core.conventions import cs_phase_signs
 
 RNG = np.random.default_rng(99)
 
@@ -170,7 +170,7 @@ def test_bad_method_and_threads():
 def test_per_set_rotor_checks_in_cpp_match_the_rotor_rules():
     """The C++ pass that replaced the numpy normalisation: any non-zero length works (tiny and huge
     rotors are scaled, in either dtype), and bad rotors or coefficients anywhere in a large batch
-    (other chunks, other threads) give the same messages as cgaprt.rotor, indices included."""
+    (other chunks, other threads) give the same messages as cgaprt.core.rotor, indices included."""
     rng = np.random.default_rng(7)
     n = 5000
     c = rng.normal(size=(n, 16))

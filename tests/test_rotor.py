@@ -5,7 +5,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from cgaprt import Rotor
-from cgaprt.rotor import as_rotor_array
+from cgaprt.core.rotor import as_rotor_array
 
 RNG = np.random.default_rng(20240601)
 

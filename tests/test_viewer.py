@@ -11,9 +11,9 @@ import pytest
 
 import cgaprt
 from conftest import cli_process
-from cgaprt import render
-from cgaprt.rotor import Rotor
-from cgaprt.view import ViewerServer
+from cgaprt.render import renderer as render
+from cgaprt.core.rotor import Rotor
+from cgaprt.render.viewer import ViewerServer
 
 CHROMIUM = shutil.which("chromium")
 FLAGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--disable-background-networking",

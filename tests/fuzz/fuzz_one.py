@@ -9,11 +9,11 @@ import atheris
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 with atheris.instrument_imports(include=["cgaprt"]):
-    import cgaprt.envmap  # noqa: F401  (imported here so that they are instrumented)
+    import cgaprt.io.envmap  # noqa: F401  (imported here so that they are instrumented)
     import cgaprt.generator.pipeline  # noqa: F401
-    import cgaprt.io_json  # noqa: F401
-    import cgaprt.mesh  # noqa: F401
-    import cgaprt.transfer  # noqa: F401
+    import cgaprt.io.coefficients  # noqa: F401
+    import cgaprt.io.mesh  # noqa: F401
+    import cgaprt.io.transfer  # noqa: F401
 
 from targets import TARGETS  # noqa: E402
 

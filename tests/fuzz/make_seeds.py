@@ -87,8 +87,8 @@ def main() -> None:
     write("hdr", "flat.hdr", hdr())
     write("pfm", "rgb.pfm", pfm())
     write("pfm", "grey.pfm", pfm(channels=1))
-    from cgaprt.io_json import Coefficients, write_coefficients
-    from cgaprt.transfer import save_transfer
+    from cgaprt.io.coefficients import Coefficients, write_coefficients
+    from cgaprt.io.transfer import save_transfer
 
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -101,7 +101,7 @@ def main() -> None:
         write("coefficients", "bands3.json", (tmp / "c.json").read_bytes())
         write("coefficients", "bands1.json", json.dumps(
             {"format": "cgaprt-sh-coefficients", "version": 1, "bands": 1, "coefficients": [[1, 1, 1]]}).encode())
-        from cgaprt.mesh import mesh_hash
+        from cgaprt.io.mesh import mesh_hash
 
         v, f = np.array(TETRA_V, dtype=np.float32), np.array(TETRA_F, dtype=np.int64)
         info = {"mode": "unshadowed", "cs_phase": False, "mesh_hash": mesh_hash(v, f), "samples": 0, "seed": 0,

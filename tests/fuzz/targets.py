@@ -44,25 +44,25 @@ def _loader(suffix: str, load, allowed=(ValueError, OSError)):
 
 
 def _mesh(path):
-    from cgaprt.mesh import load_mesh
+    from cgaprt.io.mesh import load_mesh
 
     load_mesh(path)
 
 
 def _transfer(path):
-    from cgaprt.transfer import load_transfer
+    from cgaprt.io.transfer import load_transfer
 
     load_transfer(path)
 
 
 def _coefficients(path):
-    from cgaprt.io_json import read_coefficients
+    from cgaprt.io.coefficients import read_coefficients
 
     read_coefficients(path)
 
 
 def _envmap(path):
-    from cgaprt.envmap import load_envmap
+    from cgaprt.io.envmap import load_envmap
 
     load_envmap(path)
 

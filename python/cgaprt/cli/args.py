@@ -9,8 +9,8 @@ from typing import Sequence
 import numpy as np
 
 from .._meta import MAX_BANDS
-from ..conventions import UP_AXES
-from ..rotor import Rotor
+from ..core.conventions import UP_AXES
+from ..core.rotor import Rotor
 
 EPILOG = (
     "conventions: real orthonormal SH, index l(l+1)+m (band 1 = y, z, x), z-up; rotor w,x,y,z means "

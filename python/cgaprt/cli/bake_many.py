@@ -28,11 +28,11 @@ import time
 from contextlib import nullcontext
 from pathlib import Path
 
-from .. import atomic
 from .._meta import MAX_BANDS
-from ..bake import DEFAULT_MODE, MODES
-from ..cluster import connect
-from ..conventions import UP_AXES
+from ..core.conventions import UP_AXES
+from ..io import atomic
+from ..prt.bake import DEFAULT_MODE, MODES
+from ..prt.cluster import connect
 from .errors import one_line
 from .inputs import bake_mesh_file
 

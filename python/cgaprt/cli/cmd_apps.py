@@ -3,8 +3,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .. import demo, reproduce, validate, visualize
-from ..plotting import pyplot
+from ..apps import demo, reproduce, visualize
+from ..apps.plotting import pyplot
+from ..core import validate
 from .args import EPILOG, add_rotation, bands_arg, positive_int, rotor_of, size_arg
 
 

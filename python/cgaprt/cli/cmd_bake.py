@@ -1,9 +1,9 @@
 """The bake commands: bake (one mesh or glTF scene), bake-many (a TOML job file)."""
 from __future__ import annotations
 
-from .. import validate
-from ..bake import DEFAULT_MODE, MODES
-from ..mesh_checks import report_lines
+from ..core import validate
+from ..io.mesh_checks import report_lines
+from ..prt.bake import DEFAULT_MODE, MODES
 from . import bake_many
 from .args import EPILOG, UP_CHOICES, add_scheduler, bands_arg, check_output, positive_int
 from .inputs import bake_mesh_file
@@ -55,7 +55,7 @@ def add_bake(sub) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-repair", action="store_true",
                    help="bake the mesh as given: no seam welding, no winding fix, no recomputed normals (the checks "
-                        "are still reported; see cgaprt.mesh_checks)")
+                        "are still reported; see cgaprt.io.mesh_checks)")
     add_scheduler(p)
     p.add_argument("--chunk-size", type=positive_int("--chunk-size", 2**40), default=None, metavar="VERTICES",
                    help="vertices per cluster task (default: automatic, about 4 tasks per worker thread)")

@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import json
 
-from .. import atomic, engine_formats
-from ..engine_formats import FORMATS
-from ..io_json import Coefficients, read_coefficients, write_coefficients
+from ..io import atomic, engine_formats
+from ..io.coefficients import Coefficients, read_coefficients, write_coefficients
+from ..io.engine_formats import FORMATS
 from .args import EPILOG, add_rotation, bands_arg, check_output, rotor_of
 from .inputs import project_light, rotate_light
 
@@ -45,7 +45,7 @@ def cmd_convert(args) -> None:
 def add_project(sub) -> None:
     p = sub.add_parser("project", help="project an environment map onto SH coefficients (JSON)", epilog=EPILOG,
                        description="Project an environment map (HDR, EXR, ...) or builtin:paper onto SH; writes the coefficient JSON "
-                                   "(schema in cgaprt/io_json.py: format, version, bands, cs_phase, index_order, up_axis, coefficients (n^2, 3), source).")
+                                   "(schema in cgaprt/io/coefficients.py: format, version, bands, cs_phase, index_order, up_axis, coefficients (n^2, 3), source).")
     p.add_argument("env", metavar="ENV", help="environment image file, or builtin:paper")
     p.add_argument("-o", "--output", required=True, metavar="COEFFS.json")
     p.add_argument("--bands", type=bands_arg, default=3, help="number of SH bands n (n^2 coefficients; default 3)")
@@ -65,7 +65,7 @@ def add_rotate(sub) -> None:
 
 def add_convert(sub) -> None:
     p = sub.add_parser("convert", help="convert SH light between cgaprt, three.js and WebXR conventions", epilog=EPILOG,
-                       description="Convert a light between formats (what each holds: cgaprt/engine_formats.py and the README). "
+                       description="Convert a light between formats (what each holds: cgaprt/io/engine_formats.py and the README). "
                                    "three.js and WebXR are y-up with 3 bands; the frame change is exact.")
     p.add_argument("input", metavar="IN.json")
     p.add_argument("--to", required=True, choices=FORMATS)

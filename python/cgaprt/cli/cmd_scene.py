@@ -3,14 +3,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import gltf, render
-from ..conventions import bands_from_count
-from ..io_json import Coefficients, read_coefficients
-from ..mesh import Mesh, to_z_up
-from ..transfer import load_transfer
-from ..view import ViewerServer
-from .args import (EPILOG, UP_CHOICES, add_rotation, check_output, exposure_arg, rotor_of, size_arg,
-                   view_arg)
+from ..core.conventions import bands_from_count
+from ..io import gltf
+from ..io.coefficients import Coefficients, read_coefficients
+from ..io.mesh import Mesh, to_z_up
+from ..io.transfer import load_transfer
+from ..render import renderer
+from ..render.viewer import ViewerServer
+from .args import EPILOG, UP_CHOICES, add_rotation, check_output, exposure_arg, rotor_of, size_arg, view_arg
 from .inputs import load_mesh_spec, load_transfer as load_checked_transfer, project_light, rotate_light
 
 
@@ -38,8 +38,8 @@ def cmd_render(args) -> None:
     if q is not None:
         light = rotate_light(light, q, method=args.method, cs_phase=cs_phase)
     az, el = args.view
-    img = render.render_prt(mesh.vertices, mesh.faces, t, light, size=args.size, azimuth_deg=az, elevation_deg=el, up="z")
-    render.save_png(out, render.to_display(img, exposure=args.exposure, tonemap=args.tonemap))
+    img = renderer.render_prt(mesh.vertices, mesh.faces, t, light, size=args.size, azimuth_deg=az, elevation_deg=el, up="z")
+    renderer.save_png(out, renderer.to_display(img, exposure=args.exposure, tonemap=args.tonemap))
     print(f"wrote {out} ({args.size[0]}x{args.size[1]})")
 
 
@@ -96,7 +96,7 @@ def add_export(sub) -> None:
     p = sub.add_parser("export", help="write a baked mesh, its transfer and a light as glTF 2.0 (.glb or .gltf + .bin)", epilog=EPILOG,
                        description="glTF 2.0 for engines and viewers: positions, normals, indices, the transfer as custom "
                                    "vertex attributes _PRT_T0, _PRT_T1, ... (4 coefficients each), conventions in extras; "
-                                   "converted to glTF's y-up frame exactly (layout: cgaprt/gltf.py and the README).")
+                                   "converted to glTF's y-up frame exactly (layout: cgaprt/io/gltf.py and the README).")
     p.add_argument("mesh", metavar="MESH", help="the mesh file the transfer was baked from (or builtin:demo)")
     p.add_argument("--transfer", required=True, metavar="TRANSFER.npz")
     g = p.add_mutually_exclusive_group()

@@ -13,16 +13,16 @@ from typing import Sequence
 
 import numpy as np
 
-from .. import assets, lights
-from ..bake import bake
-from ..conventions import bands_from_count
-from ..envmap import project_envmap as _project_envmap
-from ..io_json import as_rgb
-from ..mesh import Mesh, checked_mesh, default_up, load_mesh as _load_mesh, to_z_up
-from ..projection import project_function
-from ..rotate import rotate
-from ..rotor import Rotor
-from ..transfer import Transfer, load_transfer as _load_transfer, save_transfer
+from ..apps import assets, lights
+from ..core.conventions import bands_from_count
+from ..core.projection import project_function
+from ..core.rotate import rotate
+from ..core.rotor import Rotor
+from ..io.coefficients import as_rgb
+from ..io.envmap import project_envmap as _project_envmap
+from ..io.mesh import Mesh, checked_mesh, default_up, load_mesh as _load_mesh, to_z_up
+from ..io.transfer import Transfer, load_transfer as _load_transfer, save_transfer
+from ..prt.bake import bake
 
 BUILTIN_MESHES = {"demo": assets.demo_scene, "sphere": assets.unit_sphere}
 
@@ -50,7 +50,7 @@ def project_envmap(path: str | os.PathLike, bands: int, layout: str | None = Non
 
 def load_mesh(path: str | os.PathLike, with_parts: bool = False):
     """Read a mesh file (OBJ, PLY, PLY.gz, glTF, ...) as stored (the commands turn it z-up themselves,
-    cgaprt.mesh.to_z_up) and check every value (cgaprt.mesh.checked_mesh); with ``with_parts`` also
+    cgaprt.io.mesh.to_z_up) and check every value (cgaprt.io.mesh.checked_mesh); with ``with_parts`` also
     return the scene's cgaprt.MeshPart tuple (empty for a single mesh)."""
     p = os.fspath(path)
     if not os.path.isfile(p):

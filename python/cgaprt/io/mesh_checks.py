@@ -5,7 +5,7 @@ makes) are one vertex there, so that a seam neither splits the surface nor count
 
 - seams: vertices sharing a position with another (to trimesh's merge tolerance, 1e-8). Repair:
   the bake welds them for its normals and ray origins (one normal per position unless the copies'
-  faces meet at more than 60 degrees, a hard edge; cgaprt/mesh.hpp MeshHints.weld); the transfer
+  faces meet at more than 60 degrees, a hard edge; cgaprt/prt/mesh.hpp MeshHints.weld); the transfer
   keeps one row per user vertex, and rays are traced against the user's triangles, whose edges meet
   at the seam's shared positions.
 - winding: faces wound against their neighbours across a shared edge. Repair:
@@ -20,7 +20,7 @@ makes) are one vertex there, so that a seam neither splits the surface nor count
 - normals: a given normal that is zero or points against its faces (dot with their area-weighted
   normal <= 0) is recomputed from the faces; a vertex used by no face has no normal (zero transfer);
   a vertex whose normal points behind one of its faces (a fold) has its ray origin moved in front of
-  them (cgaprt/mesh.hpp offset_normals).
+  them (cgaprt/prt/mesh.hpp offset_normals).
 
 ``repair=False`` reports the same checks but bakes the mesh as given: no weld, the user's winding,
 given normals as they are (a zero normal gives zero transfer). Open surfaces are two-sided either way:
@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _core
+from .. import _core
 
 __all__ = ["MeshChecks", "surface_checks", "prepare", "report_lines"]
 
@@ -63,7 +63,7 @@ def _orientation_flipped(before: np.ndarray, after: np.ndarray) -> np.ndarray:
 def surface_checks(vertices: np.ndarray, faces: np.ndarray, repair: bool = True) -> MeshChecks | None:
     """Runs the surface checks of this module (seams, winding, duplicates, open surfaces) on float32
     (V, 3) vertices and int64 (F, 3) faces (shapes checked by as_mesh_arrays; the values by
-    prepare_mesh, and on the command line by cgaprt.mesh.checked_mesh) and returns what the bake needs (see the module docstring); None for a mesh that
+    prepare_mesh, and on the command line by cgaprt.io.mesh.checked_mesh) and returns what the bake needs (see the module docstring); None for a mesh that
     prepare_mesh refuses (a face index out of range, a non-finite vertex), which names the problem."""
     import trimesh
 

@@ -1,6 +1,6 @@
 """Rotating SH coefficient sets by rotors: the exact kernel (default), the paper's method, Ivanic.
 
-Conventions (cgaprt/conventions.py, cgaprt/rotor.py):
+Conventions (cgaprt/core/conventions.py, cgaprt/core/rotor.py):
 - real orthonormal SH, index l(l+1)+m, z-up; ``cs_phase`` says which sign convention the
   coefficients use (False: no Condon-Shortley phase, the default; True: with it);
 - rotors are (w, x, y, z), R = w - x e23 - y e31 - z e12 (= quaternion; scipy from_quat([x, y, z, w]));
@@ -18,7 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core, validate
+from .. import _core
+from . import validate
 from .conventions import bands_from_count
 from .rotor import as_rotor_array, rotor_components
 
@@ -124,7 +125,7 @@ def sh_rotation_matrix(rotor, bands: int, method: str = "exact", cs_phase: bool 
     """The dense (n^2, n^2) block-diagonal matrix D of the rotation: rotate(c, rotor) == D @ c.
 
     Built in C++ as packed (2l+1)x(2l+1) blocks (layout documented in
-    runtime/include/cgaprt/sh_rotation_matrix.hpp) and expanded here.
+    runtime/include/cgaprt/rotation/sh_rotation_matrix.hpp) and expanded here.
     """
     method = _check_method(method)
     if not isinstance(bands, (int, np.integer)) or bands < 1:

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .conventions import UP_AXES, z_up_from_y_up
+from ..core.conventions import UP_AXES, z_up_from_y_up
 
 __all__ = ["Mesh", "MeshPart", "load_mesh", "mesh_hash", "as_mesh_arrays", "checked_mesh", "to_z_up", "default_up"]
 
@@ -60,7 +60,7 @@ class MeshPart:
 
 @dataclass(frozen=True, eq=False)
 class Mesh:
-    """A triangle mesh: the one mesh type of cgaprt (load_mesh, the built-in meshes of cgaprt.assets,
+    """A triangle mesh: the one mesh type of cgaprt (load_mesh, the built-in meshes of cgaprt.apps.assets,
     the command line's mesh arguments). ``normals`` is None when the file had none (the bake computes
     them). load_mesh gives float32 vertices and normals and int64 faces; the built-in meshes are
     float64 with int32 faces (the bake and mesh_hash convert)."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numbers
 import os
 
-from ._meta import MAX_BANDS
+from .._meta import MAX_BANDS
 
 # More threads than this is a typo, not a machine: each thread reserves its stack up front.
 MAX_THREADS = 1024

@@ -1,6 +1,6 @@
 """SH light in the conventions engines read, and back: three.js, WebXR, cgaprt's own JSON.
 
-The frame change (used here and by the glTF export, cgaprt/gltf.py): cgaprt's light frame is z-up;
+The frame change (used here and by the glTF export, cgaprt/io/gltf.py): cgaprt's light frame is z-up;
 glTF, three.js and WebXR are y-up. A direction d in cgaprt's frame is the direction
 Y_UP_MATRIX @ d = (x, z, -y) there, the same map as Blender's glTF exporter applies to positions.
 It is a proper rotation (-90 degrees about x), so SH coefficients convert EXACTLY by the SH
@@ -16,7 +16,7 @@ Formats (each checked in tests/test_engine_formats.py by running three.js's own 
 - ``"webxr"``: ``{"sphericalHarmonicsCoefficients": [27 floats]}``, the layout of
   ``XRLightProbe``'s estimate as three's ``XREstimatedLight`` consumes it (copied straight into
   ``LightProbe.sh.fromArray``): the same numbers as "threejs". 3 bands.
-- ``"cgaprt"``: cgaprt's coefficient JSON (cgaprt/io_json.py): any band count, z-up, the file's
+- ``"cgaprt"``: cgaprt's coefficient JSON (cgaprt/io/coefficients.py): any band count, z-up, the file's
   cs_phase.
 
 DirectXMath (separate R, G, B arrays, with the Condon-Shortley phase), google/spherical-harmonics,
@@ -30,16 +30,16 @@ from typing import Any
 
 import numpy as np
 
-from .conventions import Y_UP_MATRIX, num_coeffs
-from .io_json import Coefficients, as_rgb, from_dict, to_dict
-from .rotate import rotate
+from ..core.conventions import Y_UP_MATRIX, num_coeffs
+from ..core.rotate import rotate
+from .coefficients import Coefficients, as_rgb, from_dict, to_dict
 
 __all__ = ["FORMATS", "Y_UP_MATRIX", "Y_UP_ROTOR", "to_y_up", "from_y_up", "to_format", "from_format", "detect_format"]
 
 FORMATS = ("cgaprt", "threejs", "webxr")
 THREE_BANDS = 3  # three's SphericalHarmonics3 and WebXR hold exactly l <= 2
 
-# Y_UP_MATRIX (x, y, z) -> (x, z, -y) is defined in cgaprt/conventions.py (the inverse of Z_UP_FROM_Y_UP).
+# Y_UP_MATRIX (x, y, z) -> (x, z, -y) is defined in cgaprt/core/conventions.py (the inverse of Z_UP_FROM_Y_UP).
 # The rotor of Y_UP_MATRIX, (w, x, y, z) = (cos 45, -sin 45, 0, 0): -90 degrees about x.
 Y_UP_ROTOR = np.array([math.sqrt(0.5), -math.sqrt(0.5), 0.0, 0.0])
 

@@ -1,8 +1,8 @@
 """SH projection of functions on the sphere.
 
 c_i = integral over the sphere of f(s) Y_i(s) ds, approximated by sum_n w_n f(s_n) Y_i(s_n) over one of
-two sample sets (runtime/include/cgaprt/sphere_samples.hpp); real orthonormal SH, l(l+1)+m order,
-z-up (cgaprt/conventions.py).
+two sample sets (runtime/include/cgaprt/prt/sphere_samples.hpp); real orthonormal SH, l(l+1)+m order,
+z-up (cgaprt/core/conventions.py).
 """
 from __future__ import annotations
 
@@ -10,7 +10,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-from . import _core, validate
+from .. import _core
+from . import validate
 
 METHODS = ("quadrature", "montecarlo")
 

@@ -22,7 +22,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import atomic, shaders, validate
+from ..core import validate
+from ..io import atomic
+from . import shaders
 
 
 class GLUnavailableError(RuntimeError):

@@ -15,7 +15,7 @@ What an exported file holds (``.glb``, or ``.gltf`` with a ``.bin`` beside it):
   record (mode, samples, bounces, the baked mesh's hash, the up axis it was baked with);
 - with a light: ``scenes[0].extras.cgaprt_light``, the radiance coefficients (n^2 x 3, no
   Condon-Shortley phase) in the glTF frame; for n <= 3 they are exactly three.js's
-  ``LightProbe.sh.toArray()`` numbers (cgaprt/engine_formats.py).
+  ``LightProbe.sh.toArray()`` numbers (cgaprt/io/engine_formats.py).
 
 Frames: glTF is y-up. Bakes happen in cgaprt's z-up frame; positions and normals are written as
 (x, y, z) -> (x, z, -y) and the transfer and light by the exact SH rotation of that frame change
@@ -36,11 +36,11 @@ from typing import Any
 
 import numpy as np
 
+from .._meta import __version__
+from ..core.conventions import Y_UP_MATRIX, Z_UP_FROM_Y_UP, bands_from_count
 from . import atomic
-from ._meta import __version__
-from .conventions import Y_UP_MATRIX, Z_UP_FROM_Y_UP, bands_from_count
+from .coefficients import Coefficients
 from .engine_formats import to_y_up
-from .io_json import Coefficients
 from .mesh import Mesh, MeshPart, mesh_hash, to_z_up
 from .mesh_checks import prepare
 from .transfer import Transfer
@@ -220,7 +220,7 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
 
 
 def _up_rotation(up: str) -> np.ndarray:
-    """The rotation the bake applied to the file's vertices (cgaprt.mesh.to_z_up)."""
+    """The rotation the bake applied to the file's vertices (cgaprt.io.mesh.to_z_up)."""
     return np.eye(3) if up == "z" else Z_UP_FROM_Y_UP
 
 

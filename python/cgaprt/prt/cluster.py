@@ -3,7 +3,7 @@ to the local bake for the same arguments whatever the chunking, the worker count
 
 Why it is identical: every vertex's row depends only on its own rays (one sample set for all
 vertices, from the seed) and, for a bounce, on the previous pass's transfer of all vertices. Each
-task runs the very C++ code of the local bake (cgaprt/prt.hpp BakeContext) on one vertex range;
+task runs the very C++ code of the local bake (cgaprt/prt/prt.hpp BakeContext) on one vertex range;
 the client stitches the rows and sums the passes in float32 in the same order (T0, then + T1, ...).
 
 How the work is split:
@@ -32,7 +32,7 @@ from typing import Any, Callable, Iterator
 import numpy as np
 from tqdm import tqdm
 
-from . import _core
+from .. import _core
 
 __all__ = ["connect", "bake_on_cluster", "connect_timeout"]
 _MIN_CHUNK, _MAX_CHUNK, _TASKS_PER_SLOT = 256, 65536, 4

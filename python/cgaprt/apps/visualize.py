@@ -23,11 +23,11 @@ from pathlib import Path
 
 import numpy as np
 
-from . import atomic
-from .conventions import lm_of_index
+from ..core.conventions import lm_of_index
+from ..core.rotor import Rotor
+from ..core.sh import sh_eval
+from ..io import atomic
 from .plotting import pyplot
-from .rotor import Rotor
-from .sh import sh_eval
 
 DEFAULT_ROTOR = Rotor.from_axis_angle((0.0, 1.0, 0.0), 190.0, degrees=True).as_array()
 BAND1_AXES = {-1: np.array([0.0, 1.0, 0.0]), 0: np.array([0.0, 0.0, 1.0]), 1: np.array([1.0, 0.0, 0.0])}  # a = e2, e3, e1

@@ -1,6 +1,6 @@
 """Rotors: the 4-number rotations every cgaprt rotation API takes (numpy, float64).
 
-Convention (shared with runtime/include/cgaprt/rotor.hpp; see the paper notes):
+Convention (shared with runtime/include/cgaprt/rotation/rotor.hpp; see the paper notes):
 
 - Components (w, x, y, z) mean the rotor R = w - x e23 - y e31 - z e12 of G(3) (and of the
   conformal algebra G(4,1)), applied to a vector as v' = R v ~R. That is the unit quaternion
@@ -107,7 +107,7 @@ class Rotor:
     def from_axis_angle(cls, axis, angle, degrees: bool = False) -> Rotor:
         """Rotation by `angle` about `axis` (any non-zero length), right-handed. The angle is in
         radians, or in degrees with degrees=True (what `--axis-angle X,Y,Z,DEG` takes on the command
-        line); cgaprt/conventions.py says which unit each API uses."""
+        line); cgaprt/core/conventions.py says which unit each API uses."""
         n = _vector3(axis, "axis")
         t = _finite_scalar(angle, "angle (degrees)" if degrees else "angle (radians)")
         if degrees:

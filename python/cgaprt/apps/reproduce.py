@@ -28,15 +28,16 @@ from pathlib import Path
 
 import numpy as np
 
-from . import atomic, lights, paper_data
-from .conventions import cs_phase_signs, lm_of_index
-from .envmap import project_envmap
-from .io_json import as_rgb
+from ..core.conventions import cs_phase_signs, lm_of_index
+from ..core.projection import project_function
+from ..core.rotate import rotate
+from ..core.rotor import Rotor
+from ..io import atomic
+from ..io.coefficients import as_rgb
+from ..io.envmap import project_envmap
+from ..prt.progress import progress_bar
+from . import lights, paper_data
 from .plotting import pyplot
-from .progress import progress_bar
-from .projection import project_function
-from .rotate import rotate
-from .rotor import Rotor
 
 BANDS_RANGE = (3, 4, 5, 6)
 PROBES = ("probes/grace_probe.hdr", "probes/stpetersangular.hdr", "probes/uffizi.hdr")
@@ -174,7 +175,7 @@ def table3(quick: bool, progress: bool) -> tuple[list[str], dict]:
         *rows,
         "",
     ]
-    bench = _find_bench(Path(__file__).resolve().parents[2]) or _find_bench(Path.cwd())
+    bench = _find_bench(Path(__file__).resolve().parents[3]) or _find_bench(Path.cwd())
     if bench is not None:
         try:
             proc = subprocess.run([str(bench)], capture_output=True, text=True, timeout=120)

@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core, validate
-from .conventions import bands_from_count, cs_phase_signs, num_coeffs
-from .transfer import Transfer
+from .. import _core
+from ..core import validate
+from ..core.conventions import bands_from_count, cs_phase_signs, num_coeffs
+from ..io.transfer import Transfer
 
 __all__ = ["shade"]
 

@@ -1,4 +1,4 @@
-"""PRT precompute: per-vertex diffuse transfer vectors baked with Embree 3 (cgaprt/prt.hpp).
+"""PRT precompute: per-vertex diffuse transfer vectors baked with Embree 3 (cgaprt/prt/prt.hpp).
 
 Definition (the paper's equations 23-25; Sloan, Kautz and Snyder 2002), for vertex v with unit
 normal N_v, albedo rho_v and visibility V_v::
@@ -22,7 +22,7 @@ Modes:
 - ``unshadowed``: V = 1 (no rays).
 - ``shadowed``: V from Embree occlusion rays from p + ray_offset * E (tnear 0, tfar inf), E the
   area-weighted normal of the faces around the vertex's position (its welded seam copies included),
-  moved in front of them at a fold (cgaprt/mesh.hpp offset_normals); ray_offset defaults to 1e-4
+  moved in front of them at a fold (cgaprt/prt/mesh.hpp offset_normals); ray_offset defaults to 1e-4
   times the bounding-box diagonal.
 - ``interreflected``: shadowed plus ``bounces`` diffuse bounces: a blocked ray gathers the previous
   bounce's transfer interpolated at its hit with the barycentrics, weighted by
@@ -30,19 +30,20 @@ Modes:
   the back of a face of an open surface (two-sided: the front's transfer); the back of a closed
   surface is its unlit inside and gives nothing.
 
-Before tracing, the mesh is checked and (``repair=True``, the default) repaired: cgaprt.mesh_checks.
+Before tracing, the mesh is checked and (``repair=True``, the default) repaired: cgaprt.io.mesh_checks.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from . import _core, validate
-from ._meta import __version__
+from .. import _core
+from .._meta import __version__
+from ..core import validate
+from ..io.mesh import Mesh, as_mesh_arrays, mesh_hash
+from ..io.mesh_checks import prepare
+from ..io.transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
 from .cluster import bake_on_cluster
-from .mesh import Mesh, as_mesh_arrays, mesh_hash
-from .mesh_checks import prepare
 from .progress import progress_bar
-from .transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
 
 __all__ = ["bake", "BakeCancelled", "MODES", "DEFAULT_MODE"]
 
@@ -100,16 +101,16 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     output: if given, the transfer is saved there (atomically) when, and only when, the bake completes.
     scheduler: None bakes here; "local" / "local:N" (a LocalCluster of N worker processes started for
     the bake), "tcp://HOST:PORT" (a running ``dask scheduler``) or a distributed.Client bake on a Dask
-    cluster, bit-identical to the local bake (cgaprt.cluster); the progress bar then counts the whole
+    cluster, bit-identical to the local bake (cgaprt.prt.cluster); the progress bar then counts the whole
     cluster's vertices and rays/s and is quiet when stderr is not a terminal. chunk_size: vertices per
     cluster task (None: automatic). threads on a cluster: C++ threads per task (0: a worker's cores
     over its task slots).
-    repair: the mesh checks of cgaprt.mesh_checks run either way (their results are in
+    repair: the mesh checks of cgaprt.io.mesh_checks run either way (their results are in
     ``info["mesh_checks"]``); True (default) bakes the repaired mesh (seams welded for normals and ray
     origins, winding fixed, zero or flipped normals recomputed), False the mesh as given.
 
     Returns the (V, n^2) float32 array, or with ``return_info=True`` a cgaprt.Transfer whose
-    ``info`` dict holds the metadata written to transfer files (cgaprt.transfer).
+    ``info`` dict holds the metadata written to transfer files (cgaprt.io.transfer).
     """
     parts = vertices.parts if isinstance(vertices, Mesh) else ()
     mesh_up = vertices.up if isinstance(vertices, Mesh) else "z"
@@ -185,7 +186,7 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
         "degenerate_faces": int(prepared.degenerate_faces),
         "vertices_without_normal": int(prepared.vertices_without_normal),
         "normals": "computed" if prepared.normals_computed else "given",
-        "mesh_checks": {  # cgaprt.mesh_checks; report_lines() prints them
+        "mesh_checks": {  # cgaprt.io.mesh_checks; report_lines() prints them
             "repaired": checks.repaired,
             "seam_vertices": checks.seam_vertices,
             "winding_consistent": checks.winding_consistent,
@@ -203,7 +204,7 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
         "scene_build_seconds": float(stats["scene_build_seconds"]),
         "threads": int(stats["threads"]),
     }
-    if "cluster" in stats:  # where it was baked: scheduler, workers, chunking (cgaprt.cluster)
+    if "cluster" in stats:  # where it was baked: scheduler, workers, chunking (cgaprt.prt.cluster)
         info["cluster"] = stats["cluster"]
     info["mesh_up"] = mesh_up  # load_mesh(up="y") turned the mesh z-up: render and export turn it back
     if parts:  # a scene file: which rows belong to which mesh (cgaprt.MeshPart)

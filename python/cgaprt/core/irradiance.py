@@ -1,6 +1,6 @@
 """Irradiance from SH radiance: cosine-lobe convolution (Funk-Hecke) with optional windowing.
 
-Factors, written out (C++ reference: runtime/include/cgaprt/irradiance.hpp):
+Factors, written out (C++ reference: runtime/include/cgaprt/prt/irradiance.hpp):
 
 - radiance L(s) = sum_i L_i Y_i(s): what project_envmap / project_function return;
 - irradiance E(n) = integral of L(s) max(0, n.s) ds = sum_lm A_l L_lm Y_lm(n), with
@@ -20,7 +20,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core, validate
+from .. import _core
+from . import validate
 from .conventions import bands_from_count
 
 WINDOWS = ("hanning", "lanczos")

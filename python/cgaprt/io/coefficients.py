@@ -36,8 +36,8 @@ from typing import Any
 
 import numpy as np
 
+from ..core.conventions import bands_from_count, cs_phase_signs
 from . import atomic
-from .conventions import bands_from_count, cs_phase_signs
 
 FORMAT = "cgaprt-sh-coefficients"
 VERSION = 1

@@ -15,7 +15,7 @@
   Rotor.from_axis_angle(axis, 90, degrees=True) is `--axis-angle x,y,z,90`.
 - Up axis: cgaprt works z-up; a y-up file (glTF always, many OBJ/PLY) is turned z-up by +90 degrees
   about x (below), by load_mesh(path, up="y") and `cgaprt bake --up y` alike (default: "y" for
-  glTF, "z" otherwise: cgaprt.mesh.default_up); UP_AXES below lists the axes a file may have.
+  glTF, "z" otherwise: cgaprt.io.mesh.default_up); UP_AXES below lists the axes a file may have.
 
 Longer explanations, with the tests that check each convention: docs/conventions.md.
 """
@@ -33,7 +33,7 @@ UP_AXES = ("z", "y")
 # about x: (x, y, z) -> (x, -z, y). `cgaprt bake --up y` does this before baking.
 Z_UP_FROM_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 # Its inverse, the frame change from cgaprt's z-up frame to the y-up frame of glTF, three.js and
-# WebXR: (x, y, z) -> (x, z, -y) (-90 degrees about x; cgaprt/engine_formats.py, cgaprt/gltf.py).
+# WebXR: (x, y, z) -> (x, z, -y) (-90 degrees about x; cgaprt/io/engine_formats.py, cgaprt/io/gltf.py).
 Y_UP_MATRIX = Z_UP_FROM_Y_UP.T.copy()
 
 

@@ -1,6 +1,6 @@
 """GLSL 4.50 programs of the renderer (the one place shader text lives).
 
-Memory layout shared with render.py (std430 storage buffers, tightly packed float arrays):
+Memory layout shared with renderer.py (std430 storage buffers, tightly packed float arrays):
   binding 0  cgaprt_transfer[V * n2]  row-major (V, n^2) float32: T_v[i] at v * n2 + i
   binding 1  cgaprt_light[n2 * 3]     row-major (n^2, 3) float32: L_i = (r, g, b) at 3 i
 gl_VertexID is the fetched index in indexed draws, so it addresses the vertex's transfer row.
@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from importlib import resources
 
-from .conventions import bands_from_count
+from ..core.conventions import bands_from_count
 
 # The PRT vertex shader: the generated snippet (generated/glsl/sh_eval.glsl, from specs/sh_eval.cga)
 # provides cgaprt_prt_shadeN(t, light) = sum_i t[i] * light[i]; only the buffer fetch is written here.

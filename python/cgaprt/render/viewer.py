@@ -1,10 +1,10 @@
 """`cgaprt view`: a local web page that shows a cgaprt glTF export lit in real time (WebGL2).
 
 The server binds 127.0.0.1 only and serves five things, all from the installed package and the
-given file (no CDN; works offline): the page (cgaprt/web/index.html, viewer.js), ``scene.glb``,
+given file (no CDN; works offline): the page (web/index.html, web/viewer.js beside this module), ``scene.glb``,
 ``config.json`` (band count, camera, light, exposure) and the generated GLSL snippets
 (``glsl/sh_rotate.glsl``, ``sh_rotate_paper.glsl``, ``sh_eval.glsl``) exactly as the package ships
-them. The camera is cgaprt render's (render.frame_mesh on the glTF world positions, y up), the
+them. The camera is cgaprt render's (renderer.frame_mesh on the glTF world positions, y up), the
 display transform its too (exposure, clamp or Reinhard, sRGB, flat background), so a frame of the
 page and `render_prt` of the same scene, light and rotors agree.
 """
@@ -22,9 +22,10 @@ from typing import Callable
 
 import numpy as np
 
-from . import render, shading
-from .engine_formats import to_y_up
-from .gltf import read_gltf
+from ..io.engine_formats import to_y_up
+from ..io.gltf import read_gltf
+from ..prt import shading
+from . import renderer
 
 __all__ = ["ViewerServer", "view_config", "DEFAULT_SIZE", "DEFAULT_VIEW"]
 
@@ -39,11 +40,11 @@ def view_config(scene: dict, light: np.ndarray, size=DEFAULT_SIZE, view=DEFAULT_
                 tonemap: str = "clamp", background: str = "env") -> dict:
     """The page's config.json for a read_gltf() scene and a (n^2, 3) light in the glTF frame."""
     bands = int(scene["info"]["bands"])
-    cam = render.frame_mesh(scene["positions"], size, azimuth_deg=view[0], elevation_deg=view[1], up="y")
+    cam = renderer.frame_mesh(scene["positions"], size, azimuth_deg=view[0], elevation_deg=view[1], up="y")
     vp = cam.mvp()
     if exposure is None:  # cgaprt render's "auto", over the vertices instead of the pixels
         rgb = shading.shade(scene["transfer"], light)
-        lum = render.luminance(np.maximum(rgb, 0))
+        lum = renderer.luminance(np.maximum(rgb, 0))
         p = float(np.percentile(lum, 99)) if lum.size else 0.0
         exposure = 0.8 / p if p > 1e-12 else 1.0
     return {
@@ -56,7 +57,7 @@ def view_config(scene: dict, light: np.ndarray, size=DEFAULT_SIZE, view=DEFAULT_
         "exposure": float(exposure),
         "tonemap": tonemap,
         "background": background,
-        "flat_background": [0.18, 0.18, 0.2],  # render.to_display's default, display-referred
+        "flat_background": [0.18, 0.18, 0.2],  # renderer.to_display's default, display-referred
     }
 
 
@@ -98,7 +99,7 @@ class ViewerServer:
         self._glb = path.read_bytes()
         rgb = _light_of(scene, light, path)
         self.config = view_config(scene, rgb, size, view, exposure, tonemap, background)
-        self._files = {name: resources.files("cgaprt").joinpath("web", name).read_bytes() for name, _ in _PAGE.values()}
+        self._files = {name: resources.files(__package__).joinpath("web", name).read_bytes() for name, _ in _PAGE.values()}
         self._glsl = {n: resources.files("cgaprt").joinpath("glsl", f"{n}.glsl").read_bytes() for n in _GLSL}
         handler = self._handler()
         try:

@@ -1,9 +1,9 @@
 """Environment maps: HDR image input, layouts, and projection onto real SH.
 
-Frame: z-up, theta from +z, phi from +x towards +y (cgaprt/conventions.py). Texel (row, col) of a
+Frame: z-up, theta from +z, phi from +x towards +y (cgaprt/core/conventions.py). Texel (row, col) of a
 W x H image has row 0 at the top; u = (col + 1/2)/W, v = (row + 1/2)/H at texel centres.
 
-Layouts (``layout=``; C++ reference: runtime/include/cgaprt/envmap.hpp):
+Layouts (``layout=``; C++ reference: runtime/include/cgaprt/io/envmap.hpp):
 
 - ``"latlong"`` (alias ``"equirectangular"``): Blender/Cycles-compatible equirectangular map.
   theta = pi v (top row +z), phi = pi - 2 pi u, so the left edge looks along -x, u = 1/4 along +y, the
@@ -43,7 +43,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from . import _core, validate
+from .. import _core
+from ..core import validate
 
 LAYOUTS = ("latlong", "angular_probe", "cube_faces", "cube_cross_horizontal", "cube_cross_vertical")
 

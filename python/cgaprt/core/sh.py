@@ -1,10 +1,11 @@
-"""SH evaluation and convention conversion (conventions: cgaprt/conventions.py)."""
+"""SH evaluation and convention conversion (conventions: cgaprt/core/conventions.py)."""
 from __future__ import annotations
 
 import numpy as np
 
-from . import _core, validate
-from ._meta import MAX_BANDS
+from .. import _core
+from .._meta import MAX_BANDS
+from . import validate
 from .conventions import bands_from_count, cs_phase_signs
 
 

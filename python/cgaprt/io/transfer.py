@@ -2,7 +2,7 @@
 
 A :class:`Transfer` is the result of a bake: ``coeffs`` (V, n^2) float32 in the SH convention of
 ``info["cs_phase"]`` plus the metadata dict ``info``. Shading is ``rgb_v = sum_i T_v[i] L[i]`` (see
-cgaprt.shading); the albedo and the Lambert 1/pi are inside T.
+cgaprt.prt.shading); the albedo and the Lambert 1/pi are inside T.
 
 File format (``.npz``, format_version 1; a plain numpy archive, ``np.load(path)`` reads it):
 
@@ -36,8 +36,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.conventions import bands_from_count, z_up_from_y_up
 from . import atomic
-from .conventions import bands_from_count, z_up_from_y_up
 from .mesh import Mesh, as_mesh_arrays, mesh_hash
 
 __all__ = ["Transfer", "save_transfer", "load_transfer", "FORMAT_VERSION"]

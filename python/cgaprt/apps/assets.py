@@ -15,7 +15,7 @@ from typing import Callable
 import mpmath
 import numpy as np
 
-from .mesh import Mesh
+from ..io.mesh import Mesh
 
 
 def _elementwise(f, x) -> np.ndarray:

@@ -9,7 +9,7 @@ projected WITHOUT the Condon-Shortley phase, cgaprt's internal convention) and r
   4. |exact - paper| at the same exposure.
 Outputs (in DIR): unrotated.png, rotated_exact.png, rotated_paper.png, difference.png,
 contact_sheet.png, light*.json (coefficients), transfer.npz, scene.glb (the scene, its transfer and
-the light as glTF 2.0, cgaprt/gltf.py) and report.md (coefficients in the layout of the
+the light as glTF 2.0, cgaprt/io/gltf.py) and report.md (coefficients in the layout of the
 paper's Table 2 WITH the CS phase, so they compare with the printed numbers; timings).
 """
 from __future__ import annotations
@@ -21,17 +21,19 @@ from pathlib import Path
 
 import numpy as np
 
-from . import assets, atomic, lights, paper_data, render
-from .bake import bake
-from .conventions import cs_phase_signs, lm_of_index
-from .gltf import export_gltf
-from .io_json import Coefficients, as_rgb, write_coefficients
-from .mesh import Mesh
-from .progress import progress_bar
-from .projection import project_function
-from .rotate import rotate
-from .rotor import Rotor
-from .transfer import save_transfer
+from ..core.conventions import cs_phase_signs, lm_of_index
+from ..core.projection import project_function
+from ..core.rotate import rotate
+from ..core.rotor import Rotor
+from ..io import atomic
+from ..io.coefficients import Coefficients, as_rgb, write_coefficients
+from ..io.gltf import export_gltf
+from ..io.mesh import Mesh
+from ..io.transfer import save_transfer
+from ..prt.bake import bake
+from ..prt.progress import progress_bar
+from ..render import renderer
+from . import assets, lights, paper_data
 
 BANDS = 3
 ROTATION_AXIS = (0.0, 1.0, 0.0)
@@ -205,19 +207,19 @@ def run(out_dir: str | os.PathLike, size=(640, 480), samples: int = 1024, progre
         step("render")
         t = time.perf_counter()
         kw = dict(size=size, **VIEW)
-        img0 = render.render_prt(scene.vertices, scene.faces, transfer, light, **kw)
-        img_exact = render.render_prt(scene.vertices, scene.faces, transfer, exact, **kw)
-        img_paper = render.render_prt(scene.vertices, scene.faces, transfer, paper, **kw)
+        img0 = renderer.render_prt(scene.vertices, scene.faces, transfer, light, **kw)
+        img_exact = renderer.render_prt(scene.vertices, scene.faces, transfer, exact, **kw)
+        img_paper = renderer.render_prt(scene.vertices, scene.faces, transfer, paper, **kw)
         diff = np.abs(img_exact - img_paper) * DIFF_GAIN
         diff[..., 3] = np.maximum(img_exact[..., 3], img_paper[..., 3])
-        exposure = render.auto_exposure(img0)
-        shown = [render.to_display(im, exposure=exposure) for im in (img0, img_exact, img_paper, diff)]
+        exposure = renderer.auto_exposure(img0)
+        shown = [renderer.to_display(im, exposure=exposure) for im in (img0, img_exact, img_paper, diff)]
         timings["render"] = time.perf_counter() - t
         names = ["unrotated.png", "rotated_exact.png", "rotated_paper.png", "difference.png"]
         for name, im in zip(names, shown):
-            render.save_png(stage / name, im)
+            renderer.save_png(stage / name, im)
         labels = ["unrotated", "rotated 190 deg about y: exact", "rotated 190 deg about y: paper's method", f"|exact - paper| x {DIFF_GAIN:g} (same exposure)"]
-        render.save_png(stage / "contact_sheet.png", contact_sheet(shown, labels))
+        renderer.save_png(stage / "contact_sheet.png", contact_sheet(shown, labels))
         steps.update()
 
         step("report")
@@ -233,7 +235,7 @@ def run(out_dir: str | os.PathLike, size=(640, 480), samples: int = 1024, progre
         write_coefficients(stage / "light_rotated_exact.json", Coefficients(exact, False, src, [dict(rot[0], method="exact")]))
         write_coefficients(stage / "light_rotated_paper.json", Coefficients(paper, False, src, [dict(rot[0], method="paper")]))
         mask = diff[..., 3] > 0.5
-        lum0 = render.luminance(np.maximum(img0[..., :3], 0))[img0[..., 3] > 0.5]
+        lum0 = renderer.luminance(np.maximum(img0[..., :3], 0))[img0[..., 3] > 0.5]
         stats = {
             "rotor": q,
             "input_dev": float(np.max(np.abs(c_cs - paper_data.TABLE2_INPUT))),
@@ -244,7 +246,7 @@ def run(out_dir: str | os.PathLike, size=(640, 480), samples: int = 1024, progre
             "mean_diff": float(diff[..., :3][mask].mean()) / DIFF_GAIN if mask.any() else 0.0,
             "p99": float(np.percentile(lum0, 99)) if lum0.size else 0.0,
             "exposure": exposure,
-            "gl_renderer": render.gl_context().info.get("GL_RENDERER", "?"),
+            "gl_renderer": renderer.gl_context().info.get("GL_RENDERER", "?"),
         }
         timings["total"] = time.perf_counter() - t_start
         atomic.write_text(stage / "report.md", _report(c_cs, exact_cs, paper_cs, timings, stats, scene, samples, size))
