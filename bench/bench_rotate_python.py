@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Python `cgaprt.rotate` beside the C++ batched kernels it calls, one run, side by side.
 
-    python bench/bench_rotate_python.py --cpp-bench build/bench/bench/bench_rotate [--rounds 5] [--json out.json]
+    python bench/bench_rotate_python.py --cpp-bench build/bench/bench/bench_rotate [--rounds 5]
+    [--json out.json]
 
 float32, one channel, N = 2^18 coefficient sets, n = 3..6 bands, one thread on both sides:
 - python_per_set: cgaprt.rotate(c, q) with q (N, 4), one rotor per set (the rotor and coefficient
@@ -15,6 +16,7 @@ ns per set; each number is the minimum over `rounds` rounds of (C++ run, then Py
 both sides see the same machine load (the machine is shared). Python's numbers include the output
 allocation and the call.
 """
+
 import argparse
 import json
 import os
@@ -26,9 +28,8 @@ import time
 # the C++ side has none. One BLAS thread, set before numpy loads.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import numpy as np  # noqa: E402
-
 import cgaprt  # noqa: E402
+import numpy as np  # noqa: E402
 
 SETS = 1 << 18
 BANDS = range(3, 7)
@@ -47,16 +48,21 @@ def python_round(data):
     out = {}
     for n, (c, q) in data.items():
         res = np.empty_like(c)
-        out[n] = {"python_per_set": best_ns(lambda: cgaprt.rotate(c, q, threads=1)),
-                  "python_one_rotor": best_ns(lambda: cgaprt.rotate(c, q[0], threads=1)),
-                  "python_per_set_out": best_ns(lambda: cgaprt.rotate(c, q, threads=1, out=res)),
-                  "python_one_rotor_out": best_ns(lambda: cgaprt.rotate(c, q[0], threads=1, out=res))}
+        out[n] = {
+            "python_per_set": best_ns(lambda: cgaprt.rotate(c, q, threads=1)),
+            "python_one_rotor": best_ns(lambda: cgaprt.rotate(c, q[0], threads=1)),
+            "python_per_set_out": best_ns(lambda: cgaprt.rotate(c, q, threads=1, out=res)),
+            "python_one_rotor_out": best_ns(lambda: cgaprt.rotate(c, q[0], threads=1, out=res)),
+        }
     return out
 
 
 def cpp_round(binary):
-    rows = json.loads(subprocess.run([binary, "--sets", str(SETS)], check=True, capture_output=True,
-                                     text=True).stdout)["results"]
+    rows = json.loads(
+        subprocess.run(
+            [binary, "--sets", str(SETS)], check=True, capture_output=True, text=True
+        ).stdout
+    )["results"]
     out = {}
     for r in rows:
         key = {"exact_batch_a": "cpp_batch_a", "exact_batch_b": "cpp_batch_b"}[r["method"]]
@@ -65,8 +71,12 @@ def cpp_round(binary):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--cpp-bench", required=True, help="the bench_rotate binary (CMake, CGAPRT_BUILD_BENCH)")
+    ap = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    ap.add_argument(
+        "--cpp-bench", required=True, help="the bench_rotate binary (CMake, CGAPRT_BUILD_BENCH)"
+    )
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--json", help="write the results here as well as to stdout")
     args = ap.parse_args()
@@ -77,7 +87,8 @@ def main():
     data = {}
     for n in BANDS:
         c = rng.standard_normal((SETS, n * n)).astype(np.float32)
-        # per-set rotors through Python give the kernel's result (checked against float64 on 1000 sets)
+        # per-set rotors through Python give the kernel's result (checked against float64 on 1000
+        # sets)
         ref = cgaprt.rotate(c[:1000].astype(np.float64), q[:1000].astype(np.float64))
         np.testing.assert_allclose(cgaprt.rotate(c, q)[:1000], ref, atol=5e-5 * n)
         data[n] = (c, q)
@@ -91,13 +102,30 @@ def main():
     rows = []
     for n in BANDS:
         b = best[n]
-        rows.append({"bands": n, **{k: round(v, 3) for k, v in sorted(b.items())},
-                     "per_set_vs_cpp_batch_a": round(b["python_per_set"] / b["cpp_batch_a"], 3),
-                     "per_set_vs_python_one_rotor": round(b["python_per_set"] / b["python_one_rotor"], 3),
-                     "per_set_out_vs_cpp_batch_a": round(b["python_per_set_out"] / b["cpp_batch_a"], 3),
-                     "per_set_out_vs_python_one_rotor_out": round(b["python_per_set_out"] / b["python_one_rotor_out"], 3)})
-    result = {"benchmark": "rotate_python", "sets": SETS, "dtype": "float32", "channels": 1, "threads": 1,
-              "rounds": args.rounds, "unit": "ns per set (minimum over rounds)", "rows": rows}
+        rows.append(
+            {
+                "bands": n,
+                **{k: round(v, 3) for k, v in sorted(b.items())},
+                "per_set_vs_cpp_batch_a": round(b["python_per_set"] / b["cpp_batch_a"], 3),
+                "per_set_vs_python_one_rotor": round(
+                    b["python_per_set"] / b["python_one_rotor"], 3
+                ),
+                "per_set_out_vs_cpp_batch_a": round(b["python_per_set_out"] / b["cpp_batch_a"], 3),
+                "per_set_out_vs_python_one_rotor_out": round(
+                    b["python_per_set_out"] / b["python_one_rotor_out"], 3
+                ),
+            }
+        )
+    result = {
+        "benchmark": "rotate_python",
+        "sets": SETS,
+        "dtype": "float32",
+        "channels": 1,
+        "threads": 1,
+        "rounds": args.rounds,
+        "unit": "ns per set (minimum over rounds)",
+        "rows": rows,
+    }
     text = json.dumps(result, indent=1)
     print(text)
     if args.json:

@@ -8,15 +8,15 @@ C++ numbers come from the bench_sh_eval binary (SoA batch, no Python); the Pytho
 the binding (normalisation + AoS input). Both libraries' outputs are checked to agree first
 (sphericart is orthonormal real SH without the Condon-Shortley phase, cgaprt's default).
 """
+
 import argparse
 import json
 import subprocess
 import sys
 import time
 
-import numpy as np
-
 import cgaprt
+import numpy as np
 
 
 def best_ns(fn, reps, n):
@@ -29,8 +29,13 @@ def best_ns(fn, reps, n):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--cpp-bench", help="path of the bench_sh_eval binary (built by CMake with CGAPRT_BUILD_BENCH)")
+    ap = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    ap.add_argument(
+        "--cpp-bench",
+        help="path of the bench_sh_eval binary (built by CMake with CGAPRT_BUILD_BENCH)",
+    )
     ap.add_argument("--json", help="write the results here as well as to stdout")
     ap.add_argument("--reps", type=int, default=7)
     args = ap.parse_args()
@@ -47,8 +52,11 @@ def main():
         row = {"bands": bands}
         for dtype in (np.float32, np.float64):
             x = d.astype(dtype)
-            np.testing.assert_allclose(cgaprt.sh_eval(x[:1000], bands), ours.compute(x[:1000]),
-                                       atol=1e-4 if dtype == np.float32 else 1e-10)
+            np.testing.assert_allclose(
+                cgaprt.sh_eval(x[:1000], bands),
+                ours.compute(x[:1000]),
+                atol=1e-4 if dtype == np.float32 else 1e-10,
+            )
             key = "f32" if dtype == np.float32 else "f64"
             row[f"cgaprt_python_{key}_ns"] = best_ns(lambda: cgaprt.sh_eval(x, bands), args.reps, n)
             row[f"sphericart_python_{key}_ns"] = best_ns(lambda: ours.compute(x), args.reps, n)
@@ -56,8 +64,11 @@ def main():
         print(json.dumps(row), file=sys.stderr)
     result = {"benchmark": "sh_eval", "directions": n, "repetitions": args.reps, "python": rows}
     if args.cpp_bench:
-        result["cpp"] = json.loads(subprocess.run([args.cpp_bench, str(args.reps)], check=True,
-                                                  capture_output=True, text=True).stdout)["results"]
+        result["cpp"] = json.loads(
+            subprocess.run(
+                [args.cpp_bench, str(args.reps)], check=True, capture_output=True, text=True
+            ).stdout
+        )["results"]
     text = json.dumps(result, indent=1)
     print(text)
     if args.json:

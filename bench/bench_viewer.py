@@ -1,10 +1,12 @@
 """Frames per second of `cgaprt view` in headless chromium (software WebGL2: SwiftShader on the CPU,
 so the figures are a floor for any GPU), with the turntable on, for the demo scene and for two
-35k-vertex bunnies (<data>/mesh/glmark2-bunny.obj, <data> = $CGAPRT_DATA or the data folder beside the clone; skipped without it). Prints JSON; with
+35k-vertex bunnies (<data>/mesh/glmark2-bunny.obj, <data> = $CGAPRT_DATA or the data folder beside
+the clone; skipped without it). Prints JSON; with
 --screenshot PNG also saves a picture of the demo scene in the viewer.
 
 Usage: python bench/bench_viewer.py [--seconds S] [--screenshot PNG]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -19,12 +21,21 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 DATA = Path(os.environ.get("CGAPRT_DATA") or REPO.parent / "shared" / "data")
-FLAGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync", "--no-first-run"]
+FLAGS = [
+    "--no-sandbox",
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
 
 
 def _cgaprt(*args):
-    r = subprocess.run([sys.executable, "-m", "cgaprt.cli", *map(str, args)], capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, "-m", "cgaprt.cli", *map(str, args)], capture_output=True, text=True
+    )
     if r.returncode:
         raise SystemExit(f"cgaprt {args[0]} failed: {r.stderr.strip()}")
 
@@ -44,20 +55,32 @@ def _two_bunnies(d: Path) -> Path | None:
         m[0, 3] = (k - 0.5) * 1.2 * width
         scene.add_geometry(bunny, node_name=name, geom_name=name, transform=m)
     scene.export(d / "bunnies_in.glb", include_normals=True)
-    _cgaprt("bake", d / "bunnies_in.glb", "-o", d / "bunnies.npz", "--samples", "256", "--no-progress")
-    _cgaprt("export", d / "bunnies_in.glb", "--transfer", d / "bunnies.npz", "--env", "builtin:paper", "-o", d / "bunnies.glb")
+    _cgaprt(
+        "bake", d / "bunnies_in.glb", "-o", d / "bunnies.npz", "--samples", "256", "--no-progress"
+    )
+    _cgaprt(
+        "export",
+        d / "bunnies_in.glb",
+        "--transfer",
+        d / "bunnies.npz",
+        "--env",
+        "builtin:paper",
+        "-o",
+        d / "bunnies.glb",
+    )
     return d / "bunnies.glb"
 
 
 def measure(glb: Path, seconds: float, size, screenshot: Path | None = None) -> dict:
-    from playwright.sync_api import sync_playwright
-
     from cgaprt.render.viewer import ViewerServer
+    from playwright.sync_api import sync_playwright
 
     server = ViewerServer(glb, port=0, size=size).start()
     try:
         with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS, headless=True)
+            browser = p.chromium.launch(
+                executable_path="/usr/bin/chromium", args=FLAGS, headless=True
+            )
             page = browser.new_page(viewport={"width": size[0] + 40, "height": size[1] + 160})
             page.goto(server.url)
             page.evaluate("window.cgaprt.ready")
@@ -70,13 +93,19 @@ def measure(glb: Path, seconds: float, size, screenshot: Path | None = None) -> 
             if screenshot is not None:
                 page.evaluate("window.cgaprt.setSpin(false)")
                 page.evaluate("window.cgaprt.setRotor(0.906, 0.0, 0.423, 0.0)")
-                page.evaluate("async () => { await window.cgaprt.nextFrame(); await window.cgaprt.nextFrame(); }")
+                page.evaluate(
+                    "async () => { await window.cgaprt.nextFrame(); await "
+                    "window.cgaprt.nextFrame(); }"
+                )
                 page.screenshot(path=str(screenshot), full_page=True)
             browser.close()
     finally:
         server.stop()
     fps = (f1 - f0) / (time.perf_counter() - t0)
-    return {"fps": round(fps, 2), "rotation_gpu_ms": rot_ms}  # None: the browser has no GPU timer queries
+    return {
+        "fps": round(fps, 2),
+        "rotation_gpu_ms": rot_ms,
+    }  # None: the browser has no GPU timer queries
 
 
 def main() -> None:
@@ -91,15 +120,28 @@ def main() -> None:
         _cgaprt("demo", "-o", d / "demo", "--size", "64x48", "--samples", "256", "--no-progress")
         from cgaprt.io.gltf import read_gltf
 
-        for name, glb in (("demo scene", d / "demo" / "scene.glb"), ("two bunnies", _two_bunnies(d))):
+        for name, glb in (
+            ("demo scene", d / "demo" / "scene.glb"),
+            ("two bunnies", _two_bunnies(d)),
+        ):
             if glb is None:
                 continue
             shot = args.screenshot if name == "demo scene" else None
             r = measure(glb, args.seconds, size, shot)
             r.update(scene=name, vertices=int(len(read_gltf(glb)["positions"])), size=list(size))
             rows.append(r)
-    print(json.dumps({"benchmark": "viewer_fps", "renderer": "chromium headless, SwiftShader WebGL2 (CPU)",
-                      "cpu_count": os.cpu_count(), "machine": platform.machine(), "results": rows}, indent=2))
+    print(
+        json.dumps(
+            {
+                "benchmark": "viewer_fps",
+                "renderer": "chromium headless, SwiftShader WebGL2 (CPU)",
+                "cpu_count": os.cpu_count(),
+                "machine": platform.machine(),
+                "results": rows,
+            },
+            indent=2,
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Error of the paper's SH "rotation" (Section 3.3) against the exact rotation, on real environment maps.
+"""Error of the paper's SH "rotation" (Section 3.3) against the exact rotation, on real environment
+maps.
 
 For each map, the SH projection c (n^2 x 3, RGB, no Condon-Shortley phase) is rotated about the
 x, y and z axes by 0, 5, ..., 360 degrees with method="paper" and method="exact", and the
@@ -14,9 +15,12 @@ The exact result is also compared with the Ivanic-Ruedenberg baseline (max_abs_e
 as a sanity check of the reference.
 
 Writes <out>/paper_error.csv and <out>/paper_error.png (matplotlib), atomically.
-Usage: python bench/paper_error_study.py [--env-dir DIR] [--maps a.exr b.hdr ...] [--bands 3] [--out DIR]
-Needs real environment maps in <data>/env ($CGAPRT_DATA, else the data folder beside the clone; or --env-dir); exits with a message if absent.
+Usage: python bench/paper_error_study.py [--env-dir DIR] [--maps a.exr b.hdr ...] [--bands 3] [--out
+DIR]
+Needs real environment maps in <data>/env ($CGAPRT_DATA, else the data folder beside the clone; or
+--env-dir); exits with a message if absent.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -26,12 +30,17 @@ import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
-
 import cgaprt
+import numpy as np
 from cgaprt.apps.reproduce import default_data_dir
 
-DEFAULT_MAPS = ["probes/uffizi.hdr", "probes/pisa.hdr", "blender/city.exr", "blender/courtyard.exr", "pmndrs/venice.exr"]
+DEFAULT_MAPS = [
+    "probes/uffizi.hdr",
+    "probes/pisa.hdr",
+    "blender/city.exr",
+    "blender/courtyard.exr",
+    "pmndrs/venice.exr",
+]
 AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
 
 
@@ -51,8 +60,12 @@ def atomic_path(target: Path, suffix: str):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--env-dir", default=os.path.join(default_data_dir(), "env"))
-    ap.add_argument("--maps", nargs="+", default=DEFAULT_MAPS, help="paths relative to --env-dir (or absolute)")
-    ap.add_argument("--bands", type=int, default=3, help="SH bands (the paper defines its method for 3)")
+    ap.add_argument(
+        "--maps", nargs="+", default=DEFAULT_MAPS, help="paths relative to --env-dir (or absolute)"
+    )
+    ap.add_argument(
+        "--bands", type=int, default=3, help="SH bands (the paper defines its method for 3)"
+    )
     ap.add_argument("--step", type=float, default=5.0, help="angle step in degrees")
     ap.add_argument("--out", default="out/paper_error")
     args = ap.parse_args(argv)
@@ -61,10 +74,15 @@ def main(argv=None) -> int:
     paths = [Path(m) if Path(m).is_absolute() else env_dir / m for m in args.maps]
     missing = [str(p) for p in paths if not p.is_file()]
     if missing:
-        print(f"paper_error_study: environment maps not found: {', '.join(missing)}", file=sys.stderr)
+        print(
+            f"paper_error_study: environment maps not found: {', '.join(missing)}", file=sys.stderr
+        )
         return 2
     if not hasattr(cgaprt, "project_envmap"):
-        print("paper_error_study: this cgaprt has no project_envmap (environment-map projection)", file=sys.stderr)
+        print(
+            "paper_error_study: this cgaprt has no project_envmap (environment-map projection)",
+            file=sys.stderr,
+        )
         return 2
     out_dir = Path(args.out)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -75,12 +93,18 @@ def main(argv=None) -> int:
     curves = {}  # (map, axis) -> rel_l2_nondc over angles
     for path in paths:
         name = path.stem
-        c = np.asarray(cgaprt.project_envmap(str(path), args.bands, cs_phase=False), dtype=np.float64)
+        c = np.asarray(
+            cgaprt.project_envmap(str(path), args.bands, cs_phase=False), dtype=np.float64
+        )
         if c.shape != (n2, 3):
-            raise RuntimeError(f"project_envmap({path}) returned shape {c.shape}, expected {(n2, 3)}")
+            raise RuntimeError(
+                f"project_envmap({path}) returned shape {c.shape}, expected {(n2, 3)}"
+            )
         sets = np.broadcast_to(c, (angles.size, n2, 3))
         for axis_name, axis in AXES.items():
-            rotors = np.stack([cgaprt.Rotor.from_axis_angle(axis, np.radians(a)).as_array() for a in angles])
+            rotors = np.stack(
+                [cgaprt.Rotor.from_axis_angle(axis, np.radians(a)).as_array() for a in angles]
+            )
             exact = cgaprt.rotate(sets, rotors, method="exact")
             paper = cgaprt.rotate(sets, rotors, method="paper")
             ivanic = cgaprt.rotate(sets, rotors, method="ivanic")
@@ -91,15 +115,20 @@ def main(argv=None) -> int:
             for a, e1, e2, ch in zip(angles, e_all, e_nondc, check):
                 rows.append((name, axis_name, f"{a:g}", f"{e1:.6e}", f"{e2:.6e}", f"{ch:.3e}"))
             worst = int(np.nanargmax(e_nondc))
-            print(f"{name:>10} about {axis_name}: rel_l2 max {np.nanmax(e_all):.3f}, "
-                  f"l>=1 max {e_nondc[worst]:.3f} at {angles[worst]:g} deg, median {np.nanmedian(e_nondc):.3f}; "
-                  f"|exact - ivanic| <= {check.max():.1e}")
+            print(
+                f"{name:>10} about {axis_name}: rel_l2 max {np.nanmax(e_all):.3f}, "
+                f"l>=1 max {e_nondc[worst]:.3f} at {angles[worst]:g} deg, median "
+                f"{np.nanmedian(e_nondc):.3f}; "
+                f"|exact - ivanic| <= {check.max():.1e}"
+            )
 
     csv_path = out_dir / "paper_error.csv"
     tmp = atomic_path(csv_path, ".csv")
     with open(tmp, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["map", "axis", "angle_deg", "rel_l2", "rel_l2_nondc", "max_abs_exact_vs_ivanic"])
+        w.writerow(
+            ["map", "axis", "angle_deg", "rel_l2", "rel_l2_nondc", "max_abs_exact_vs_ivanic"]
+        )
         w.writerows(rows)
     os.replace(tmp, csv_path)
 
@@ -118,7 +147,9 @@ def main(argv=None) -> int:
         ax.grid(alpha=0.3)
     axs[0].set_ylabel("||c_paper - c_exact|| / ||c_exact||  (l >= 1, mean of RGB)")
     axs[-1].legend(fontsize=8)
-    fig.suptitle(f"The paper's SH rotation vs the exact rotation ({args.bands} bands, real environment maps)")
+    fig.suptitle(
+        f"The paper's SH rotation vs the exact rotation ({args.bands} bands, real environment maps)"
+    )
     fig.tight_layout()
     png_path = out_dir / "paper_error.png"
     tmp = atomic_path(png_path, ".png")

@@ -8,6 +8,7 @@ bench_*.py scripts).
 Each table sits between `<!-- tables.py: NAME -->` and `<!-- /tables.py -->`; the prose around
 them is written by hand.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -30,33 +31,57 @@ def _load(d: Path, name: str):
 def rotation(r: dict) -> str:
     ns = {}
     for row in r["results"]:
-        ns[(row["method"], row["type"], row["channels"], row["bands"])] = row["ns_per_rotation_per_channel"]
-    cols = [("exact_single", "exact, single"), ("exact_batch_a", "exact (a) batched"),
-            ("exact_batch_a_soa", "exact (a) SoA"), ("exact_batch_b", "exact (b) one rotor, 1024 sets"),
-            ("exact_matrix_b", "exact (b) packed matrix"),
-            ("paper_single", "paper, single"), ("paper_batch_a", "paper batched"), ("paper_batch_a_soa", "paper SoA"),
-            ("ivanic_single", "Ivanic")]
+        ns[(row["method"], row["type"], row["channels"], row["bands"])] = row[
+            "ns_per_rotation_per_channel"
+        ]
+    cols = [
+        ("exact_single", "exact, single"),
+        ("exact_batch_a", "exact (a) batched"),
+        ("exact_batch_a_soa", "exact (a) SoA"),
+        ("exact_batch_b", "exact (b) one rotor, 1024 sets"),
+        ("exact_matrix_b", "exact (b) packed matrix"),
+        ("paper_single", "paper, single"),
+        ("paper_batch_a", "paper batched"),
+        ("paper_batch_a_soa", "paper SoA"),
+        ("ivanic_single", "Ivanic"),
+    ]
     out = []
     for channels in (1, 3):
-        out += [f"float, {channels} channel{'s' if channels > 1 else ''} (ns per rotation per channel):", "",
-                "| n | " + " | ".join(c for _, c in cols) + " | paper batched / exact (a) | Ivanic / exact (a) |",
-                "|---" * (len(cols) + 3) + "|"]
+        out += [
+            f"float, {channels} channel{'s' if channels > 1 else ''} (ns per rotation per "
+            "channel):",
+            "",
+            "| n | "
+            + " | ".join(c for _, c in cols)
+            + " | paper batched / exact (a) | Ivanic / exact (a) |",
+            "|---" * (len(cols) + 3) + "|",
+        ]
         for n in range(3, 9):
             v = {m: ns.get((m, "float", channels, n)) for m, _ in cols}
             a = v["exact_batch_a"]
             cells = [f"{v[m]:.1f}" if v[m] is not None else "–" for m, _ in cols]
-            out.append(f"| {n} | " + " | ".join(cells) + f" | {v['paper_batch_a'] / a:.2f} | {v['ivanic_single'] / a:.0f}× |")
+            out.append(
+                f"| {n} | "
+                + " | ".join(cells)
+                + f" | {v['paper_batch_a'] / a:.2f} | {v['ivanic_single'] / a:.0f}× |"
+            )
         out.append("")
     build = {n: ns.get(("exact_matrix_build", "float", 1, n)) for n in range(3, 9)}
-    out.append("Building the packed matrix of path (b) once (float): " +
-               ", ".join(f"n={n}: {build[n]:.0f} ns" for n in range(3, 9) if build[n]) + ".")
+    out.append(
+        "Building the packed matrix of path (b) once (float): "
+        + ", ".join(f"n={n}: {build[n]:.0f} ns" for n in range(3, 9) if build[n])
+        + "."
+    )
     return "\n".join(out)
 
 
 # Reference per-call times (ns, float, one channel / one direction) of DirectXMath's XMSHRotate (the
-# matrix from the quaternion included) and XMSHEvalDirection, measured side by side with cgaprt in one
-# harness on this machine type (g++-12 -O3 -march=native, minimum ns); DirectXMath is not part of this
-# repository. The per-call targets are two thirds of the rotation and 2.5 / 4 / 6 / 9 ns for evaluation.
+# matrix from the quaternion included) and XMSHEvalDirection, measured side by side with cgaprt in
+# one
+# harness on this machine type (g++-12 -O3 -march=native, minimum ns); DirectXMath is not part of
+# this
+# repository. The per-call targets are two thirds of the rotation and 2.5 / 4 / 6 / 9 ns for
+# evaluation.
 DIRECTXMATH_ROTATE = {3: 17.8, 4: 27.5, 5: 39.8, 6: 62.1}
 DIRECTXMATH_EVAL = {3: 2.7, 4: 4.2, 5: 6.9, 6: 9.9}
 TARGET_EVAL = {3: 2.5, 4: 4.0, 5: 6.0, 6: 9.0}
@@ -67,76 +92,126 @@ def _cell(v, digits=1) -> str:
 
 
 def rotation_per_call(r: dict) -> str:
-    ns = {(row["method"], row["type"], row["channels"], row["bands"]): row["ns_per_rotation"] for row in r["results"]}
-    out = ["ns per call, one set of n² × channels coefficients (not per channel):", "",
-           "| n | exact float, 1 ch | exact float, 3 ch | 3 ch / 1 ch | exact double, 1 ch | exact double, 3 ch | "
-           "paper float, 1 ch | paper float, 3 ch | paper double, 1 ch | paper double, 3 ch | "
-           "DirectXMath float, 1 ch (build + apply) | target (2/3 of it) |", "|---" * 12 + "|"]
+    ns = {
+        (row["method"], row["type"], row["channels"], row["bands"]): row["ns_per_rotation"]
+        for row in r["results"]
+    }
+    out = [
+        "ns per call, one set of n² × channels coefficients (not per channel):",
+        "",
+        "| n | exact float, 1 ch | exact float, 3 ch | 3 ch / 1 ch | exact double, 1 ch | exact "
+        "double, 3 ch | "
+        "paper float, 1 ch | paper float, 3 ch | paper double, 1 ch | paper double, 3 ch | "
+        "DirectXMath float, 1 ch (build + apply) | target (2/3 of it) |",
+        "|---" * 12 + "|",
+    ]
     for n in range(3, 9):
         e = {(t, c): ns.get(("exact_single", t, c, n)) for t in ("float", "double") for c in (1, 3)}
         p = {(t, c): ns.get(("paper_single", t, c, n)) for t in ("float", "double") for c in (1, 3)}
         ratio = e[("float", 3)] / e[("float", 1)] if e[("float", 1)] and e[("float", 3)] else None
         dx = DIRECTXMATH_ROTATE.get(n)
-        out.append(f"| {n} | {_cell(e[('float', 1)])} | {_cell(e[('float', 3)])} | {_cell(ratio, 2)} | "
-                   f"{_cell(e[('double', 1)])} | {_cell(e[('double', 3)])} | {_cell(p[('float', 1)])} | "
-                   f"{_cell(p[('float', 3)])} | {_cell(p[('double', 1)])} | {_cell(p[('double', 3)])} | "
-                   f"{_cell(dx)} | {_cell(dx and 2 * dx / 3)} |")
+        out.append(
+            f"| {n} | {_cell(e[('float', 1)])} | {_cell(e[('float', 3)])} | {_cell(ratio, 2)} | "
+            f"{_cell(e[('double', 1)])} | {_cell(e[('double', 3)])} | {_cell(p[('float', 1)])} | "
+            f"{_cell(p[('float', 3)])} | {_cell(p[('double', 1)])} | {_cell(p[('double', 3)])} | "
+            f"{_cell(dx)} | {_cell(dx and 2 * dx / 3)} |"
+        )
     return "\n".join(out)
 
 
 def sh_eval(r: dict) -> str:
-    out = ["| n | C++ float | C++ double | C++ float, one direction per call | C++ double, one direction per call | "
-           "DirectXMath float, one direction | target | cgaprt Python f32 | sphericart Python f32 | ratio f32 | "
-           "cgaprt Python f64 | sphericart Python f64 | ratio f64 |", "|---" * 13 + "|"]
+    out = [
+        "| n | C++ float | C++ double | C++ float, one direction per call | C++ double, one "
+        "direction per call | "
+        "DirectXMath float, one direction | target | cgaprt Python f32 | sphericart Python f32 | "
+        "ratio f32 | "
+        "cgaprt Python f64 | sphericart Python f64 | ratio f64 |",
+        "|---" * 13 + "|",
+    ]
     cpp = {row["bands"]: row for row in r.get("cpp", [])}
     for row in r["python"]:
         n = row["bands"]
         f32, s32 = row["cgaprt_python_f32_ns"], row["sphericart_python_f32_ns"]
         f64, s64 = row["cgaprt_python_f64_ns"], row["sphericart_python_f64_ns"]
         c = cpp.get(n, {})
-        out.append(f"| {n} | {_cell(c.get('float_ns'))} | {_cell(c.get('double_ns'))} | {_cell(c.get('single_float_ns'))} | "
-                   f"{_cell(c.get('single_double_ns'))} | {_cell(DIRECTXMATH_EVAL.get(n))} | {_cell(TARGET_EVAL.get(n))} | "
-                   f"{f32:.1f} | {s32:.1f} | {s32 / f32:.2f} | {f64:.1f} | {s64:.1f} | {s64 / f64:.2f} |")
+        out.append(
+            f"| {n} | {_cell(c.get('float_ns'))} | {_cell(c.get('double_ns'))} | "
+            f"{_cell(c.get('single_float_ns'))} | "
+            f"{_cell(c.get('single_double_ns'))} | {_cell(DIRECTXMATH_EVAL.get(n))} | "
+            f"{_cell(TARGET_EVAL.get(n))} | "
+            f"{f32:.1f} | {s32:.1f} | {s32 / f32:.2f} | {f64:.1f} | {s64:.1f} | {s64 / f64:.2f} |"
+        )
     return "\n".join(out)
 
 
 def consumer(r: dict) -> str:
-    names = {"exact_single": "exact rotation, one set", "exact_many": "exact rotation (a), batched",
-             "sh_eval_single": "sh_eval, one direction", "sh_eval_batch": "sh_eval, batched"}
+    names = {
+        "exact_single": "exact rotation, one set",
+        "exact_many": "exact rotation (a), batched",
+        "sh_eval_single": "sh_eval, one direction",
+        "sh_eval_batch": "sh_eval, batched",
+    }
     rows = {(row["kernel"], row["bands"]): row for row in r["results"]}
     bands = sorted({b for _, b in rows})
-    out = ["float, 1 channel, ns per set or direction: in a consumer's frame / alone (ratio):", "",
-           "| kernel | " + " | ".join(f"n = {b}" for b in bands) + " |", "|---" * (len(bands) + 1) + "|"]
+    out = [
+        "float, 1 channel, ns per set or direction: in a consumer's frame / alone (ratio):",
+        "",
+        "| kernel | " + " | ".join(f"n = {b}" for b in bands) + " |",
+        "|---" * (len(bands) + 1) + "|",
+    ]
     for k, label in names.items():
         cells = []
         for b in bands:
             row = rows.get((k, b))
-            cells.append("–" if row is None else f"{row['in_frame_ns']:.1f} / {row['isolated_ns']:.1f} ({row['ratio']:.2f})")
+            cells.append(
+                "–"
+                if row is None
+                else f"{row['in_frame_ns']:.1f} / {row['isolated_ns']:.1f} ({row['ratio']:.2f})"
+            )
         out.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join(out)
 
 
 def projection(r: dict) -> str:
-    out = ["| file | load (DWAB EXR) ms | 3 bands, 1 thread | 2 threads | 5 bands, 1 thread | 2 threads | "
-           "8 bands, 1 thread | 2 threads |", "|---" * 8 + "|"]
+    out = [
+        "| file | load (DWAB EXR) ms | 3 bands, 1 thread | 2 threads | 5 bands, 1 thread | 2 "
+        "threads | "
+        "8 bands, 1 thread | 2 threads |",
+        "|---" * 8 + "|",
+    ]
     for f in r["results"]:
         p = f["project_ms"]
-        out.append(f"| {f['file']} {f['shape'][1]}×{f['shape'][0]} | {f['load_ms']:.1f} | " + " | ".join(
-            f"{p[f'bands{n}_threads{t}']:.1f}" for n in (3, 5, 8) for t in (1, 2)) + " |")
+        out.append(
+            f"| {f['file']} {f['shape'][1]}×{f['shape'][0]} | {f['load_ms']:.1f} | "
+            + " | ".join(f"{p[f'bands{n}_threads{t}']:.1f}" for n in (3, 5, 8) for t in (1, 2))
+            + " |"
+        )
     return "\n".join(out) + "\n\n(ms per projection, median; per-texel solid-angle weights, RGB.)"
 
 
 def rotation_python(r: dict) -> str:
-    out = [f"float32, 1 channel, N = 2^{r['sets'].bit_length() - 1} sets, one thread (ns per set, minimum of "
-           f"{r['rounds']} rounds, C++ and Python side by side; `out=`: the result array allocated once):", "",
-           "| n | C++ kernel (a), one rotor per set | C++ kernel (b), one rotor | Python, one rotor per set | "
-           "Python, one rotor | Python with `out=`, one rotor per set | Python with `out=`, one rotor | "
-           "per set, `out=`: Python / C++ (a) | per set / one rotor, Python `out=` |",
-           "|---|---|---|---|---|---|---|---|---|"]
+    out = [
+        f"float32, 1 channel, N = 2^{r['sets'].bit_length() - 1} sets, one thread (ns per set, "
+        "minimum of "
+        f"{r['rounds']} rounds, C++ and Python side by side; `out=`: the result array allocated "
+        "once):",
+        "",
+        "| n | C++ kernel (a), one rotor per set | C++ kernel (b), one rotor | Python, one rotor "
+        "per set | "
+        "Python, one rotor | Python with `out=`, one rotor per set | Python with `out=`, one rotor "
+        "| "
+        "per set, `out=`: Python / C++ (a) | per set / one rotor, Python `out=` |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for row in r["rows"]:
-        out.append(f"| {row['bands']} | {row['cpp_batch_a']:.1f} | {row['cpp_batch_b']:.1f} | {row['python_per_set']:.1f} | "
-                   f"{row['python_one_rotor']:.1f} | {row['python_per_set_out']:.1f} | {row['python_one_rotor_out']:.1f} | "
-                   f"{row['per_set_out_vs_cpp_batch_a']:.2f} | {row['per_set_out_vs_python_one_rotor_out']:.2f} |")
+        out.append(
+            f"| {row['bands']} | {row['cpp_batch_a']:.1f} | {row['cpp_batch_b']:.1f} | "
+            f"{row['python_per_set']:.1f} | "
+            f"{row['python_one_rotor']:.1f} | {row['python_per_set_out']:.1f} | "
+            f"{row['python_one_rotor_out']:.1f} | "
+            f"{row['per_set_out_vs_cpp_batch_a']:.2f} | "
+            f"{row['per_set_out_vs_python_one_rotor_out']:.2f} |"
+        )
     return "\n".join(out)
 
 
@@ -178,7 +253,9 @@ def updated(doc: str, results: Path) -> str:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--results", type=Path, default=ROOT / "bench" / "results")
     ap.add_argument("--check", action="store_true", help="compare, do not write")
     args = ap.parse_args(argv)

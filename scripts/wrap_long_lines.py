@@ -4,7 +4,7 @@
     python scripts/wrap_long_lines.py [--limit 100] FILE...
 
 - a full-line comment is split at word boundaries into comment lines of the same indent;
-- a trailing comment moves above its line first;
+- a trailing comment moves above its line first (not a noqa, type: or pragma directive);
 - a docstring line is split into lines of the docstring's indent;
 - a line inside brackets that is one string literal becomes two adjacent literals.
 Anything else that is too long is listed on stderr for a hand edit. Files are rewritten in
@@ -21,6 +21,7 @@ import tokenize
 from pathlib import Path
 
 TRIPLE = ('"' * 3, "'" * 3)
+DIRECTIVES = ("noqa", "type:", "pragma", "fmt:")
 
 
 def _tokens(source: str):
@@ -53,8 +54,10 @@ def string_lines(source: str) -> dict:
             depth -= 1
     found = {}
     for number, toks in per_line.items():
+        if len(toks) >= 3 and toks[0][0].type == tokenize.NAME and toks[1][0].string == "=":
+            toks = toks[2:]  # a keyword argument: name=STRING
         first, depth_at = toks[0]
-        one = len(toks) == 1 or (len(toks) == 2 and toks[1][0].string == ",")
+        one = len(toks) == 1 or (len(toks) == 2 and toks[1][0].string in ",)")
         if (
             one
             and first.type == tokenize.STRING
@@ -99,6 +102,13 @@ def _wrap_text(prefix: str, text: str, limit: int) -> list[str]:
 
 def wrap(source: str, limit: int, name: str) -> str:
     in_doc, strings = docstring_lines(source), string_lines(source)
+    longest = {}  # per line, its longest single-line string literal not concatenated to another
+    code = [t for t in _tokens(source) if t.type not in (tokenize.NL, tokenize.COMMENT)]
+    for i, tok in enumerate(code):
+        alone = all(0 <= j < len(code) and code[j].type != tokenize.STRING for j in (i - 1, i + 1))
+        if tok.type == tokenize.STRING and tok.start[0] == tok.end[0] and alone:
+            if len(tok.string) > len(getattr(longest.get(tok.start[0]), "string", "")):
+                longest[tok.start[0]] = tok
     comments = {t.start[0]: t.start[1] for t in _tokens(source) if t.type == tokenize.COMMENT}
     out = []
     for number, line in enumerate(source.splitlines(), 1):
@@ -110,17 +120,31 @@ def wrap(source: str, limit: int, name: str) -> str:
         column = comments.get(number)
         parts = None
         if number in strings:
-            parts = split_string(strings[number].string, limit - len(indent))
-        if column is not None and column == len(indent):  # a full-line comment
+            parts = split_string(strings[number].string, limit - strings[number].start[1])
+        if column is not None and column == len(indent) and set(stripped) <= set("#-= "):
+            out.append(line[:limit])  # a ruler: shortened
+        elif column is not None and column == len(indent):  # a full-line comment
             out += _wrap_text(indent + "# ", stripped.lstrip("#").strip(), limit)
-        elif column is not None and column > len(indent) and len(line[:column].rstrip()) <= limit:
+        elif (
+            column is not None
+            and column > len(indent)
+            and len(line[:column].rstrip()) <= limit
+            and not line[column:].lstrip("# ").startswith(DIRECTIVES)  # they bind to their line
+        ):
             text = line[column:].lstrip("#").strip()  # a trailing comment goes above its line
             out += _wrap_text(indent + "# ", text, limit) + [line[:column].rstrip()]
         elif number in in_doc:
             out += _wrap_text(indent, stripped, limit)
         elif parts:
-            rest = stripped[len(strings[number].string) :]
-            out += [indent + parts[0], indent + parts[1] + rest]
+            start = strings[number].start[1]
+            head, rest = line[:start], line[start + len(strings[number].string) :]
+            out += [head + parts[0], " " * start + parts[1] + rest]
+        elif number in longest and (
+            halves := split_string(longest[number].string, limit // 2 + 10)
+        ):
+            tok = longest[number]  # any other literal: two halves in parentheses, for the formatter
+            a, b = tok.start[1], tok.start[1] + len(tok.string)
+            out.append(f"{line[:a]}({halves[0]} {halves[1]}){line[b:]}")
         else:
             print(f"{name}:{number}: {len(line)} characters, left for a hand edit", file=sys.stderr)
             out.append(line)

@@ -3,12 +3,11 @@
 `api` is the cgaprt package itself: the command line is always tested on the real implementations
 (no stand-ins), so a missing or broken call fails the tests that need it.
 """
+
 from __future__ import annotations
 
-import pytest
-
 import cgaprt
-
+import pytest
 from conftest import SHARED_DATA
 
 DATA = str(SHARED_DATA)

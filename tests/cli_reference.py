@@ -5,6 +5,7 @@ the rotated function, the paper's per-coefficient scaling, and a ray-cast PRT ba
 They double as stand-ins (installed by conftest.py) for cgaprt API calls that have not landed in
 this branch yet, so the command line can be tested end to end before the rest of cgaprt exists.
 """
+
 from __future__ import annotations
 
 import functools
@@ -57,11 +58,13 @@ def project(f, bands, cs_phase=False, n_theta=256, n_phi=512):
 
 def rot_matrix(q):
     w, x, y, z = np.asarray(q, float) / np.linalg.norm(q)
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 @functools.lru_cache(maxsize=None)
@@ -71,7 +74,8 @@ def _quad_basis(bands, cs_phase):
 
 
 def rotate_exact(coeffs, q, cs_phase=False):
-    """g(s) = f(R^-1 s): D_ij = integral Y_i(s) Y_j(R^-1 s) ds by quadrature (exact for band-limited f)."""
+    """g(s) = f(R^-1 s): D_ij = integral Y_i(s) Y_j(R^-1 s) ds by quadrature (exact for band-limited
+    f)."""
     c = np.asarray(coeffs, dtype=np.float64)
     bands = math.isqrt(c.shape[0])
     dirs, w, y = _quad_basis(bands, bool(cs_phase))
@@ -82,14 +86,17 @@ def rotate_exact(coeffs, q, cs_phase=False):
 
 @functools.lru_cache(maxsize=None)
 def lobe_directions(bands):
-    """p_i per the README's 'The paper, checked': azimuth 0 for m >= 0, pi/(2|m|) for m < 0, polar angle of the largest value."""
+    """p_i per the README's 'The paper, checked': azimuth 0 for m >= 0, pi/(2|m|) for m < 0, polar
+    angle of the largest value."""
     theta = np.linspace(0, np.pi, 20001)
     out = np.zeros((bands * bands, 3))
     out.setflags(write=True)
     for l in range(bands):
         for m in range(-l, l + 1):
             phi = 0.0 if m >= 0 else np.pi / (2 * abs(m))
-            dirs = np.stack([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], -1)
+            dirs = np.stack(
+                [np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)], -1
+            )
             i = l * (l + 1) + m
             k = int(np.argmax(sh_eval(dirs, l + 1)[:, i]))
             out[i] = dirs[k]
@@ -118,7 +125,18 @@ def stratified_dirs(samples, seed=0):
     return np.stack([r * np.cos(2 * np.pi * v), r * np.sin(2 * np.pi * v), z], -1)
 
 
-def bake(vertices, faces, normals=None, bands=3, mode="unshadowed", samples=256, bounces=1, albedo=1.0, seed=0, progress=False):
+def bake(
+    vertices,
+    faces,
+    normals=None,
+    bands=3,
+    mode="unshadowed",
+    samples=256,
+    bounces=1,
+    albedo=1.0,
+    seed=0,
+    progress=False,
+):
     """T_v,i = albedo/pi * integral Y_i(s) max(0, n.s) V(s) ds by stratified Monte Carlo (no CS)."""
     import trimesh
 

@@ -11,11 +11,18 @@ REPO = Path(__file__).resolve().parent.parent
 SHARED_DATA = Path(os.environ.get("CGAPRT_DATA") or REPO.parent / "shared" / "data")
 
 # CGAPRT_NO_SKIP=1: every skip but NO_DATA_REASON fails (tests/skip_policy.py).
-from skip_policy import NO_DATA_REASON, pytest_make_collect_report, pytest_runtest_makereport  # noqa: E402,F401
+from skip_policy import (  # noqa: E402,F401
+    NO_DATA_REASON,  # noqa: E402,F401
+    pytest_make_collect_report,
+    pytest_runtest_makereport,
+)
 
 
 def cli_process(*args):
-    """`cgaprt ARGS` in a fresh Python process (exit status, stdout and stderr as the user sees them)."""
+    """`cgaprt ARGS` in a fresh Python process (exit status, stdout and stderr as the user sees
+    them)."""
     import subprocess
 
-    return subprocess.run([sys.executable, "-m", "cgaprt.cli", *map(str, args)], capture_output=True, text=True)
+    return subprocess.run(
+        [sys.executable, "-m", "cgaprt.cli", *map(str, args)], capture_output=True, text=True
+    )

@@ -6,10 +6,10 @@ cgaprt/generator/algebra.py; cross-checked against the `clifford` package in the
 product is one einsum with a 32x32x32 sign tensor: no sparsity, no simplification, easy to audit.
 Batched: leading axes broadcast, so 10,000 random inputs are one array.
 """
+
 from __future__ import annotations
 
 import numpy as np
-
 from cgaprt.generator import algebra, cga
 
 N = algebra.BLADE_COUNT

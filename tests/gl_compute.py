@@ -1,4 +1,6 @@
-"""Run GLSL for real on the machine's OpenGL 4.5 (Mesa llvmpipe without a GPU) via moderngl + EGL."""
+"""Run GLSL for real on the machine's OpenGL 4.5 (Mesa llvmpipe without a GPU) via moderngl +
+EGL."""
+
 import numpy as np
 import pytest
 
@@ -11,7 +13,9 @@ def gl_context():
         pytest.skip(f"no OpenGL 4.5 context through EGL: {exc}")
 
 
-def run_compute(ctx, snippet: str, body: str, inputs: np.ndarray, n_items: int, n_out: int) -> np.ndarray:
+def run_compute(
+    ctx, snippet: str, body: str, inputs: np.ndarray, n_items: int, n_out: int
+) -> np.ndarray:
     """Run `body` (GLSL statements using uint i, float inp[], float outp[]) once per item."""
     src = f"""#version 450
 layout(local_size_x = 64) in;

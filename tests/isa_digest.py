@@ -1,17 +1,18 @@
 """Digests of every kind of kernel output, for comparing instruction-set levels and CPUs (issue N).
 
 Run as a script (`python tests/isa_digest.py [SAVE.npz]`, with CGAPRT_ISA set or not, natively or
-under qemu-x86_64 -cpu ...): prints one JSON object {"level": ..., output name: sha256 of its bytes};
+under qemu-x86_64 -cpu ...): prints one JSON object {"level": ..., output name: sha256 of its
+bytes};
 with SAVE.npz, also writes the rotation outputs there (they may differ between levels within a
 bound: ``FUSED`` below). Inputs are fixed and small: seconds natively, a minute or two under qemu.
 """
+
 import hashlib
 import json
 import sys
 
-import numpy as np
-
 import cgaprt
+import numpy as np
 from cgaprt.apps import assets
 
 
@@ -43,7 +44,11 @@ def digests(saved=None) -> dict:
             c = rng.normal(size=(257, bands * bands, 3)).astype(dtype)
             for method in ("exact", "paper"):
                 name = f"rotate_{method}_{bands}_{np.dtype(dtype).name}"
-                for suffix, coeffs, rotor in (("_batch", c, q), ("_one", c[0, :, 0], q[0]), ("_one_rgb", c[0], q[0])):
+                for suffix, coeffs, rotor in (
+                    ("_batch", c, q),
+                    ("_one", c[0, :, 0], q[0]),
+                    ("_one_rgb", c[0], q[0]),
+                ):
                     rotated = cgaprt.rotate(coeffs, rotor.astype(dtype), method=method)
                     out[name + suffix] = _digest(rotated)
                     if saved is not None:
@@ -54,8 +59,17 @@ def digests(saved=None) -> dict:
     out["project_envmap"] = _digest(light)
     mesh = assets.demo_scene()
     for mode, bounces in (("unshadowed", 1), ("shadowed", 1), ("interreflected", 1)):
-        t = cgaprt.bake(mesh.vertices, mesh.faces, mesh.normals, bands=3, mode=mode, samples=64, bounces=bounces,
-                        progress=False, threads=2)
+        t = cgaprt.bake(
+            mesh.vertices,
+            mesh.faces,
+            mesh.normals,
+            bands=3,
+            mode=mode,
+            samples=64,
+            bounces=bounces,
+            progress=False,
+            threads=2,
+        )
         out[f"bake_{mode}"] = _digest(t)
         out[f"shade_{mode}"] = _digest(cgaprt.shade(t, light))
     return out

@@ -1,15 +1,20 @@
-"""An independent reference for interreflected transfer: a small Monte Carlo path tracer on trimesh's
+"""An independent reference for interreflected transfer: a small Monte Carlo path tracer on
+trimesh's
 Embree ray caster (embreex), sharing no code with cgaprt's bake.
 
-Model (the one cgaprt's transfer describes): Lambertian surfaces of albedo rho, lit by a distant light
+Model (the one cgaprt's transfer describes): Lambertian surfaces of albedo rho, lit by a distant
+light
 of radiance L(w); the exit radiance at a point x with shading normal n is
     L_o(x) = (rho / pi) * integral over n's hemisphere of L_in(x, w) (n . w) dw,
-L_in = L(w) where the ray escapes, else L_o at the hit. Each path samples w with density (n . w) / pi,
+L_in = L(w) where the ray escapes, else L_o at the hit. Each path samples w with density (n . w) /
+pi,
 so every step multiplies the path's weight by rho; a path that escapes after k hits adds
 rho^(k+1) L(w) to the k-bounce term. The shading normal at a hit is the barycentric interpolation of
 the vertex normals (the flat faces of the test scenes make it the face normal). A ray hitting a
-triangle's back ends its path (the test scenes are built so that none does; `back_hits` counts them).
+triangle's back ends its path (the test scenes are built so that none does; `back_hits` counts
+them).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -29,12 +34,24 @@ def _cosine_directions(n: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     return local[:, :1] * t + local[:, 1:2] * b + local[:, 2:] * n
 
 
-def trace(vertices, faces, normals, points, point_normals, light, albedo: float, bounces: int, paths: int,
-          seed: int = 0, offset: float = 1e-5):
+def trace(
+    vertices,
+    faces,
+    normals,
+    points,
+    point_normals,
+    light,
+    albedo: float,
+    bounces: int,
+    paths: int,
+    seed: int = 0,
+    offset: float = 1e-5,
+):
     """Exit radiance at `points` (P, 3) with unit normals (P, 3) under light(w) -> (N,) radiance.
 
     Returns (terms, stderr, back_hits): terms (P, bounces + 1), term k the k-bounce radiance; stderr
-    (P, bounces + 1) the standard error of the cumulative sums terms[:, :k + 1].sum(1) over the paths."""
+    (P, bounces + 1) the standard error of the cumulative sums terms[:, :k + 1].sum(1) over the
+    paths."""
     faces = np.asarray(faces)
     mesh = trimesh.Trimesh(vertices, faces, process=False, validate=False)
     caster = RayMeshIntersector(mesh)
@@ -51,8 +68,9 @@ def trace(vertices, faces, normals, points, point_normals, light, albedo: float,
     back_hits = 0
     for k in range(bounces + 1):
         w = _cosine_directions(n[active], rng)
-        tri, ray, loc = caster.intersects_id(x[active] + offset * g[active], w, multiple_hits=False,
-                                             return_locations=True)
+        tri, ray, loc = caster.intersects_id(
+            x[active] + offset * g[active], w, multiple_hits=False, return_locations=True
+        )
         escaped = np.ones(len(active), bool)
         escaped[ray] = False
         contrib[active[escaped], k] = weight[active[escaped]] * light(w[escaped])

@@ -1,5 +1,6 @@
 """Independent reference for the rotation tests: SH re-projection of a rotated function by
 Gauss-Legendre x uniform-phi quadrature, with scipy's real SH (sh_reference.py; no cgaprt code)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -21,7 +22,8 @@ def quadrature(bands: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def reproject_rotated(coeffs: np.ndarray, matrix: np.ndarray, cs_phase: bool = False) -> np.ndarray:
-    """Coefficients of g(s) = f(M^T s), f = sum_i c_i Y_i, by quadrature. coeffs (n^2,) or (n^2, C)."""
+    """Coefficients of g(s) = f(M^T s), f = sum_i c_i Y_i, by quadrature. coeffs (n^2,) or (n^2,
+    C)."""
     c = np.asarray(coeffs, dtype=np.float64)
     bands = int(round(np.sqrt(c.shape[0])))
     dirs, w = quadrature(bands)

@@ -4,6 +4,7 @@ scipy.special.sph_harm_y(l, m, theta, phi) includes the Condon-Shortley phase, s
 it are Y_lm = sqrt(2) Re(Y_l^m) (m > 0), sqrt(2) Im(Y_l^|m|) (m < 0), Y_l^0 (m = 0) (e.g.
 Y_11 = -0.4886 x, as DirectXMath); without it, odd m flips sign.
 """
+
 import numpy as np
 from scipy.special import sph_harm_y
 

@@ -1,15 +1,14 @@
 """The numeric reference (tests/ga_reference.py) against the `clifford` package, and the symbolic
 engine (generator.multivector) against the reference."""
+
 import functools
 
+import ga_reference as ref
 import numpy as np
 import pytest
 import sympy as sp
-
-import ga_reference as ref
 from cgaprt.generator import algebra, cga
 from cgaprt.generator.multivector import Multivector
-
 
 
 @functools.cache
@@ -40,7 +39,9 @@ def from_clifford(mv):
 
 def test_metric_and_null_basis():
     e0, einf = ref.NumericAlgebra.basis("e0"), ref.NumericAlgebra.basis("einf")
-    assert (e0 | einf).scalar_part() == pytest.approx(-1.0)  # e0 . einf = -1 (README: the paper, checked)
+    assert (e0 | einf).scalar_part() == pytest.approx(
+        -1.0
+    )  # e0 . einf = -1 (README: the paper, checked)
     assert np.allclose((e0 * e0).v, 0) and np.allclose((einf * einf).v, 0)
     assert [algebra.GEOMETRIC_PRODUCT[1 << k][1 << k][0] for k in range(5)] == [1, 1, 1, 1, -1]
 
@@ -65,7 +66,9 @@ def test_reverse_and_dual_match_clifford():
     for i in range(1000):
         ca = to_clifford(a[i])
         np.testing.assert_allclose(rev[i], from_clifford(~ca), atol=1e-12, rtol=0)
-        np.testing.assert_allclose(dual[i], from_clifford(ca * clifford_layout().pseudoScalar.inv()), atol=1e-12, rtol=0)
+        np.testing.assert_allclose(
+            dual[i], from_clifford(ca * clifford_layout().pseudoScalar.inv()), atol=1e-12, rtol=0
+        )
 
 
 def _symbolic_random(rng, k):
@@ -73,7 +76,12 @@ def _symbolic_random(rng, k):
     blades = rng.choice(32, size=k, replace=False)
     syms = sp.symbols(f"c0:{k}", real=True)
     values = rng.standard_normal(k)
-    return Multivector({int(b): s for b, s in zip(blades, syms)}), dict(zip(syms, values)), blades, values
+    return (
+        Multivector({int(b): s for b, s in zip(blades, syms)}),
+        dict(zip(syms, values)),
+        blades,
+        values,
+    )
 
 
 def _numeric(mv: Multivector, subs) -> np.ndarray:
@@ -89,7 +97,9 @@ def test_symbolic_engine_matches_reference(op):
     for _ in range(25):
         A, sa, ba, va = _symbolic_random(rng, 4)
         B, sb, bb, vb = _symbolic_random(rng, 4)
-        B = B.map(lambda c: c.subs({s: sp.Symbol("d" + s.name[1:], real=True) for s in c.free_symbols}))
+        B = B.map(
+            lambda c: c.subs({s: sp.Symbol("d" + s.name[1:], real=True) for s in c.free_symbols})
+        )
         sb = {sp.Symbol("d" + s.name[1:], real=True): v for s, v in sb.items()}
         a, b = np.zeros(32), np.zeros(32)
         a[ba], b[bb] = va, vb
@@ -101,10 +111,22 @@ def test_symbolic_engine_matches_reference(op):
             got = _numeric(S.inverse(), dict(zip(sp.symbols("w x y z", real=True), va)))
             np.testing.assert_allclose(got, R.inverse().v, atol=1e-12)
             continue
-        sym = {"gp": lambda: A * B, "outer": lambda: A ^ B, "inner": lambda: A | B, "lc": lambda: A.lc(B),
-               "reverse": lambda: ~A, "dual": lambda: A.dual()}[op]()
-        num = {"gp": lambda: RA * RB, "outer": lambda: RA ^ RB, "inner": lambda: RA | RB,
-               "lc": lambda: RA.lc(RB), "reverse": lambda: ~RA, "dual": lambda: RA.dual()}[op]()
+        sym = {
+            "gp": lambda: A * B,
+            "outer": lambda: A ^ B,
+            "inner": lambda: A | B,
+            "lc": lambda: A.lc(B),
+            "reverse": lambda: ~A,
+            "dual": lambda: A.dual(),
+        }[op]()
+        num = {
+            "gp": lambda: RA * RB,
+            "outer": lambda: RA ^ RB,
+            "inner": lambda: RA | RB,
+            "lc": lambda: RA.lc(RB),
+            "reverse": lambda: ~RA,
+            "dual": lambda: RA.dual(),
+        }[op]()
         np.testing.assert_allclose(_numeric(sym, subs), num.v, atol=1e-12)
 
 
@@ -142,7 +164,8 @@ def test_rotor_sandwich_rotates_like_a_quaternion():
 
 
 def test_point_pair_extraction_on_sphere_pairs():
-    """the README's 'The paper, checked' step 5: on S+ the extracted point is coord * s when coord > 0, else the origin."""
+    """the README's 'The paper, checked' step 5: on S+ the extracted point is coord * s when coord >
+    0, else the origin."""
     rng = np.random.default_rng(6)
     s = rng.standard_normal((500, 3))
     s /= np.linalg.norm(s, axis=1, keepdims=True)

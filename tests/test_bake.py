@@ -1,20 +1,19 @@
 """PRT bake against independent references: Funk-Hecke (analytic), brute-force rays through embreex
 with SH from scipy, and invariants of interreflection (albedo, bounces, energy bound)."""
+
 from __future__ import annotations
 
 import math
 
+import cgaprt
 import numpy as np
 import pytest
 import trimesh
-
-import cgaprt
 from cgaprt.core.conventions import cs_phase_signs, lm_of_index
 from sh_reference import real_sh_scipy
 
 
-
-# ---------------------------------------------------------------------------------------------------
+# --------------------------------------------------------------------------------------------------
 # independent references
 def real_sh(dirs: np.ndarray, bands: int) -> np.ndarray:
     """Real orthonormal SH without the Condon-Shortley phase, from scipy (sh_reference.py)."""
@@ -29,15 +28,22 @@ def test_reference_sh_is_the_documented_convention():
 
 
 def cosine_lobe_A(l: int) -> float:
-    """A_l of the clamped cosine (Ramamoorthi-Hanrahan): pi, 2pi/3, then 0 for odd l, closed form even."""
+    """A_l of the clamped cosine (Ramamoorthi-Hanrahan): pi, 2pi/3, then 0 for odd l, closed form
+    even."""
     if l == 0:
         return math.pi
     if l == 1:
         return 2 * math.pi / 3
     if l % 2:
         return 0.0
-    return 2 * math.pi * (-1) ** (l // 2 - 1) / ((l + 2) * (l - 1)) * math.factorial(l) / (
-        2 ** l * math.factorial(l // 2) ** 2)
+    return (
+        2
+        * math.pi
+        * (-1) ** (l // 2 - 1)
+        / ((l + 2) * (l - 1))
+        * math.factorial(l)
+        / (2**l * math.factorial(l // 2) ** 2)
+    )
 
 
 def analytic_unshadowed(normals: np.ndarray, bands: int) -> np.ndarray:
@@ -46,7 +52,9 @@ def analytic_unshadowed(normals: np.ndarray, bands: int) -> np.ndarray:
     return real_sh(normals, bands) * a / math.pi
 
 
-def brute_force_shadowed(vertices, normals, mesh_vertices, mesh_faces, samples, seed, offset, bands, albedo=1.0):
+def brute_force_shadowed(
+    vertices, normals, mesh_vertices, mesh_faces, samples, seed, offset, bands, albedo=1.0
+):
     """Rays cast through embreex (Embree 4, a different build and BVH), SH accumulated in numpy."""
     rtcs = pytest.importorskip("embreex.rtcore_scene")
     mc = pytest.importorskip("embreex.mesh_construction")
@@ -68,7 +76,7 @@ def brute_force_shadowed(vertices, normals, mesh_vertices, mesh_faces, samples, 
     return out
 
 
-# ---------------------------------------------------------------------------------------------------
+# --------------------------------------------------------------------------------------------------
 # test scenes
 def unit_sphere(subdivisions=3):
     s = trimesh.creation.icosphere(subdivisions=subdivisions)
@@ -79,9 +87,16 @@ def unit_sphere(subdivisions=3):
 def grid(n, origin, e1, e2):
     """(n+1)^2-vertex grid spanning origin + [0,1] e1 + [0,1] e2, normals along e1 x e2."""
     u, v = np.meshgrid(np.linspace(0, 1, n + 1), np.linspace(0, 1, n + 1), indexing="ij")
-    verts = np.asarray(origin) + u.reshape(-1, 1) * np.asarray(e1) + v.reshape(-1, 1) * np.asarray(e2)
+    verts = (
+        np.asarray(origin) + u.reshape(-1, 1) * np.asarray(e1) + v.reshape(-1, 1) * np.asarray(e2)
+    )
     idx = np.arange((n + 1) ** 2).reshape(n + 1, n + 1)
-    a, b, c, d = idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()
+    a, b, c, d = (
+        idx[:-1, :-1].ravel(),
+        idx[1:, :-1].ravel(),
+        idx[1:, 1:].ravel(),
+        idx[:-1, 1:].ravel(),
+    )
     faces = np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
     nrm = np.cross(e1, e2) / np.linalg.norm(np.cross(e1, e2))
     return verts, faces, np.repeat(nrm[None], len(verts), axis=0)
@@ -110,10 +125,11 @@ def uniform_light(bands):
     return L
 
 
-# ---------------------------------------------------------------------------------------------------
+# --------------------------------------------------------------------------------------------------
 # unshadowed: Funk-Hecke
 def mc_sigma(normals, bands, samples, seed):
-    """Per-(vertex, coefficient) standard error of the i.i.d. Monte-Carlo estimator (an upper bound for
+    """Per-(vertex, coefficient) standard error of the i.i.d. Monte-Carlo estimator (an upper bound
+    for
     the stratified one)."""
     dirs, w = cgaprt.sphere_samples(samples, "montecarlo", seed)
     Y = real_sh(dirs, bands)
@@ -143,14 +159,34 @@ def test_unshadowed_error_falls_like_inverse_sqrt_n():
     exact = analytic_unshadowed(n, 3)
     rms = {}
     for samples in (256, 1024, 4096):
-        errs = [np.sqrt(np.mean((cgaprt.bake(v, f, n, bands=3, mode="unshadowed", samples=samples, seed=s,
-                                             progress=False) - exact) ** 2))
-                for s in range(4)]
+        errs = [
+            np.sqrt(
+                np.mean(
+                    (
+                        cgaprt.bake(
+                            v,
+                            f,
+                            n,
+                            bands=3,
+                            mode="unshadowed",
+                            samples=samples,
+                            seed=s,
+                            progress=False,
+                        )
+                        - exact
+                    )
+                    ** 2
+                )
+            )
+            for s in range(4)
+        ]
         rms[samples] = float(np.mean(errs))
     slope = np.polyfit(np.log([256, 1024, 4096]), np.log([rms[256], rms[1024], rms[4096]]), 1)[0]
-    # i.i.d. Monte Carlo falls like N^-0.5. The stratified set does better on this integrand (measured
+    # i.i.d. Monte Carlo falls like N^-0.5. The stratified set does better on this integrand
+    # (measured
     # slope about -0.95: the clamped cosine is smooth except on one great circle); require at least
-    # the 1/sqrt(N) rate, and a slope no steeper than quadrature-like -1.3 (that would be suspicious).
+    # the 1/sqrt(N) rate, and a slope no steeper than quadrature-like -1.3 (that would be
+    # suspicious).
     assert -1.3 < slope < -0.4, f"error slope {slope:.2f} (rms {rms})"
     assert rms[4096] < rms[1024] < rms[256]
 
@@ -167,7 +203,17 @@ def test_unoccluded_vertex_shades_to_albedo_under_uniform_light():
 def test_cs_phase_flag_negates_odd_m():
     v, f, n = unit_sphere(1)
     a = cgaprt.bake(v, f, n, bands=4, mode="unshadowed", samples=256, progress=False)
-    b = cgaprt.bake(v, f, n, bands=4, mode="unshadowed", samples=256, progress=False, cs_phase=True, return_info=True)
+    b = cgaprt.bake(
+        v,
+        f,
+        n,
+        bands=4,
+        mode="unshadowed",
+        samples=256,
+        progress=False,
+        cs_phase=True,
+        return_info=True,
+    )
     assert b.info["cs_phase"] is True
     np.testing.assert_allclose(b.coeffs, a * cs_phase_signs(4), atol=1e-6)
     rng = np.random.default_rng(0)
@@ -175,17 +221,28 @@ def test_cs_phase_flag_negates_odd_m():
     np.testing.assert_allclose(cgaprt.shade(b, L, cs_phase=False), cgaprt.shade(a, L), atol=1e-5)
 
 
-# ---------------------------------------------------------------------------------------------------
+# --------------------------------------------------------------------------------------------------
 # shadowed: brute force
 def test_shadowed_sphere_over_plane_matches_brute_force():
     (v, f, n), n_plane = sphere_over_plane()
     samples, seed = 256, 7
-    tr = cgaprt.bake(v, f, n, bands=3, mode="shadowed", samples=samples, seed=seed, progress=False,
-                     return_info=True)
+    tr = cgaprt.bake(
+        v,
+        f,
+        n,
+        bands=3,
+        mode="shadowed",
+        samples=samples,
+        seed=seed,
+        progress=False,
+        return_info=True,
+    )
     ref = brute_force_shadowed(v, n, v, f, samples, seed, tr.info["ray_offset"], 3)
     assert np.max(np.abs(tr.coeffs - ref)) < 1e-5
     # the scene really shadows: plane vertices under the sphere lose most of their sky
-    unshadowed = cgaprt.bake(v, f, n, bands=3, mode="unshadowed", samples=samples, seed=seed, progress=False)
+    unshadowed = cgaprt.bake(
+        v, f, n, bands=3, mode="unshadowed", samples=samples, seed=seed, progress=False
+    )
     loss = unshadowed[:n_plane, 0] - tr.coeffs[:n_plane, 0]
     assert loss.max() > 0.1 and (loss > 1e-3).sum() > 20
     assert tr.info["occlusion_rays"] > 0
@@ -193,19 +250,32 @@ def test_shadowed_sphere_over_plane_matches_brute_force():
 
 def test_vertex_inside_closed_box_gets_zero():
     box = trimesh.creation.box(extents=(2, 2, 2))
-    inner = (np.array([[-0.2, -0.2, 0.0], [0.2, -0.2, 0.0], [0.0, 0.3, 0.0]]), np.array([[0, 1, 2]]), None)
+    inner = (
+        np.array([[-0.2, -0.2, 0.0], [0.2, -0.2, 0.0], [0.0, 0.3, 0.0]]),
+        np.array([[0, 1, 2]]),
+        None,
+    )
     v = np.concatenate([box.vertices, inner[0]])
     f = np.concatenate([box.faces, inner[1] + len(box.vertices)])
     for mode in ("shadowed", "interreflected"):
-        tr = cgaprt.bake(v, f, bands=3, mode=mode, samples=512, bounces=2, albedo=0.9, progress=False,
-                         return_info=True)
+        tr = cgaprt.bake(
+            v,
+            f,
+            bands=3,
+            mode=mode,
+            samples=512,
+            bounces=2,
+            albedo=0.9,
+            progress=False,
+            return_info=True,
+        )
         assert np.all(tr.coeffs[-3:] == 0.0), mode
         # the box's own corners see the sky
         assert np.all(tr.coeffs[:8, 0] > 0.05)
     assert tr.info["normals"] == "computed"
 
 
-# ---------------------------------------------------------------------------------------------------
+# --------------------------------------------------------------------------------------------------
 # interreflection
 def test_interreflected_with_black_occluder_equals_shadowed():
     (v, f, n), n_plane = sphere_over_plane()
@@ -243,12 +313,27 @@ def open_box(n=8):
 def test_interreflection_grows_with_bounces_and_stays_bounded(albedo):
     v, f, n = open_box()
     for k, axis in enumerate(["z", "y", "y", "x", "x"]):  # the walls face into the box
-        wall = n[k * 81:(k + 1) * 81]
-        centre = v[k * 81:(k + 1) * 81].mean(axis=0)
+        wall = n[k * 81 : (k + 1) * 81]
+        centre = v[k * 81 : (k + 1) * 81].mean(axis=0)
         assert np.all(wall @ ([0.5, 0.5, 0.5] - centre) > 0), axis
     L = uniform_light(3)
-    shades = [cgaprt.shade(cgaprt.bake(v, f, n, mode="interreflected", bounces=b, albedo=albedo, samples=256,
-                                       seed=1, progress=False), L)[:, 0] for b in range(5)]
+    shades = [
+        cgaprt.shade(
+            cgaprt.bake(
+                v,
+                f,
+                n,
+                mode="interreflected",
+                bounces=b,
+                albedo=albedo,
+                samples=256,
+                seed=1,
+                progress=False,
+            ),
+            L,
+        )[:, 0]
+        for b in range(5)
+    ]
     means = np.array([s.mean() for s in shades])
     assert np.all(np.diff(means) > 0), means
     for a, b in zip(shades, shades[1:]):
@@ -260,7 +345,7 @@ def test_interreflection_grows_with_bounces_and_stays_bounded(albedo):
     assert shades[-1].max() <= albedo / (1 - albedo) * 1.02
 
 
-# ---------------------------------------------------------------------------------------------------
+# --------------------------------------------------------------------------------------------------
 # determinism, progress, cancellation
 def test_deterministic_for_seed_and_threads():
     (v, f, n), _ = sphere_over_plane()
@@ -278,8 +363,9 @@ def test_deterministic_for_seed_and_threads():
 def test_ray_queries_agree(query):
     (v, f, n), _ = sphere_over_plane()
     kw = dict(mode="interreflected", bounces=1, samples=128, seed=5, progress=False, albedo=0.5)
-    np.testing.assert_array_equal(cgaprt.bake(v, f, n, ray_query=query, **kw),
-                                  cgaprt.bake(v, f, n, ray_query="stream", **kw))
+    np.testing.assert_array_equal(
+        cgaprt.bake(v, f, n, ray_query=query, **kw), cgaprt.bake(v, f, n, ray_query="stream", **kw)
+    )
 
 
 def test_progress_callback_and_bar(capsys, monkeypatch):
@@ -287,12 +373,22 @@ def test_progress_callback_and_bar(capsys, monkeypatch):
 
     v, f, n = unit_sphere(3)
     calls = []
-    cgaprt.bake(v, f, n, mode="interreflected", bounces=1, samples=64, progress=lambda d, t: calls.append((d, t)),
-                progress_interval=1)
+    cgaprt.bake(
+        v,
+        f,
+        n,
+        mode="interreflected",
+        bounces=1,
+        samples=64,
+        progress=lambda d, t: calls.append((d, t)),
+        progress_interval=1,
+    )
     assert calls and calls[-1] == (2 * len(v), 2 * len(v))
     assert all(b[0] > a[0] for a, b in zip(calls, calls[1:]))
     cgaprt.bake(v, f, n, mode="shadowed", samples=64, progress=True)
-    err = capsys.readouterr().err  # stderr is not a terminal here: no bar, so no \r or ESC [A in logs
+    err = (
+        capsys.readouterr().err
+    )  # stderr is not a terminal here: no bar, so no \r or ESC [A in logs
     assert err == ""
     monkeypatch.setattr(progress, "writes_to_terminal", lambda: True)
     cgaprt.bake(v, f, n, mode="shadowed", samples=64, progress=True)
@@ -303,8 +399,16 @@ def test_cancelled_bake_raises_and_leaves_no_file(tmp_path):
     v, f, n = unit_sphere(4)
     out = tmp_path / "t.npz"
     with pytest.raises(cgaprt.BakeCancelled):
-        cgaprt.bake(v, f, n, mode="shadowed", samples=4096, progress=lambda d, t: False, progress_interval=1,
-                    output=out)
+        cgaprt.bake(
+            v,
+            f,
+            n,
+            mode="shadowed",
+            samples=4096,
+            progress=lambda d, t: False,
+            progress_interval=1,
+            output=out,
+        )
     assert not out.exists() and list(tmp_path.iterdir()) == []
 
     class Boom(Exception):
@@ -314,22 +418,30 @@ def test_cancelled_bake_raises_and_leaves_no_file(tmp_path):
         raise Boom("from the callback")
 
     with pytest.raises(Boom):
-        cgaprt.bake(v, f, n, mode="shadowed", samples=4096, progress=boom, progress_interval=1, output=out)
+        cgaprt.bake(
+            v, f, n, mode="shadowed", samples=4096, progress=boom, progress_interval=1, output=out
+        )
     assert list(tmp_path.iterdir()) == []
     # a completed bake writes the file, loadable against the mesh
-    tr = cgaprt.bake(v, f, n, mode="shadowed", samples=64, progress=False, output=out, return_info=True)
+    tr = cgaprt.bake(
+        v, f, n, mode="shadowed", samples=64, progress=False, output=out, return_info=True
+    )
     loaded = cgaprt.load_transfer(out, mesh=(v, f))
     np.testing.assert_array_equal(loaded.coeffs, tr.coeffs)
 
 
-# ---------------------------------------------------------------------------------------------------
+# --------------------------------------------------------------------------------------------------
 # input errors and mesh handling
 @pytest.mark.parametrize(
     "vertices, faces, message",
     [
         (np.zeros((0, 3)), np.zeros((0, 3), int), "vertices: the mesh has no vertices"),
         (np.eye(3), np.zeros((0, 3), int), "faces: the mesh has no faces"),
-        (np.array([[0, 0, 0], [1, 0, 0], [np.nan, 1, 0]]), [[0, 1, 2]], "vertices: vertex 2 has a non-finite"),
+        (
+            np.array([[0, 0, 0], [1, 0, 0], [np.nan, 1, 0]]),
+            [[0, 1, 2]],
+            "vertices: vertex 2 has a non-finite",
+        ),
         (np.eye(3), [[0, 1, 3]], "faces: face 0 has index 3, outside [0, 3)"),
         (np.eye(3), [[0, -1, 2]], "faces: face 0 has index -1"),
         (np.eye(3), [[0.0, 1.0, 2.0]], "faces: expected an integer array"),
@@ -372,7 +484,9 @@ def test_bad_options_give_clear_errors(kwargs, message):
 
 def test_degenerate_faces_are_skipped_and_counted():
     v, f, n = unit_sphere(1)
-    v = np.concatenate([v, [[5.0, 5.0, 5.0], [6.0, 6.0, 6.0], [7.0, 7.0, 7.0]]])  # collinear: zero area
+    v = np.concatenate(
+        [v, [[5.0, 5.0, 5.0], [6.0, 6.0, 6.0], [7.0, 7.0, 7.0]]]
+    )  # collinear: zero area
     f = np.concatenate([f, [[0, 0, 1], [len(v) - 3, len(v) - 2, len(v) - 1]]])
     tr = cgaprt.bake(v, f, mode="shadowed", samples=64, progress=False, return_info=True)
     assert tr.info["degenerate_faces"] == 2
@@ -387,7 +501,9 @@ def test_computed_normals_are_area_weighted():
     v = v * [1.0, 2.0, 0.5]  # an ellipsoid: area weighting matters
     pm = _core.prepare_mesh(v.astype(np.float32), f, None)
     v32 = v.astype(np.float32).astype(np.float64)
-    cross = np.cross(v32[f[:, 1]] - v32[f[:, 0]], v32[f[:, 2]] - v32[f[:, 0]])  # 2 x area x unit normal
+    cross = np.cross(
+        v32[f[:, 1]] - v32[f[:, 0]], v32[f[:, 2]] - v32[f[:, 0]]
+    )  # 2 x area x unit normal
     acc = np.zeros_like(v32)
     for k in range(3):
         np.add.at(acc, f[:, k], cross)
@@ -420,7 +536,9 @@ def test_ctrl_c_cancels_the_bake(tmp_path):
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            cgaprt.bake(v, f, n, mode="interreflected", bounces=3, samples=8192, progress=False, output=out)
+            cgaprt.bake(
+                v, f, n, mode="interreflected", bounces=3, samples=8192, progress=False, output=out
+            )
     finally:
         timer.cancel()
         signal.signal(signal.SIGINT, previous)
@@ -428,9 +546,20 @@ def test_ctrl_c_cancels_the_bake(tmp_path):
 
 
 def test_non_finite_transfer_is_refused_and_not_written(tmp_path):
-    """Interreflection with an absurd albedo overflows: an error, and no file (it used to exit 0)."""
+    """Interreflection with an absurd albedo overflows: an error, and no file (it used to exit
+    0)."""
     v, f, n = open_box(4)
     with pytest.raises(ValueError, match="not finite.*nothing written"):
-        cgaprt.bake(v, f, n, bands=3, mode="interreflected", bounces=4, albedo=1e30, samples=64, progress=False,
-                    output=tmp_path / "t.npz")
+        cgaprt.bake(
+            v,
+            f,
+            n,
+            bands=3,
+            mode="interreflected",
+            bounces=4,
+            albedo=1e30,
+            samples=64,
+            progress=False,
+            output=tmp_path / "t.npz",
+        )
     assert not list(tmp_path.iterdir())

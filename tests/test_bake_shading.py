@@ -1,10 +1,10 @@
 """Batched PRT shading against numpy, conventions and band handling."""
+
 from __future__ import annotations
 
+import cgaprt
 import numpy as np
 import pytest
-
-import cgaprt
 from cgaprt.core.conventions import cs_phase_signs
 
 
@@ -29,7 +29,9 @@ def test_light_bands_are_truncated_or_zero_padded():
     L4 = L16[:4]
     np.testing.assert_allclose(cgaprt.shade(T, L4), T[:, :4] @ L4, rtol=1e-5, atol=1e-6)
     grey = L16[:9, 0]
-    np.testing.assert_allclose(cgaprt.shade(T, grey), np.repeat((T @ grey)[:, None], 3, 1), rtol=1e-5, atol=1e-6)
+    np.testing.assert_allclose(
+        cgaprt.shade(T, grey), np.repeat((T @ grey)[:, None], 3, 1), rtol=1e-5, atol=1e-6
+    )
 
 
 def test_albedo_factor_and_convention_conversion():

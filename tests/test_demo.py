@@ -1,24 +1,34 @@
 """`cgaprt demo` end to end: files, report, and pixels (not blank, lit from the light's side,
 rotation visible, exact rotation == re-projecting the rotated light from scratch)."""
+
 from __future__ import annotations
 
+import cgaprt
+import cli_reference as ref
 import numpy as np
 import pytest
-from PIL import Image
-
-import cgaprt
 from cgaprt import cli
 from cgaprt.apps import demo, lights, paper_data
 from cgaprt.render import renderer as render
 from cli_fixtures import api, requires_gl  # noqa: F401  (fixture)
-import cli_reference as ref
+from PIL import Image
 
 pytestmark = [pytest.mark.gl, requires_gl]
 
 SIZE = (320, 240)
-DEMO_FILES = ("contact_sheet.png", "difference.png", "rotated_exact.png", "rotated_paper.png", "unrotated.png",
-              "light.json", "light_rotated_exact.json", "light_rotated_paper.json", "report.md", "scene.glb",
-              "transfer.npz")  # the README's quick start names each (tests/test_docs.py)
+DEMO_FILES = (
+    "contact_sheet.png",
+    "difference.png",
+    "rotated_exact.png",
+    "rotated_paper.png",
+    "unrotated.png",
+    "light.json",
+    "light_rotated_exact.json",
+    "light_rotated_paper.json",
+    "report.md",
+    "scene.glb",
+    "transfer.npz",
+)  # the README's quick start names each (tests/test_docs.py)
 
 
 def _png(path):
@@ -37,7 +47,9 @@ def test_demo_writes_every_file(demo_run):
     out, result = demo_run
     names = sorted(p.name for p in out.iterdir())
     assert names == sorted(DEMO_FILES)
-    g = cgaprt.read_gltf(out / "scene.glb")  # the glTF hand-off: the same transfer, y-up, with the light
+    g = cgaprt.read_gltf(
+        out / "scene.glb"
+    )  # the glTF hand-off: the same transfer, y-up, with the light
     assert g["transfer"].shape == result["transfer"].shape
     assert g["light"]["bands"] == 3
     for name in ("unrotated.png", "rotated_exact.png", "rotated_paper.png", "difference.png"):
@@ -51,7 +63,8 @@ def test_report_has_table2_beside_the_paper(demo_run):
     out, result = demo_run
     text = (out / "report.md").read_text()
     assert "Table 2" in text and "0.39809 -0.21072 0.28598" in text and "Timings" in text
-    # the CS-phase coefficients in the report agree with the paper's printed input (Monte Carlo there)
+    # the CS-phase coefficients in the report agree with the paper's printed input (Monte Carlo
+    # there)
     row = next(line for line in text.splitlines() if line.startswith("| cgaprt, paper's method"))
     ours_input = np.array(row.split("|")[2].split(), dtype=float)
     np.testing.assert_allclose(ours_input, paper_data.TABLE2_INPUT, atol=3e-3)
@@ -61,7 +74,10 @@ def test_report_has_table2_beside_the_paper(demo_run):
 
 def test_pictures_are_not_blank_and_rotation_is_visible(demo_run):
     out, result = demo_run
-    pix = {n: _png(out / f"{n}.png").astype(float) for n in ("unrotated", "rotated_exact", "rotated_paper")}
+    pix = {
+        n: _png(out / f"{n}.png").astype(float)
+        for n in ("unrotated", "rotated_exact", "rotated_paper")
+    }
     for img in pix.values():
         assert img.std() > 10  # structure, not a flat frame
     assert np.abs(pix["unrotated"] - pix["rotated_exact"]).mean() > 10
@@ -72,7 +88,9 @@ def test_lit_from_above_the_top_of_the_sphere_is_brighter(demo_run):
     # The paper's light is mainly a disc around +z: on the demo sphere (centre and radius from
     # assets.demo_scene) a camera-facing point high on the sphere is brighter than a low one.
     _, result = demo_run
-    cam = render.frame_mesh(result["scene"].vertices, SIZE, **{k: v for k, v in result["view"].items() if k != "size"})
+    cam = render.frame_mesh(
+        result["scene"].vertices, SIZE, **{k: v for k, v in result["view"].items() if k != "size"}
+    )
     centre, radius = np.array([-0.95, 0.55, 0.55]), 0.55
     to_cam = cam.eye - centre
     h = to_cam[:2] / np.linalg.norm(to_cam[:2])
@@ -96,7 +114,9 @@ def test_exact_rotation_equals_reprojected_rotated_light(demo_run):
     reprojected = ref.project(lambda s: lights.paper_light(s @ r), 3)
     np.testing.assert_allclose(result["exact"][:, 0], reprojected, atol=2e-4)
     scene, t = result["scene"], result["transfer"]
-    img = render.render_prt(scene.vertices, scene.faces, t, np.repeat(reprojected[:, None], 3, 1), **result["view"])
+    img = render.render_prt(
+        scene.vertices, scene.faces, t, np.repeat(reprojected[:, None], 3, 1), **result["view"]
+    )
     exact = result["images"]["exact"]
     scale = np.percentile(render.luminance(np.abs(result["images"]["unrotated"][..., :3])), 99)
     assert np.abs(img - exact).max() < 2e-3 * scale
@@ -105,7 +125,9 @@ def test_exact_rotation_equals_reprojected_rotated_light(demo_run):
 
 
 def test_demo_command_line(tmp_path, capsys, api):  # noqa: F811
-    rc = cli.main(["demo", "-o", str(tmp_path / "d"), "--size", "64x48", "--samples", "16", "--no-progress"])
+    rc = cli.main(
+        ["demo", "-o", str(tmp_path / "d"), "--size", "64x48", "--samples", "16", "--no-progress"]
+    )
     out = capsys.readouterr()
     assert rc == 0, out.err
     assert (tmp_path / "d" / "report.md").is_file() and "wrote 11 files" in out.out
@@ -120,12 +142,15 @@ def test_demo_into_missing_parent_writes_nothing(tmp_path, capsys, api):  # noqa
 
 def test_report_says_where_the_rotated_light_comes_from(demo_run):
     """The report's sentence on the rotated picture is checked against the rotated light itself: the
-    brightest direction near the horizon of the exact-rotated SH light, seen from the demo camera."""
+    brightest direction near the horizon of the exact-rotated SH light, seen from the demo
+    camera."""
     out, result = demo_run
     el = np.radians(np.linspace(-20, 20, 21))
     az = np.radians(np.arange(0, 360, 1.0))
     A, E = np.meshgrid(az, el)
-    dirs = np.stack([np.cos(E) * np.cos(A), np.cos(E) * np.sin(A), np.sin(E)], axis=-1).reshape(-1, 3)
+    dirs = np.stack([np.cos(E) * np.cos(A), np.cos(E) * np.sin(A), np.sin(E)], axis=-1).reshape(
+        -1, 3
+    )
     radiance = cgaprt.sh_eval(dirs, 3) @ result["exact"][:, 0]
     peak = np.degrees(A.reshape(-1)[np.argmax(radiance)])
     lobe = demo.rotated_lobe()

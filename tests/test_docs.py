@@ -5,6 +5,7 @@ cgaprt-gen command line shown uses a real subcommand and real options. The READM
 are run: its cheap commands and Python blocks in a temporary folder (those that read $CGAPRT_DATA
 when the data folder exists), its C++ block through the compiler, its GLSL calls against the
 generated snippets."""
+
 from __future__ import annotations
 
 import os
@@ -18,7 +19,6 @@ from functools import lru_cache
 from pathlib import Path
 
 import pytest
-
 from conftest import REPO, SHARED_DATA
 from skip_policy import NO_DATA_REASON
 
@@ -26,8 +26,10 @@ README = REPO / "README.md"
 DOCS = sorted((REPO / "docs").glob("*.md"))
 PAGES = [README, *DOCS]
 MAX_README_LINES = 200
-SETUP_COMMANDS = ("sh scripts/install-debian.sh && .venv/bin/cgaprt demo -o cgaprt-demo",
-                  ".venv/bin/python -m pytest -q")
+SETUP_COMMANDS = (
+    "sh scripts/install-debian.sh && .venv/bin/cgaprt demo -o cgaprt-demo",
+    ".venv/bin/python -m pytest -q",
+)
 # Subcommands cheap enough to run here; the others are only checked against their --help: `view`
 # serves a page until stopped, `visualize` and `reproduce` take seconds each and have tests of their
 # own (tests/test_cli_outputs.py), and so do cgaprt-gen's runs (tests/test_generator_cli.py).
@@ -41,6 +43,7 @@ INLINE_CODE = re.compile(r"`+[^`]*`+")
 
 
 # --------------------------------------------------------------------------- markdown helpers
+
 
 def _blocks(path: Path) -> list[tuple[str, str]]:
     """The fenced code blocks of a markdown file, as (language, text), in order."""
@@ -69,7 +72,8 @@ def _prose_lines(path: Path):
 
 
 def github_anchor(heading: str) -> str:
-    """GitHub's anchor of a heading: lowercase, punctuation dropped except hyphens (and underscores),
+    """GitHub's anchor of a heading: lowercase, punctuation dropped except hyphens (and
+    underscores),
     spaces to hyphens."""
     text = re.sub(r"!?\[([^\]]*)\]\([^)]*\)", r"\1", heading)  # a link in a heading keeps its text
     return re.sub(r"[^\w\- ]", "", text.strip().lower()).replace(" ", "-")
@@ -97,17 +101,26 @@ def _links(path: Path):
 
 
 def test_github_anchor_rules():
-    assert github_anchor("One set per call: SIMD within the set") == "one-set-per-call-simd-within-the-set"
+    assert (
+        github_anchor("One set per call: SIMD within the set")
+        == "one-set-per-call-simd-within-the-set"
+    )
     assert github_anchor("Using `cgaprt-gen`") == "using-cgaprt-gen"
-    assert github_anchor("Why the paper's \"rotation\" is not a rotation") == "why-the-papers-rotation-is-not-a-rotation"
+    assert (
+        github_anchor('Why the paper\'s "rotation" is not a rotation')
+        == "why-the-papers-rotation-is-not-a-rotation"
+    )
     assert github_anchor("C++: header-only kernels") == "c-header-only-kernels"
 
 
 # --------------------------------------------------------------------------- (a) (b) (c)
 
+
 def test_readme_is_at_most_200_lines():
     n = len(README.read_text(encoding="utf-8").splitlines())
-    assert n <= MAX_README_LINES, f"README.md has {n} lines; move detail into docs/ (at most {MAX_README_LINES})"
+    assert n <= MAX_README_LINES, (
+        f"README.md has {n} lines; move detail into docs/ (at most {MAX_README_LINES})"
+    )
 
 
 def test_every_relative_link_and_anchor_resolves():
@@ -132,13 +145,29 @@ def test_every_relative_link_and_anchor_resolves():
 
 
 def test_readme_links_every_docs_page():
-    linked = {(README.parent / t.partition("#")[0]).resolve() for _, t in _links(README) if t.partition("#")[0]}
+    linked = {
+        (README.parent / t.partition("#")[0]).resolve()
+        for _, t in _links(README)
+        if t.partition("#")[0]
+    }
     missing = [p.name for p in DOCS if p.resolve() not in linked]
     assert not missing, f"README.md links no docs page named {missing}"
 
 
-REPO_FOLDERS = ("tests", "bench", "scripts", "specs", "generated", "templates", "docs", "generator", "python",
-                "runtime", "cmake", "web")
+REPO_FOLDERS = (
+    "tests",
+    "bench",
+    "scripts",
+    "specs",
+    "generated",
+    "templates",
+    "docs",
+    "generator",
+    "python",
+    "runtime",
+    "cmake",
+    "web",
+)
 
 
 def test_repository_paths_and_cited_tests_exist():
@@ -167,6 +196,7 @@ def test_quick_start_keeps_the_two_set_up_commands_first():
 
 
 # --------------------------------------------------------------------------- (d) command lines
+
 
 def _command_lines(text: str) -> list[list[str]]:
     """The commands of a shell block, as token lists (continuations joined, comments dropped,
@@ -220,7 +250,9 @@ def _subcommand(name: str, args: list[str]) -> str | None:
 def _help(name: str, sub: str | None) -> tuple[int, str]:
     module = "cgaprt.generator" if name == "cgaprt-gen" else "cgaprt.cli"
     cmd = [sys.executable, "-m", module, *([sub] if sub else []), "--help"]
-    r = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, "COLUMNS": "200"}, cwd=REPO)
+    r = subprocess.run(
+        cmd, capture_output=True, text=True, env={**os.environ, "COLUMNS": "200"}, cwd=REPO
+    )
     return r.returncode, r.stdout
 
 
@@ -247,26 +279,45 @@ def test_readme_and_docs_commands_use_real_subcommands_and_options():
             if not re.search(rf"(?<![\w-]){re.escape(opt)}(?![\w-])", text):
                 bad.append(f"{shown}: {opt} is not an option of `{name} {sub or ''}`")
         if name == "cgaprt-gen":
-            bad += [f"{shown}: no spec {a}" for a in args if a.endswith(".cga") and not (REPO / a).exists()]
+            bad += [
+                f"{shown}: no spec {a}"
+                for a in args
+                if a.endswith(".cga") and not (REPO / a).exists()
+            ]
     assert not bad, "\n".join(bad)
 
 
 # --------------------------------------------------------------------------- running the README
 
+
 def _readme_runs(needs_data: bool) -> list[list[str]]:
     """README commands to run, as argv for this interpreter, in the README's order."""
     out = []
     for _, name, args in _shown_commands([README]):
-        if name != "cgaprt" or _subcommand(name, args) not in RUN_SUBCOMMANDS or "--scheduler" in args:
+        if (
+            name != "cgaprt"
+            or _subcommand(name, args) not in RUN_SUBCOMMANDS
+            or "--scheduler" in args
+        ):
             continue
         if any(DATA_VARIABLE in a for a in args) == needs_data:
-            out.append([sys.executable, "-m", "cgaprt.cli",
-                        *(a.replace(DATA_VARIABLE, str(SHARED_DATA)) for a in args)])
+            out.append(
+                [
+                    sys.executable,
+                    "-m",
+                    "cgaprt.cli",
+                    *(a.replace(DATA_VARIABLE, str(SHARED_DATA)) for a in args),
+                ]
+            )
     return out
 
 
 def _readme_python(needs_data: bool) -> list[str]:
-    return [text for lang, text in _blocks(README) if lang == "python" and ("CGAPRT_DATA" in text) == needs_data]
+    return [
+        text
+        for lang, text in _blocks(README)
+        if lang == "python" and ("CGAPRT_DATA" in text) == needs_data
+    ]
 
 
 def _run_all(commands: list[list[str]], scripts: list[str], cwd: Path) -> None:
@@ -279,13 +330,17 @@ def _run_all(commands: list[list[str]], scripts: list[str], cwd: Path) -> None:
                 out = cwd / argv[argv.index(flag) + 1]
                 assert out.exists(), f"{' '.join(argv[2:])} did not write {out.name}"
     for code in scripts:
-        r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=cwd, env=env)
+        r = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, cwd=cwd, env=env
+        )
         assert r.returncode == 0, f"README Python block failed:\n{code}\n{r.stderr[-2000:]}"
 
 
 def test_readme_examples_without_data_run(tmp_path):
     commands, scripts = _readme_runs(needs_data=False), _readme_python(needs_data=False)
-    assert any("demo" in argv for argv in commands), "the README's quick start no longer runs the demo"
+    assert any("demo" in argv for argv in commands), (
+        "the README's quick start no longer runs the demo"
+    )
     assert scripts, "the README has no Python example that runs without data"
     _run_all(commands, scripts, tmp_path)
     assert (tmp_path / "cgaprt-demo" / "scene.glb").exists()
@@ -305,21 +360,42 @@ def test_readme_examples_with_data_run(tmp_path):
 def test_readme_cpp_example_compiles(tmp_path):
     blocks = [text for lang, text in _blocks(README) if lang == "cpp"]
     assert blocks, "the README has no C++ example"
-    cxx = os.environ.get("CXX") or shutil.which("c++") or shutil.which("g++") or shutil.which("clang++")
+    cxx = (
+        os.environ.get("CXX")
+        or shutil.which("c++")
+        or shutil.which("g++")
+        or shutil.which("clang++")
+    )
     if not cxx:
         pytest.skip("no C++ compiler on PATH (CXX, c++, g++ or clang++)")
     for i, text in enumerate(blocks):
         src = tmp_path / f"readme_{i}.cpp"
         src.write_text(text + "\n")
-        r = subprocess.run([cxx, "-std=c++14", "-fsyntax-only", "-Wall", "-Wextra", "-Wpedantic", "-Wshadow",
-                            "-Werror", f"-I{REPO / 'generated' / 'cpp'}", str(src)], capture_output=True, text=True)
+        r = subprocess.run(
+            [
+                cxx,
+                "-std=c++14",
+                "-fsyntax-only",
+                "-Wall",
+                "-Wextra",
+                "-Wpedantic",
+                "-Wshadow",
+                "-Werror",
+                f"-I{REPO / 'generated' / 'cpp'}",
+                str(src),
+            ],
+            capture_output=True,
+            text=True,
+        )
         assert r.returncode == 0, f"README C++ block {i} does not compile:\n{r.stderr[-3000:]}"
 
 
 def test_readme_glsl_calls_exist_in_the_generated_snippets():
     blocks = [text for lang, text in _blocks(README) if lang == "glsl"]
     assert blocks, "the README has no GLSL example"
-    snippets = "\n".join(p.read_text(encoding="utf-8") for p in (REPO / "generated" / "glsl").glob("*.glsl"))
+    snippets = "\n".join(
+        p.read_text(encoding="utf-8") for p in (REPO / "generated" / "glsl").glob("*.glsl")
+    )
     defined = set(re.findall(r"^\w+\s+(cgaprt_\w+)\s*\(", snippets, re.M))
     called = {name for text in blocks for name in re.findall(r"\b(cgaprt_\w+)\s*\(", text)}
     assert called and called <= defined, f"not in generated/glsl: {sorted(called - defined)}"
@@ -336,5 +412,9 @@ def test_readme_lists_every_file_the_demo_writes():
 
 def test_benchmark_tables_are_what_the_results_give():
     """docs/benchmarks.md's tables are rendered from bench/results/ by bench/tables.py."""
-    r = subprocess.run([sys.executable, str(REPO / "bench" / "tables.py"), "--check"], capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, str(REPO / "bench" / "tables.py"), "--check"],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr

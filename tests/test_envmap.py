@@ -1,22 +1,23 @@
 """Image input (.hdr / .exr / .pfm), environment-map layouts and their projection.
 
-References are independent of the C++ code: files are written here byte by byte (PFM, RGBE) or by the
+References are independent of the C++ code: files are written here byte by byte (PFM, RGBE) or by
+the
 OpenEXR PyPI package; directions follow the documented formulas re-implemented in numpy; SH values
 come from scipy.
 """
+
 from __future__ import annotations
 
 import glob
 import os
 import struct
 
+import cgaprt
 import numpy as np
 import pytest
+from cgaprt.core.conventions import cs_phase_signs
 from conftest import NO_DATA_REASON, SHARED_DATA
 from sh_reference import real_sh_scipy
-
-import cgaprt
-from cgaprt.core.conventions import cs_phase_signs
 
 SHARED_ENV = str(SHARED_DATA / "env") if (SHARED_DATA / "env").is_dir() else None
 LAYOUT_SHAPES = {  # (width, height) of small test maps
@@ -29,6 +30,7 @@ LAYOUT_SHAPES = {  # (width, height) of small test maps
 
 
 # ------------------------------------------------------------------------------------------ helpers
+
 
 def latlong_dirs(w: int, h: int) -> np.ndarray:
     u = (np.arange(w) + 0.5) / w
@@ -56,19 +58,33 @@ def cube_face_dirs(s: int) -> np.ndarray:
     c = 2 * (np.arange(s) + 0.5) / s - 1
     tc, sc = np.meshgrid(c, c, indexing="ij")
     one = np.ones_like(sc)
-    faces = [(one, -tc, -sc), (-one, -tc, sc), (sc, one, tc), (sc, -one, -tc), (sc, -tc, one), (-sc, -tc, -one)]
+    faces = [
+        (one, -tc, -sc),
+        (-one, -tc, sc),
+        (sc, one, tc),
+        (sc, -one, -tc),
+        (sc, -tc, one),
+        (-sc, -tc, -one),
+    ]
     d = np.stack([np.stack(f, -1) for f in faces])
     return d / np.linalg.norm(d, axis=-1, keepdims=True)
 
 
 def faces_to_cross(faces: np.ndarray, vertical: bool) -> np.ndarray:
     s = faces.shape[1]
-    blocks = {0: (2, 1), 1: (0, 1), 2: (1, 0), 3: (1, 2), 4: (1, 1), 5: (1, 3) if vertical else (3, 1)}
+    blocks = {
+        0: (2, 1),
+        1: (0, 1),
+        2: (1, 0),
+        3: (1, 2),
+        4: (1, 1),
+        5: (1, 3) if vertical else (3, 1),
+    }
     shape = (4 * s, 3 * s) if vertical else (3 * s, 4 * s)
     out = np.zeros(shape + faces.shape[3:], faces.dtype)
     for f, (col, row) in blocks.items():
         face = faces[f][::-1, ::-1] if (vertical and f == 5) else faces[f]
-        out[row * s:(row + 1) * s, col * s:(col + 1) * s] = face
+        out[row * s : (row + 1) * s, col * s : (col + 1) * s] = face
     return out
 
 
@@ -117,7 +133,11 @@ def rle_channel(values: np.ndarray) -> bytes:
             i += run
             continue
         j = i  # literal dump up to the next run of 3
-        while j < n and j - i < 128 and not (j + 2 < n and values[j] == values[j + 1] == values[j + 2]):
+        while (
+            j < n
+            and j - i < 128
+            and not (j + 2 < n and values[j] == values[j + 1] == values[j + 2])
+        ):
             j += 1
         out += bytes([j - i]) + bytes(values[i:j])
         i = j
@@ -129,7 +149,11 @@ def write_hdr(path, img: np.ndarray, rle: bool = True) -> np.ndarray:
     b = rgbe_bytes(np.asarray(img, np.float64))
     h, w = b.shape[:2]
     with open(path, "wb") as f:
-        f.write(f"#?RADIANCE\n# written by cgaprt tests\nFORMAT=32-bit_rle_rgbe\n\n-Y {h} +X {w}\n".encode())
+        f.write(
+            (
+                f"#?RADIANCE\n# written by cgaprt tests\nFORMAT=32-bit_rle_rgbe\n\n-Y {h} +X {w}\n"
+            ).encode()
+        )
         for row in b:
             if rle:
                 f.write(bytes([2, 2, w >> 8, w & 255]))
@@ -143,7 +167,10 @@ def write_hdr(path, img: np.ndarray, rle: bool = True) -> np.ndarray:
 def write_exr(path, img: np.ndarray, compression: str = "ZIP", half: bool = False) -> np.ndarray:
     openexr = pytest.importorskip("OpenEXR")
     data = np.ascontiguousarray(img, np.float16 if half else np.float32)
-    header = {"compression": getattr(openexr, f"{compression}_COMPRESSION"), "type": openexr.scanlineimage}
+    header = {
+        "compression": getattr(openexr, f"{compression}_COMPRESSION"),
+        "type": openexr.scanlineimage,
+    }
     channels = {"RGB": data} if data.ndim == 3 else {"Y": data}
     with openexr.File(header, channels) as f:
         f.write(str(path))
@@ -159,6 +186,7 @@ def sample_image(h=12, w=24, seed=1) -> np.ndarray:
 
 
 # -------------------------------------------------------------------------------------- image input
+
 
 @pytest.mark.parametrize("little", [True, False])
 def test_pfm_roundtrip_rgb_and_orientation(tmp_path, little):
@@ -191,8 +219,19 @@ def test_hdr_roundtrip(tmp_path, rle, w):
     assert np.all(np.abs(got - img) <= img.max(axis=-1, keepdims=True) / 128 + 1e-30)
 
 
-@pytest.mark.parametrize("compression,half", [("NO", False), ("ZIP", False), ("PIZ", True), ("DWAB", True),
-                                              ("DWAB", False), ("DWAA", True), ("RLE", True), ("B44", True)])
+@pytest.mark.parametrize(
+    "compression,half",
+    [
+        ("NO", False),
+        ("ZIP", False),
+        ("PIZ", True),
+        ("DWAB", True),
+        ("DWAB", False),
+        ("DWAA", True),
+        ("RLE", True),
+        ("B44", True),
+    ],
+)
 def test_exr_roundtrip(tmp_path, compression, half):
     img = sample_image(h=40, w=80)
     p = tmp_path / f"a_{compression}.exr"
@@ -201,6 +240,7 @@ def test_exr_roundtrip(tmp_path, compression, half):
     assert got.shape == img.shape and got.dtype == np.float32
     if compression in ("DWAB", "DWAA", "B44"):  # lossy codecs: compare with OpenEXR's own decode
         import OpenEXR
+
         with OpenEXR.File(str(p)) as f:
             ref = f.channels()["RGB"].pixels.astype(np.float32)
         np.testing.assert_allclose(got, ref, rtol=1e-3, atol=1e-3)
@@ -271,7 +311,9 @@ def _bad_files(tmp_path):
     write_hdr(good_flat, img, rle=False)
     pfm, hdr, flat = good_pfm.read_bytes(), good_hdr.read_bytes(), good_flat.read_bytes()
     header_end = hdr.index(b"+X 32\n") + 6
-    zero_run = hdr[:header_end] + bytes([2, 2, 0, 32]) + bytes([0]) * 64  # a zero count: stb would spin forever
+    zero_run = (
+        hdr[:header_end] + bytes([2, 2, 0, 32]) + bytes([0]) * 64
+    )  # a zero count: stb would spin forever
     return {
         "empty.pfm": b"",
         "text.hdr": b"hello, I am not an image\n" * 10,
@@ -284,11 +326,12 @@ def _bad_files(tmp_path):
         "truncated_rle.hdr": hdr[: header_end + (len(hdr) - header_end) // 2],
         "truncated_flat.hdr": flat[: len(flat) - 7],
         "zero_run.hdr": zero_run,
-        "bad_scanline.hdr": hdr[:header_end] + bytes([2, 2, 0, 31]) + hdr[header_end + 4:],
+        "bad_scanline.hdr": hdr[:header_end] + bytes([2, 2, 0, 31]) + hdr[header_end + 4 :],
         "no_format.hdr": b"#?RADIANCE\n\n-Y 2 +X 2\n" + bytes(16),
         "flipped.hdr": b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n+Y 2 +X 2\n" + bytes(16),
-        "absurd.hdr": b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 900000000 +X 900000000\n" + bytes(16),
-        "header_only.hdr": hdr[:header_end - 6],
+        "absurd.hdr": b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 900000000 +X 900000000\n"
+        + bytes(16),
+        "header_only.hdr": hdr[: header_end - 6],
         "magic_only.exr": bytes([0x76, 0x2F, 0x31, 0x01]),
         "garbage.exr": bytes([0x76, 0x2F, 0x31, 0x01, 2, 0, 0, 0]) + b"\xff" * 300,
     }
@@ -318,12 +361,16 @@ def _exr_with_data_window(tmp_path, xmax, ymax) -> bytes:
     write_exr(p, sample_image(h=8, w=16), "NO")
     raw = bytearray(p.read_bytes())
     i = raw.index(b"dataWindow\0box2i\0") + len(b"dataWindow\0box2i\0") + 4
-    raw[i + 8:i + 16] = struct.pack("<ii", xmax, ymax)
+    raw[i + 8 : i + 16] = struct.pack("<ii", xmax, ymax)
     return bytes(raw)
 
 
 def test_exr_absurd_or_empty_data_window_is_refused_before_allocating(tmp_path):
-    for name, (xm, ym) in {"huge.exr": (2**31 - 2, 2**31 - 2), "wide.exr": (10**6, 7), "empty.exr": (-5, 7)}.items():
+    for name, (xm, ym) in {
+        "huge.exr": (2**31 - 2, 2**31 - 2),
+        "wide.exr": (10**6, 7),
+        "empty.exr": (-5, 7),
+    }.items():
         p = tmp_path / name
         p.write_bytes(_exr_with_data_window(tmp_path, xm, ym))
         with pytest.raises(ValueError, match=name.replace(".", r"\.")) as info:
@@ -359,7 +406,9 @@ def test_exr_compression_unknown_to_this_openexr_is_a_clean_error(tmp_path):
         np.testing.assert_array_equal(got, sample_image())
 
 
-# ------------------------------------------------------------------------------------------ shared data
+# ------------------------------------------------------------------------------------------ shared
+# data
+
 
 def _shared(pattern):
     if SHARED_ENV is None:
@@ -367,7 +416,10 @@ def _shared(pattern):
     return sorted(glob.glob(os.path.join(SHARED_ENV, pattern)))
 
 
-@pytest.mark.parametrize("path", _shared("*/*.exr") or [pytest.param(None, marks=pytest.mark.skip(reason=NO_DATA_REASON))])
+@pytest.mark.parametrize(
+    "path",
+    _shared("*/*.exr") or [pytest.param(None, marks=pytest.mark.skip(reason=NO_DATA_REASON))],
+)
 def test_shared_dwab_exr_matches_openexr_package(path):
     openexr = pytest.importorskip("OpenEXR")
     got = cgaprt.read_image(path)
@@ -381,7 +433,10 @@ def test_shared_dwab_exr_matches_openexr_package(path):
     assert c.shape == (9, 3) and np.all(c[0] > 0)
 
 
-@pytest.mark.parametrize("path", _shared("probes/*.hdr") or [pytest.param(None, marks=pytest.mark.skip(reason=NO_DATA_REASON))])
+@pytest.mark.parametrize(
+    "path",
+    _shared("probes/*.hdr") or [pytest.param(None, marks=pytest.mark.skip(reason=NO_DATA_REASON))],
+)
 def test_shared_hdr_probes(path):
     env = cgaprt.load_envmap(path)
     h, w = env.data.shape[:2]
@@ -391,7 +446,9 @@ def test_shared_hdr_probes(path):
     assert np.all(c[0] > 0)
 
 
-# -------------------------------------------------------------------------------------------- layouts
+# --------------------------------------------------------------------------------------------
+# layouts
+
 
 def test_layout_inference():
     assert cgaprt.EnvMap(np.zeros((8, 16, 3))).layout == "latlong"
@@ -449,7 +506,14 @@ def test_orientation_landmarks():
     up +z, right -y; the cross's centre block +z, its right neighbour +x."""
     d, _ = cgaprt.envmap_texel_directions("latlong", 4, 2, subsamples=1)
     # u = 0.625 and 0.125 (texel centres) around the equator (theta = pi/4, 3 pi/4)
-    np.testing.assert_allclose(d[0, 1], [np.sin(np.pi / 4) * np.cos(np.pi / 4), np.sin(np.pi / 4) * np.sin(np.pi / 4), np.cos(np.pi / 4)])
+    np.testing.assert_allclose(
+        d[0, 1],
+        [
+            np.sin(np.pi / 4) * np.cos(np.pi / 4),
+            np.sin(np.pi / 4) * np.sin(np.pi / 4),
+            np.cos(np.pi / 4),
+        ],
+    )
     d, _ = cgaprt.envmap_texel_directions("latlong", 400, 201)
     np.testing.assert_allclose(d[100, 200], [1, 0, 0], atol=0.02)  # centre column
     np.testing.assert_allclose(d[100, 100], [0, 1, 0], atol=0.02)  # u = 1/4
@@ -457,7 +521,9 @@ def test_orientation_landmarks():
     np.testing.assert_allclose(d[0, 17], [0, 0, 1], atol=0.02)
     d, _ = cgaprt.envmap_texel_directions("angular_probe", 101, 101)
     np.testing.assert_allclose(d[50, 50], [1, 0, 0], atol=1e-12)
-    np.testing.assert_allclose(d[25, 50], [0, 0, 1], atol=0.05)  # half way up: 90 degrees from the view axis
+    np.testing.assert_allclose(
+        d[25, 50], [0, 0, 1], atol=0.05
+    )  # half way up: 90 degrees from the view axis
     np.testing.assert_allclose(d[50, 75], [0, -1, 0], atol=0.05)  # right
     d, _ = cgaprt.envmap_texel_directions("cube_cross_horizontal", 40, 30)
     np.testing.assert_allclose(d[15, 15], [0, 0, 1], atol=0.1)
@@ -470,7 +536,9 @@ def test_cross_is_seamless():
     for name, (w, h) in (("cube_cross_horizontal", (64, 48)), ("cube_cross_vertical", (48, 64))):
         d, s = cgaprt.envmap_texel_directions(name, w, h)
         used = s > 0
-        step = 2.5 * np.pi / (2 * (w // (3 if "vertical" in name else 4)))  # a little over one texel's angle
+        step = (
+            2.5 * np.pi / (2 * (w // (3 if "vertical" in name else 4)))
+        )  # a little over one texel's angle
         for axis in (0, 1):
             a, b = (d[:-1], d[1:]) if axis == 0 else (d[:, :-1], d[:, 1:])
             ua, ub = (used[:-1], used[1:]) if axis == 0 else (used[:, :-1], used[:, 1:])
@@ -491,9 +559,14 @@ def test_texel_solid_angles_are_exact():
     def f(a, b):
         return np.arctan2(a * b, np.sqrt(1 + a * a + b * b))
 
-    exact = f(e[None, 1:], e[1:, None]) - f(e[None, :-1], e[1:, None]) - f(e[None, 1:], e[:-1, None]) + f(e[None, :-1], e[:-1, None])
+    exact = (
+        f(e[None, 1:], e[1:, None])
+        - f(e[None, :-1], e[1:, None])
+        - f(e[None, 1:], e[:-1, None])
+        + f(e[None, :-1], e[:-1, None])
+    )
     for face in range(6):
-        np.testing.assert_allclose(s[face * n:(face + 1) * n], exact, rtol=1e-13)
+        np.testing.assert_allclose(s[face * n : (face + 1) * n], exact, rtol=1e-13)
     for layout, (w, h) in LAYOUT_SHAPES.items():
         _, s = cgaprt.envmap_texel_directions(layout, w, h)
         assert abs(s.sum() - 4 * np.pi) < 1e-6, layout
@@ -504,7 +577,7 @@ def test_probe_solid_angles_against_brute_force():
     n = 16
     _, s = cgaprt.envmap_texel_directions("angular_probe", n, n, subsamples=3)
     fine = 200  # points per texel side
-    for (i, j) in [(8, 8), (3, 5), (0, 7), (1, 2), (0, 0), (4, 0), (15, 10)]:
+    for i, j in [(8, 8), (3, 5), (0, 7), (1, 2), (0, 0), (4, 0), (15, 10)]:
         a0, b1 = -1 + 2 * j / n, 1 - 2 * i / n
         c = (np.arange(fine) + 0.5) / fine * (2 / n)
         a = a0 + c[None, :]
@@ -515,12 +588,16 @@ def test_probe_solid_angles_against_brute_force():
         assert abs(s[i, j] - brute) < 2e-4 * max(brute, 1e-3) + 1e-7, (i, j, s[i, j], brute)
 
 
-# ----------------------------------------------------------------------------------------- projection
+# -----------------------------------------------------------------------------------------
+# projection
+
 
 def _constant_map(layout, value, dtype=np.float64):
     w, h = LAYOUT_SHAPES[layout]
     _, s = cgaprt.envmap_texel_directions(layout, w, h)
-    img = np.where(s[..., None] > 0, 1.0, 0.0) * np.asarray(value, np.float64)  # unused texels black
+    img = np.where(s[..., None] > 0, 1.0, 0.0) * np.asarray(
+        value, np.float64
+    )  # unused texels black
     img = img.astype(dtype)
     return img.reshape(6, w, w, 3) if layout == "cube_faces" else img
 
@@ -541,7 +618,9 @@ def test_constant_map_projects_to_dc_only(layout, dtype):
         _, s = cgaprt.envmap_texel_directions(layout, w, h)
         junk = img.copy()
         junk[s == 0] = 1e6
-        np.testing.assert_array_equal(cgaprt.project_envmap(junk, 3, layout), cgaprt.project_envmap(img, 3, layout))
+        np.testing.assert_array_equal(
+            cgaprt.project_envmap(junk, 3, layout), cgaprt.project_envmap(img, 3, layout)
+        )
 
 
 def _render(layout, w, h, f):
@@ -570,9 +649,12 @@ def test_single_texel_lands_where_the_convention_says():
     """One lit texel, one node per texel: c = L * solid_angle * Y(node) with scipy's SH, the node at
     the documented texel centre (lat-long: the centre in phi and in z = cos theta, the equal-area
     middle of the row)."""
-    for layout, (w, h), (i, j) in (("latlong", (32, 16), (4, 9)), ("angular_probe", (32, 32), (10, 21)),
-                                   ("cube_cross_horizontal", (32, 24), (9, 27)),
-                                   ("cube_cross_vertical", (24, 32), (29, 10))):
+    for layout, (w, h), (i, j) in (
+        ("latlong", (32, 16), (4, 9)),
+        ("angular_probe", (32, 32), (10, 21)),
+        ("cube_cross_horizontal", (32, 24), (9, 27)),
+        ("cube_cross_vertical", (24, 32), (29, 10)),
+    ):
         d, s = cgaprt.envmap_texel_directions(layout, w, h, subsamples=1)
         node = d[i, j]
         if layout == "latlong":
@@ -584,7 +666,9 @@ def test_single_texel_lands_where_the_convention_says():
         for cs in (False, True):
             c = cgaprt.project_envmap(img, 4, layout, cs_phase=cs, subsamples=1)
             y = real_sh_scipy(node[None], 4, cs)[0]
-            np.testing.assert_allclose(c, s[i, j] * y[:, None] * np.array([1.0, 2.0, 3.0]), atol=1e-12)
+            np.testing.assert_allclose(
+                c, s[i, j] * y[:, None] * np.array([1.0, 2.0, 3.0]), atol=1e-12
+            )
 
 
 def test_projection_independent_of_threads_and_dtype():
@@ -633,7 +717,9 @@ def test_load_envmap_paths_and_cube_face_files(tmp_path):
     env = cgaprt.load_envmap(paths)
     assert env.layout == "cube_faces" and env.data.shape == (6, 16, 16, 3)
     np.testing.assert_array_equal(env.data, faces)
-    np.testing.assert_allclose(cgaprt.project_envmap(paths, 3), cgaprt.project_envmap(faces, 3), atol=1e-12)
+    np.testing.assert_allclose(
+        cgaprt.project_envmap(paths, 3), cgaprt.project_envmap(faces, 3), atol=1e-12
+    )
     with pytest.raises(ValueError, match="6 files"):
         cgaprt.load_envmap(paths[:5])
     write_pfm(paths[3], np.ones((8, 8, 3)))
@@ -641,5 +727,7 @@ def test_load_envmap_paths_and_cube_face_files(tmp_path):
         cgaprt.load_envmap(paths)
     ll = tmp_path / "ll.hdr"
     expected = write_hdr(ll, _render("latlong", 64, 32, smooth_light))
-    np.testing.assert_allclose(cgaprt.project_envmap(ll, 3), cgaprt.project_envmap(expected, 3), atol=1e-12)
+    np.testing.assert_allclose(
+        cgaprt.project_envmap(ll, 3), cgaprt.project_envmap(expected, 3), atol=1e-12
+    )
     assert "latlong" in repr(cgaprt.load_envmap(ll))

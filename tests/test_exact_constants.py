@@ -1,5 +1,6 @@
 """Issue N: the generator's constants are exact and correctly rounded, and generation is a pure
 function of its inputs (no CPU, BLAS, thread count or hash seed in the bytes)."""
+
 import os
 import re
 import subprocess
@@ -10,7 +11,6 @@ import mpmath
 import numpy as np
 import pytest
 import sympy as sp
-
 from cgaprt.generator import exact
 from cgaprt.generator.cli import main
 from cgaprt.generator.families.rotation import paper, points
@@ -21,7 +21,9 @@ REPO = Path(__file__).resolve().parent.parent
 
 # A numeric literal: digits with a decimal point and/or an exponent, an optional f suffix. Integers
 # (indices, T(2), shifts) are exact in every type and not checked.
-LITERAL = re.compile(r"(?<![\w.])((?:\d+\.\d*|\.\d+)(?:[eE][-+]?\d+)?|\d+[eE][-+]?\d+)(f?)(?![\w.])")
+LITERAL = re.compile(
+    r"(?<![\w.])((?:\d+\.\d*|\.\d+)(?:[eE][-+]?\d+)?|\d+[eE][-+]?\d+)(f?)(?![\w.])"
+)
 
 
 def _ulp(value: float, bits: int) -> mpmath.mpf:
@@ -30,7 +32,8 @@ def _ulp(value: float, bits: int) -> mpmath.mpf:
 
 
 def _literals(path: Path):
-    """(text, significand bits) of every literal outside comments: float in GLSL and in C++ with an f
+    """(text, significand bits) of every literal outside comments: float in GLSL and in C++ with an
+    f
     suffix, double otherwise (T(...) literals are the double the C++ reads)."""
     glsl = path.suffix == ".glsl" or path.name.endswith("_glsl.hpp")
     for line in path.read_text().splitlines():
@@ -43,7 +46,18 @@ def _literals(path: Path):
 def generated_with_ledger(tmp_path_factory):
     out = tmp_path_factory.mktemp("gen")
     with exact.ledger() as ledger:
-        assert main([*map(str, sorted((REPO / "specs").glob("*.cga"))), "--out", str(out), "--bands", "8"]) == 0
+        assert (
+            main(
+                [
+                    *map(str, sorted((REPO / "specs").glob("*.cga"))),
+                    "--out",
+                    str(out),
+                    "--bands",
+                    "8",
+                ]
+            )
+            == 0
+        )
     return out, ledger
 
 
@@ -67,19 +81,25 @@ def test_every_literal_in_the_generated_code_was_rounded_by_the_ledger(generated
     """Each literal of every generated file reads back (correctly rounded, as compilers read) as a
     value the generator rounded from an exact constant: nothing printed bypasses exact.py."""
     out, ledger = generated_with_ledger
-    known = {bits: {abs(r) for _, b, r in ledger if b == bits} for bits in (exact.FLOAT_BITS, exact.DOUBLE_BITS)}
+    known = {
+        bits: {abs(r) for _, b, r in ledger if b == bits}
+        for bits in (exact.FLOAT_BITS, exact.DOUBLE_BITS)
+    }
     checked = 0
     for path in sorted(p for p in out.rglob("*") if p.suffix in (".hpp", ".glsl")):
         for text, bits in _literals(path):
             with mpmath.workprec(bits):
                 value = float(+mpmath.mpf(text))
-            assert value in known[bits], f"{path.relative_to(out)}: literal {text} was not rounded by exact.py"
+            assert value in known[bits], (
+                f"{path.relative_to(out)}: literal {text} was not rounded by exact.py"
+            )
             checked += 1
     assert checked > 10_000
 
 
 def quadrature_matrix(bands: int, turn: np.ndarray) -> np.ndarray:
-    """D_ij = integral of Y_i(s) Y_j(M^T s) ds (scipy's SH), exact for band < bands by Gauss-Legendre
+    """D_ij = integral of Y_i(s) Y_j(M^T s) ds (scipy's SH), exact for band < bands by
+    Gauss-Legendre
     in cos theta x uniform phi."""
     x, w = np.polynomial.legendre.leggauss(bands + 2)
     nphi = 2 * bands + 2
@@ -90,14 +110,18 @@ def quadrature_matrix(bands: int, turn: np.ndarray) -> np.ndarray:
     return (real_sh_scipy(s, bands) * wt[:, None]).T @ real_sh_scipy(s @ turn, bands)
 
 
-@pytest.mark.parametrize("axis,turn", [("x", [[1, 0, 0], [0, 0, -1], [0, 1, 0]]),
-                                       ("y", [[0, 0, 1], [0, 1, 0], [-1, 0, 0]])])
+@pytest.mark.parametrize(
+    "axis,turn",
+    [("x", [[1, 0, 0], [0, 0, -1], [0, 1, 0]]), ("y", [[0, 0, 1], [0, 1, 0], [-1, 0, 0]])],
+)
 def test_quarter_turn_blocks_are_the_rotation(axis, turn):
     bands = 17
     D = quadrature_matrix(bands, np.array(turn, dtype=float))
     for l, block in enumerate(quarter_turn_blocks(bands, axis)):
         exact_block = np.array(block.evalf(20).tolist(), dtype=float)
-        np.testing.assert_allclose(exact_block, D[l * l:(l + 1) ** 2, l * l:(l + 1) ** 2], atol=1e-12)
+        np.testing.assert_allclose(
+            exact_block, D[l * l : (l + 1) ** 2, l * l : (l + 1) ** 2], atol=1e-12
+        )
     for l, block in enumerate(quarter_turn_blocks(9, axis)):  # orthogonal, exactly
         assert (block * block.T).applyfunc(sp.nsimplify) == sp.eye(2 * l + 1)
 
@@ -138,21 +162,43 @@ def test_paper_lobes_match_a_numeric_search():
                 continue
             i = l * (l + 1) + m
             p = np.array([float(c) for c in directions[i]])
-            np.testing.assert_allclose(p, _numeric_lobe(l, m), atol=1e-7, err_msg=f"(l, m) = ({l}, {m})")
+            np.testing.assert_allclose(
+                p, _numeric_lobe(l, m), atol=1e-7, err_msg=f"(l, m) = ({l}, {m})"
+            )
             assert float(values[i]) == pytest.approx(real_sh_scipy(p[None], bands)[0, i], rel=1e-12)
 
 
 def test_generation_is_the_same_under_other_blas_kernels_and_hash_seeds():
-    """cgaprt-gen --check under OpenBLAS kernels for other CPUs (the ones this CPU can run), one BLAS
+    """cgaprt-gen --check under OpenBLAS kernels for other CPUs (the ones this CPU can run), one
+    BLAS
     thread and different hash seeds: the committed bytes do not depend on them."""
     flags = Path("/proc/cpuinfo").read_text()
     cores = ["Prescott", "Nehalem", "Haswell", "Zen"] + (["SkylakeX"] if "avx512f" in flags else [])
     runs = []
     for seed, core in enumerate(cores):
-        env = dict(os.environ, OPENBLAS_CORETYPE=core, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1",
-                   PYTHONHASHSEED=str(seed * 7919))
-        runs.append((core, seed, subprocess.Popen([sys.executable, "-m", "cgaprt.generator", "--check"], cwd=REPO,
-                                                  env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)))
+        env = dict(
+            os.environ,
+            OPENBLAS_CORETYPE=core,
+            OPENBLAS_NUM_THREADS="1",
+            OMP_NUM_THREADS="1",
+            PYTHONHASHSEED=str(seed * 7919),
+        )
+        runs.append(
+            (
+                core,
+                seed,
+                subprocess.Popen(
+                    [sys.executable, "-m", "cgaprt.generator", "--check"],
+                    cwd=REPO,
+                    env=env,
+                    stdout=subprocess.PIPE,
+                    stderr=subprocess.STDOUT,
+                    text=True,
+                ),
+            )
+        )
     for core, seed, proc in runs:
         output = proc.communicate()[0]
-        assert proc.returncode == 0, f"OPENBLAS_CORETYPE={core} PYTHONHASHSEED={seed * 7919}: {output}"
+        assert proc.returncode == 0, (
+            f"OPENBLAS_CORETYPE={core} PYTHONHASHSEED={seed * 7919}: {output}"
+        )

@@ -1,10 +1,10 @@
 """cgaprt-gen: spec errors (file:line:col, exit 2, no files), --check, generation."""
+
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
-
 from cgaprt.generator.cli import main
 from cgaprt.generator.spec_eval import expand_spec
 from cgaprt.generator.spec_parser import SpecError, parse_spec
@@ -21,22 +21,38 @@ def _expand(text):
     return expand_spec(parse_spec(text, "k.cga"))
 
 
-@pytest.mark.parametrize("text,message", [
-    ("input s : vector\n?a = s;", "k.cga:2:1: expected ';' after the input declaration"),
-    ("input s : matrix;", "k.cga:1:11: expected an input kind (scalar, vector, unit vector, rotor), found 'matrix'"),
-    ("input s : unit rotor;", "k.cga:1:16: expected 'vector' after 'unit'"),
-    ("?a = (1 + ;", "k.cga:1:11: expected an expression, found ';'"),
-    ("a = 1 $ 2;", "k.cga:1:7: unexpected character '$'"),
-    ("?a = b + 1;", "k.cga:1:6: undefined name 'b'"),
-    ("?a = foo(1);", "k.cga:1:6: undefined function 'foo'"),
-    ("input R : rotor;\n?a = up(R);", "k.cga:2:9: expected a Euclidean vector argument for up(), got rotor input 'R'"),
-    ("input s : vector;\n?a = sqrt(s);", "k.cga:2:11: expected a scalar argument for sqrt(), got vector input 's'"),
-    ("input s : vector;\na = 1;", "k.cga:1:1: expected at least one output"),
-    ("input s : vector;\ninput s : scalar;\n?a = s;", "k.cga:2:1: 's' is already defined"),
-    ("?a = up(e1, e2);", "k.cga:1:6: expected 1 argument(s) for up(), got 2"),
-    ("?a = _P(1);", "k.cga:1:6: _P(k) is only allowed inside a macro"),
-    ("m = { _P(1) * 2\n?a = m(1);", "k.cga:2:1: expected '}' after the macro's result expression"),
-])
+@pytest.mark.parametrize(
+    "text,message",
+    [
+        ("input s : vector\n?a = s;", "k.cga:2:1: expected ';' after the input declaration"),
+        (
+            "input s : matrix;",
+            "k.cga:1:11: expected an input kind (scalar, vector, unit vector, rotor), found "
+            "'matrix'",
+        ),
+        ("input s : unit rotor;", "k.cga:1:16: expected 'vector' after 'unit'"),
+        ("?a = (1 + ;", "k.cga:1:11: expected an expression, found ';'"),
+        ("a = 1 $ 2;", "k.cga:1:7: unexpected character '$'"),
+        ("?a = b + 1;", "k.cga:1:6: undefined name 'b'"),
+        ("?a = foo(1);", "k.cga:1:6: undefined function 'foo'"),
+        (
+            "input R : rotor;\n?a = up(R);",
+            "k.cga:2:9: expected a Euclidean vector argument for up(), got rotor input 'R'",
+        ),
+        (
+            "input s : vector;\n?a = sqrt(s);",
+            "k.cga:2:11: expected a scalar argument for sqrt(), got vector input 's'",
+        ),
+        ("input s : vector;\na = 1;", "k.cga:1:1: expected at least one output"),
+        ("input s : vector;\ninput s : scalar;\n?a = s;", "k.cga:2:1: 's' is already defined"),
+        ("?a = up(e1, e2);", "k.cga:1:6: expected 1 argument(s) for up(), got 2"),
+        ("?a = _P(1);", "k.cga:1:6: _P(k) is only allowed inside a macro"),
+        (
+            "m = { _P(1) * 2\n?a = m(1);",
+            "k.cga:2:1: expected '}' after the macro's result expression",
+        ),
+    ],
+)
 def test_spec_errors_are_one_file_line_col_line(text, message):
     with pytest.raises(SpecError) as err:
         _expand(text)
@@ -45,8 +61,10 @@ def test_spec_errors_are_one_file_line_col_line(text, message):
 
 
 def test_language_features_expand():
-    out = _expand("// comment\ninput x : scalar;\nconstant c = 1/2;\n"
-                  "f = { t = _P(1) * c; t + _P(2) }\n?y = f(x, 3) ^ e1;\n?z = *~(e1 ^ e2) . e3;\n").outputs
+    out = _expand(
+        "// comment\ninput x : scalar;\nconstant c = 1/2;\n"
+        "f = { t = _P(1) * c; t + _P(2) }\n?y = f(x, 3) ^ e1;\n?z = *~(e1 ^ e2) . e3;\n"
+    ).outputs
     assert set(out) == {"y", "z"}
     assert str(out["y"].terms[1]) == "x/2 + 3"
 
@@ -57,7 +75,10 @@ def test_cli_malformed_spec_exits_2_and_writes_nothing(tmp_path, capsys):
     out = tmp_path / "out"
     assert main([str(spec), "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip()
-    assert err.endswith("bad.cga:2:10: expected an expression, found ';'") and len(err.splitlines()) == 1
+    assert (
+        err.endswith("bad.cga:2:10: expected an expression, found ';'")
+        and len(err.splitlines()) == 1
+    )
     assert not out.exists()
 
 
@@ -74,35 +95,76 @@ def test_cli_generates_plain_kernel_files(tmp_path):
     assert main([str(spec), "--out", str(tmp_path / "g"), "--lang", "cpp"]) == 0
     header = (tmp_path / "g" / "cpp" / "cgaprt" / "kernels" / "rot.hpp").read_text()
     assert "do not edit" in header and "inputs-hash: sha256:" in header
-    assert "inline void rot(T s_x, T s_y, T s_z, T R_w, T R_x, T R_y, T R_z, T& v_e1, T& v_e2, T& v_e3)" in header
+    assert (
+        "inline void rot(T s_x, T s_y, T s_z, T R_w, T R_x, T R_y, T R_z, T& v_e1, T& v_e2, T& "
+        "v_e3)" in header
+    )
     assert not (tmp_path / "g" / "glsl").exists()
 
 
 def test_generate_more_bands_for_users(tmp_path):
-    assert main([str(REPO / "specs" / "sh_eval.cga"), "--out", str(tmp_path), "--bands", "12", "--lang", "cpp"]) == 0
+    assert (
+        main(
+            [
+                str(REPO / "specs" / "sh_eval.cga"),
+                "--out",
+                str(tmp_path),
+                "--bands",
+                "12",
+                "--lang",
+                "cpp",
+            ]
+        )
+        == 0
+    )
     kernels = tmp_path / "cpp" / "cgaprt" / "kernels"
     assert "constexpr int max_bands = 12;" in (kernels / "sh_eval.hpp").read_text()
     assert '#include "cgaprt/kernels/sh_eval12.hpp"' in (kernels / "sh_eval.hpp").read_text()
     header = (kernels / "sh_eval12.hpp").read_text()
-    assert "sh_eval_12" in header and f"regenerate: cgaprt-gen {REPO / 'specs' / 'sh_eval.cga'} --out {tmp_path} --bands 12" in header
-    assert (kernels / "detail" / "common.hpp").is_file() and (tmp_path / "cpp" / "cgaprt" / "cgaprt.hpp").is_file()
+    assert (
+        "sh_eval_12" in header
+        and f"regenerate: cgaprt-gen {REPO / 'specs' / 'sh_eval.cga'} --out {tmp_path} --bands 12"
+        in header
+    )
+    assert (kernels / "detail" / "common.hpp").is_file() and (
+        tmp_path / "cpp" / "cgaprt" / "cgaprt.hpp"
+    ).is_file()
 
 
 def test_lang_glsl_writes_only_glsl(tmp_path):
-    assert main([str(REPO / "specs" / "sh_rotate.cga"), "--out", str(tmp_path), "--bands", "3", "--lang", "glsl"]) == 0
-    assert sorted(p.relative_to(tmp_path).as_posix() for p in tmp_path.rglob("*") if p.is_file()) == ["glsl/sh_rotate.glsl"]
+    assert (
+        main(
+            [
+                str(REPO / "specs" / "sh_rotate.cga"),
+                "--out",
+                str(tmp_path),
+                "--bands",
+                "3",
+                "--lang",
+                "glsl",
+            ]
+        )
+        == 0
+    )
+    assert sorted(
+        p.relative_to(tmp_path).as_posix() for p in tmp_path.rglob("*") if p.is_file()
+    ) == ["glsl/sh_rotate.glsl"]
 
 
 def test_glsl_literals_are_the_same_floats():
     """GLSL constants are printed short (backends/glsl.literal): each must read back, through double
     as shader compilers parse, as the float of the full value, and keep GLSL's decimal point."""
     import numpy as np
-
     from cgaprt.generator.backends.glsl import literal
 
     rng = np.random.default_rng(5)
-    values = np.concatenate([rng.normal(size=20000), rng.normal(size=2000) * 10.0 ** rng.integers(-30, 30, 2000),
-                             [0.0, 1.0, -2.0, 1e-30, 0.5, 1e7, 9.999e-5]])
+    values = np.concatenate(
+        [
+            rng.normal(size=20000),
+            rng.normal(size=2000) * 10.0 ** rng.integers(-30, 30, 2000),
+            [0.0, 1.0, -2.0, 1e-30, 0.5, 1e7, 9.999e-5],
+        ]
+    )
     for v in values:
         text = literal(float(v))
         assert np.float32(float(text)) == np.float32(v), (v, text)
@@ -112,14 +174,23 @@ def test_glsl_literals_are_the_same_floats():
 def test_generated_sizes_stay_lean():
     """Engines include these headers in every build: the committed set stays small, one band
     count's header a few tens of kilobytes (issue H's budget)."""
-    files = [p for p in (REPO / "generated").rglob("*") if p.is_file() and p.suffix in (".hpp", ".glsl")]
+    files = [
+        p for p in (REPO / "generated").rglob("*") if p.is_file() and p.suffix in (".hpp", ".glsl")
+    ]
     assert sum(p.stat().st_size for p in files) <= 1_200_000
     assert max(p.stat().st_size for p in files) <= 300_000
-    assert (REPO / "generated" / "cpp" / "cgaprt" / "kernels" / "sh_rotate3.hpp").stat().st_size <= 60_000
+    assert (
+        REPO / "generated" / "cpp" / "cgaprt" / "kernels" / "sh_rotate3.hpp"
+    ).stat().st_size <= 60_000
 
 
 def test_committed_generated_code_is_fresh():
-    r = subprocess.run([sys.executable, "-m", "cgaprt.generator", "--check"], cwd=REPO, capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, "-m", "cgaprt.generator", "--check"],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
 
 

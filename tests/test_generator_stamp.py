@@ -1,10 +1,10 @@
 """The inputs hash in every generated file's stamp covers what changes the output, not comments:
 editing a comment or docstring in the generator, or a {# #} comment in a template, restamps nothing
 (generator/pipeline.py: python_fingerprint, template_fingerprint)."""
+
 import shutil
 
 import pytest
-
 from cgaprt.generator import pipeline
 
 TEMPLATE = "cpp_sh_eval.hpp.j2"
@@ -37,9 +37,17 @@ def test_comments_docstrings_and_layout_do_not_restamp(copies):
     before = _hash()
     for path in sorted(gen.rglob("*.py")):
         text = path.read_text()
-        path.write_text("# a new comment\n\n" + text.replace("\n\n\ndef ", "\n\n\n# why\ndef ") + "\n# trailing\n")
+        path.write_text(
+            "# a new comment\n\n"
+            + text.replace("\n\n\ndef ", "\n\n\n# why\ndef ")
+            + "\n# trailing\n"
+        )
     _edit(gen / "pipeline.py", '"""The compiler facade', '"""The compiler\'s facade (reworded)')
-    _edit(gen / "exact.py", "\n", "\n\n", )
+    _edit(
+        gen / "exact.py",
+        "\n",
+        "\n\n",
+    )
     _edit(templates / TEMPLATE, "\n", "\n{# a template comment #}\n")
     assert _hash() == before
 

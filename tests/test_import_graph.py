@@ -1,12 +1,14 @@
 """The import graph of the Python package (python/cgaprt/**/*.py, read with ast, nothing imported):
 no cycle, no module importing the package root, no import of a cgaprt module hidden in a function,
-and the layer order of cgaprt/__init__.py: a module imports only from its own layer and the ones below.
+and the layer order of cgaprt/__init__.py: a module imports only from its own layer and the ones
+below.
 
 A module is named as Python names it (cgaprt.cli.args; a package by its __init__.py); relative
 imports are resolved. ``from X import n`` is an import of the module X.n when that is a module of
 the package, else of X. Modules that are not files of python/cgaprt (the compiled cgaprt._cpu, the
 kernel generator installed as cgaprt.generator) are outside the graph.
 """
+
 from __future__ import annotations
 
 import ast
@@ -26,8 +28,15 @@ EXTENSIONS = {"cgaprt._cpu"}
 
 
 # The layers, lowest first (cgaprt/__init__.py's docstring says what each holds).
-LAYERS = (("cgaprt._meta", "cgaprt._core"), ("cgaprt.core",), ("cgaprt.io",), ("cgaprt.prt",), ("cgaprt.render",),
-          ("cgaprt.apps",), ("cgaprt.cli",))
+LAYERS = (
+    ("cgaprt._meta", "cgaprt._core"),
+    ("cgaprt.core",),
+    ("cgaprt.io",),
+    ("cgaprt.prt",),
+    ("cgaprt.render",),
+    ("cgaprt.apps",),
+    ("cgaprt.cli",),
+)
 MAX_CLI_LINES = 300  # the command line is split into modules no longer than this
 
 
@@ -53,14 +62,17 @@ def _is_package(name: str) -> bool:
 
 
 def _imports(name: str):
-    """(imported name, the cgaprt module it resolves to or None, lineno, in a function?, bare `import`?)
+    """(imported name, the cgaprt module it resolves to or None, lineno, in a function?, bare
+    `import`?)
     for every import statement of module `name`."""
     tree = ast.parse(MODULES[name].read_text(encoding="utf-8"), str(MODULES[name]))
     out = []
 
     def visit(node, in_function):
         for child in ast.iter_child_nodes(node):
-            inner = in_function or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda))
+            inner = in_function or isinstance(
+                child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)
+            )
             if isinstance(child, ast.Import):
                 for alias in child.names:
                     target = alias.name if alias.name in MODULES or alias.name == ROOT else None
@@ -79,7 +91,15 @@ def _imports(name: str):
                     elif full in MODULES:
                         out.append((full, full, child.lineno, inner, False))
                     else:
-                        out.append((module, module if module in MODULES else None, child.lineno, inner, False))
+                        out.append(
+                            (
+                                module,
+                                module if module in MODULES else None,
+                                child.lineno,
+                                inner,
+                                False,
+                            )
+                        )
             visit(child, inner)
 
     visit(tree, False)
@@ -127,7 +147,13 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
 
 
 def test_the_scan_sees_the_package():
-    assert {"cgaprt", "cgaprt._meta", "cgaprt._core", "cgaprt.cli", "cgaprt.core.conventions"} <= set(MODULES)
+    assert {
+        "cgaprt",
+        "cgaprt._meta",
+        "cgaprt._core",
+        "cgaprt.cli",
+        "cgaprt.core.conventions",
+    } <= set(MODULES)
     assert "cgaprt._meta" in _graph(False)["cgaprt"]  # the root's re-exports are edges too
 
 
@@ -166,13 +192,18 @@ def test_functions_import_no_cgaprt_module_and_only_lazy_third_party_packages():
                 if not imported.startswith(f"{ROOT}.generator"):
                     bad.append(f"{where}: imports {imported} inside a function")
             elif top not in LAZY_THIRD_PARTY:
-                bad.append(f"{where}: imports {imported} inside a function (not an optional or heavy dependency)")
+                bad.append(
+                    f"{where}: imports {imported} inside a function (not an optional or heavy "
+                    "dependency)"
+                )
     assert bad == []
 
 
 def test_the_root_only_re_exports_and_lists_them():
     tree = ast.parse(MODULES[ROOT].read_text(encoding="utf-8"))
-    body = [n for n in tree.body if not (isinstance(n, ast.Expr) and isinstance(n.value, ast.Constant))]
+    body = [
+        n for n in tree.body if not (isinstance(n, ast.Expr) and isinstance(n.value, ast.Constant))
+    ]
     assert all(isinstance(n, (ast.ImportFrom, ast.Assign)) for n in body)
     assigned = [t.id for n in body if isinstance(n, ast.Assign) for t in n.targets]
     assert assigned == ["__all__"]
@@ -201,11 +232,16 @@ def test_modules_import_only_from_their_own_layer_and_below():
             continue
         for target in sorted(targets):
             if _layer(target) > _layer(name):
-                upward.append(f"{name} (layer {_layer(name)}) imports {target} (layer {_layer(target)})")
+                upward.append(
+                    f"{name} (layer {_layer(name)}) imports {target} (layer {_layer(target)})"
+                )
     assert upward == []
 
 
 def test_no_command_line_module_is_longer_than_300_lines():
-    long = {n: len(MODULES[n].read_text(encoding="utf-8").splitlines()) for n in MODULES
-            if n != ROOT and _layer(n) == len(LAYERS) - 1}
+    long = {
+        n: len(MODULES[n].read_text(encoding="utf-8").splitlines())
+        for n in MODULES
+        if n != ROOT and _layer(n) == len(LAYERS) - 1
+    }
     assert {n: count for n, count in long.items() if count > MAX_CLI_LINES} == {}

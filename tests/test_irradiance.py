@@ -1,20 +1,22 @@
 """Irradiance: cosine-lobe factors against numerical integrals, Funk-Hecke against brute-force
 hemisphere quadrature with scipy's SH, Ramamoorthi-Hanrahan's quadratic form, windows."""
+
 from __future__ import annotations
 
+import cgaprt
 import numpy as np
 import pytest
+from cgaprt.core.conventions import cs_phase_signs
 from scipy.integrate import quad
 from scipy.special import eval_legendre
 from sh_reference import random_directions, real_sh_scipy
 
-import cgaprt
-from cgaprt.core.conventions import cs_phase_signs
-
 
 def test_cosine_lobe_known_values():
     a = cgaprt.cosine_lobe(9)
-    np.testing.assert_allclose(a[:5], [np.pi, 2 * np.pi / 3, np.pi / 4, 0.0, -np.pi / 24], atol=1e-15)
+    np.testing.assert_allclose(
+        a[:5], [np.pi, 2 * np.pi / 3, np.pi / 4, 0.0, -np.pi / 24], atol=1e-15
+    )
     np.testing.assert_allclose(a[6], np.pi / 64, atol=1e-15)
     assert a[3] == 0 and a[5] == 0 and a[7] == 0
 
@@ -28,7 +30,8 @@ def test_cosine_lobe_against_numerical_integral():
 
 
 def _hemisphere_irradiance(normal, coeffs, bands, cs_phase, n_theta=40, n_phi=80):
-    """integral of L(s) max(0, n.s) ds over the hemisphere around n: Gauss-Legendre in cos(angle to n)
+    """integral of L(s) max(0, n.s) ds over the hemisphere around n: Gauss-Legendre in cos(angle to
+    n)
     on [0, 1] times uniform phi, exact for the polynomial integrand (L band-limited)."""
     n = normal / np.linalg.norm(normal)
     t = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
@@ -37,8 +40,11 @@ def _hemisphere_irradiance(normal, coeffs, bands, cs_phase, n_theta=40, n_phi=80
     x, w = np.polynomial.legendre.leggauss(n_theta)
     mu, wmu = 0.5 * (x + 1), 0.5 * w
     phi = 2 * np.pi * (np.arange(n_phi) + 0.5) / n_phi
-    s = np.sqrt(1 - mu**2)[:, None, None] * (np.cos(phi)[None, :, None] * t + np.sin(phi)[None, :, None] * b) \
+    s = (
+        np.sqrt(1 - mu**2)[:, None, None]
+        * (np.cos(phi)[None, :, None] * t + np.sin(phi)[None, :, None] * b)
         + mu[:, None, None] * n
+    )
     L = real_sh_scipy(s.reshape(-1, 3), bands, cs_phase) @ coeffs
     weights = (wmu * mu)[:, None] * np.full((1, n_phi), 2 * np.pi / n_phi)
     return np.tensordot(weights.reshape(-1), L.reshape(-1, *coeffs.shape[1:]), axes=1)
@@ -53,7 +59,9 @@ def test_irradiance_at_equals_brute_force_integral(bands):
         got = cgaprt.irradiance_at(normals, coeffs, cs_phase=cs)
         assert got.shape == (6, 3)
         for k, n in enumerate(normals):
-            np.testing.assert_allclose(got[k], _hemisphere_irradiance(n, coeffs, bands, cs), atol=1e-11)
+            np.testing.assert_allclose(
+                got[k], _hemisphere_irradiance(n, coeffs, bands, cs), atol=1e-11
+            )
 
 
 def test_constant_radiance_gives_pi():
@@ -61,7 +69,9 @@ def test_constant_radiance_gives_pi():
     c[0] = np.sqrt(4 * np.pi)  # L = 1 everywhere
     e = cgaprt.irradiance_at(random_directions(10), c)
     np.testing.assert_allclose(e, np.pi, atol=1e-14)
-    np.testing.assert_allclose(cgaprt.irradiance_coeffs(c)[0], np.pi * np.sqrt(4 * np.pi), atol=1e-13)
+    np.testing.assert_allclose(
+        cgaprt.irradiance_coeffs(c)[0], np.pi * np.sqrt(4 * np.pi), atol=1e-13
+    )
 
 
 def test_ramamoorthi_hanrahan_quadratic_form():
@@ -72,8 +82,14 @@ def test_ramamoorthi_hanrahan_quadratic_form():
     L = np.random.default_rng(5).standard_normal(9)
     n = random_directions(50, seed=9)
     x, y, z = n.T
-    rh = (c1 * L[8] * (x * x - y * y) + c3 * L[6] * z * z + c4 * L[0] - c5 * L[6]
-          + 2 * c1 * (L[4] * x * y + L[7] * x * z + L[5] * y * z) + 2 * c2 * (L[3] * x + L[1] * y + L[2] * z))
+    rh = (
+        c1 * L[8] * (x * x - y * y)
+        + c3 * L[6] * z * z
+        + c4 * L[0]
+        - c5 * L[6]
+        + 2 * c1 * (L[4] * x * y + L[7] * x * z + L[5] * y * z)
+        + 2 * c2 * (L[3] * x + L[1] * y + L[2] * z)
+    )
     np.testing.assert_allclose(cgaprt.irradiance_at(n, L), rh, atol=2e-5)
 
 
@@ -89,23 +105,36 @@ def test_irradiance_coeffs_scale_bands_and_are_convention_free():
     # evaluating irradiance coefficients with sh_eval is what irradiance_at does
     n = random_directions(20, seed=3)
     np.testing.assert_allclose(cgaprt.sh_eval(n, 4) @ E, cgaprt.irradiance_at(n, L), atol=1e-12)
-    np.testing.assert_allclose(cgaprt.irradiance_at(n, L * signs, cs_phase=True), cgaprt.irradiance_at(n, L), atol=1e-12)
+    np.testing.assert_allclose(
+        cgaprt.irradiance_at(n, L * signs, cs_phase=True), cgaprt.irradiance_at(n, L), atol=1e-12
+    )
 
 
 def test_windows():
     np.testing.assert_allclose(cgaprt.sh_window(3, "hanning"), [1.0, 0.75, 0.25], atol=1e-15)
-    np.testing.assert_allclose(cgaprt.sh_window(3, "lanczos"),
-                               [1.0, np.sin(np.pi / 3) / (np.pi / 3), np.sin(2 * np.pi / 3) / (2 * np.pi / 3)], atol=1e-15)
-    np.testing.assert_allclose(cgaprt.sh_window(5, "hanning", width=2), [1.0, 0.5, 0, 0, 0], atol=1e-15)
+    np.testing.assert_allclose(
+        cgaprt.sh_window(3, "lanczos"),
+        [1.0, np.sin(np.pi / 3) / (np.pi / 3), np.sin(2 * np.pi / 3) / (2 * np.pi / 3)],
+        atol=1e-15,
+    )
+    np.testing.assert_allclose(
+        cgaprt.sh_window(5, "hanning", width=2), [1.0, 0.5, 0, 0, 0], atol=1e-15
+    )
     np.testing.assert_allclose(cgaprt.sh_window(4, None), 1.0)
     L = np.random.default_rng(1).standard_normal((9, 3))
     for win in ("hanning", "lanczos"):
         w = np.repeat(cgaprt.sh_window(3, win, 3.5), [1, 3, 5])[:, None]
-        np.testing.assert_allclose(cgaprt.irradiance_coeffs(L, win, window_width=3.5),
-                                   cgaprt.irradiance_coeffs(L) * w, atol=1e-15)
+        np.testing.assert_allclose(
+            cgaprt.irradiance_coeffs(L, win, window_width=3.5),
+            cgaprt.irradiance_coeffs(L) * w,
+            atol=1e-15,
+        )
         n = random_directions(8)
-        np.testing.assert_allclose(cgaprt.irradiance_at(n, L, win, window_width=3.5),
-                                   cgaprt.irradiance_at(n, L * w), atol=1e-13)
+        np.testing.assert_allclose(
+            cgaprt.irradiance_at(n, L, win, window_width=3.5),
+            cgaprt.irradiance_at(n, L * w),
+            atol=1e-13,
+        )
 
 
 def test_windowing_reduces_ringing_of_a_small_bright_source():
@@ -119,6 +148,7 @@ def test_windowing_reduces_ringing_of_a_small_bright_source():
     def undershoot(window):
         e = cgaprt.irradiance_at(n, c, window)
         return -e.min() / e.max()
+
     raw = undershoot(None)
     assert raw > 5e-3
     assert undershoot("hanning") < 0.7 * raw

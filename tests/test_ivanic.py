@@ -1,12 +1,12 @@
 """The Ivanic-Ruedenberg baseline: a representation of SO(3) that equals re-projecting the rotated
 function (scipy's SH, tests/rotation_reference.py) for n = 1..8 in both sign conventions."""
-import numpy as np
-import pytest
-from rotation_reference import reproject_rotated
 
 import cgaprt
+import numpy as np
+import pytest
 from cgaprt import Rotor, _core
 from cgaprt.core.rotate import unpack_blocks
+from rotation_reference import reproject_rotated
 
 RNG = np.random.default_rng(7)
 
@@ -28,7 +28,9 @@ def test_representation_laws(cs_phase):
         np.testing.assert_allclose(d1 @ d1.T, np.eye(bands * bands), atol=1e-13)
         np.testing.assert_allclose(ivanic(r1 * r2, bands, cs_phase), d1 @ d2, atol=1e-13)
         np.testing.assert_allclose(ivanic(r1.inverse(), bands, cs_phase), d1.T, atol=1e-13)
-    np.testing.assert_allclose(ivanic(Rotor.identity(), bands, cs_phase), np.eye(bands * bands), atol=1e-15)
+    np.testing.assert_allclose(
+        ivanic(Rotor.identity(), bands, cs_phase), np.eye(bands * bands), atol=1e-15
+    )
 
 
 def test_band_one_is_the_matrix_permuted_to_y_z_x():
@@ -37,7 +39,9 @@ def test_band_one_is_the_matrix_permuted_to_y_z_x():
     p = [1, 2, 0]  # SH band-1 order (y, z, x)
     np.testing.assert_allclose(ivanic(r, 2)[1:, 1:], m[np.ix_(p, p)], atol=1e-15)
     c = np.diag([-1.0, 1.0, -1.0])  # (-1)^m for m = -1, 0, 1
-    np.testing.assert_allclose(ivanic(r, 2, cs_phase=True)[1:, 1:], c @ m[np.ix_(p, p)] @ c, atol=1e-15)
+    np.testing.assert_allclose(
+        ivanic(r, 2, cs_phase=True)[1:, 1:], c @ m[np.ix_(p, p)] @ c, atol=1e-15
+    )
     # from the 3x3 matrix directly (the C++ entry point takes a matrix)
     blocks = unpack_blocks(_core.ivanic_blocks(2, m, False), 2)
     np.testing.assert_array_equal(blocks[1:, 1:], m[np.ix_(p, p)])
@@ -51,7 +55,9 @@ def test_equals_reprojection_of_the_rotated_function(bands, cs_phase):
         c = RNG.normal(size=(bands * bands, 3))
         ref = reproject_rotated(c, r.matrix(), cs_phase)
         np.testing.assert_allclose(ivanic(r, bands, cs_phase) @ c, ref, atol=1e-12)
-        np.testing.assert_allclose(cgaprt.rotate(c, r, method="ivanic", cs_phase=cs_phase), ref, atol=1e-12)
+        np.testing.assert_allclose(
+            cgaprt.rotate(c, r, method="ivanic", cs_phase=cs_phase), ref, atol=1e-12
+        )
 
 
 def test_rotates_the_function_not_the_frame():

@@ -1,5 +1,6 @@
 """Inputs the fuzzer (tests/fuzz) found that the Python loaders mishandled: each is now refused
 with one line naming the file (ValueError), before any large allocation."""
+
 import gzip
 import io
 import json
@@ -7,7 +8,6 @@ import zipfile
 
 import numpy as np
 import pytest
-
 from cgaprt.io.mesh import load_mesh
 from cgaprt.io.transfer import load_transfer
 
@@ -34,7 +34,9 @@ def test_obj_with_a_nan_vertex(tmp_path):
 
 
 def test_ply_gz_with_a_corrupt_checksum(tmp_path):
-    data = bytearray(gzip.compress(b"ply\nformat ascii 1.0\nelement vertex 0\nend_header\n", mtime=0))
+    data = bytearray(
+        gzip.compress(b"ply\nformat ascii 1.0\nelement vertex 0\nend_header\n", mtime=0)
+    )
     data[-8] ^= 0xFF  # the CRC32 of the trailer
     path = tmp_path / "bad.ply.gz"
     path.write_bytes(bytes(data))
@@ -49,8 +51,14 @@ def _npz(path, arrays: dict):
 
 def _npy(array, header_shape=None) -> bytes:
     buf = io.BytesIO()
-    np.lib.format.write_array_header_1_0(buf, {"descr": np.lib.format.dtype_to_descr(array.dtype),
-                                               "fortran_order": False, "shape": header_shape or array.shape})
+    np.lib.format.write_array_header_1_0(
+        buf,
+        {
+            "descr": np.lib.format.dtype_to_descr(array.dtype),
+            "fortran_order": False,
+            "shape": header_shape or array.shape,
+        },
+    )
     return buf.getvalue() + (array.tobytes() if array.dtype != object else b"")
 
 
@@ -62,14 +70,25 @@ def test_transfer_with_an_object_array(tmp_path):
 
 def test_transfer_header_shape_is_not_trusted(tmp_path):
     path = tmp_path / "forged.npz"  # 16 bytes of data under a header claiming 4 TB
-    _npz(path, {"transfer": _npy(np.zeros(4, np.float32), header_shape=(10 ** 12,)),
-                "metadata": _npy(np.array("{}"))})
+    _npz(
+        path,
+        {
+            "transfer": _npy(np.zeros(4, np.float32), header_shape=(10**12,)),
+            "metadata": _npy(np.array("{}")),
+        },
+    )
     _refused(load_transfer, path, "declares shape (1000000000000,)")
 
 
 def test_transfer_metadata_that_is_not_an_object(tmp_path):
     path = tmp_path / "list.npz"
-    _npz(path, {"transfer": _npy(np.zeros((1, 1), np.float32)), "metadata": _npy(np.array(json.dumps([1, 2, 3])))})
+    _npz(
+        path,
+        {
+            "transfer": _npy(np.zeros((1, 1), np.float32)),
+            "metadata": _npy(np.array(json.dumps([1, 2, 3]))),
+        },
+    )
     _refused(load_transfer, path, "metadata is a JSON list, expected an object")
 
 

@@ -1,13 +1,13 @@
 """Mesh loading (trimesh: OBJ, PLY, STL, glTF, .gz), hashing and normals from files."""
+
 from __future__ import annotations
 
 import gzip
 
+import cgaprt
 import numpy as np
 import pytest
 import trimesh
-
-import cgaprt
 from conftest import NO_DATA_REASON, SHARED_DATA
 
 DATA = SHARED_DATA / "mesh"
@@ -24,7 +24,9 @@ def test_formats_round_trip_vertices_and_faces(tmp_path, ext):
     m = sample_mesh()
     path = tmp_path / f"m.{ext}"
     m.export(path)
-    loaded = cgaprt.load_mesh(path, up="z")  # as stored (a glTF file would be turned z-up by default)
+    loaded = cgaprt.load_mesh(
+        path, up="z"
+    )  # as stored (a glTF file would be turned z-up by default)
     assert loaded.vertices.dtype == np.float32 and loaded.faces.dtype == np.int64
     assert loaded.vertices.shape == m.vertices.shape and loaded.faces.shape == m.faces.shape
     # same triangles (as vertex positions), in the same order
@@ -55,9 +57,11 @@ def test_gzipped_files(tmp_path, ext):
 
 def test_obj_normals_are_kept_and_missing_normals_stay_none(tmp_path):
     obj = tmp_path / "n.obj"
-    obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0.5\n"
-                   "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\nvn 0 0.6 0.8\n"
-                   "f 1//1 2//2 3//3\nf 2//2 4//4 3//3\n")
+    obj.write_text(
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0.5\n"
+        "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\nvn 0 0.6 0.8\n"
+        "f 1//1 2//2 3//3\nf 2//2 4//4 3//3\n"
+    )
     m = cgaprt.load_mesh(obj)
     assert m.normals is not None
     np.testing.assert_allclose(m.normals[3], [0, 0.6, 0.8], atol=1e-6)
@@ -99,7 +103,9 @@ def test_mesh_hash_identifies_geometry_and_faces():
     m = sample_mesh()
     v, f = m.vertices.astype(np.float32), m.faces
     h = cgaprt.mesh_hash(v, f)
-    assert h.startswith("sha256:") and h == cgaprt.mesh_hash(v.astype(np.float64), f.astype(np.int32))
+    assert h.startswith("sha256:") and h == cgaprt.mesh_hash(
+        v.astype(np.float64), f.astype(np.int32)
+    )
     v2 = v.copy()
     v2[10, 1] += 1e-3
     assert cgaprt.mesh_hash(v2, f) != h
@@ -132,7 +138,9 @@ def test_truncated_ascii_ply_is_refused(tmp_path):
     assert cgaprt.load_mesh(tmp_path / "full.ply").vertex_count == 642
     for cut in (0.5, 0.9):  # cut after a whole line, as a failed copy does
         (tmp_path / "cut.ply").write_bytes(data[: data.rindex(b"\n", 0, int(len(data) * cut)) + 1])
-        with pytest.raises(ValueError, match="cut.ply: the header declares 642 vertices.*truncated or corrupt"):
+        with pytest.raises(
+            ValueError, match="cut.ply: the header declares 642 vertices.*truncated or corrupt"
+        ):
             cgaprt.load_mesh(tmp_path / "cut.ply")
 
 
@@ -142,17 +150,32 @@ def test_load_mesh_up_matches_bake_up(tmp_path):
     from conftest import cli_process
 
     trimesh.creation.icosphere(subdivisions=1).export(tmp_path / "ball.obj")
-    r = cli_process("bake", tmp_path / "ball.obj", "-o", tmp_path / "cli.npz", "--up", "y", "--samples", "64",
-                    "--no-progress")
+    r = cli_process(
+        "bake",
+        tmp_path / "ball.obj",
+        "-o",
+        tmp_path / "cli.npz",
+        "--up",
+        "y",
+        "--samples",
+        "64",
+        "--no-progress",
+    )
     assert r.returncode == 0, r.stderr
     mesh = cgaprt.load_mesh(tmp_path / "ball.obj", up="y")
     assert mesh.up == "y"
     t = cgaprt.bake(mesh, samples=64, progress=False, return_info=True)
     from_cli = cgaprt.load_transfer(tmp_path / "cli.npz", mesh)
-    assert t.info["mesh_hash"] == from_cli.info["mesh_hash"] and t.info["mesh_up"] == from_cli.info["mesh_up"] == "y"
+    assert (
+        t.info["mesh_hash"] == from_cli.info["mesh_hash"]
+        and t.info["mesh_up"] == from_cli.info["mesh_up"] == "y"
+    )
     np.testing.assert_array_equal(t.coeffs, from_cli.coeffs)
     as_stored = cgaprt.load_mesh(tmp_path / "ball.obj")
     np.testing.assert_array_equal(as_stored.vertices[:, 1], mesh.vertices[:, 2])  # y-up -> z-up
     with pytest.raises(ValueError, match="up: the file's up axis must be one of"):
         cgaprt.load_mesh(tmp_path / "ball.obj", up="x")
-    assert cgaprt.io.mesh.default_up("scene.glb") == "y" and cgaprt.io.mesh.default_up("ball.obj") == "z"
+    assert (
+        cgaprt.io.mesh.default_up("scene.glb") == "y"
+        and cgaprt.io.mesh.default_up("ball.obj") == "z"
+    )

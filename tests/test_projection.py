@@ -1,20 +1,25 @@
 """Function projection: the paper's light against Green 2003 / the paper's Table 2, and band-limited
 functions against scipy's SH."""
+
 from __future__ import annotations
 
+import cgaprt
 import numpy as np
 import pytest
+from cgaprt.apps.lights import paper_light
+from cgaprt.core.conventions import cs_phase_signs
 from sh_reference import random_directions, real_sh_scipy
 
-import cgaprt
-from cgaprt.core.conventions import cs_phase_signs
-from cgaprt.apps.lights import paper_light
-
-# Green 2003, "Spherical Harmonic Lighting: the gritty details": exact coefficients of the light (with
+# Green 2003, "Spherical Harmonic Lighting: the gritty details": exact coefficients of the light
+# (with
 # the Condon-Shortley phase).
-GREEN_EXACT = np.array([0.398802, -0.210524, 0.286532, 0.281817, -0.314993, 0.0, 0.131378, 0.0, 0.093179])
+GREEN_EXACT = np.array(
+    [0.398802, -0.210524, 0.286532, 0.281817, -0.314993, 0.0, 0.131378, 0.0, 0.093179]
+)
 # The paper's Table 2 input (its own stratified Monte-Carlo estimate of the same light).
-PAPER_TABLE2 = np.array([0.39809, -0.21072, 0.28598, 0.28165, -0.31430, -0.00145, 0.13110, 0.00041, 0.09321])
+PAPER_TABLE2 = np.array(
+    [0.39809, -0.21072, 0.28598, 0.28165, -0.31430, -0.00145, 0.13110, 0.00041, 0.09321]
+)
 
 
 def test_paper_light_quadrature_gives_greens_exact_values():
@@ -25,7 +30,9 @@ def test_paper_light_quadrature_gives_greens_exact_values():
 
 @pytest.mark.parametrize("seed", [0, 1, 2, 3])
 def test_paper_light_montecarlo_is_within_table2_noise(seed):
-    c = cgaprt.project_function(paper_light, 3, method="montecarlo", samples=10_000, seed=seed, cs_phase=True)
+    c = cgaprt.project_function(
+        paper_light, 3, method="montecarlo", samples=10_000, seed=seed, cs_phase=True
+    )
     np.testing.assert_allclose(c, PAPER_TABLE2, atol=4e-3, rtol=0)
 
 
@@ -46,9 +53,18 @@ def test_montecarlo_is_seeded():
 
 def test_montecarlo_converges():
     """Stratified MC error shrinks with the sample count (averaged over seeds)."""
+
     def err(n):
-        return np.mean([np.abs(cgaprt.project_function(paper_light, 3, "montecarlo", n, seed=s, cs_phase=True)
-                               - GREEN_EXACT).max() for s in range(6)])
+        return np.mean(
+            [
+                np.abs(
+                    cgaprt.project_function(paper_light, 3, "montecarlo", n, seed=s, cs_phase=True)
+                    - GREEN_EXACT
+                ).max()
+                for s in range(6)
+            ]
+        )
+
     assert err(40_000) < 0.6 * err(2_500)
 
 
@@ -58,8 +74,10 @@ def test_band_limited_function_is_recovered_exactly(bands):
     rng = np.random.default_rng(bands)
     coeffs = rng.standard_normal((bands * bands, 3))
     for cs in (False, True):
+
         def f(d, cs=cs):
             return real_sh_scipy(d, bands, cs) @ coeffs
+
         got = cgaprt.project_function(f, bands, "quadrature", samples=20_000, cs_phase=cs)
         assert got.shape == (bands * bands, 3)
         np.testing.assert_allclose(got, coeffs, atol=1e-11)
@@ -68,6 +86,7 @@ def test_band_limited_function_is_recovered_exactly(bands):
 def test_scalar_and_multichannel_outputs_and_dtypes():
     def f3(d):
         return np.stack([d[:, 2], 2 * d[:, 2], d[:, 0]], -1)
+
     c3 = cgaprt.project_function(f3, 2, samples=2000)
     c1 = cgaprt.project_function(lambda d: d[:, 2], 2, samples=2000)
     assert c3.shape == (4, 3) and c1.shape == (4,)
@@ -88,6 +107,7 @@ def test_f_is_called_once_with_all_directions():
         assert d.dtype == np.float64
         np.testing.assert_allclose(np.linalg.norm(d, axis=1), 1.0, atol=1e-14)
         return d[:, 0]
+
     cgaprt.project_function(f, 3, "montecarlo", samples=12_345)
     assert calls == [(12_345, 3)]
 
@@ -106,6 +126,7 @@ def test_thread_count_does_not_change_the_result():
 
     def f(x):
         return np.exp(x @ d.T)
+
     one = cgaprt.project_function(f, 6, samples=50_000, threads=1)
     two = cgaprt.project_function(f, 6, samples=50_000, threads=2)
     five = cgaprt.project_function(f, 6, samples=50_000, threads=5)

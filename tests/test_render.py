@@ -1,15 +1,14 @@
 """The offscreen renderer: pixels against CPU references (per-vertex colours, transfer . light,
 the sRGB curve), automatic framing, and the errors."""
+
 from __future__ import annotations
 
+import cli_reference as ref
 import numpy as np
 import pytest
-
 from cgaprt.apps import assets
 from cgaprt.render import renderer as render
 from cli_fixtures import requires_gl
-import cli_reference as ref
-
 
 
 @pytest.mark.gl
@@ -17,9 +16,13 @@ import cli_reference as ref
 def test_constant_colour_fills_the_mesh_exactly():
     m = assets.unit_sphere()
     colour = np.array([0.25, 0.5, 2.0])
-    img = render.render_colors(m.vertices, m.faces, np.tile(colour, (len(m.vertices), 1)), size=(96, 64))
+    img = render.render_colors(
+        m.vertices, m.faces, np.tile(colour, (len(m.vertices), 1)), size=(96, 64)
+    )
     inside = img[..., 3] == 1.0
-    assert inside.mean() > 0.2 and (img[..., 3] == 0).mean() > 0.2  # the sphere and background are both there
+    assert (
+        inside.mean() > 0.2 and (img[..., 3] == 0).mean() > 0.2
+    )  # the sphere and background are both there
     np.testing.assert_allclose(img[inside][:, :3], np.tile(colour, (inside.sum(), 1)), rtol=1e-6)
     assert np.all(img[img[..., 3] == 0][:, :3] == 0)
 
@@ -48,7 +51,9 @@ def test_brighter_on_the_side_the_light_comes_from():
     m = assets.unit_sphere(48, 25)
     t = ref.bake(m.vertices, m.faces, m.normals, bands=3, mode="unshadowed", samples=1024)
     light = ref.project(lambda d: (d[:, 0] > 0.8).astype(float), 3)
-    img = render.render_prt(m.vertices, m.faces, t, light, size=(120, 120), azimuth_deg=-90.0, elevation_deg=0.0)
+    img = render.render_prt(
+        m.vertices, m.faces, t, light, size=(120, 120), azimuth_deg=-90.0, elevation_deg=0.0
+    )
     lum = render.luminance(img[..., :3]) * img[..., 3]
     right, left = lum[:, 60:].sum(), lum[:, :60].sum()
     assert right > 3 * left > 0
@@ -87,7 +92,9 @@ def test_auto_exposure_maps_the_99th_percentile():
     img = np.zeros((10, 10, 4), np.float32)
     img[..., :3] = np.linspace(0, 2, 100).reshape(10, 10, 1)
     img[..., 3] = 1
-    np.testing.assert_allclose(render.auto_exposure(img), 0.8 / np.percentile(np.linspace(0, 2, 100), 99), rtol=1e-6)
+    np.testing.assert_allclose(
+        render.auto_exposure(img), 0.8 / np.percentile(np.linspace(0, 2, 100), 99), rtol=1e-6
+    )
 
 
 @pytest.mark.gl

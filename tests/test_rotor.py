@@ -1,11 +1,11 @@
 """cgaprt.Rotor against scipy's Rotation and the clifford package's CGA rotor sandwich, group laws,
 round trips, slerp, and error handling."""
+
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation
-
 from cgaprt import Rotor
 from cgaprt.core.rotor import as_rotor_array
+from scipy.spatial.transform import Rotation
 
 RNG = np.random.default_rng(20240601)
 
@@ -28,7 +28,9 @@ def test_component_order_and_matrix_match_scipy():
         np.testing.assert_allclose(r.matrix(), to_scipy(r).as_matrix(), atol=1e-14)
     r = Rotor.from_axis_angle([0, 0, 1], 0.5)
     np.testing.assert_allclose(r.as_array(), [np.cos(0.25), 0, 0, np.sin(0.25)], atol=1e-16)
-    np.testing.assert_allclose(r.apply([1, 0, 0]), [np.cos(0.5), np.sin(0.5), 0], atol=1e-15)  # counter-clockwise
+    np.testing.assert_allclose(
+        r.apply([1, 0, 0]), [np.cos(0.5), np.sin(0.5), 0], atol=1e-15
+    )  # counter-clockwise
 
 
 def test_matrix_equals_clifford_cga_sandwich():
@@ -61,11 +63,15 @@ def test_constructors_agree_with_scipy():
         e = RNG.uniform(-np.pi, np.pi, size=3)
         ref = Rotation.from_euler("xyz", e)  # lower case: extrinsic (fixed axes)
         np.testing.assert_allclose(Rotor.from_euler_xyz(*e).matrix(), ref.as_matrix(), atol=1e-14)
-        np.testing.assert_allclose(Rotor.from_euler_xyz(*np.degrees(e), degrees=True).matrix(), ref.as_matrix(),
-                                   atol=1e-14)
+        np.testing.assert_allclose(
+            Rotor.from_euler_xyz(*np.degrees(e), degrees=True).matrix(), ref.as_matrix(), atol=1e-14
+        )
         q = RNG.normal(size=4)
-        np.testing.assert_allclose(Rotor.from_quaternion(*q).matrix(),
-                                   Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_matrix(), atol=1e-14)
+        np.testing.assert_allclose(
+            Rotor.from_quaternion(*q).matrix(),
+            Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_matrix(),
+            atol=1e-14,
+        )
 
 
 def test_from_matrix_round_trip_including_half_turns():
@@ -75,7 +81,9 @@ def test_from_matrix_round_trip_including_half_turns():
         r = Rotor.from_axis_angle(axis, np.pi)
         assert same_rotation(Rotor.from_matrix(r.matrix()), r)
     m = Rotation.random(random_state=1).as_matrix()
-    assert same_rotation(Rotor.from_matrix(m), Rotor(*np.roll(Rotation.from_matrix(m).as_quat(), 1)))
+    assert same_rotation(
+        Rotor.from_matrix(m), Rotor(*np.roll(Rotation.from_matrix(m).as_quat(), 1))
+    )
 
 
 @pytest.mark.parametrize(
@@ -110,7 +118,9 @@ def test_composition_order_inverse_and_group_laws():
     assert same_rotation((a * b).inverse(), b.inverse() * a.inverse())
     np.testing.assert_allclose(a.inverse().matrix(), a.matrix().T, atol=1e-14)
     # scipy composes the same way: (p * q).apply(v) = p.apply(q.apply(v))
-    np.testing.assert_allclose((to_scipy(a) * to_scipy(b)).as_matrix(), (a * b).matrix(), atol=1e-14)
+    np.testing.assert_allclose(
+        (to_scipy(a) * to_scipy(b)).as_matrix(), (a * b).matrix(), atol=1e-14
+    )
 
 
 def test_slerp_endpoints_geodesic_and_short_arc():
@@ -134,7 +144,9 @@ def test_slerp_endpoints_geodesic_and_short_arc():
 def test_normalises_non_unit_and_rejects_bad_input():
     r = Rotor(2, 0, 0, 2)
     np.testing.assert_allclose(r.as_array(), [np.sqrt(0.5), 0, 0, np.sqrt(0.5)], atol=1e-16)
-    np.testing.assert_allclose(Rotor(1e300, 1e300, 0, 0).as_array(), [np.sqrt(0.5), np.sqrt(0.5), 0, 0])
+    np.testing.assert_allclose(
+        Rotor(1e300, 1e300, 0, 0).as_array(), [np.sqrt(0.5), np.sqrt(0.5), 0, 0]
+    )
     np.testing.assert_allclose(Rotor(1e-300, 0, 0, 0).as_array(), [1, 0, 0, 0])
     with pytest.raises(ValueError, match="zero rotor"):
         Rotor(0, 0, 0, 0)

@@ -1,4 +1,6 @@
-"""CGAPRT_NO_SKIP=1 turns a skip into a failure, except the missing-data skip (tests/skip_policy.py)."""
+"""CGAPRT_NO_SKIP=1 turns a skip into a failure, except the missing-data skip
+(tests/skip_policy.py)."""
+
 import os
 import subprocess
 import sys
@@ -8,7 +10,7 @@ from skip_policy import NO_DATA_REASON
 
 TESTS = Path(__file__).resolve().parent
 
-CASES = f'''
+CASES = f"""
 import pytest
 
 def test_passes():
@@ -24,15 +26,15 @@ def test_skipped_for_data():
 
 def test_skips_inside():
     pytest.skip("skipped at run time")
-'''
+"""
 
-MODULE_SKIP = '''
+MODULE_SKIP = """
 import pytest
 pytest.importorskip("no_such_module_for_cgaprt")
 
 def test_never_runs():
     pass
-'''
+"""
 
 
 def _pytest(tmp_path, no_skip):
@@ -40,9 +42,26 @@ def _pytest(tmp_path, no_skip):
     env.pop("CGAPRT_NO_SKIP", None)
     if no_skip:
         env["CGAPRT_NO_SKIP"] = "1"
-    return subprocess.run([sys.executable, "-m", "pytest", "-p", "skip_policy", "-q", "-p", "no:cacheprovider",
-                           "--continue-on-collection-errors", "--rootdir", str(tmp_path), str(tmp_path)], capture_output=True, text=True, env=env,
-                          cwd=tmp_path)
+    return subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pytest",
+            "-p",
+            "skip_policy",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            "--continue-on-collection-errors",
+            "--rootdir",
+            str(tmp_path),
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=tmp_path,
+    )
 
 
 def test_unexpected_skips_fail_only_when_asked(tmp_path):
@@ -55,5 +74,9 @@ def test_unexpected_skips_fail_only_when_asked(tmp_path):
     assert strict.returncode == 1, strict.stdout
     summary = strict.stdout.split("short test summary")[-1]
     assert "test_skipped_for_a_tool" in summary and "test_skips_inside" in summary, strict.stdout
-    assert "ERROR test_module_skip.py" in summary and "test_skipped_for_data" not in summary, strict.stdout
-    assert "1 failed, 1 passed, 1 skipped, 2 errors" in summary, strict.stdout  # setup-time skips count as errors
+    assert "ERROR test_module_skip.py" in summary and "test_skipped_for_data" not in summary, (
+        strict.stdout
+    )
+    assert "1 failed, 1 passed, 1 skipped, 2 errors" in summary, (
+        strict.stdout
+    )  # setup-time skips count as errors

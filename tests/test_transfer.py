@@ -1,13 +1,13 @@
 """Transfer files: round trip, atomic writes, and clear errors for files of another mesh."""
+
 from __future__ import annotations
 
 import json
 
+import cgaprt
 import numpy as np
 import pytest
 import trimesh
-
-import cgaprt
 
 
 def sphere():
@@ -27,8 +27,18 @@ def test_round_trip_keeps_coefficients_and_metadata(tmp_path):
     back = cgaprt.load_transfer(path, mesh=(v, f))
     np.testing.assert_array_equal(back.coeffs, tr.coeffs)
     assert back.info == tr.info
-    for key, value in dict(bands=4, cs_phase=True, mode="shadowed", samples=64, seed=9, bounces=0, albedo=1.0,
-                           vertex_count=len(v), format_version=1, cgaprt_version=cgaprt.__version__).items():
+    for key, value in dict(
+        bands=4,
+        cs_phase=True,
+        mode="shadowed",
+        samples=64,
+        seed=9,
+        bounces=0,
+        albedo=1.0,
+        vertex_count=len(v),
+        format_version=1,
+        cgaprt_version=cgaprt.__version__,
+    ).items():
         assert back.info[key] == value, key
     assert back.info["mesh_hash"] == cgaprt.mesh_hash(v, f)
     assert back.bands == 4 and back.cs_phase and back.mode == "shadowed"
@@ -41,7 +51,9 @@ def test_round_trip_keeps_coefficients_and_metadata(tmp_path):
 def test_per_vertex_albedo_is_stored(tmp_path):
     v, f = sphere()
     albedo = np.linspace(0.1, 0.9, len(v)).astype(np.float32)
-    tr = cgaprt.bake(v, f, mode="shadowed", samples=32, albedo=albedo, progress=False, return_info=True)
+    tr = cgaprt.bake(
+        v, f, mode="shadowed", samples=32, albedo=albedo, progress=False, return_info=True
+    )
     back = cgaprt.load_transfer(cgaprt.save_transfer(tmp_path / "a.npz", tr))
     assert back.info["albedo"] == "per-vertex"
     np.testing.assert_array_equal(back.albedo, albedo)
@@ -129,11 +141,22 @@ def test_save_plain_array_with_its_mesh_loads_and_shades_again(tmp_path):
 
 
 def test_up_y_bake_loads_with_the_mesh_as_its_file_holds_it(tmp_path):
-    """`cgaprt bake --up y` then load_transfer(path, load_mesh(file)): the same mesh, not a hash mismatch."""
+    """`cgaprt bake --up y` then load_transfer(path, load_mesh(file)): the same mesh, not a hash
+    mismatch."""
     from conftest import cli_process
 
     trimesh.creation.icosphere(subdivisions=1).export(tmp_path / "ball.obj")
-    r = cli_process("bake", tmp_path / "ball.obj", "-o", tmp_path / "b.npz", "--up", "y", "--samples", "16", "--no-progress")
+    r = cli_process(
+        "bake",
+        tmp_path / "ball.obj",
+        "-o",
+        tmp_path / "b.npz",
+        "--up",
+        "y",
+        "--samples",
+        "16",
+        "--no-progress",
+    )
     assert r.returncode == 0, r.stderr
     mesh = cgaprt.load_mesh(tmp_path / "ball.obj")
     t = cgaprt.load_transfer(tmp_path / "b.npz", mesh)

@@ -1,4 +1,5 @@
 """The version is written once, in the file VERSION; every reader agrees with it."""
+
 import importlib.metadata
 import re
 from pathlib import Path
@@ -12,7 +13,12 @@ VERSION = (REPO / "VERSION").read_text().strip()
 
 def test_every_reader_agrees():
     assert re.fullmatch(r"\d+\.\d+\.\d+", VERSION)
-    assert cgaprt.__version__ == generator.__version__ == importlib.metadata.version("cgaprt") == VERSION
+    assert (
+        cgaprt.__version__
+        == generator.__version__
+        == importlib.metadata.version("cgaprt")
+        == VERSION
+    )
 
 
 def test_no_other_file_writes_it():

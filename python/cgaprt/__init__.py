@@ -1,6 +1,7 @@
 """cgaprt: spherical-harmonic PRT lighting with Conformal Geometric Algebra kernels.
 
-Conventions used by every function unless an argument says otherwise (see cgaprt/core/conventions.py):
+Conventions used by every function unless an argument says otherwise (see
+cgaprt/core/conventions.py):
 real orthonormal SH, flat index l(l+1)+m, z-up, no Condon-Shortley phase (cs_phase=False);
 rotors as (w, x, y, z) meaning R = w - x e23 - y e31 - z e12; rotations rotate the function,
 g(s) = f(R^-1 s).
@@ -18,6 +19,7 @@ The package, in layers; a module imports only from its own layer and the ones be
 5. apps: demo, reproduce, visualize, assets, lights, paper_data, plotting
 6. cli: the `cgaprt` command (cgaprt.cli:main; `python -m cgaprt.cli`)
 """
+
 from ._meta import ISA_LEVEL, MAX_BANDS, __version__
 from .core.conventions import cs_phase_signs, num_coeffs, sh_index
 from .core.irradiance import cosine_lobe, irradiance_at, irradiance_coeffs, sh_window
@@ -36,20 +38,48 @@ from .prt.shading import shade
 from .render.renderer import render_colors, render_prt, save_png, to_display
 
 __all__ = [
-    "__version__", "MAX_BANDS", "ISA_LEVEL",
-    "cs_phase_signs", "num_coeffs", "sh_index",
-    "convert_convention", "sh_eval",
-    "Mesh", "MeshPart", "load_mesh", "mesh_hash",
-    "Transfer", "load_transfer", "save_transfer",
-    "BakeCancelled", "bake",
+    "__version__",
+    "MAX_BANDS",
+    "ISA_LEVEL",
+    "cs_phase_signs",
+    "num_coeffs",
+    "sh_index",
+    "convert_convention",
+    "sh_eval",
+    "Mesh",
+    "MeshPart",
+    "load_mesh",
+    "mesh_hash",
+    "Transfer",
+    "load_transfer",
+    "save_transfer",
+    "BakeCancelled",
+    "bake",
     "shade",
-    "EnvMap", "envmap_texel_directions", "load_envmap", "project_envmap", "read_image",
-    "project_function", "sphere_samples",
-    "cosine_lobe", "irradiance_at", "irradiance_coeffs", "sh_window",
-    "Coefficients", "read_coefficients", "write_coefficients",
-    "render_colors", "render_prt", "save_png", "to_display",
+    "EnvMap",
+    "envmap_texel_directions",
+    "load_envmap",
+    "project_envmap",
+    "read_image",
+    "project_function",
+    "sphere_samples",
+    "cosine_lobe",
+    "irradiance_at",
+    "irradiance_coeffs",
+    "sh_window",
+    "Coefficients",
+    "read_coefficients",
+    "write_coefficients",
+    "render_colors",
+    "render_prt",
+    "save_png",
+    "to_display",
     "Rotor",
-    "ROTATION_METHODS", "rotate", "sh_rotation_matrix",
-    "export_gltf", "read_gltf",
-    "from_format", "to_format",
+    "ROTATION_METHODS",
+    "rotate",
+    "sh_rotation_matrix",
+    "export_gltf",
+    "read_gltf",
+    "from_format",
+    "to_format",
 ]

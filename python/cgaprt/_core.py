@@ -6,6 +6,7 @@ computes bit-identical results (docs/portability.md); a CGAPRT_NATIVE=ON build h
 This module is replaced in sys.modules by the chosen extension, so `from . import _core` gives it.
 The environment variable CGAPRT_ISA (baseline, avx2, avx512), read once here, forces a level.
 """
+
 import importlib
 import os
 import sys
@@ -17,7 +18,11 @@ LEVELS = ("avx512", "avx2", "baseline")  # best first
 
 
 def _built() -> list:
-    return [level for level in ("native",) + LEVELS if find_spec(f"{__package__}._core_{level}") is not None]
+    return [
+        level
+        for level in ("native",) + LEVELS
+        if find_spec(f"{__package__}._core_{level}") is not None
+    ]
 
 
 def _choose() -> str:
@@ -27,10 +32,14 @@ def _choose() -> str:
     forced = os.environ.get("CGAPRT_ISA", "").strip()
     if forced:
         if forced not in LEVELS:
-            raise ImportError(f"CGAPRT_ISA={forced!r}: expected one of {', '.join(reversed(LEVELS))}")
+            raise ImportError(
+                f"CGAPRT_ISA={forced!r}: expected one of {', '.join(reversed(LEVELS))}"
+            )
         if forced not in built:
-            raise ImportError(f"CGAPRT_ISA={forced}: this cgaprt was built without that level "
-                              f"(built: {', '.join(built)})")
+            raise ImportError(
+                f"CGAPRT_ISA={forced}: this cgaprt was built without that level "
+                f"(built: {', '.join(built)})"
+            )
         if not _cpu.runs(forced):
             raise ImportError(f"CGAPRT_ISA={forced}: this CPU does not run {forced} code")
         return forced

@@ -7,6 +7,7 @@ installs it beside this module (python/CMakeLists.txt) and pyproject.toml gives 
 distribution's metadata; it is read from the installed file, else from the metadata, else (a source
 tree on sys.path that was never installed) it is "0+unknown".
 """
+
 from __future__ import annotations
 
 from importlib import metadata as _metadata
@@ -27,7 +28,9 @@ def _read_version() -> str:
 
 __version__ = _read_version()
 
-MAX_BANDS = _core.max_bands  # band counts of the compiled kernels: 1..MAX_BANDS (CGAPRT_BANDS at build time)
+MAX_BANDS = (
+    _core.max_bands
+)  # band counts of the compiled kernels: 1..MAX_BANDS (CGAPRT_BANDS at build time)
 ISA_LEVEL = _core.ISA_LEVEL  # the instruction-set level of the loaded extension (cgaprt/_core.py)
 
 __all__ = ["__version__", "MAX_BANDS", "ISA_LEVEL"]

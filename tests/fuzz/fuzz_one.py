@@ -1,6 +1,8 @@
-"""Runs one fuzz target under atheris (libFuzzer): `python tests/fuzz/fuzz_one.py TARGET [libFuzzer args]`.
+"""Runs one fuzz target under atheris (libFuzzer): `python tests/fuzz/fuzz_one.py TARGET [libFuzzer
+args]`.
 cgaprt's Python (loaders, spec compiler) is coverage-instrumented; the C++ readers are driven
 through the extension without coverage feedback. tests/fuzz/run.py is the bounded runner."""
+
 import sys
 from pathlib import Path
 
@@ -9,9 +11,9 @@ import atheris
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 with atheris.instrument_imports(include=["cgaprt"]):
-    import cgaprt.io.envmap  # noqa: F401  (imported here so that they are instrumented)
     import cgaprt.generator.pipeline  # noqa: F401
     import cgaprt.io.coefficients  # noqa: F401
+    import cgaprt.io.envmap  # noqa: F401  (imported here so that they are instrumented)
     import cgaprt.io.mesh  # noqa: F401
     import cgaprt.io.transfer  # noqa: F401
 

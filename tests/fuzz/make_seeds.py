@@ -1,5 +1,6 @@
 """Writes the fuzz seed corpus into tests/fuzz/seeds/<target>/ (small valid files of every format,
 plus a few near-misses). Run from anywhere: `.venv/bin/python tests/fuzz/make_seeds.py`."""
+
 from __future__ import annotations
 
 import gzip
@@ -24,23 +25,35 @@ def obj(normals: bool) -> bytes:
         lines += [f"vn {x} {y} {z}" for x, y, z in [(0, 0, -1), (1, 0, 0), (0, 1, 0), (0, 0, 1)]]
         lines += ["f " + " ".join(f"{i + 1}//{i + 1}" for i in f) for f in TETRA_F]
     else:
-        lines += ["o part", "f " + " ".join(str(i + 1) for i in TETRA_F[0])] + \
-                 ["f " + " ".join(str(i + 1) for i in f) for f in TETRA_F[1:]]
+        lines += ["o part", "f " + " ".join(str(i + 1) for i in TETRA_F[0])] + [
+            "f " + " ".join(str(i + 1) for i in f) for f in TETRA_F[1:]
+        ]
     return ("\n".join(lines) + "\n").encode()
 
 
 def ply_ascii() -> bytes:
-    head = ["ply", "format ascii 1.0", f"element vertex {len(TETRA_V)}", "property float x", "property float y",
-            "property float z", f"element face {len(TETRA_F)}", "property list uchar int vertex_indices", "end_header"]
+    head = [
+        "ply",
+        "format ascii 1.0",
+        f"element vertex {len(TETRA_V)}",
+        "property float x",
+        "property float y",
+        "property float z",
+        f"element face {len(TETRA_F)}",
+        "property list uchar int vertex_indices",
+        "end_header",
+    ]
     body = [f"{x} {y} {z}" for x, y, z in TETRA_V] + [f"3 {a} {b} {c}" for a, b, c in TETRA_F]
     return ("\n".join(head + body) + "\n").encode()
 
 
 def ply_binary() -> bytes:
-    head = ("ply\nformat binary_little_endian 1.0\n"
-            f"element vertex {len(TETRA_V)}\nproperty float x\nproperty float y\nproperty float z\n"
-            "property float nx\nproperty float ny\nproperty float nz\n"
-            f"element face {len(TETRA_F)}\nproperty list uchar int vertex_indices\nend_header\n").encode()
+    head = (
+        "ply\nformat binary_little_endian 1.0\n"
+        f"element vertex {len(TETRA_V)}\nproperty float x\nproperty float y\nproperty float z\n"
+        "property float nx\nproperty float ny\nproperty float nz\n"
+        f"element face {len(TETRA_F)}\nproperty list uchar int vertex_indices\nend_header\n"
+    ).encode()
     body = b"".join(struct.pack("<6f", *v, 0, 0, 1) for v in TETRA_V)
     body += b"".join(struct.pack("<B3i", 3, *f) for f in TETRA_F)
     return head + body
@@ -60,7 +73,9 @@ def pfm(width=4, height=2, channels=3) -> bytes:
 def exr(path: Path, width=4, height=2, compression="NO_COMPRESSION", half=False) -> None:
     import OpenEXR
 
-    rgb = np.linspace(0, 1, width * height * 3, dtype=np.float16 if half else np.float32).reshape(height, width, 3)
+    rgb = np.linspace(0, 1, width * height * 3, dtype=np.float16 if half else np.float32).reshape(
+        height, width, 3
+    )
     header = {"compression": getattr(OpenEXR, compression), "type": OpenEXR.scanlineimage}
     with OpenEXR.File(header, {"RGB": rgb}) as f:
         f.write(str(path))
@@ -75,9 +90,17 @@ def main() -> None:
     shutil.rmtree(SEEDS, ignore_errors=True)
     for name in ("sh_eval", "sh_rotate", "sh_rotate_paper"):
         write("spec", f"{name}.cga", (REPO / "specs" / f"{name}.cga").read_bytes())
-    write("spec", "macro.cga", b"input x : scalar;\nconstant c = 1/2;\nf = { t = _P(1) * c; t + _P(2) }\n"
-                               b"?y = f(x, 3) ^ e1;\n?z = *~(e1 ^ e2) . e3;\n")
-    write("spec", "vector.cga", b"input s : unit vector;\ninput R : rotor;\n?v = R * s * ~R;\n?n = sqrt(abs(s . s));\n")
+    write(
+        "spec",
+        "macro.cga",
+        b"input x : scalar;\nconstant c = 1/2;\nf = { t = _P(1) * c; t + _P(2) }\n"
+        b"?y = f(x, 3) ^ e1;\n?z = *~(e1 ^ e2) . e3;\n",
+    )
+    write(
+        "spec",
+        "vector.cga",
+        b"input s : unit vector;\ninput R : rotor;\n?v = R * s * ~R;\n?n = sqrt(abs(s . s));\n",
+    )
     write("obj", "tetra.obj", obj(False))
     write("obj", "tetra_normals.obj", obj(True))
     write("ply", "tetra_ascii.ply", ply_ascii())
@@ -99,18 +122,38 @@ def main() -> None:
         c = Coefficients(np.linspace(-1, 1, 27).reshape(9, 3), cs_phase=False, source="seed")
         write_coefficients(tmp / "c.json", c)
         write("coefficients", "bands3.json", (tmp / "c.json").read_bytes())
-        write("coefficients", "bands1.json", json.dumps(
-            {"format": "cgaprt-sh-coefficients", "version": 1, "bands": 1, "coefficients": [[1, 1, 1]]}).encode())
+        write(
+            "coefficients",
+            "bands1.json",
+            json.dumps(
+                {
+                    "format": "cgaprt-sh-coefficients",
+                    "version": 1,
+                    "bands": 1,
+                    "coefficients": [[1, 1, 1]],
+                }
+            ).encode(),
+        )
         from cgaprt.io.mesh import mesh_hash
 
         v, f = np.array(TETRA_V, dtype=np.float32), np.array(TETRA_F, dtype=np.int64)
-        info = {"mode": "unshadowed", "cs_phase": False, "mesh_hash": mesh_hash(v, f), "samples": 0, "seed": 0,
-                "bounces": 0, "albedo": 1.0}
+        info = {
+            "mode": "unshadowed",
+            "cs_phase": False,
+            "mesh_hash": mesh_hash(v, f),
+            "samples": 0,
+            "seed": 0,
+            "bounces": 0,
+            "albedo": 1.0,
+        }
         save_transfer(tmp / "t.npz", np.linspace(0, 1, 4 * 4, dtype=np.float32).reshape(4, 4), info)
         write("transfer", "bands2.npz", (tmp / "t.npz").read_bytes())
     (SEEDS.parent / "crashes").mkdir(exist_ok=True)
     total = sum(p.stat().st_size for p in SEEDS.rglob("*") if p.is_file())
-    print(f"wrote {sum(1 for p in SEEDS.rglob('*') if p.is_file())} seeds, {total} bytes, into {SEEDS}")
+    print(
+        f"wrote {sum(1 for p in SEEDS.rglob('*') if p.is_file())} seeds, {total} bytes, into "
+        f"{SEEDS}"
+    )
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@ file, an allocation failure surfacing as a refusal - raises Failure, which the f
 
 Used by fuzz_one.py (atheris, coverage-guided) and by test_seed_corpus.py (the seeds, under pytest).
 """
+
 from __future__ import annotations
 
 import tempfile
@@ -40,6 +41,7 @@ def _loader(suffix: str, load, allowed=(ValueError, OSError)):
             load(path)
         except Exception as exc:  # noqa: BLE001 - classified by _check_refusal
             _check_refusal(exc, path, allowed)
+
     return one_input
 
 
@@ -67,7 +69,9 @@ def _envmap(path):
     load_envmap(path)
 
 
-FUZZ_SPEC_WORK = 20_000  # the front end's work budget while fuzzing (0.2 s an input; the real one is 800,000)
+FUZZ_SPEC_WORK = (
+    20_000  # the front end's work budget while fuzzing (0.2 s an input; the real one is 800,000)
+)
 
 
 def _spec(data: bytes) -> None:
@@ -90,7 +94,6 @@ def _spec(data: bytes) -> None:
         spec_eval.MAX_WORK = saved
 
 
-
 TARGETS = {
     "spec": _spec,
     "obj": _loader(".obj", _mesh),
@@ -110,6 +113,8 @@ TARGET_OF_SUFFIX = {".hdr": "hdr", ".exr": "exr", ".pfm": "pfm"}
 
 
 def seed_files(target: str) -> list[Path]:
-    return sorted(p for p in (SEEDS / target).iterdir() if p.is_file()) if (SEEDS / target).is_dir() else []
-
-
+    return (
+        sorted(p for p in (SEEDS / target).iterdir() if p.is_file())
+        if (SEEDS / target).is_dir()
+        else []
+    )

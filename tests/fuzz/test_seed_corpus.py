@@ -1,5 +1,6 @@
 """Quick smoke test of the fuzz targets (tests/fuzz/run.py does the fuzzing): every seed passes
 its target, so the corpus and the targets stay in step with the loaders."""
+
 import sys
 from pathlib import Path
 

@@ -8,6 +8,7 @@ The meshes are the same bits on every CPU (issue N): their sines and cosines com
 numpy or libm, whose results differ in the last bit between CPUs with and without FMA (measured
 under qemu-x86_64 -cpu Nehalem), and no product goes through BLAS.
 """
+
 from __future__ import annotations
 
 from typing import Callable
@@ -52,11 +53,16 @@ def _grid_faces(nu: int, nv: int, wrap_u: bool, wrap_v: bool) -> np.ndarray:
     i, j = np.meshgrid(np.arange(cu), np.arange(cv), indexing="ij")
     i1, j1 = (i + 1) % nu, (j + 1) % nv
     a, b, c, d = i * nv + j, i1 * nv + j, i1 * nv + j1, i * nv + j1
-    return np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)])
+    return np.concatenate(
+        [np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)]
+    )
 
 
-def parametric(fn: Callable[[np.ndarray, np.ndarray], np.ndarray], nu: int, nv: int, wrap_u=False, wrap_v=False) -> tuple[np.ndarray, np.ndarray]:
-    """Vertices fn(u, v) -> (..., 3) on u, v in [0, 1] (end point left out where wrapped) and faces."""
+def parametric(
+    fn: Callable[[np.ndarray, np.ndarray], np.ndarray], nu: int, nv: int, wrap_u=False, wrap_v=False
+) -> tuple[np.ndarray, np.ndarray]:
+    """Vertices fn(u, v) -> (..., 3) on u, v in [0, 1] (end point left out where wrapped) and
+    faces."""
     u = np.linspace(0, 1, nu, endpoint=not wrap_u)
     v = np.linspace(0, 1, nv, endpoint=not wrap_v)
     uu, vv = np.meshgrid(u, v, indexing="ij")
@@ -76,7 +82,11 @@ def _finish(parts: list[tuple[np.ndarray, np.ndarray]]) -> Mesh:
 
 def plane(half: float = 1.0, n: int = 65, z: float = 0.0):
     """Square [-half, half]^2 at height z, facing +z."""
-    return parametric(lambda u, v: np.stack([(2 * u - 1) * half, (2 * v - 1) * half, np.full_like(u, z)], -1), n, n)
+    return parametric(
+        lambda u, v: np.stack([(2 * u - 1) * half, (2 * v - 1) * half, np.full_like(u, z)], -1),
+        n,
+        n,
+    )
 
 
 def uv_sphere(centre, radius: float, n_lon: int = 48, n_lat: int = 25):
@@ -93,7 +103,8 @@ def uv_sphere(centre, radius: float, n_lon: int = 48, n_lat: int = 25):
 
 
 def box(centre, size, angle_z_deg: float = 0.0, n: int = 11):
-    """Axis box of edge lengths `size` rotated about z; each face its own n x n grid (sharp edges)."""
+    """Axis box of edge lengths `size` rotated about z; each face its own n x n grid (sharp
+    edges)."""
     c, s = np.asarray(centre, float), np.asarray(size, float) / 2
     a = np.radians(angle_z_deg)
     ca, sa = float(_cos(a)), float(_sin(a))
@@ -109,15 +120,27 @@ def box(centre, size, angle_z_deg: float = 0.0, n: int = 11):
                 p[..., axis] = sign * s[axis]
                 p[..., o1] = (2 * u - 1) * s[o1]
                 p[..., o2] = (2 * v - 1) * s[o2]
-                x, y = p[..., 0] * ca - p[..., 1] * sa, p[..., 0] * sa + p[..., 1] * ca  # about z, elementwise
+                x, y = (
+                    p[..., 0] * ca - p[..., 1] * sa,
+                    p[..., 0] * sa + p[..., 1] * ca,
+                )  # about z, elementwise
                 return np.stack([x, y, p[..., 2]], -1) + c
 
             parts.append(parametric(fn, n, n))
     return _merge(parts)
 
 
-def torus_knot(centre, p: int = 2, q: int = 3, scale: float = 0.25, tube: float = 0.12, n_u: int = 240, n_v: int = 16):
-    """(p, q) torus knot tube; curve ((2 + cos q t) cos p t, (2 + cos q t) sin p t, -sin q t) * scale."""
+def torus_knot(
+    centre,
+    p: int = 2,
+    q: int = 3,
+    scale: float = 0.25,
+    tube: float = 0.12,
+    n_u: int = 240,
+    n_v: int = 16,
+):
+    """(p, q) torus knot tube; curve ((2 + cos q t) cos p t, (2 + cos q t) sin p t, -sin q t) *
+    scale."""
     c = np.asarray(centre, float)
     t = np.linspace(0, 2 * np.pi, n_u, endpoint=False)
 
@@ -137,7 +160,8 @@ def torus_knot(centre, p: int = 2, q: int = 3, scale: float = 0.25, tube: float 
     ring = _cos(ang)[None, :, None] * nor[:, None, :] + _sin(ang)[None, :, None] * bin_[:, None, :]
     verts = (c + pts[:, None, :] + tube * ring).reshape(-1, 3)
     faces = _grid_faces(n_u, n_v, True, True)
-    # The frame (nor, bin, tan) is right-handed, so this grid winds clockwise seen from outside: flip.
+    # The frame (nor, bin, tan) is right-handed, so this grid winds clockwise seen from outside:
+    # flip.
     return verts, faces[:, ::-1].copy()
 
 
@@ -152,14 +176,17 @@ def _merge(parts):
 
 def demo_scene(detail: int = 1) -> Mesh:
     """The demo's scene: a ground plane with a sphere, a rotated box and a floating torus knot,
-    which cast shadows on the ground and (the knot) on themselves. About 15k vertices at detail 1."""
+    which cast shadows on the ground and (the knot) on themselves. About 15k vertices at detail
+    1."""
     d = max(1, int(detail))
-    return _finish([
-        plane(half=2.2, n=96 * d + 1),
-        uv_sphere((-0.95, 0.55, 0.55), 0.55, 48 * d, 25 * d),
-        box((0.85, 0.75, 0.4), (0.8, 0.8, 0.8), angle_z_deg=25.0, n=12 * d),
-        torus_knot((0.1, -0.8, 0.75), n_u=240 * d, n_v=16 * d),
-    ])
+    return _finish(
+        [
+            plane(half=2.2, n=96 * d + 1),
+            uv_sphere((-0.95, 0.55, 0.55), 0.55, 48 * d, 25 * d),
+            box((0.85, 0.75, 0.4), (0.8, 0.8, 0.8), angle_z_deg=25.0, n=12 * d),
+            torus_knot((0.1, -0.8, 0.75), n_u=240 * d, n_v=16 * d),
+        ]
+    )
 
 
 def unit_sphere(subdiv_lon: int = 64, subdiv_lat: int = 33) -> Mesh:

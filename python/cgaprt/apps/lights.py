@@ -1,9 +1,12 @@
-"""Built-in analytic lights (functions of unit directions, z-up: theta from +z, phi = atan2(y, x))."""
+"""Built-in analytic lights (functions of unit directions, z-up: theta from +z, phi = atan2(y,
+x))."""
+
 from __future__ import annotations
 
 import numpy as np
 
-# The paper's light has sharp edges: many quadrature directions keep its projection accurate to ~1e-5
+# The paper's light has sharp edges: many quadrature directions keep its projection accurate to
+# ~1e-5
 # (the command line's builtin:paper, the demo and `cgaprt reproduce`).
 PAPER_LIGHT_SAMPLES = 200_000
 
@@ -15,7 +18,8 @@ def paper_light(dirs: np.ndarray) -> np.ndarray:
 
     A disc around +z plus a lobe near the equator at phi = 2.5 rad. This is the light of Green 2003
     ("Spherical Harmonic Lighting: the gritty details"), whose exact coefficients with the
-    Condon-Shortley phase are 0.398802, -0.210524, 0.286532, 0.281817, -0.314993, 0, 0.131378, 0, 0.093179.
+    Condon-Shortley phase are 0.398802, -0.210524, 0.286532, 0.281817, -0.314993, 0, 0.131378, 0,
+    0.093179.
 
     dirs: (..., 3) unit directions. Returns (...,) float64.
     """

@@ -1,11 +1,16 @@
 """matplotlib for `cgaprt visualize` and `cgaprt reproduce`: the optional 'plots' extra."""
+
 from __future__ import annotations
 
-MISSING = "matplotlib is not installed; `cgaprt visualize` and `cgaprt reproduce` need it: pip install 'cgaprt[plots]'"
+MISSING = (
+    "matplotlib is not installed; `cgaprt visualize` and "
+    "`cgaprt reproduce` need it: pip install 'cgaprt[plots]'"
+)
 
 
 def pyplot():
-    """matplotlib.pyplot on the Agg backend (files only, no display); ImportError naming the extra."""
+    """matplotlib.pyplot on the Agg backend (files only, no display); ImportError naming the
+    extra."""
     try:
         import matplotlib
     except ImportError:

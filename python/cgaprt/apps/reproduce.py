@@ -17,6 +17,7 @@ which by Parseval is the relative squared L2 error of the reconstructed light ov
 Lights: light probes from DATA/env when present (projected with cgaprt.project_envmap), the paper's
 analytic light and two other built-in analytic lights otherwise.
 """
+
 from __future__ import annotations
 
 import json
@@ -44,8 +45,15 @@ PROBES = ("probes/grace_probe.hdr", "probes/stpetersangular.hdr", "probes/uffizi
 
 
 def _sun_and_sky(d: np.ndarray) -> np.ndarray:
-    """Built-in light: a small bright sun at 40 deg elevation, azimuth 60 deg, over a blue-ish sky."""
-    sun = np.array([np.cos(np.radians(40)) * np.cos(np.radians(60)), np.cos(np.radians(40)) * np.sin(np.radians(60)), np.sin(np.radians(40))])
+    """Built-in light: a small bright sun at 40 deg elevation, azimuth 60 deg, over a blue-ish
+    sky."""
+    sun = np.array(
+        [
+            np.cos(np.radians(40)) * np.cos(np.radians(60)),
+            np.cos(np.radians(40)) * np.sin(np.radians(60)),
+            np.sin(np.radians(40)),
+        ]
+    )
     s = np.maximum(d @ sun, 0.0) ** 64 * 20.0
     sky = np.clip(d[..., 2], 0, 1) * 0.6 + 0.1
     return np.stack([s + sky * 0.8, s + sky * 0.9, s * 0.9 + sky * 1.2], -1)
@@ -60,12 +68,17 @@ def _window_light(d: np.ndarray) -> np.ndarray:
 
 def _project(f, bands: int) -> np.ndarray:
     """(n^2, 3) coefficients of a built-in light (a function of directions)."""
-    return as_rgb(project_function(f, bands, samples=lights.PAPER_LIGHT_SAMPLES), "projected coefficients")
+    return as_rgb(
+        project_function(f, bands, samples=lights.PAPER_LIGHT_SAMPLES), "projected coefficients"
+    )
 
 
 def _rotate(coeffs: np.ndarray, q, method: str) -> np.ndarray:
     """(n^2, 3) coefficients rotated by the rotor q (w, x, y, z; normalised as cgaprt.Rotor)."""
-    return as_rgb(rotate(as_rgb(coeffs), Rotor.from_array(q), method=method), f"rotated coefficients ({method})")
+    return as_rgb(
+        rotate(as_rgb(coeffs), Rotor.from_array(q), method=method),
+        f"rotated coefficients ({method})",
+    )
 
 
 def _lights(data_dir: str | None, bands: int) -> dict[str, np.ndarray]:
@@ -75,7 +88,9 @@ def _lights(data_dir: str | None, bands: int) -> dict[str, np.ndarray]:
         for rel in PROBES:
             path = os.path.join(data_dir, "env", rel)
             if os.path.isfile(path):
-                out[Path(rel).stem] = as_rgb(project_envmap(path, bands), f"coefficients of {path!r}")
+                out[Path(rel).stem] = as_rgb(
+                    project_envmap(path, bands), f"coefficients of {path!r}"
+                )
     if len(out) < 3:
         out["paper light (eq. 29)"] = _project(lights.paper_light, bands)
         out["built-in sun and sky"] = _project(_sun_and_sky, bands)
@@ -99,17 +114,22 @@ def table2() -> tuple[list[str], dict]:
     paper = _rotate(light, q, "paper")[:, 0] * signs
     exact = _rotate(light, q, "exact")[:, 0] * signs
     lines = [
-        "## Table 2: light coefficients of equation 29 (3 bands, WITH the Condon-Shortley phase, as printed)",
+        "## Table 2: light coefficients of equation 29 (3 bands, WITH the Condon-Shortley phase, "
+        "as printed)",
         "",
         "| | no rotation | 190 deg around y axis |",
         "|---|---|---|",
-        f"| paper, printed (rotation: the paper's method) | {_fmt(paper_data.TABLE2_INPUT)} | {_fmt(paper_data.TABLE2_ROTATED_Y190)} |",
+        f"| paper, printed (rotation: the paper's method) | {_fmt(paper_data.TABLE2_INPUT)} | "
+        f"{_fmt(paper_data.TABLE2_ROTATED_Y190)} |",
         f"| cgaprt, paper's method | {_fmt(c)} | {_fmt(paper)} |",
         f"| cgaprt, exact rotation | {_fmt(c)} | {_fmt(exact)} |",
         "",
-        f"Largest deviation from the printed numbers: input {np.max(np.abs(c - paper_data.TABLE2_INPUT)):.1e}, "
-        f"paper's method {np.max(np.abs(paper - paper_data.TABLE2_ROTATED_Y190)):.1e} (the paper's projection was Monte Carlo). "
-        f"The exact rotation differs from the paper's method by up to {np.max(np.abs(exact - paper)):.3f}; "
+        "Largest deviation from the printed numbers: input "
+        f"{np.max(np.abs(c - paper_data.TABLE2_INPUT)):.1e}, "
+        f"paper's method {np.max(np.abs(paper - paper_data.TABLE2_ROTATED_Y190)):.1e} (the paper's "
+        "projection was Monte Carlo). "
+        "The exact rotation differs from the paper's method by up to "
+        f"{np.max(np.abs(exact - paper)):.3f}; "
         f"MSE (%) of the paper's method for this rotation: {mse_percent(paper, exact):.2f}.",
         "",
     ]
@@ -151,25 +171,33 @@ def table3(quick: bool, progress: bool) -> tuple[list[str], dict]:
         qs /= np.linalg.norm(qs, axis=1, keepdims=True)
         for m in methods:
             try:
-                batched[m] = _time_per_call(lambda m=m: rotate(many, qs, method=m), min_time) * 1e3 / batch
+                batched[m] = (
+                    _time_per_call(lambda m=m: rotate(many, qs, method=m), min_time) * 1e3 / batch
+                )
             except Exception:  # batched rotors not supported by this build's rotate
                 batched[m] = float("nan")
         results[bands] = {"single_ms": single, "batched_ms": batched}
         printed = [r for r in paper_data.TABLE3_MS if r[0] == bands]
         rows.append(
-            f"| {bands} | {' / '.join(f'{r[1]:.3e}' for r in printed)} | {' / '.join(f'{r[2]:.3e}' for r in printed)} | "
-            + " | ".join(f"{single[m]:.3e}" for m in methods) + " | "
-            + " | ".join("n/a" if np.isnan(batched[m]) else f"{batched[m]:.3e}" for m in methods) + " |"
+            f"| {bands} | {' / '.join(f'{r[1]:.3e}' for r in printed)} | "
+            f"{' / '.join(f'{r[2]:.3e}' for r in printed)} | "
+            + " | ".join(f"{single[m]:.3e}" for m in methods)
+            + " | "
+            + " | ".join("n/a" if np.isnan(batched[m]) else f"{batched[m]:.3e}" for m in methods)
+            + " |"
         )
     lines = [
         "## Table 3: time per rotation of one light (milliseconds)",
         "",
         "Paper: its machine, its code (two datasets per band count). Measured here: this machine "
-        f"({platform.machine()}, {os.cpu_count()} logical CPUs), RGB sets (n^2 x 3), cgaprt.rotate from Python. "
-        "'per call' includes the Python call overhead (microseconds), so it says little about the kernels; "
+        f"({platform.machine()}, {os.cpu_count()} logical CPUs), RGB sets (n^2 x 3), cgaprt.rotate "
+        "from Python. "
+        "'per call' includes the Python call overhead (microseconds), so it says little about the "
+        "kernels; "
         f"'batched' is one call over {batch} sets with one rotor each, divided by {batch}.",
         "",
-        "| bands | paper: rotation matrices [8] | paper: CGA rotors | here per call: exact | paper's method | Ivanic | "
+        "| bands | paper: rotation matrices [8] | paper: CGA rotors | here per call: exact | "
+        "paper's method | Ivanic | "
         "here batched: exact | paper's method | Ivanic |",
         "|---|---|---|---|---|---|---|---|---|",
         *rows,
@@ -180,7 +208,14 @@ def table3(quick: bool, progress: bool) -> tuple[list[str], dict]:
         try:
             proc = subprocess.run([str(bench)], capture_output=True, text=True, timeout=120)
             if proc.returncode == 0:
-                lines += [f"C++ benchmark `{bench}` (measured here, output verbatim):", "", "```json", proc.stdout.strip(), "```", ""]
+                lines += [
+                    f"C++ benchmark `{bench}` (measured here, output verbatim):",
+                    "",
+                    "```json",
+                    proc.stdout.strip(),
+                    "```",
+                    "",
+                ]
         except (OSError, subprocess.TimeoutExpired):
             pass
     return lines, results
@@ -191,7 +226,8 @@ def table7(light_sets: dict[str, np.ndarray]) -> tuple[list[str], dict]:
     lines = [
         "## Table 7: MSE (%) of the paper's method against the exact rotation, the paper's rotors",
         "",
-        "Rotors printed [a, b, c, d] = (w, x, y, z), normalised here (printed to 2 decimals). 3 bands.",
+        "Rotors printed [a, b, c, d] = (w, x, y, z), normalised here (printed to 2 decimals). 3 "
+        "bands.",
         "",
         "| rotor | paper's MSE (%) | " + " | ".join(f"here: {n}" for n in names) + " |",
         "|---|---|" + "---|" * len(names),
@@ -199,10 +235,17 @@ def table7(light_sets: dict[str, np.ndarray]) -> tuple[list[str], dict]:
     out = {}
     for rotor, printed in paper_data.TABLE7:
         q = Rotor.from_array(rotor).as_array()
-        vals = [mse_percent(_rotate(light_sets[n], q, "paper"), _rotate(light_sets[n], q, "exact")) for n in names]
+        vals = [
+            mse_percent(_rotate(light_sets[n], q, "paper"), _rotate(light_sets[n], q, "exact"))
+            for n in names
+        ]
         out[str(rotor)] = vals
         # + 0.0: a printed -0 component reads as "0" (the rotor is the same)
-        lines.append(f"| [{', '.join(f'{v + 0.0:g}' for v in rotor)}] | {printed:g} | " + " | ".join(f"{v:.2f}" for v in vals) + " |")
+        lines.append(
+            f"| [{', '.join(f'{v + 0.0:g}' for v in rotor)}] | {printed:g} | "
+            + " | ".join(f"{v:.2f}" for v in vals)
+            + " |"
+        )
     lines.append("")
     return lines, out
 
@@ -213,7 +256,10 @@ def axis_tables(data_dir, quick: bool, progress: bool) -> tuple[list[str], dict]
     axes = {"y": (0.0, 1.0, 0.0), "x": (1.0, 0.0, 0.0), "z": (0.0, 0.0, 1.0)}
     curves: dict = {}
     names: list[str] = []
-    light_by_bands = {b: _lights(data_dir, b) for b in progress_bar(progress, iterable=BANDS_RANGE, desc="projecting lights")}
+    light_by_bands = {
+        b: _lights(data_dir, b)
+        for b in progress_bar(progress, iterable=BANDS_RANGE, desc="projecting lights")
+    }
     names = list(light_by_bands[3])
     total = len(axes) * len(BANDS_RANGE) * len(names)
     bar = progress_bar(progress, total=total, desc="Tables 8-10")
@@ -228,22 +274,38 @@ def axis_tables(data_dir, quick: bool, progress: bool) -> tuple[list[str], dict]
                 curves[(ax_name, bands, k)] = np.array(vals)
                 bar.update()
     bar.close()
-    lines = ["## Tables 8-10: MSE (%) of the paper's method against the exact rotation, by axis and angle", "",
-             f"Angles 0-360 deg in steps of {step} deg. Each cell: maximum over the range, here (paper's printed maximum). "
-             "The paper's three environment maps are not named; the lights here are: "
-             + ", ".join(f"light {k + 1} = {n}" for k, n in enumerate(names)) + ". The paper's rows are matched to ours by order only.", ""]
+    lines = [
+        "## Tables 8-10: MSE (%) of the paper's method against the exact rotation, by axis and "
+        "angle",
+        "",
+        f"Angles 0-360 deg in steps of {step} deg. Each cell: maximum over the range, here "
+        "(paper's printed maximum). "
+        "The paper's three environment maps are not named; the lights here are: "
+        + ", ".join(f"light {k + 1} = {n}" for k, n in enumerate(names))
+        + ". The paper's rows are matched to ours by order only.",
+        "",
+    ]
     for ax_name in ("y", "x", "z"):
         num = paper_data.AXIS_TABLE_NUMBER[ax_name]
-        lines += [f"### Table {num}: rotation about {ax_name}", "",
-                  "| light | bands | " + " | ".join(f"{lo}-{hi} deg" for lo, hi in paper_data.ANGLE_RANGES) + " |",
-                  "|---|---|" + "---|" * 4]
+        lines += [
+            f"### Table {num}: rotation about {ax_name}",
+            "",
+            "| light | bands | "
+            + " | ".join(f"{lo}-{hi} deg" for lo, hi in paper_data.ANGLE_RANGES)
+            + " |",
+            "|---|---|" + "---|" * 4,
+        ]
         for k in range(len(names)):
             for bands in BANDS_RANGE:
                 v = curves[(ax_name, bands, k)]
                 cells = []
                 for r, (lo, hi) in enumerate(paper_data.ANGLE_RANGES):
                     sel = (angles >= lo) & (angles <= hi)
-                    printed = paper_data.TABLE_AXIS_MAX[ax_name].get(k, {}).get(bands, (float("nan"),) * 4)[r]
+                    printed = (
+                        paper_data.TABLE_AXIS_MAX[ax_name]
+                        .get(k, {})
+                        .get(bands, (float("nan"),) * 4)[r]
+                    )
                     cells.append(f"{v[sel].max():.2f} ({printed:g})")
                 lines.append(f"| {k + 1} | {bands} | " + " | ".join(cells) + " |")
         lines.append("")
@@ -266,10 +328,19 @@ def _plot(path: Path, t2: dict, axis_data: dict) -> None:
     for j, ax_name in enumerate(("y", "x", "z")):
         ax = axs[j + 1]
         for k, name in enumerate(axis_data["names"]):
-            line, = ax.plot(angles, axis_data["curves"][(ax_name, 3, k)], label=f"here: {name}")
+            (line,) = ax.plot(angles, axis_data["curves"][(ax_name, 3, k)], label=f"here: {name}")
             printed = paper_data.TABLE_AXIS_MAX[ax_name][k][3]
-            ax.hlines(printed, 0, 360, colors=line.get_color(), linestyles=":", label=f"paper's max, map {k + 1}")
-        ax.set_title(f"Table {paper_data.AXIS_TABLE_NUMBER[ax_name]}: about {ax_name}, 3 bands", fontsize=9)
+            ax.hlines(
+                printed,
+                0,
+                360,
+                colors=line.get_color(),
+                linestyles=":",
+                label=f"paper's max, map {k + 1}",
+            )
+        ax.set_title(
+            f"Table {paper_data.AXIS_TABLE_NUMBER[ax_name]}: about {ax_name}, 3 bands", fontsize=9
+        )
         ax.set_xlabel("angle (deg)")
         ax.set_ylabel("MSE (%) paper's method vs exact")
         ax.set_xticks([0, 90, 180, 270, 360])
@@ -280,19 +351,28 @@ def _plot(path: Path, t2: dict, axis_data: dict) -> None:
 
 
 def default_data_dir() -> str:
-    """Where real light probes are looked for: $CGAPRT_DATA, else the folder "shared" / "data" beside
+    """Where real light probes are looked for: $CGAPRT_DATA, else the folder "shared" / "data"
+    beside
     the working directory (a cgaprt checkout next to its data); built-in lights otherwise."""
     return os.environ.get("CGAPRT_DATA") or os.path.join(os.getcwd(), os.pardir, "shared", "data")
 
 
-def run(out_dir: str | os.PathLike, data_dir: str | None = None, progress: bool = True, quick: bool = False,
-        builtin_lights: bool = False) -> list[str]:
+def run(
+    out_dir: str | os.PathLike,
+    data_dir: str | None = None,
+    progress: bool = True,
+    quick: bool = False,
+    builtin_lights: bool = False,
+) -> list[str]:
     """Write reproduce.md, reproduce.png and reproduce.json into out_dir; returns their paths.
-    data_dir: real light probes in data_dir/env (an error if it has none); default: default_data_dir()
+    data_dir: real light probes in data_dir/env (an error if it has none); default:
+    default_data_dir()
     when it has them, else the built-in lights. builtin_lights=True: the built-in lights only."""
     t0 = time.perf_counter()
     if data_dir is not None and not os.path.isdir(os.path.join(data_dir, "env")):
-        raise ValueError(f"data: {data_dir} has no env/ folder of light probes (omit it for the built-in lights)")
+        raise ValueError(
+            f"data: {data_dir} has no env/ folder of light probes (omit it for the built-in lights)"
+        )
     data_dir = None if builtin_lights else default_data_dir() if data_dir is None else data_dir
     pyplot()  # before any work: a missing matplotlib is one line, not minutes then a failure
     with atomic.staged_directory(out_dir) as stage:
@@ -303,12 +383,18 @@ def run(out_dir: str | os.PathLike, data_dir: str | None = None, progress: bool 
         text = [
             "# The paper's tables, regenerated by cgaprt",
             "",
-            "Conventions: real orthonormal SH, index l(l+1)+m, z-up. Rotors (w, x, y, z), R = w - x e23 - y e31 - z e12; "
-            "rotations rotate the light, g(s) = f(R^-1 s). 'Exact' is cgaprt's default rotation; 'paper's method' is the "
+            "Conventions: real orthonormal SH, index l(l+1)+m, z-up. Rotors (w, x, y, z), R = w - "
+            "x e23 - y e31 - z e12; "
+            "rotations rotate the light, g(s) = f(R^-1 s). 'Exact' is cgaprt's default rotation; "
+            "'paper's method' is the "
             "paper's equations 26-28 (a per-coefficient scaling, not a rotation). "
-            "MSE (%) = 100 |L_paper - L_exact|^2 / |L_exact|^2 over all coefficients and channels (the paper does not define its MSE).",
+            "MSE (%) = 100 |L_paper - L_exact|^2 / |L_exact|^2 over all coefficients and channels "
+            "(the paper does not define its MSE).",
             "",
-            *l2, *l3, *l7, *la,
+            *l2,
+            *l3,
+            *l7,
+            *la,
             "![plots](reproduce.png)",
             "",
             f"Generated in {time.perf_counter() - t0:.1f} s.",
@@ -322,9 +408,12 @@ def run(out_dir: str | os.PathLike, data_dir: str | None = None, progress: bool 
             "table7_mse_percent": t7,
             "lights": axis_data["names"],
             "axis_max_mse_percent": {
-                f"{a}/{b}/{k}": [float(axis_data["curves"][(a, b, k)].max())] for (a, b, k) in axis_data["curves"]
+                f"{a}/{b}/{k}": [float(axis_data["curves"][(a, b, k)].max())]
+                for (a, b, k) in axis_data["curves"]
             },
         }
-        atomic.write_text(stage / "reproduce.json", json.dumps(summary, indent=1, default=float) + "\n")
+        atomic.write_text(
+            stage / "reproduce.json", json.dumps(summary, indent=1, default=float) + "\n"
+        )
         names = sorted(p.name for p in stage.iterdir())
     return [str(Path(out_dir) / n) for n in names]

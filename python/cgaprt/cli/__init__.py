@@ -17,6 +17,7 @@ meshes, builtin:paper light, files, the bake of a mesh file), bake_many (the job
 `cgaprt bake-many`), and one module per command group: cmd_light (project, rotate, convert),
 cmd_bake (bake, bake-many), cmd_scene (render, export, view), cmd_apps (visualize, demo, reproduce).
 """
+
 from .app import main
 from .parser import build_parser
 

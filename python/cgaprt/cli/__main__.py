@@ -1,4 +1,5 @@
 """`python -m cgaprt.cli`: the `cgaprt` command."""
+
 import sys
 
 from .app import main

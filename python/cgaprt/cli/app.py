@@ -1,6 +1,7 @@
 """main: the `cgaprt` command's entry point (pyproject's `cgaprt = "cgaprt.cli:main"`): `generate`
 goes to the kernel generator, every other command through build_parser, and a failure becomes one
 line on stderr (exit status 1; usage errors 2; CGAPRT_DEBUG=1 for the traceback)."""
+
 from __future__ import annotations
 
 import os
@@ -13,7 +14,8 @@ from .parser import build_parser
 
 def _generate(argv: list[str]) -> int:
     try:
-        from ..generator import cli as gen_cli  # type: ignore[attr-defined]  (installed beside the package, optional)
+        # type: ignore[attr-defined]  (installed beside the package, optional)
+        from ..generator import cli as gen_cli
     except ImportError as exc:
         sys.stderr.write(f"cgaprt generate: error: the kernel generator is not installed ({exc})\n")
         return 1
@@ -38,7 +40,12 @@ def _glue_negative_values(argv: list[str]) -> list[str]:
     out, i = [], 0
     while i < len(argv):
         a = argv[i]
-        if a in _NUMBER_LIST_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-") and argv[i + 1][1:2] in "0123456789.":
+        if (
+            a in _NUMBER_LIST_OPTIONS
+            and i + 1 < len(argv)
+            and argv[i + 1].startswith("-")
+            and argv[i + 1][1:2] in "0123456789."
+        ):
             out.append(f"{a}={argv[i + 1]}")
             i += 2
             continue

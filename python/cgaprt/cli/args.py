@@ -1,4 +1,5 @@
 """Argument types and the options several commands share (rotations, the scheduler, outputs)."""
+
 from __future__ import annotations
 
 import argparse
@@ -13,9 +14,11 @@ from ..core.conventions import UP_AXES
 from ..core.rotor import Rotor
 
 EPILOG = (
-    "conventions: real orthonormal SH, index l(l+1)+m (band 1 = y, z, x), z-up; rotor w,x,y,z means "
+    "conventions: real orthonormal SH, index l(l+1)+m (band 1 = y, z, x), z-up; rotor w,x,y,z "
+    "means "
     "R = w - x e23 - y e31 - z e12 (quaternion); rotations rotate the light, g(s) = f(R^-1 s). "
-    "Meshes may be given as builtin:demo or builtin:sphere, lights as builtin:paper (the paper's equation 29)."
+    "Meshes may be given as builtin:demo or builtin:sphere, lights as builtin:paper (the paper's "
+    "equation 29)."
 )
 UP_CHOICES = list(UP_AXES)  # --up of bake and render
 
@@ -23,7 +26,9 @@ UP_CHOICES = list(UP_AXES)  # --up of bake and render
 def numbers(text: str, count: int, what: str) -> list[float]:
     parts = [p.strip() for p in text.split(",")]
     if len(parts) != count:
-        raise argparse.ArgumentTypeError(f"{what} needs {count} comma-separated numbers, got {len(parts)} in {text!r}")
+        raise argparse.ArgumentTypeError(
+            f"{what} needs {count} comma-separated numbers, got {len(parts)} in {text!r}"
+        )
     try:
         vals = [float(p) for p in parts]
     except ValueError:
@@ -73,7 +78,8 @@ def bands_arg(text: str) -> int:
     if not 1 <= b <= MAX_BANDS:
         raise argparse.ArgumentTypeError(
             f"--bands must be between 1 and {MAX_BANDS}, got {b} (this build's kernels; "
-            f"reinstall with CGAPRT_BANDS={max(b, 1)} pip install . for more)")
+            f"reinstall with CGAPRT_BANDS={max(b, 1)} pip install . for more)"
+        )
     return b
 
 
@@ -96,9 +102,13 @@ def exposure_arg(text: str):
     try:
         v = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--exposure must be 'auto' or a positive number, got {text!r}") from None
+        raise argparse.ArgumentTypeError(
+            f"--exposure must be 'auto' or a positive number, got {text!r}"
+        ) from None
     if not (math.isfinite(v) and v > 0):
-        raise argparse.ArgumentTypeError(f"--exposure must be a positive finite number, got {text!r}")
+        raise argparse.ArgumentTypeError(
+            f"--exposure must be a positive finite number, got {text!r}"
+        )
     return v
 
 
@@ -109,20 +119,55 @@ def view_arg(text: str) -> tuple[float, float]:
 
 # --- shared pieces -------------------------------------------------------------------------------
 
+
 def add_rotation(p: argparse.ArgumentParser, required: bool) -> None:
     g = p.add_mutually_exclusive_group(required=required)
-    g.add_argument("--rotor", type=rotor_arg, metavar="W,X,Y,Z", help="rotor (quaternion) components; normalised")
-    g.add_argument("--axis-angle", type=axis_angle_arg, metavar="X,Y,Z,DEG", help="rotation by DEG degrees about the axis (x, y, z)")
-    g.add_argument("--euler-xyz", type=euler_arg, metavar="A,B,C", help="extrinsic Euler angles in degrees: about x by A, then y by B, then z by C")
-    p.add_argument("--method", choices=["exact", "paper", "ivanic"], default="exact",
-                   help="exact: the CGA rotor's exact SH rotation (default); paper: the paper's per-coefficient "
-                        "scaling (equations 26-28, not a true rotation; for comparison); ivanic: Ivanic-Ruedenberg matrices")
+    g.add_argument(
+        "--rotor",
+        type=rotor_arg,
+        metavar="W,X,Y,Z",
+        help="rotor (quaternion) components; normalised",
+    )
+    g.add_argument(
+        "--axis-angle",
+        type=axis_angle_arg,
+        metavar="X,Y,Z,DEG",
+        help="rotation by DEG degrees about the axis (x, y, z)",
+    )
+    g.add_argument(
+        "--euler-xyz",
+        type=euler_arg,
+        metavar="A,B,C",
+        help="extrinsic Euler angles in degrees: about x by A, then y by B, then z by C",
+    )
+    p.add_argument(
+        "--method",
+        choices=["exact", "paper", "ivanic"],
+        default="exact",
+        help="exact: the CGA rotor's exact SH rotation (default); paper: the paper's "
+        "per-coefficient "
+        ""
+        ""
+        ""
+        ""
+        "scaling (equations 26-28, not a true rotation; for comparison); ivanic: Ivanic-Ruedenberg "
+        "matrices",
+    )
 
 
 def add_scheduler(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--scheduler", default=None, metavar="ADDR",
-                   help="bake on a Dask cluster, bit-identical to a local bake: tcp://HOST:PORT of a running 'dask "
-                        "scheduler', or local[:N] for N local worker processes (default: bake in this process)")
+    p.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDR",
+        help="bake on a Dask cluster, bit-identical to a local bake: tcp://HOST:PORT of a running "
+        "'dask "
+        ""
+        ""
+        ""
+        ""
+        "scheduler', or local[:N] for N local worker processes (default: bake in this process)",
+    )
 
 
 def rotor_of(args) -> np.ndarray | None:
@@ -143,5 +188,3 @@ def check_output(path: str, suffixes: Sequence[str]) -> Path:
     if p.is_dir():
         raise IsADirectoryError(f"output {path!r} is a directory")
     return p
-
-

@@ -1,4 +1,5 @@
-"""`cgaprt bake-many JOB.toml -o DIR`: bake the transfer of many meshes, locally or on one Dask cluster.
+"""`cgaprt bake-many JOB.toml -o DIR`: bake the transfer of many meshes, locally or on one Dask
+cluster.
 
 Job file (TOML)::
 
@@ -12,13 +13,15 @@ Job file (TOML)::
     bounces = 2
 
 Fields (defaults as ``cgaprt bake``): mesh (required), name, mode ("shadowed"), bands (3), samples
-(1024), bounces (1), albedo (1.0), up ("z", or "y" for glTF), seed (0), repair (true; false bakes the
+(1024), bounces (1), albedo (1.0), up ("z", or "y" for glTF), seed (0), repair (true; false bakes
+the
 mesh as given, as ``cgaprt bake --no-repair``). Every transfer is written
 atomically as soon as its entry is done; DIR/summary.json (written last, atomically) lists for each
 entry its status, timings, rays and the error message of a failed entry. A failing entry does not
 stop the others. Errors of the job file itself (syntax, unknown fields, duplicate names) stop the
 job before anything is baked.
 """
+
 from __future__ import annotations
 
 import json
@@ -43,10 +46,28 @@ except ImportError:  # Python 3.10
 
 __all__ = ["run", "FIELDS"]
 
-FIELDS = {"name": str, "mesh": str, "mode": str, "bands": int, "samples": int, "bounces": int, "albedo": float,
-          "up": str, "seed": int, "repair": bool}
-DEFAULTS = {"mode": DEFAULT_MODE, "bands": 3, "samples": 1024, "bounces": 1, "albedo": 1.0, "up": None, "seed": 0,
-            "repair": True}
+FIELDS = {
+    "name": str,
+    "mesh": str,
+    "mode": str,
+    "bands": int,
+    "samples": int,
+    "bounces": int,
+    "albedo": float,
+    "up": str,
+    "seed": int,
+    "repair": bool,
+}
+DEFAULTS = {
+    "mode": DEFAULT_MODE,
+    "bands": 3,
+    "samples": 1024,
+    "bounces": 1,
+    "albedo": 1.0,
+    "up": None,
+    "seed": 0,
+    "repair": True,
+}
 
 
 def _name_of(mesh: str) -> str:
@@ -55,8 +76,10 @@ def _name_of(mesh: str) -> str:
 
 
 def load_job(path: str | os.PathLike) -> list[dict]:
-    """The job's entries, each with every field (defaults filled in, name decided); raises ValueError
-    naming the file for problems of the job as a whole. Field values are checked per entry, in run."""
+    """The job's entries, each with every field (defaults filled in, name decided); raises
+    ValueError
+    naming the file for problems of the job as a whole. Field values are checked per entry, in
+    run."""
     p = Path(path)
     try:
         doc = tomllib.loads(p.read_text(encoding="utf-8"))
@@ -66,21 +89,30 @@ def load_job(path: str | os.PathLike) -> list[dict]:
         raise ValueError(f"job file {str(p)!r} is not valid TOML: {exc}") from None
     unknown = set(doc) - {"defaults", "asset"}
     if unknown:
-        raise ValueError(f"job file {str(p)!r}: unknown top-level key(s) {sorted(unknown)} (allowed: [defaults], [[asset]])")
+        raise ValueError(
+            f"job file {str(p)!r}: unknown top-level key(s) {sorted(unknown)} (allowed: "
+            "[defaults], [[asset]])"
+        )
     defaults, assets = doc.get("defaults", {}), doc.get("asset", [])
     if not isinstance(defaults, dict) or not isinstance(assets, list) or not assets:
-        raise ValueError(f"job file {str(p)!r}: needs one or more [[asset]] tables (and optionally one [defaults] table)")
-    tables = [("[defaults]", defaults, set(DEFAULTS))] + [(f"[[asset]] {i + 1}", a, set(FIELDS))
-                                                          for i, a in enumerate(assets)]
+        raise ValueError(
+            f"job file {str(p)!r}: needs one or more [[asset]] tables (and optionally one "
+            "[defaults] table)"
+        )
+    tables = [("[defaults]", defaults, set(DEFAULTS))] + [
+        (f"[[asset]] {i + 1}", a, set(FIELDS)) for i, a in enumerate(assets)
+    ]
     for where, table, allowed in tables:
         if not isinstance(table, dict):
             raise ValueError(f"job file {str(p)!r}: {where} is not a table")
         bad = set(table) - allowed
         if bad:
-            raise ValueError(f"job file {str(p)!r}: {where} has unknown field(s) {sorted(bad)} "
-                             f"(allowed: {', '.join(sorted(allowed))})")
+            raise ValueError(
+                f"job file {str(p)!r}: {where} has unknown field(s) {sorted(bad)} "
+                f"(allowed: {', '.join(sorted(allowed))})"
+            )
         if where != "[defaults]" and not isinstance(table.get("mesh"), str):
-            raise ValueError(f"job file {str(p)!r}: {where} needs mesh = \"FILE\"")
+            raise ValueError(f'job file {str(p)!r}: {where} needs mesh = "FILE"')
     entries = []
     for a in assets:
         e = {**DEFAULTS, **defaults, **a}
@@ -91,8 +123,10 @@ def load_job(path: str | os.PathLike) -> list[dict]:
     names = [str(e["name"]) for e in entries]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
-        raise ValueError(f"job file {str(p)!r}: entry names must be unique (they name the output files), "
-                         f"repeated: {dup}; give each a name = \"...\"")
+        raise ValueError(
+            f"job file {str(p)!r}: entry names must be unique (they name the output files), "
+            f'repeated: {dup}; give each a name = "..."'
+        )
     return entries
 
 
@@ -100,7 +134,11 @@ def _check_entry(e: dict) -> None:
     for key, kind in FIELDS.items():
         value = e[key]
         accepted = (int, float) if kind is float else kind  # TOML writes 1 for 1.0
-        wrong = not isinstance(value, bool) if kind is bool else isinstance(value, bool) or not isinstance(value, accepted)
+        wrong = (
+            not isinstance(value, bool)
+            if kind is bool
+            else isinstance(value, bool) or not isinstance(value, accepted)
+        )
         if not (key == "up" and value is None) and wrong:
             raise ValueError(f"{key}: expected {kind.__name__}, got {value!r}")
     if not re.fullmatch(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*", e["name"]):
@@ -116,7 +154,9 @@ def _check_entry(e: dict) -> None:
         raise ValueError(f"up: must be {' or '.join(map(repr, UP_AXES))}, got {e['up']!r}")
 
 
-def run(job: str | os.PathLike, out_dir: str | os.PathLike, scheduler=None, progress: bool = True) -> dict:
+def run(
+    job: str | os.PathLike, out_dir: str | os.PathLike, scheduler=None, progress: bool = True
+) -> dict:
     """Bake every entry of `job` into `out_dir` (created if missing) and write summary.json there;
     returns the summary. scheduler: as cgaprt.bake (one connection for the whole job)."""
     entries = load_job(job)
@@ -133,19 +173,57 @@ def run(job: str | os.PathLike, out_dir: str | os.PathLike, scheduler=None, prog
     with connection as client:
         out.mkdir(exist_ok=True)
         for e in entries:
-            rec = {"name": e["name"], "mesh": e["mesh"], "output": f"{e['name']}.npz", "status": "ok",
-                   **{k: e[k] for k in ("mode", "bands", "samples", "bounces", "albedo", "up", "seed", "repair")}}
+            rec = {
+                "name": e["name"],
+                "mesh": e["mesh"],
+                "output": f"{e['name']}.npz",
+                "status": "ok",
+                **{
+                    k: e[k]
+                    for k in (
+                        "mode",
+                        "bands",
+                        "samples",
+                        "bounces",
+                        "albedo",
+                        "up",
+                        "seed",
+                        "repair",
+                    )
+                },
+            }
             t0 = time.perf_counter()
             try:
                 _check_entry(e)
-                t, mesh, _ = bake_mesh_file(e["mesh"], out / rec["output"], e["bands"], e["mode"], e["samples"],
-                                            bounces=e["bounces"], albedo=e["albedo"], seed=e["seed"], up=e["up"],
-                                            progress=progress, scheduler=client, repair=e["repair"])
+                t, mesh, _ = bake_mesh_file(
+                    e["mesh"],
+                    out / rec["output"],
+                    e["bands"],
+                    e["mode"],
+                    e["samples"],
+                    bounces=e["bounces"],
+                    albedo=e["albedo"],
+                    seed=e["seed"],
+                    up=e["up"],
+                    progress=progress,
+                    scheduler=client,
+                    repair=e["repair"],
+                )
                 rays = int(t.info["occlusion_rays"]) + int(t.info["intersection_rays"])
-                rec.update(up=t.info["mesh_up"], vertices=len(mesh.vertices), occlusion_rays=int(t.info["occlusion_rays"]),
-                           intersection_rays=int(t.info["intersection_rays"]), bake_seconds=float(t.info["seconds"]),
-                           rays_per_second=rays / max(1e-9, float(t.info["seconds"])), error=None)
-                print(f"{e['name']}: wrote {out / rec['output']} ({len(mesh.vertices)} vertices, {e['mode']})", flush=True)
+                rec.update(
+                    up=t.info["mesh_up"],
+                    vertices=len(mesh.vertices),
+                    occlusion_rays=int(t.info["occlusion_rays"]),
+                    intersection_rays=int(t.info["intersection_rays"]),
+                    bake_seconds=float(t.info["seconds"]),
+                    rays_per_second=rays / max(1e-9, float(t.info["seconds"])),
+                    error=None,
+                )
+                print(
+                    f"{e['name']}: wrote {out / rec['output']} ({len(mesh.vertices)} vertices, "
+                    f"{e['mode']})",
+                    flush=True,
+                )
             except Exception as exc:  # reported by name; the other entries still run
                 if os.environ.get("CGAPRT_DEBUG"):
                     raise
@@ -153,9 +231,14 @@ def run(job: str | os.PathLike, out_dir: str | os.PathLike, scheduler=None, prog
                 print(f"{e['name']}: error: {rec['error']}", flush=True)
             rec["seconds"] = time.perf_counter() - t0
             records.append(rec)
-    summary = {"format": "cgaprt-bake-many", "format_version": 1, "job": str(Path(job).resolve()),
-               "scheduler": scheduler if isinstance(scheduler, str) or scheduler is None else "client",
-               "seconds": time.perf_counter() - t_job,
-               "failed": sum(r["status"] != "ok" for r in records), "entries": records}
+    summary = {
+        "format": "cgaprt-bake-many",
+        "format_version": 1,
+        "job": str(Path(job).resolve()),
+        "scheduler": scheduler if isinstance(scheduler, str) or scheduler is None else "client",
+        "seconds": time.perf_counter() - t_job,
+        "failed": sum(r["status"] != "ok" for r in records),
+        "entries": records,
+    }
     atomic.write_text(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     return summary

@@ -1,4 +1,5 @@
 """The bake commands: bake (one mesh or glTF scene), bake-many (a TOML job file)."""
+
 from __future__ import annotations
 
 from ..core import validate
@@ -13,62 +14,163 @@ def cmd_bake(args) -> None:
     out = check_output(args.output, [".npz"])
     if args.chunk_size is not None and args.scheduler is None:
         raise ValueError("--chunk-size is for a bake on a cluster; give --scheduler too")
-    t, mesh, parts = bake_mesh_file(args.mesh, out, args.bands, args.mode, args.samples, bounces=args.bounces,
-                                    albedo=args.albedo, seed=args.seed, up=args.up,
-                                    progress=not args.no_progress, scheduler=args.scheduler,
-                                    chunk_size=args.chunk_size, repair=not args.no_repair)
+    t, mesh, parts = bake_mesh_file(
+        args.mesh,
+        out,
+        args.bands,
+        args.mode,
+        args.samples,
+        bounces=args.bounces,
+        albedo=args.albedo,
+        seed=args.seed,
+        up=args.up,
+        progress=not args.no_progress,
+        scheduler=args.scheduler,
+        chunk_size=args.chunk_size,
+        repair=not args.no_repair,
+    )
     scene = f", {len(parts)} meshes baked as one scene" if len(parts) > 1 else ""
-    where = f", on {t.info['cluster']['workers']} workers of {args.scheduler}" if "cluster" in t.info else ""
-    print(f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode}, up {t.info['mesh_up']}"
-          f"{scene}{where})")
+    where = (
+        f", on {t.info['cluster']['workers']} workers of {args.scheduler}"
+        if "cluster" in t.info
+        else ""
+    )
+    print(
+        f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode}, up "
+        f"{t.info['mesh_up']}"
+        f"{scene}{where})"
+    )
     for line in report_lines(t.info):
         print("  " + line)
 
 
 def cmd_bake_many(args) -> None:
-    summary = bake_many.run(args.job, args.output, scheduler=args.scheduler, progress=not args.no_progress)
+    summary = bake_many.run(
+        args.job, args.output, scheduler=args.scheduler, progress=not args.no_progress
+    )
     failed = [e for e in summary["entries"] if e["status"] != "ok"]
-    print(f"wrote {len(summary['entries']) - len(failed)} of {len(summary['entries'])} transfers and "
-          f"summary.json to {args.output} in {summary['seconds']:.1f} s")
+    print(
+        f"wrote {len(summary['entries']) - len(failed)} of {len(summary['entries'])} transfers and "
+        f"summary.json to {args.output} in {summary['seconds']:.1f} s"
+    )
     if failed:
-        raise RuntimeError(f"{len(failed)} of {len(summary['entries'])} entries failed: " +
-                           "; ".join(f"{e['name']}: {e['error']}" for e in failed))
+        raise RuntimeError(
+            f"{len(failed)} of {len(summary['entries'])} entries failed: "
+            + "; ".join(f"{e['name']}: {e['error']}" for e in failed)
+        )
 
 
 def add_bake(sub) -> None:
-    p = sub.add_parser("bake", help="bake per-vertex PRT transfer of a mesh (NPZ)", epilog=EPILOG,
-                       description="Precompute the diffuse transfer matrix (V, n^2) of a mesh (OBJ, PLY, PLY.gz, STL, OFF, or builtin:demo) or of a glTF scene (.glb/.gltf: every mesh and node transform baked as one scene, so meshes shadow each other; the transfer records which rows belong to which mesh).")
-    p.add_argument("mesh", metavar="MESH", help="mesh or glTF scene file (OBJ, PLY, PLY.gz, STL, OFF, GLB, glTF), or builtin:demo / builtin:sphere")
+    p = sub.add_parser(
+        "bake",
+        help="bake per-vertex PRT transfer of a mesh (NPZ)",
+        epilog=EPILOG,
+        description="Precompute the diffuse transfer matrix (V, n^2) of a mesh (OBJ, PLY, PLY.gz, "
+        "STL, OFF, or "
+        ""
+        ""
+        ""
+        "builtin:demo) or of a glTF scene (.glb/.gltf: every mesh and node transform baked as one "
+        "scene, so meshes shadow each other; the transfer records which rows belong to which "
+        "mesh).",
+    )
+    p.add_argument(
+        "mesh",
+        metavar="MESH",
+        help="mesh or glTF scene file (OBJ, PLY, PLY.gz, STL, OFF, GLB, glTF), or builtin:demo / "
+        "builtin:sphere",
+    )
     p.add_argument("-o", "--output", required=True, metavar="TRANSFER.npz")
-    p.add_argument("--bands", type=bands_arg, default=3, help="number of SH bands n: the transfer has n^2 coefficients per vertex (default 3)")
-    p.add_argument("--mode", choices=MODES, default=DEFAULT_MODE,
-                   help=f"unshadowed: cosine only; shadowed: cosine times visibility (rays); interreflected: plus diffuse bounces (default {DEFAULT_MODE}, as cgaprt.bake)")
-    p.add_argument("--samples", type=positive_int("--samples", validate.MAX_SAMPLES), default=1024, help="directions per vertex (default 1024)")
-    p.add_argument("--bounces", type=positive_int("--bounces", validate.MAX_BOUNCES), default=1, help="interreflection bounces (interreflected mode)")
+    p.add_argument(
+        "--bands",
+        type=bands_arg,
+        default=3,
+        help="number of SH bands n: the transfer has n^2 coefficients per vertex (default 3)",
+    )
+    p.add_argument(
+        "--mode",
+        choices=MODES,
+        default=DEFAULT_MODE,
+        help="unshadowed: cosine only; shadowed: cosine times visibility (rays); interreflected: "
+        "plus "
+        ""
+        ""
+        ""
+        f"diffuse bounces (default {DEFAULT_MODE}, as cgaprt.bake)",
+    )
+    p.add_argument(
+        "--samples",
+        type=positive_int("--samples", validate.MAX_SAMPLES),
+        default=1024,
+        help="directions per vertex (default 1024)",
+    )
+    p.add_argument(
+        "--bounces",
+        type=positive_int("--bounces", validate.MAX_BOUNCES),
+        default=1,
+        help="interreflection bounces (interreflected mode)",
+    )
     p.add_argument("--albedo", type=float, default=1.0, help="diffuse albedo (default 1)")
-    p.add_argument("--seed", type=int, default=0,
-                   help="seed of the stratified direction set: the same seed gives the same transfer bit for bit (default 0)")
-    p.add_argument("--up", choices=UP_CHOICES, default=None,
-                   help="the mesh file's up axis (default: y for glTF, which is y-up by definition, z otherwise); a y-up "
-                        "mesh is rotated into cgaprt's z-up light frame (+90 deg about x) before baking, and render "
-                        "and export do the same")
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="seed of the stratified direction set: the same seed gives the same transfer bit for "
+        "bit "
+        ""
+        ""
+        ""
+        "(default 0)",
+    )
+    p.add_argument(
+        "--up",
+        choices=UP_CHOICES,
+        default=None,
+        help="the mesh file's up axis (default: y for glTF, which is y-up by definition, z "
+        "otherwise); "
+        ""
+        ""
+        ""
+        "a y-up "
+        "mesh is rotated into cgaprt's z-up light frame (+90 deg about x) before baking, and "
+        "render "
+        "and export do the same",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.add_argument("--no-repair", action="store_true",
-                   help="bake the mesh as given: no seam welding, no winding fix, no recomputed normals (the checks "
-                        "are still reported; see cgaprt.io.mesh_checks)")
+    p.add_argument(
+        "--no-repair",
+        action="store_true",
+        help="bake the mesh as given: no seam welding, no winding fix, no recomputed normals (the "
+        "checks "
+        "are still reported; see cgaprt.io.mesh_checks)",
+    )
     add_scheduler(p)
-    p.add_argument("--chunk-size", type=positive_int("--chunk-size", 2**40), default=None, metavar="VERTICES",
-                   help="vertices per cluster task (default: automatic, about 4 tasks per worker thread)")
+    p.add_argument(
+        "--chunk-size",
+        type=positive_int("--chunk-size", 2**40),
+        default=None,
+        metavar="VERTICES",
+        help="vertices per cluster task (default: automatic, about 4 tasks per worker thread)",
+    )
     p.set_defaults(func=cmd_bake)
 
 
 def add_bake_many(sub) -> None:
-    p = sub.add_parser("bake-many", help="bake the transfer of many meshes listed in a TOML job file", epilog=EPILOG,
-                       description="Bake every [[asset]] of a TOML job file (fields: name, mesh, mode, bands, samples, "
-                                   "bounces, albedo, up, seed, repair; a [defaults] table for all; paths relative to the job "
-                                   "file) into DIR/NAME.npz, each written atomically, and DIR/summary.json with "
-                                   "per-entry timings, rays and errors. A failing entry is reported by name, the "
-                                   "others still finish; the exit status is 1 if any failed.")
+    p = sub.add_parser(
+        "bake-many",
+        help="bake the transfer of many meshes listed in a TOML job file",
+        epilog=EPILOG,
+        description="Bake every [[asset]] of a TOML job file (fields: name, mesh, mode, bands, "
+        "samples, "
+        ""
+        ""
+        ""
+        ""
+        "bounces, albedo, up, seed, repair; a [defaults] table for all; paths relative to the job "
+        "file) into DIR/NAME.npz, each written atomically, and DIR/summary.json with "
+        "per-entry timings, rays and errors. A failing entry is reported by name, the "
+        "others still finish; the exit status is 1 if any failed.",
+    )
     p.add_argument("job", metavar="JOB.toml")
     p.add_argument("-o", "--output", required=True, metavar="DIR")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")

@@ -1,4 +1,6 @@
-"""The light commands: project (an environment onto SH coefficients), rotate, convert (engine formats)."""
+"""The light commands: project (an environment onto SH coefficients), rotate, convert (engine
+formats)."""
+
 from __future__ import annotations
 
 import json
@@ -23,7 +25,9 @@ def cmd_rotate(args) -> None:
     q = rotor_of(args)
     rotated = rotate_light(c.coeffs, q, method=args.method, cs_phase=c.cs_phase)
     rotations = list(c.rotations) + [{"rotor_wxyz": [float(v) for v in q], "method": args.method}]
-    write_coefficients(out, Coefficients(rotated, cs_phase=c.cs_phase, source=c.source, rotations=rotations))
+    write_coefficients(
+        out, Coefficients(rotated, cs_phase=c.cs_phase, source=c.source, rotations=rotations)
+    )
     print(f"wrote {out} (rotor w,x,y,z = {', '.join(f'{v:.6g}' for v in q)}, method {args.method})")
 
 
@@ -43,20 +47,52 @@ def cmd_convert(args) -> None:
 
 
 def add_project(sub) -> None:
-    p = sub.add_parser("project", help="project an environment map onto SH coefficients (JSON)", epilog=EPILOG,
-                       description="Project an environment map (HDR, EXR, ...) or builtin:paper onto SH; writes the coefficient JSON "
-                                   "(schema in cgaprt/io/coefficients.py: format, version, bands, cs_phase, index_order, up_axis, coefficients (n^2, 3), source).")
+    p = sub.add_parser(
+        "project",
+        help="project an environment map onto SH coefficients (JSON)",
+        epilog=EPILOG,
+        description="Project an environment map (HDR, EXR, ...) or builtin:paper onto SH; writes "
+        "the "
+        ""
+        ""
+        ""
+        "coefficient JSON "
+        "(schema in cgaprt/io/coefficients.py: format, version, bands, cs_phase, index_order, "
+        "up_axis, coefficients (n^2, 3), source).",
+    )
     p.add_argument("env", metavar="ENV", help="environment image file, or builtin:paper")
     p.add_argument("-o", "--output", required=True, metavar="COEFFS.json")
-    p.add_argument("--bands", type=bands_arg, default=3, help="number of SH bands n (n^2 coefficients; default 3)")
-    p.add_argument("--layout", default=None, help="image layout (e.g. latlong, angular); default: guessed from the image")
-    p.add_argument("--cs-phase", action="store_true", help="write coefficients WITH the Condon-Shortley phase (default: without)")
+    p.add_argument(
+        "--bands",
+        type=bands_arg,
+        default=3,
+        help="number of SH bands n (n^2 coefficients; default 3)",
+    )
+    p.add_argument(
+        "--layout",
+        default=None,
+        help="image layout (e.g. latlong, angular); default: guessed from the image",
+    )
+    p.add_argument(
+        "--cs-phase",
+        action="store_true",
+        help="write coefficients WITH the Condon-Shortley phase (default: without)",
+    )
     p.set_defaults(func=cmd_project)
 
 
 def add_rotate(sub) -> None:
-    p = sub.add_parser("rotate", help="rotate SH light coefficients by a rotor", epilog=EPILOG,
-                       description="Rotate the light of a coefficient JSON file; the output keeps its convention and records the rotation.")
+    p = sub.add_parser(
+        "rotate",
+        help="rotate SH light coefficients by a rotor",
+        epilog=EPILOG,
+        description="Rotate the light of a coefficient JSON file; the output keeps its convention "
+        "and records "
+        ""
+        ""
+        ""
+        "the rotation.",
+    )
     p.add_argument("coeffs", metavar="COEFFS.json")
     p.add_argument("-o", "--output", required=True, metavar="OUT.json")
     add_rotation(p, required=True)
@@ -64,11 +100,26 @@ def add_rotate(sub) -> None:
 
 
 def add_convert(sub) -> None:
-    p = sub.add_parser("convert", help="convert SH light between cgaprt, three.js and WebXR conventions", epilog=EPILOG,
-                       description="Convert a light between formats (what each holds: cgaprt/io/engine_formats.py and the README). "
-                                   "three.js and WebXR are y-up with 3 bands; the frame change is exact.")
+    p = sub.add_parser(
+        "convert",
+        help="convert SH light between cgaprt, three.js and WebXR conventions",
+        epilog=EPILOG,
+        description="Convert a light between formats (what each holds: cgaprt/io/engine_formats.py "
+        "and the "
+        ""
+        ""
+        ""
+        "README). "
+        "three.js and WebXR are y-up with 3 bands; the frame change is exact.",
+    )
     p.add_argument("input", metavar="IN.json")
     p.add_argument("--to", required=True, choices=FORMATS)
-    p.add_argument("--from", dest="from_format", choices=FORMATS, default=None, help="input format (default: detected)")
+    p.add_argument(
+        "--from",
+        dest="from_format",
+        choices=FORMATS,
+        default=None,
+        help="input format (default: detected)",
+    )
     p.add_argument("-o", "--output", required=True, metavar="OUT.json")
     p.set_defaults(func=cmd_convert)

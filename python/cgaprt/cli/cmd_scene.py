@@ -1,4 +1,5 @@
 """The scene commands: render (offscreen OpenGL), export (glTF 2.0), view (the browser viewer)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -10,8 +11,22 @@ from ..io.mesh import Mesh, to_z_up
 from ..io.transfer import load_transfer
 from ..render import renderer
 from ..render.viewer import ViewerServer
-from .args import EPILOG, UP_CHOICES, add_rotation, check_output, exposure_arg, rotor_of, size_arg, view_arg
-from .inputs import load_mesh_spec, load_transfer as load_checked_transfer, project_light, rotate_light
+from .args import (
+    EPILOG,
+    UP_CHOICES,
+    add_rotation,
+    check_output,
+    exposure_arg,
+    rotor_of,
+    size_arg,
+    view_arg,
+)
+from .inputs import (
+    load_mesh_spec,
+    project_light,
+    rotate_light,
+)
+from .inputs import load_transfer as load_checked_transfer
 
 
 def cmd_render(args) -> None:
@@ -19,8 +34,11 @@ def cmd_render(args) -> None:
     info = load_checked_transfer(args.transfer).info
     baked_up = info.get("mesh_up", "z")
     if args.up is not None and args.up != baked_up:
-        raise ValueError(f"transfer file {args.transfer!r} was baked with --up {baked_up}; render it with the same "
-                         f"(or without --up), not --up {args.up}")
+        raise ValueError(
+            f"transfer file {args.transfer!r} was baked with --up {baked_up}; render it with the "
+            "same "
+            f"(or without --up), not --up {args.up}"
+        )
     mesh = to_z_up(load_mesh_spec(args.mesh), baked_up)
     transfer = load_checked_transfer(args.transfer, mesh)
     t, cs_phase = transfer.coeffs, transfer.cs_phase
@@ -30,7 +48,10 @@ def cmd_render(args) -> None:
     if args.coeffs:
         c = read_coefficients(args.coeffs)
         if c.bands < bands:
-            raise ValueError(f"coefficient file {args.coeffs!r} has {c.bands} bands but the transfer needs {bands}")
+            raise ValueError(
+                f"coefficient file {args.coeffs!r} has {c.bands} bands but the transfer needs "
+                f"{bands}"
+            )
         light = c.in_convention(cs_phase=cs_phase)[: bands * bands]
     else:
         light, _ = project_light(args.env, bands, args.layout, cs_phase=cs_phase)
@@ -38,7 +59,16 @@ def cmd_render(args) -> None:
     if q is not None:
         light = rotate_light(light, q, method=args.method, cs_phase=cs_phase)
     az, el = args.view
-    img = renderer.render_prt(mesh.vertices, mesh.faces, t, light, size=args.size, azimuth_deg=az, elevation_deg=el, up="z")
+    img = renderer.render_prt(
+        mesh.vertices,
+        mesh.faces,
+        t,
+        light,
+        size=args.size,
+        azimuth_deg=az,
+        elevation_deg=el,
+        up="z",
+    )
     renderer.save_png(out, renderer.to_display(img, exposure=args.exposure, tonemap=args.tonemap))
     print(f"wrote {out} ({args.size[0]}x{args.size[1]})")
 
@@ -46,8 +76,12 @@ def cmd_render(args) -> None:
 def cmd_export(args) -> None:
     out = check_output(args.output, [".glb", ".gltf"])
     m = load_mesh_spec(args.mesh)
-    mesh = Mesh(vertices=np.asarray(m.vertices, np.float32), faces=np.asarray(m.faces, np.int64),
-                normals=None if m.normals is None else np.asarray(m.normals, np.float32), source=args.mesh)
+    mesh = Mesh(
+        vertices=np.asarray(m.vertices, np.float32),
+        faces=np.asarray(m.faces, np.int64),
+        normals=None if m.normals is None else np.asarray(m.normals, np.float32),
+        source=args.mesh,
+    )
     transfer = load_transfer(args.transfer)
     light = None
     if args.coeffs:
@@ -57,8 +91,10 @@ def cmd_export(args) -> None:
         light = Coefficients(coeffs, cs_phase=False, source=source)
     gltf.export_gltf(out, mesh, transfer, light)
     extra = f" + {out.with_suffix('.bin').name}" if out.suffix.lower() == ".gltf" else ""
-    print(f"wrote {out}{extra} ({transfer.vertex_count} vertices, {transfer.bands} bands, y-up"
-          f"{', with light' if light is not None else ''})")
+    print(
+        f"wrote {out}{extra} ({transfer.vertex_count} vertices, {transfer.bands} bands, y-up"
+        f"{', with light' if light is not None else ''})"
+    )
 
 
 def cmd_view(args) -> None:
@@ -72,48 +108,123 @@ def cmd_view(args) -> None:
 
 
 def add_render(sub) -> None:
-    p = sub.add_parser("render", help="render a baked mesh under a light (PNG)", epilog=EPILOG,
-                       description="Render PRT exit radiance (per vertex: transfer . light) offscreen with OpenGL 4.5 (EGL). "
-                                   "Display = sRGB(tonemap(exposure * radiance)).")
+    p = sub.add_parser(
+        "render",
+        help="render a baked mesh under a light (PNG)",
+        epilog=EPILOG,
+        description="Render PRT exit radiance (per vertex: transfer . light) offscreen with OpenGL "
+        "4.5 (EGL). "
+        ""
+        ""
+        ""
+        ""
+        "Display = sRGB(tonemap(exposure * radiance)).",
+    )
     p.add_argument("mesh", metavar="MESH")
     p.add_argument("--transfer", required=True, metavar="TRANSFER.npz")
     g = p.add_mutually_exclusive_group(required=True)
-    g.add_argument("--env", metavar="ENV", help="environment image (projected at the transfer's band count), or builtin:paper")
-    g.add_argument("--coeffs", metavar="COEFFS.json", help="coefficient file (extra bands are dropped; CS phase converted)")
+    g.add_argument(
+        "--env",
+        metavar="ENV",
+        help="environment image (projected at the transfer's band count), or builtin:paper",
+    )
+    g.add_argument(
+        "--coeffs",
+        metavar="COEFFS.json",
+        help="coefficient file (extra bands are dropped; CS phase converted)",
+    )
     p.add_argument("--layout", default=None, help="layout of --env (default: guessed)")
     add_rotation(p, required=False)
     p.add_argument("--size", type=size_arg, default=(640, 480), metavar="WxH")
-    p.add_argument("--exposure", type=exposure_arg, default="auto", help="'auto' (99th-percentile luminance -> 0.8) or a scale factor")
+    p.add_argument(
+        "--exposure",
+        type=exposure_arg,
+        default="auto",
+        help="'auto' (99th-percentile luminance -> 0.8) or a scale factor",
+    )
     p.add_argument("--tonemap", choices=["clamp", "reinhard"], default="clamp")
-    p.add_argument("--view", type=view_arg, default=(-60.0, 25.0), metavar="AZ,EL", help="camera azimuth and elevation in degrees")
-    p.add_argument("--up", choices=UP_CHOICES, default=None,
-                   help="the mesh file's up axis; default and only allowed value: the one the transfer was baked with")
+    p.add_argument(
+        "--view",
+        type=view_arg,
+        default=(-60.0, 25.0),
+        metavar="AZ,EL",
+        help="camera azimuth and elevation in degrees",
+    )
+    p.add_argument(
+        "--up",
+        choices=UP_CHOICES,
+        default=None,
+        help="the mesh file's up axis; default and only allowed value: the one the transfer was "
+        "baked "
+        ""
+        ""
+        ""
+        "with",
+    )
     p.add_argument("-o", "--output", required=True, metavar="OUT.png")
     p.set_defaults(func=cmd_render)
 
 
 def add_export(sub) -> None:
-    p = sub.add_parser("export", help="write a baked mesh, its transfer and a light as glTF 2.0 (.glb or .gltf + .bin)", epilog=EPILOG,
-                       description="glTF 2.0 for engines and viewers: positions, normals, indices, the transfer as custom "
-                                   "vertex attributes _PRT_T0, _PRT_T1, ... (4 coefficients each), conventions in extras; "
-                                   "converted to glTF's y-up frame exactly (layout: cgaprt/io/gltf.py and the README).")
-    p.add_argument("mesh", metavar="MESH", help="the mesh file the transfer was baked from (or builtin:demo)")
+    p = sub.add_parser(
+        "export",
+        help="write a baked mesh, its transfer and a light as glTF 2.0 (.glb or .gltf + .bin)",
+        epilog=EPILOG,
+        description="glTF 2.0 for engines and viewers: positions, normals, indices, the transfer "
+        "as custom "
+        ""
+        ""
+        ""
+        ""
+        "vertex attributes _PRT_T0, _PRT_T1, ... (4 coefficients each), conventions in extras; "
+        "converted to glTF's y-up frame exactly (layout: cgaprt/io/gltf.py and the README).",
+    )
+    p.add_argument(
+        "mesh", metavar="MESH", help="the mesh file the transfer was baked from (or builtin:demo)"
+    )
     p.add_argument("--transfer", required=True, metavar="TRANSFER.npz")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--coeffs", metavar="COEFFS.json", help="light coefficient file to include")
-    g.add_argument("--env", metavar="ENV", help="environment image (projected at the transfer's band count), or builtin:paper")
+    g.add_argument(
+        "--env",
+        metavar="ENV",
+        help="environment image (projected at the transfer's band count), or builtin:paper",
+    )
     p.add_argument("--layout", default=None, help="layout of --env (default: guessed)")
     p.add_argument("-o", "--output", required=True, metavar="SCENE.glb")
     p.set_defaults(func=cmd_export)
 
 
 def add_view(sub) -> None:
-    p = sub.add_parser("view", help="show a cgaprt .glb lit in real time in the browser (WebGL2, local server)", epilog=EPILOG,
-                       description="Serve a viewer page on 127.0.0.1 for a .glb written by cgaprt export (or cgaprt demo's scene.glb): "
-                                   "drag to rotate the light, turntable, exact vs paper rotation, exposure and tone map as cgaprt render.")
+    p = sub.add_parser(
+        "view",
+        help="show a cgaprt .glb lit in real time in the browser (WebGL2, local server)",
+        epilog=EPILOG,
+        description="Serve a viewer page on 127.0.0.1 for a .glb written by cgaprt export (or "
+        "cgaprt demo's "
+        ""
+        ""
+        ""
+        "scene.glb): "
+        "drag to rotate the light, turntable, exact vs paper rotation, exposure and tone map as "
+        "cgaprt render.",
+    )
     p.add_argument("scene", metavar="SCENE.glb")
-    p.add_argument("--env", metavar="ENV", default=None, help="environment image or builtin:paper (default: the light stored in the .glb)")
-    p.add_argument("--port", type=int, default=8123, help="port on 127.0.0.1 (default 8123; 0 = any free port)")
-    p.add_argument("--size", type=size_arg, default=(960, 640), metavar="WxH", help="canvas size (default 960x640)")
+    p.add_argument(
+        "--env",
+        metavar="ENV",
+        default=None,
+        help="environment image or builtin:paper (default: the light stored in the .glb)",
+    )
+    p.add_argument(
+        "--port", type=int, default=8123, help="port on 127.0.0.1 (default 8123; 0 = any free port)"
+    )
+    p.add_argument(
+        "--size",
+        type=size_arg,
+        default=(960, 640),
+        metavar="WxH",
+        help="canvas size (default 960x640)",
+    )
     p.add_argument("--no-browser", action="store_true", help="only print the URL")
     p.set_defaults(func=cmd_view)

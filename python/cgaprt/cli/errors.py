@@ -1,4 +1,6 @@
-"""The command line's error formatting, shared by every command: one line, `cgaprt <sub>: error: ...`."""
+"""The command line's error formatting, shared by every command: one line, `cgaprt <sub>: error:
+...`."""
+
 from __future__ import annotations
 
 import argparse
@@ -14,7 +16,8 @@ class UsageErrorParser(argparse.ArgumentParser):
 
 
 def one_line(exc: BaseException) -> str:
-    """The message of `exc` as one line (an OSError names its file; KeyError and MemoryError explained)."""
+    """The message of `exc` as one line (an OSError names its file; KeyError and MemoryError
+    explained)."""
     if isinstance(exc, OSError) and exc.filename and exc.strerror:
         msg = f"{exc.strerror}: {exc.filename!r}"
     else:

@@ -19,12 +19,12 @@
 
 Longer explanations, with the tests that check each convention: docs/conventions.md.
 """
+
 from __future__ import annotations
 
 import math
 
 import numpy as np
-
 
 # The up axes a mesh file may have (`load_mesh(up=...)`, `cgaprt bake --up`, bake-many's `up`).
 UP_AXES = ("z", "y")
@@ -33,12 +33,14 @@ UP_AXES = ("z", "y")
 # about x: (x, y, z) -> (x, -z, y). `cgaprt bake --up y` does this before baking.
 Z_UP_FROM_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 # Its inverse, the frame change from cgaprt's z-up frame to the y-up frame of glTF, three.js and
-# WebXR: (x, y, z) -> (x, z, -y) (-90 degrees about x; cgaprt/io/engine_formats.py, cgaprt/io/gltf.py).
+# WebXR: (x, y, z) -> (x, z, -y) (-90 degrees about x; cgaprt/io/engine_formats.py,
+# cgaprt/io/gltf.py).
 Y_UP_MATRIX = Z_UP_FROM_Y_UP.T.copy()
 
 
 def z_up_from_y_up(points: np.ndarray) -> np.ndarray:
-    """(N, 3) points or normals of a y-up mesh in the z-up frame (exact: a permutation and a sign)."""
+    """(N, 3) points or normals of a y-up mesh in the z-up frame (exact: a permutation and a
+    sign)."""
     a = np.asarray(points)
     return np.stack([a[:, 0], -a[:, 2], a[:, 1]], axis=1)
 
@@ -59,12 +61,15 @@ def bands_from_count(count: int, what: str = "coefficient array") -> int:
     """Inverse of num_coeffs; a clear error when `count` is not a perfect square."""
     bands = math.isqrt(int(count))
     if bands < 1 or bands * bands != count:
-        raise ValueError(f"{what}: {count} coefficients is not a square n^2 (expected 1, 4, 9, 16, ...)")
+        raise ValueError(
+            f"{what}: {count} coefficients is not a square n^2 (expected 1, 4, 9, 16, ...)"
+        )
     return bands
 
 
 def lm_of_index(i: int) -> tuple[int, int]:
-    """(l, m) of flat index i, as Python ints (also for numpy integers: they print as plain numbers)."""
+    """(l, m) of flat index i, as Python ints (also for numpy integers: they print as plain
+    numbers)."""
     i = int(i)
     l = math.isqrt(i)
     return l, i - l * (l + 1)

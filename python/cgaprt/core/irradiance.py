@@ -8,7 +8,8 @@ Factors, written out (C++ reference: runtime/include/cgaprt/prt/irradiance.hpp):
   A_l = 2 pi (-1)^(l/2 - 1) / ((l + 2)(l - 1)) * l! / (2^l ((l/2)!)^2)   (A_2 = pi/4, A_4 = -pi/24).
 - No Lambert 1/pi and no albedo are applied: diffuse outgoing radiance is B = albedo / pi * E.
   A constant radiance 1 gives E = pi and B = albedo. (Ramamoorthi-Hanrahan's 0.429043, 0.511664,
-  0.743125, 0.886227, 0.247708 are the same A_l folded into a quadratic form; three.js's light probes
+  0.743125, 0.886227, 0.247708 are the same A_l folded into a quadratic form; three.js's light
+  probes
   store L and apply the A_l when shading.)
 - The convolution scales whole bands, so it is the same with or without the Condon-Shortley phase;
   evaluating at normals needs the coefficients' convention (``cs_phase``).
@@ -16,6 +17,7 @@ Factors, written out (C++ reference: runtime/include/cgaprt/prt/irradiance.hpp):
 Windows (``window=``, width w defaulting to the number of bands): ``"hanning"``:
 (1 + cos(pi l / w)) / 2, ``"lanczos"``: sin(pi l / w) / (pi l / w), both 0 for l >= w.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -68,7 +70,9 @@ def _as_coeff_matrix(coeffs, what: str = "coeffs") -> tuple[np.ndarray, bool, in
     return np.ascontiguousarray(c.reshape(c.shape[0], -1)), scalar, bands
 
 
-def irradiance_coeffs(coeffs, window: str | None = None, *, window_width: float | None = None) -> np.ndarray:
+def irradiance_coeffs(
+    coeffs, window: str | None = None, *, window_width: float | None = None
+) -> np.ndarray:
     """SH coefficients of the irradiance E from radiance coefficients L: E_lm = A_l w_l L_lm.
 
     ``coeffs``: (n^2,) or (n^2, C) (e.g. (n^2, 3) RGB), float32 or float64; the result has the same
@@ -80,8 +84,15 @@ def irradiance_coeffs(coeffs, window: str | None = None, *, window_width: float 
     return out[:, 0] if scalar else out
 
 
-def irradiance_at(normals, coeffs, window: str | None = None, cs_phase: bool = False, *,
-                  window_width: float | None = None, threads: int = 0) -> np.ndarray:
+def irradiance_at(
+    normals,
+    coeffs,
+    window: str | None = None,
+    cs_phase: bool = False,
+    *,
+    window_width: float | None = None,
+    threads: int = 0,
+) -> np.ndarray:
     """Irradiance E(n) = sum_lm A_l w_l L_lm Y_lm(n) at normals, from RADIANCE coefficients L.
 
     ``normals``: (..., 3), normalised here (a zero normal is a ValueError); float32 or float64 (the
@@ -98,6 +109,13 @@ def irradiance_at(normals, coeffs, window: str | None = None, cs_phase: bool = F
     c, scalar, bands = _as_coeff_matrix(coeffs)
     c = np.ascontiguousarray(c, dtype=nrm.dtype)
     flat = np.ascontiguousarray(nrm.reshape(-1, 3))
-    out = _core._irradiance_at(flat, c, bands, validate.flag("cs_phase", cs_phase), _window_name(window), _width(window_width),
-                               validate.threads(threads))
+    out = _core._irradiance_at(
+        flat,
+        c,
+        bands,
+        validate.flag("cs_phase", cs_phase),
+        _window_name(window),
+        _width(window_width),
+        validate.threads(threads),
+    )
     return out.reshape(lead) if scalar else out.reshape(lead + (c.shape[1],))

@@ -3,7 +3,8 @@
 Conventions (cgaprt/core/conventions.py, cgaprt/core/rotor.py):
 - real orthonormal SH, index l(l+1)+m, z-up; ``cs_phase`` says which sign convention the
   coefficients use (False: no Condon-Shortley phase, the default; True: with it);
-- rotors are (w, x, y, z), R = w - x e23 - y e31 - z e12 (= quaternion; scipy from_quat([x, y, z, w]));
+- rotors are (w, x, y, z), R = w - x e23 - y e31 - z e12 (= quaternion; scipy from_quat([x, y, z,
+w]));
 - a rotation rotates the FUNCTION: the result represents g(s) = f(R^-1 s), so a light at
   direction d moves to R d.
 
@@ -14,6 +15,7 @@ Methods:
   README.md ("The paper, checked")). Kept only to reproduce and measure the paper.
 - ``"ivanic"``: the Ivanic-Ruedenberg recurrence in the runtime (baseline, any band count).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -61,10 +63,14 @@ def _as_sets(c: np.ndarray) -> tuple[np.ndarray, bool]:
             raise ValueError(f"coeffs with 3 axes must be (N, n^2, 3) RGB, got shape {c.shape}")
         bands_from_count(c.shape[1], "coeffs (N, n^2, 3)")
         return c, True
-    raise ValueError(f"coeffs must be (n^2,), (n^2, 3), (N, n^2) or (N, n^2, 3), got shape {c.shape}")
+    raise ValueError(
+        f"coeffs must be (n^2,), (n^2, 3), (N, n^2) or (N, n^2, 3), got shape {c.shape}"
+    )
 
 
-def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads: int = 0, out=None) -> np.ndarray:
+def rotate(
+    coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads: int = 0, out=None
+) -> np.ndarray:
     """Rotate SH coefficients: the result represents g(s) = f(R^-1 s).
 
     coeffs: (n^2,), (n^2, 3) RGB, (N, n^2) or (N, n^2, 3); float32 or float64 (kept; integers
@@ -94,11 +100,13 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
     if q.ndim == 2:
         if not batched and q.shape[0] != 1:
             raise ValueError(
-                f"rotor: an (N, 4) array needs N coefficient sets, got {q.shape[0]} rotors for one set of shape {c.shape}"
+                f"rotor: an (N, 4) array needs N coefficient sets, got {q.shape[0]} rotors for one "
+                f"set of shape {c.shape}"
             )
         if batched and q.shape[0] != sets.shape[0]:
             raise ValueError(
-                f"rotor: got {q.shape[0]} rotors for {sets.shape[0]} coefficient sets (need one (4,) rotor or N = {sets.shape[0]})"
+                f"rotor: got {q.shape[0]} rotors for {sets.shape[0]} coefficient sets (need one "
+                f"(4,) rotor or N = {sets.shape[0]})"
             )
     else:
         q = q.reshape(1, 4)
@@ -111,17 +119,30 @@ def rotate(coeffs, rotor, method: str = "exact", cs_phase: bool = False, threads
     sets = np.ascontiguousarray(sets)
     q = np.ascontiguousarray(q)
     if out is None:
-        return _core.rotate_sets(sets, q, method, validate.flag("cs_phase", cs_phase), int(threads)).reshape(c.shape)
-    if not (isinstance(out, np.ndarray) and out.shape == c.shape and out.dtype == c.dtype and out.flags.c_contiguous
-            and out.flags.writeable):
-        raise ValueError(f"out must be a writeable C-contiguous array of shape {c.shape} and dtype {c.dtype}, got "
-                         f"{type(out).__name__} {getattr(out, 'shape', '')} {getattr(out, 'dtype', '')}")
-    _core.rotate_sets(sets, q, method, validate.flag("cs_phase", cs_phase), int(threads), out.reshape(sets.shape))
+        return _core.rotate_sets(
+            sets, q, method, validate.flag("cs_phase", cs_phase), int(threads)
+        ).reshape(c.shape)
+    if not (
+        isinstance(out, np.ndarray)
+        and out.shape == c.shape
+        and out.dtype == c.dtype
+        and out.flags.c_contiguous
+        and out.flags.writeable
+    ):
+        raise ValueError(
+            f"out must be a writeable C-contiguous array of shape {c.shape} and dtype {c.dtype}, "
+            "got "
+            f"{type(out).__name__} {getattr(out, 'shape', '')} {getattr(out, 'dtype', '')}"
+        )
+    _core.rotate_sets(
+        sets, q, method, validate.flag("cs_phase", cs_phase), int(threads), out.reshape(sets.shape)
+    )
     return out
 
 
-def sh_rotation_matrix(rotor, bands: int, method: str = "exact", cs_phase: bool = False,
-                       dtype=np.float64) -> np.ndarray:
+def sh_rotation_matrix(
+    rotor, bands: int, method: str = "exact", cs_phase: bool = False, dtype=np.float64
+) -> np.ndarray:
     """The dense (n^2, n^2) block-diagonal matrix D of the rotation: rotate(c, rotor) == D @ c.
 
     Built in C++ as packed (2l+1)x(2l+1) blocks (layout documented in
@@ -136,7 +157,12 @@ def sh_rotation_matrix(rotor, bands: int, method: str = "exact", cs_phase: bool 
     q = as_rotor_array(rotor, "rotor")
     if q.shape != (4,):
         raise ValueError(f"rotor must be a single rotor (4,), got shape {q.shape}")
-    packed = _core.rotation_blocks(int(bands), np.ascontiguousarray(q, dtype=dtype), method, validate.flag("cs_phase", cs_phase))
+    packed = _core.rotation_blocks(
+        int(bands),
+        np.ascontiguousarray(q, dtype=dtype),
+        method,
+        validate.flag("cs_phase", cs_phase),
+    )
     return unpack_blocks(packed, int(bands))
 
 
@@ -147,8 +173,12 @@ def unpack_blocks(packed: np.ndarray, bands: int) -> np.ndarray:
     offset = 0
     for l in range(bands):
         size = 2 * l + 1
-        dense[l * l : l * l + size, l * l : l * l + size] = packed[offset : offset + size * size].reshape(size, size)
+        dense[l * l : l * l + size, l * l : l * l + size] = packed[
+            offset : offset + size * size
+        ].reshape(size, size)
         offset += size * size
     if offset != packed.shape[0]:
-        raise ValueError(f"packed blocks: expected {offset} values for {bands} bands, got {packed.shape[0]}")
+        raise ValueError(
+            f"packed blocks: expected {offset} values for {bands} bands, got {packed.shape[0]}"
+        )
     return dense

@@ -13,6 +13,7 @@ Convention (shared with runtime/include/cgaprt/rotation/rotor.hpp; see the paper
 - A Rotor is always unit: constructors normalise, and reject zero or non-finite input with a
   ValueError naming the argument. R and -R are the same rotation.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -45,12 +46,17 @@ def _normalise_rows(q: np.ndarray, name: str) -> np.ndarray:
     """Normalise (..., 4) rotor components; ValueError for zero or non-finite rows."""
     if not np.all(np.isfinite(q)):
         bad = np.argwhere(~np.all(np.isfinite(q.reshape(-1, 4)), axis=1)).ravel()
-        raise ValueError(f"{name}: rotor components must be finite (non-finite rotor at index {bad[:5].tolist()})")
+        raise ValueError(
+            f"{name}: rotor components must be finite (non-finite rotor at index "
+            f"{bad[:5].tolist()})"
+        )
     # Scale by the largest component first so huge or tiny rotors neither overflow nor underflow.
     scale = np.max(np.abs(q), axis=-1, keepdims=True)
     if np.any(scale == 0):
         bad = np.argwhere(scale.reshape(-1) == 0).ravel()
-        raise ValueError(f"{name}: a zero rotor is not a rotation (zero rotor at index {bad[:5].tolist()})")
+        raise ValueError(
+            f"{name}: a zero rotor is not a rotation (zero rotor at index {bad[:5].tolist()})"
+        )
     q = q / scale
     return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
@@ -63,25 +69,41 @@ def rotor_components(rotor, name: str = "rotor") -> np.ndarray:
     if isinstance(rotor, Rotor):
         return rotor.as_array()
     q = np.asarray(rotor)
-    if q.dtype == object or not (np.issubdtype(q.dtype, np.floating) or np.issubdtype(q.dtype, np.integer)):
-        raise ValueError(f"{name} must be a Rotor or a real (4,) / (N, 4) array of (w, x, y, z), got dtype {q.dtype}")
+    if q.dtype == object or not (
+        np.issubdtype(q.dtype, np.floating) or np.issubdtype(q.dtype, np.integer)
+    ):
+        raise ValueError(
+            f"{name} must be a Rotor or a real (4,) / (N, 4) array of (w, x, y, z), got dtype "
+            f"{q.dtype}"
+        )
     if q.ndim not in (1, 2) or q.shape[-1] != 4:
-        raise ValueError(f"{name} must be a Rotor or a (4,) / (N, 4) array of (w, x, y, z), got shape {q.shape}")
+        raise ValueError(
+            f"{name} must be a Rotor or a (4,) / (N, 4) array of (w, x, y, z), got shape {q.shape}"
+        )
     return q if q.dtype in (np.float32, np.float64) else q.astype(np.float64)
 
 
 def as_rotor_array(rotor, name: str = "rotor") -> np.ndarray:
-    """A `Rotor`, a (4,) or an (N, 4) array-like of (w, x, y, z) -> normalised float64 (4,) or (N, 4)."""
+    """A `Rotor`, a (4,) or an (N, 4) array-like of (w, x, y, z) -> normalised float64 (4,) or (N,
+    4)."""
     return _normalise_rows(rotor_components(rotor, name).astype(np.float64), name)
 
 
 class Rotor:
-    """A unit rotor R = w - x e23 - y e31 - z e12 (= the quaternion (w, x, y, z)); see the module doc."""
+    """A unit rotor R = w - x e23 - y e31 - z e12 (= the quaternion (w, x, y, z)); see the module
+    doc."""
 
     __slots__ = ("_q",)
 
     def __init__(self, w=1.0, x=0.0, y=0.0, z=0.0):
-        q = np.array([_finite_scalar(w, "w"), _finite_scalar(x, "x"), _finite_scalar(y, "y"), _finite_scalar(z, "z")])
+        q = np.array(
+            [
+                _finite_scalar(w, "w"),
+                _finite_scalar(x, "x"),
+                _finite_scalar(y, "y"),
+                _finite_scalar(z, "z"),
+            ]
+        )
         self._q = _normalise_rows(q, "Rotor")
         self._q.setflags(write=False)
 
@@ -127,7 +149,8 @@ class Rotor:
 
     @classmethod
     def from_matrix(cls, m, tolerance: float = 1e-4) -> Rotor:
-        """From a proper rotation matrix (3x3, acting on column vectors). It must be orthonormal with
+        """From a proper rotation matrix (3x3, acting on column vectors). It must be orthonormal
+        with
         determinant +1 to within `tolerance` (max |M^T M - I| and |det M - 1|)."""
         a = np.asarray(m, dtype=np.float64)
         if a.shape != (3, 3):
@@ -136,10 +159,15 @@ class Rotor:
             raise ValueError("matrix entries must be finite")
         err = np.max(np.abs(a.T @ a - np.eye(3)))
         if err > tolerance:
-            raise ValueError(f"matrix is not orthonormal (max |M^T M - I| = {err:.3g} > {tolerance})")
+            raise ValueError(
+                f"matrix is not orthonormal (max |M^T M - I| = {err:.3g} > {tolerance})"
+            )
         det = np.linalg.det(a)
         if abs(det - 1) > tolerance:
-            raise ValueError(f"matrix has determinant {det:.6g}; a rotation needs +1 (reflections are not rotors)")
+            raise ValueError(
+                f"matrix has determinant {det:.6g}; a rotation needs +1 (reflections are not "
+                "rotors)"
+            )
         tr = np.trace(a)
         # Shepperd: use the largest of 4w^2, 4x^2, 4y^2, 4z^2 as the pivot (no cancellation).
         if tr >= a[0, 0] and tr >= a[1, 1] and tr >= a[2, 2]:
@@ -195,7 +223,8 @@ class Rotor:
         return Rotor(*self._q)
 
     def slerp(self, other: Rotor, t) -> Rotor:
-        """Spherical linear interpolation along the shorter arc from self (t = 0) to other (t = 1)."""
+        """Spherical linear interpolation along the shorter arc from self (t = 0) to other (t =
+        1)."""
         if not isinstance(other, Rotor):
             raise ValueError(f"other must be a Rotor, got {type(other).__name__}")
         t = _finite_scalar(t, "t")

@@ -1,10 +1,12 @@
-"""Argument checks shared by every public function: type, range and finiteness, before any allocation
+"""Argument checks shared by every public function: type, range and finiteness, before any
+allocation
 or C++ call. Each raises ValueError naming the argument, the value given and what is allowed.
 
 Booleans are not integers here (``bands=True`` is refused), integral floats are not integers either
 (``bands=2.5`` or ``2.0`` is refused rather than truncated), and a flag must be a real bool (numpy's
 included): ``cs_phase="no"`` is refused instead of reading as true.
 """
+
 from __future__ import annotations
 
 import numbers
@@ -33,8 +35,13 @@ def integer(name: str, value, lo: int, hi: int | None = None, why: str = "") -> 
 
 def bands(value, max_bands: int | None = None) -> int:
     """A band count this build has kernels for (1..cgaprt.MAX_BANDS)."""
-    return integer("bands", value, 1, MAX_BANDS if max_bands is None else max_bands,
-                   " (this build's kernels; rebuild with CGAPRT_BANDS for more)")
+    return integer(
+        "bands",
+        value,
+        1,
+        MAX_BANDS if max_bands is None else max_bands,
+        " (this build's kernels; rebuild with CGAPRT_BANDS for more)",
+    )
 
 
 def threads(value) -> int:
@@ -59,17 +66,20 @@ def number(name: str, value, lo: float | None = None, hi: float | None = None) -
     if v != v or v in (float("inf"), float("-inf")):
         raise ValueError(f"{name} must be finite, got {value!r}")
     if (lo is not None and v < lo) or (hi is not None and v > hi):
-        allowed = (f">= {lo}" if hi is None else f"<= {hi}" if lo is None else f"in [{lo}, {hi}]")
+        allowed = f">= {lo}" if hi is None else f"<= {hi}" if lo is None else f"in [{lo}, {hi}]"
         raise ValueError(f"{name} must be {allowed}, got {value!r}")
     return v
 
 
 def memory(name: str, nbytes: int, what: str) -> None:
-    """Refuses a request whose result alone would not fit in this machine's memory (before allocating)."""
+    """Refuses a request whose result alone would not fit in this machine's memory (before
+    allocating)."""
     total = _physical_memory()
     if total and nbytes > total:
-        raise ValueError(f"{name}: {what} needs {nbytes / 2**30:.1f} GiB, more than this machine's "
-                         f"{total / 2**30:.1f} GiB of memory")
+        raise ValueError(
+            f"{name}: {what} needs {nbytes / 2**30:.1f} GiB, more than this machine's "
+            f"{total / 2**30:.1f} GiB of memory"
+        )
 
 
 def _physical_memory() -> int:

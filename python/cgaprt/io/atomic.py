@@ -1,6 +1,7 @@
 """Atomic file output: every file cgaprt writes goes to a temporary file in the destination's
 directory first and is renamed over the destination only when complete, so a failed command
 never leaves a partial or half-written output behind."""
+
 from __future__ import annotations
 
 import contextlib
@@ -25,7 +26,9 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     dest = Path(path)
     parent = dest.parent if str(dest.parent) else Path(".")
     if not parent.is_dir():
-        raise FileNotFoundError(f"output directory {str(parent)!r} does not exist (for {str(dest)!r})")
+        raise FileNotFoundError(
+            f"output directory {str(parent)!r} does not exist (for {str(dest)!r})"
+        )
     fd, tmp = tempfile.mkstemp(prefix=f".{dest.name}.", suffix=".tmp" + dest.suffix, dir=parent)
     os.close(fd)
     tmp_path = Path(tmp)
@@ -62,7 +65,9 @@ def staged_directory(out_dir: str | os.PathLike) -> Iterator[Path]:
     dest = Path(out_dir)
     parent = dest.parent if str(dest.parent) else Path(".")
     if not parent.is_dir():
-        raise FileNotFoundError(f"parent directory {str(parent)!r} of output {str(dest)!r} does not exist")
+        raise FileNotFoundError(
+            f"parent directory {str(parent)!r} of output {str(dest)!r} does not exist"
+        )
     if dest.exists() and not dest.is_dir():
         raise FileExistsError(f"output {str(dest)!r} exists and is not a directory")
     stage = Path(tempfile.mkdtemp(prefix=f".{dest.name}.staging.", dir=parent))

@@ -8,17 +8,21 @@ marked (required) are required on reading:
       "version": 1,                                 (required)
       "bands": 3,                                   (required) n; there are n^2 rows
       "cs_phase": false,                            (required) true = with the Condon-Shortley phase
-                                                    (odd-m coefficients negated, as in DirectXMath and
+                                                    (odd-m coefficients negated, as in DirectXMath
+                                                    and
                                                     the paper's Table 2); false = without (three.js,
                                                     sphericart, cgaprt's default)
       "index_order": "l(l+1)+m",                    (required) flat index; band 1 is (y, z, x)
       "up_axis": "z",                               (required) theta measured from +z
       "normalization": "orthonormal",               integral of Y_i Y_j over the sphere = delta_ij
       "channels": ["r", "g", "b"],
-      "coefficients": [[r, g, b], ...],             (required) n^2 rows of 3 finite numbers, i.e. (n^2, 3);
-                                                    row i is the coefficient of Y_i (radiance units of the source)
+      "coefficients": [[r, g, b], ...],             (required) n^2 rows of 3 finite numbers, i.e.
+      (n^2, 3);
+                                                    row i is the coefficient of Y_i (radiance units
+                                                    of the source)
       "source": "...",                              free text: where the coefficients came from
-      "rotation": {"rotor_wxyz": [w, x, y, z], "method": "exact"}   optional: applied rotations, in order
+      "rotation": {"rotor_wxyz": [w, x, y, z], "method": "exact"}   optional: applied rotations, in
+      order
     }
 
 The rotor is (w, x, y, z) meaning R = w - x e23 - y e31 - z e12 (the quaternion; see the
@@ -26,6 +30,7 @@ README's "Conventions"), and rotations rotate the function: g(s) = f(R^-1 s).
 Only index_order "l(l+1)+m" and up_axis "z" are accepted on reading (they are the only ones
 cgaprt writes); a file in another convention gets a clear error instead of silently wrong light.
 """
+
 from __future__ import annotations
 
 import json
@@ -107,14 +112,21 @@ def from_dict(d: Any, what: str = "coefficient file") -> Coefficients:
     if d.get("format") != FORMAT:
         raise ValueError(f"{what}: 'format' must be {FORMAT!r}, got {d.get('format')!r}")
     if d.get("version") != VERSION:
-        raise ValueError(f"{what}: unsupported version {d.get('version')!r} (this cgaprt reads {VERSION})")
+        raise ValueError(
+            f"{what}: unsupported version {d.get('version')!r} (this cgaprt reads {VERSION})"
+        )
     for key in ("bands", "cs_phase", "index_order", "up_axis", "coefficients"):
         if key not in d:
             raise ValueError(f"{what}: missing key {key!r}")
     if d["index_order"] != INDEX_ORDER:
-        raise ValueError(f"{what}: index_order {d['index_order']!r} is not supported (only {INDEX_ORDER!r})")
+        raise ValueError(
+            f"{what}: index_order {d['index_order']!r} is not supported (only {INDEX_ORDER!r})"
+        )
     if d["up_axis"] != UP_AXIS:
-        raise ValueError(f"{what}: up_axis {d['up_axis']!r} is not supported (only {UP_AXIS!r}; rotate the light first)")
+        raise ValueError(
+            f"{what}: up_axis {d['up_axis']!r} is not supported (only {UP_AXIS!r}; rotate the "
+            "light first)"
+        )
     if not isinstance(d["cs_phase"], bool):
         raise ValueError(f"{what}: 'cs_phase' must be true or false, got {d['cs_phase']!r}")
     bands = d["bands"]
@@ -122,19 +134,25 @@ def from_dict(d: Any, what: str = "coefficient file") -> Coefficients:
         raise ValueError(f"{what}: 'bands' must be a positive integer, got {bands!r}")
     rows = d["coefficients"]
     if not isinstance(rows, list) or not all(
-        isinstance(r, list) and len(r) == 3 and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in r)
+        isinstance(r, list)
+        and len(r) == 3
+        and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in r)
         for r in rows
     ):
         raise ValueError(f"{what}: 'coefficients' must be a list of [r, g, b] number triples")
     if len(rows) != bands * bands:
-        raise ValueError(f"{what}: {len(rows)} coefficient rows but bands = {bands} needs {bands * bands}")
+        raise ValueError(
+            f"{what}: {len(rows)} coefficient rows but bands = {bands} needs {bands * bands}"
+        )
     coeffs = np.array(rows, dtype=np.float64).reshape(bands * bands, 3)
     if not np.all(np.isfinite(coeffs)):
         raise ValueError(f"{what}: coefficients contain NaN or infinite values")
     rotations = d.get("rotation", [])
     if not isinstance(rotations, list):
         raise ValueError(f"{what}: 'rotation' must be a list")
-    return Coefficients(coeffs=coeffs, cs_phase=d["cs_phase"], source=str(d.get("source", "")), rotations=rotations)
+    return Coefficients(
+        coeffs=coeffs, cs_phase=d["cs_phase"], source=str(d.get("source", "")), rotations=rotations
+    )
 
 
 def _reject_constant(name: str) -> None:

@@ -26,6 +26,7 @@ positions are the original file's.
 EXT_lights_image_based is not written: it requires prefiltered specular cube maps, and the one
 reader of it (Babylon.js) could not be run here to check its irradiance convention.
 """
+
 from __future__ import annotations
 
 import json
@@ -60,7 +61,8 @@ _GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
 
 
 def _unit(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Unit rows, and the mask of zero rows (given +z, +y once in the glTF frame: glTF needs unit normals)."""
+    """Unit rows, and the mask of zero rows (given +z, +y once in the glTF frame: glTF needs unit
+    normals)."""
     length = np.linalg.norm(n, axis=1)
     bad = ~(length > 1e-30)
     out = np.where(bad[:, None], np.array([0.0, 0.0, 1.0]), n / np.where(bad, 1.0, length)[:, None])
@@ -79,10 +81,16 @@ class _Builder:
         a = np.ascontiguousarray(data, dtype=_COMPONENT[component])
         width = 1 if a.ndim == 1 else a.shape[1]
         self.blob.extend(b"\0" * (-len(self.blob) % 4))
-        self.views.append({"buffer": 0, "byteOffset": len(self.blob), "byteLength": a.nbytes, "target": target})
+        self.views.append(
+            {"buffer": 0, "byteOffset": len(self.blob), "byteLength": a.nbytes, "target": target}
+        )
         self.blob.extend(a.tobytes())
-        acc = {"bufferView": len(self.views) - 1, "componentType": component, "count": int(a.shape[0]),
-               "type": _TYPES[width]}
+        acc = {
+            "bufferView": len(self.views) - 1,
+            "componentType": component,
+            "count": int(a.shape[0]),
+            "type": _TYPES[width],
+        }
         if minmax:
             cols = a.reshape(a.shape[0], width)
             acc["min"] = [v.item() for v in cols.min(axis=0)]
@@ -93,20 +101,31 @@ class _Builder:
 
 def _transfer_groups(t: np.ndarray) -> list[np.ndarray]:
     """(V, n^2) -> the column groups of the _PRT_T attributes (4 wide, the last 1-4)."""
-    return [t[:, i:i + 4] if t.shape[1] - i > 1 else t[:, i] for i in range(0, t.shape[1], 4)]
+    return [t[:, i : i + 4] if t.shape[1] - i > 1 else t[:, i] for i in range(0, t.shape[1], 4)]
 
 
 def _light_doc(light: Coefficients) -> dict:
     rgb = to_y_up(light.in_convention(cs_phase=False))
-    return {"format": "cgaprt-sh-light", "version": 1, "bands": light.bands, "cs_phase": False,
-            "quantity": "radiance", "frame": "glTF (y-up)",
-            "index_order": "l(l+1)+m", "normalization": "orthonormal",
-            "coefficients": [[float(v) for v in row] for row in rgb], "source": light.source}
+    return {
+        "format": "cgaprt-sh-light",
+        "version": 1,
+        "bands": light.bands,
+        "cs_phase": False,
+        "quantity": "radiance",
+        "frame": "glTF (y-up)",
+        "index_order": "l(l+1)+m",
+        "normalization": "orthonormal",
+        "coefficients": [[float(v) for v in row] for row in rgb],
+        "source": light.source,
+    }
 
 
-def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None = None, name: str | None = None) -> Path:
+def export_gltf(
+    path, mesh: Mesh, transfer: Transfer, light: Coefficients | None = None, name: str | None = None
+) -> Path:
     """Write ``mesh`` with its baked ``transfer`` (and optionally the light) as glTF 2.0 (module
-    docstring). ``mesh`` is in the frame of its file; the transfer's ``mesh_up`` (z unless baked with
+    docstring). ``mesh`` is in the frame of its file; the transfer's ``mesh_up`` (z unless baked
+    with
     --up y) says how it was turned into the bake's z-up frame, and its mesh hash must match.
     ``path`` ends in ``.glb`` (one binary file) or ``.gltf`` (JSON plus ``<stem>.bin``); written
     atomically. Returns the path."""
@@ -117,43 +136,74 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
     if not isinstance(mesh, Mesh):
         raise ValueError("mesh: expected a cgaprt.Mesh (cgaprt.load_mesh)")
     if not isinstance(transfer, Transfer):
-        raise ValueError("transfer: expected a cgaprt.Transfer (cgaprt.load_transfer or bake(return_info=True))")
+        raise ValueError(
+            "transfer: expected a cgaprt.Transfer (cgaprt.load_transfer or bake(return_info=True))"
+        )
     up = transfer.info.get("mesh_up", "z")
     z_up = to_z_up(Mesh(np.asarray(mesh.vertices, np.float64), mesh.faces, mesh.normals), up)
     if z_up.vertices.shape[0] != transfer.vertex_count:
-        raise ValueError(f"transfer: baked for {transfer.vertex_count} vertices, the mesh has {z_up.vertices.shape[0]}")
+        raise ValueError(
+            f"transfer: baked for {transfer.vertex_count} vertices, the mesh has "
+            f"{z_up.vertices.shape[0]}"
+        )
     h = mesh_hash(z_up.vertices, z_up.faces)
     if h != transfer.info.get("mesh_hash"):
-        raise ValueError(f"transfer: mesh hash mismatch (transfer {str(transfer.info.get('mesh_hash'))[:19]}..., "
-                         f"mesh {h[:19]}... with up={up}): it was baked for another mesh")
+        raise ValueError(
+            "transfer: mesh hash mismatch (transfer "
+            f"{str(transfer.info.get('mesh_hash'))[:19]}..., "
+            f"mesh {h[:19]}... with up={up}): it was baked for another mesh"
+        )
     if not np.all(np.isfinite(transfer.coeffs)):
         raise ValueError("transfer: contains NaN or infinite values")
     if light is not None and not isinstance(light, Coefficients):
         raise ValueError("light: expected cgaprt.Coefficients (cgaprt.read_coefficients)")
     bands = bands_from_count(transfer.coeffs.shape[1], "transfer")
-    # The normals the bake used: the runtime's own (the file's, else area-weighted from the faces), after
+    # The normals the bake used: the runtime's own (the file's, else area-weighted from the faces),
+    # after
     # the bake's repairs when it made them (older transfer files record none: as given).
-    _, prepared = prepare(np.ascontiguousarray(z_up.vertices, np.float32), np.ascontiguousarray(z_up.faces, np.int64),
-                          None if z_up.normals is None else np.ascontiguousarray(z_up.normals, np.float32),
-                          repair=bool(transfer.info.get("mesh_checks", {}).get("repaired", False)))
-    normals, missing = _unit(np.asarray(prepared.normals, dtype=np.float64))  # vertices without one get +z
+    _, prepared = prepare(
+        np.ascontiguousarray(z_up.vertices, np.float32),
+        np.ascontiguousarray(z_up.faces, np.int64),
+        None if z_up.normals is None else np.ascontiguousarray(z_up.normals, np.float32),
+        repair=bool(transfer.info.get("mesh_checks", {}).get("repaired", False)),
+    )
+    normals, missing = _unit(
+        np.asarray(prepared.normals, dtype=np.float64)
+    )  # vertices without one get +z
     normal_source = "computed (area-weighted)" if prepared.normals_computed else "file"
 
     info = transfer.info
     extras = {
-        "format": EXTRAS_FORMAT, "version": EXTRAS_VERSION,
-        "bands": bands, "coefficients": bands * bands, "channels": 1,
+        "format": EXTRAS_FORMAT,
+        "version": EXTRAS_VERSION,
+        "bands": bands,
+        "coefficients": bands * bands,
+        "channels": 1,
         "attributes": [f"{PRT_ATTRIBUTE_PREFIX}{k}" for k in range((bands * bands + 3) // 4)],
-        "packing": f"coefficient i = l(l+1)+m is component i % 4 of {PRT_ATTRIBUTE_PREFIX}{{i // 4}}",
+        "packing": (
+            f"coefficient i = l(l+1)+m is component i % 4 of {PRT_ATTRIBUTE_PREFIX}{{i // 4}}"
+        ),
         "cs_phase": bool(transfer.cs_phase),
-        "sh_basis": "real orthonormal spherical harmonics (integral of Y_i Y_j = delta_ij), index l(l+1)+m",
-        "frame": "glTF world (y-up), also for meshes under a transformed node; transfer rotated exactly from "
-                 "the bake's z-up frame by (x, y, z) -> (x, z, -y)",
+        "sh_basis": (
+            "real orthonormal spherical harmonics (integral of Y_i Y_j = delta_ij), index l(l+1)+m"
+        ),
+        "frame": (
+            "glTF world (y-up), also for meshes under a transformed node; transfer rotated exactly"
+            " from the bake's z-up frame by (x, y, z) -> (x, z, -y)"
+        ),
         "baked_up": up,
-        "shading": "outgoing radiance (per RGB channel) = dot(T, L), L the light's radiance SH coefficients in this frame",
-        "albedo_in_transfer": True, "inv_pi_in_transfer": True, "albedo": info.get("albedo"),
-        "mode": info.get("mode"), "samples": info.get("samples"), "bounces": info.get("bounces"),
-        "seed": info.get("seed"), "mesh_hash": info.get("mesh_hash"),
+        "shading": (
+            "outgoing radiance (per RGB channel) = dot(T, L), L the "
+            "light's radiance SH coefficients in this frame"
+        ),
+        "albedo_in_transfer": True,
+        "inv_pi_in_transfer": True,
+        "albedo": info.get("albedo"),
+        "mode": info.get("mode"),
+        "samples": info.get("samples"),
+        "bounces": info.get("bounces"),
+        "seed": info.get("seed"),
+        "mesh_hash": info.get("mesh_hash"),
         "source_mesh": os.path.basename(mesh.source) if mesh.source else None,
         "normals": normal_source,
     }
@@ -165,8 +215,15 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
     f4 = np.eye(4)
     f4[:3, :3] = Y_UP_MATRIX @ _up_rotation(up)  # a rotation: its inverse is its transpose
     parts = [MeshPart.from_dict(p) for p in info.get("parts", [])] or [
-        MeshPart(name or (Path(mesh.source).stem if mesh.source else "mesh"), 0, world.shape[0], 0,
-                 z_up.faces.shape[0], tuple(np.eye(4).reshape(-1)))]
+        MeshPart(
+            name or (Path(mesh.source).stem if mesh.source else "mesh"),
+            0,
+            world.shape[0],
+            0,
+            z_up.faces.shape[0],
+            tuple(np.eye(4).reshape(-1)),
+        )
+    ]
     faces_all = np.asarray(z_up.faces, dtype=np.int64)
     b = _Builder()
     nodes, meshes = [], []
@@ -179,22 +236,34 @@ def export_gltf(path, mesh: Mesh, transfer: Transfer, light: Coefficients | None
         inv = np.linalg.inv(node_m)
         local = world[vs] @ inv[:3, :3].T + inv[:3, 3]
         local_n, _ = _unit(world_n[vs] @ node_m[:3, :3])  # normals map by the inverse transpose
-        attributes = {"POSITION": b.add(local, _FLOAT, _ARRAY_BUFFER, minmax=True),
-                      "NORMAL": b.add(local_n, _FLOAT, _ARRAY_BUFFER)}
+        attributes = {
+            "POSITION": b.add(local, _FLOAT, _ARRAY_BUFFER, minmax=True),
+            "NORMAL": b.add(local_n, _FLOAT, _ARRAY_BUFFER),
+        }
         for k, group in enumerate(_transfer_groups(t_y[vs])):
             attributes[extras["attributes"][k]] = b.add(group, _FLOAT, _ARRAY_BUFFER)
         part_faces = faces_all[fs] - part.vertex_start
         if part_faces.size and (part_faces.min() < 0 or part_faces.max() >= part.vertex_count):
-            raise ValueError(f"transfer parts: faces of {part.name!r} use vertices outside its range")
+            raise ValueError(
+                f"transfer parts: faces of {part.name!r} use vertices outside its range"
+            )
         index_type = _USHORT if part.vertex_count <= 65535 else _UINT
         indices = b.add(part_faces.reshape(-1), index_type, _ELEMENT_ARRAY_BUFFER)
-        mesh_extras = dict(extras, vertices_without_normal=int(missing[vs].sum()),
-                           first_vertex=part.vertex_start)
-        meshes.append({"name": part.name, "primitives": [{"attributes": attributes, "indices": indices, "mode": 4}],
-                       "extras": {"cgaprt": mesh_extras}})
+        mesh_extras = dict(
+            extras, vertices_without_normal=int(missing[vs].sum()), first_vertex=part.vertex_start
+        )
+        meshes.append(
+            {
+                "name": part.name,
+                "primitives": [{"attributes": attributes, "indices": indices, "mode": 4}],
+                "extras": {"cgaprt": mesh_extras},
+            }
+        )
         node: dict[str, Any] = {"mesh": len(meshes) - 1, "name": part.name}
         if not np.allclose(node_m, np.eye(4), rtol=0, atol=1e-12):
-            node["matrix"] = [float(v) for v in node_m.T.reshape(-1)]  # glTF matrices are column-major
+            node["matrix"] = [
+                float(v) for v in node_m.T.reshape(-1)
+            ]  # glTF matrices are column-major
         nodes.append(node)
     scene: dict[str, Any] = {"nodes": list(range(len(nodes)))}
     if light is not None:
@@ -229,8 +298,13 @@ def _glb(doc: dict, blob: bytes) -> bytes:
     js += b" " * (-len(js) % 4)
     blob += b"\0" * (-len(blob) % 4)
     total = 12 + 8 + len(js) + 8 + len(blob)
-    return (struct.pack("<III", _GLB_MAGIC, 2, total) + struct.pack("<II", len(js), _JSON_CHUNK) + js
-            + struct.pack("<II", len(blob), _BIN_CHUNK) + blob)
+    return (
+        struct.pack("<III", _GLB_MAGIC, 2, total)
+        + struct.pack("<II", len(js), _JSON_CHUNK)
+        + js
+        + struct.pack("<II", len(blob), _BIN_CHUNK)
+        + blob
+    )
 
 
 def _load(path: Path) -> tuple[dict, bytes]:
@@ -240,13 +314,18 @@ def _load(path: Path) -> tuple[dict, bytes]:
             raise ValueError(f"{path}: truncated GLB header")
         _, version, total = struct.unpack_from("<III", data, 0)
         if version != 2 or total > len(data):
-            raise ValueError(f"{path}: GLB version {version} / length {total} (file {len(data)} bytes) is not a valid glTF 2.0 binary")
+            raise ValueError(
+                f"{path}: GLB version {version} / length {total} (file {len(data)} bytes) is not a "
+                "valid glTF 2.0 binary"
+            )
         chunks, offset = {}, 12
         while offset + 8 <= total:
             length, kind = struct.unpack_from("<II", data, offset)
             if offset + 8 + length > total:
-                raise ValueError(f"{path}: GLB chunk at byte {offset} runs past the end of the file")
-            chunks.setdefault(kind, data[offset + 8: offset + 8 + length])
+                raise ValueError(
+                    f"{path}: GLB chunk at byte {offset} runs past the end of the file"
+                )
+            chunks.setdefault(kind, data[offset + 8 : offset + 8 + length])
             offset += 8 + length
         if _JSON_CHUNK not in chunks:
             raise ValueError(f"{path}: GLB without a JSON chunk")
@@ -268,7 +347,9 @@ def _accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
     start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
     count = acc["count"] * width
     if start + count * dtype.itemsize > len(blob) or "byteStride" in view:
-        raise ValueError(f"accessor {index}: outside the buffer or interleaved (not a cgaprt export)")
+        raise ValueError(
+            f"accessor {index}: outside the buffer or interleaved (not a cgaprt export)"
+        )
     a = np.frombuffer(blob, dtype=dtype, count=count, offset=start)
     return a.reshape(acc["count"], width) if width > 1 else a
 
@@ -276,9 +357,11 @@ def _accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
 def read_gltf(path) -> dict:
     """Read back a file written by export_gltf. Returns ``meshes``, one dict per node (``name``,
     ``matrix`` (4x4 world, row-major), local ``positions`` and ``normals``, ``faces``, ``transfer``
-    (V, n^2, glTF world frame), ``info`` (its extras)), and the scene concatenated in the node order:
+    (V, n^2, glTF world frame), ``info`` (its extras)), and the scene concatenated in the node
+    order:
     world ``positions`` (V, 3), ``faces`` (F, 3), ``transfer``, ``info`` (the first mesh's) and
-    ``light`` (the scene's cgaprt_light or None). ValueError naming the file when it is not such a file."""
+    ``light`` (the scene's cgaprt_light or None). ValueError naming the file when it is not such a
+    file."""
     path = Path(os.fspath(path))
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such glTF file")
@@ -291,23 +374,41 @@ def read_gltf(path) -> dict:
             prim, info = m["primitives"][0], m["extras"]["cgaprt"]
             attrs = prim["attributes"]
             groups = [_accessor(doc, blob, attrs[n]) for n in info["attributes"]]
-            transfer = np.column_stack([g.reshape(g.shape[0], -1) for g in groups]).astype(np.float64)
+            transfer = np.column_stack([g.reshape(g.shape[0], -1) for g in groups]).astype(
+                np.float64
+            )
             if transfer.shape[1] != info.get("coefficients"):
-                raise ValueError(f"{transfer.shape[1]} transfer columns, the extras say {info.get('coefficients')}")
-            matrix = np.array(nd.get("matrix", np.eye(4).reshape(-1)), dtype=np.float64).reshape(4, 4).T
-            meshes.append({"name": m.get("name"), "matrix": matrix, "info": info, "transfer": transfer,
-                           "positions": _accessor(doc, blob, attrs["POSITION"]).astype(np.float64),
-                           "normals": _accessor(doc, blob, attrs["NORMAL"]).astype(np.float64),
-                           "faces": _accessor(doc, blob, prim["indices"]).astype(np.int64).reshape(-1, 3)})
+                raise ValueError(
+                    f"{transfer.shape[1]} transfer columns, the extras say "
+                    f"{info.get('coefficients')}"
+                )
+            matrix = (
+                np.array(nd.get("matrix", np.eye(4).reshape(-1)), dtype=np.float64).reshape(4, 4).T
+            )
+            meshes.append(
+                {
+                    "name": m.get("name"),
+                    "matrix": matrix,
+                    "info": info,
+                    "transfer": transfer,
+                    "positions": _accessor(doc, blob, attrs["POSITION"]).astype(np.float64),
+                    "normals": _accessor(doc, blob, attrs["NORMAL"]).astype(np.float64),
+                    "faces": _accessor(doc, blob, prim["indices"]).astype(np.int64).reshape(-1, 3),
+                }
+            )
         light = doc["scenes"][doc.get("scene", 0)].get("extras", {}).get("cgaprt_light")
     except (KeyError, IndexError, TypeError, ValueError, UnicodeDecodeError, struct.error) as exc:
-        raise ValueError(f"{path}: not a glTF file written by cgaprt export ({type(exc).__name__}: {exc})") from None
+        raise ValueError(
+            f"{path}: not a glTF file written by cgaprt export ({type(exc).__name__}: {exc})"
+        ) from None
     if not meshes:
         raise ValueError(f"{path}: no meshes in the scene")
     offsets = np.cumsum([0] + [len(m["positions"]) for m in meshes])
     return {
         "meshes": meshes,
-        "positions": np.concatenate([m["positions"] @ m["matrix"][:3, :3].T + m["matrix"][:3, 3] for m in meshes]),
+        "positions": np.concatenate(
+            [m["positions"] @ m["matrix"][:3, :3].T + m["matrix"][:3, 3] for m in meshes]
+        ),
         "faces": np.concatenate([m["faces"] + o for m, o in zip(meshes, offsets)]),
         "transfer": np.concatenate([m["transfer"] for m in meshes]),
         "info": meshes[0]["info"],

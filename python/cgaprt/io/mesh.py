@@ -14,6 +14,7 @@ a transfer can be split per mesh and ``export`` can write the nodes back.
 Vertex normals from the file are kept when trimesh reports them (OBJ ``vn``, PLY ``nx ny nz``,
 glTF ``NORMAL``); otherwise ``normals`` is None and the bake computes area-weighted normals.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -29,7 +30,16 @@ import numpy as np
 
 from ..core.conventions import UP_AXES, z_up_from_y_up
 
-__all__ = ["Mesh", "MeshPart", "load_mesh", "mesh_hash", "as_mesh_arrays", "checked_mesh", "to_z_up", "default_up"]
+__all__ = [
+    "Mesh",
+    "MeshPart",
+    "load_mesh",
+    "mesh_hash",
+    "as_mesh_arrays",
+    "checked_mesh",
+    "to_z_up",
+    "default_up",
+]
 
 _TRIMESH_TYPES = {"obj", "ply", "stl", "glb", "gltf", "off"}
 MAX_GZ_BYTES = 4 << 30  # a gzip bomb is refused once this much is decompressed
@@ -39,7 +49,8 @@ MAX_GZ_BYTES = 4 << 30  # a gzip bomb is refused once this much is decompressed
 class MeshPart:
     """One geometry instance of a scene file inside the flattened Mesh: vertices
     [vertex_start, vertex_start + vertex_count) and faces [face_start, face_start + face_count);
-    ``matrix`` is its node's world transform (4x4, row-major, applied to the file's local vertices)."""
+    ``matrix`` is its node's world transform (4x4, row-major, applied to the file's local
+    vertices)."""
 
     name: str
     vertex_start: int
@@ -49,19 +60,33 @@ class MeshPart:
     matrix: tuple  # 16 floats, row-major
 
     def to_dict(self) -> dict:
-        return {"name": self.name, "vertex_start": self.vertex_start, "vertex_count": self.vertex_count,
-                "face_start": self.face_start, "face_count": self.face_count, "matrix": list(self.matrix)}
+        return {
+            "name": self.name,
+            "vertex_start": self.vertex_start,
+            "vertex_count": self.vertex_count,
+            "face_start": self.face_start,
+            "face_count": self.face_count,
+            "matrix": list(self.matrix),
+        }
 
     @classmethod
     def from_dict(cls, d: dict) -> "MeshPart":
-        return cls(str(d["name"]), int(d["vertex_start"]), int(d["vertex_count"]), int(d["face_start"]),
-                   int(d["face_count"]), tuple(float(v) for v in d["matrix"]))
+        return cls(
+            str(d["name"]),
+            int(d["vertex_start"]),
+            int(d["vertex_count"]),
+            int(d["face_start"]),
+            int(d["face_count"]),
+            tuple(float(v) for v in d["matrix"]),
+        )
 
 
 @dataclass(frozen=True, eq=False)
 class Mesh:
-    """A triangle mesh: the one mesh type of cgaprt (load_mesh, the built-in meshes of cgaprt.apps.assets,
-    the command line's mesh arguments). ``normals`` is None when the file had none (the bake computes
+    """A triangle mesh: the one mesh type of cgaprt (load_mesh, the built-in meshes of
+    cgaprt.apps.assets,
+    the command line's mesh arguments). ``normals`` is None when the file had none (the bake
+    computes
     them). load_mesh gives float32 vertices and normals and int64 faces; the built-in meshes are
     float64 with int32 faces (the bake and mesh_hash convert)."""
 
@@ -70,7 +95,9 @@ class Mesh:
     normals: np.ndarray | None = None  # (V, 3) or None
     source: str | None = None  # the file it came from
     parts: tuple = ()  # MeshPart per geometry instance of a scene file (empty for a single mesh)
-    up: str = "z"  # the file's up axis; "y": vertices and normals were turned z-up (load_mesh(up="y"))
+    up: str = (
+        "z"  # the file's up axis; "y": vertices and normals were turned z-up (load_mesh(up="y"))
+    )
 
     @property
     def vertex_count(self) -> int:
@@ -83,8 +110,10 @@ class Mesh:
 
 
 def mesh_hash(vertices, faces) -> str:
-    """``"sha256:<hex>"`` of the vertices as little-endian float32 (V, 3) C-order bytes followed by the
-    faces as little-endian int64 (F, 3) bytes. Normals are not part of it (same surface, same hash)."""
+    """``"sha256:<hex>"`` of the vertices as little-endian float32 (V, 3) C-order bytes followed by
+    the
+    faces as little-endian int64 (F, 3) bytes. Normals are not part of it (same surface, same
+    hash)."""
     v = np.ascontiguousarray(vertices, dtype="<f4")
     f = np.ascontiguousarray(faces, dtype="<i8")
     h = hashlib.sha256()
@@ -97,9 +126,12 @@ def mesh_hash(vertices, faces) -> str:
 
 
 def checked_mesh(vertices, faces, normals=None, what: str = "mesh") -> Mesh:
-    """A Mesh of float64 vertices, int64 faces and float64 normals (or None) after checking every value
-    (the command line's check of a mesh it reads): vertices (V, 3), V > 0, finite; faces (F, 3) triangles,
-    F > 0, integers (integral floats accepted) in range; normals finite of the vertices' shape. ValueError
+    """A Mesh of float64 vertices, int64 faces and float64 normals (or None) after checking every
+    value
+    (the command line's check of a mesh it reads): vertices (V, 3), V > 0, finite; faces (F, 3)
+    triangles,
+    F > 0, integers (integral floats accepted) in range; normals finite of the vertices' shape.
+    ValueError
     starting with `what` otherwise. (as_mesh_arrays below is the bake's shape and dtype check.)"""
     v = np.asarray(vertices, dtype=np.float64)
     f = np.asarray(faces)
@@ -112,7 +144,10 @@ def checked_mesh(vertices, faces, normals=None, what: str = "mesh") -> Mesh:
             raise ValueError(f"{what}: face indices must be integers")
         f = f.astype(np.int64)
     if f.min() < 0 or f.max() >= len(v):
-        raise ValueError(f"{what}: face indices out of range: found {int(f.min())}..{int(f.max())}, mesh has {len(v)} vertices")
+        raise ValueError(
+            f"{what}: face indices out of range: found {int(f.min())}..{int(f.max())}, mesh has "
+            f"{len(v)} vertices"
+        )
     if not np.all(np.isfinite(v)):
         raise ValueError(f"{what}: vertices contain NaN or infinite coordinates")
     n = None
@@ -124,24 +159,33 @@ def checked_mesh(vertices, faces, normals=None, what: str = "mesh") -> Mesh:
 
 
 def to_z_up(mesh: Mesh, up: str) -> Mesh:
-    """The mesh in cgaprt's z-up frame (the frame of the light's SH) from a file whose up axis is `up`:
-    "z" returns it unchanged; a y-up mesh (OBJ, PLY and glTF files usually are) is rotated +90 degrees
+    """The mesh in cgaprt's z-up frame (the frame of the light's SH) from a file whose up axis is
+    `up`:
+    "z" returns it unchanged; a y-up mesh (OBJ, PLY and glTF files usually are) is rotated +90
+    degrees
     about x, (x, y, z) -> (x, -z, y) (conventions.z_up_from_y_up), vertices and normals."""
     if up == "z":
         return mesh
     if up not in UP_AXES:
         raise ValueError(f"up axis must be {' or '.join(map(repr, UP_AXES))}, got {up!r}")
     normals = None if mesh.normals is None else z_up_from_y_up(np.asarray(mesh.normals))
-    return dataclasses.replace(mesh, vertices=z_up_from_y_up(np.asarray(mesh.vertices)), normals=normals, up=up)
+    return dataclasses.replace(
+        mesh, vertices=z_up_from_y_up(np.asarray(mesh.vertices)), normals=normals, up=up
+    )
 
 
 def as_mesh_arrays(vertices, faces, normals=None):
-    """Checks shapes and dtypes and returns (float32 vertices, int64 faces, float32 normals or None),
+    """Checks shapes and dtypes and returns (float32 vertices, int64 faces, float32 normals or
+    None),
     C-contiguous (no copy when they already are). Value checks (NaN, index range) happen in C++."""
     if isinstance(vertices, Mesh):
         if faces is not None:
             raise ValueError("faces: pass either a Mesh or (vertices, faces), not both")
-        vertices, faces, normals = vertices.vertices, vertices.faces, (normals if normals is not None else vertices.normals)
+        vertices, faces, normals = (
+            vertices.vertices,
+            vertices.faces,
+            (normals if normals is not None else vertices.normals),
+        )
     if faces is None:
         raise ValueError("faces: missing (pass the (F, 3) triangle indices, or a cgaprt.Mesh)")
     v = np.asarray(vertices)
@@ -170,7 +214,8 @@ def as_mesh_arrays(vertices, faces, normals=None):
 
 
 def _read(path: Path) -> tuple[io.BytesIO, str]:
-    """File bytes and the trimesh file type; ``.gz`` is decompressed here (trimesh needs the inner type)."""
+    """File bytes and the trimesh file type; ``.gz`` is decompressed here (trimesh needs the inner
+    type)."""
     name = path.name.lower()
     if name.endswith(".gz"):
         inner = Path(name[:-3]).suffix.lstrip(".")
@@ -184,13 +229,18 @@ def _read(path: Path) -> tuple[io.BytesIO, str]:
         except (OSError, EOFError, zlib.error) as exc:
             raise ValueError(f"{path}: not a readable gzip file ({exc})") from None
         if len(data) > MAX_GZ_BYTES:
-            raise ValueError(f"{path}: decompresses to more than {MAX_GZ_BYTES >> 30} GiB (the most cgaprt reads)")
+            raise ValueError(
+                f"{path}: decompresses to more than {MAX_GZ_BYTES >> 30} GiB (the most cgaprt "
+                "reads)"
+            )
     else:
         inner = path.suffix.lower().lstrip(".")
         data = path.read_bytes()
     if inner not in _TRIMESH_TYPES:
-        raise ValueError(f"{path}: unsupported mesh file type '{inner or '(none)'}' "
-                         f"(supported: {', '.join(sorted(_TRIMESH_TYPES))}, optionally .gz)")
+        raise ValueError(
+            f"{path}: unsupported mesh file type '{inner or '(none)'}' "
+            f"(supported: {', '.join(sorted(_TRIMESH_TYPES))}, optionally .gz)"
+        )
     if inner in ("obj", "off"):
         try:
             data.decode("utf-8")
@@ -227,8 +277,11 @@ def _check_ply_counts(path: Path, data: bytes, vertices: int, faces: int) -> Non
         if len(words) == 3 and words[0] == "element" and words[2].isdigit():
             declared[words[1]] = int(words[2])
     if declared.get("vertex", vertices) != vertices or faces < declared.get("face", 0):
-        raise ValueError(f"{path}: the header declares {declared.get('vertex')} vertices and {declared.get('face', 0)} faces, "
-                         f"the file holds {vertices} and {faces}: truncated or corrupt")
+        raise ValueError(
+            f"{path}: the header declares {declared.get('vertex')} vertices and "
+            f"{declared.get('face', 0)} faces, "
+            f"the file holds {vertices} and {faces}: truncated or corrupt"
+        )
 
 
 def default_up(path) -> str:
@@ -241,15 +294,19 @@ def default_up(path) -> str:
 def _check_geometry(path: Path, v: np.ndarray, f: np.ndarray) -> None:
     """What trimesh returns for a malformed file (2-D vertices, NaN, faces past the vertex list)."""
     if v.ndim != 2 or v.shape[1] != 3:
-        raise ValueError(f"{path}: vertices have shape {v.shape}, expected (V, 3) (a vertex lacks a coordinate?)")
+        raise ValueError(
+            f"{path}: vertices have shape {v.shape}, expected (V, 3) (a vertex lacks a coordinate?)"
+        )
     if not np.isfinite(v).all():
         bad = int(np.flatnonzero(~np.isfinite(v).all(axis=1))[0])
         raise ValueError(f"{path}: vertex {bad} is not finite ({v[bad].tolist()})")
     if f.size and (f.ndim != 2 or f.shape[1] != 3):
         raise ValueError(f"{path}: faces have shape {f.shape}, expected (F, 3) triangles")
     if f.size and (f.min() < 0 or f.max() >= len(v)):
-        raise ValueError(f"{path}: a face refers to vertex {int(f.max() if f.max() >= len(v) else f.min())}, "
-                         f"the file has vertices 0..{len(v) - 1}")
+        raise ValueError(
+            f"{path}: a face refers to vertex {int(f.max() if f.max() >= len(v) else f.min())}, "
+            f"the file has vertices 0..{len(v) - 1}"
+        )
 
 
 def load_mesh(path, up: str | None = None) -> Mesh:
@@ -285,7 +342,8 @@ def load_mesh(path, up: str | None = None) -> Mesh:
         v = np.asarray(geom.vertices, dtype=np.float64)
         _check_geometry(path, v, np.asarray(geom.faces))
         v = v @ transform[:3, :3].T + transform[:3, 3]
-        # Normals from the file live in trimesh's cache; a computed fallback would not be the file's.
+        # Normals from the file live in trimesh's cache; a computed fallback would not be the
+        # file's.
         n = None
         if "vertex_normals" in geom._cache:
             n = np.asarray(geom._cache["vertex_normals"], dtype=np.float64)
@@ -294,8 +352,16 @@ def load_mesh(path, up: str | None = None) -> Mesh:
         fs.append(np.asarray(geom.faces, dtype=np.int64) + offset)
         ns.append(n)
         if name is not None:
-            parts.append(MeshPart(name, offset, len(v), face_offset, len(geom.faces),
-                                  tuple(float(x) for x in transform.reshape(-1))))
+            parts.append(
+                MeshPart(
+                    name,
+                    offset,
+                    len(v),
+                    face_offset,
+                    len(geom.faces),
+                    tuple(float(x) for x in transform.reshape(-1)),
+                )
+            )
         offset += len(v)
         face_offset += len(geom.faces)
     if file_type == "ply":  # before "no triangles": a cut-off file should say so

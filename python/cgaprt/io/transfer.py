@@ -24,6 +24,7 @@ File format (``.npz``, format_version 1; a plain numpy archive, ``np.load(path)`
 Files are written atomically: a temporary file in the same directory, fsynced, then renamed over
 the target, so a crash or a cancelled bake never leaves a partial file.
 """
+
 from __future__ import annotations
 
 import json
@@ -45,7 +46,8 @@ __all__ = ["Transfer", "save_transfer", "load_transfer", "FORMAT_VERSION"]
 FORMAT = "cgaprt-transfer"
 FORMAT_VERSION = 1
 # What loading and shading need: the SH layout and sign convention, and which mesh the rows belong
-# to. The bake's provenance (mode, samples, seed, bounces, albedo, ...) is written by bake, not required.
+# to. The bake's provenance (mode, samples, seed, bounces, albedo, ...) is written by bake, not
+# required.
 _REQUIRED = ("format", "format_version", "bands", "cs_phase", "mesh_hash", "vertex_count")
 
 
@@ -78,8 +80,10 @@ class Transfer:
         return a.copy() if copy else a
 
     def __repr__(self) -> str:
-        return (f"Transfer(vertices={self.vertex_count}, bands={self.bands}, mode={self.mode!r}, "
-                f"cs_phase={self.cs_phase}, samples={self.info.get('samples')})")
+        return (
+            f"Transfer(vertices={self.vertex_count}, bands={self.bands}, mode={self.mode!r}, "
+            f"cs_phase={self.cs_phase}, samples={self.info.get('samples')})"
+        )
 
 
 def save_transfer(path, transfer, info: dict | None = None, mesh=None) -> Path:
@@ -113,16 +117,27 @@ def save_transfer(path, transfer, info: dict | None = None, mesh=None) -> Path:
     meta.setdefault("vertex_count", int(coeffs.shape[0]))
     missing = [k for k in _REQUIRED if k not in meta]
     if missing:
-        why = {"cs_phase": "info['cs_phase']: the SH sign convention of the array (False: no Condon-Shortley phase)",
-               "mesh_hash": "mesh=: the mesh whose vertices the rows are (its hash is stored)"}
-        raise ValueError("transfer: missing metadata " + "; ".join(why.get(k, k) for k in missing) +
-                         " (or save the cgaprt.Transfer that bake(..., return_info=True) returns)")
+        why = {
+            "cs_phase": (
+                "info['cs_phase']: the SH sign convention of the array "
+                "(False: no Condon-Shortley phase)"
+            ),
+            "mesh_hash": "mesh=: the mesh whose vertices the rows are (its hash is stored)",
+        }
+        raise ValueError(
+            "transfer: missing metadata "
+            + "; ".join(why.get(k, k) for k in missing)
+            + " (or save the cgaprt.Transfer that bake(..., return_info=True) returns)"
+        )
     if meta["bands"] != bands or meta["vertex_count"] != coeffs.shape[0]:
-        raise ValueError(f"info: says bands={meta['bands']}, vertex_count={meta['vertex_count']} but the "
-                         f"transfer is {coeffs.shape}")
+        raise ValueError(
+            f"info: says bands={meta['bands']}, vertex_count={meta['vertex_count']} but the "
+            f"transfer is {coeffs.shape}"
+        )
     arrays = {"transfer": coeffs, "metadata": np.array(json.dumps(meta, sort_keys=True))}
     if albedo is not None:
         arrays["albedo"] = np.ascontiguousarray(albedo, dtype=np.float32)
+
     def write(tmp: Path) -> None:
         with open(tmp, "wb") as fh:  # a file object: savez would append .npz to a bare path
             np.savez(fh, **arrays)
@@ -131,7 +146,10 @@ def save_transfer(path, transfer, info: dict | None = None, mesh=None) -> Path:
     return path
 
 
-_NPY_HEADER = {(1, 0): np.lib.format.read_array_header_1_0, (2, 0): np.lib.format.read_array_header_2_0}
+_NPY_HEADER = {
+    (1, 0): np.lib.format.read_array_header_1_0,
+    (2, 0): np.lib.format.read_array_header_2_0,
+}
 
 
 def _read_npz(path: Path) -> dict:
@@ -148,18 +166,38 @@ def _read_npz(path: Path) -> dict:
                 with zf.open(info) as fh:
                     version = np.lib.format.read_magic(fh)
                     if version not in _NPY_HEADER:
-                        raise ValueError(f"{path}: array '{name}' is .npy version {version}, expected 1.0 or 2.0")
+                        raise ValueError(
+                            f"{path}: array '{name}' is .npy version {version}, expected 1.0 or 2.0"
+                        )
                     shape, fortran, dtype = _NPY_HEADER[version](fh)
                     if dtype.hasobject or dtype.kind not in "biufU":
-                        raise ValueError(f"{path}: array '{name}' has dtype {dtype}, expected numbers or text")
+                        raise ValueError(
+                            f"{path}: array '{name}' has dtype {dtype}, expected numbers or text"
+                        )
                     need = int(np.prod(shape, dtype=object)) * dtype.itemsize
-                    data = fh.read(need + 1) if need <= info.file_size else b""  # read() grows with the data
+                    data = (
+                        fh.read(need + 1) if need <= info.file_size else b""
+                    )  # read() grows with the data
                 if len(data) != need:
-                    raise ValueError(f"{path}: array '{name}' declares shape {shape} ({need:,} bytes), the file "
-                                     "holds a different amount: truncated or corrupt")
-                arrays[name] = np.frombuffer(data, dtype=dtype).reshape(shape, order="F" if fortran else "C")
-    except (zipfile.BadZipFile, zipfile.LargeZipFile, OSError, EOFError, NotImplementedError, RuntimeError,
-            zlib.error, SyntaxError, tokenize.TokenError, RecursionError) as exc:  # the last three: numpy's header parser
+                    raise ValueError(
+                        f"{path}: array '{name}' declares shape {shape} ({need:,} bytes), the file "
+                        "holds a different amount: truncated or corrupt"
+                    )
+                arrays[name] = np.frombuffer(data, dtype=dtype).reshape(
+                    shape, order="F" if fortran else "C"
+                )
+    except (
+        zipfile.BadZipFile,
+        zipfile.LargeZipFile,
+        OSError,
+        EOFError,
+        NotImplementedError,
+        RuntimeError,
+        zlib.error,
+        SyntaxError,
+        tokenize.TokenError,
+        RecursionError,
+    ) as exc:  # the last three: numpy's header parser
         raise ValueError(f"{path}: not a readable .npz transfer file ({exc})") from None
     except ValueError as exc:  # numpy's header parser, or ours (which already names the file)
         if str(exc).startswith(str(path)):
@@ -180,8 +218,10 @@ def load_transfer(path, mesh=None) -> Transfer:
         raise ValueError(f"{path}: not a readable .npz transfer file (not a zip archive)")
     arrays = _read_npz(path)
     if "transfer" not in arrays or "metadata" not in arrays:
-        raise ValueError(f"{path}: not a cgaprt transfer file (arrays {sorted(arrays)}, expected "
-                         "'transfer' and 'metadata')")
+        raise ValueError(
+            f"{path}: not a cgaprt transfer file (arrays {sorted(arrays)}, expected "
+            "'transfer' and 'metadata')"
+        )
     coeffs, albedo = arrays["transfer"], arrays.get("albedo")
     try:
         meta = json.loads(str(arrays["metadata"]))
@@ -192,19 +232,31 @@ def load_transfer(path, mesh=None) -> Transfer:
     if meta.get("format") != FORMAT:
         raise ValueError(f"{path}: format is {meta.get('format')!r}, expected {FORMAT!r}")
     if int(meta.get("format_version", -1)) > FORMAT_VERSION:
-        raise ValueError(f"{path}: format_version {meta.get('format_version')} is newer than this cgaprt "
-                         f"supports ({FORMAT_VERSION}); upgrade cgaprt")
+        raise ValueError(
+            f"{path}: format_version {meta.get('format_version')} is newer than this cgaprt "
+            f"supports ({FORMAT_VERSION}); upgrade cgaprt"
+        )
     missing = [k for k in _REQUIRED if k not in meta]
     if missing:
         raise ValueError(f"{path}: metadata lacks {missing}")
     if not isinstance(meta["cs_phase"], bool):  # "yes" / "false" would read as true
-        raise ValueError(f"{path}: metadata cs_phase must be true or false, got {meta['cs_phase']!r}")
+        raise ValueError(
+            f"{path}: metadata cs_phase must be true or false, got {meta['cs_phase']!r}"
+        )
     for key in ("bands", "vertex_count"):
-        if isinstance(meta[key], bool) or not isinstance(meta[key], int) or meta[key] < (1 if key == "bands" else 0):
-            raise ValueError(f"{path}: metadata {key} must be a non-negative integer, got {meta[key]!r}")
+        if (
+            isinstance(meta[key], bool)
+            or not isinstance(meta[key], int)
+            or meta[key] < (1 if key == "bands" else 0)
+        ):
+            raise ValueError(
+                f"{path}: metadata {key} must be a non-negative integer, got {meta[key]!r}"
+            )
     if coeffs.ndim != 2 or coeffs.shape != (meta["vertex_count"], meta["bands"] ** 2):
-        raise ValueError(f"{path}: transfer array {coeffs.shape} does not match its metadata "
-                         f"(vertex_count={meta['vertex_count']}, bands={meta['bands']})")
+        raise ValueError(
+            f"{path}: transfer array {coeffs.shape} does not match its metadata "
+            f"(vertex_count={meta['vertex_count']}, bands={meta['bands']})"
+        )
     if mesh is not None:
         if isinstance(mesh, Mesh):
             vertices, faces = mesh.vertices, mesh.faces
@@ -212,13 +264,18 @@ def load_transfer(path, mesh=None) -> Transfer:
             vertices, faces = mesh
         vertices, faces, _ = as_mesh_arrays(vertices, faces)
         if vertices.shape[0] != meta["vertex_count"]:
-            raise ValueError(f"{path}: transfer was baked for {meta['vertex_count']} vertices, the mesh has "
-                             f"{vertices.shape[0]}: it belongs to another mesh")
+            raise ValueError(
+                f"{path}: transfer was baked for {meta['vertex_count']} vertices, the mesh has "
+                f"{vertices.shape[0]}: it belongs to another mesh"
+            )
         h = mesh_hash(vertices, faces)
         if h != meta["mesh_hash"] and meta.get("mesh_up", "z") == "y":
-            # `cgaprt bake --up y` hashed the mesh after turning it z-up: accept the file's own frame too
+            # `cgaprt bake --up y` hashed the mesh after turning it z-up: accept the file's own
+            # frame too
             h = mesh_hash(z_up_from_y_up(vertices), faces)
         if h != meta["mesh_hash"]:
-            raise ValueError(f"{path}: mesh hash mismatch (file {meta['mesh_hash'][:19]}..., mesh {h[:19]}...): "
-                             "same vertex count but different geometry or faces; re-bake for this mesh")
+            raise ValueError(
+                f"{path}: mesh hash mismatch (file {meta['mesh_hash'][:19]}..., mesh {h[:19]}...): "
+                "same vertex count but different geometry or faces; re-bake for this mesh"
+            )
     return Transfer(coeffs=np.ascontiguousarray(coeffs, dtype=np.float32), info=meta, albedo=albedo)

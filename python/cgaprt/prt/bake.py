@@ -13,7 +13,8 @@ and the Lambert 1/pi are inside T.
 SH basis: real orthonormal, index l(l+1)+m, z-up, ``cs_phase=False`` (default) without the
 Condon-Shortley phase, ``cs_phase=True`` with it. Use light coefficients of the same convention.
 
-Sampling: one stratified sample set ``cgaprt.sphere_samples(samples, "montecarlo", seed)`` (equal-area strata in
+Sampling: one stratified sample set ``cgaprt.sphere_samples(samples, "montecarlo", seed)``
+(equal-area strata in
 (cos theta, phi), one jittered direction each, weights 4 pi / samples) shared by every vertex; a
 vertex casts rays only for the samples with N . w > 0. The result is deterministic for a given seed
 and does not depend on the thread count.
@@ -30,8 +31,10 @@ Modes:
   the back of a face of an open surface (two-sided: the front's transfer); the back of a closed
   surface is its unlit inside and gives nothing.
 
-Before tracing, the mesh is checked and (``repair=True``, the default) repaired: cgaprt.io.mesh_checks.
+Before tracing, the mesh is checked and (``repair=True``, the default) repaired:
+cgaprt.io.mesh_checks.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -50,12 +53,17 @@ __all__ = ["bake", "BakeCancelled", "MODES", "DEFAULT_MODE"]
 MODES = ("unshadowed", "shadowed", "interreflected")
 DEFAULT_MODE = "shadowed"  # cgaprt.bake and `cgaprt bake` alike: PRT's point is the self-shadowing
 BakeCancelled = _core.BakeCancelled  # raised when a progress callback returns False (RuntimeError)
-BakeCancelled.__doc__ = "The bake was cancelled by its progress callback (a subclass of RuntimeError)."
+BakeCancelled.__doc__ = (
+    "The bake was cancelled by its progress callback (a subclass of RuntimeError)."
+)
 
 
 def _check_progress(progress) -> None:
     if not (progress is None or isinstance(progress, bool) or callable(progress)):
-        raise ValueError(f"progress: expected True, False, None or a callable(done, total), got {type(progress).__name__}")
+        raise ValueError(
+            "progress: expected True, False, None or a callable(done, total), got "
+            f"{type(progress).__name__}"
+        )
 
 
 def _progress_callback(progress, mode: str):
@@ -66,7 +74,9 @@ def _progress_callback(progress, mode: str):
     if callable(progress):
         return progress, None
     if progress is True:
-        bar = progress_bar(total=None, desc=f"cgaprt bake ({mode})", unit="vtx", unit_scale=True, leave=False)
+        bar = progress_bar(
+            total=None, desc=f"cgaprt bake ({mode})", unit="vtx", unit_scale=True, leave=False
+        )
 
     def update(done, total):
         if bar.total != total:
@@ -77,11 +87,29 @@ def _progress_callback(progress, mode: str):
     return update, bar
 
 
-def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT_MODE, samples: int = 1024,
-         bounces: int = 1, albedo=1.0, seed: int = 0, progress=True, *, cs_phase: bool = False,
-         threads: int = 0, ray_offset: float | None = None, ray_query: str = "stream", output=None,
-         progress_interval: int = 4096, return_info: bool = False, scheduler=None, chunk_size: int | None = None,
-         repair: bool = True):
+def bake(
+    vertices,
+    faces=None,
+    normals=None,
+    bands: int = 3,
+    mode: str = DEFAULT_MODE,
+    samples: int = 1024,
+    bounces: int = 1,
+    albedo=1.0,
+    seed: int = 0,
+    progress=True,
+    *,
+    cs_phase: bool = False,
+    threads: int = 0,
+    ray_offset: float | None = None,
+    ray_query: str = "stream",
+    output=None,
+    progress_interval: int = 4096,
+    return_info: bool = False,
+    scheduler=None,
+    chunk_size: int | None = None,
+    repair: bool = True,
+):
     """Bakes per-vertex transfer vectors (see the module docstring for the exact definition).
 
     vertices: (V, 3) float array, or a cgaprt.Mesh (then omit faces; its normals are used).
@@ -93,20 +121,27 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     "interreflected".
     samples: stratified sphere samples (rays per vertex ~ samples / 2). bounces: interreflected
     only (0 = shadowed). albedo: a number or a (V,) array (>= 0; < 1 for convergence of bounces).
-    seed: the sample set's seed. progress: True for a tqdm bar (on a terminal only), False/None, or a callable
+    seed: the sample set's seed. progress: True for a tqdm bar (on a terminal only), False/None, or
+    a callable
     ``f(done, total)`` whose False return cancels (raises BakeCancelled); Ctrl-C cancels too
     (KeyboardInterrupt). The GIL is released while baking; Python is called at most every
     ``progress_interval`` vertices. threads: 0 = all cores. ray_query: how rays go to Embree
     ("stream" default, rtcOccluded1M; "single", "packet4", "packet8", "packet16" for measurements).
-    output: if given, the transfer is saved there (atomically) when, and only when, the bake completes.
-    scheduler: None bakes here; "local" / "local:N" (a LocalCluster of N worker processes started for
-    the bake), "tcp://HOST:PORT" (a running ``dask scheduler``) or a distributed.Client bake on a Dask
-    cluster, bit-identical to the local bake (cgaprt.prt.cluster); the progress bar then counts the whole
-    cluster's vertices and rays/s and is quiet when stderr is not a terminal. chunk_size: vertices per
+    output: if given, the transfer is saved there (atomically) when, and only when, the bake
+    completes.
+    scheduler: None bakes here; "local" / "local:N" (a LocalCluster of N worker processes started
+    for
+    the bake), "tcp://HOST:PORT" (a running ``dask scheduler``) or a distributed.Client bake on a
+    Dask
+    cluster, bit-identical to the local bake (cgaprt.prt.cluster); the progress bar then counts the
+    whole
+    cluster's vertices and rays/s and is quiet when stderr is not a terminal. chunk_size: vertices
+    per
     cluster task (None: automatic). threads on a cluster: C++ threads per task (0: a worker's cores
     over its task slots).
     repair: the mesh checks of cgaprt.io.mesh_checks run either way (their results are in
-    ``info["mesh_checks"]``); True (default) bakes the repaired mesh (seams welded for normals and ray
+    ``info["mesh_checks"]``); True (default) bakes the repaired mesh (seams welded for normals and
+    ray
     origins, winding fixed, zero or flipped normals recomputed), False the mesh as given.
 
     Returns the (V, n^2) float32 array, or with ``return_info=True`` a cgaprt.Transfer whose
@@ -117,7 +152,8 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     v, f, n = as_mesh_arrays(vertices, faces, normals)
     if mode not in MODES:
         raise ValueError(f"mode: {mode!r} is not one of {MODES}")
-    # Every argument is checked before anything is allocated (bands=1000 used to allocate 12 GB first).
+    # Every argument is checked before anything is allocated (bands=1000 used to allocate 12 GB
+    # first).
     bands = validate.bands(bands)
     samples = validate.integer("samples", samples, 1, validate.MAX_SAMPLES)
     bounces = validate.integer("bounces", bounces, 0, validate.MAX_BOUNCES)
@@ -126,8 +162,11 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     cs_phase = validate.flag("cs_phase", cs_phase)
     repair = validate.flag("repair", repair)
     buffers = 3 if mode == "interreflected" else 1  # the result, and two passes while bouncing
-    validate.memory("bake", v.shape[0] * bands * bands * 4 * buffers + samples * (bands * bands + 4) * 4,
-                    f"the transfer of {v.shape[0]} vertices at {bands} bands with {samples} samples")
+    validate.memory(
+        "bake",
+        v.shape[0] * bands * bands * 4 * buffers + samples * (bands * bands + 4) * 4,
+        f"the transfer of {v.shape[0]} vertices at {bands} bands with {samples} samples",
+    )
     if np.ndim(albedo) == 0:
         albedo_arg = float(albedo)
         albedo_array = None
@@ -136,7 +175,9 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     else:
         albedo_array = np.ascontiguousarray(albedo, dtype=np.float32)
         if albedo_array.shape != (v.shape[0],):
-            raise ValueError(f"albedo: expected a number or shape ({v.shape[0]},), got {albedo_array.shape}")
+            raise ValueError(
+                f"albedo: expected a number or shape ({v.shape[0]},), got {albedo_array.shape}"
+            )
         albedo_arg = albedo_array
     offset = -1.0 if ray_offset is None else float(ray_offset)
     if ray_offset is not None and not (np.isfinite(offset) and offset >= 0):
@@ -147,22 +188,51 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     checks, prepared = prepare(v, f, n, repair=repair)
     if scheduler is not None:
         _check_progress(progress)
-        coeffs, stats = bake_on_cluster(prepared, bands=bands, cs_phase=cs_phase, mode=mode, samples=samples,
-                                        seed=seed, bounces=bounces, albedo=albedo_arg, ray_offset=offset,
-                                        threads=threads, ray_query=ray_query, scheduler=scheduler,
-                                        chunk_size=chunk_size, progress=progress)
+        coeffs, stats = bake_on_cluster(
+            prepared,
+            bands=bands,
+            cs_phase=cs_phase,
+            mode=mode,
+            samples=samples,
+            seed=seed,
+            bounces=bounces,
+            albedo=albedo_arg,
+            ray_offset=offset,
+            threads=threads,
+            ray_query=ray_query,
+            scheduler=scheduler,
+            chunk_size=chunk_size,
+            progress=progress,
+        )
     else:
         callback, bar = _progress_callback(progress, mode)
         try:
-            coeffs, stats = _core.prt_bake(prepared, bands, bool(cs_phase), mode, samples, seed, bounces, albedo_arg,
-                                           offset, int(threads), ray_query, callback, int(progress_interval))
+            coeffs, stats = _core.prt_bake(
+                prepared,
+                bands,
+                bool(cs_phase),
+                mode,
+                samples,
+                seed,
+                bounces,
+                albedo_arg,
+                offset,
+                int(threads),
+                ray_query,
+                callback,
+                int(progress_interval),
+            )
         finally:
             if bar is not None:
                 bar.close()
     if not np.all(np.isfinite(coeffs)):  # e.g. an albedo so large that the bounces overflow float32
         bad = int(np.count_nonzero(~np.isfinite(coeffs).all(axis=1)))
-        raise ValueError(f"bake: the transfer of {bad} vertices is not finite (NaN or infinite; albedo={albedo_arg if albedo_array is None else 'per-vertex'}, "
-                         f"mode={mode}, bounces={bounces}): nothing written; an albedo above 1 makes interreflection diverge")
+        raise ValueError(
+            f"bake: the transfer of {bad} vertices is not finite (NaN or infinite; "
+            f"albedo={albedo_arg if albedo_array is None else 'per-vertex'}, "
+            f"mode={mode}, bounces={bounces}): nothing written; an albedo above 1 makes "
+            "interreflection diverge"
+        )
 
     if not return_info and output is None:
         return coeffs
@@ -206,7 +276,9 @@ def bake(vertices, faces=None, normals=None, bands: int = 3, mode: str = DEFAULT
     }
     if "cluster" in stats:  # where it was baked: scheduler, workers, chunking (cgaprt.prt.cluster)
         info["cluster"] = stats["cluster"]
-    info["mesh_up"] = mesh_up  # load_mesh(up="y") turned the mesh z-up: render and export turn it back
+    info["mesh_up"] = (
+        mesh_up  # load_mesh(up="y") turned the mesh z-up: render and export turn it back
+    )
     if parts:  # a scene file: which rows belong to which mesh (cgaprt.MeshPart)
         info["parts"] = [p.to_dict() for p in parts]
     result = Transfer(coeffs=coeffs, info=info, albedo=albedo_array)

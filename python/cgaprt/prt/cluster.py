@@ -1,4 +1,5 @@
-"""The PRT bake on a Dask ``distributed`` cluster (``cgaprt.bake(..., scheduler=...)``), bit-identical
+"""The PRT bake on a Dask ``distributed`` cluster (``cgaprt.bake(..., scheduler=...)``),
+bit-identical
 to the local bake for the same arguments whatever the chunking, the worker count or task retries.
 
 Why it is identical: every vertex's row depends only on its own rays (one sample set for all
@@ -12,12 +13,14 @@ How the work is split:
   sample set once, on its first task, and keeps them with the scattered object;
 - pass 0 (direct transfer) is one task per vertex range (``chunk_size`` vertices; automatic: about
   four tasks per worker thread, 256 to 65,536 vertices);
-- each interreflection bounce is one round: the client gathers the previous pass's rows, scatters that
+- each interreflection bounce is one round: the client gathers the previous pass's rows, scatters
+that
   (V, n^2) float32 array to every worker once, and submits the round's ranges.
 
 Tasks are pure (keyed by the bake and the range), so when a worker dies the scheduler re-runs its
 tasks elsewhere and the rows come out the same.
 """
+
 from __future__ import annotations
 
 import math
@@ -42,8 +45,10 @@ def _import_distributed():
     try:
         import distributed
     except ImportError:
-        raise ImportError("scheduler: baking on a cluster needs the 'distributed' package "
-                          "(pip install 'cgaprt[cluster]')") from None
+        raise ImportError(
+            "scheduler: baking on a cluster needs the 'distributed' package "
+            "(pip install 'cgaprt[cluster]')"
+        ) from None
     return distributed
 
 
@@ -71,8 +76,11 @@ def connect(scheduler) -> Iterator[Any]:
         yield scheduler
         return
     if not isinstance(scheduler, str):
-        raise ValueError(f"scheduler: expected None, 'local', 'local:N', 'tcp://HOST:PORT' or a distributed.Client, "
-                         f"got {type(scheduler).__name__}")
+        raise ValueError(
+            "scheduler: expected None, 'local', 'local:N', 'tcp://HOST:PORT' or a "
+            "distributed.Client, "
+            f"got {type(scheduler).__name__}"
+        )
     local = re.fullmatch(r"local(?::(\d+))?", scheduler)
     if local:
         from dask.system import CPU_COUNT
@@ -80,18 +88,27 @@ def connect(scheduler) -> Iterator[Any]:
         n = int(local.group(1)) if local.group(1) else CPU_COUNT
         if n < 1:
             raise ValueError(f"scheduler: {scheduler!r} asks for {n} workers (need >= 1)")
-        with distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None) as lc, \
-                distributed.Client(lc) as client:
+        with (
+            distributed.LocalCluster(
+                n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None
+            ) as lc,
+            distributed.Client(lc) as client,
+        ):
             yield client
         return
     if not re.fullmatch(r"[a-z][a-z0-9+]*://\S+", scheduler):
-        raise ValueError(f"scheduler: {scheduler!r} is not 'local', 'local:N' or an address like tcp://HOST:PORT")
+        raise ValueError(
+            f"scheduler: {scheduler!r} is not 'local', 'local:N' or an address like tcp://HOST:PORT"
+        )
     timeout = connect_timeout()
     try:
         client = distributed.Client(scheduler, timeout=timeout)
     except (OSError, TimeoutError) as exc:
-        raise OSError(f"scheduler {scheduler!r}: cannot connect ({' '.join(str(exc).split())}); is 'dask scheduler' "
-                      f"running there? (wait longer: DASK_CGAPRT__CONNECT_TIMEOUT={2 * timeout:g}s)") from None
+        raise OSError(
+            f"scheduler {scheduler!r}: cannot connect ({' '.join(str(exc).split())}); is 'dask "
+            "scheduler' "
+            f"running there? (wait longer: DASK_CGAPRT__CONNECT_TIMEOUT={2 * timeout:g}s)"
+        ) from None
     with client:
         yield client
 
@@ -130,8 +147,13 @@ class _Scene:
 
 
 def _task_info(ctx, rays: int, seconds: float) -> dict:
-    return {"rays": int(rays), "seconds": seconds, "ray_offset": float(ctx.ray_offset),
-            "scene_build_seconds": float(ctx.scene_build_seconds), "threads": int(ctx.threads)}
+    return {
+        "rays": int(rays),
+        "seconds": seconds,
+        "ray_offset": float(ctx.ray_offset),
+        "scene_build_seconds": float(ctx.scene_build_seconds),
+        "threads": int(ctx.threads),
+    }
 
 
 def _direct_task(scene: _Scene, begin: int, end: int):
@@ -150,13 +172,15 @@ def _bounce_task(scene: _Scene, previous: np.ndarray, begin: int, end: int):
 
 def auto_chunk_size(vertex_count: int, task_slots: int) -> int:
     """About _TASKS_PER_SLOT tasks per worker thread (load balance when workers differ in speed),
-    but no task below _MIN_CHUNK vertices (per-task overhead) or above _MAX_CHUNK (progress, memory)."""
+    but no task below _MIN_CHUNK vertices (per-task overhead) or above _MAX_CHUNK (progress,
+    memory)."""
     chunk = math.ceil(vertex_count / max(1, _TASKS_PER_SLOT * task_slots))
     return int(min(max(chunk, _MIN_CHUNK), _MAX_CHUNK))
 
 
 class _ClusterProgress:
-    """(done, total) vertex passes and rays/s for the whole cluster: a tqdm bar (progress=True; quiet
+    """(done, total) vertex passes and rays/s for the whole cluster: a tqdm bar (progress=True;
+    quiet
     when stderr is not a terminal) or the caller's callable (False return cancels)."""
 
     def __init__(self, progress, total: int, mode: str):
@@ -164,16 +188,24 @@ class _ClusterProgress:
         self.callback = progress if callable(progress) else None
         self.bar = None
         if progress is True:
-            self.bar = tqdm(total=total, desc=f"cgaprt bake ({mode}, cluster)", unit="vtx", unit_scale=True,
-                            leave=False, disable=not sys.stderr.isatty())
+            self.bar = tqdm(
+                total=total,
+                desc=f"cgaprt bake ({mode}, cluster)",
+                unit="vtx",
+                unit_scale=True,
+                leave=False,
+                disable=not sys.stderr.isatty(),
+            )
 
     def add(self, vertices: int, rays: int) -> None:
         self.done += vertices
         self.rays += rays
         if self.bar is not None:
             self.bar.update(vertices)
-            self.bar.set_postfix_str(f"{self.rays / max(1e-9, time.perf_counter() - self.t0) / 1e6:.2f} Mrays/s",
-                                     refresh=False)
+            self.bar.set_postfix_str(
+                f"{self.rays / max(1e-9, time.perf_counter() - self.t0) / 1e6:.2f} Mrays/s",
+                refresh=False,
+            )
         if self.callback is not None:
             keep_going = self.callback(self.done, self.total)
             if keep_going is not None and not keep_going:
@@ -184,15 +216,32 @@ class _ClusterProgress:
             self.bar.close()
 
 
-def bake_on_cluster(prepared, *, bands: int, cs_phase: bool, mode: str, samples: int, seed: int, bounces: int,
-                    albedo, ray_offset: float, threads: int, ray_query: str, scheduler, chunk_size: int | None,
-                    progress) -> tuple[np.ndarray, dict]:
-    """The transfer of ``prepared`` (a _core.PreparedMesh) baked on ``scheduler`` (see connect) and a
+def bake_on_cluster(
+    prepared,
+    *,
+    bands: int,
+    cs_phase: bool,
+    mode: str,
+    samples: int,
+    seed: int,
+    bounces: int,
+    albedo,
+    ray_offset: float,
+    threads: int,
+    ray_query: str,
+    scheduler,
+    chunk_size: int | None,
+    progress,
+) -> tuple[np.ndarray, dict]:
+    """The transfer of ``prepared`` (a _core.PreparedMesh) baked on ``scheduler`` (see connect) and
+    a
     stats dict with the keys of the local bake's plus ``cluster`` (scheduler, workers, task slots,
     chunk size, tasks, bytes scattered). Arguments as cgaprt.bake (already checked there); threads:
     C++ threads per task (0: a worker's cores divided by its task slots)."""
     if chunk_size is not None and (int(chunk_size) != chunk_size or chunk_size < 1):
-        raise ValueError(f"chunk_size: must be a positive integer or None (automatic), got {chunk_size!r}")
+        raise ValueError(
+            f"chunk_size: must be a positive integer or None (automatic), got {chunk_size!r}"
+        )
     t_start = time.perf_counter()
     nv = int(prepared.vertex_count)
     passes = 1 + (bounces if mode == "interreflected" else 0)
@@ -201,14 +250,25 @@ def bake_on_cluster(prepared, *, bands: int, cs_phase: bool, mode: str, samples:
         address = "local" if local else str(client.scheduler.address)
         workers = client.scheduler_info(n_workers=-1)["workers"]
         slots = sum(int(w["nthreads"]) for w in workers.values())
-        if threads == 0 and local:  # a LocalCluster started here: this machine's cores over all its slots
+        if (
+            threads == 0 and local
+        ):  # a LocalCluster started here: this machine's cores over all its slots
             from dask.system import CPU_COUNT
 
             threads = max(1, CPU_COUNT // max(1, slots))
         chunk = int(chunk_size) if chunk_size is not None else auto_chunk_size(nv, slots)
         ranges = [(b, min(nv, b + chunk)) for b in range(0, nv, chunk)]
-        options = dict(bands=bands, cs_phase=cs_phase, mode=mode, samples=samples, seed=seed, bounces=bounces,
-                       ray_offset=ray_offset, threads=threads, ray_query=ray_query)
+        options = dict(
+            bands=bands,
+            cs_phase=cs_phase,
+            mode=mode,
+            samples=samples,
+            seed=seed,
+            bounces=bounces,
+            ray_offset=ray_offset,
+            threads=threads,
+            ray_query=ray_query,
+        )
         bake_id = uuid.uuid4().hex[:12]
         bar = _ClusterProgress(progress, nv * passes, mode)
         infos: list[dict] = []
@@ -218,8 +278,13 @@ def bake_on_cluster(prepared, *, bands: int, cs_phase: bool, mode: str, samples:
             pending[scene.key] = scene
 
             def run_round(name: str, fn: Callable, *args) -> np.ndarray:
-                futures = {client.submit(fn, scene, *args, b, e, key=f"cgaprt-{name}-{bake_id}-{b}"): (b, e)
-                           for b, e in ranges}
+                futures = {
+                    client.submit(fn, scene, *args, b, e, key=f"cgaprt-{name}-{bake_id}-{b}"): (
+                        b,
+                        e,
+                    )
+                    for b, e in ranges
+                }
                 pending.update((f.key, f) for f in futures)
                 rows = np.empty((nv, bands * bands), np.float32)
                 distributed = _import_distributed()
@@ -244,7 +309,9 @@ def bake_on_cluster(prepared, *, bands: int, cs_phase: bool, mode: str, samples:
                 scattered_bytes += prev.nbytes
                 out += cur  # float32, pass order: exactly bake_transfer's sum
                 prev = cur
-        finally:  # the cluster forgets what the bake still holds: the scene, after an error or Ctrl-C the rest
+        # the cluster forgets what the bake still holds: the scene, after an error or Ctrl-C the
+        # rest
+        finally:
             bar.close()
             for fut in pending.values():
                 fut.release()

@@ -1,6 +1,7 @@
 """Progress bars for the CLI and the bake: tqdm on a terminal only. On a pipe or a log file tqdm
 would write carriage returns and, for nested bars (the demo's steps around the bake's vertices),
 cursor-up codes (ESC [A) that litter the log, so there the bar is off."""
+
 from __future__ import annotations
 
 import sys

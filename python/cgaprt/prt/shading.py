@@ -8,6 +8,7 @@ T (from cgaprt.bake) already contains the albedo and the Lambert 1/pi, so nothin
 multiplied in: a uniform unit radiance (L_0 = sqrt(4 pi) per channel) gives rgb = albedo for an
 unoccluded vertex. No tone mapping, no gamma: the result is linear radiance.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -20,7 +21,9 @@ from ..io.transfer import Transfer
 __all__ = ["shade"]
 
 
-def shade(transfer, light_coeffs, *, cs_phase: bool | None = None, albedo=None, threads: int = 0) -> np.ndarray:
+def shade(
+    transfer, light_coeffs, *, cs_phase: bool | None = None, albedo=None, threads: int = 0
+) -> np.ndarray:
     """rgb (V, 3) = sum_i T[v, i] * L[i, :], batched in C++ (float32 transfer -> float32 result,
     float64 -> float64).
 
@@ -47,7 +50,9 @@ def shade(transfer, light_coeffs, *, cs_phase: bool | None = None, albedo=None, 
     if L.ndim == 1:
         L = np.repeat(L[:, None], 3, axis=1)
     if L.ndim != 2 or L.shape[1] != 3:
-        raise ValueError(f"light_coeffs: expected shape (n^2, 3) or (n^2,), got {np.shape(light_coeffs)}")
+        raise ValueError(
+            f"light_coeffs: expected shape (n^2, 3) or (n^2,), got {np.shape(light_coeffs)}"
+        )
     if not np.all(np.isfinite(L)):
         raise ValueError("light_coeffs: not finite (NaN or infinite values)")
     # NaN in, NaN out would hide a broken transfer file until someone looks at the picture.
@@ -68,5 +73,7 @@ def shade(transfer, light_coeffs, *, cs_phase: bool | None = None, albedo=None, 
         try:
             rgb = rgb * a
         except ValueError as exc:
-            raise ValueError(f"albedo: shape {np.shape(albedo)} does not broadcast to ({T.shape[0]}, 3)") from exc
+            raise ValueError(
+                f"albedo: shape {np.shape(albedo)} does not broadcast to ({T.shape[0]}, 3)"
+            ) from exc
     return rgb

@@ -15,6 +15,7 @@ Pipeline and conventions:
   luminance = 0.2126 R + 0.7152 G + 0.0722 B. The sRGB curve is the IEC 61966-2-1 piecewise one.
 - PNG output through Pillow, written atomically.
 """
+
 from __future__ import annotations
 
 import os
@@ -119,11 +120,21 @@ def frame_mesh(
         upv = np.array([0.0, 1.0, 0.0])
     else:
         raise ValueError(f"up must be 'z' or 'y', got {up!r}")
+
     def camera(dist):
-        return Camera(centre + dist * d, centre, upv, fov_y_deg, aspect, max(dist - radius * 1.1, dist * 1e-3), dist + radius * 1.1)
+        return Camera(
+            centre + dist * d,
+            centre,
+            upv,
+            fov_y_deg,
+            aspect,
+            max(dist - radius * 1.1, dist * 1e-3),
+            dist + radius * 1.1,
+        )
 
     # The bounding sphere is conservative: pull the camera in until the projected mesh spans ~92%
-    # of the frame's tighter direction (a few fixed-point steps; the sphere bound keeps it in front).
+    # of the frame's tighter direction (a few fixed-point steps; the sphere bound keeps it in
+    # front).
     sample = v[:: max(1, len(v) // 20000)]
     for _ in range(4):
         cam = camera(dist)
@@ -147,7 +158,9 @@ def _gl_buffers(vertices, faces):
     if not np.issubdtype(f.dtype, np.integer):
         raise ValueError(f"faces must be integers, got {f.dtype}")
     if f.min() < 0 or f.max() >= v.shape[0]:
-        raise ValueError(f"face indices must be in [0, {v.shape[0] - 1}], found {int(f.min())}..{int(f.max())}")
+        raise ValueError(
+            f"face indices must be in [0, {v.shape[0] - 1}], found {int(f.min())}..{int(f.max())}"
+        )
     if not np.all(np.isfinite(v)):
         raise ValueError("vertices contain NaN or infinite values")
     return v, f.astype(np.uint32)
@@ -167,7 +180,11 @@ def _framebuffers(ctx, w: int, h: int, samples: int, resources: list):
     limit = int(ctx.info.get("GL_MAX_RENDERBUFFER_SIZE", 0) or 0)
     if limit and max(w, h) > limit:
         raise ValueError(f"image size {w}x{h}: this OpenGL renderer draws at most {limit}x{limit}")
-    validate.memory("image size", w * h * (20 * samples + 16), f"a {w}x{h} {samples}x multisampled float framebuffer")
+    validate.memory(
+        "image size",
+        w * h * (20 * samples + 16),
+        f"a {w}x{h} {samples}x multisampled float framebuffer",
+    )
     try:
         color_ms = ctx.renderbuffer((w, h), components=4, dtype="f4", samples=samples)
         resources.append(color_ms)
@@ -180,12 +197,23 @@ def _framebuffers(ctx, w: int, h: int, samples: int, resources: list):
         fbo = ctx.framebuffer([color])
         resources.append(fbo)
     except moderngl.Error as exc:
-        raise ValueError(f"image size {w}x{h}: the OpenGL renderer could not allocate its framebuffer "
-                         f"({str(exc).splitlines()[0]}); use a smaller size") from None
+        raise ValueError(
+            f"image size {w}x{h}: the OpenGL renderer could not allocate its framebuffer "
+            f"({str(exc).splitlines()[0]}); use a smaller size"
+        ) from None
     return fbo_ms, fbo
 
 
-def _draw(program_src: tuple[str, str], vertices, faces, size, camera, storage: dict, attribs: dict, uniforms: dict):
+def _draw(
+    program_src: tuple[str, str],
+    vertices,
+    faces,
+    size,
+    camera,
+    storage: dict,
+    attribs: dict,
+    uniforms: dict,
+):
     """Draw once and return the linear RGBA float32 image (H, W, 4), row 0 at the top."""
     ctx = gl_context()
     w, h = _check_size(size)
@@ -231,8 +259,11 @@ def _draw(program_src: tuple[str, str], vertices, faces, size, camera, storage: 
     return img
 
 
-def render_prt(vertices, faces, transfer, light, size=(640, 480), camera: Camera | None = None, **frame_kw) -> np.ndarray:
-    """Render PRT exit radiance c_v = sum_i transfer[v, i] * light[i] (RGB) per vertex, interpolated.
+def render_prt(
+    vertices, faces, transfer, light, size=(640, 480), camera: Camera | None = None, **frame_kw
+) -> np.ndarray:
+    """Render PRT exit radiance c_v = sum_i transfer[v, i] * light[i] (RGB) per vertex,
+    interpolated.
 
     vertices (V, 3), faces (F, 3), transfer (V, n^2), light (n^2, 3) or (n^2,) (same cs_phase as
     the transfer). Returns linear RGBA float32 (H, W, 4), alpha = coverage."""
@@ -245,28 +276,46 @@ def render_prt(vertices, faces, transfer, light, size=(640, 480), camera: Camera
     if lt.ndim == 1:
         lt = np.repeat(lt[:, None], 3, axis=1)
     if lt.shape != (t.shape[1], 3):
-        raise ValueError(f"light must have shape ({t.shape[1]}, 3) to match the transfer's {t.shape[1]} coefficients, got {lt.shape}")
+        raise ValueError(
+            f"light must have shape ({t.shape[1]}, 3) to match the transfer's {t.shape[1]} "
+            f"coefficients, got {lt.shape}"
+        )
     if not (np.all(np.isfinite(t)) and np.all(np.isfinite(lt))):
         raise ValueError("transfer or light contains NaN or infinite values")
     cam = camera or frame_mesh(v, size, **frame_kw)
     return _draw(
         shaders.prt_program(t.shape[1]),
-        v, f, size, cam,
+        v,
+        f,
+        size,
+        cam,
         storage={0: t.reshape(-1), 1: lt.astype(np.float32).reshape(-1)},
         attribs={"in_position": v},
         uniforms={"u_mvp": cam.mvp().T},
     )
 
 
-def render_colors(vertices, faces, colors, size=(640, 480), camera: Camera | None = None, **frame_kw) -> np.ndarray:
-    """Render given per-vertex linear RGB colours (V, 3), interpolated. Returns (H, W, 4) float32."""
+def render_colors(
+    vertices, faces, colors, size=(640, 480), camera: Camera | None = None, **frame_kw
+) -> np.ndarray:
+    """Render given per-vertex linear RGB colours (V, 3), interpolated. Returns (H, W, 4)
+    float32."""
     v, f = _gl_buffers(vertices, faces)
     size = _check_size(size)
     c = np.asarray(colors, dtype=np.float32)
     if c.shape != v.shape:
         raise ValueError(f"colors must have shape {v.shape}, got {c.shape}")
     cam = camera or frame_mesh(v, size, **frame_kw)
-    return _draw(shaders.color_program(), v, f, size, cam, storage={}, attribs={"in_position": v, "in_color": c}, uniforms={"u_mvp": cam.mvp().T})
+    return _draw(
+        shaders.color_program(),
+        v,
+        f,
+        size,
+        cam,
+        storage={},
+        attribs={"in_position": v, "in_color": c},
+        uniforms={"u_mvp": cam.mvp().T},
+    )
 
 
 def luminance(rgb: np.ndarray) -> np.ndarray:
@@ -286,7 +335,12 @@ def srgb_oetf(x: np.ndarray) -> np.ndarray:
     return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
 
 
-def to_display(image: np.ndarray, exposure: float | str = "auto", tonemap: str = "clamp", background=(0.18, 0.18, 0.2)) -> np.ndarray:
+def to_display(
+    image: np.ndarray,
+    exposure: float | str = "auto",
+    tonemap: str = "clamp",
+    background=(0.18, 0.18, 0.2),
+) -> np.ndarray:
     """Linear RGBA (H, W, 4) -> display sRGB uint8 (H, W, 3); see the module docstring."""
     if isinstance(exposure, str):
         if exposure != "auto":
@@ -311,6 +365,8 @@ def save_png(path: str | os.PathLike, rgb8: np.ndarray) -> None:
 
     arr = np.ascontiguousarray(rgb8)
     if arr.dtype != np.uint8 or arr.ndim != 3 or arr.shape[2] not in (3, 4):
-        raise ValueError(f"save_png expects an (H, W, 3|4) uint8 image, got {arr.dtype} {arr.shape}")
+        raise ValueError(
+            f"save_png expects an (H, W, 3|4) uint8 image, got {arr.dtype} {arr.shape}"
+        )
     img = Image.fromarray(arr)
     atomic.write_with(path, lambda tmp: img.save(tmp, format="PNG"))

@@ -5,6 +5,7 @@ Memory layout shared with renderer.py (std430 storage buffers, tightly packed fl
   binding 1  cgaprt_light[n2 * 3]     row-major (n^2, 3) float32: L_i = (r, g, b) at 3 i
 gl_VertexID is the fetched index in indexed draws, so it addresses the vertex's transfer row.
 """
+
 from __future__ import annotations
 
 from importlib import resources
@@ -12,7 +13,8 @@ from importlib import resources
 from ..core.conventions import bands_from_count
 
 # The PRT vertex shader: the generated snippet (generated/glsl/sh_eval.glsl, from specs/sh_eval.cga)
-# provides cgaprt_prt_shadeN(t, light) = sum_i t[i] * light[i]; only the buffer fetch is written here.
+# provides cgaprt_prt_shadeN(t, light) = sum_i t[i] * light[i]; only the buffer fetch is written
+# here.
 _PRT_VERT = """
 #version 450 core
 layout(std430, binding = 0) readonly buffer cgaprt_transfer_buf {{ float cgaprt_transfer[]; }};
