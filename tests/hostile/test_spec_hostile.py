@@ -11,7 +11,7 @@ import pytest
 from cgaprt.generator import identifiers
 from cgaprt.generator.cli import main
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 HANG_TIMEOUT = 120  # s; a refusal takes a few seconds (the front end's work budget is about 10 s)
 
 MALFORMED = {  # name: (spec text, expected "line:col: message" start)
