@@ -145,8 +145,7 @@ def model(
 def markdown(results, overhead, predicted) -> str:
     lines = [
         "| mesh | vertices | mode | configuration | wall s | M rays/s | tasks | scattered "
-        "MB/worker | "
-        "vs local 1 thread | vs local 2 threads |",
+        "MB/worker | vs local 1 thread | vs local 2 threads |",
         "|---|---:|---|---|---:|---:|---:|---:|---:|---:|",
     ]
     for r in results:

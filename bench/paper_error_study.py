@@ -118,8 +118,7 @@ def main(argv=None) -> int:
             print(
                 f"{name:>10} about {axis_name}: rel_l2 max {np.nanmax(e_all):.3f}, "
                 f"l>=1 max {e_nondc[worst]:.3f} at {angles[worst]:g} deg, median "
-                f"{np.nanmedian(e_nondc):.3f}; "
-                f"|exact - ivanic| <= {check.max():.1e}"
+                f"{np.nanmedian(e_nondc):.3f}; |exact - ivanic| <= {check.max():.1e}"
             )
 
     csv_path = out_dir / "paper_error.csv"

@@ -124,8 +124,7 @@ def sh_eval(r: dict) -> str:
         "| n | C++ float | C++ double | C++ float, one direction per call | C++ double, one "
         "direction per call | "
         "DirectXMath float, one direction | target | cgaprt Python f32 | sphericart Python f32 | "
-        "ratio f32 | "
-        "cgaprt Python f64 | sphericart Python f64 | ratio f64 |",
+        "ratio f32 | cgaprt Python f64 | sphericart Python f64 | ratio f64 |",
         "|---" * 13 + "|",
     ]
     cpp = {row["bands"]: row for row in r.get("cpp", [])}
@@ -175,8 +174,7 @@ def consumer(r: dict) -> str:
 def projection(r: dict) -> str:
     out = [
         "| file | load (DWAB EXR) ms | 3 bands, 1 thread | 2 threads | 5 bands, 1 thread | 2 "
-        "threads | "
-        "8 bands, 1 thread | 2 threads |",
+        "threads | 8 bands, 1 thread | 2 threads |",
         "|---" * 8 + "|",
     ]
     for f in r["results"]:
@@ -199,8 +197,7 @@ def rotation_python(r: dict) -> str:
         "| n | C++ kernel (a), one rotor per set | C++ kernel (b), one rotor | Python, one rotor "
         "per set | "
         "Python, one rotor | Python with `out=`, one rotor per set | Python with `out=`, one rotor "
-        "| "
-        "per set, `out=`: Python / C++ (a) | per set / one rotor, Python `out=` |",
+        "| per set, `out=`: Python / C++ (a) | per set / one rotor, Python `out=` |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for row in r["rows"]:
@@ -208,8 +205,7 @@ def rotation_python(r: dict) -> str:
             f"| {row['bands']} | {row['cpp_batch_a']:.1f} | {row['cpp_batch_b']:.1f} | "
             f"{row['python_per_set']:.1f} | "
             f"{row['python_one_rotor']:.1f} | {row['python_per_set_out']:.1f} | "
-            f"{row['python_one_rotor_out']:.1f} | "
-            f"{row['per_set_out_vs_cpp_batch_a']:.2f} | "
+            f"{row['python_one_rotor_out']:.1f} | {row['per_set_out_vs_cpp_batch_a']:.2f} | "
             f"{row['per_set_out_vs_python_one_rotor_out']:.2f} |"
         )
     return "\n".join(out)

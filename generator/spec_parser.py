@@ -225,8 +225,7 @@ class _Parser:
             if kind_tok.text != "scalar" and name.endswith("_"):
                 raise pos.error(
                     f"input name '{name}' ends with '_', so its components ({name}_x, ...) would "
-                    "contain "
-                    "'__' (reserved in C++ and GLSL)"
+                    "contain '__' (reserved in C++ and GLSL)"
                 )
             return Input(name, ("unit " if unit else "") + kind_tok.text, pos)
         if self.at("constant"):

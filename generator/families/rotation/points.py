@@ -174,8 +174,7 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
         # q = M^T eta
         lines.append(
             f"const V qx{v} = ex{v} * m00 + ey{v} * m10 + ez{v} * m20, qy{v} = ex{v} * m01 + ey{v} "
-            f"* m11 + ez{v} * m21, "
-            f"qz{v} = ex{v} * m02 + ey{v} * m12 + ez{v} * m22;"
+            f"* m11 + ez{v} * m21, qz{v} = ex{v} * m02 + ey{v} * m12 + ez{v} * m22;"
         )
         ops["vector"] += 9
         top = bands - 1

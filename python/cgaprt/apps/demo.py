@@ -138,8 +138,7 @@ def _report(c_cs, exact_cs, paper_cs, timings, stats, scene, samples, size) -> s
         l, m = lm_of_index(i)
         lines.append(
             f"| {i} | ({l}, {m}) | {paper_data.TABLE2_INPUT[i]:.5f} | {c_cs[i]:.5f} | "
-            f"{paper_data.TABLE2_ROTATED_Y190[i]:.5f} | "
-            f"{paper_cs[i]:.5f} | {exact_cs[i]:.5f} |"
+            f"{paper_data.TABLE2_ROTATED_Y190[i]:.5f} | {paper_cs[i]:.5f} | {exact_cs[i]:.5f} |"
         )
     lines += [
         "",
@@ -152,8 +151,7 @@ def _report(c_cs, exact_cs, paper_cs, timings, stats, scene, samples, size) -> s
         f"(relative {stats['exact_vs_paper_rel']:.0%} of the rotated coefficient vector's norm): "
         "the paper's method only "
         "scales each coefficient, so it never mixes coefficients within a band and is a true "
-        "rotation only at multiples of "
-        "180 deg about the coordinate axes.",
+        "rotation only at multiples of 180 deg about the coordinate axes.",
         "",
         "## What the pictures show",
         "",

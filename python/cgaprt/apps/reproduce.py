@@ -127,8 +127,7 @@ def table2() -> tuple[list[str], dict]:
         "Largest deviation from the printed numbers: input "
         f"{np.max(np.abs(c - paper_data.TABLE2_INPUT)):.1e}, "
         f"paper's method {np.max(np.abs(paper - paper_data.TABLE2_ROTATED_Y190)):.1e} (the paper's "
-        "projection was Monte Carlo). "
-        "The exact rotation differs from the paper's method by up to "
+        "projection was Monte Carlo). The exact rotation differs from the paper's method by up to "
         f"{np.max(np.abs(exact - paper)):.3f}; "
         f"MSE (%) of the paper's method for this rotation: {mse_percent(paper, exact):.2f}.",
         "",
@@ -197,8 +196,7 @@ def table3(quick: bool, progress: bool) -> tuple[list[str], dict]:
         f"'batched' is one call over {batch} sets with one rotor each, divided by {batch}.",
         "",
         "| bands | paper: rotation matrices [8] | paper: CGA rotors | here per call: exact | "
-        "paper's method | Ivanic | "
-        "here batched: exact | paper's method | Ivanic |",
+        "paper's method | Ivanic | here batched: exact | paper's method | Ivanic |",
         "|---|---|---|---|---|---|---|---|---|",
         *rows,
         "",

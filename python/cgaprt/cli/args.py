@@ -146,10 +146,6 @@ def add_rotation(p: argparse.ArgumentParser, required: bool) -> None:
         default="exact",
         help="exact: the CGA rotor's exact SH rotation (default); paper: the paper's "
         "per-coefficient "
-        ""
-        ""
-        ""
-        ""
         "scaling (equations 26-28, not a true rotation; for comparison); ivanic: Ivanic-Ruedenberg "
         "matrices",
     )
@@ -162,10 +158,6 @@ def add_scheduler(p: argparse.ArgumentParser) -> None:
         metavar="ADDR",
         help="bake on a Dask cluster, bit-identical to a local bake: tcp://HOST:PORT of a running "
         "'dask "
-        ""
-        ""
-        ""
-        ""
         "scheduler', or local[:N] for N local worker processes (default: bake in this process)",
     )
 

@@ -50,10 +50,6 @@ def add_visualize(sub) -> None:
         epilog=EPILOG,
         description="Draw the paper's CGA construction of the SH basis: each basis function's "
         "spheres, lobe "
-        ""
-        ""
-        ""
-        ""
         "directions and lines, before and after the rotor, as PNG pictures in the output "
         "directory (needs matplotlib: pip install 'cgaprt[plots]').",
     )
@@ -70,13 +66,8 @@ def add_demo(sub) -> None:
         epilog=EPILOG,
         description="Bake shadowed 3-band transfer for a built-in scene, light it with the paper's "
         "analytic "
-        ""
-        ""
-        ""
-        ""
         "light (equation 29), rotate the light 190 degrees about y by the exact rotation and by "
-        "the "
-        "paper's method, and write the pictures, the three lights (light.json, "
+        "the paper's method, and write the pictures, the three lights (light.json, "
         "light_rotated_exact.json, light_rotated_paper.json), transfer.npz, scene.glb and "
         "report.md.",
     )
@@ -99,10 +90,6 @@ def add_reproduce(sub) -> None:
         epilog=EPILOG,
         description="Recompute the paper's Tables 2, 3 and 7-10 (coefficients, timings, rotation "
         "errors of the "
-        ""
-        ""
-        ""
-        ""
         "paper's method against the exact rotation) and write them beside the printed numbers as "
         "reproduce.json, tables and reproduce.png (needs matplotlib: pip install 'cgaprt[plots]').",
     )
@@ -112,11 +99,7 @@ def add_reproduce(sub) -> None:
         default=None,
         metavar="DIR",
         help="folder with env/ light probes (default: $CGAPRT_DATA, else the data folder beside "
-        "the "
-        ""
-        ""
-        ""
-        "clone; built-in lights if absent)",
+        "the clone; built-in lights if absent)",
     )
     p.add_argument(
         "--builtin-lights",

@@ -37,8 +37,7 @@ def cmd_bake(args) -> None:
     )
     print(
         f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode}, up "
-        f"{t.info['mesh_up']}"
-        f"{scene}{where})"
+        f"{t.info['mesh_up']}{scene}{where})"
     )
     for line in report_lines(t.info):
         print("  " + line)
@@ -66,13 +65,9 @@ def add_bake(sub) -> None:
         help="bake per-vertex PRT transfer of a mesh (NPZ)",
         epilog=EPILOG,
         description="Precompute the diffuse transfer matrix (V, n^2) of a mesh (OBJ, PLY, PLY.gz, "
-        "STL, OFF, or "
-        ""
-        ""
-        ""
-        "builtin:demo) or of a glTF scene (.glb/.gltf: every mesh and node transform baked as one "
-        "scene, so meshes shadow each other; the transfer records which rows belong to which "
-        "mesh).",
+        "STL, OFF, or builtin:demo) or of a glTF scene (.glb/.gltf: every mesh and node transform "
+        "baked as one scene, so meshes shadow each other; the transfer records which rows belong "
+        "to which mesh).",
     )
     p.add_argument(
         "mesh",
@@ -93,9 +88,6 @@ def add_bake(sub) -> None:
         default=DEFAULT_MODE,
         help="unshadowed: cosine only; shadowed: cosine times visibility (rays); interreflected: "
         "plus "
-        ""
-        ""
-        ""
         f"diffuse bounces (default {DEFAULT_MODE}, as cgaprt.bake)",
     )
     p.add_argument(
@@ -116,33 +108,23 @@ def add_bake(sub) -> None:
         type=int,
         default=0,
         help="seed of the stratified direction set: the same seed gives the same transfer bit for "
-        "bit "
-        ""
-        ""
-        ""
-        "(default 0)",
+        "bit (default 0)",
     )
     p.add_argument(
         "--up",
         choices=UP_CHOICES,
         default=None,
         help="the mesh file's up axis (default: y for glTF, which is y-up by definition, z "
-        "otherwise); "
-        ""
-        ""
-        ""
-        "a y-up "
+        "otherwise); a y-up "
         "mesh is rotated into cgaprt's z-up light frame (+90 deg about x) before baking, and "
-        "render "
-        "and export do the same",
+        "render and export do the same",
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument(
         "--no-repair",
         action="store_true",
         help="bake the mesh as given: no seam welding, no winding fix, no recomputed normals (the "
-        "checks "
-        "are still reported; see cgaprt.io.mesh_checks)",
+        "checks are still reported; see cgaprt.io.mesh_checks)",
     )
     add_scheduler(p)
     p.add_argument(
@@ -162,10 +144,6 @@ def add_bake_many(sub) -> None:
         epilog=EPILOG,
         description="Bake every [[asset]] of a TOML job file (fields: name, mesh, mode, bands, "
         "samples, "
-        ""
-        ""
-        ""
-        ""
         "bounces, albedo, up, seed, repair; a [defaults] table for all; paths relative to the job "
         "file) into DIR/NAME.npz, each written atomically, and DIR/summary.json with "
         "per-entry timings, rays and errors. A failing entry is reported by name, the "

@@ -52,11 +52,7 @@ def add_project(sub) -> None:
         help="project an environment map onto SH coefficients (JSON)",
         epilog=EPILOG,
         description="Project an environment map (HDR, EXR, ...) or builtin:paper onto SH; writes "
-        "the "
-        ""
-        ""
-        ""
-        "coefficient JSON "
+        "the coefficient JSON "
         "(schema in cgaprt/io/coefficients.py: format, version, bands, cs_phase, index_order, "
         "up_axis, coefficients (n^2, 3), source).",
     )
@@ -87,11 +83,7 @@ def add_rotate(sub) -> None:
         help="rotate SH light coefficients by a rotor",
         epilog=EPILOG,
         description="Rotate the light of a coefficient JSON file; the output keeps its convention "
-        "and records "
-        ""
-        ""
-        ""
-        "the rotation.",
+        "and records the rotation.",
     )
     p.add_argument("coeffs", metavar="COEFFS.json")
     p.add_argument("-o", "--output", required=True, metavar="OUT.json")
@@ -105,12 +97,7 @@ def add_convert(sub) -> None:
         help="convert SH light between cgaprt, three.js and WebXR conventions",
         epilog=EPILOG,
         description="Convert a light between formats (what each holds: cgaprt/io/engine_formats.py "
-        "and the "
-        ""
-        ""
-        ""
-        "README). "
-        "three.js and WebXR are y-up with 3 bands; the frame change is exact.",
+        "and the README). three.js and WebXR are y-up with 3 bands; the frame change is exact.",
     )
     p.add_argument("input", metavar="IN.json")
     p.add_argument("--to", required=True, choices=FORMATS)

@@ -113,12 +113,7 @@ def add_render(sub) -> None:
         help="render a baked mesh under a light (PNG)",
         epilog=EPILOG,
         description="Render PRT exit radiance (per vertex: transfer . light) offscreen with OpenGL "
-        "4.5 (EGL). "
-        ""
-        ""
-        ""
-        ""
-        "Display = sRGB(tonemap(exposure * radiance)).",
+        "4.5 (EGL). Display = sRGB(tonemap(exposure * radiance)).",
     )
     p.add_argument("mesh", metavar="MESH")
     p.add_argument("--transfer", required=True, metavar="TRANSFER.npz")
@@ -155,11 +150,7 @@ def add_render(sub) -> None:
         choices=UP_CHOICES,
         default=None,
         help="the mesh file's up axis; default and only allowed value: the one the transfer was "
-        "baked "
-        ""
-        ""
-        ""
-        "with",
+        "baked with",
     )
     p.add_argument("-o", "--output", required=True, metavar="OUT.png")
     p.set_defaults(func=cmd_render)
@@ -172,10 +163,6 @@ def add_export(sub) -> None:
         epilog=EPILOG,
         description="glTF 2.0 for engines and viewers: positions, normals, indices, the transfer "
         "as custom "
-        ""
-        ""
-        ""
-        ""
         "vertex attributes _PRT_T0, _PRT_T1, ... (4 coefficients each), conventions in extras; "
         "converted to glTF's y-up frame exactly (layout: cgaprt/io/gltf.py and the README).",
     )
@@ -201,11 +188,7 @@ def add_view(sub) -> None:
         help="show a cgaprt .glb lit in real time in the browser (WebGL2, local server)",
         epilog=EPILOG,
         description="Serve a viewer page on 127.0.0.1 for a .glb written by cgaprt export (or "
-        "cgaprt demo's "
-        ""
-        ""
-        ""
-        "scene.glb): "
+        "cgaprt demo's scene.glb): "
         "drag to rotate the light, turntable, exact vs paper rotation, exposure and tone map as "
         "cgaprt render.",
     )
