@@ -84,7 +84,7 @@ def split_string(text: str, room: int):
             depth -= 1
         elif ch == " " and depth == 0 and len(prefix) + i + 3 <= room:
             best = i + 1  # the space stays on the first part
-    if best is None:
+    if best is None or not body[best:].strip():  # never an empty or blank piece
         return None
 
     def literal(part):
