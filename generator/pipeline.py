@@ -69,8 +69,12 @@ def read_spec(spec_path: Path, display: str) -> str:
 
 
 def load_and_expand(spec_path: Path, display: str) -> tuple[str, Expanded]:
-    text = read_spec(spec_path, display)
-    return text, expand_spec(parse_spec(text, display))
+    with _deep_recursion():
+        text = read_spec(spec_path, display)
+        try:
+            return text, expand_spec(parse_spec(text, display))
+        except RecursionError:  # a safety net: the parser's nesting limit should come first
+            raise Pos(display, 1, 1).error("spec nests too deeply to compile") from None
 
 
 def kernel_name(spec_path: Path, display: str) -> str:

@@ -318,3 +318,19 @@ def test_out_that_cannot_be_created_is_one_line(tmp_path):
         proc.returncode == 2
         and proc.stderr.strip() == "cgaprt-gen: error: file/out/cpp/cgaprt: Not a directory"
     )
+
+
+def test_deep_nesting_in_a_macro_call_is_a_clean_error_from_the_front_end(tmp_path):
+    """Found by the fuzzer: 120 parentheses inside a macro call, through load_and_expand (the front
+    end alone, as the fuzz target calls it) under Python's default recursion limit, had escaped as
+    a RecursionError; it is the parser's nesting message."""
+    from cgaprt.generator.pipeline import load_and_expand
+    from cgaprt.generator.spec_parser import SpecError
+
+    spec = tmp_path / "deep.cga"
+    spec.write_text(
+        "input x : scalar;\nconstant c = 1/2;\nf = { t = _P(1) * c; t + _P(2) }\n"
+        "?y = fSSSS" + "(" * 120 + "SSSSS(x, 3) ^ e1;\n?z = *~(e1 ^ e2) . e3;\n"
+    )
+    with pytest.raises(SpecError, match=r"^deep\.cga:4:\d+: expressions nest more than 100 levels"):
+        load_and_expand(spec, "deep.cga")
