@@ -1,7 +1,7 @@
 """The white furnace on real meshes: uniform unit light (L_0 = sqrt(4 pi)), interreflected transfer
 (3 bands, 1,024 samples, 8 bounces); with albedo 1 every vertex should shade to 1, with albedo rho
 the
-bake's mean over some vertices should match the path tracer's (tests/path_tracer.py) at those
+bake's mean over some vertices should match the path tracer's (tests/support/path_tracer.py) at those
 vertices.
 
 For each mesh: shading statistics over the vertices faces use (mean, minimum, 0.1st and 1st
@@ -28,7 +28,7 @@ from cgaprt import _core
 from cgaprt.apps.reproduce import default_data_dir
 from cgaprt.io.mesh_checks import surface_checks
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "support"))
 from path_tracer import trace  # noqa: E402
 
 DATA = Path(default_data_dir()) / "mesh"

@@ -28,7 +28,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, "tests")
+sys.path.insert(0, "tests/support")
 from sh_reference import real_sh_scipy  # the tests' independent scipy reference
 
 import cgaprt

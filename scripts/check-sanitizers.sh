@@ -37,6 +37,6 @@ cp "$dir"/python/_core*.so "$dir"/python/_cpu*.so "$dir/site/cgaprt/"
 preload="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
 PYTHONPATH="$PWD/$dir/site" LD_PRELOAD="$preload" \
 ASAN_OPTIONS=halt_on_error=1:detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  .venv/bin/python -m pytest -q -p no:cacheprovider tests/test_envmap.py tests/test_mesh.py tests/test_transfer.py \
+  .venv/bin/python -m pytest -q -p no:cacheprovider tests/python/test_envmap.py tests/python/test_mesh.py tests/python/test_transfer.py \
   tests/fuzz/test_seed_corpus.py --deselect "tests/fuzz/test_seed_corpus.py::test_every_seed_passes_its_target[spec]"
 echo "sanitisers: address + undefined, the Python loader tests clean through the sanitised extension"

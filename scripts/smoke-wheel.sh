@@ -68,7 +68,7 @@ step "tests from $REPO/tests against the installed wheel"
 # Python package so test_envmap's EXR files exercise the bundled libOpenEXR.
 $PY -m pip install -q --only-binary=:all: pytest scipy OpenEXR
 # A plugin from the temp dir (cwd is on sys.path with -m) fails the run if the tests imported
-# cgaprt from anywhere but site-packages (tests/conftest.py puts tests/ on sys.path).
+# cgaprt from anywhere but site-packages (tests/conftest.py puts tests/support/ on sys.path).
 cat >wheel_guard.py <<EOF
 import sys
 def pytest_collection_finish(session):
@@ -78,7 +78,7 @@ def pytest_collection_finish(session):
 EOF
 # -p no:cacheprovider: write nothing into the clone. Rotation, the Embree bake and
 # image input (EXR through the bundled OpenEXR) are the parts of _core a broken graft would break.
-$PY -m pytest -p wheel_guard -p no:cacheprovider -q -rs "$REPO/tests/test_rotate.py" "$REPO/tests/test_bake.py" \
-  "$REPO/tests/test_envmap.py"
+$PY -m pytest -p wheel_guard -p no:cacheprovider -q -rs "$REPO/tests/python/test_rotate.py" "$REPO/tests/python/test_bake.py" \
+  "$REPO/tests/python/test_envmap.py"
 done_step
 echo "smoke-wheel: OK ($(basename "$WHL"), $(( $(date +%s) - t0 )) s)"

@@ -2,15 +2,15 @@ import os
 import sys
 from pathlib import Path
 
-# Test helpers (tests/sh_reference.py, ...) import as plain modules.
-sys.path.insert(0, str(Path(__file__).parent))
+# Test helpers (tests/support/sh_reference.py, ...) import as plain modules.
+sys.path.insert(0, str(Path(__file__).parent / "support"))
 
 REPO = Path(__file__).resolve().parent.parent
 # Optional real data (tests using it skip with NO_DATA_REASON when absent): $CGAPRT_DATA, else the
 # data folder beside the clone.
 SHARED_DATA = Path(os.environ.get("CGAPRT_DATA") or REPO.parent / "shared" / "data")
 
-# CGAPRT_NO_SKIP=1: every skip but NO_DATA_REASON fails (tests/skip_policy.py).
+# CGAPRT_NO_SKIP=1: every skip but NO_DATA_REASON fails (tests/support/skip_policy.py).
 from skip_policy import (  # noqa: E402,F401
     NO_DATA_REASON,  # noqa: E402,F401
     pytest_make_collect_report,

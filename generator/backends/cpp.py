@@ -20,7 +20,7 @@ def float_literal(value) -> str:
     exact
     value, as the shortest decimal with an f suffix (read straight into a float, with no rounding to
     double first), and 0 for zero (the lane vectors are mostly zeros; the size budget of
-    tests/test_generator_cli.py)."""
+    tests/generator/test_generator_cli.py)."""
     f = to_float32(value)
     if f == 0:
         return "0"

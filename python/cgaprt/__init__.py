@@ -9,7 +9,7 @@ g(s) = f(R^-1 s).
 This module only re-exports the public API (``__all__``); no module of the package imports from it.
 
 The package, in layers; a module imports only from its own layer and the ones below
-(tests/test_import_graph.py checks it, and that there is no import cycle):
+(tests/project/test_import_graph.py checks it, and that there is no import cycle):
 
 0. _meta (version, band counts, instruction-set level), _core (the compiled extension)
 1. core: conventions, validate, rotor, sh, rotate, projection, irradiance

@@ -1,7 +1,7 @@
 // File: tests/cpp/test_ivanic.cpp
 // Purpose: the Ivanic-Ruedenberg blocks as a representation of SO(3): orthogonality, homomorphism,
 // inverse = transpose, identity, band 1 = permuted 3x3 matrix, closed-form band-2 entries, CS phase.
-// (Re-projection of the rotated function is tested in Python against scipy's SH: tests/test_ivanic.py.)
+// (Re-projection of the rotated function is tested in Python against scipy's SH: tests/python/test_ivanic.py.)
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Exact rotation kernels (generated from specs/sh_rotate.cga) against rotation matrices computed
-// independently with scipy (rotation_fixtures.hpp, by tests/make_rotation_fixtures.py), against
+// independently with scipy (rotation_fixtures.hpp, by tests/support/make_rotation_fixtures.py), against
 // re-projection of the rotated function with cgaprt's own SH (a consistency check: an error
 // shared by sh_eval and the rotation would cancel there, not in the fixtures), and the group
 // laws; the paper's kernel against its Table 2.

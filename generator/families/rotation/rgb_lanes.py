@@ -35,7 +35,7 @@ def _shifted(angle: str, m: int) -> tuple:
 def _pair(a, b) -> str:
     """[a x4 | b x4] (exact values) as compact float constants, each the correctly rounded float
     (the
-    headers' size budget: tests/test_generator_cli.py)."""
+    headers' size budget: tests/generator/test_generator_cli.py)."""
 
     def lit(v):
         f = to_float32(v)

@@ -17,7 +17,7 @@ from cgaprt.generator.families.rotation import paper, points
 from cgaprt.generator.families.rotation.exact import quarter_turn_blocks
 from sh_reference import real_sh_scipy
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 
 # A numeric literal: digits with a decimal point and/or an exponent, an optional f suffix. Integers
 # (indices, T(2), shifts) are exact in every type and not checked.

@@ -28,7 +28,7 @@ DEMO_FILES = (
     "report.md",
     "scene.glb",
     "transfer.npz",
-)  # the README's quick start names each (tests/test_docs.py)
+)  # the README's quick start names each (tests/project/test_docs.py)
 
 
 def _png(path):

@@ -1,5 +1,5 @@
 """The Ivanic-Ruedenberg baseline: a representation of SO(3) that equals re-projecting the rotated
-function (scipy's SH, tests/rotation_reference.py) for n = 1..8 in both sign conventions."""
+function (scipy's SH, tests/support/rotation_reference.py) for n = 1..8 in both sign conventions."""
 
 import cgaprt
 import numpy as np

@@ -7,7 +7,7 @@ from pathlib import Path
 import cgaprt
 from cgaprt import generator
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 VERSION = (REPO / "VERSION").read_text().strip()
 
 

@@ -1,6 +1,6 @@
 """CGAPRT_NO_SKIP=1 (set by CI): a skipped test is a failure, except a skip for the one reason
 CI cannot help, NO_DATA_REASON (the optional real data is absent). Loaded by conftest.py; a test
-runs it as a plugin (-p skip_policy) on throwaway test files (tests/test_skip_policy.py)."""
+runs it as a plugin (-p skip_policy) on throwaway test files (tests/project/test_skip_policy.py)."""
 
 from __future__ import annotations
 

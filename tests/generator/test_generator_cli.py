@@ -9,7 +9,7 @@ from cgaprt.generator.cli import main
 from cgaprt.generator.spec_eval import expand_spec
 from cgaprt.generator.spec_parser import SpecError, parse_spec
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 
 GOOD = """input s : unit vector;
 input R : rotor;

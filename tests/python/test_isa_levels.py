@@ -16,7 +16,7 @@ import pytest
 from cgaprt import _cpu
 from isa_digest import FUSED, is_rotation
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1] / "support"
 DIGEST = [sys.executable, str(HERE / "isa_digest.py")]
 # Rotation with and without fused multiply-adds: per set, the largest difference in any coefficient,
 # in units of the float type's epsilon times that set's coefficient norm. Measured at most 10.3

@@ -1,5 +1,5 @@
 """CGAPRT_NO_SKIP=1 turns a skip into a failure, except the missing-data skip
-(tests/skip_policy.py)."""
+(tests/support/skip_policy.py)."""
 
 import os
 import subprocess
@@ -8,7 +8,7 @@ from pathlib import Path
 
 from skip_policy import NO_DATA_REASON
 
-TESTS = Path(__file__).resolve().parent
+TESTS = Path(__file__).resolve().parents[1] / "support"
 
 CASES = f"""
 import pytest
