@@ -1,7 +1,8 @@
 """The white furnace on real meshes: uniform unit light (L_0 = sqrt(4 pi)), interreflected transfer
 (3 bands, 1,024 samples, 8 bounces); with albedo 1 every vertex should shade to 1, with albedo rho
 the
-bake's mean over some vertices should match the path tracer's (tests/support/path_tracer.py) at those
+bake's mean over some vertices should match the path tracer's (tests/support/path_tracer.py) at
+those
 vertices.
 
 For each mesh: shading statistics over the vertices faces use (mean, minimum, 0.1st and 1st

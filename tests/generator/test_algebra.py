@@ -1,4 +1,5 @@
-"""The numeric reference (tests/support/ga_reference.py) against the `clifford` package, and the symbolic
+"""The numeric reference (tests/support/ga_reference.py) against the `clifford` package, and the
+symbolic
 engine (generator.multivector) against the reference."""
 
 import functools

@@ -32,7 +32,8 @@ SETUP_COMMANDS = (
 )
 # Subcommands cheap enough to run here; the others are only checked against their --help: `view`
 # serves a page until stopped, `visualize` and `reproduce` take seconds each and have tests of their
-# own (tests/python/test_cli_outputs.py), and so do cgaprt-gen's runs (tests/generator/test_generator_cli.py).
+# own (tests/python/test_cli_outputs.py), and so do cgaprt-gen's runs
+# (tests/generator/test_generator_cli.py).
 RUN_SUBCOMMANDS = {"demo", "project", "bake", "render", "rotate", "convert", "export"}
 DATA_VARIABLE = "$CGAPRT_DATA"
 

@@ -1,4 +1,5 @@
-"""Interreflected transfer against an independent path tracer (tests/support/path_tracer.py, on trimesh's
+"""Interreflected transfer against an independent path tracer (tests/support/path_tracer.py, on
+trimesh's
 Embree ray caster), and the white furnace: uniform unit light and albedo 1 must shade every vertex
 of
 a closed mesh to 1 as the bounces grow (a point sees the sky, radiance 1, or surface tending to

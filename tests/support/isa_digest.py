@@ -1,6 +1,7 @@
 """Digests of every kind of kernel output, for comparing instruction-set levels and CPUs (issue N).
 
-Run as a script (`python tests/support/isa_digest.py [SAVE.npz]`, with CGAPRT_ISA set or not, natively or
+Run as a script (`python tests/support/isa_digest.py [SAVE.npz]`, with CGAPRT_ISA set or not,
+natively or
 under qemu-x86_64 -cpu ...): prints one JSON object {"level": ..., output name: sha256 of its
 bytes};
 with SAVE.npz, also writes the rotation outputs there (they may differ between levels within a

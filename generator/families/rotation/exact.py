@@ -168,8 +168,8 @@ _BLOCKS: dict = {}
 def quarter_turn_blocks(bands: int, axis: str) -> list:
     """Per band l, the exact (2l+1)^2 block (a sympy Matrix of square roots of rationals) of the
     function rotation by +90 degrees about y (U d(pi/2) U^H in the real basis) or about x
-    (Z(-90) Y90 Z(+90)). tests/generator/test_exact_constants.py checks them against quadrature of scipy's
-    SH."""
+    (Z(-90) Y90 Z(+90)). tests/generator/test_exact_constants.py checks them against quadrature of
+    scipy's SH."""
     key = (bands, axis)
     if key not in _BLOCKS:
         blocks = []

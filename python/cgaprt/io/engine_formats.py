@@ -7,7 +7,8 @@ Y_UP_MATRIX @ d = (x, z, -y) there, the same map as Blender's glTF exporter appl
 It is a proper rotation (-90 degrees about x), so SH coefficients convert EXACTLY by the SH
 rotation of that rotor (``to_y_up`` / ``from_y_up``): f_y(Md) = f_z(d) for every direction.
 
-Formats (each checked in tests/python/test_engine_formats.py by running three.js's own code under node):
+Formats (each checked in tests/python/test_engine_formats.py by running three.js's own code under
+node):
 
 - ``"threejs"``: what ``LightProbe.toJSON()`` writes and ``ObjectLoader`` reads: a JSON object whose
   ``object.sh`` is ``SphericalHarmonics3.toArray()``, 9 RGB triples [c0.r, c0.g, c0.b, c1.r, ...].
