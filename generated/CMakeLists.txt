@@ -48,7 +48,7 @@ else()
   set(_out ${CMAKE_BINARY_DIR}/cgaprt-generated)
   message(STATUS "cgaprt: generating kernels for 1..${CGAPRT_BANDS} bands into ${_out}")
   file(GLOB _specs ${PROJECT_SOURCE_DIR}/specs/*.cga)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -m generator ${_specs} --out ${_out} --bands ${CGAPRT_BANDS}
+  execute_process(COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cgaprt-gen ${_specs} --out ${_out} --bands ${CGAPRT_BANDS}
                   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} RESULT_VARIABLE _rc)
   if(NOT _rc EQUAL 0)
     message(FATAL_ERROR "cgaprt: generating kernels for CGAPRT_BANDS=${CGAPRT_BANDS} failed (see above)")
@@ -72,7 +72,7 @@ if(CGAPRT_REGENERATE AND NOT SKBUILD AND CGAPRT_BANDS EQUAL CGAPRT_COMMITTED_BAN
       ${PROJECT_SOURCE_DIR}/specs/* ${PROJECT_SOURCE_DIR}/templates/* ${PROJECT_SOURCE_DIR}/generator/*.py)
     set(_stamp ${CMAKE_CURRENT_BINARY_DIR}/regenerated.stamp)
     add_custom_command(OUTPUT ${_stamp}
-      COMMAND ${Python3_EXECUTABLE} -m generator --regenerate
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cgaprt-gen --regenerate
       COMMAND ${CMAKE_COMMAND} -E touch ${_stamp}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
       DEPENDS ${_gen_inputs}

@@ -4,8 +4,15 @@ Stages (one function each, see pipeline.py): parse -> expand -> simplify -> CSE 
 templates.
 """
 
-from pathlib import Path
+from importlib import resources
 
-# VERSION sits beside generator/: at the repository root, and in site-packages/cgaprt when
-# installed.
-__version__ = (Path(__file__).resolve().parent.parent / "VERSION").read_text().strip()
+if __name__ != "cgaprt.generator":  # e.g. `python -m generator` at the clone's root
+    raise ImportError(
+        "the kernel generator imports as cgaprt.generator only: run `cgaprt-gen` (installed) or "
+        "`python scripts/cgaprt-gen` (from a clone)"
+    )
+
+# The generator's one name is cgaprt.generator: installed in site-packages/cgaprt, or staged from a
+# clone by scripts/cgaprt-gen. Either way VERSION, templates/ and specs/ are resources of cgaprt.
+PACKAGE = resources.files("cgaprt")
+__version__ = PACKAGE.joinpath("VERSION").read_text().strip()

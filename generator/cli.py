@@ -141,8 +141,7 @@ def _check(options: Options, verbose: bool) -> int:
 
 
 def main(argv=None, prog: str = "cgaprt-gen") -> int:
-    """prog: the name usage lines and errors give (`cgaprt generate` runs this as "cgaprt
-    generate")."""
+    """The cgaprt-gen command (prog: the name its usage lines and errors give)."""
     args = _parser(prog).parse_args(argv)
     langs = tuple(x.strip() for x in args.lang.split(",") if x.strip())
     bad = [x for x in langs if x not in BACKENDS]

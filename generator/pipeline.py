@@ -19,14 +19,13 @@ from pathlib import Path
 import jinja2
 import jinja2.meta
 
-from . import __version__, identifiers
+from . import PACKAGE, __version__, identifiers
 from .families import family_for
 from .spec_eval import Expanded, expand_spec
 from .spec_parser import Pos, parse_spec
 
-PACKAGE_ROOT = Path(__file__).resolve().parent.parent  # the repository, or site-packages/cgaprt
-TEMPLATE_DIR = PACKAGE_ROOT / "templates"
-SPEC_DIR = PACKAGE_ROOT / "specs"
+TEMPLATE_DIR = PACKAGE / "templates"
+SPEC_DIR = PACKAGE / "specs"
 GENERATOR_DIR = Path(__file__).resolve().parent
 DEFAULT_MAX_BANDS = 8  # committed kernels: n = 1..8 bands
 DEFAULT_OUT = "generated"

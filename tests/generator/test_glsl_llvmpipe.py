@@ -3,11 +3,11 @@
 import cgaprt
 import numpy as np
 import pytest
-from cgaprt.generator.pipeline import PACKAGE_ROOT
+from cgaprt.generator import PACKAGE
 from gl_compute import gl_context, run_compute
 from sh_reference import random_directions
 
-GLSL = PACKAGE_ROOT / "glsl"
+GLSL = PACKAGE / "glsl"
 
 pytestmark = pytest.mark.gl
 

@@ -58,7 +58,7 @@ def test_every_subcommand_has_help(capsys, sub):
 def test_top_level_help_lists_the_subcommands(capsys):
     rc, out, _ = run(capsys, "--help")
     assert rc == 0
-    for sub in SUBCOMMANDS + ["generate"]:
+    for sub in SUBCOMMANDS:
         assert sub in out
 
 
@@ -70,16 +70,6 @@ def test_installed_entry_point():
         pytest.skip("the cgaprt script is not installed next to this interpreter")
     proc = subprocess.run([exe, "rotate", "--help"], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0 and "--axis-angle" in proc.stdout
-
-
-def test_generate_delegates_to_the_generator(capsys):
-    rc, out, err = run(capsys, "generate", "--help")
-    try:
-        import cgaprt.generator.cli  # noqa: F401
-    except ImportError:
-        assert_one_line_error(rc, err, "generate")
-    else:
-        assert rc == 0 and "usage" in out.lower()
 
 
 def test_usage_errors_are_one_line_exit_2(capsys, tmp_path):
@@ -666,15 +656,6 @@ def test_bake_arguments_have_help():
     helps = {a.dest: a.help for a in _subparser("bake")._actions}
     for name in ("mesh", "bands", "seed", "mode"):
         assert helps[name], name
-
-
-def test_generate_help_names_cgaprt_generate():
-    from conftest import cli_process
-
-    r = cli_process("generate", "--help")
-    assert r.returncode == 0 and r.stdout.startswith("usage: cgaprt generate"), r.stdout
-    r = cli_process("generate", "--bands", "0", "specs/sh_eval.cga", "--out", "x")
-    assert r.returncode == 2 and r.stderr.startswith("cgaprt generate: error:"), r.stderr
 
 
 def test_visualize_without_matplotlib_names_the_extra(tmp_path):

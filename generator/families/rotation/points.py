@@ -22,7 +22,8 @@ pseudo-random sets: integer vectors from Python's random.Random(SEED) (integer a
 the same on every machine), normalised exactly. E_l^-1 is computed by mpmath at DIGITS digits.
 The candidate was the best of TRIES by the worst condition number of the E_l; that search runs in
 float64 (best_candidate, numpy) and is not part of generation:
-tests/generator/test_exact_constants.py re-runs it. One channel only; which band counts use it was measured (sh_rotate.py, POINT_BANDS).
+tests/generator/test_exact_constants.py re-runs it. One channel only; which band counts use it
+was measured (sh_rotate.py, POINT_BANDS).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
-"""main: the `cgaprt` command's entry point (pyproject's `cgaprt = "cgaprt.cli:main"`): `generate`
-goes to the kernel generator, every other command through build_parser, and a failure becomes one
-line on stderr (exit status 1; usage errors 2; CGAPRT_DEBUG=1 for the traceback)."""
+"""main: the `cgaprt` command's entry point (pyproject's `cgaprt = "cgaprt.cli:main"`): every
+command goes through build_parser, and a failure becomes one line on stderr (exit status 1; usage
+errors 2; CGAPRT_DEBUG=1 for the traceback). The kernel generator is its own command, cgaprt-gen."""
 
 from __future__ import annotations
 
@@ -10,26 +10,6 @@ from typing import Sequence
 
 from .errors import one_line
 from .parser import build_parser
-
-
-def _generate(argv: list[str]) -> int:
-    try:
-        # type: ignore[attr-defined]  (installed beside the package, optional)
-        from ..generator import cli as gen_cli
-    except ImportError as exc:
-        sys.stderr.write(f"cgaprt generate: error: the kernel generator is not installed ({exc})\n")
-        return 1
-    try:
-        rc = gen_cli.main(argv, prog="cgaprt generate")
-    except SystemExit as exc:  # argparse inside the generator (--help, usage errors)
-        rc = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
-    except Exception as exc:
-        if os.environ.get("CGAPRT_DEBUG"):
-            raise
-        sys.stderr.write(f"cgaprt generate: error: {one_line(exc)}\n")
-        return 1
-    return int(rc or 0)
-
 
 _NUMBER_LIST_OPTIONS = ("--rotor", "--axis-angle", "--euler-xyz", "--view")
 
@@ -56,9 +36,7 @@ def _glue_negative_values(argv: list[str]) -> list[str]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    argv = argv[:1] + _glue_negative_values(argv[1:]) if argv and argv[0] != "generate" else argv
-    if argv and argv[0] == "generate":
-        return _generate(argv[1:])
+    argv = argv[:1] + _glue_negative_values(argv[1:])
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

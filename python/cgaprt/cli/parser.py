@@ -25,11 +25,6 @@ def build_parser() -> argparse.ArgumentParser:
     sub = top.add_subparsers(dest="command", metavar="COMMAND", parser_class=UsageErrorParser)
     sub.required = True
 
-    sub.add_parser(
-        "generate",
-        help="run the kernel generator (same as cgaprt-gen; see cgaprt generate --help)",
-        add_help=False,
-    )
     for add in (
         cmd_light.add_project,
         cmd_bake.add_bake,
