@@ -30,6 +30,7 @@ reader of it (Babylon.js) could not be run here to check its irradiance conventi
 from __future__ import annotations
 
 import json
+import math
 import os
 import struct
 from pathlib import Path
@@ -42,6 +43,7 @@ from ..core.conventions import Y_UP_MATRIX, Z_UP_FROM_Y_UP, bands_from_count
 from . import atomic
 from .coefficients import Coefficients
 from .engine_formats import to_y_up
+from .gltf_read import load_document
 from .mesh import Mesh, MeshPart, mesh_hash, to_z_up
 from .mesh_checks import prepare
 from .transfer import Transfer
@@ -77,8 +79,13 @@ class _Builder:
         self.views: list[dict] = []
         self.accessors: list[dict] = []
 
-    def add(self, data: np.ndarray, component: int, target: int, minmax: bool = False) -> int:
+    def add(
+        self, data: np.ndarray, component: int, target: int, minmax: bool = False, what: str = ""
+    ) -> int:
         a = np.ascontiguousarray(data, dtype=_COMPONENT[component])
+        if component == _FLOAT and not np.isfinite(a).all():
+            row = int(np.flatnonzero(~np.isfinite(a.reshape(a.shape[0], -1)).all(axis=1))[0])
+            raise ValueError(f"{what}: row {row} is not finite ({a[row].tolist()}); not written")
         width = 1 if a.ndim == 1 else a.shape[1]
         self.blob.extend(b"\0" * (-len(self.blob) % 4))
         self.views.append(
@@ -155,8 +162,12 @@ def export_gltf(
         )
     if not np.all(np.isfinite(transfer.coeffs)):
         raise ValueError("transfer: contains NaN or infinite values")
+    if transfer.albedo is not None and not np.all(np.isfinite(transfer.albedo)):
+        raise ValueError("transfer: the per-vertex albedo contains NaN or infinite values")
     if light is not None and not isinstance(light, Coefficients):
         raise ValueError("light: expected cgaprt.Coefficients (cgaprt.read_coefficients)")
+    if light is not None and not np.all(np.isfinite(np.asarray(light.coeffs, dtype=np.float64))):
+        raise ValueError(f"light {light.source or ''}: coefficients contain NaN or infinite values")
     bands = bands_from_count(transfer.coeffs.shape[1], "transfer")
     # The normals the bake used: the runtime's own (the file's, else area-weighted from the faces),
     # after
@@ -207,6 +218,8 @@ def export_gltf(
         "source_mesh": os.path.basename(mesh.source) if mesh.source else None,
         "normals": normal_source,
     }
+    where = f"transfer metadata (baked for {mesh.source or 'the mesh'})"
+    _check_json(extras, "", where)
     # World frame of the file: y-up glTF world = Y_UP_MATRIX @ (bake's z-up frame).
     world = np.asarray(z_up.vertices, np.float64) @ Y_UP_MATRIX.T
     world_n = normals @ Y_UP_MATRIX.T
@@ -214,7 +227,7 @@ def export_gltf(
     # The file frame -> glTF world: Y_UP_MATRIX after the bake's up rotation (identity for --up y).
     f4 = np.eye(4)
     f4[:3, :3] = Y_UP_MATRIX @ _up_rotation(up)  # a rotation: its inverse is its transpose
-    parts = [MeshPart.from_dict(p) for p in info.get("parts", [])] or [
+    parts = _checked_parts(info.get("parts", []), world.shape[0], z_up.faces.shape[0], where) or [
         MeshPart(
             name or (Path(mesh.source).stem if mesh.source else "mesh"),
             0,
@@ -237,11 +250,14 @@ def export_gltf(
         local = world[vs] @ inv[:3, :3].T + inv[:3, 3]
         local_n, _ = _unit(world_n[vs] @ node_m[:3, :3])  # normals map by the inverse transpose
         attributes = {
-            "POSITION": b.add(local, _FLOAT, _ARRAY_BUFFER, minmax=True),
-            "NORMAL": b.add(local_n, _FLOAT, _ARRAY_BUFFER),
+            "POSITION": b.add(
+                local, _FLOAT, _ARRAY_BUFFER, minmax=True, what=f"{part.name!r} POSITION"
+            ),
+            "NORMAL": b.add(local_n, _FLOAT, _ARRAY_BUFFER, what=f"{part.name!r} NORMAL"),
         }
         for k, group in enumerate(_transfer_groups(t_y[vs])):
-            attributes[extras["attributes"][k]] = b.add(group, _FLOAT, _ARRAY_BUFFER)
+            key = extras["attributes"][k]
+            attributes[key] = b.add(group, _FLOAT, _ARRAY_BUFFER, what=f"{part.name!r} {key}")
         part_faces = faces_all[fs] - part.vertex_start
         if part_faces.size and (part_faces.min() < 0 or part_faces.max() >= part.vertex_count):
             raise ValueError(
@@ -278,14 +294,76 @@ def export_gltf(
         "bufferViews": b.views,
         "buffers": [{"byteLength": len(b.blob)}],
     }
+    _check_json(doc["scenes"], "scenes", f"light {light.source if light else ''}")
+    _check_json(doc, "", "glTF document")
     if suffix == ".glb":
         atomic.write_with(path, lambda tmp: tmp.write_bytes(_glb(doc, bytes(b.blob))))
     else:
         bin_path = path.with_suffix(".bin")
         doc["buffers"][0]["uri"] = bin_path.name
         atomic.write_with(bin_path, lambda tmp: tmp.write_bytes(bytes(b.blob)))
-        atomic.write_text(path, json.dumps(doc, indent=1) + "\n")
+        atomic.write_text(path, json.dumps(doc, indent=1, allow_nan=False) + "\n")
     return path
+
+
+def _check_json(value, at: str, what: str) -> None:
+    """Refuses a value that JSON cannot hold: NaN, infinities, numpy scalars are fine when finite
+    (they are converted), any other type not. ValueError naming `what` and the path."""
+    stack = [(value, at, None, None)]
+    while stack:
+        v, p, holder, key = stack.pop()
+        if isinstance(v, dict):
+            stack.extend((x, f"{p}.{k}" if p else str(k), v, k) for k, x in v.items())
+        elif isinstance(v, (list, tuple)):
+            stack.extend((x, f"{p}[{i}]", v, i) for i, x in enumerate(v))
+        elif isinstance(v, np.generic):
+            item = v.item()
+            if holder is not None and not isinstance(holder, tuple):
+                holder[key] = item
+            stack.append((item, p, None, None))
+        elif isinstance(v, float) and not math.isfinite(v):
+            raise ValueError(f"{what}: {p} is {v}, which a glTF file cannot hold; not written")
+        elif v is not None and not isinstance(v, (str, int, float, bool)):
+            raise ValueError(f"{what}: {p} is a {type(v).__name__}, not a JSON value")
+
+
+def _checked_parts(raw, vertices: int, faces: int, where: str) -> list[MeshPart]:
+    """The transfer's ``parts`` (MeshPart dicts) checked: ranges inside the mesh, a finite affine
+    invertible matrix."""
+    if not isinstance(raw, list):
+        raise ValueError(f"{where}: parts is not a list")
+    out = []
+    for k, d in enumerate(raw):
+        at = f"{where}: parts[{k}]"
+        if not isinstance(d, dict):
+            raise ValueError(f"{at}: not an object")
+        for key in ("name", "vertex_start", "vertex_count", "face_start", "face_count", "matrix"):
+            if key not in d:
+                raise ValueError(f"{at}.{key}: missing")
+        for key, total in (("vertex", vertices), ("face", faces)):
+            start, count = d[f"{key}_start"], d[f"{key}_count"]
+            if not all(isinstance(x, int) and not isinstance(x, bool) for x in (start, count)):
+                raise ValueError(f"{at}: {key}_start and {key}_count must be integers")
+            if start < 0 or count < 1 or start + count > total:
+                raise ValueError(
+                    f"{at}: {key}s [{start}, {start + count}) are not inside the mesh's {total}"
+                )
+        m = d["matrix"]
+        ok = isinstance(m, list) and len(m) == 16
+        ok = ok and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in m)
+        if not ok:
+            raise ValueError(f"{at}.matrix: expected 16 numbers")
+        bad = [i for i, x in enumerate(m) if not math.isfinite(x)]
+        if bad:
+            raise ValueError(f"{at}.matrix[{bad[0]}]: {m[bad[0]]} is not finite")
+        a = np.asarray(m, dtype=np.float64).reshape(4, 4)
+        if not np.array_equal(a[3], [0.0, 0.0, 0.0, 1.0]):
+            raise ValueError(f"{at}.matrix: last row {a[3].tolist()} is not [0, 0, 0, 1]")
+        sv = np.linalg.svd(a[:3, :3], compute_uv=False)
+        if not sv[-1] > 1e-12 * max(sv[0], 1e-300):
+            raise ValueError(f"{at}.matrix: singular (not invertible)")
+        out.append(MeshPart.from_dict(d))
+    return out
 
 
 def _up_rotation(up: str) -> np.ndarray:
@@ -294,7 +372,7 @@ def _up_rotation(up: str) -> np.ndarray:
 
 
 def _glb(doc: dict, blob: bytes) -> bytes:
-    js = json.dumps(doc, separators=(",", ":")).encode("utf-8")
+    js = json.dumps(doc, separators=(",", ":"), allow_nan=False).encode("utf-8")
     js += b" " * (-len(js) % 4)
     blob += b"\0" * (-len(blob) % 4)
     total = 12 + 8 + len(js) + 8 + len(blob)
@@ -308,35 +386,12 @@ def _glb(doc: dict, blob: bytes) -> bytes:
 
 
 def _load(path: Path) -> tuple[dict, bytes]:
-    data = path.read_bytes()
-    if data[:4] == struct.pack("<I", _GLB_MAGIC):
-        if len(data) < 20:
-            raise ValueError(f"{path}: truncated GLB header")
-        _, version, total = struct.unpack_from("<III", data, 0)
-        if version != 2 or total > len(data):
-            raise ValueError(
-                f"{path}: GLB version {version} / length {total} (file {len(data)} bytes) is not a "
-                "valid glTF 2.0 binary"
-            )
-        chunks, offset = {}, 12
-        while offset + 8 <= total:
-            length, kind = struct.unpack_from("<II", data, offset)
-            if offset + 8 + length > total:
-                raise ValueError(
-                    f"{path}: GLB chunk at byte {offset} runs past the end of the file"
-                )
-            chunks.setdefault(kind, data[offset + 8 : offset + 8 + length])
-            offset += 8 + length
-        if _JSON_CHUNK not in chunks:
-            raise ValueError(f"{path}: GLB without a JSON chunk")
-        doc, blob = json.loads(chunks[_JSON_CHUNK].decode("utf-8")), chunks.get(_BIN_CHUNK, b"")
-    else:
-        doc = json.loads(data.decode("utf-8"))
-        uri = doc.get("buffers", [{}])[0].get("uri") if isinstance(doc, dict) else None
-        if not isinstance(uri, str) or uri.startswith("data:") or "/" in uri or "\\" in uri:
-            raise ValueError(f"{path}: expected buffer 0 to be a .bin file next to it")
-        blob = (path.parent / uri).read_bytes()
-    return doc, blob
+    """The document and buffer 0, read by gltf_read (bounded, buffers from regular files beside
+    the file only)."""
+    d = load_document(path)
+    if not d.doc.get("buffers"):
+        raise ValueError(f"{path}: buffers: none")
+    return d.doc, d.buffer(0)
 
 
 def _accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:

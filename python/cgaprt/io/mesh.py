@@ -1,4 +1,5 @@
-"""Triangle meshes for the PRT bake: loading (through trimesh), validation and identity hashes.
+"""Triangle meshes for the PRT bake: loading (trimesh; glTF by cgaprt.io.gltf_read), validation and
+identity hashes.
 
 A mesh is three numpy arrays: vertices (V, 3) float32, faces (F, 3) int64 (counter-clockwise seen
 from outside when cgaprt computes the normals), and optional vertex normals (V, 3) float32. The
@@ -11,8 +12,13 @@ mesh in world space, so that every part shadows the others in a bake; ``Mesh.par
 each geometry instance went (its name, its vertex and face ranges and its node's world matrix), so
 a transfer can be split per mesh and ``export`` can write the nodes back.
 
-Vertex normals from the file are kept when trimesh reports them (OBJ ``vn``, PLY ``nx ny nz``,
-glTF ``NORMAL``); otherwise ``normals`` is None and the bake computes area-weighted normals.
+Vertex normals from the file are kept when trimesh reports them (OBJ ``vn``, PLY ``nx ny nz``) or
+the glTF file has them (``NORMAL``); otherwise ``normals`` is None and the bake computes
+area-weighted normals.
+
+glTF and GLB files are read by cgaprt's own strict and bounded reader (gltf_read: every accessor,
+buffer and node checked, external buffers only from regular files beside the file, sparse
+accessors applied, a memory budget before allocating); trimesh reads OBJ, PLY, STL and OFF.
 """
 
 from __future__ import annotations
@@ -29,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.conventions import UP_AXES, z_up_from_y_up
+from . import gltf_read
 
 __all__ = [
     "Mesh",
@@ -41,7 +48,9 @@ __all__ = [
     "default_up",
 ]
 
-_TRIMESH_TYPES = {"obj", "ply", "stl", "glb", "gltf", "off"}
+_TRIMESH_TYPES = {"obj", "ply", "stl", "off"}
+_GLTF_TYPES = {"glb", "gltf"}  # read by gltf_read
+_MESH_TYPES = _TRIMESH_TYPES | _GLTF_TYPES
 MAX_GZ_BYTES = 4 << 30  # a gzip bomb is refused once this much is decompressed
 
 
@@ -214,7 +223,7 @@ def as_mesh_arrays(vertices, faces, normals=None):
 
 
 def _read(path: Path) -> tuple[io.BytesIO, str]:
-    """File bytes and the trimesh file type; ``.gz`` is decompressed here (trimesh needs the inner
+    """File bytes and the file type; ``.gz`` is decompressed here (the readers need the inner
     type)."""
     name = path.name.lower()
     if name.endswith(".gz"):
@@ -236,10 +245,10 @@ def _read(path: Path) -> tuple[io.BytesIO, str]:
     else:
         inner = path.suffix.lower().lstrip(".")
         data = path.read_bytes()
-    if inner not in _TRIMESH_TYPES:
+    if inner not in _MESH_TYPES:
         raise ValueError(
             f"{path}: unsupported mesh file type '{inner or '(none)'}' "
-            f"(supported: {', '.join(sorted(_TRIMESH_TYPES))}, optionally .gz)"
+            f"(supported: {', '.join(sorted(_MESH_TYPES))}, optionally .gz)"
         )
     if inner in ("obj", "off"):
         try:
@@ -251,20 +260,48 @@ def _read(path: Path) -> tuple[io.BytesIO, str]:
     return io.BytesIO(data), inner
 
 
-def _parts(loaded):
-    """(vertices, faces, normals or None) per triangle geometry, scene transforms applied."""
+def _parts(loaded, merge: bool = False):
+    """(vertices, faces, normals or None, transform, node name or None) per triangle geometry of
+    what trimesh loaded; `merge`: merge_vertices first (STL)."""
     import trimesh
 
+    def arrays(geom, transform, name):
+        if merge:
+            geom.merge_vertices()
+        # Normals from the file live in trimesh's cache; a computed fallback would not be the
+        # file's.
+        n = geom._cache["vertex_normals"] if "vertex_normals" in geom._cache else None
+        return geom.vertices, geom.faces, n, transform, name
+
     if isinstance(loaded, trimesh.Trimesh):
-        yield loaded, np.eye(4), None
+        yield arrays(loaded, np.eye(4), None)
         return
     if isinstance(loaded, trimesh.Scene):
         for node in loaded.graph.nodes_geometry:
             transform, geom_name = loaded.graph[node]
             geom = loaded.geometry[geom_name]
             if isinstance(geom, trimesh.Trimesh):
-                yield geom, np.asarray(transform, dtype=np.float64), str(node)
+                yield arrays(geom, np.asarray(transform, dtype=np.float64), str(node))
         return
+
+
+def _trimesh_parts(path: Path, fh: io.BytesIO, file_type: str) -> list:
+    import trimesh
+
+    try:
+        loaded = trimesh.load(fh, file_type=file_type, process=False)
+    except Exception as exc:  # trimesh raises many types; name the file
+        raise ValueError(
+            f"{path}: trimesh could not read it as {file_type}: {exc or type(exc).__name__}"
+        ) from exc
+    return list(_parts(loaded, merge=file_type == "stl"))
+
+
+def _gltf_parts(path: Path, fh: io.BytesIO) -> list:
+    return [
+        (g.positions, g.faces, g.normals, g.matrix, g.name)
+        for g in gltf_read.read_scene(fh.getvalue(), path)
+    ]
 
 
 def _check_ply_counts(path: Path, data: bytes, vertices: int, faces: int) -> None:
@@ -321,8 +358,6 @@ def load_mesh(path, up: str | None = None) -> Mesh:
     to world space and appended in the scene graph's order (``parts`` keep the file's transforms).
     Raises FileNotFoundError for a missing file and ValueError when the file holds no triangles.
     """
-    import trimesh
-
     up = default_up(path) if up is None else up
     if up not in UP_AXES:
         raise ValueError(f"up: the file's up axis must be one of {UP_AXES}, got {up!r}")
@@ -330,26 +365,29 @@ def load_mesh(path, up: str | None = None) -> Mesh:
     if not path.is_file():
         raise FileNotFoundError(f"{path}: no such mesh file")
     fh, file_type = _read(path)
-    try:
-        loaded = trimesh.load(fh, file_type=file_type, process=False)
-    except Exception as exc:  # trimesh raises many types; name the file
-        raise ValueError(f"{path}: trimesh could not read it as {file_type}: {exc}") from exc
+    if file_type in _GLTF_TYPES:
+        parts_in = _gltf_parts(path, fh)
+    else:
+        parts_in = _trimesh_parts(path, fh, file_type)
     vs, fs, ns, parts = [], [], [], []
     offset = face_offset = 0
-    for geom, transform, name in _parts(loaded):
-        if file_type == "stl":
-            geom.merge_vertices()
-        v = np.asarray(geom.vertices, dtype=np.float64)
-        _check_geometry(path, v, np.asarray(geom.faces))
-        v = v @ transform[:3, :3].T + transform[:3, 3]
-        # Normals from the file live in trimesh's cache; a computed fallback would not be the
-        # file's.
+    for geom_v, geom_f, geom_n, transform, name in parts_in:
+        v = np.asarray(geom_v, dtype=np.float64)
+        f = np.asarray(geom_f)
+        _check_geometry(path, v, f)
+        with np.errstate(all="ignore"):
+            v = v @ transform[:3, :3].T + transform[:3, 3]
+        if not np.isfinite(v).all():
+            raise ValueError(
+                f"{path}: {name or 'the mesh'}: its vertices overflow once placed by the node "
+                "transform (not finite)"
+            )
         n = None
-        if "vertex_normals" in geom._cache:
-            n = np.asarray(geom._cache["vertex_normals"], dtype=np.float64)
+        if geom_n is not None:
+            n = np.asarray(geom_n, dtype=np.float64)
             n = n @ np.linalg.inv(transform[:3, :3])  # normals transform by the inverse transpose
         vs.append(v)
-        fs.append(np.asarray(geom.faces, dtype=np.int64) + offset)
+        fs.append(np.asarray(f, dtype=np.int64) + offset)
         ns.append(n)
         if name is not None:
             parts.append(
@@ -358,12 +396,12 @@ def load_mesh(path, up: str | None = None) -> Mesh:
                     offset,
                     len(v),
                     face_offset,
-                    len(geom.faces),
+                    len(f),
                     tuple(float(x) for x in transform.reshape(-1)),
                 )
             )
         offset += len(v)
-        face_offset += len(geom.faces)
+        face_offset += len(f)
     if file_type == "ply":  # before "no triangles": a cut-off file should say so
         _check_ply_counts(path, fh.getvalue(), offset, face_offset)
     if not vs or offset == 0 or sum(len(f) for f in fs) == 0:
