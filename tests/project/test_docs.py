@@ -30,11 +30,21 @@ SETUP_COMMANDS = (
     "sh scripts/install-debian.sh && .venv/bin/cgaprt demo -o cgaprt-demo",
     ".venv/bin/python -m pytest -q",
 )
-# Subcommands cheap enough to run here; the others are only checked against their --help: `view`
-# serves a page until stopped, `visualize` and `reproduce` take seconds each and have tests of their
-# own (tests/python/test_cli_outputs.py), and so do cgaprt-gen's runs
-# (tests/generator/test_generator_cli.py).
-RUN_SUBCOMMANDS = {"demo", "project", "bake", "render", "rotate", "convert", "export"}
+# Every command the README shows runs in a test. Here: the cgaprt ones (with data, or skipped
+# without it) and `cgaprt-gen SPEC...`, in a copy of specs/. `cgaprt-gen --check` is what CHECK_TEST
+# runs on the clone itself (a minute: not twice). docs/ pages are only checked against --help.
+RUN_SUBCOMMANDS = {
+    "demo",
+    "project",
+    "bake",
+    "render",
+    "rotate",
+    "convert",
+    "export",
+    "visualize",
+    "reproduce",
+}
+CHECK_TEST = REPO / "tests" / "generator" / "test_generator_cli.py"
 DATA_VARIABLE = "$CGAPRT_DATA"
 
 FENCE = re.compile(r"^```(\S*)\s*$")
@@ -295,11 +305,11 @@ def _readme_runs(needs_data: bool) -> list[list[str]]:
     """README commands to run, as argv for this interpreter, in the README's order."""
     out = []
     for _, name, args in _shown_commands([README]):
-        if (
-            name != "cgaprt"
-            or _subcommand(name, args) not in RUN_SUBCOMMANDS
-            or "--scheduler" in args
-        ):
+        if name == "cgaprt-gen":
+            if args != ["--check"] and not needs_data:
+                out.append([sys.executable, "-m", "cgaprt.generator", *args])
+            continue
+        if _subcommand(name, args) not in RUN_SUBCOMMANDS or "--scheduler" in args:
             continue
         if any(DATA_VARIABLE in a for a in args) == needs_data:
             out.append(
@@ -343,8 +353,23 @@ def test_readme_examples_without_data_run(tmp_path):
         "the README's quick start no longer runs the demo"
     )
     assert scripts, "the README has no Python example that runs without data"
+    shutil.copytree(REPO / "specs", tmp_path / "specs")  # cgaprt-gen's spec paths are the clone's
     _run_all(commands, scripts, tmp_path)
     assert (tmp_path / "cgaprt-demo" / "scene.glb").exists()
+    gen = [argv for argv in commands if argv[2] == "cgaprt.generator"]
+    assert gen, "the README no longer shows cgaprt-gen"
+    for argv in gen:
+        out = tmp_path / argv[argv.index("--out") + 1] / "cpp" / "cgaprt" / "kernels"
+        bands = int(argv[argv.index("--bands") + 1])
+        assert (out / f"sh_eval{bands}.hpp").exists(), f"{argv[3:]} wrote no sh_eval{bands}.hpp"
+
+
+def test_readme_generator_check_is_the_freshness_test():
+    """The README's `cgaprt-gen --check` runs, from the clone's root, in CHECK_TEST."""
+    assert ["--check"] in [a for _, n, a in _shown_commands([README]) if n == "cgaprt-gen"]
+    source = CHECK_TEST.read_text()
+    assert "def test_committed_generated_code_is_fresh" in source
+    assert '"-m", "cgaprt.generator", "--check"' in source and "cwd=REPO" in source
 
 
 def test_readme_examples_with_data_run(tmp_path):
@@ -403,7 +428,7 @@ def test_readme_glsl_calls_exist_in_the_generated_snippets():
 
 
 def test_readme_lists_every_file_the_demo_writes():
-    from test_demo import DEMO_FILES
+    from demo_outputs import DEMO_FILES
 
     readme = (REPO / "README.md").read_text()
     quick_start = readme.split("## Conventions")[0]

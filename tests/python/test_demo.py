@@ -11,24 +11,12 @@ from cgaprt import cli
 from cgaprt.apps import demo, lights, paper_data
 from cgaprt.render import renderer as render
 from cli_fixtures import api, requires_gl  # noqa: F401  (fixture)
+from demo_outputs import DEMO_FILES
 from PIL import Image
 
 pytestmark = [pytest.mark.gl, requires_gl]
 
 SIZE = (320, 240)
-DEMO_FILES = (
-    "contact_sheet.png",
-    "difference.png",
-    "rotated_exact.png",
-    "rotated_paper.png",
-    "unrotated.png",
-    "light.json",
-    "light_rotated_exact.json",
-    "light_rotated_paper.json",
-    "report.md",
-    "scene.glb",
-    "transfer.npz",
-)  # the README's quick start names each (tests/project/test_docs.py)
 
 
 def _png(path):

@@ -11,6 +11,8 @@ import pytest
 from cgaprt.io.coefficients import Coefficients, write_coefficients
 from cgaprt.io.engine_formats import Y_UP_MATRIX, to_format
 from conftest import cli_process
+from ray_reference import brute_force_shadowed
+from scenes import two_mesh_gltf
 
 
 def _torus_on_plane():
@@ -186,25 +188,8 @@ def test_read_gltf_refuses_other_files(tmp_path):
         cgaprt.read_gltf(tmp_path / "b.gltf")
 
 
-def _two_mesh_gltf(path):
-    """A y-up glTF scene of two meshes under transformed nodes: a ground slab and a box that floats
-    above it, rotated 30 degrees about y."""
-    import trimesh
-
-    ground = trimesh.creation.box(extents=(4.0, 0.1, 4.0)).subdivide().subdivide()
-    box = trimesh.creation.box(extents=(1.0, 1.0, 1.0))
-    scene = trimesh.Scene()
-    scene.add_geometry(ground, node_name="ground", geom_name="ground")
-    m = trimesh.transformations.rotation_matrix(np.radians(30), [0, 1, 0])
-    m[:3, 3] = (0.2, 1.0, -0.1)
-    scene.add_geometry(box, node_name="box", geom_name="box", transform=m)
-    scene.export(path, include_normals=True)
-
-
 def test_gltf_scene_bakes_as_one_scene_and_exports_the_same_nodes(tmp_path):
-    from test_bake import brute_force_shadowed
-
-    _two_mesh_gltf(tmp_path / "in.glb")
+    two_mesh_gltf(tmp_path / "in.glb")
     r = cli_process(
         "bake",
         tmp_path / "in.glb",

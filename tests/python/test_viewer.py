@@ -44,10 +44,10 @@ requires_browser = pytest.mark.skipif(
 
 @pytest.fixture(scope="module")
 def scene(tmp_path_factory):
-    from test_gltf_export import _two_mesh_gltf
+    from scenes import two_mesh_gltf
 
     d = tmp_path_factory.mktemp("viewer")
-    _two_mesh_gltf(d / "in.glb")
+    two_mesh_gltf(d / "in.glb")
     assert (
         cli_process(
             "bake", d / "in.glb", "-o", d / "t.npz", "--samples", "128", "--no-progress"
