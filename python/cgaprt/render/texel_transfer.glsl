@@ -1,0 +1,31 @@
+// Per-texel PRT lookup (cgaprt.prt.texels): exit radiance = sum_i T(uv)[i] * L[i].
+//
+// Written by hand; it should become a generated family of cgaprt-gen (generator/, templates/)
+// later, like sh_eval.glsl. The Python reference it matches is cgaprt.prt.texels.shade_texels.
+//
+// Upload: the (H, W, n^2) transfer of a bake-texels .npz as a sampler2DArray of
+// CGAPRT_TEXEL_LAYERS = ceil(n^2 / 4) RGBA16F layers (layer k holds coefficients 4k .. 4k + 3,
+// zero past n^2), rows in file order (row 0 = v 0, no flip), GL_LINEAR filtering (not mipmapped:
+// the gutters are only padding texels wide), GL_CLAMP_TO_EDGE. For a quantised file, upload
+// the dequantised values (q * scale + bias) or apply scale and bias here.
+//
+// Light: the n^2 SH coefficients of the light per colour channel (z-up, no Condon-Shortley
+// phase: the convention of the bake), rotated into the mesh's frame by the caller.
+
+#ifndef CGAPRT_TEXEL_COEFFS
+#define CGAPRT_TEXEL_COEFFS 9
+#endif
+#define CGAPRT_TEXEL_LAYERS ((CGAPRT_TEXEL_COEFFS + 3) / 4)
+
+uniform sampler2DArray u_texel_transfer;
+uniform vec3 u_texel_light[CGAPRT_TEXEL_LAYERS * 4];  // coefficient i's RGB; zero past n^2
+
+vec3 cgaprt_texel_radiance(vec2 uv) {
+    vec3 rgb = vec3(0.0);
+    for (int k = 0; k < CGAPRT_TEXEL_LAYERS; ++k) {
+        vec4 t = texture(u_texel_transfer, vec3(uv, float(k)));
+        rgb += t.x * u_texel_light[4 * k + 0] + t.y * u_texel_light[4 * k + 1]
+             + t.z * u_texel_light[4 * k + 2] + t.w * u_texel_light[4 * k + 3];
+    }
+    return rgb;
+}
