@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 
 from .._meta import ISA_LEVEL, MAX_BANDS, __version__
-from . import cmd_apps, cmd_bake, cmd_light, cmd_scene
+from . import cmd_apps, cmd_bake, cmd_light, cmd_probes, cmd_scene
 from .args import EPILOG
 from .cmd_texels import add_bake_texels
 from .errors import UsageErrorParser
@@ -30,6 +30,7 @@ def build_parser() -> argparse.ArgumentParser:
         cmd_light.add_project,
         cmd_bake.add_bake,
         cmd_bake.add_bake_many,
+        cmd_probes.add_bake_probes,
         add_bake_texels,
         cmd_light.add_rotate,
         cmd_scene.add_render,
