@@ -18,15 +18,21 @@ normal n:
 
 ``rule="trilinear"``: plain trilinear interpolation of E_i(n) at x' (no validity, side or
 visibility): what a GPU's hardware filter over the probe texture gives.
+
+The same rule in GLSL: probe_sampler.glsl beside this module (probe_sampler_glsl(); its buffers
+from glsl_buffers), checked against this reference on llvmpipe by tests/python/test_probes_glsl.py.
 """
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
+from ..core.irradiance import cosine_lobe
 from ..prt.probes import ProbeGrid, octahedral_texel, radiance_irradiance, relight
 
-__all__ = ["probe_irradiance", "RULES"]
+__all__ = ["probe_irradiance", "probe_sampler_glsl", "glsl_buffers", "RULES", "GLSL_PATH"]
 
 RULES = ("weighted", "trilinear")
 _CORNERS = np.array([[i >> 2 & 1, i >> 1 & 1, i & 1] for i in range(8)])
@@ -93,3 +99,33 @@ def probe_irradiance(
     none = total <= 0
     w[none] = tri[none]
     return np.einsum("qk,qkc->qc", w, e) / w.sum(axis=1, keepdims=True)
+
+
+GLSL_PATH = Path(__file__).with_name("probe_sampler.glsl")
+
+
+def probe_sampler_glsl() -> str:
+    """The GLSL of the same rule (probe_sampler.glsl beside this module; its header says how to
+    bind the buffers that glsl_buffers makes)."""
+    return GLSL_PATH.read_text(encoding="utf-8")
+
+
+def glsl_buffers(grid: ProbeGrid, radiance) -> dict[str, np.ndarray]:
+    """The three storage buffers and the uniforms of probe_sampler.glsl for a grid and its relit
+    radiance (relight's (nx, ny, nz, n^2, 3)): float32 arrays in the shader's layout."""
+    rad = np.ascontiguousarray(radiance, dtype=np.float32)
+    if rad.shape[:3] != grid.resolution or rad.shape[-1] != 3:
+        raise ValueError(f"radiance: expected shape {grid.resolution} + (n^2, 3), got {rad.shape}")
+    info = np.concatenate(
+        [grid.offset.astype(np.float32), grid.usable()[..., None].astype(np.float32)], axis=-1
+    )
+    return {
+        "radiance": rad.reshape(-1),
+        "info": np.ascontiguousarray(info.reshape(-1, 4)),
+        "depth": np.ascontiguousarray(grid.depth.astype(np.float32).reshape(-1, 2)),
+        "u_probe_origin": grid.origin.astype(np.float32),
+        "u_probe_spacing": grid.spacing.astype(np.float32),
+        "u_probe_resolution": np.array(grid.resolution, np.int32),
+        "u_probe_depth_resolution": np.int32(grid.depth.shape[3]),
+        "u_probe_lobe": cosine_lobe(grid.bands).astype(np.float32),
+    }
