@@ -26,6 +26,9 @@ def test_bake_probes_writes_a_grid(scene, tmp_path, capsys):
     grid = load_probes(out)
     assert grid.resolution == (3, 2, 2) and grid.transfer.shape == (3, 2, 2, 9, 9)
     assert grid.depth.shape == (3, 2, 2, 4, 4, 2) and np.isfinite(grid.transfer).all()
+    three = tmp_path / "probes.bin"
+    assert main([*args, "--three", str(three)]) == 0
+    assert three.read_bytes()[:8] == b"CGAPRTPB"
 
 
 @pytest.mark.parametrize(
@@ -49,6 +52,14 @@ def test_bad_grid_arguments(scene, tmp_path, capsys, option, value, status, word
     assert err.startswith("cgaprt bake-probes: error: ") and err.count("\n") == 1, err
     assert words in err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_three_needs_three_bands(scene, tmp_path, capsys):
+    argv = ["bake-probes", str(scene), "-o", str(tmp_path / "p.npz"), "--bands", "2", "--three",
+            str(tmp_path / "p.bin")]  # fmt: skip
+    assert main(argv) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--three" in err and list(tmp_path.iterdir()) == []
 
 
 def test_resolution_and_spacing_exclude_each_other(scene, tmp_path, capsys):

@@ -8,6 +8,7 @@ import math
 from ..core import validate
 from ..io.mesh import default_up, to_z_up
 from ..prt.probes import bake_probes, save_probes
+from ..render.probe_web import save_three_probes
 from .args import EPILOG, UP_CHOICES, bands_arg, check_output, numbers, positive_int
 from .inputs import load_mesh_spec
 
@@ -77,6 +78,11 @@ def bounces_arg(text: str) -> int:
 
 def cmd_bake_probes(args) -> None:
     out = check_output(args.output, [".npz"])
+    three = None if args.three is None else check_output(args.three, [".bin"])
+    if three is not None and args.bands < 3:
+        raise ValueError(
+            f"--three needs --bands 3 or more (three.js probes are L2), got {args.bands}"
+        )
     up = args.up or default_up(args.scene)
     mesh = to_z_up(load_mesh_spec(args.scene), up)
     grid = bake_probes(
@@ -101,6 +107,8 @@ def cmd_bake_probes(args) -> None:
     )
     grid.info["mesh_up"] = up
     save_probes(out, grid)
+    if three is not None:
+        save_three_probes(three, grid)
     s = grid.info["states"]
     nx, ny, nz = grid.resolution
     print(
@@ -193,6 +201,12 @@ def add_bake_probes(sub) -> None:
         type=positive_int("--depth-resolution", 64),
         default=16,
         help="texels per side of each probe's octahedral depth map (default 16)",
+    )
+    p.add_argument(
+        "--three",
+        default=None,
+        metavar="PROBES.bin",
+        help="also write the grid for three.js (web/cgaprt_probes.mjs makes a LightProbeGridWebGL)",
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-repair", action="store_true", help="bake the mesh as given (as bake)")
