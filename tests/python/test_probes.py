@@ -149,3 +149,27 @@ def test_no_leak_through_a_thin_wall():
     assert mean_lit > 0.3
     assert ratio <= 0.02, (ratio, plain_ratio)
     assert plain_ratio > 0.1  # the test would not see a leak otherwise
+
+
+def test_offset_and_dilation_inside_a_solid():
+    """Probes inside a solid cube [0, 1]^3, a quarter of its size deep: with offsets of at most
+    half a cell they cannot leave it and are dilated from their valid neighbours (the mean of
+    those neighbours' M); with a whole cell allowed they move out, just past the nearest face."""
+    from cgaprt.prt.probes import DILATED, VALID
+    from probe_scenes import voxel_mesh
+
+    v, f, n = voxel_mesh([0, 1], [0, 1], [0, 1], np.ones((1, 1, 1), bool))
+    kw = dict(bounds=([-0.5] * 3, [1.5] * 3), resolution=(4, 4, 4), samples=256,
+              surface_samples=256, bounces=1, albedo=0.5, depth_resolution=4)  # fmt: skip
+    inner = (slice(1, 3),) * 3
+    grid = bake_probes(v, f, n, max_offset=0.5, **kw)
+    assert np.all(grid.state[inner] == DILATED) and np.all(grid.backface[inner] > 0.9)
+    assert np.count_nonzero(grid.state == VALID) == 64 - 8
+    filled = grid.state[0:3, 0:3, 0:3] == VALID  # probe (1, 1, 1)'s valid neighbours
+    want = grid.transfer[0:3, 0:3, 0:3][filled].mean(axis=0)
+    np.testing.assert_allclose(grid.transfer[1, 1, 1], want, rtol=1e-5, atol=1e-7)
+    moved = bake_probes(v, f, n, max_offset=1.0, **kw)
+    assert np.all(moved.state[inner] == OFFSET) and np.all(moved.backface[inner] <= 0.1)
+    p = moved.positions()[inner].reshape(-1, 3)
+    outside = np.max(np.maximum(-p, p - 1), axis=1)  # distance past the nearest face
+    assert np.all((outside > 0) & (outside < 0.05)), outside
