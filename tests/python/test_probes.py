@@ -48,12 +48,13 @@ def bound(se):
 
 @pytest.fixture(scope="module")
 def room():
-    """A room [0, 1]^3 with 0.1-thick slab walls, a ceiling hole and a box on the floor; 27 probes
-    (one at the box's corner edge, so it is moved by virtual offset)."""
+    """A room [0, 1]^3 with 0.1-thick slab walls, a ceiling hole and a box on the floor; 64 probes,
+    one inside the box half a cell from its faces, moved out by virtual offset (allowed 0.75
+    cells)."""
     v, f, n = rooms([(0.0, 1.0)], 0, objects=[([0.5, 0.2, 0], [0.8, 0.5, 0.3])])
     grid = bake_probes(
-        v, f, n, bounds=([0, 0, 0], [1, 1, 1]), resolution=(3, 3, 3), samples=2048,
-        surface_samples=4096, bounces=BOUNCES, albedo=ALBEDO,
+        v, f, n, bounds=([0, 0, 0], [1, 1, 1]), resolution=(4, 4, 4), samples=2048,
+        surface_samples=4096, bounces=BOUNCES, albedo=ALBEDO, max_offset=0.75,
     )  # fmt: skip
     return v, f, n, grid
 
@@ -68,16 +69,17 @@ def reference(scene, light, points, normals, paths):
 
 
 def test_probe_irradiance_matches_the_path_tracer(room):
+    """Irradiance / pi at all 64 probes (normal up) and 32 more (probe, normal) pairs."""
     grid = room[3]
-    assert grid.info["states"]["offset"] == 1 and grid.info["states"]["valid"] == 26
+    assert grid.info["states"]["offset"] == 1 and grid.info["states"]["valid"] == 63
     pos = grid.positions().reshape(-1, 3)
     normals = np.array([[0, 0, 1.0], [1, 0, 0], [0, -1, 0]])
-    points = np.concatenate([pos, pos[::3], pos[1::3]])
-    nrm = np.concatenate([np.tile(normals[0], (27, 1)), np.tile(normals[1], (9, 1)),
-                          np.tile(normals[2], (9, 1))])  # fmt: skip
-    expected, se = reference(room, sky, points, nrm, paths=8000)
-    rad = relight(grid, SKY).reshape(27, 9, 3)
-    got = radiance_irradiance(np.concatenate([rad, rad[::3], rad[1::3]]), nrm)[:, 0] / np.pi
+    points = np.concatenate([pos, pos[::4], pos[1::4]])
+    nrm = np.concatenate([np.tile(normals[0], (64, 1)), np.tile(normals[1], (16, 1)),
+                          np.tile(normals[2], (16, 1))])  # fmt: skip
+    expected, se = reference(room, sky, points, nrm, paths=5000)
+    rad = relight(grid, SKY).reshape(64, 9, 3)
+    got = radiance_irradiance(np.concatenate([rad, rad[::4], rad[1::4]]), nrm)[:, 0] / np.pi
     err = np.abs(got - expected)
     ratio = (err / bound(se)).max()
     print(f"probes vs path tracer: max |err| {err.max():.4f}, max |err|/bound {ratio:.3f}")
@@ -89,10 +91,10 @@ def test_rotated_light_through_the_matrices(room):
     light ray by ray on the same rays (float rounding apart)."""
     v, f, n, grid = room
     rotated = cgaprt.rotate(SKY, ROTOR)
-    pos = grid.positions().reshape(-1, 3)[::2]
+    pos = grid.positions().reshape(-1, 3)[::4]
     nrm = np.tile([0, 0, 1.0], (len(pos), 1))
     expected, se = reference(room, sky_rotated, pos, nrm, paths=8000)
-    rad = relight(grid, rotated).reshape(-1, 9, 3)[::2]
+    rad = relight(grid, rotated).reshape(-1, 9, 3)[::4]
     got = radiance_irradiance(rad, nrm)[:, 0] / np.pi
     ratio = (np.abs(got - expected) / bound(se)).max()
     print(f"rotated light vs path tracer: max |err|/bound {ratio:.3f}")
