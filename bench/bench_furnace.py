@@ -6,12 +6,18 @@ those
 vertices.
 
 For each mesh: shading statistics over the vertices faces use (mean, minimum, 0.1st and 1st
-percentiles, counts below 0.95 and 0.9), for the repaired bake (the default) and with repair=False,
-the direct (shadowed) term's minimum, the bake's mesh checks, and for albedo rho the bake's and the
-path tracer's mean over `--pt-vertices` random vertices with the path tracer's standard error.
+percentiles, counts below 0.95 and 0.9, vertices with an all-zero transfer), for the repaired bake
+(the default) and with repair=False, the direct (shadowed) term's minimum, the bake's mesh checks,
+and for albedo rho the bake's and the path tracer's mean over `--pt-vertices` random vertices with
+the path tracer's standard error. Meshes of at most `--bounces16-limit` vertices are also baked with
+16 bounces (what 8 bounces leave in deep creases). Meshes above `--full-limit` vertices (the
+full-resolution dragon) get the default bake's statistics only.
 
-Usage: python bench/bench_furnace.py [--meshes spot bunny] [--albedo 0.5] [--json out.json]
-Prints JSON on stdout (or into --json). Meshes are read from the data folder (see bench_bake.py).
+Usage: python bench/bench_furnace.py [--meshes spot bunny dragon_res4 ...] [--albedo 0.5]
+       [--json out.json [--update]] [--markdown out.md]
+Prints JSON on stdout (or into --json; --update keeps that file's other meshes). --markdown writes
+the table docs/benchmarks.md shows (bench/tables.py block "furnace"). Meshes are read from the data
+folder (see bench_bake.py); a missing one is skipped.
 """
 
 from __future__ import annotations
@@ -33,14 +39,21 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "suppo
 from path_tracer import trace  # noqa: E402
 
 DATA = Path(default_data_dir()) / "mesh"
-MESHES = {"spot": "spot.obj", "bunny": "glmark2-bunny.obj"}
+MESHES = {
+    "spot": "spot.obj",
+    "bunny": "glmark2-bunny.obj",
+    "dragon_res4": "dragon_vrip_res4.ply.gz",
+    "dragon_res2": "dragon_vrip_res2.ply.gz",
+    "dragon": "dragon_vrip.ply.gz",
+}
 FURNACE = np.zeros((9, 3))
 FURNACE[0] = np.sqrt(4 * np.pi)  # L = 1 in every direction
 BAKE = dict(mode="interreflected", bands=3, samples=1024, bounces=8, progress=False)
 
 
-def stats(shaded: np.ndarray) -> dict:
+def stats(shaded: np.ndarray, coeffs: np.ndarray) -> dict:
     return {
+        "zero_transfer": int(np.all(coeffs == 0, axis=1).sum()),
         "mean": float(shaded.mean()),
         "min": float(shaded.min()),
         "p0.1": float(np.percentile(shaded, 0.1)),
@@ -50,7 +63,9 @@ def stats(shaded: np.ndarray) -> dict:
     }
 
 
-def furnace(mesh, albedo: float, pt_vertices: int, pt_paths: int) -> dict:
+def furnace(
+    mesh, albedo: float, pt_vertices: int, pt_paths: int, bounces16: bool = True, full: bool = True
+) -> dict:
     used = np.zeros(mesh.vertex_count, bool)
     used[mesh.faces.ravel()] = True
     out = {"vertices": mesh.vertex_count, "face_used_vertices": int(used.sum())}
@@ -61,9 +76,15 @@ def furnace(mesh, albedo: float, pt_vertices: int, pt_paths: int) -> dict:
         k: tr.info[k] for k in ("normals", "degenerate_faces", "vertices_without_normal")
     }
     out["mesh_checks"].update(tr.info["mesh_checks"])
-    out["albedo_1"] = stats(cgaprt.shade(tr.coeffs, FURNACE)[used, 0])
+    out["rays"] = tr.info["occlusion_rays"] + tr.info["intersection_rays"]
+    out["albedo_1"] = stats(cgaprt.shade(tr.coeffs, FURNACE)[used, 0], tr.coeffs[used])
+    if bounces16:
+        t16 = cgaprt.bake(mesh, albedo=1.0, **{**BAKE, "bounces": 16})
+        out["albedo_1_16_bounces"] = stats(cgaprt.shade(t16, FURNACE)[used, 0], t16[used])
+    if not full:
+        return out
     raw = cgaprt.bake(mesh, albedo=1.0, repair=False, **BAKE)
-    out["albedo_1_no_repair"] = stats(cgaprt.shade(raw, FURNACE)[used, 0])
+    out["albedo_1_no_repair"] = stats(cgaprt.shade(raw, FURNACE)[used, 0], raw[used])
     direct = cgaprt.bake(mesh, mode="shadowed", samples=1024, progress=False)
     out["direct_min"] = float(cgaprt.shade(direct, FURNACE)[used, 0].min())
 
@@ -102,13 +123,42 @@ def furnace(mesh, albedo: float, pt_vertices: int, pt_paths: int) -> dict:
     return out
 
 
+def markdown(results: dict) -> str:
+    """The table of docs/benchmarks.md (block "furnace"): one row per mesh and bake."""
+    rows = [
+        "| mesh | vertices (face-used) | bake | mean | min | 0.1st pct | 1st pct | below 0.95 | "
+        "below 0.9 | zero transfer |",
+        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    bakes = [
+        ("albedo_1", "8 bounces"),
+        ("albedo_1_16_bounces", "16 bounces"),
+        ("albedo_1_no_repair", "8 bounces, repair=False"),
+    ]
+    for name, r in results["meshes"].items():
+        for key, label in bakes:
+            if key not in r:
+                continue
+            s = r[key]
+            rows.append(
+                f"| {name} | {r['vertices']:,} ({r['face_used_vertices']:,}) | {label} | "
+                f"{s['mean']:.4f} | {s['min']:.3f} | {s['p0.1']:.3f} | {s['p1']:.3f} | "
+                f"{s['below_0.95']:,} | {s['below_0.9']:,} | {s.get('zero_transfer', '–')} |"
+            )
+    return "\n".join(rows) + "\n"
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--meshes", nargs="+", default=list(MESHES), choices=list(MESHES))
     ap.add_argument("--albedo", type=float, default=0.5)
     ap.add_argument("--pt-vertices", type=int, default=256)
     ap.add_argument("--pt-paths", type=int, default=4096)
+    ap.add_argument("--bounces16-limit", type=int, default=50_000)
+    ap.add_argument("--full-limit", type=int, default=200_000)
     ap.add_argument("--json", type=Path)
+    ap.add_argument("--update", action="store_true", help="keep --json's other meshes")
+    ap.add_argument("--markdown", type=Path)
     args = ap.parse_args(argv)
     results = {
         "cgaprt_version": cgaprt.__version__,
@@ -116,19 +166,31 @@ def main(argv=None) -> int:
         "bake": BAKE,
         "meshes": {},
     }
+    if args.update and args.json and args.json.is_file():
+        results["meshes"] = json.loads(args.json.read_text())["meshes"]
     for name in args.meshes:
         path = DATA / MESHES[name]
         if not path.is_file():
             print(f"bench_furnace: {path} not found, skipping {name}", file=sys.stderr)
             continue
+        mesh = cgaprt.load_mesh(path, up="y")
         results["meshes"][name] = furnace(
-            cgaprt.load_mesh(path, up="y"), args.albedo, args.pt_vertices, args.pt_paths
+            mesh,
+            args.albedo,
+            args.pt_vertices,
+            args.pt_paths,
+            bounces16=mesh.vertex_count <= args.bounces16_limit,
+            full=mesh.vertex_count <= args.full_limit,
         )
+    order = list(MESHES)
+    results["meshes"] = dict(sorted(results["meshes"].items(), key=lambda kv: order.index(kv[0])))
     text = json.dumps(results, indent=2)
     if args.json:
         args.json.write_text(text + "\n")
     else:
         print(text)
+    if args.markdown:
+        args.markdown.write_text(markdown(results))
     return 0
 
 

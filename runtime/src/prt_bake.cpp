@@ -13,6 +13,13 @@
 // is always seen; a back hit is seen only on a two-sided triangle (an open surface: its back shows the
 // front's transfer); on a closed surface a back hit means the ray travels inside it: it sees nothing
 // (it still blocks). Rays leave from p + offset * offset_normal (mesh.hpp), not along the shading normal.
+// Self-hits: a ray's hit on a face of its own vertex closer than the offset (within 2 * offset of the
+// vertex) does not count; the ray goes on past it. Such hits happen where the vertex's faces bend back
+// past the offset point (a fin, a face doubled into a sheet, a fold): there they were most of the rays
+// and gathered the vertex's own transfer at zero distance (the scanned dragon's dark vertices). Only
+// vertices with a face at more than ~26 degrees to their offset direction are checked (kSelfHitCheck:
+// every self-hit ray measured on spot, the bunny and the dragons is at such a vertex); their direct pass
+// then uses intersection rays instead of occlusion rays.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -30,7 +37,9 @@ namespace cgaprt {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr std::size_t kBlock = 64;  // vertices handed to a thread at a time (dynamic load balance)
+constexpr std::size_t kBlock = 64;     // vertices handed to a thread at a time (dynamic load balance)
+constexpr double kSelfHitCheck = 0.9;  // check self-hits at vertices with a face whose unit normal . E < this
+constexpr int kSelfHitRecasts = 4;     // own faces a ray may pass before its hit counts
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -170,7 +179,8 @@ struct BakeContext::Impl {
   double scene_build_seconds = 0.0;
   SampleTable st;
   std::unique_ptr<RayScene> scene;
-  std::vector<float> face_normals;  // per kept triangle, cross(b - a, c - a): which side a ray hits
+  std::vector<float> face_normals;            // per kept triangle, cross(b - a, c - a): which side a ray hits
+  std::vector<std::uint8_t> check_self_hits;  // per vertex: its faces bend away from its offset direction
 
   Impl(const PreparedMesh& m, const BakeOptions& o) : mesh(m), opt(o) {
     validate(mesh, opt);
@@ -186,7 +196,55 @@ struct BakeContext::Impl {
       scene = std::make_unique<RayScene>(mesh);
       scene_build_seconds = seconds_since(t0);
     }
-    if (opt.mode == TransferMode::interreflected) face_normals = triangle_normals(mesh);
+    if (traced) face_normals = triangle_normals(mesh);  // which side a ray hits; self-hit checks
+    if (traced) check_self_hits = self_hit_vertices();
+  }
+
+  // Vertices whose rays may hit one of their own faces within the offset: some face of the vertex has
+  // a unit normal at dot < kSelfHitCheck with the vertex's offset direction (a flat fan never does).
+  std::vector<std::uint8_t> self_hit_vertices() const {
+    std::vector<std::uint8_t> out(mesh.vertex_count, 0);
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+      const float* g = face_normals.data() + 3 * t;
+      const double len = std::sqrt(double(g[0]) * g[0] + double(g[1]) * g[1] + double(g[2]) * g[2]);
+      for (int c = 0; c < 3; ++c) {
+        const std::uint32_t v = mesh.triangles[3 * t + std::size_t(c)];
+        const float* e = mesh.offset_normals.data() + 3 * std::size_t(v);
+        const double d = double(e[0]) * g[0] + double(e[1]) * g[1] + double(e[2]) * g[2];
+        if (!(d >= kSelfHitCheck * len)) out[v] = 1;
+      }
+    }
+    return out;
+  }
+
+  bool own_face(std::size_t v, std::int64_t prim) const {
+    const std::uint32_t* f = mesh.triangles.data() + 3 * std::size_t(prim);
+    return f[0] == v || f[1] == v || f[2] == v;
+  }
+
+  // The self-hit rule (file comment): a hit on a face of vertex v closer than the offset is passed and
+  // the ray traced on from just beyond it (at most kSelfHitRecasts times; single rays, few of them).
+  void pass_self_hits(std::size_t v, std::size_t count, Scratch& s) const {
+    const float* p = mesh.positions.data() + 3 * v;
+    const float* e = mesh.offset_normals.data() + 3 * v;
+    const float o[3] = {p[0] + offset * e[0], p[1] + offset * e[1], p[2] + offset * e[2]};
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    for (std::size_t k = 0; k < count; ++k) {
+      for (int r = 0; r < kSelfHitRecasts && s.prim[k] >= 0 && s.t[k] < offset && own_face(v, s.prim[k]); ++r) {
+        const std::uint32_t j = s.idx[k];
+        const float d[3] = {st.x[j], st.y[j], st.z[j]};
+        RTCRayHit rh;
+        detail::fill_ray1(rh.ray, o, d, s.t[k] + 0.01f * offset, std::numeric_limits<float>::infinity());
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene->impl().scene, &ctx, &rh);
+        ++s.intersection_rays;
+        const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        s.prim[k] = hit ? std::int64_t(rh.hit.primID) : -1;
+        s.t[k] = hit ? rh.ray.tfar : std::numeric_limits<float>::infinity();
+      }
+    }
   }
 
   float albedo(std::size_t v) const { return opt.albedo_per_vertex ? opt.albedo_per_vertex[v] : opt.albedo; }
@@ -242,7 +300,14 @@ struct BakeContext::Impl {
     const float rho = albedo(v);
     if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
     const std::size_t count = select_hemisphere(st, n, s);
-    if (traced) {
+    if (traced && check_self_hits[v]) {
+      detail::intersect_batch(scene->impl().scene, count, 0.0f, std::numeric_limits<float>::infinity(), opt.query,
+                              hemisphere_rays(v, s), s.prim.data(), s.t.data(), s.u.data(), s.v.data(),
+                              s.rays.stream_hits);
+      s.occlusion_rays += count;
+      pass_self_hits(v, count, s);
+      for (std::size_t k = 0; k < count; ++k) s.occ[k] = s.prim[k] >= 0 ? 1 : 0;
+    } else if (traced) {
       detail::occluded_batch(scene->impl().scene, count, 0.0f, std::numeric_limits<float>::infinity(), opt.query,
                              hemisphere_rays(v, s), s.occ.data(), s.rays);
       s.occlusion_rays += count;
@@ -302,6 +367,7 @@ struct BakeContext::Impl {
                             hemisphere_rays(v, s), s.prim.data(), s.t.data(), s.u.data(), s.v.data(),
                             s.rays.stream_hits);
     s.intersection_rays += count;
+    if (check_self_hits[v]) pass_self_hits(v, count, s);
     const float scale = float(double(rho) / kPi);
     const std::uint32_t* tri = mesh.triangles.data();
     for (std::size_t k = 0; k < count; ++k) {
