@@ -54,6 +54,24 @@ def test_bad_grid_arguments(scene, tmp_path, capsys, option, value, status, word
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_surface_transfer_file_is_gathered(scene, tmp_path, capsys):
+    t = tmp_path / "t.npz"
+    base = ["--samples", "32", "--no-progress"]
+    assert main(["bake", str(scene), "-o", str(t), "--mode", "interreflected", *base]) == 0
+    out = tmp_path / "p.npz"
+    argv = ["bake-probes", str(scene), "-o", str(out), "--resolution", "2,2,2", "--transfer",
+            str(t), "--max-offset", "0.75", *base]  # fmt: skip
+    assert main(argv) == 0
+    grid = load_probes(out)
+    assert grid.info["surface_samples"] is None and grid.info["max_offset"] == 0.75
+    argv[argv.index("--resolution")] = "--bands"
+    argv[argv.index("2,2,2")] = "2"
+    out.unlink()
+    assert main(argv) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--transfer" in err and not out.exists()
+
+
 def test_three_needs_three_bands(scene, tmp_path, capsys):
     argv = ["bake-probes", str(scene), "-o", str(tmp_path / "p.npz"), "--bands", "2", "--three",
             str(tmp_path / "p.bin")]  # fmt: skip

@@ -10,7 +10,7 @@ from ..io.mesh import default_up, to_z_up
 from ..prt.probes import bake_probes, save_probes
 from ..render.probe_web import save_three_probes
 from .args import EPILOG, UP_CHOICES, bands_arg, check_output, numbers, positive_int
-from .inputs import load_mesh_spec
+from .inputs import load_mesh_spec, load_transfer
 
 MAX_AXIS = 4096
 
@@ -85,6 +85,14 @@ def cmd_bake_probes(args) -> None:
         )
     up = args.up or default_up(args.scene)
     mesh = to_z_up(load_mesh_spec(args.scene), up)
+    surface = None
+    if args.transfer is not None:
+        t = load_transfer(args.transfer, mesh)  # checks the vertex count and the mesh hash
+        if t.bands != args.bands:
+            raise ValueError(
+                f"--transfer {args.transfer!r} has {t.bands} bands, --bands is {args.bands}"
+            )
+        surface = t.coeffs
     grid = bake_probes(
         mesh.vertices,
         mesh.faces,
@@ -101,6 +109,8 @@ def cmd_bake_probes(args) -> None:
         seed=args.seed,
         threads=args.threads,
         max_backface=args.max_backface,
+        max_offset=args.max_offset,
+        surface_transfer=surface,
         depth_resolution=args.depth_resolution,
         repair=not args.no_repair,
         progress=not args.no_progress,
@@ -195,6 +205,20 @@ def add_bake_probes(sub) -> None:
         type=fraction_arg,
         default=0.1,
         help="a probe with more than this fraction of back-face hits is invalid (default 0.1)",
+    )
+    p.add_argument(
+        "--max-offset",
+        type=float,
+        default=0.5,
+        metavar="CELLS",
+        help="the longest virtual offset of an invalid probe, in cells (default 0.5)",
+    )
+    p.add_argument(
+        "--transfer",
+        default=None,
+        metavar="TRANSFER.npz",
+        help="gather this surface transfer (cgaprt bake of the same scene and --up, interreflected "
+        "with the bounces and albedo wanted) instead of baking one",
     )
     p.add_argument(
         "--depth-resolution",
