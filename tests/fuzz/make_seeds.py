@@ -86,6 +86,63 @@ def write(target: str, name: str, data: bytes) -> None:
     (SEEDS / target / name).write_bytes(data)
 
 
+def glb_seeds() -> None:
+    """cgaprt export's own .glb files of the tetrahedron (2 bands): with and without a light. The
+    one with the light, scene.glb, is also the viewer target's scene."""
+    import cgaprt
+    from cgaprt.io.mesh import Mesh
+
+    v, f = np.array(TETRA_V, dtype=np.float32), np.array(TETRA_F, dtype=np.int64)
+    t = cgaprt.bake(v, f, bands=2, samples=16, seed=0, progress=False, return_info=True)
+    t.info["mesh_up"] = "z"
+    mesh = Mesh(vertices=v, faces=f, normals=None, source="tetra")
+    light = cgaprt.Coefficients(np.linspace(0.1, 1, 12).reshape(4, 3), source="seed")
+    with tempfile.TemporaryDirectory() as tmp:
+        cgaprt.export_gltf(Path(tmp) / "a.glb", mesh, t, light)
+        cgaprt.export_gltf(Path(tmp) / "b.glb", mesh, t)
+        write("glb", "scene.glb", (Path(tmp) / "a.glb").read_bytes())
+        write("glb", "no_light.glb", (Path(tmp) / "b.glb").read_bytes())
+
+
+def job_seeds() -> None:
+    """bake-many job files in the documented form (cgaprt/cli/bake_many.py) and near-misses."""
+    write(
+        "jobs",
+        "documented.toml",
+        b'[defaults]\nmode = "interreflected"\nsamples = 1024\n\n[[asset]]\nname = "bunny"\n'
+        b'mesh = "bunny.ply"\nbounces = 2\n\n[[asset]]\nmesh = "builtin:demo"\nup = "y"\n'
+        b"albedo = 0.5\nseed = 3\nrepair = false\nbands = 4\n",
+    )
+    write("jobs", "date.toml", b'[[asset]]\nmesh = "builtin:sphere"\nsamples = 1979-05-27\n')
+    write("jobs", "empty_mesh.toml", b'[[asset]]\nmesh = ""\n[[asset]]\nmesh = "a.obj"\n')
+    write(
+        "jobs",
+        "duplicates.toml",
+        b'[[asset]]\nmesh = "a.ply"\n[[asset]]\nmesh = "b/a.ply"\n[[asset]]\nname = "c"\n'
+        b'mesh = "x.glb"\nalbedo = nan\nmode = "shadowed"\n',
+    )
+
+
+def viewer_seeds() -> None:
+    """Requests a browser sends the viewer (target port 8123) and what a rebinding page sends."""
+    for name, target, host in [
+        ("page", "/", "127.0.0.1:8123"),
+        ("config", "/config.json", "localhost:8123"),
+        ("glsl", "/glsl/sh_eval.glsl?v=1", "127.0.0.1:8123"),
+        ("scene", "/scene.glb", "127.0.0.1:8123"),
+        ("rebinding", "/scene.glb", "evil.example.com:8123"),
+        ("missing", "/nothing", "127.0.0.1:8123"),
+    ]:
+        write(
+            "viewer",
+            f"{name}.http",
+            f"GET {target} HTTP/1.1\r\nHost: {host}\r\nUser-Agent: seed\r\n"
+            "Accept: */*\r\nConnection: keep-alive\r\n\r\n".encode(),
+        )
+    write("viewer", "head.http", b"HEAD /viewer.js HTTP/1.0\r\nHost: localhost:8123\r\n\r\n")
+    write("viewer", "no_host.http", b"GET / HTTP/1.0\r\n\r\n")
+
+
 def main() -> None:
     shutil.rmtree(SEEDS, ignore_errors=True)
     for name in ("sh_eval", "sh_rotate", "sh_rotate_paper"):
@@ -148,6 +205,9 @@ def main() -> None:
         }
         save_transfer(tmp / "t.npz", np.linspace(0, 1, 4 * 4, dtype=np.float32).reshape(4, 4), info)
         write("transfer", "bands2.npz", (tmp / "t.npz").read_bytes())
+    glb_seeds()
+    job_seeds()
+    viewer_seeds()
     (SEEDS.parent / "crashes").mkdir(exist_ok=True)
     total = sum(p.stat().st_size for p in SEEDS.rglob("*") if p.is_file())
     print(

@@ -94,6 +94,78 @@ def _spec(data: bytes) -> None:
         spec_eval.MAX_WORK = saved
 
 
+def _glb(path):
+    import cgaprt
+
+    cgaprt.load_mesh(path)  # the public reader (io/mesh.py and its glTF path)
+
+
+def _jobs(data: bytes) -> None:
+    """A bake-many job file, read and checked (load_job, then every entry's fields, then the
+    summary's JSON form); nothing is baked."""
+    import json
+
+    from cgaprt.cli import bake_many
+
+    path = _input_file(data, ".toml")
+    try:
+        entries = bake_many.load_job(path)
+    except Exception as exc:  # noqa: BLE001 - classified by _check_refusal
+        _check_refusal(exc, path, (ValueError, OSError))
+        return
+    for e in entries:
+        try:
+            bake_many.check_entry(e)
+        except ValueError as exc:
+            message = str(exc)
+            if "\n" in message.strip() or len(message) > 2000:
+                raise Failure(f"entry error is not one bounded line: {message[:300]!r}") from exc
+        except Exception as exc:  # noqa: BLE001
+            raise Failure(f"{type(exc).__name__} is not a clean entry refusal: {exc}") from exc
+    try:
+        json.dumps(bake_many.json_safe(entries), allow_nan=False)
+    except (TypeError, ValueError) as exc:
+        raise Failure(f"the summary of these entries is not JSON: {exc}") from exc
+
+
+_VIEWER: list = []  # the app, built once from the glb seed (a cgaprt export)
+VIEWER_PORT = 8123
+
+
+def _viewer_app():
+    if not _VIEWER:
+        from cgaprt.render.viewer import ViewerApp
+
+        _VIEWER.append(ViewerApp(SEEDS / "glb" / "scene.glb"))
+    return _VIEWER[0]
+
+
+def _viewer(data: bytes) -> None:
+    """One raw HTTP request through the viewer's handler in memory: no exception, a well-formed
+    status line, 200 only for a Host naming the served address, never a CORS header."""
+    import re
+
+    try:
+        response = _viewer_app().respond_bytes(data, port=VIEWER_PORT)
+    except Exception as exc:  # noqa: BLE001
+        raise Failure(f"{type(exc).__name__} escaped the request handler: {exc}") from exc
+    if not response:
+        return  # an empty or cut-off request line: the connection is closed unanswered
+    m = re.match(rb"HTTP/1\.[01] (\d{3}) ", response)
+    if not m:
+        raise Failure(f"malformed status line: {response[:80]!r}")
+    head = response.split(b"\r\n\r\n", 1)[0].lower()
+    if b"access-control-" in head:
+        raise Failure("the viewer sent a CORS header")
+    # (http.client ends a header line at a bare CR too, as the email parser does)
+    if m.group(1) == b"200" and not re.search(
+        rb"(?i)(?:^|[\r\n])host:[ \t]*(?:127\.0\.0\.1|localhost):%d[ \t]*(?:[\r\n]|$)"
+        % VIEWER_PORT,
+        data,
+    ):
+        raise Failure(f"200 for a request without an allowed Host: {data[:200]!r}")
+
+
 TARGETS = {
     "spec": _spec,
     "obj": _loader(".obj", _mesh),
@@ -104,6 +176,9 @@ TARGETS = {
     "hdr": _loader(".hdr", _envmap),
     "exr": _loader(".exr", _envmap),
     "pfm": _loader(".pfm", _envmap),
+    "glb": _loader(".glb", _glb),
+    "jobs": _jobs,
+    "viewer": _viewer,
 }
 
 SEEDS = Path(__file__).resolve().parent / "seeds"

@@ -12,6 +12,7 @@ import numpy as np
 from .._meta import MAX_BANDS
 from ..core.conventions import UP_AXES
 from ..core.rotor import Rotor
+from ..prt.cluster import check_scheduler
 
 EPILOG = (
     "conventions: real orthonormal SH, index l(l+1)+m (band 1 = y, z, x), z-up; rotor w,x,y,z "
@@ -48,7 +49,9 @@ def rotor_arg(text: str):
 
 def axis_angle_arg(text: str):
     x, y, z, deg = numbers(text, 4, "--axis-angle x,y,z,DEG")
-    try:
+    if x == y == z == 0:
+        raise argparse.ArgumentTypeError(f"the axis of {text!r} is zero")
+    try:  # the axis is scaled by its largest component first: 1e308,1e308,1e308 is fine
         return Rotor.from_axis_angle((x, y, z), deg, degrees=True).as_array()
     except ValueError as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
@@ -151,9 +154,18 @@ def add_rotation(p: argparse.ArgumentParser, required: bool) -> None:
     )
 
 
+def scheduler_arg(text: str) -> str:
+    """--scheduler, checked before Dask sees it (cgaprt.prt.cluster.check_scheduler)."""
+    try:
+        return check_scheduler(text, "--scheduler")
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc).removeprefix("--scheduler: ")) from None
+
+
 def add_scheduler(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--scheduler",
+        type=scheduler_arg,
         default=None,
         metavar="ADDR",
         help="bake on a Dask cluster, bit-identical to a local bake: tcp://HOST:PORT of a running "

@@ -14,20 +14,24 @@ Job file (TOML)::
 
 Fields (defaults as ``cgaprt bake``): mesh (required), name, mode ("shadowed"), bands (3), samples
 (1024), bounces (1), albedo (1.0), up ("z", or "y" for glTF), seed (0), repair (true; false bakes
-the
-mesh as given, as ``cgaprt bake --no-repair``). Every transfer is written
-atomically as soon as its entry is done; DIR/summary.json (written last, atomically) lists for each
-entry its status, timings, rays and the error message of a failed entry. A failing entry does not
-stop the others. Errors of the job file itself (syntax, unknown fields, duplicate names) stop the
-job before anything is baked.
+the mesh as given, as ``cgaprt bake --no-repair``). Every transfer is written atomically as soon as
+its entry is done; DIR/summary.json (written last, atomically, always JSON: TOML dates as ISO text)
+lists for each entry its status, timings, rays and the error message of a failed entry (at most
+300 characters). A failing entry (a field of the wrong type or range: ``samples: expected int, got
+1979-05-27 (a TOML date)``) does not stop the others. Errors of the job file itself (syntax, unknown
+fields, a missing or empty mesh, duplicate names) stop the job before anything is baked, naming the
+file and the table (``[[asset]] 3``, counting from 1).
 """
 
 from __future__ import annotations
 
+import datetime as dt
 import json
+import math
 import os
 import re
 import time
+from collections import Counter
 from contextlib import nullcontext
 from pathlib import Path
 
@@ -44,7 +48,10 @@ try:
 except ImportError:  # Python 3.10
     import tomli as tomllib
 
-__all__ = ["run", "FIELDS"]
+__all__ = ["run", "load_job", "check_entry", "json_safe", "failure_message", "FIELDS"]
+_SHOWN = 5  # names or failures a message lists before "and N more"
+_PLAIN_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*")
+_ERROR_CHARS = 300  # an entry's error message, at most (summary.json and the final line)
 
 FIELDS = {
     "name": str,
@@ -58,16 +65,10 @@ FIELDS = {
     "seed": int,
     "repair": bool,
 }
-DEFAULTS = {
-    "mode": DEFAULT_MODE,
-    "bands": 3,
-    "samples": 1024,
-    "bounces": 1,
-    "albedo": 1.0,
-    "up": None,
-    "seed": 0,
-    "repair": True,
-}
+DEFAULTS = dict(
+    mode=DEFAULT_MODE, bands=3, samples=1024, bounces=1, albedo=1.0, up=None, seed=0, repair=True
+)
+_RECORDED = ("mode", "bands", "samples", "bounces", "albedo", "up", "seed", "repair")
 
 
 def _name_of(mesh: str) -> str:
@@ -107,30 +108,89 @@ def load_job(path: str | os.PathLike) -> list[dict]:
             raise ValueError(f"job file {str(p)!r}: {where} is not a table")
         bad = set(table) - allowed
         if bad:
+            shown = sorted(bad)[:_SHOWN]
+            more = f" and {len(bad) - _SHOWN} more" if len(bad) > _SHOWN else ""
             raise ValueError(
-                f"job file {str(p)!r}: {where} has unknown field(s) {sorted(bad)} "
+                f"job file {str(p)!r}: {where} has unknown field(s) {shown}{more} "
                 f"(allowed: {', '.join(sorted(allowed))})"
             )
-        if where != "[defaults]" and not isinstance(table.get("mesh"), str):
-            raise ValueError(f'job file {str(p)!r}: {where} needs mesh = "FILE"')
+        if where == "[defaults]":
+            continue
+        mesh = table.get("mesh")
+        if not isinstance(mesh, str):
+            got = "" if mesh is None else f", got {_show(mesh)}"
+            raise ValueError(f'job file {str(p)!r}: {where} needs mesh = "FILE"{got}')
+        if not mesh.strip():
+            raise ValueError(
+                f'job file {str(p)!r}: {where} mesh: empty (give mesh = "FILE" or builtin:NAME)'
+            )
     entries = []
-    for a in assets:
+    for i, a in enumerate(assets):
         e = {**DEFAULTS, **defaults, **a}
-        e.setdefault("name", _name_of(a["mesh"]))
+        if "name" not in e:
+            e["name"] = _name_of(a["mesh"])
+            if not _PLAIN_NAME.fullmatch(e["name"]):
+                raise ValueError(
+                    f"job file {str(p)!r}: [[asset]] {i + 1} mesh: {_show(a['mesh'])} gives no "
+                    'plain output file name; add name = "..." (letters, digits, _ . -)'
+                )
         if not e["mesh"].startswith("builtin:") and not os.path.isabs(e["mesh"]):
             e["mesh"] = str(p.parent / e["mesh"])
         entries.append(e)
-    names = [str(e["name"]) for e in entries]
-    dup = sorted({n for n in names if names.count(n) > 1})
+    counts = Counter(str(e["name"]) for e in entries)  # linear: 30,000 entries in milliseconds
+    dup = sorted(n for n, k in counts.items() if k > 1)
     if dup:
+        more = f" and {len(dup) - _SHOWN} more" if len(dup) > _SHOWN else ""
         raise ValueError(
             f"job file {str(p)!r}: entry names must be unique (they name the output files), "
-            f'repeated: {dup}; give each a name = "..."'
+            f'repeated: {dup[:_SHOWN]}{more}; give each a name = "..."'
         )
     return entries
 
 
-def _check_entry(e: dict) -> None:
+def _show(value) -> str:
+    """A field value as the user wrote it (a TOML date or time as its ISO text), at most 80
+    characters."""
+    if isinstance(value, (dt.date, dt.time)):
+        return _short(f"{value.isoformat()} (a TOML {type(value).__name__})")
+    return _short(repr(value))
+
+
+def _short(text: str, limit: int = 80) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def json_safe(value):
+    """``value`` as JSON can hold it: TOML dates and times as ISO text, NaN and infinities as
+    text ("nan", "inf"), anything else unknown as its repr."""
+    if isinstance(value, dict):
+        return {str(k): json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    if isinstance(value, (dt.date, dt.time)):
+        return value.isoformat()
+    if isinstance(value, float) and not math.isfinite(value):
+        return repr(value)
+    if value is None or isinstance(value, (str, int, float)):
+        return value
+    return repr(value)
+
+
+def failure_message(summary: dict, shown: int = _SHOWN) -> str:
+    """One bounded line for the failed entries of a summary: how many, then the first ``shown``
+    (each error cut to _ERROR_CHARS characters)."""
+    entries = summary["entries"]
+    failed = [e for e in entries if e["status"] != "ok"]
+    text = f"{len(failed)} of {len(entries)} entries failed: " + "; ".join(
+        f"{_short(str(e['name']))}: {e['error']}" for e in failed[:shown]
+    )
+    if len(failed) > shown:
+        text += f"; and {len(failed) - shown} more (see summary.json)"
+    return text
+
+
+def check_entry(e: dict) -> None:
+    """One entry's field values checked (types, ranges); ValueError "FIELD: ..." otherwise."""
     for key, kind in FIELDS.items():
         value = e[key]
         accepted = (int, float) if kind is float else kind  # TOML writes 1 for 1.0
@@ -140,18 +200,22 @@ def _check_entry(e: dict) -> None:
             else isinstance(value, bool) or not isinstance(value, accepted)
         )
         if not (key == "up" and value is None) and wrong:
-            raise ValueError(f"{key}: expected {kind.__name__}, got {value!r}")
-    if not re.fullmatch(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*", e["name"]):
-        raise ValueError(f"name: {e['name']!r} is not a plain file name (letters, digits, _ . -)")
+            raise ValueError(f"{key}: expected {kind.__name__}, got {_show(value)}")
+    if not _PLAIN_NAME.fullmatch(e["name"]):
+        raise ValueError(
+            f"name: {_show(e['name'])} is not a plain file name (letters, digits, _ . -)"
+        )
     if e["mode"] not in MODES:
-        raise ValueError(f"mode: {e['mode']!r} is not one of {MODES}")
+        raise ValueError(f"mode: {_show(e['mode'])} is not one of {MODES}")
     if not 1 <= e["bands"] <= MAX_BANDS:
         raise ValueError(f"bands: must be between 1 and {MAX_BANDS}, got {e['bands']}")
     for key, low in (("samples", 1), ("bounces", 1), ("seed", 0)):
         if e[key] < low:
             raise ValueError(f"{key}: must be >= {low}, got {e[key]}")
+    if not math.isfinite(e["albedo"]):
+        raise ValueError(f"albedo: must be a finite number, got {e['albedo']!r}")
     if e["up"] is not None and e["up"] not in UP_AXES:
-        raise ValueError(f"up: must be {' or '.join(map(repr, UP_AXES))}, got {e['up']!r}")
+        raise ValueError(f"up: must be {' or '.join(map(repr, UP_AXES))}, got {_show(e['up'])}")
 
 
 def run(
@@ -178,23 +242,11 @@ def run(
                 "mesh": e["mesh"],
                 "output": f"{e['name']}.npz",
                 "status": "ok",
-                **{
-                    k: e[k]
-                    for k in (
-                        "mode",
-                        "bands",
-                        "samples",
-                        "bounces",
-                        "albedo",
-                        "up",
-                        "seed",
-                        "repair",
-                    )
-                },
+                **{k: e[k] for k in _RECORDED},
             }
             t0 = time.perf_counter()
             try:
-                _check_entry(e)
+                check_entry(e)
                 t, mesh, _ = bake_mesh_file(
                     e["mesh"],
                     out / rec["output"],
@@ -227,7 +279,10 @@ def run(
             except Exception as exc:  # reported by name; the other entries still run
                 if os.environ.get("CGAPRT_DEBUG"):
                     raise
-                rec.update(status="error", output=None, error=one_line(exc))
+                error = one_line(exc)
+                if len(error) > _ERROR_CHARS:
+                    error = error[: _ERROR_CHARS - 3] + "..."
+                rec.update(status="error", output=None, error=error)
                 print(f"{e['name']}: error: {rec['error']}", flush=True)
             rec["seconds"] = time.perf_counter() - t0
             records.append(rec)
@@ -240,5 +295,6 @@ def run(
         "failed": sum(r["status"] != "ok" for r in records),
         "entries": records,
     }
-    atomic.write_text(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    text = json.dumps(json_safe(summary), indent=2, allow_nan=False)
+    atomic.write_text(out / "summary.json", text + "\n")
     return summary

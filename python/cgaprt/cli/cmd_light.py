@@ -6,7 +6,12 @@ from __future__ import annotations
 import json
 
 from ..io import atomic, engine_formats
-from ..io.coefficients import Coefficients, read_coefficients, write_coefficients
+from ..io.coefficients import (
+    Coefficients,
+    is_finite_number,
+    read_coefficients,
+    write_coefficients,
+)
 from ..io.engine_formats import FORMATS
 from .args import EPILOG, add_rotation, bands_arg, check_output, rotor_of
 from .inputs import project_light, rotate_light
@@ -31,17 +36,49 @@ def cmd_rotate(args) -> None:
     print(f"wrote {out} (rotor w,x,y,z = {', '.join(f'{v:.6g}' for v in q)}, method {args.method})")
 
 
+def _reject_constant(name: str) -> None:
+    raise ValueError(f"non-finite number {name}")
+
+
+def _check_numbers(doc, what: str) -> None:
+    """Every number of a parsed JSON document finite and within float64 (a 400-digit integer, 1e400
+    are refused naming their place); the one scalar a format reads as a number, three.js's
+    object.intensity, not a boolean."""
+    stack = [("", doc)]
+    while stack:
+        where, v = stack.pop()
+        if isinstance(v, dict):
+            stack.extend((f"{where}.{k}" if where else str(k), x) for k, x in v.items())
+        elif isinstance(v, list):
+            stack.extend((f"{where}[{i}]", x) for i, x in enumerate(v))
+        elif isinstance(v, bool) or not isinstance(v, (int, float)):
+            continue
+        elif not is_finite_number(v):
+            shown = "an integer of more than 308 digits" if isinstance(v, int) else repr(v)
+            raise ValueError(f"{what}: {where or 'the document'}: {shown} is out of range")
+    obj = doc.get("object") if isinstance(doc, dict) else None
+    if isinstance(obj, dict) and isinstance(obj.get("intensity"), bool):
+        raise ValueError(
+            f"{what}: object.intensity: expected a number, got {str(obj['intensity']).lower()}"
+        )
+
+
 def cmd_convert(args) -> None:
     out = check_output(args.output, [".json"])
+    what = f"input {args.input!r}"
     try:
         with open(args.input, "rb") as fh:
-            doc = json.loads(fh.read().decode("utf-8"))
+            doc = json.loads(fh.read().decode("utf-8"), parse_constant=_reject_constant)
     except FileNotFoundError:
         raise FileNotFoundError(f"input {args.input!r} does not exist") from None
-    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
-        raise ValueError(f"input {args.input!r} is not valid JSON: {exc}") from None
-    src = args.from_format or engine_formats.detect_format(doc)
-    light = engine_formats.from_format(doc, src, what=f"input {args.input!r}")
+    except (UnicodeDecodeError, ValueError, RecursionError) as exc:  # JSONDecodeError included
+        raise ValueError(f"{what} is not valid JSON: {exc}") from None
+    _check_numbers(doc, what)
+    try:
+        src = args.from_format or engine_formats.detect_format(doc)
+    except ValueError as exc:
+        raise ValueError(f"{what}: {exc}") from None
+    light = engine_formats.from_format(doc, src, what=what)
     atomic.write_text(out, json.dumps(engine_formats.to_format(light, args.to), indent=2) + "\n")
     print(f"wrote {out} ({src} -> {args.to}, {light.bands} bands)")
 

@@ -190,7 +190,8 @@ def add_view(sub) -> None:
         description="Serve a viewer page on 127.0.0.1 for a .glb written by cgaprt export (or "
         "cgaprt demo's scene.glb): "
         "drag to rotate the light, turntable, exact vs paper rotation, exposure and tone map as "
-        "cgaprt render.",
+        "cgaprt render. The server binds the loopback address only (there is no --host) and "
+        "answers only requests addressed to 127.0.0.1:PORT or localhost:PORT (403 otherwise).",
     )
     p.add_argument("scene", metavar="SCENE.glb")
     p.add_argument(
@@ -200,7 +201,10 @@ def add_view(sub) -> None:
         help="environment image or builtin:paper (default: the light stored in the .glb)",
     )
     p.add_argument(
-        "--port", type=int, default=8123, help="port on 127.0.0.1 (default 8123; 0 = any free port)"
+        "--port",
+        type=int,
+        default=8123,
+        help="port on 127.0.0.1, the only address served (default 8123; 0 = any free port)",
     )
     p.add_argument(
         "--size",

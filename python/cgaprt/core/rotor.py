@@ -27,10 +27,11 @@ def _vector3(v, name: str) -> np.ndarray:
         raise ValueError(f"{name} must be a 3-vector, got shape {a.shape}")
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name} must be finite, got {a}")
-    n = np.linalg.norm(a)
-    if n == 0:
+    scale = float(np.max(np.abs(a)))
+    if scale == 0:
         raise ValueError(f"{name} must be non-zero")
-    return a / n
+    a = a / scale  # the largest component 1: the norm neither overflows (1e308) nor underflows
+    return a / np.linalg.norm(a)
 
 
 def _finite_scalar(v, name: str) -> float:

@@ -111,7 +111,7 @@ def from_dict(d: Any, what: str = "coefficient file") -> Coefficients:
         raise ValueError(f"{what}: expected a JSON object, got {type(d).__name__}")
     if d.get("format") != FORMAT:
         raise ValueError(f"{what}: 'format' must be {FORMAT!r}, got {d.get('format')!r}")
-    if d.get("version") != VERSION:
+    if isinstance(d.get("version"), bool) or d.get("version") != VERSION:
         raise ValueError(
             f"{what}: unsupported version {d.get('version')!r} (this cgaprt reads {VERSION})"
         )
@@ -140,6 +140,11 @@ def from_dict(d: Any, what: str = "coefficient file") -> Coefficients:
         for r in rows
     ):
         raise ValueError(f"{what}: 'coefficients' must be a list of [r, g, b] number triples")
+    for i, r in enumerate(rows):
+        for j, v in enumerate(r):
+            if not is_finite_number(v):
+                shown = "an integer beyond float64" if isinstance(v, int) else repr(v)
+                raise ValueError(f"{what}: coefficients[{i}][{j}]: {shown} is out of range")
     if len(rows) != bands * bands:
         raise ValueError(
             f"{what}: {len(rows)} coefficient rows but bands = {bands} needs {bands * bands}"
@@ -173,4 +178,11 @@ def read_coefficients(path: str | os.PathLike) -> Coefficients:
 
 
 def is_finite_number(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    """A JSON number (not a boolean) that float64 holds finitely: an integer of 400 digits is not
+    (and gives False rather than OverflowError)."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(v))
+    except OverflowError:
+        return False

@@ -23,7 +23,9 @@ tasks elsewhere and the rows come out the same.
 
 from __future__ import annotations
 
+import ipaddress
 import math
+import os
 import re
 import sys
 import threading
@@ -37,8 +39,73 @@ from tqdm import tqdm
 
 from .. import _core
 
-__all__ = ["connect", "bake_on_cluster", "connect_timeout"]
+__all__ = ["connect", "bake_on_cluster", "connect_timeout", "check_scheduler", "max_local_workers"]
 _MIN_CHUNK, _MAX_CHUNK, _TASKS_PER_SLOT = 256, 65536, 4
+SCHEMES = ("tcp", "tls")  # what a running 'dask scheduler' listens on (Dask's tcp/tls comms)
+WORKERS_PER_CORE = 4  # local:N may start up to this many worker processes per core
+_LOCAL = re.compile(r"local(?::(\d+))?")
+_ADDRESS = re.compile(r"([A-Za-z][A-Za-z0-9+.\-]*)://(.*)")
+_HOSTNAME = re.compile(
+    r"(?=.{1,253}$)[A-Za-z0-9](?:[A-Za-z0-9\-]{0,61}[A-Za-z0-9])?"
+    r"(?:\.[A-Za-z0-9](?:[A-Za-z0-9\-]{0,61}[A-Za-z0-9])?)*\.?"
+)
+
+
+def _cores() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def max_local_workers() -> int:
+    """The most worker processes ``local:N`` may start here: WORKERS_PER_CORE per core."""
+    return WORKERS_PER_CORE * _cores()
+
+
+def check_scheduler(scheduler: str, name: str = "scheduler") -> str:
+    """``scheduler`` (a string) checked before Dask sees it: ``local``, ``local:N`` with N from 1 to
+    max_local_workers(), or ``SCHEME://HOST:PORT`` with SCHEME tcp or tls, HOST a host name, an IPv4
+    address or a bracketed IPv6 address, PORT 1 to 65535. Returns it; ValueError naming ``name``
+    (the CLI passes "--scheduler") otherwise."""
+    if not isinstance(scheduler, str):
+        raise ValueError(f"{name}: expected a string, got {type(scheduler).__name__}")
+    shown = scheduler if len(scheduler) <= 80 else scheduler[:77] + "..."
+    local = _LOCAL.fullmatch(scheduler)
+    if local:
+        limit = max_local_workers()
+        digits = local.group(1)
+        if digits is not None and (len(digits) > 9 or not 1 <= int(digits) <= limit):
+            count = digits if len(digits) <= 12 else digits[:9] + "..."
+            raise ValueError(
+                f"{name}: {shown!r} asks for {count} workers; local:N takes N from 1 to {limit} "
+                f"({WORKERS_PER_CORE} per core, {_cores()} core(s) here)"
+            )
+        return scheduler
+    m = _ADDRESS.fullmatch(scheduler)
+    if not m:
+        raise ValueError(
+            f"{name}: {shown!r} is not 'local', 'local:N' or an address like tcp://HOST:PORT"
+        )
+    scheme, rest = m.group(1).lower(), m.group(2)
+    if scheme not in SCHEMES:
+        raise ValueError(
+            f"{name}: {shown!r}: scheme {m.group(1)[:20]!r} is not supported (use "
+            f"{' or '.join(s + '://HOST:PORT' for s in SCHEMES)})"
+        )
+    host, sep, port = rest.rpartition(":")
+    if not sep or not host:
+        raise ValueError(f"{name}: {shown!r}: expected {scheme}://HOST:PORT (the port is required)")
+    if host.startswith("[") and host.endswith("]"):
+        try:
+            ipaddress.IPv6Address(host[1:-1])
+        except ValueError:
+            raise ValueError(f"{name}: {shown!r}: {host[:60]!r} is not an IPv6 address") from None
+    elif not _HOSTNAME.fullmatch(host):
+        raise ValueError(f"{name}: {shown!r}: host {host[:60]!r} is not a host name or IP address")
+    if not (port.isascii() and port.isdigit() and len(port) <= 5 and 1 <= int(port) <= 65535):
+        raise ValueError(f"{name}: {shown!r}: port {port[:20]!r} must be a number from 1 to 65535")
+    return scheduler
 
 
 def _import_distributed():
@@ -81,13 +148,12 @@ def connect(scheduler) -> Iterator[Any]:
             "distributed.Client, "
             f"got {type(scheduler).__name__}"
         )
-    local = re.fullmatch(r"local(?::(\d+))?", scheduler)
+    check_scheduler(scheduler)
+    local = _LOCAL.fullmatch(scheduler)
     if local:
         from dask.system import CPU_COUNT
 
         n = int(local.group(1)) if local.group(1) else CPU_COUNT
-        if n < 1:
-            raise ValueError(f"scheduler: {scheduler!r} asks for {n} workers (need >= 1)")
         with (
             distributed.LocalCluster(
                 n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None
@@ -96,10 +162,6 @@ def connect(scheduler) -> Iterator[Any]:
         ):
             yield client
         return
-    if not re.fullmatch(r"[a-z][a-z0-9+]*://\S+", scheduler):
-        raise ValueError(
-            f"scheduler: {scheduler!r} is not 'local', 'local:N' or an address like tcp://HOST:PORT"
-        )
     timeout = connect_timeout()
     try:
         client = distributed.Client(scheduler, timeout=timeout)
