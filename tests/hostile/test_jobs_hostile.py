@@ -96,6 +96,9 @@ def test_many_failures_make_one_bounded_line(tmp_path):
     assert message.endswith("; and 2995 more (see summary.json)") and len(message) < 1000
     assert "\n" not in message
     assert json.loads((out / "summary.json").read_text())["failed"] == 3000
+    r = cli_process("bake-many", job, "-o", tmp_path / "cli", "--no-progress")  # what the user sees
+    assert r.returncode == 1 and r.stderr.strip().endswith("; and 2995 more (see summary.json)")
+    assert len(r.stderr) < 1000 and len(r.stderr.strip().splitlines()) == 1, r.stderr[:300]
 
 
 def test_an_entry_error_is_at_most_300_characters(tmp_path):

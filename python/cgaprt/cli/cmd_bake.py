@@ -53,10 +53,7 @@ def cmd_bake_many(args) -> None:
         f"summary.json to {args.output} in {summary['seconds']:.1f} s"
     )
     if failed:
-        raise RuntimeError(
-            f"{len(failed)} of {len(summary['entries'])} entries failed: "
-            + "; ".join(f"{e['name']}: {e['error']}" for e in failed)
-        )
+        raise RuntimeError(bake_many.failure_message(summary))
 
 
 def add_bake(sub) -> None:
