@@ -31,7 +31,7 @@ from ..io.coefficients import Coefficients, as_rgb, write_coefficients
 from ..io.gltf import export_gltf
 from ..io.mesh import Mesh
 from ..io.transfer import save_transfer
-from ..prt.bake import bake
+from ..prt.bake import DEFAULT_SAMPLES, bake
 from ..prt.progress import progress_bar
 from ..render import renderer
 from . import assets, lights, paper_data
@@ -211,7 +211,7 @@ def _report(c_cs, exact_cs, paper_cs, timings, stats, scene, samples, size) -> s
 def run(
     out_dir: str | os.PathLike,
     size=(640, 480),
-    samples: int = 1024,
+    samples: int = DEFAULT_SAMPLES,
     progress: bool = True,
     keep_arrays: bool = False,
 ) -> dict:

@@ -38,7 +38,7 @@ from pathlib import Path
 from .._meta import MAX_BANDS
 from ..core.conventions import UP_AXES
 from ..io import atomic
-from ..prt.bake import DEFAULT_MODE, MODES
+from ..prt.bake import DEFAULT_BANDS, DEFAULT_BOUNCES, DEFAULT_MODE, DEFAULT_SAMPLES, MODES
 from ..prt.cluster import connect
 from .errors import one_line
 from .inputs import bake_mesh_file
@@ -65,9 +65,8 @@ FIELDS = {
     "seed": int,
     "repair": bool,
 }
-DEFAULTS = dict(
-    mode=DEFAULT_MODE, bands=3, samples=1024, bounces=1, albedo=1.0, up=None, seed=0, repair=True
-)
+DEFAULTS = {"mode": DEFAULT_MODE, "bands": DEFAULT_BANDS, "samples": DEFAULT_SAMPLES}
+DEFAULTS |= {"bounces": DEFAULT_BOUNCES, "albedo": 1.0, "up": None, "seed": 0, "repair": True}
 _RECORDED = ("mode", "bands", "samples", "bounces", "albedo", "up", "seed", "repair")
 
 

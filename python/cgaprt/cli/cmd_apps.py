@@ -8,6 +8,7 @@ from pathlib import Path
 from ..apps import demo, reproduce, visualize
 from ..apps.plotting import pyplot
 from ..core import validate
+from ..prt.bake import DEFAULT_SAMPLES
 from .args import EPILOG, add_rotation, bands_arg, positive_int, rotor_of, size_arg
 
 
@@ -76,7 +77,7 @@ def add_demo(sub) -> None:
     p.add_argument(
         "--samples",
         type=positive_int("--samples", validate.MAX_SAMPLES),
-        default=1024,
+        default=DEFAULT_SAMPLES,
         help="bake directions per vertex",
     )
     p.add_argument("--no-progress", action="store_true")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ..core import validate
 from ..io.mesh_checks import report_lines
-from ..prt.bake import DEFAULT_MODE, MODES
+from ..prt.bake import DEFAULT_BANDS, DEFAULT_BOUNCES, DEFAULT_MODE, DEFAULT_SAMPLES, MODES
 from . import bake_many
 from .args import EPILOG, UP_CHOICES, add_scheduler, bands_arg, check_output, positive_int
 from .inputs import bake_mesh_file
@@ -76,8 +76,9 @@ def add_bake(sub) -> None:
     p.add_argument(
         "--bands",
         type=bands_arg,
-        default=3,
-        help="number of SH bands n: the transfer has n^2 coefficients per vertex (default 3)",
+        default=DEFAULT_BANDS,
+        help="number of SH bands n: the transfer has n^2 coefficients per vertex (default "
+        f"{DEFAULT_BANDS})",
     )
     p.add_argument(
         "--mode",
@@ -90,13 +91,13 @@ def add_bake(sub) -> None:
     p.add_argument(
         "--samples",
         type=positive_int("--samples", validate.MAX_SAMPLES),
-        default=1024,
-        help="directions per vertex (default 1024)",
+        default=DEFAULT_SAMPLES,
+        help=f"directions per vertex (default {DEFAULT_SAMPLES})",
     )
     p.add_argument(
         "--bounces",
         type=positive_int("--bounces", validate.MAX_BOUNCES),
-        default=1,
+        default=DEFAULT_BOUNCES,
         help="interreflection bounces (interreflected mode)",
     )
     p.add_argument("--albedo", type=float, default=1.0, help="diffuse albedo (default 1)")

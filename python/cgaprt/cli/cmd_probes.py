@@ -7,6 +7,7 @@ import math
 
 from ..core import validate
 from ..io.mesh import default_up, to_z_up
+from ..prt.bake import DEFAULT_BANDS, DEFAULT_SAMPLES
 from ..prt.probes import bake_probes, save_probes
 from ..render.probe_web import save_three_probes
 from .args import EPILOG, UP_CHOICES, bands_arg, check_output, numbers, positive_int
@@ -170,7 +171,12 @@ def add_bake_probes(sub) -> None:
         default=0.05,
         help="default bounds' margin as a fraction of the scene's diagonal (default 0.05)",
     )
-    p.add_argument("--bands", type=bands_arg, default=3, help="SH bands n (default 3)")
+    p.add_argument(
+        "--bands",
+        type=bands_arg,
+        default=DEFAULT_BANDS,
+        help=f"SH bands n (default {DEFAULT_BANDS})",
+    )
     p.add_argument(
         "--samples",
         type=positive_int("--samples", validate.MAX_SAMPLES),
@@ -180,8 +186,9 @@ def add_bake_probes(sub) -> None:
     p.add_argument(
         "--surface-samples",
         type=positive_int("--surface-samples", validate.MAX_SAMPLES),
-        default=1024,
-        help="directions per vertex of the surface bake the rays gather (default 1024)",
+        default=DEFAULT_SAMPLES,
+        help="directions per vertex of the surface bake the rays gather (default "
+        f"{DEFAULT_SAMPLES})",
     )
     p.add_argument(
         "--bounces", type=bounces_arg, default=1, help="surface interreflection bounces (default 1)"

@@ -9,6 +9,7 @@ import math
 from ..core import validate
 from ..io.mesh import default_up, to_z_up
 from ..io.uv_atlas import MAX_ATLAS_SIZE, MAX_PADDING, choose_atlas
+from ..prt.bake import DEFAULT_BANDS
 from ..prt.texels import MODES, bake_texels, save_texels
 from .args import EPILOG, UP_CHOICES, bands_arg, check_output, positive_int
 from .inputs import load_mesh_spec
@@ -124,7 +125,9 @@ def add_bake_texels(sub) -> None:
         default="auto",
         help="auto: the mesh's lightmap UVs if it has usable ones, else xatlas (default)",
     )
-    p.add_argument("--bands", type=bands_arg, default=3, help="SH bands (default 3)")
+    p.add_argument(
+        "--bands", type=bands_arg, default=DEFAULT_BANDS, help=f"SH bands (default {DEFAULT_BANDS})"
+    )
     p.add_argument("--mode", choices=MODES, default="shadowed", help="default shadowed")
     p.add_argument(
         "--samples",

@@ -48,10 +48,15 @@ from ..io.transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
 from .cluster import bake_on_cluster
 from .progress import progress_bar
 
-__all__ = ["bake", "BakeCancelled", "MODES", "DEFAULT_MODE"]
+__all__ = ["bake", "BakeCancelled", "MODES", "DEFAULT_MODE", "DEFAULT_BANDS", "DEFAULT_SAMPLES"]
 
 MODES = ("unshadowed", "shadowed", "interreflected")
 DEFAULT_MODE = "shadowed"  # cgaprt.bake and `cgaprt bake` alike: PRT's point is the self-shadowing
+# The bake's other defaults, for every command that bakes (bake, bake-many, demo, bake-probes,
+# bake-texels) and for cgaprt.bake.
+DEFAULT_BANDS = 3
+DEFAULT_SAMPLES = 1024
+DEFAULT_BOUNCES = 1
 BakeCancelled = _core.BakeCancelled  # raised when a progress callback returns False (RuntimeError)
 BakeCancelled.__doc__ = (
     "The bake was cancelled by its progress callback (a subclass of RuntimeError)."
@@ -91,10 +96,10 @@ def bake(
     vertices,
     faces=None,
     normals=None,
-    bands: int = 3,
+    bands: int = DEFAULT_BANDS,
     mode: str = DEFAULT_MODE,
-    samples: int = 1024,
-    bounces: int = 1,
+    samples: int = DEFAULT_SAMPLES,
+    bounces: int = DEFAULT_BOUNCES,
     albedo=1.0,
     seed: int = 0,
     progress=True,
