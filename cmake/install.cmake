@@ -14,6 +14,8 @@ install(TARGETS cgaprt_runtime EXPORT cgaprtRuntimeTargets
 install(DIRECTORY ${CGAPRT_KERNEL_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${CGAPRT_GLSL_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cgaprt/glsl)
+install(DIRECTORY ${CGAPRT_WGSL_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cgaprt/wgsl)
+install(DIRECTORY ${CGAPRT_HLSL_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cgaprt/hlsl)
 install(EXPORT cgaprtCoreTargets NAMESPACE cgaprt:: DESTINATION ${_cmake_dir})
 install(EXPORT cgaprtRuntimeTargets NAMESPACE cgaprt:: DESTINATION ${_cmake_dir})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/cgaprtConfig.cmake.in

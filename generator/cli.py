@@ -1,6 +1,6 @@
-"""cgaprt-gen: compile CGA kernel specs to C++ and GLSL.
+"""cgaprt-gen: compile CGA kernel specs to C++, GLSL, WGSL and HLSL.
 
-    cgaprt-gen SPEC... --out DIR [--bands N] [--lang cpp,glsl] [-v]
+    cgaprt-gen SPEC... --out DIR [--bands N] [--lang cpp,glsl,wgsl,hlsl] [-v]
     cgaprt-gen --check        (from the repository root: is generated/ fresh?)
     cgaprt-gen --regenerate   (from the repository root: rewrite generated/ from specs/)
 
@@ -30,10 +30,10 @@ os.umask(_UMASK)
 
 def _parser(prog: str) -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
-        prog=prog, description="Compile CGA kernel specs to straight-line C++ and GLSL."
+        prog=prog, description="Compile CGA kernel specs to straight-line C++, GLSL, WGSL and HLSL."
     )
     p.add_argument("specs", nargs="*", type=Path, help="kernel spec files (.cga)")
-    p.add_argument("--out", type=Path, help="output directory (receives cpp/ and glsl/)")
+    p.add_argument("--out", type=Path, help="output directory (receives cpp/, glsl/, wgsl/, hlsl/)")
     p.add_argument(
         "--bands",
         type=int,
@@ -41,7 +41,9 @@ def _parser(prog: str) -> argparse.ArgumentParser:
         help=f"generate SH kernels for 1..N bands (default {DEFAULT_MAX_BANDS})",
     )
     p.add_argument(
-        "--lang", default="cpp,glsl", help="comma-separated backends: cpp, glsl (default both)"
+        "--lang",
+        default="cpp,glsl,wgsl,hlsl",
+        help="comma-separated backends: cpp, glsl, wgsl, hlsl (default all)",
     )
     p.add_argument(
         "--check",
@@ -100,7 +102,7 @@ def _generated_files(root: Path) -> set[str]:
     return {
         p.relative_to(root).as_posix()
         for p in root.rglob("*")
-        if p.is_file() and p.suffix in (".hpp", ".glsl")
+        if p.is_file() and p.suffix in (".hpp", ".glsl", ".wgsl", ".hlsl")
     }
 
 

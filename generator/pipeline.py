@@ -34,7 +34,7 @@ DEFAULT_OUT = "generated"
 @dataclass
 class Options:
     max_bands: int = DEFAULT_MAX_BANDS
-    langs: tuple = ("cpp", "glsl")
+    langs: tuple = ("cpp", "glsl", "wgsl", "hlsl")
     out: str = DEFAULT_OUT  # as given on the command line; recorded in the stamps
 
 
@@ -265,6 +265,6 @@ def compile_support(umbrellas: list, options: Options) -> dict:
 
 
 def _lang_of(path: str) -> str:
-    """glsl/ holds the GLSL snippets; everything under cpp/ is C++ (the GLSL raw-string headers
-    too)."""
+    """glsl/, wgsl/ and hlsl/ hold the shader snippets; everything under cpp/ is C++ (the GLSL
+    raw-string headers too)."""
     return path.split("/")[0]

@@ -1,5 +1,5 @@
 """Backends turn IR into template context (strings); registered by name as Gaalop's plugins are."""
 
-from . import cpp, glsl
+from . import cpp, glsl, hlsl, wgsl
 
-BACKENDS = {"cpp": cpp, "glsl": glsl}
+BACKENDS = {"cpp": cpp, "glsl": glsl, "wgsl": wgsl, "hlsl": hlsl}

@@ -7,6 +7,7 @@ from ..backends import cpp, glsl
 from ..ir import Artifact, IRInput, IRKernel, cse_kernel, output_components
 from ..simplify import simplify_outputs
 from ..spec_parser import Pos
+from .shaders import shader_files
 
 
 def plain_kernel(expanded, name: str, doc: list[str]) -> IRKernel:
@@ -60,13 +61,23 @@ def build(expanded, stem: str, options):
 
 
 def kernel_files(stem: str, kernels, purpose: str) -> list[Artifact]:
-    """The three files of a list of IR kernels: C++ header, GLSL snippet, GLSL as a C++ string."""
+    """The files of a list of IR kernels: C++ header, GLSL snippet, GLSL as a C++ string, and the
+    WGSL and HLSL snippets (shaders.py)."""
     glsl_ctx = {
         "purpose": purpose,
         "guard": f"CGAPRT_{stem.upper()}_GLSL",
         "kernels": [glsl.kernel_context(k) for k in kernels],
     }
-    return [
+    shaders = shader_files(
+        stem,
+        "kernels",
+        lambda b: {
+            "purpose": purpose,
+            "guard": f"CGAPRT_{stem.upper()}_{b.EXT.upper()}",
+            "kernels": [b.kernel_context(k) for k in kernels],
+        },
+    )
+    return shaders + [
         Artifact(
             f"cpp/cgaprt/kernels/{stem}.hpp",
             "cpp_kernels.hpp.j2",

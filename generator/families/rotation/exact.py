@@ -39,6 +39,7 @@ from ...ir import Artifact, count_ops
 from ...simplify import simplify_outputs
 from ...spec_eval import INPUT_COMPONENTS, Expanded, InputDecl
 from ...spec_parser import Pos
+from ..shaders import rotation_context, shader_files
 from .lanes import lane_program
 from .points import point_program
 from .rgb_lanes import rgb_lane_program
@@ -526,7 +527,7 @@ def contexts(irs) -> tuple[list, list]:
 
 def rotation_files(stem: str, irs, purpose: str, max_bands: int, api: str) -> list:
     """Per band count one C++ header with every shape (stem + N), the dispatching umbrella header,
-    the GLSL snippet and the GLSL as a C++ string."""
+    the GLSL snippet, the GLSL as a C++ string, and the WGSL and HLSL snippets (shaders.py)."""
     cpp_k, glsl_k = contexts(irs)
     glsl_ctx = {
         "purpose": purpose,
@@ -547,6 +548,17 @@ def rotation_files(stem: str, irs, purpose: str, max_bands: int, api: str) -> li
         )
         for k in cpp_k
     ]
+    shaders = shader_files(
+        stem,
+        "sh_rotate",
+        lambda b: {
+            "purpose": purpose,
+            "guard": f"CGAPRT_{stem.upper()}_{b.EXT.upper()}",
+            "kernels": [rotation_context(ir, b.PRINTER) for ir in irs],
+            "api": api,
+        },
+    )
+    bands += shaders  # the WGSL and HLSL files
     return bands + [
         Artifact(
             f"cpp/cgaprt/kernels/{stem}.hpp",

@@ -26,6 +26,7 @@ from ...backends import cpp, glsl
 from ...ir import Artifact, IRInput, IRKernel
 from ...spec_parser import Pos
 from ..plain import kernel_files, plain_kernel
+from ..shaders import shader_files
 from .lanes import lane_program
 from .legendre import legendre_factor
 
@@ -161,6 +162,18 @@ def build(expanded, stem: str, options):
             umbrella=True,
         ),
     ]
+    files += shader_files(
+        "sh_eval",
+        "sh_eval",
+        lambda b: {
+            "purpose": glsl_ctx["purpose"],
+            "guard": f"CGAPRT_SH_EVAL_{b.EXT.upper()}",
+            "kernels": [
+                dict(b.kernel_context(k), bands=n, odd=odd[n - 1])
+                for n, k in enumerate(kernels, start=1)
+            ],
+        },
+    )
     return files, [band1] + kernels
 
 

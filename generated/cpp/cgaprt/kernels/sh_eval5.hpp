@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:cd98d0f8c59eddb4
+// inputs-hash: sha256:5700b28f6cd5d6e3
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 5 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -10,6 +10,7 @@
 #include <cstddef>
 
 #include "cgaprt/kernels/detail/common.hpp"
+#include "cgaprt/kernels/detail/staging.hpp"
 
 namespace cgaprt {
 namespace kernels {
@@ -59,13 +60,12 @@ struct sh_eval_5_lanes<float, CsPhase> {
 #endif
 }  // namespace detail
 
-// Real orthonormal SH of 5 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 25 values.
-// z-up; no Condon-Shortley phase (cs=true: odd m negated).
-// Straight-line code: 62 operations. Coefficient i is written to out[i * Stride].
-// One float direction (Stride 1) runs in lane vectors where the compiler has them (above).
-template <class T, bool CsPhase = false, std::size_t Stride = 1>
-inline void sh_eval_5(T x, T y, T z, T* out) {
-  if (Stride == 1 && detail::sh_eval_5_lanes<T, CsPhase>::eval(x, y, z, out)) return;
+namespace detail {
+// The scalar code, forced inline: the batched loop below must inline it to vectorise across
+// directions, and at 5+ bands sh_eval_5 is past gcc's inlining limits (a call per direction,
+// the batch 1.5-3.8x slower than one direction per call: docs/generator-experiments.md, "Batched evaluation").
+template <class T, bool CsPhase, std::size_t Stride>
+CGAPRT_KERNEL_INLINE void sh_eval_5_scalar(T x, T y, T z, T* out) {
   (void)x; (void)y; (void)z;
   constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
   (void)odd;
@@ -111,26 +111,33 @@ inline void sh_eval_5(T x, T y, T z, T* out) {
   out[23 * Stride] = odd * (c3 * p4_3);
   out[24 * Stride] = T(0.6258357354491761) * c4;
 }
+}  // namespace detail
+
+// Real orthonormal SH of 5 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 25 values.
+// z-up; no Condon-Shortley phase (cs=true: odd m negated).
+// Straight-line code: 62 operations. Coefficient i is written to out[i * Stride].
+// One float direction (Stride 1) runs in lane vectors where the compiler has them (above).
+template <class T, bool CsPhase = false, std::size_t Stride = 1>
+inline void sh_eval_5(T x, T y, T z, T* out) {
+  if (Stride == 1 && detail::sh_eval_5_lanes<T, CsPhase>::eval(x, y, z, out)) return;
+  detail::sh_eval_5_scalar<T, CsPhase, Stride>(x, y, z, out);
+}
 
 // Batched over directions read through load(i, x, y, z); out is row-major [n][25]. Blocks of
-// 8 directions are evaluated into a [coefficient][direction] stage so the loop vectorises, then
-// stored coefficient-outer (full blocks), which gcc vectorises too.
+// 8 directions are evaluated into a [coefficient][direction] stage so the loop vectorises across
+// directions, then written out as rows by the staging transposes (detail/staging.hpp: AVX shuffles
+// where compiled with AVX), not by a coefficient-outer loop: its stores 25 values apart made
+// the batch slower than one direction per call (docs/generator-experiments.md, "Batched evaluation").
 template <class T, bool CsPhase, class Load>
 inline void sh_eval_blocks_5(std::size_t n, Load load, T* __restrict out) {
   constexpr std::size_t B = 8, NC = 25;
   for (std::size_t i0 = 0; i0 < n; i0 += B) {
     const std::size_t nb = std::min(B, n - i0);
     T xs[B], ys[B], zs[B], stage[NC][B];
-    for (std::size_t j = 0; j < B; ++j) load(i0 + std::min(j, nb - 1), xs[j], ys[j], zs[j]);
+    load(i0, nb, xs, ys, zs);
     CGAPRT_IVDEP
-    for (std::size_t j = 0; j < B; ++j) sh_eval_5<T, CsPhase, B>(xs[j], ys[j], zs[j], &stage[0][j]);
-    if (nb == B) {
-      for (std::size_t k = 0; k < NC; ++k)
-        for (std::size_t j = 0; j < B; ++j) out[(i0 + j) * NC + k] = stage[k][j];
-    } else {
-      for (std::size_t j = 0; j < nb; ++j)
-        for (std::size_t k = 0; k < NC; ++k) out[(i0 + j) * NC + k] = stage[k][j];
-    }
+    for (std::size_t j = 0; j < B; ++j) detail::sh_eval_5_scalar<T, CsPhase, B>(xs[j], ys[j], zs[j], &stage[0][j]);
+    staging::store_rows(stage, int(NC), out + i0 * NC, NC, nb);
   }
 }
 
@@ -138,14 +145,28 @@ inline void sh_eval_blocks_5(std::size_t n, Load load, T* __restrict out) {
 template <class T, bool CsPhase = false>
 inline void sh_eval_batch_5(std::size_t n, const T* __restrict x, const T* __restrict y,
                                   const T* __restrict z, T* __restrict out) {
-  sh_eval_blocks_5<T, CsPhase>(n, [=](std::size_t i, T& a, T& b, T& c) { a = x[i], b = y[i], c = z[i]; }, out);
+  sh_eval_blocks_5<T, CsPhase>(
+      n,
+      [=](std::size_t i0, std::size_t nb, T* a, T* b, T* c) {  // a short block repeats its last direction
+        for (std::size_t j = 0; j < 8; ++j) {
+          const std::size_t i = i0 + std::min(j, nb - 1);
+          a[j] = x[i], b[j] = y[i], c[j] = z[i];
+        }
+      },
+      out);
 }
 
 // Batched over interleaved directions xyz[3 i + 0..2] (numpy (n, 3)); out row-major [n][25].
 template <class T, bool CsPhase = false>
 inline void sh_eval_batch_aos_5(std::size_t n, const T* __restrict xyz, T* __restrict out) {
   sh_eval_blocks_5<T, CsPhase>(
-      n, [=](std::size_t i, T& a, T& b, T& c) { a = xyz[3 * i], b = xyz[3 * i + 1], c = xyz[3 * i + 2]; }, out);
+      n,
+      [=](std::size_t i0, std::size_t nb, T* a, T* b, T* c) {
+        T rows[3][8];
+        staging::load_rows(xyz + 3 * i0, 3, nb, 3, rows);  // a short block repeats its last direction
+        for (std::size_t j = 0; j < 8; ++j) a[j] = rows[0][j], b[j] = rows[1][j], c[j] = rows[2][j];
+      },
+      out);
 }
 
 }  // namespace kernels

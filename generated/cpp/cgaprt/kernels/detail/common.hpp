@@ -1,14 +1,32 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:60b575471ea50b32
+// inputs-hash: sha256:0e0bbc7224e4a5f5
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
 // Valid C++14; no warnings under -Wall -Wextra -Wpedantic -Wshadow (g++, clang++).
 #pragma once
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+
+// Square roots that cannot set errno, for the vectorised loops of the batched kernels. Under
+// -fmath-errno (gcc's and clang's default) std::sqrt may set errno, and gcc and clang then keep every
+// loop holding one scalar, whatever pragma or optimize attribute is added (gcc 12 ignores
+// optimize("no-math-errno") for the sqrt builtin); so the rotor part's one root is taken out of those
+// loops (cpp_sh_rotate_band.hpp.j2): a first loop records its arguments for a block (RecordRoot),
+// roots_of takes their roots with the x86 vector instructions (IEEE square roots, as std::sqrt, never
+// errno), and the loop runs with them given (GivenRoot). Under -fno-math-errno (__NO_MATH_ERRNO__)
+// and elsewhere roots_of is a std::sqrt loop, which the compiler vectorises where it may.
+#if !defined(__NO_MATH_ERRNO__) && (defined(__GNUC__) || defined(__clang__)) && defined(__SSE2__)
+#define CGAPRT_VECTOR_ROOTS 1
+#include <immintrin.h>
+#else
+#define CGAPRT_VECTOR_ROOTS 0
+#endif
 
 // The loop below has no loop-carried dependences through memory (stage arrays, distinct rows).
 // clang: no hint. Its only equivalent, `loop vectorize(assume_safety)`, also forces vectorisation
@@ -95,6 +113,7 @@ struct Staged<V, 0> {
 #ifndef CGAPRT_LANE_VECTORS
 #define CGAPRT_LANE_VECTORS 0
 #endif
+
 #if CGAPRT_LANE_VECTORS
 template <class T, int W>
 struct LaneVector {  // W lanes
@@ -148,6 +167,81 @@ struct RgbOut {
   CGAPRT_KERNEL_INLINE Slot operator[](std::size_t k) const { return Slot{p + 3 * k, k + 1 == NC}; }
 };
 #endif
+
+// c ? a : b for the generated selects (generator/backends/cpp.py), as a blend of the bits of a and
+// b: both arms are computed, and no branch is left. Under -ftrapping-math (the compilers' default,
+// as an engine builds) gcc sinks an arm's division into the branch of a ?: and does not speculate it
+// back, so a batched loop holding one keeps its control flow and stays scalar (even with the arm
+// computed before the ?:); the blend vectorises under either flag. Values are those of c ? a : b.
+template <class T>
+CGAPRT_KERNEL_INLINE T pick(bool c, T a, T b) {
+  static_assert(sizeof(T) == 4 || sizeof(T) == 8, "pick: float or double");
+  typedef typename std::conditional<sizeof(T) == 4, std::uint32_t, std::uint64_t>::type U;
+  U ua, ub;
+  std::memcpy(&ua, &a, sizeof a);
+  std::memcpy(&ub, &b, sizeof b);
+  const U mask = U(0) - U(c);
+  const U r = (ua & mask) | (ub & ~mask);
+  T t;
+  std::memcpy(&t, &r, sizeof t);
+  return t;
+}
+
+// The rotor part's square root (detail::*_setup's Root): std::sqrt; record the argument (the
+// results of that call are unused); or a root taken before.
+struct StdRoot {
+  template <class T>
+  CGAPRT_KERNEL_INLINE T operator()(T x) const {
+    return std::sqrt(x);
+  }
+};
+template <class T>
+struct RecordRoot {
+  T* slot;
+  CGAPRT_KERNEL_INLINE T operator()(T x) const {
+    *slot = x;
+    return T(1);
+  }
+};
+template <class T>
+struct GivenRoot {
+  T root;
+  CGAPRT_KERNEL_INLINE T operator()(T) const { return root; }
+};
+
+// v[j] = sqrt(v[j]) for a block, correctly rounded as std::sqrt, without errno (above).
+template <std::size_t B>
+CGAPRT_KERNEL_INLINE void roots_of(float (&v)[B]) {
+#if CGAPRT_VECTOR_ROOTS && defined(__AVX__)
+  if (B % 8 == 0) {
+    for (std::size_t j = 0; j < B; j += 8) _mm256_storeu_ps(v + j, _mm256_sqrt_ps(_mm256_loadu_ps(v + j)));
+    return;
+  }
+#endif
+#if CGAPRT_VECTOR_ROOTS
+  if (B % 4 == 0) {
+    for (std::size_t j = 0; j < B; j += 4) _mm_storeu_ps(v + j, _mm_sqrt_ps(_mm_loadu_ps(v + j)));
+    return;
+  }
+#endif
+  for (std::size_t j = 0; j < B; ++j) v[j] = std::sqrt(v[j]);
+}
+template <std::size_t B>
+CGAPRT_KERNEL_INLINE void roots_of(double (&v)[B]) {
+#if CGAPRT_VECTOR_ROOTS && defined(__AVX__)
+  if (B % 4 == 0) {
+    for (std::size_t j = 0; j < B; j += 4) _mm256_storeu_pd(v + j, _mm256_sqrt_pd(_mm256_loadu_pd(v + j)));
+    return;
+  }
+#endif
+#if CGAPRT_VECTOR_ROOTS
+  if (B % 2 == 0) {
+    for (std::size_t j = 0; j < B; j += 2) _mm_storeu_pd(v + j, _mm_sqrt_pd(_mm_loadu_pd(v + j)));
+    return;
+  }
+#endif
+  for (std::size_t j = 0; j < B; ++j) v[j] = std::sqrt(v[j]);
+}
 
 // out[i][ch] = in[i][ch] * d[i], a set of NC coefficients of `channels` channels (in may equal out):
 // the paper's per-channel part where its factors d come from lane vectors (a loop the compiler

@@ -1,0 +1,22 @@
+// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
+// inputs-hash: sha256:5700b28f6cd5d6e3
+// regenerate: cgaprt-gen specs/sh_eval.cga --out generated
+// The paper's band-1 CGA-SH values (specs/sh_eval.cga).
+// HLSL (Shader Model 5 and 6: DXC, FXC, glslang -D; Unity and Unreal include it). Concatenate freely
+// (guarded). Symbols are prefixed cgaprt_.
+#ifndef CGAPRT_SH_BAND1_HLSL
+#define CGAPRT_SH_BAND1_HLSL
+
+// Band-1 CGA-SH values (the paper's Section 3.1, specs/sh_eval.cga): y1m1, y10, y11 =
+// Y_1^-1, Y_1^0, Y_1^1 at the unit direction s; no Condon-Shortley phase; z-up.
+void cgaprt_sh_band1(float3 s, out float y1m1, out float y10, out float y11) {
+  float s_x = s[0];
+  float s_y = s[1];
+  float s_z = s[2];
+  float t0 = 0.48860252f;
+  y1m1 = t0 * s_y;
+  y10 = t0 * s_z;
+  y11 = t0 * s_x;
+}
+
+#endif  // CGAPRT_SH_BAND1_HLSL
