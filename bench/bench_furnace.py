@@ -168,6 +168,20 @@ def main(argv=None) -> int:
     }
     if args.update and args.json and args.json.is_file():
         results["meshes"] = json.loads(args.json.read_text())["meshes"]
+    order = list(MESHES)
+
+    def write(final: bool) -> None:  # after every mesh, so that a long run keeps what it measured
+        results["meshes"] = dict(
+            sorted(results["meshes"].items(), key=lambda kv: order.index(kv[0]))
+        )
+        text = json.dumps(results, indent=2)
+        if args.json:
+            args.json.write_text(text + "\n")
+        elif final:
+            print(text)
+        if args.markdown:
+            args.markdown.write_text(markdown(results))
+
     for name in args.meshes:
         path = DATA / MESHES[name]
         if not path.is_file():
@@ -182,15 +196,8 @@ def main(argv=None) -> int:
             bounces16=mesh.vertex_count <= args.bounces16_limit,
             full=mesh.vertex_count <= args.full_limit,
         )
-    order = list(MESHES)
-    results["meshes"] = dict(sorted(results["meshes"].items(), key=lambda kv: order.index(kv[0])))
-    text = json.dumps(results, indent=2)
-    if args.json:
-        args.json.write_text(text + "\n")
-    else:
-        print(text)
-    if args.markdown:
-        args.markdown.write_text(markdown(results))
+        write(final=False)
+    write(final=True)
     return 0
 
 

@@ -13,13 +13,15 @@
 // is always seen; a back hit is seen only on a two-sided triangle (an open surface: its back shows the
 // front's transfer); on a closed surface a back hit means the ray travels inside it: it sees nothing
 // (it still blocks). Rays leave from p + offset * offset_normal (mesh.hpp), not along the shading normal.
-// Self-hits: a ray's hit on a face of its own vertex closer than the offset (within 2 * offset of the
-// vertex) does not count; the ray goes on past it. Such hits happen where the vertex's faces bend back
-// past the offset point (a fin, a face doubled into a sheet, a fold): there they were most of the rays
-// and gathered the vertex's own transfer at zero distance (the scanned dragon's dark vertices). Only
-// vertices with a face at more than ~26 degrees to their offset direction are checked (kSelfHitCheck:
-// every self-hit ray measured on spot, the bunny and the dragons is at such a vertex); their direct pass
-// then uses intersection rays instead of occlusion rays.
+// Self-hits: a ray's hit on a two-sided face of its own vertex closer than the offset (within 2 * offset
+// of the vertex) does not count; the ray goes on past it. Such hits happen where the vertex's faces bend
+// back past the offset point (a fin, a face doubled into a sheet, a fold of an open scan): there they
+// were most of the rays and gathered the vertex's own transfer at zero distance (the scanned dragon's
+// dark vertices). On a closed surface the face in front of the ray is the surface (passing it sent the
+// bunny's folded vertices' rays inside the body), so one-sided faces always count. Only vertices with a
+// two-sided face at more than ~26 degrees to their offset direction are checked (kSelfHitCheck: every
+// self-hit ray measured on the dragons is at such a vertex); their direct pass then uses intersection
+// rays instead of occlusion rays.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -205,6 +207,7 @@ struct BakeContext::Impl {
   std::vector<std::uint8_t> self_hit_vertices() const {
     std::vector<std::uint8_t> out(mesh.vertex_count, 0);
     for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+      if (!mesh.two_sided[t]) continue;  // a closed surface's own face in front of a ray does block it
       const float* g = face_normals.data() + 3 * t;
       const double len = std::sqrt(double(g[0]) * g[0] + double(g[1]) * g[1] + double(g[2]) * g[2]);
       for (int c = 0; c < 3; ++c) {
@@ -231,7 +234,9 @@ struct BakeContext::Impl {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     for (std::size_t k = 0; k < count; ++k) {
-      for (int r = 0; r < kSelfHitRecasts && s.prim[k] >= 0 && s.t[k] < offset && own_face(v, s.prim[k]); ++r) {
+      for (int r = 0; r < kSelfHitRecasts && s.prim[k] >= 0 && s.t[k] < offset && own_face(v, s.prim[k]) &&
+                      mesh.two_sided[std::size_t(s.prim[k])];
+           ++r) {
         const std::uint32_t j = s.idx[k];
         const float d[3] = {st.x[j], st.y[j], st.z[j]};
         RTCRayHit rh;
