@@ -1,6 +1,7 @@
 """docs/shaders.md's blocks run as written: the three.js TSL function (its WGSL, through wgpu-py,
 and three.js's own WGSL function parser), the HLSL include (glslang -> SPIR-V -> wgpu-py) and the
-raw WebGPU compute dispatch (wgpu-py), each against the C++ kernels (Python bindings)."""
+raw WebGPU compute dispatch (JavaScript in headless Chromium; Python through wgpu-py), each
+against the C++ kernels (Python bindings)."""
 
 import json
 import re
@@ -116,6 +117,48 @@ def test_hlsl_include_equals_cpp(device, tmp_path):
     got = dispatch(device, module, inputs, len(n), 3)
     want = cgaprt.shade(cgaprt.sh_eval(n, 3).astype(np.float32), light)
     np.testing.assert_allclose(got, want, atol=1e-5, rtol=0)
+
+
+CHROMIUM_FLAGS = [
+    "--no-sandbox",
+    "--enable-unsafe-webgpu",
+    "--enable-unsafe-swiftshader",
+    "--use-angle=swiftshader",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+
+
+def test_webgpu_js_dispatch_in_chromium(tmp_path):
+    """The JavaScript block in headless Chromium's WebGPU (SwiftShader) == cgaprt.sh_eval."""
+    chromium = shutil.which("chromium")
+    if chromium is None:
+        pytest.skip("Debian's chromium is not installed (apt-packages.txt)")
+    sync_playwright = pytest.importorskip("playwright.sync_api").sync_playwright
+    (js,) = [b for b in blocks("js") if "async function cgaprtShEval3" in b]
+    text = (PACKAGE / "wgsl" / "sh_eval.wgsl").read_text()
+    d = random_directions(1_000, seed=9).astype(np.float32)
+    page_file = tmp_path / "page.html"  # a file: page is a secure context (navigator.gpu)
+    page_file.write_text("<!doctype html><title>cgaprt</title>")
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_FLAGS, headless=True)
+        try:
+            page = browser.new_page()
+            page.goto(page_file.as_uri())
+            if not page.evaluate("!!navigator.gpu"):
+                pytest.skip("headless Chromium exposes no WebGPU (navigator.gpu)")
+            got = page.evaluate(
+                "async ([text, dirs]) => {\n"
+                + js
+                + "\nreturn Array.from(await cgaprtShEval3(text, new Float32Array(dirs)));\n}",
+                [text, d.ravel().tolist()],
+            )
+        finally:
+            browser.close()
+    got = np.asarray(got, dtype=np.float32).reshape(-1, 9)
+    np.testing.assert_allclose(got, cgaprt.sh_eval(d, 3), atol=1e-5, rtol=0)
 
 
 def test_webgpu_compute_dispatch_runs(device):
