@@ -221,6 +221,7 @@ BLOCKS = {
     "projection": ("projection.json", projection),
     "bake": ("bake.md", None),
     "cluster": ("distributed.md", None),
+    "furnace": ("furnace.md", None),
 }
 _BLOCK = re.compile(r"(<!-- tables\.py: (\w+) -->\n)(.*?)(\n<!-- /tables\.py -->)", re.S)
 
