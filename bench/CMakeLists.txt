@@ -21,6 +21,14 @@ add_library(bench_consumer_isolated OBJECT consumer_isolated.cpp)
 target_link_libraries(bench_consumer_isolated PRIVATE cgaprt::rotation)
 target_compile_definitions(bench_consumer_isolated PRIVATE CGAPRT_EXTERN_KERNELS)
 target_compile_options(bench_consumer_isolated PRIVATE ${_bench_flags})
-add_executable(bench_consumer bench_consumer.cpp $<TARGET_OBJECTS:bench_consumer_isolated>)
+# Its header-only frame (consumer_header_only.cpp) with the same engine flags, every kernel compiled there.
+# With CGAPRT_NATIVE the level's flags are -march=native alone (not the library's -ffp-contract=fast):
+# the compiler's defaults plus -O3 -march=native, as an engine builds.
+if(CGAPRT_NATIVE)
+  set(_engine_flags -O3 -march=native)
+else()
+  set(_engine_flags -O3 ${CGAPRT_PRIMARY_FLAGS})
+endif()
+add_executable(bench_consumer bench_consumer.cpp consumer_header_only.cpp $<TARGET_OBJECTS:bench_consumer_isolated>)
 target_link_libraries(bench_consumer PRIVATE cgaprt::rotation)
-target_compile_options(bench_consumer PRIVATE -O3 ${CGAPRT_PRIMARY_FLAGS})
+target_compile_options(bench_consumer PRIVATE ${_engine_flags})

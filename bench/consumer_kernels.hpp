@@ -9,7 +9,7 @@
 namespace consumer {
 
 constexpr std::size_t kSets = 1024;  // sets (and directions) per timed call; all in L1/L2
-constexpr int kMinBands = 3, kMaxBands = 6;
+constexpr int kMinBands = 1, kMaxBands = 8;
 
 struct Data {
   std::vector<float> q, in, out, x, y, z, sh;
@@ -21,5 +21,9 @@ extern const char* const kKernelNames[kKernels];
 
 // ns per set (per direction) of `kernel` at `bands`, each in a loop of its own: the minimum of `runs`.
 double isolated(Kernel kernel, int bands, Data& d, int runs);
+
+// One frame with every kernel compiled header-only in its TU (consumer_header_only.cpp); best[k] keeps
+// the minimum ns per set (direction) of kernel k.
+float frame_header_only(int bands, Data& d, double* best);
 
 }  // namespace consumer

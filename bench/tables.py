@@ -153,7 +153,10 @@ def consumer(r: dict) -> str:
     rows = {(row["kernel"], row["bands"]): row for row in r["results"]}
     bands = sorted({b for _, b in rows})
     out = [
-        "float, 1 channel, ns per set or direction: in a consumer's frame / alone (ratio):",
+        f"{r.get('compiler', '')} on {r.get('cpu', '?')} ({r.get('isa', '?')}, "
+        f"{r.get('ghz', 0):.2f} GHz from dependent adds); float, 1 channel, ns per set or "
+        "direction: in a consumer's frame (kernels linked) / header-only in that frame / alone "
+        "(ratios to alone):",
         "",
         "| kernel | " + " | ".join(f"n = {b}" for b in bands) + " |",
         "|---" * (len(bands) + 1) + "|",
@@ -162,12 +165,41 @@ def consumer(r: dict) -> str:
         cells = []
         for b in bands:
             row = rows.get((k, b))
-            cells.append(
-                "–"
-                if row is None
-                else f"{row['in_frame_ns']:.1f} / {row['isolated_ns']:.1f} ({row['ratio']:.2f})"
-            )
+            if row is None:
+                cells.append("–")
+            elif "header_only_ns" in row:
+                cells.append(
+                    f"{row['in_frame_ns']:.1f} / {row['header_only_ns']:.1f} / "
+                    f"{row['isolated_ns']:.1f} ({row['ratio']:.2f}, {row['header_only_ratio']:.2f})"
+                )
+            else:
+                cells.append(
+                    f"{row['in_frame_ns']:.1f} / {row['isolated_ns']:.1f} ({row['ratio']:.2f})"
+                )
         out.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(out)
+
+
+def sh_eval_levels(r: dict) -> str:
+    """sh_eval_batch (SoA, AoS) per direction over the one-direction call, same run, per level."""
+    out = [
+        "ns per direction (cycles), 1024 directions, batched / one direction per call "
+        "(goal: <= 0.8):",
+        "",
+        "| level | type | " + " | ".join(f"n = {b}" for b in range(1, 9)) + " |",
+        "|---" * 10 + "|",
+    ]
+    for level, res in r.items():
+        rows = {row["bands"]: row for row in res["results"]}
+        for t in ("float", "double"):
+            cells = []
+            for b in range(1, 9):
+                row = rows[b]
+                cells.append(
+                    f"{row[f'single_{t}_ns']:.1f} ({row[f'single_{t}_cycles']:.0f}): SoA "
+                    f"{row[f'{t}_batch_ratio']:.2f}, AoS {row[f'{t}_aos_ratio']:.2f}"
+                )
+            out.append(f"| {level} ({res['cpu']}) | {t} | " + " | ".join(cells) + " |")
     return "\n".join(out)
 
 
@@ -216,6 +248,8 @@ BLOCKS = {
     "rotation": ("rotate.json", rotation),
     "rotation_per_call": ("rotate.json", rotation_per_call),
     "consumer": ("consumer.json", consumer),
+    "consumer_clang": ("consumer_clang.json", consumer),
+    "sh_eval_levels": (("sh_eval_cpp_baseline.json", "sh_eval_cpp_avx2.json"), sh_eval_levels),
     "rotation_python": ("rotate_python.json", rotation_python),
     "sh_eval": ("sh_eval.json", sh_eval),
     "projection": ("projection.json", projection),
@@ -230,6 +264,12 @@ def render(results: Path, name: str) -> str:
     file, fn = BLOCKS[name]
     if fn is None:
         return (results / file).read_text().strip()
+    if isinstance(file, tuple):  # one table from several files: {level: results}
+        data = {}
+        for f in file:
+            r = json.loads((results / f).read_text())
+            data[r.get("isa", f)] = r
+        return fn(data).strip()
     return fn(json.loads((results / file).read_text())).strip()
 
 

@@ -3,6 +3,8 @@ templated on the scalar type T (float or double); no dependencies beyond <cmath>
 
 from __future__ import annotations
 
+import sympy as sp
+
 from ..exact import shortest_float32, to_double, to_float32
 from ..ir import IRKernel
 from .printer import Printer
@@ -47,7 +49,22 @@ def lane_vector(values) -> str:
 # the cost.
 BATCH_LANES = 8
 
-PRINTER = Printer(
+
+class CppPrinter(Printer):
+    """Selects as detail::pick(c, a, b) (cpp_common.hpp.j2), not c ? a : b: both arms are then
+    computed before the choice, a plain select. Under -ftrapping-math (the compilers' default, as an
+    engine builds) gcc does not speculate an arm's arithmetic out of a ?:, so the batched rotor
+    part's loop kept its control flow and stayed scalar (3-4x slower header-only;
+    docs/generator-experiments.md, "The caller's flags")."""
+
+    def expr(self, e, parent_prec: int = 0) -> str:
+        if isinstance(e, sp.Piecewise) and len(e.args) == 2 and e.args[1][1] == True:  # noqa: E712
+            (a, cond), (b, _) = e.args
+            return f"detail::pick({self.cond(cond)}, {self.expr(a)}, {self.expr(b)})"
+        return super().expr(e, parent_prec)
+
+
+PRINTER = CppPrinter(
     literal, {"sqrt": "std::sqrt", "abs": "std::abs", "max": "std::max", "min": "std::min"}
 )
 

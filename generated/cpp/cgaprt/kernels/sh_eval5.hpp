@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:5700b28f6cd5d6e3
+// inputs-hash: sha256:28da89b2a8c99e32
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 5 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -148,6 +148,10 @@ inline void sh_eval_batch_5(std::size_t n, const T* __restrict x, const T* __res
   sh_eval_blocks_5<T, CsPhase>(
       n,
       [=](std::size_t i0, std::size_t nb, T* a, T* b, T* c) {  // a short block repeats its last direction
+        if (nb == 8) {  // contiguous copies (a clamped index made gcc emit gathers)
+          for (std::size_t j = 0; j < 8; ++j) a[j] = x[i0 + j], b[j] = y[i0 + j], c[j] = z[i0 + j];
+          return;
+        }
         for (std::size_t j = 0; j < 8; ++j) {
           const std::size_t i = i0 + std::min(j, nb - 1);
           a[j] = x[i], b[j] = y[i], c[j] = z[i];
