@@ -243,6 +243,46 @@ def rotation_python(r: dict) -> str:
     return "\n".join(out)
 
 
+def probes(r: dict) -> str:
+    out = [
+        "| probes | bands | relight: rotate L + one float32 GEMM, ms | M, MB |",
+        "|---|---|---|---|",
+    ]
+    for row in r["relight"]:
+        out.append(
+            f"| {row['probes']} ({round(row['probes'] ** (1 / 3))}³) | {row['bands']} | "
+            f"{row['rotate_and_matmul_ms']:.2f} | {row['bytes_of_M'] / 1e6:.1f} |"
+        )
+    out += [
+        "",
+        "| grid | samples | threads | probe rays/s | probe s | surface bake s |",
+        "|---" * 6 + "|",
+    ]
+    for row in r["bake"]:
+        threads = row["threads"] or "all"
+        out.append(
+            f"| {row['resolution']}³ | {row['samples']} | {threads} | "
+            f"{row['probe_rays_per_second'] / 1e6:.2f} M | {row['probe_seconds']:.2f} | "
+            f"{row['surface_seconds']:.2f} |"
+        )
+    return "\n".join(out)
+
+
+def texels(r: dict) -> str:
+    out = [
+        f"{r['scene']}, {r['bands']} bands, {r['samples']} samples, shadowed:",
+        "",
+        "| what | points | points/s | rays/s | bytes per point |",
+        "|---|---|---|---|---|",
+    ]
+    for row in r["rows"]:
+        out.append(
+            f"| {row['what']} | {row['points']} | {row['points_per_second']:.0f} | "
+            f"{row['rays_per_second'] / 1e6:.2f} M | {row['bytes_per_point']} |"
+        )
+    return "\n".join(out)
+
+
 # name: (results file, the function that renders it; None: the file is Markdown already)
 BLOCKS = {
     "rotation": ("rotate.json", rotation),
@@ -256,6 +296,8 @@ BLOCKS = {
     "bake": ("bake.md", None),
     "cluster": ("distributed.md", None),
     "furnace": ("furnace.md", None),
+    "probes": ("probes.json", probes),
+    "texels": ("texels.json", texels),
 }
 _BLOCK = re.compile(r"(<!-- tables\.py: (\w+) -->\n)(.*?)(\n<!-- /tables\.py -->)", re.S)
 

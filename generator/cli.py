@@ -68,7 +68,7 @@ def _compile_all(specs, options: Options, verbose: bool) -> dict[str, str]:
         display = os.path.relpath(spec) if not spec.is_absolute() else str(spec)
         t0 = time.perf_counter()
         result = compile_spec(spec, display, options)
-        for path in result.files:
+        for path in sorted(result.files):  # the first clash named in a fixed order
             if writer.get(path, display) != display:
                 raise SpecError(
                     f"{display}:1:1: writes {path}, which {writer[path]} also writes (same kernel "

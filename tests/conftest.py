@@ -26,3 +26,11 @@ def cli_process(*args):
     return subprocess.run(
         [sys.executable, "-m", "cgaprt.cli", *map(str, args)], capture_output=True, text=True
     )
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Tests marked vulkan run last. Once Mesa's lavapipe (Vulkan, through wgpu) is loaded into a
+    process, llvmpipe can no longer compile shaders for the OpenGL contexts that process creates
+    after it (moderngl: "cannot create program"); the renderer's tests create theirs lazily."""
+    late = [item for item in items if item.get_closest_marker("vulkan")]
+    items[:] = [item for item in items if not item.get_closest_marker("vulkan")] + late

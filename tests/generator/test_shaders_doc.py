@@ -38,6 +38,10 @@ def tsl_wgsl() -> str:
     return re.search(r"wgslFn\(/\* wgsl \*/ `(.*?)`", js, re.S).group(1)
 
 
+# Loads Mesa's lavapipe (Vulkan): tests/conftest.py runs these after every OpenGL test.
+pytestmark = pytest.mark.vulkan
+
+
 @pytest.fixture(scope="module")
 def device():
     return wgpu_device()

@@ -20,6 +20,10 @@ from wgpu_compute import (
 LANGS = ("wgsl", "hlsl")
 
 
+# Loads Mesa's lavapipe (Vulkan): tests/conftest.py runs these after every OpenGL test.
+pytestmark = pytest.mark.vulkan
+
+
 @pytest.fixture(scope="module")
 def device():
     return wgpu_device()

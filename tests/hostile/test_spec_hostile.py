@@ -300,7 +300,7 @@ def test_two_specs_with_one_kernel_name_are_refused(tmp_path):
     _assert_refused(
         proc,
         tmp_path / "out",
-        "a/k.cga:1:1: writes cpp/cgaprt/kernels/k.hpp, which k.cga also writes",
+        "a/k.cga:1:1: writes cpp/cgaprt/glsl/k_glsl.hpp, which k.cga also writes",
     )
 
 
