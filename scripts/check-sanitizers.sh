@@ -34,6 +34,7 @@ fi
 echo "sanitisers: address + undefined (halt_on_error), GoogleTest clean"
 rm -rf "$dir/site" && mkdir -p "$dir/site" && cp -r python/cgaprt "$dir/site/"
 cp "$dir"/python/_core*.so "$dir"/python/_cpu*.so "$dir/site/cgaprt/"
+cp -r generated/glsl "$dir/site/cgaprt/glsl"  # the viewer's shaders (its fuzz target serves them)
 preload="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
 PYTHONPATH="$PWD/$dir/site" LD_PRELOAD="$preload" \
 ASAN_OPTIONS=halt_on_error=1:detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
