@@ -12,18 +12,19 @@ n=${1:?usage: check-bands.sh N [DIR]}
 dir=${2:-build/bands$n}
 rm -rf "$dir/site"
 mkdir -p "$dir"
+dir=$(cd "$dir" && pwd)  # absolute: the checks run with it on PYTHONPATH
 CGAPRT_BANDS=$n CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
   .venv/bin/python -m pip install -q --no-deps --target "$dir/site" -C cmake.define.CGAPRT_ISA_LEVELS=baseline .
-PYTHONPATH="$PWD/$dir/site" .venv/bin/python -m cgaprt.cli project builtin:paper --bands "$n" -o "$dir/paper.json"
-PYTHONPATH="$PWD/$dir/site" .venv/bin/python -c "
+PYTHONPATH="$dir/site" .venv/bin/python -m cgaprt.cli project builtin:paper --bands "$n" -o "$dir/paper.json"
+PYTHONPATH="$dir/site" .venv/bin/python -c "
 import numpy as np, sys
 h, w = 64, 128
 img = np.random.default_rng(3).random((h, w, 3), dtype=np.float32)
 with open(sys.argv[1], 'wb') as f:  # PFM: bottom row first
     f.write(b'PF\\n%d %d\\n-1.0\\n' % (w, h)); f.write(img[::-1].astype('<f4').tobytes())
 " "$dir/noise.pfm"
-PYTHONPATH="$PWD/$dir/site" .venv/bin/python -m cgaprt.cli project "$dir/noise.pfm" --layout latlong --bands "$n" -o "$dir/noise.json"
-PYTHONPATH="$PWD/$dir/site" .venv/bin/python - "$n" <<'PY'
+PYTHONPATH="$dir/site" .venv/bin/python -m cgaprt.cli project "$dir/noise.pfm" --layout latlong --bands "$n" -o "$dir/noise.json"
+PYTHONPATH="$dir/site" .venv/bin/python - "$n" <<'PY'
 import sys
 
 import numpy as np
@@ -64,8 +65,9 @@ pf = cgaprt.project_function(lambda d: real_sh_scipy(d, n) @ c, n, samples=4 * n
 pe = np.abs(pf - c).max()
 assert pe < 1e-10, f"project_function at {n} bands against the projected coefficients: max difference {pe}"
 img = np.random.default_rng(3).random((64, 128, 3), dtype=np.float32)
-p8 = cgaprt.project_envmap(img, 8, layout="latlong")
-pi = np.abs(cgaprt.project_envmap(img, n, layout="latlong")[:64] - p8).max()
+# the same nodes per texel at both band counts (the automatic choice grows with the band count)
+p8 = cgaprt.project_envmap(img, 8, layout="latlong", subsamples=4)
+pi = np.abs(cgaprt.project_envmap(img, n, layout="latlong", subsamples=4)[:64] - p8).max()
 assert pi < 1e-12, f"project_envmap at {n} bands: its first 8 bands differ from the 8-band projection by {pi}"
 print(f"cgaprt at {n} bands ({cgaprt.__file__}): sh_eval vs scipy {err:.1e}, exact rotation vs Ivanic {rerr:.1e}, "
       f"vs re-projection {perr:.1e}; projection of known coefficients {pe:.1e}, image prefix {pi:.1e}")
