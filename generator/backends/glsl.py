@@ -28,21 +28,29 @@ PRINTER = Printer(literal, {"sqrt": "sqrt", "abs": "abs", "max": "max", "min": "
 GLSL_INPUT_TYPES = {"scalar": "float", "vector": "vec3", "unit vector": "vec3", "rotor": "vec4"}
 
 
-def kernel_context(k: IRKernel) -> dict:
+def shader_kernel_context(k: IRKernel, printer, name, param, out_param) -> dict:
+    """The template context of one kernel in a shading language (GLSL, HLSL, WGSL): `name` spells
+    an IR symbol, `param(name, kind)` an input parameter, `out_param(name)` an output."""
     params, unpack = [], []
     for inp in k.inputs:
-        params.append(f"{GLSL_INPUT_TYPES[inp.kind]} {inp.name}")
+        params.append(param(name(inp.name), inp.kind))
         if inp.kind != "scalar":
-            # vec4 rotors are packed (w, x, y, z) in components [0..3]; vectors as .x .y .z.
+            # rotors are packed (w, x, y, z) in components [0..3]; vectors as .x .y .z.
             for i, c in enumerate(inp.components):
-                unpack.append((c.name, f"{inp.name}[{i}]"))
-    params += [f"out float {name}" for name, _ in k.outputs]
+                unpack.append((name(c.name), f"{name(inp.name)}[{i}]"))
+    params += [out_param(name(out)) for out, _ in k.outputs]
     return {
         "name": PREFIX + k.name,
         "doc": k.doc,
         "params": params,
         "unpack": unpack,
-        "temps": [(t.name, PRINTER(e)) for t, e in k.temps],
-        "outputs": [(name, PRINTER(e)) for name, e in k.outputs],
+        "temps": [(name(t.name), printer(e)) for t, e in k.temps],
+        "outputs": [(name(out), printer(e)) for out, e in k.outputs],
         "flops": k.flops(),
     }
+
+
+def kernel_context(k: IRKernel) -> dict:
+    return shader_kernel_context(
+        k, PRINTER, str, lambda n, kind: f"{GLSL_INPUT_TYPES[kind]} {n}", lambda n: f"out float {n}"
+    )

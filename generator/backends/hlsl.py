@@ -34,20 +34,6 @@ INPUT_TYPES = {"scalar": "float", "vector": "float3", "unit vector": "float3", "
 
 
 def kernel_context(k: IRKernel) -> dict:
-    params, unpack = [], []
-    for inp in k.inputs:
-        params.append(f"{INPUT_TYPES[inp.kind]} {name(inp.name)}")
-        if inp.kind != "scalar":
-            # float4 rotors are packed (w, x, y, z) in components [0..3]; vectors as .x .y .z.
-            for i, c in enumerate(inp.components):
-                unpack.append((name(c.name), f"{name(inp.name)}[{i}]"))
-    params += [f"out float {name(out)}" for out, _ in k.outputs]
-    return {
-        "name": PREFIX + k.name,
-        "doc": k.doc,
-        "params": params,
-        "unpack": unpack,
-        "temps": [(name(t.name), PRINTER(e)) for t, e in k.temps],
-        "outputs": [(name(out), PRINTER(e)) for out, e in k.outputs],
-        "flops": k.flops(),
-    }
+    return glsl.shader_kernel_context(
+        k, PRINTER, name, lambda n, kind: f"{INPUT_TYPES[kind]} {n}", lambda n: f"out float {n}"
+    )

@@ -46,20 +46,10 @@ INPUT_TYPES = {
 
 
 def kernel_context(k: IRKernel) -> dict:
-    params, unpack = [], []
-    for inp in k.inputs:
-        params.append(f"{name(inp.name)}: {INPUT_TYPES[inp.kind]}")
-        if inp.kind != "scalar":
-            # vec4<f32> rotors are packed (w, x, y, z) in components [0..3]; vectors as .x .y .z.
-            for i, c in enumerate(inp.components):
-                unpack.append((name(c.name), f"{name(inp.name)}[{i}]"))
-    params += [f"{name(out)}: ptr<function, f32>" for out, _ in k.outputs]
-    return {
-        "name": PREFIX + k.name,
-        "doc": k.doc,
-        "params": params,
-        "unpack": unpack,
-        "temps": [(name(t.name), PRINTER(e)) for t, e in k.temps],
-        "outputs": [(name(out), PRINTER(e)) for out, e in k.outputs],
-        "flops": k.flops(),
-    }
+    return glsl.shader_kernel_context(
+        k,
+        PRINTER,
+        name,
+        lambda n, kind: f"{n}: {INPUT_TYPES[kind]}",
+        lambda n: f"{n}: ptr<function, f32>",
+    )
