@@ -28,6 +28,8 @@ import numpy as np
 
 # The up axes a mesh file may have (`load_mesh(up=...)`, `cgaprt bake --up`, bake-many's `up`).
 UP_AXES = ("z", "y")
+# The basis, as the files cgaprt writes (transfer, probes, texels) record it in their metadata.
+SH_BASIS = "real orthonormal SH, index l(l+1)+m, z-up (theta from +z)"
 
 # A y-up mesh (most OBJ, PLY and every glTF file) is turned into cgaprt's z-up frame by +90 degrees
 # about x: (x, y, z) -> (x, -z, y). `cgaprt bake --up y` does this before baking.

@@ -42,6 +42,7 @@ import numpy as np
 from .. import _core
 from .._meta import __version__
 from ..core import validate
+from ..core.conventions import SH_BASIS
 from ..io.mesh import Mesh, as_mesh_arrays, mesh_hash
 from ..io.mesh_checks import prepare
 from ..io.transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
@@ -247,7 +248,7 @@ def bake(
         "cgaprt_version": __version__,
         "bands": bands,
         "cs_phase": bool(cs_phase),
-        "sh_basis": "real orthonormal SH, index l(l+1)+m, z-up (theta from +z)",
+        "sh_basis": SH_BASIS,
         "normalization": "rgb_v = sum_i T_v[i] * L[i]; T includes the albedo and the Lambert 1/pi",
         "mode": mode,
         "samples": samples,

@@ -44,6 +44,7 @@ import numpy as np
 from .. import _core
 from .._meta import __version__
 from ..core import validate
+from ..core.conventions import SH_BASIS
 from ..core.irradiance import cosine_lobe
 from ..core.projection import sphere_samples
 from ..core.sh import sh_eval
@@ -440,7 +441,7 @@ def bake_probes(
         "cgaprt_version": __version__,
         "bands": bands,
         "cs_phase": False,
-        "sh_basis": "real orthonormal SH, index l(l+1)+m, z-up (theta from +z)",
+        "sh_basis": SH_BASIS,
         "normalization": "radiance SH at a probe = transfer[ix, iy, iz] @ L (distant light L)",
         "resolution": list(res),
         "samples": samples,

@@ -47,6 +47,7 @@ import numpy as np
 from .. import _core
 from .._meta import __version__
 from ..core import validate
+from ..core.conventions import SH_BASIS
 from ..core.projection import sphere_samples
 from ..core.sh import sh_eval
 from ..io import atomic
@@ -462,7 +463,7 @@ def bake_texels(
         "cgaprt_version": __version__,
         "bands": bands,
         "cs_phase": False,
-        "sh_basis": "real orthonormal SH, index l(l+1)+m, z-up (theta from +z)",
+        "sh_basis": SH_BASIS,
         "normalization": "rgb = sum_i T(uv)[i] * L[i]; T includes the albedo and the Lambert 1/pi",
         "mode": mode,
         "samples": samples,
