@@ -10,7 +10,7 @@ from ..io.coefficients import Coefficients, read_coefficients
 from ..io.mesh import Mesh, to_z_up
 from ..io.transfer import load_transfer
 from ..render import renderer
-from ..render.viewer import ViewerServer
+from ..render.viewer import GPU_APIS, ViewerServer
 from .args import (
     EPILOG,
     UP_CHOICES,
@@ -99,7 +99,9 @@ def cmd_export(args) -> None:
 
 def cmd_view(args) -> None:
     light = None if args.env is None else (lambda bands: project_light(args.env, bands)[0])
-    server = ViewerServer(args.scene, light=light, port=args.port, size=args.size, exposure=None)
+    server = ViewerServer(
+        args.scene, light=light, port=args.port, size=args.size, exposure=None, gpu=args.gpu
+    )
     print(f"cgaprt viewer at {server.url} (Ctrl-C to stop)", flush=True)
     try:
         server.serve_forever(open_browser=not args.no_browser)
@@ -185,7 +187,7 @@ def add_export(sub) -> None:
 def add_view(sub) -> None:
     p = sub.add_parser(
         "view",
-        help="show a cgaprt .glb lit in real time in the browser (WebGL2, local server)",
+        help="show a cgaprt .glb lit in real time in the browser (WebGL2 or WebGPU, local server)",
         epilog=EPILOG,
         description="Serve a viewer page on 127.0.0.1 for a .glb written by cgaprt export (or "
         "cgaprt demo's scene.glb): "
@@ -212,6 +214,13 @@ def add_view(sub) -> None:
         default=(960, 640),
         metavar="WxH",
         help="canvas size (default 960x640)",
+    )
+    p.add_argument(
+        "--gpu",
+        choices=GPU_APIS,
+        default="webgl2",
+        help="the page's graphics API (default webgl2; the page's ?gpu= overrides it; webgpu "
+        "falls back to webgl2, saying so on the page, where the browser has none)",
     )
     p.add_argument("--no-browser", action="store_true", help="only print the URL")
     p.set_defaults(func=cmd_view)

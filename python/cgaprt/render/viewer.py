@@ -1,10 +1,12 @@
-"""`cgaprt view`: a local web page that shows a cgaprt glTF export lit in real time (WebGL2).
+"""`cgaprt view`: a local web page that shows a cgaprt glTF export lit in real time (WebGL2, or
+WebGPU with ``gpu="webgpu"`` or the page's ``?gpu=webgpu``).
 
-The server binds 127.0.0.1 only (there is no option to bind another address) and serves five
-things, all from the installed package and the given file (no CDN; works offline): the page
-(web/index.html, web/viewer.js beside this module), ``scene.glb``, ``config.json`` (band count,
-camera, light, exposure) and the generated GLSL snippets (``glsl/sh_rotate.glsl``,
-``sh_rotate_paper.glsl``, ``sh_eval.glsl``) exactly as the package ships them. The camera is cgaprt
+The server binds 127.0.0.1 only (there is no option to bind another address) and serves, all from
+the installed package and the given file (no CDN; works offline): the page (web/index.html,
+web/viewer.js and web/webgpu.js beside this module), ``scene.glb``, ``config.json`` (band count,
+camera, light, exposure, default GPU API) and the generated shader snippets exactly as the
+package ships them (``glsl/sh_rotate.glsl``, ``sh_rotate_paper.glsl``, ``sh_eval.glsl`` and the
+same three under ``wgsl/`` with ``.wgsl``). The camera is cgaprt
 render's (renderer.frame_mesh on the glTF world positions, y up), the display transform its too
 (exposure, clamp or Reinhard, sRGB, flat background), so a frame of the page and `render_prt` of the
 same scene, light and rotors agree.
@@ -45,6 +47,7 @@ __all__ = [
     "allowed_host",
     "DEFAULT_SIZE",
     "DEFAULT_VIEW",
+    "GPU_APIS",
     "READ_TIMEOUT",
     "MAX_CONNECTIONS",
 ]
@@ -54,11 +57,14 @@ DEFAULT_VIEW = (-60.0, 25.0)  # azimuth, elevation in degrees: cgaprt render's d
 HOST = "127.0.0.1"  # the only address the viewer binds
 READ_TIMEOUT = 20.0  # s a connection may take to send its request head (read at each connection)
 MAX_CONNECTIONS = 32  # connections served at once; more are closed as they arrive
-_GLSL = ("sh_rotate", "sh_rotate_paper", "sh_eval")
+_SNIPPETS = ("sh_rotate", "sh_rotate_paper", "sh_eval")  # served as glsl/NAME.glsl, wgsl/NAME.wgsl
+_LANGS = ("glsl", "wgsl")
+GPU_APIS = ("webgl2", "webgpu")  # the page's renderers; webgpu falls back to webgl2 on the page
 _PAGE = {
     "/": ("index.html", "text/html; charset=utf-8"),
     "/index.html": ("index.html", "text/html; charset=utf-8"),
     "/viewer.js": ("viewer.js", "text/javascript; charset=utf-8"),
+    "/webgpu.js": ("webgpu.js", "text/javascript; charset=utf-8"),
 }
 _DISCONNECTS = (ConnectionError, TimeoutError, socket.timeout)
 
@@ -106,8 +112,12 @@ def view_config(
     exposure: float | None = None,
     tonemap: str = "clamp",
     background: str = "env",
+    gpu: str = "webgl2",
 ) -> dict:
-    """The page's config.json for a read_gltf() scene and a (n^2, 3) light in the glTF frame."""
+    """The page's config.json for a read_gltf() scene and a (n^2, 3) light in the glTF frame; gpu:
+    the API the page draws with unless its URL says ``?gpu=``."""
+    if gpu not in GPU_APIS:
+        raise ValueError(f"--gpu must be one of {', '.join(GPU_APIS)}, got {gpu!r}")
     bands = int(scene["info"]["bands"])
     cam = renderer.frame_mesh(
         scene["positions"], size, azimuth_deg=view[0], elevation_deg=view[1], up="y"
@@ -129,6 +139,7 @@ def view_config(
         "tonemap": tonemap,
         "background": background,
         "flat_background": [0.18, 0.18, 0.2],  # renderer.to_display's default, display-referred
+        "gpu": gpu,
     }
 
 
@@ -170,7 +181,8 @@ class ViewerApp:
 
     light: None shows the light stored in the .glb; otherwise a function of the scene's band count
     giving (n^2, 3) radiance coefficients in cgaprt's z-up frame without the Condon-Shortley phase
-    (`cgaprt view --env` passes the projection of its environment)."""
+    (`cgaprt view --env` passes the projection of its environment). gpu: "webgl2" or "webgpu",
+    the page's default API (config.json)."""
 
     def __init__(
         self,
@@ -181,6 +193,7 @@ class ViewerApp:
         exposure: float | None = None,
         tonemap: str = "clamp",
         background: str = "env",
+        gpu: str = "webgl2",
     ):
         path = Path(os.fspath(glb))
         if path.suffix.lower() != ".glb":
@@ -191,7 +204,7 @@ class ViewerApp:
         bands = _check_scene(scene, path)
         self._glb = path.read_bytes()
         rgb = _light_of(scene, light, path, bands)
-        self.config = view_config(scene, rgb, size, view, exposure, tonemap, background)
+        self.config = view_config(scene, rgb, size, view, exposure, tonemap, background, gpu)
         try:
             self._config_json = json.dumps(self.config, allow_nan=False).encode()
         except ValueError:
@@ -203,8 +216,11 @@ class ViewerApp:
             name: resources.files(__package__).joinpath("web", name).read_bytes()
             for name, _ in _PAGE.values()
         }
-        self._glsl = {
-            n: resources.files("cgaprt").joinpath("glsl", f"{n}.glsl").read_bytes() for n in _GLSL
+        package = resources.files("cgaprt")
+        self._snippets = {
+            f"/{lang}/{n}.{lang}": package.joinpath(lang, f"{n}.{lang}").read_bytes()
+            for lang in _LANGS
+            for n in _SNIPPETS
         }
 
     def route(self, path: str) -> tuple[int, str, bytes]:
@@ -217,9 +233,8 @@ class ViewerApp:
             return 200, "model/gltf-binary", self._glb
         if route == "/config.json":
             return 200, "application/json", self._config_json
-        name = route[6:].removesuffix(".glsl") if route.startswith("/glsl/") else None
-        if name in self._glsl:
-            return 200, "text/plain; charset=utf-8", self._glsl[name]
+        if route in self._snippets:
+            return 200, "text/plain; charset=utf-8", self._snippets[route]
         return 404, "", b""
 
     def handler_class(self, port: int):
@@ -364,8 +379,9 @@ class ViewerServer:
         exposure: float | None = None,
         tonemap: str = "clamp",
         background: str = "env",
+        gpu: str = "webgl2",
     ):
-        self.app = ViewerApp(glb, light, size, view, exposure, tonemap, background)
+        self.app = ViewerApp(glb, light, size, view, exposure, tonemap, background, gpu)
         self.config = self.app.config
         port = int(port)
         if not 0 <= port <= 65535:

@@ -1,5 +1,7 @@
-// cgaprt viewer: PRT-lit meshes of a cgaprt glTF export in WebGL2, shaded by the generated GLSL ES
-// 3.00 snippets (served from the installed package, not retyped here).
+// cgaprt viewer: PRT-lit meshes of a cgaprt glTF export, drawn with WebGL2 and the generated GLSL ES
+// 3.00 snippets, or (?gpu=webgpu, webgpu.js) with WebGPU and the generated WGSL; both are served
+// from the installed package, not retyped here. This file holds what the two share (the scene, the
+// rotors, the UI, the test hooks) and the WebGL2 renderer.
 //
 // Frames: everything is in the glTF world frame (y-up): the transfer attributes, the light and
 // every rotor. Rotors are (w, x, y, z) quaternions; rotating the light by q rotates the function,
@@ -7,7 +9,7 @@
 // (its baked transfer is in its rest frame): one rotation per object and frame, on the GPU.
 //
 // Pipeline (the same as `cgaprt render`, cgaprt/render.py): linear radiance into a 4x multisampled
-// RGBA32F target, resolved, then display = sRGB(tonemap(exposure * radiance)) composited over the
+// float target, resolved, then display = sRGB(tonemap(exposure * radiance)) composited over the
 // background by coverage.
 'use strict';
 
@@ -188,31 +190,22 @@ function compile(gl, vs, fs) {
   return { prog, uniforms };
 }
 
-// --- the viewer -----------------------------------------------------------------------------------
-async function start() {
-  const [config, glb, ...texts] = await Promise.all([
-    fetch('config.json').then((r) => r.json()),
-    fetch('scene.glb').then((r) => r.arrayBuffer()),
-    ...['sh_rotate', 'sh_rotate_paper', 'sh_eval'].map((n) => fetch(`glsl/${n}.glsl`).then((r) => r.text())),
-  ]);
-  const snippets = { rotate: texts[0], rotate_paper: texts[1], sh_eval: texts[2] };
-  const objects = parseGlb(glb);
-  const bands = config.bands, n2 = bands * bands;
-  const canvas = document.getElementById('view');
-  canvas.width = config.size[0];
-  canvas.height = config.size[1];
+
+// The WebGL2 renderer: draw(frame) renders one frame (see start() for the frame's fields).
+function createWebGL2(canvas, config, objects, snippets) {
   const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true, alpha: false });
   if (!gl) throw new Error('WebGL2 is not available in this browser');
   if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('float render targets (EXT_color_buffer_float) are not available');
   const [w, h] = config.size;
+  const n2 = config.bands * config.bands;
 
   const groups = objects[0].transfer.map((a) => a.size);
-  const prt = compile(gl, prtVertexShader(snippets, bands, groups), PRT_FRAG);
-  const rot = compile(gl, QUAD_VERT, rotationFragmentShader(snippets, bands, objects.length));
-  const disp = compile(gl, QUAD_VERT, displayFragmentShader(snippets, bands));
-  for (const o of objects) {
-    o.vao = gl.createVertexArray();
-    gl.bindVertexArray(o.vao);
+  const prt = compile(gl, prtVertexShader(snippets, config.bands, groups), PRT_FRAG);
+  const rot = compile(gl, QUAD_VERT, rotationFragmentShader(snippets, config.bands, objects.length));
+  const disp = compile(gl, QUAD_VERT, displayFragmentShader(snippets, config.bands));
+  const meshes = objects.map((o) => {
+    const vao = gl.createVertexArray();
+    gl.bindVertexArray(vao);
     const bind = (name, acc) => {
       const loc = gl.getAttribLocation(prt.prog, name);
       if (loc < 0) return;
@@ -225,19 +218,9 @@ async function start() {
     o.transfer.forEach((acc, k) => bind(`a_t${k}`, acc));
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, gl.createBuffer());
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, o.indices.data, gl.STATIC_DRAW);
-    o.indexType = o.indices.data instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
-    o.count = o.indices.data.length;
-    // the turntable pivots about the object's bounding-box centre (world)
-    const p = o.position.data, m = o.matrix, lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < p.length; i += 3) {
-      for (let a = 0; a < 3; ++a) {
-        const v = m[a] * p[i] + m[4 + a] * p[i + 1] + m[8 + a] * p[i + 2] + m[12 + a];
-        lo[a] = Math.min(lo[a], v); hi[a] = Math.max(hi[a], v);
-      }
-    }
-    o.centre = lo.map((v, a) => (v + hi[a]) / 2);
-    o.rotor = [1, 0, 0, 0];
-  }
+    const indexType = o.indices.data instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
+    return { vao, indexType, count: o.indices.data.length };
+  });
   gl.bindVertexArray(null);
 
   // 4x multisampled linear radiance, resolved into a float texture for the display pass
@@ -267,14 +250,116 @@ async function start() {
   gl.bindFramebuffer(gl.FRAMEBUFFER, rotFbo);
   gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, rotTex, 0);
 
-  const state = { rotor: [1, 0, 0, 0], method: 0, exposure: config.exposure, tonemap: config.tonemap === 'reinhard' ? 1 : 0,
-                  background: config.background === 'env' ? 1 : 0, spin: false, spinSpeed: 0.5 };
   const lightFlat = new Float32Array(config.light.flat());
   const viewProj = new Float32Array(config.view_proj), invViewProj = new Float32Array(config.inv_view_proj);
-  const stats = { frames: 0, fps: 0, rotationMs: null };
   // GPU time of the rotation pass, where the browser has timer queries
   const timer = gl.getExtension('EXT_disjoint_timer_query_webgl2');
-  let query = null;
+  let query = null, rotationMs = null;
+
+  function draw(f) {
+    if (timer && query && gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE)) {
+      if (!gl.getParameter(timer.GPU_DISJOINT_EXT)) rotationMs = gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6;
+      gl.deleteQuery(query);
+      query = null;
+    }
+    const timing = timer && !query;
+    if (timing) { query = gl.createQuery(); gl.beginQuery(timer.TIME_ELAPSED_EXT, query); }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, rotFbo);
+    gl.viewport(0, 0, n2, 3 * objects.length);
+    gl.disable(gl.DEPTH_TEST);
+    gl.useProgram(rot.prog);
+    gl.bindVertexArray(null);
+    gl.uniform4fv(rot.uniforms.u_rotors, f.lightRotors);
+    gl.uniform1i(rot.uniforms.u_method, f.method);
+    gl.uniform3fv(rot.uniforms.u_light, lightFlat);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    if (timing) gl.endQuery(timer.TIME_ELAPSED_EXT);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, msFbo);
+    gl.viewport(0, 0, w, h);
+    gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, 0]);
+    gl.clearBufferfv(gl.DEPTH, 0, [1.0]);
+    gl.enable(gl.DEPTH_TEST);
+    gl.useProgram(prt.prog);
+    gl.uniformMatrix4fv(prt.uniforms.u_view_proj, false, viewProj);
+    gl.activeTexture(gl.TEXTURE1);
+    gl.bindTexture(gl.TEXTURE_2D, rotTex);
+    gl.uniform1i(prt.uniforms.u_rotated, 1);
+    meshes.forEach((m, i) => {
+      gl.uniformMatrix4fv(prt.uniforms.u_model, false, f.models[i]);
+      gl.uniform1i(prt.uniforms.u_object, i);
+      gl.bindVertexArray(m.vao);
+      gl.drawElements(gl.TRIANGLES, m.count, m.indexType, 0);
+    });
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, msFbo);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, resolveFbo);
+    gl.blitFramebuffer(0, 0, w, h, 0, 0, w, h, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.disable(gl.DEPTH_TEST);
+    gl.useProgram(disp.prog);
+    gl.bindVertexArray(null);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    const u = disp.uniforms;
+    gl.uniform1i(u.u_radiance, 0);
+    gl.uniform1f(u.u_exposure, f.exposure);
+    gl.uniform1i(u.u_tonemap, f.tonemap);
+    gl.uniform1i(u.u_background, f.background);
+    gl.uniform3fv(u.u_flat, config.flat_background);
+    gl.uniformMatrix4fv(u.u_inv_view_proj, false, invViewProj);
+    gl.uniform4fv(u.u_env_rotor, f.envRotor);
+    gl.uniform3fv(u.u_light, lightFlat);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+  }
+  return { name: 'webgl2', draw, rotationMs: () => rotationMs, untimed: timer ? 'measuring' : 'n/a (no GPU timer queries in this browser)' };
+}
+
+// --- the viewer -----------------------------------------------------------------------------------
+async function start() {
+  const text = (url) => fetch(url).then((r) => { if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`); return r.text(); });
+  // the generated snippets of one language, from the package's glsl/ or wgsl/
+  const snippets = async (lang) => {
+    const [rotate, rotate_paper, sh_eval] = await Promise.all(['sh_rotate', 'sh_rotate_paper', 'sh_eval'].map((n) => text(`${lang}/${n}.${lang}`)));
+    return { rotate, rotate_paper, sh_eval };
+  };
+  const [config, glb] = await Promise.all([
+    fetch('config.json').then((r) => r.json()),
+    fetch('scene.glb').then((r) => r.arrayBuffer()),
+  ]);
+  const objects = parseGlb(glb);
+  const bands = config.bands;
+  const canvas = document.getElementById('view');
+  canvas.width = config.size[0];
+  canvas.height = config.size[1];
+  for (const o of objects) {  // the turntable pivots about the object's bounding-box centre (world)
+    const p = o.position.data, m = o.matrix, lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < p.length; i += 3) {
+      for (let a = 0; a < 3; ++a) {
+        const v = m[a] * p[i] + m[4 + a] * p[i + 1] + m[8 + a] * p[i + 2] + m[12 + a];
+        lo[a] = Math.min(lo[a], v); hi[a] = Math.max(hi[a], v);
+      }
+    }
+    o.centre = lo.map((v, a) => (v + hi[a]) / 2);
+    o.rotor = [1, 0, 0, 0];
+  }
+
+  // the page's ?gpu= wins over config.json's (`cgaprt view --gpu`); no WebGPU: WebGL2, said on the page
+  const asked = new URLSearchParams(location.search).get('gpu') || config.gpu || 'webgl2';
+  if (asked !== 'webgl2' && asked !== 'webgpu') throw new Error(`?gpu= must be webgl2 or webgpu, got "${asked}"`);
+  let renderer = null;
+  if (asked === 'webgpu') {
+    if (!navigator.gpu) {
+      document.getElementById('note').textContent = 'WebGPU is not available in this browser (no navigator.gpu): drawing with WebGL2';
+    } else {
+      const { createWebGPU } = await import('./webgpu.js');
+      renderer = await createWebGPU(canvas, config, objects, await snippets('wgsl'));
+      if (!renderer) document.getElementById('note').textContent = 'WebGPU gave no adapter in this browser: drawing with WebGL2';
+    }
+  }
+  if (!renderer) renderer = createWebGL2(canvas, config, objects, await snippets('glsl'));
+
+  const state = { rotor: [1, 0, 0, 0], method: 0, exposure: config.exposure, tonemap: config.tonemap === 'reinhard' ? 1 : 0,
+                  background: config.background === 'env' ? 1 : 0, spin: false, spinSpeed: 0.5 };
+  const stats = { frames: 0, fps: 0, rotationMs: null };
   let waiters = [];
 
   function modelMatrix(o) {  // T(c) R(q_o) T(-c) * node matrix, column-major
@@ -291,58 +376,16 @@ async function start() {
   }
 
   function draw() {
-    if (timer && query && gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE)) {
-      if (!gl.getParameter(timer.GPU_DISJOINT_EXT)) stats.rotationMs = gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6;
-      gl.deleteQuery(query);
-      query = null;
-    }
-    const timing = timer && !query;
-    if (timing) { query = gl.createQuery(); gl.beginQuery(timer.TIME_ELAPSED_EXT, query); }
-    gl.bindFramebuffer(gl.FRAMEBUFFER, rotFbo);
-    gl.viewport(0, 0, n2, 3 * objects.length);
-    gl.disable(gl.DEPTH_TEST);
-    gl.useProgram(rot.prog);
-    gl.bindVertexArray(null);
-    gl.uniform4fv(rot.uniforms.u_rotors, new Float32Array(objects.flatMap((o) => q.mul(q.inv(o.rotor), state.rotor))));
-    gl.uniform1i(rot.uniforms.u_method, state.method);
-    gl.uniform3fv(rot.uniforms.u_light, lightFlat);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
-    if (timing) gl.endQuery(timer.TIME_ELAPSED_EXT);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, msFbo);
-    gl.viewport(0, 0, w, h);
-    gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, 0]);
-    gl.clearBufferfv(gl.DEPTH, 0, [1.0]);
-    gl.enable(gl.DEPTH_TEST);
-    gl.useProgram(prt.prog);
-    gl.uniformMatrix4fv(prt.uniforms.u_view_proj, false, viewProj);
-    gl.activeTexture(gl.TEXTURE1);
-    gl.bindTexture(gl.TEXTURE_2D, rotTex);
-    gl.uniform1i(prt.uniforms.u_rotated, 1);
-    objects.forEach((o, i) => {
-      gl.uniformMatrix4fv(prt.uniforms.u_model, false, modelMatrix(o));
-      gl.uniform1i(prt.uniforms.u_object, i);
-      gl.bindVertexArray(o.vao);
-      gl.drawElements(gl.TRIANGLES, o.count, o.indexType, 0);
+    renderer.draw({
+      lightRotors: new Float32Array(objects.flatMap((o) => q.mul(q.inv(o.rotor), state.rotor))),  // per object
+      models: objects.map(modelMatrix),
+      method: state.method,
+      exposure: state.exposure,
+      tonemap: state.tonemap,
+      background: state.background,
+      envRotor: new Float32Array(state.rotor),
     });
-    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, msFbo);
-    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, resolveFbo);
-    gl.blitFramebuffer(0, 0, w, h, 0, 0, w, h, gl.COLOR_BUFFER_BIT, gl.NEAREST);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    gl.disable(gl.DEPTH_TEST);
-    gl.useProgram(disp.prog);
-    gl.bindVertexArray(null);
-    gl.activeTexture(gl.TEXTURE0);
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-    const u = disp.uniforms;
-    gl.uniform1i(u.u_radiance, 0);
-    gl.uniform1f(u.u_exposure, state.exposure);
-    gl.uniform1i(u.u_tonemap, state.tonemap);
-    gl.uniform1i(u.u_background, state.background);
-    gl.uniform3fv(u.u_flat, config.flat_background);
-    gl.uniformMatrix4fv(u.u_inv_view_proj, false, invViewProj);
-    gl.uniform4fv(u.u_env_rotor, state.rotor);
-    gl.uniform3fv(u.u_light, lightFlat);
-    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    stats.rotationMs = renderer.rotationMs();
     stats.frames += 1;
   }
 
@@ -376,6 +419,7 @@ async function start() {
   ui('background').value = state.background ? 'env' : 'flat';
   ui('background').addEventListener('change', (e) => { state.background = e.target.value === 'env' ? 1 : 0; });
 
+  const api = renderer.name === 'webgpu' ? 'WebGPU' : 'WebGL2';
   let lastT = performance.now(), fpsT = lastT, fpsFrames = 0;
   function frame(now) {
     const dt = (now - lastT) / 1000;
@@ -384,8 +428,8 @@ async function start() {
     draw();
     if (++fpsFrames >= 10) { stats.fps = (1000 * fpsFrames) / (now - fpsT); fpsT = now; fpsFrames = 0; }
     ui('rotor').textContent = state.rotor.map((v) => v.toFixed(4)).join(', ');
-    const rotMs = stats.rotationMs === null ? (timer ? 'measuring' : 'n/a (no GPU timer queries in this browser)') : `${stats.rotationMs.toFixed(3)} ms`;
-    ui('stats').textContent = `${stats.fps.toFixed(1)} fps; light rotation: ${rotMs} per frame on the GPU ` +
+    const rotMs = stats.rotationMs === null ? renderer.untimed : `${stats.rotationMs.toFixed(3)} ms`;
+    ui('stats').textContent = `${api}, ${stats.fps.toFixed(1)} fps; light rotation: ${rotMs} per frame on the GPU ` +
       `(${objects.length} object(s) x 3 channels, ${bands} bands; ${objects.reduce((s, o) => s + o.position.data.length / 3, 0)} vertices)`;
     const ws = waiters;
     waiters = [];
@@ -396,6 +440,7 @@ async function start() {
 
   const rotor4 = (w_, x, y, z) => q.norm([w_, x, y, z].map(Number));
   Object.assign(window.cgaprt, {
+    gpu: renderer.name,
     objects: objects.length,
     stats,
     setRotor: (w_, x, y, z) => { state.rotor = rotor4(w_, x, y, z); },
