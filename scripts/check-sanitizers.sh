@@ -35,6 +35,7 @@ echo "sanitisers: address + undefined (halt_on_error), GoogleTest clean"
 rm -rf "$dir/site" && mkdir -p "$dir/site" && cp -r python/cgaprt "$dir/site/"
 cp "$dir"/python/_core*.so "$dir"/python/_cpu*.so "$dir/site/cgaprt/"
 cp -r generated/glsl "$dir/site/cgaprt/glsl"  # the viewer's shaders (its fuzz target serves them)
+cp -r generated/wgsl "$dir/site/cgaprt/wgsl"  # the WebGPU path's shaders (the viewer reads them at start)
 preload="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
 PYTHONPATH="$PWD/$dir/site" LD_PRELOAD="$preload" \
 ASAN_OPTIONS=halt_on_error=1:detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
