@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.conventions import bands_from_count
-from ..io import gltf
+from ..io import gltf, gltf_extensions
 from ..io.coefficients import Coefficients, read_coefficients
 from ..io.mesh import Mesh, to_z_up
 from ..io.transfer import load_transfer
@@ -89,11 +89,19 @@ def cmd_export(args) -> None:
     elif args.env:
         coeffs, source = project_light(args.env, transfer.bands, args.layout, cs_phase=False)
         light = Coefficients(coeffs, cs_phase=False, source=source)
-    gltf.export_gltf(out, mesh, transfer, light)
+    probes = None if args.probes is None else gltf_extensions.load_probe_volume(args.probes)
+    texels = None if args.texels is None else gltf_extensions.load_texel_textures(args.texels)
+    gltf.export_gltf(out, mesh, transfer, light, probes=probes, texels=texels)
     extra = f" + {out.with_suffix('.bin').name}" if out.suffix.lower() == ".gltf" else ""
+    withs = [] if light is None else ["light"]
+    if probes is not None:
+        withs.append("probe volume " + "x".join(str(n) for n in probes.transfer.shape[:3]))
+    if texels is not None:
+        h, w = texels.stored.shape[:2]
+        withs.append(f"texel transfer {w}x{h} {texels.encoding}")
     print(
         f"wrote {out}{extra} ({transfer.vertex_count} vertices, {transfer.bands} bands, y-up"
-        f"{', with light' if light is not None else ''})"
+        f"{''.join(', with ' + x for x in withs)})"
     )
 
 
@@ -180,6 +188,18 @@ def add_export(sub) -> None:
         help="environment image (projected at the transfer's band count), or builtin:paper",
     )
     p.add_argument("--layout", default=None, help="layout of --env (default: guessed)")
+    p.add_argument(
+        "--probes",
+        metavar="PROBES.npz",
+        help="a probe volume of the same scene (cgaprt bake-probes): the CGAPRT_probe_volume "
+        "extension",
+    )
+    p.add_argument(
+        "--texels",
+        metavar="TEXELS.npz",
+        help="a texel bake of the same mesh (cgaprt bake-texels): lightmap UVs as TEXCOORD_0 and "
+        "the CGAPRT_texel_transfer extension",
+    )
     p.add_argument("-o", "--output", required=True, metavar="SCENE.glb")
     p.set_defaults(func=cmd_export)
 

@@ -23,6 +23,10 @@ Frames: glTF is y-up. Bakes happen in cgaprt's z-up frame; positions and normals
 rotated (x, y, z) -> (x, -z, y) into z-up before the bake; the export undoes it exactly, so its
 positions are the original file's.
 
+With a probe volume or a texel bake of the same scene (``probes``, ``texels``), the vendor
+extensions CGAPRT_probe_volume (on the scene) and CGAPRT_texel_transfer (on every primitive, whose
+vertices are then split where their corners' lightmap UVs differ) are added: gltf_extensions.py.
+
 EXT_lights_image_based is not written: it requires prefiltered specular cube maps, and the one
 reader of it (Babylon.js) could not be run here to check its irradiance convention.
 """
@@ -40,7 +44,7 @@ import numpy as np
 
 from .._meta import __version__
 from ..core.conventions import Y_UP_MATRIX, Z_UP_FROM_Y_UP, bands_from_count
-from . import atomic
+from . import atomic, gltf_extensions
 from .coefficients import Coefficients
 from .engine_formats import to_y_up
 from .gltf_read import load_document
@@ -54,11 +58,12 @@ PRT_ATTRIBUTE_PREFIX = "_PRT_T"
 EXTRAS_FORMAT = "cgaprt-prt-gltf"
 EXTRAS_VERSION = 1
 
-_FLOAT, _USHORT, _UINT = 5126, 5123, 5125
+_FLOAT, _UBYTE, _USHORT, _UINT = 5126, 5121, 5123, 5125
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
 _TYPES = {1: "SCALAR", 2: "VEC2", 3: "VEC3", 4: "VEC4"}
 _WIDTH = {v: k for k, v in _TYPES.items()}
 _COMPONENT = {_FLOAT: np.dtype("<f4"), _USHORT: np.dtype("<u2"), _UINT: np.dtype("<u4")}
+_COMPONENT[_UBYTE] = np.dtype("u1")
 _GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
 
 
@@ -80,7 +85,12 @@ class _Builder:
         self.accessors: list[dict] = []
 
     def add(
-        self, data: np.ndarray, component: int, target: int, minmax: bool = False, what: str = ""
+        self,
+        data: np.ndarray,
+        component: int,
+        target: int | None,
+        minmax: bool = False,
+        what: str = "",
     ) -> int:
         a = np.ascontiguousarray(data, dtype=_COMPONENT[component])
         if component == _FLOAT and not np.isfinite(a).all():
@@ -88,9 +98,10 @@ class _Builder:
             raise ValueError(f"{what}: row {row} is not finite ({a[row].tolist()}); not written")
         width = 1 if a.ndim == 1 else a.shape[1]
         self.blob.extend(b"\0" * (-len(self.blob) % 4))
-        self.views.append(
-            {"buffer": 0, "byteOffset": len(self.blob), "byteLength": a.nbytes, "target": target}
-        )
+        view = {"buffer": 0, "byteOffset": len(self.blob), "byteLength": a.nbytes}
+        if target is not None:  # extension data is neither vertex nor index data: no target
+            view["target"] = target
+        self.views.append(view)
         self.blob.extend(a.tobytes())
         acc = {
             "bufferView": len(self.views) - 1,
@@ -104,6 +115,16 @@ class _Builder:
             acc["max"] = [v.item() for v in cols.max(axis=0)]
         self.accessors.append(acc)
         return len(self.accessors) - 1
+
+    def add_data(self, data: np.ndarray, width: int) -> int:
+        """An accessor of extension data, ``width`` components per element, its component type
+        from the dtype; float16 goes in as its 16-bit words (UNSIGNED_SHORT: glTF has no half
+        float)."""
+        a = np.asarray(data)
+        if a.dtype == np.float16:
+            a = a.view(np.uint16)
+        component = {"float32": _FLOAT, "uint8": _UBYTE, "uint16": _USHORT}[a.dtype.name]
+        return self.add(a.reshape(-1, width) if width > 1 else a, component, None)
 
 
 def _transfer_groups(t: np.ndarray) -> list[np.ndarray]:
@@ -128,12 +149,19 @@ def _light_doc(light: Coefficients) -> dict:
 
 
 def export_gltf(
-    path, mesh: Mesh, transfer: Transfer, light: Coefficients | None = None, name: str | None = None
+    path,
+    mesh: Mesh,
+    transfer: Transfer,
+    light: Coefficients | None = None,
+    name: str | None = None,
+    probes: gltf_extensions.ProbeVolume | None = None,
+    texels: gltf_extensions.TexelTextures | None = None,
 ) -> Path:
-    """Write ``mesh`` with its baked ``transfer`` (and optionally the light) as glTF 2.0 (module
-    docstring). ``mesh`` is in the frame of its file; the transfer's ``mesh_up`` (z unless baked
-    with
-    --up y) says how it was turned into the bake's z-up frame, and its mesh hash must match.
+    """Write ``mesh`` with its baked ``transfer`` (and optionally the light, a probe volume and a
+    texel bake of the same mesh: gltf_extensions.load_probe_volume / load_texel_textures) as glTF
+    2.0 (module docstring). ``mesh`` is in the frame of its file; the transfer's ``mesh_up`` (z
+    unless baked with --up y) says how it was turned into the bake's z-up frame, and its mesh hash
+    must match (as must the probes' and texels' hash and band count).
     ``path`` ends in ``.glb`` (one binary file) or ``.gltf`` (JSON plus ``<stem>.bin``); written
     atomically. Returns the path."""
     path = Path(os.fspath(path))
@@ -169,6 +197,9 @@ def export_gltf(
     if light is not None and not np.all(np.isfinite(np.asarray(light.coeffs, dtype=np.float64))):
         raise ValueError(f"light {light.source or ''}: coefficients contain NaN or infinite values")
     bands = bands_from_count(transfer.coeffs.shape[1], "transfer")
+    for extra in (probes, texels):
+        if extra is not None:
+            gltf_extensions.check_same_bake(extra, bands, h, z_up.faces.shape[0])
     # The normals the bake used: the runtime's own (the file's, else area-weighted from the faces),
     # after
     # the bake's repairs when it made them (older transfer files record none: as given).
@@ -239,6 +270,7 @@ def export_gltf(
     ]
     faces_all = np.asarray(z_up.faces, dtype=np.int64)
     b = _Builder()
+    texel_ext = None if texels is None else gltf_extensions.texel_transfer_extension(b, texels)
     nodes, meshes = [], []
     for part in parts:
         vs = slice(part.vertex_start, part.vertex_start + part.vertex_count)
@@ -249,29 +281,39 @@ def export_gltf(
         inv = np.linalg.inv(node_m)
         local = world[vs] @ inv[:3, :3].T + inv[:3, 3]
         local_n, _ = _unit(world_n[vs] @ node_m[:3, :3])  # normals map by the inverse transpose
-        attributes = {
-            "POSITION": b.add(
-                local, _FLOAT, _ARRAY_BUFFER, minmax=True, what=f"{part.name!r} POSITION"
-            ),
-            "NORMAL": b.add(local_n, _FLOAT, _ARRAY_BUFFER, what=f"{part.name!r} NORMAL"),
-        }
-        for k, group in enumerate(_transfer_groups(t_y[vs])):
-            key = extras["attributes"][k]
-            attributes[key] = b.add(group, _FLOAT, _ARRAY_BUFFER, what=f"{part.name!r} {key}")
         part_faces = faces_all[fs] - part.vertex_start
         if part_faces.size and (part_faces.min() < 0 or part_faces.max() >= part.vertex_count):
             raise ValueError(
                 f"transfer parts: faces of {part.name!r} use vertices outside its range"
             )
-        index_type = _USHORT if part.vertex_count <= 65535 else _UINT
-        indices = b.add(part_faces.reshape(-1), index_type, _ELEMENT_ARRAY_BUFFER)
+        keep, vertex_count = slice(None), part.vertex_count
+        if texels is not None:  # one lightmap UV per vertex: split the vertices at UV seams
+            keep, uv, part_faces = gltf_extensions.split_by_uv(part_faces, texels.uvs[fs])
+            vertex_count = len(keep)
+        attributes = {
+            "POSITION": b.add(
+                local[keep], _FLOAT, _ARRAY_BUFFER, minmax=True, what=f"{part.name!r} POSITION"
+            ),
+            "NORMAL": b.add(local_n[keep], _FLOAT, _ARRAY_BUFFER, what=f"{part.name!r} NORMAL"),
+        }
+        for k, group in enumerate(_transfer_groups(t_y[vs][keep])):
+            key = extras["attributes"][k]
+            attributes[key] = b.add(group, _FLOAT, _ARRAY_BUFFER, what=f"{part.name!r} {key}")
+        primitive: dict[str, Any] = {"attributes": attributes, "mode": 4}
+        if texel_ext is not None:
+            attributes[f"TEXCOORD_{texel_ext['tex_coord']}"] = b.add(
+                uv, _FLOAT, _ARRAY_BUFFER, what=f"{part.name!r} lightmap UVs"
+            )
+            primitive["extensions"] = {gltf_extensions.TEXEL_EXTENSION: texel_ext}
+        index_type = _USHORT if vertex_count <= 65535 else _UINT
+        primitive["indices"] = b.add(part_faces.reshape(-1), index_type, _ELEMENT_ARRAY_BUFFER)
         mesh_extras = dict(
             extras, vertices_without_normal=int(missing[vs].sum()), first_vertex=part.vertex_start
         )
         meshes.append(
             {
                 "name": part.name,
-                "primitives": [{"attributes": attributes, "indices": indices, "mode": 4}],
+                "primitives": [primitive],
                 "extras": {"cgaprt": mesh_extras},
             }
         )
@@ -284,6 +326,11 @@ def export_gltf(
     scene: dict[str, Any] = {"nodes": list(range(len(nodes)))}
     if light is not None:
         scene["extras"] = {"cgaprt_light": _light_doc(light)}
+    if probes is not None:
+        probe_ext = gltf_extensions.probe_volume_extension(b, probes)
+        scene["extensions"] = {gltf_extensions.PROBE_EXTENSION: probe_ext}
+    used = [gltf_extensions.PROBE_EXTENSION] if probes is not None else []
+    used += [gltf_extensions.TEXEL_EXTENSION] if texels is not None else []
     doc: dict[str, Any] = {
         "asset": {"version": "2.0", "generator": f"cgaprt {__version__}"},
         "scene": 0,
@@ -294,6 +341,8 @@ def export_gltf(
         "bufferViews": b.views,
         "buffers": [{"byteLength": len(b.blob)}],
     }
+    if used:  # not extensionsRequired: a viewer without them still shows the mesh
+        doc["extensionsUsed"] = used
     _check_json(doc["scenes"], "scenes", f"light {light.source if light else ''}")
     _check_json(doc, "", "glTF document")
     if suffix == ".glb":
