@@ -22,6 +22,12 @@
 // two-sided face at more than ~26 degrees to their offset direction are checked (kSelfHitCheck: every
 // self-hit ray measured on the dragons is at such a vertex); their direct pass then uses intersection
 // rays instead of occlusion rays.
+// Bounce passes cast the same rays every time (same origins, sample directions and self-hit re-casts), so
+// the first bounce keeps each vertex's seen hits (triangle, barycentrics, weight) and later bounces gather
+// from them without tracing: the same sums in the same order, bit for bit. A nearly closed cavity of a
+// scan (the dragon's: 0.1% of directions leave it) needs hundreds of bounces, which this makes cheap.
+// The ray counts stay those of the estimate (one set per bounce) so that they do not depend on which
+// context or worker traced a vertex first. Up to kMaxCachedHits hits are kept; beyond, vertices re-trace.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -42,6 +48,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kBlock = 64;     // vertices handed to a thread at a time (dynamic load balance)
 constexpr double kSelfHitCheck = 0.9;  // check self-hits at vertices with a face whose unit normal . E < this
 constexpr int kSelfHitRecasts = 4;     // own faces a ray may pass before its hit counts
+constexpr std::size_t kMaxCachedHits = std::size_t(1) << 27;  // 2 GiB of CachedHit at most
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -69,6 +76,12 @@ SampleTable make_sample_table(int bands, bool cs_phase, std::size_t samples, std
   return t;
 }
 
+// A bounce ray's seen hit: triangle, barycentrics of corners 1 and 2, and its weight rho / pi * w * cos.
+struct CachedHit {
+  std::uint32_t prim;
+  float w1, w2, c;
+};
+
 // Per-thread scratch, sized once.
 struct Scratch {
   std::vector<std::uint32_t> idx;  // hemisphere sample indices of the current vertex
@@ -77,10 +90,13 @@ struct Scratch {
   std::vector<std::int64_t> prim;
   std::vector<float> t, u, v;
   std::vector<float> acc;
+  std::vector<CachedHit> hits;  // the current vertex's seen hits in a bounce pass
   detail::RayScratch rays;
   std::size_t occlusion_rays = 0, intersection_rays = 0;
   explicit Scratch(std::size_t samples, int coeffs)
-      : idx(samples), cosine(samples), occ(samples), prim(samples), t(samples), u(samples), v(samples), acc(coeffs) {}
+      : idx(samples), cosine(samples), occ(samples), prim(samples), t(samples), u(samples), v(samples), acc(coeffs) {
+    hits.reserve(samples);
+  }
 };
 
 std::size_t select_hemisphere(const SampleTable& st, const float n[3], Scratch& s) {
@@ -183,6 +199,12 @@ struct BakeContext::Impl {
   std::unique_ptr<RayScene> scene;
   std::vector<float> face_normals;            // per kept triangle, cross(b - a, c - a): which side a ray hits
   std::vector<std::uint8_t> check_self_hits;  // per vertex: its faces bend away from its offset direction
+  // The bounce hit cache (file comment), one slot per vertex, written once by the thread that claims it:
+  // state 0 untried, 1 claimed and not kept (over kMaxCachedHits), 2 kept in hit_cache[v].
+  mutable std::vector<std::vector<CachedHit>> hit_cache;
+  mutable std::vector<std::size_t> cached_rays;  // the rays vertex v's bounce cast
+  mutable std::unique_ptr<std::atomic<std::uint8_t>[]> cache_state;
+  mutable std::atomic<std::size_t> cached_hits{0};
 
   Impl(const PreparedMesh& m, const BakeOptions& o) : mesh(m), opt(o) {
     validate(mesh, opt);
@@ -200,6 +222,12 @@ struct BakeContext::Impl {
     }
     if (traced) face_normals = triangle_normals(mesh);  // which side a ray hits; self-hit checks
     if (traced) check_self_hits = self_hit_vertices();
+    if (passes > 2) {  // a second bounce reuses the first's hits
+      hit_cache.resize(mesh.vertex_count);
+      cached_rays.assign(mesh.vertex_count, 0);
+      cache_state.reset(new std::atomic<std::uint8_t>[mesh.vertex_count]);
+      for (std::size_t v = 0; v < mesh.vertex_count; ++v) cache_state[v].store(0, std::memory_order_relaxed);
+    }
   }
 
   // Vertices whose rays may hit one of their own faces within the offset: some face of the vertex has
@@ -361,36 +389,62 @@ struct BakeContext::Impl {
     w2 = float(b2);
   }
 
-  // A bounce: gather the previous pass's transfer at the hit points of the blocked rays.
+  // A bounce: gather the previous pass's transfer at the hit points of the blocked rays (traced, or kept
+  // from this vertex's first bounce).
   void bounce_vertex(std::size_t v, const float* prev, float* T, Scratch& s) const {
     std::fill(T, T + nc, 0.0f);
     const float* n = mesh.normals.data() + 3 * v;
     const float rho = albedo(v);
     if (rho == 0.0f || (n[0] == 0.0f && n[1] == 0.0f && n[2] == 0.0f)) return;
-    const std::size_t count = select_hemisphere(st, n, s);
+    if (cache_state && cache_state[v].load(std::memory_order_acquire) == 2) {
+      s.intersection_rays += cached_rays[v];
+      gather(hit_cache[v], prev, T);
+      return;
+    }
+    const std::size_t rays_before = s.intersection_rays;
+    trace_bounce(v, rho, s);
+    gather(s.hits, prev, T);
+    std::uint8_t untried = 0;
+    if (cache_state && cache_state[v].compare_exchange_strong(untried, 1, std::memory_order_acq_rel)) {
+      if (cached_hits.fetch_add(s.hits.size()) + s.hits.size() > kMaxCachedHits) return;  // stays 1
+      hit_cache[v].assign(s.hits.begin(), s.hits.end());
+      cached_rays[v] = s.intersection_rays - rays_before;
+      cache_state[v].store(2, std::memory_order_release);
+    }
+  }
+
+  // Vertex v's bounce rays: their seen hits, in ray order, into s.hits.
+  void trace_bounce(std::size_t v, float rho, Scratch& s) const {
+    const std::size_t count = select_hemisphere(st, mesh.normals.data() + 3 * v, s);
     detail::intersect_batch(scene->impl().scene, count, 0.0f, std::numeric_limits<float>::infinity(), opt.query,
                             hemisphere_rays(v, s), s.prim.data(), s.t.data(), s.u.data(), s.v.data(),
                             s.rays.stream_hits);
     s.intersection_rays += count;
     if (check_self_hits[v]) pass_self_hits(v, count, s);
     const float scale = float(double(rho) / kPi);
-    const std::uint32_t* tri = mesh.triangles.data();
+    s.hits.clear();
     for (std::size_t k = 0; k < count; ++k) {
       if (s.prim[k] < 0) continue;
       const std::uint32_t j = s.idx[k];
       const std::size_t h = std::size_t(s.prim[k]);
-      const std::uint32_t* f = tri + 3 * h;
-      float w1, w2;
-      hit_barycentrics(v, j, f, w1, w2);
-      const float w0 = 1.0f - w1 - w2;
       const float* g = face_normals.data() + 3 * h;
       const bool back = g[0] * st.x[j] + g[1] * st.y[j] + g[2] * st.z[j] > 0.0f;
       if (back && !mesh.two_sided[h]) continue;
-      const float c = scale * st.w[j] * s.cosine[k];
+      CachedHit hit{std::uint32_t(h), 0.0f, 0.0f, scale * st.w[j] * s.cosine[k]};
+      hit_barycentrics(v, j, mesh.triangles.data() + 3 * h, hit.w1, hit.w2);
+      s.hits.push_back(hit);
+    }
+  }
+
+  // T += sum over hits of c * (the previous pass's transfer interpolated at the hit).
+  void gather(const std::vector<CachedHit>& hits, const float* prev, float* T) const {
+    for (const CachedHit& hit : hits) {
+      const std::uint32_t* f = mesh.triangles.data() + 3 * std::size_t(hit.prim);
+      const float w0 = 1.0f - hit.w1 - hit.w2;
       const float* t0 = prev + std::size_t(f[0]) * std::size_t(nc);
       const float* t1 = prev + std::size_t(f[1]) * std::size_t(nc);
       const float* t2 = prev + std::size_t(f[2]) * std::size_t(nc);
-      for (int i = 0; i < nc; ++i) T[i] += c * (w0 * t0[i] + w1 * t1[i] + w2 * t2[i]);
+      for (int i = 0; i < nc; ++i) T[i] += hit.c * (w0 * t0[i] + hit.w1 * t1[i] + hit.w2 * t2[i]);
     }
   }
 };
