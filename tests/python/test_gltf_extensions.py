@@ -8,14 +8,15 @@ from_y_up) shades as the .npz does, and wrong files are refused in one line."""
 import json
 import struct
 
+import cgaprt
 import numpy as np
 import pytest
 import trimesh
 from cgaprt.cli import main
-from cgaprt.cli.inputs import project_light
+from cgaprt.cli.inputs import load_mesh_spec, project_light
 from cgaprt.core.conventions import Y_UP_MATRIX
 from cgaprt.io import gltf_extensions as ext
-from cgaprt.io.engine_formats import from_y_up
+from cgaprt.io.engine_formats import from_y_up, to_y_up
 from cgaprt.prt import probes, texels
 from conftest import REPO
 from node_tools import requires_node, validate
@@ -37,6 +38,7 @@ def files(tmp_path_factory):
     texel_args = ["--atlas-size", "64", "--samples", "32"]
     jobs = [
         ["bake", room, "-o", d / "t.npz", *FAST],
+        ["bake", "builtin:sphere", "-o", d / "tsphere.npz", *FAST],
         ["bake-probes", room, "-o", d / "p.npz", *probe_args, *FAST],
         ["bake-probes", room, "-o", d / "p2.npz", "--bands", "2", *probe_args, *FAST],
         ["bake-texels", room, "-o", d / "x16f.npz", *texel_args],
@@ -50,9 +52,9 @@ def files(tmp_path_factory):
     return d
 
 
-def _export(d, out, *extra):
-    args = ["export", str(d / "room.obj"), "--transfer", str(d / "t.npz"), "-o", str(out)]
-    return main([*args, *map(str, extra)])
+def _export(d, out, *extra, mesh=None, transfer="t.npz"):
+    mesh = mesh or str(d / "room.obj")
+    return main(["export", mesh, "--transfer", str(d / transfer), "-o", str(out), *map(str, extra)])
 
 
 # --- an independent reader of the files (the GLB container and accessors, glTF 2.0 spec) -------
@@ -228,10 +230,16 @@ def paper_light():
 # --- the texel transfer -----------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("name", ["x16f", "x8"])
+@pytest.mark.parametrize("name", ["x16f", "x8", "xsphere"])
 def test_texel_transfer_round_trips(files, tmp_path, name):
+    """The room has a vertex per quad corner already; the sphere's welded vertices are split at
+    the atlas's seams."""
     out = tmp_path / "s.glb"
-    assert _export(files, out, "--texels", files / f"{name}.npz", "--env", "builtin:paper") == 0
+    mesh_spec, transfer = (
+        ("builtin:sphere", "tsphere.npz") if name == "xsphere" else (None, "t.npz")
+    )
+    args = ("--texels", files / f"{name}.npz", "--env", "builtin:paper")
+    assert _export(files, out, *args, mesh=mesh_spec, transfer=transfer) == 0
     doc, blob = read(out)
     assert doc["extensionsUsed"] == [ext.TEXEL_EXTENSION] and "extensionsRequired" not in doc
     prim = doc["meshes"][0]["primitives"][0]
@@ -264,13 +272,22 @@ def test_texel_transfer_round_trips(files, tmp_path, name):
     faces = accessor(doc, blob, prim["indices"]).reshape(-1, 3)
     corner_uv = accessor(doc, blob, prim["attributes"][f"TEXCOORD_{e['tex_coord']}"])[faces]
     assert np.array_equal(corner_uv, uvs)
-    mesh = trimesh.load(files / "room.obj", process=False)
-    position = accessor(doc, blob, prim["attributes"]["POSITION"])[faces]
-    want = (np.asarray(mesh.vertices)[np.asarray(mesh.faces)] @ Y_UP_MATRIX.T).astype(np.float32)
-    assert np.array_equal(position, want)
+    mesh = load_mesh_spec(mesh_spec or str(files / "room.obj"))
+    vertices = accessor(doc, blob, prim["attributes"]["POSITION"])
+    if name == "xsphere":  # 2,112 welded vertices, 2,727 once split at the seams (measured)
+        assert len(vertices) > 1.2 * len(mesh.vertices)
+    else:
+        assert len(vertices) == len(mesh.vertices)
+    want = (np.asarray(mesh.vertices, np.float64)[mesh.faces] @ Y_UP_MATRIX.T).astype(np.float32)
+    assert np.array_equal(vertices[faces], want)
+    t_y = to_y_up(cgaprt.load_transfer(files / transfer).coeffs.astype(np.float64))
+    t_glb = np.column_stack(
+        [accessor(doc, blob, prim["attributes"][f"_PRT_T{k}"]) for k in range(3)]
+    )
+    assert np.array_equal(t_glb[faces], t_y.astype(np.float32)[mesh.faces])
     # shading by the recipe: bilinear lookup at the UV times the glTF light turned back
     light = from_y_up(np.array(doc["scenes"][0]["extras"]["cgaprt_light"]["coefficients"]))
-    uv = corner_uv.reshape(-1, 2) * 0.98 + 0.01
+    uv = corner_uv.reshape(-1, 2)
     got = texels.sample_bilinear(values, uv) @ light
     assert np.allclose(got, loaded.shade(uv, paper_light()), rtol=1e-6, atol=1e-9)
 

@@ -174,7 +174,9 @@ def add_export(sub) -> None:
         description="glTF 2.0 for engines and viewers: positions, normals, indices, the transfer "
         "as custom "
         "vertex attributes _PRT_T0, _PRT_T1, ... (4 coefficients each), conventions in extras; "
-        "converted to glTF's y-up frame exactly (layout: cgaprt/io/gltf.py and the README).",
+        "converted to glTF's y-up frame exactly (layout: cgaprt/io/gltf.py and the README); "
+        "--probes and --texels add the vendor extensions CGAPRT_probe_volume and "
+        "CGAPRT_texel_transfer (docs/engines.md, docs/schema/).",
     )
     p.add_argument(
         "mesh", metavar="MESH", help="the mesh file the transfer was baked from (or builtin:demo)"
