@@ -11,7 +11,7 @@ from ..io.mesh import default_up, to_z_up
 from ..io.uv_atlas import MAX_ATLAS_SIZE, MAX_PADDING, choose_atlas
 from ..prt.bake import DEFAULT_BANDS
 from ..prt.texels import MODES, bake_texels, save_texels
-from .args import EPILOG, UP_CHOICES, bands_arg, check_output, positive_int
+from .args import EPILOG, UP_CHOICES, add_scheduler, bands_arg, check_output, positive_int
 from .inputs import load_mesh_spec
 
 
@@ -43,6 +43,8 @@ def _density(text: str) -> float:
 
 def cmd_bake_texels(args) -> None:
     out = check_output(args.output, [".npz"])
+    if args.chunk_size is not None and args.scheduler is None:
+        raise ValueError("--chunk-size is for a bake on a cluster; give --scheduler too")
     up = args.up or (default_up(args.mesh) if not args.mesh.startswith("builtin:") else "z")
     mesh = to_z_up(load_mesh_spec(args.mesh), up)
     atlas = choose_atlas(
@@ -64,15 +66,18 @@ def cmd_bake_texels(args) -> None:
         bounces=args.bounces,
         albedo=args.albedo,
         seed=args.seed,
+        scheduler=args.scheduler,
+        chunk_size=args.chunk_size,
     )
     t.info["mesh_up"] = up
     storage = save_texels(
         out, t, dtype="float32" if args.float32 else "float16", bits=args.quantize
     )
     i = t.info
+    where = f", on {i['cluster']['workers']} workers of {args.scheduler}" if "cluster" in i else ""
     print(
         f"wrote {out} ({atlas.width}x{atlas.height} texels from {atlas.source}, "
-        f"{i['texels_baked']} baked, {args.bands} bands, {args.mode}, up {up})"
+        f"{i['texels_baked']} baked, {args.bands} bands, {args.mode}, up {up}{where})"
     )
     print(
         f"  {i['texels_moved']} texels moved out of geometry, {i['texels_inside']} inside "
@@ -152,5 +157,13 @@ def add_bake_texels(sub) -> None:
         default=None,
         metavar="BITS",
         help="store 8- or 16-bit integers with per-coefficient scale and bias (error reported)",
+    )
+    add_scheduler(p)
+    p.add_argument(
+        "--chunk-size",
+        type=positive_int("--chunk-size", 2**40),
+        default=None,
+        metavar="TEXELS",
+        help="texels per cluster task (default: automatic, about 4 tasks per worker thread)",
     )
     p.set_defaults(func=cmd_bake_texels)

@@ -54,6 +54,7 @@ from ..io import atomic
 from ..io.mesh import Mesh, as_mesh_arrays, mesh_hash
 from ..io.mesh_checks import prepare
 from ..io.uv_atlas import UVAtlas, dilate, generate_atlas, rasterise
+from .cluster import check_scheduler
 
 __all__ = [
     "TexelTransfer",
@@ -75,6 +76,7 @@ MODES = ("unshadowed", "shadowed", "interreflected")
 COVERAGE = {"empty": 0, "gutter": 1, "baked": 2, "moved": 3, "inside": 4}
 INSIDE_FRACTION = 0.5  # more than this share of a texel's rays on back faces: inside geometry
 STORE_DTYPES = ("float16", "float32")
+_PROJECT_VALUES = 1 << 22  # float64 values of a chunk's projection (32 MB)
 
 
 @dataclass(frozen=True, eq=False)
@@ -169,9 +171,12 @@ def _plane_barycentric(atlas: UVAtlas, face: np.ndarray, texel: np.ndarray) -> n
 
 
 class _Tracer:
-    """Rays of the texel bake through cgaprt's Embree scene, in chunks of about `chunk_rays`."""
+    """Rays of the texel bake through cgaprt's Embree scene, in chunks of about `chunk_rays`.
+    Every texel's values come from elementwise numpy and per-row reductions of its own rays only
+    (no matrix products: BLAS picks kernels by the number of rows, so a texel's bits would depend
+    on how many texels share its chunk), so a range of texels bakes to the same bits alone."""
 
-    def __init__(self, prepared, vertices, faces, bands, samples, seed, offset, threads, chunk):
+    def __init__(self, prepared, vertices, faces, uvs, sample_set, offset, threads, chunk):
         self.scene = _core.RayScene(prepared)
         pos = np.asarray(prepared.positions, dtype=np.float64)
         tri = np.asarray(prepared.triangles, dtype=np.int64)
@@ -185,13 +190,27 @@ class _Tracer:
         self.face_ids = np.asarray(prepared.face_ids, dtype=np.int64)
         self.vertices = np.asarray(vertices, dtype=np.float64)
         self.faces = np.asarray(faces, dtype=np.int64)
-        self.dirs, self.weights = sphere_samples(samples, "montecarlo", seed)
+        self.uvs = np.asarray(uvs, dtype=np.float64)
+        self.dirs, self.weights, self.Y = sample_set
         self.dirs32 = self.dirs.astype(np.float32)
-        self.Y = sh_eval(self.dirs, bands)
         self.offset = offset
         self.threads = threads
-        self.chunk = max(1, chunk // max(1, samples // 2))
-        self.rays = 0
+        half = max(1, len(self.dirs) // 2)
+        # the projection holds (rays, n^2) float64: at most _PROJECT_VALUES of them per chunk
+        self.chunk = max(1, min(chunk, _PROJECT_VALUES // self.Y.shape[1]) // half)
+
+    def _cos(self, normal):
+        """(K, S) N . w_j, elementwise (the same bits whatever K)."""
+        d = self.dirs
+        return normal[:, 0:1] * d[:, 0] + normal[:, 1:2] * d[:, 1] + normal[:, 2:3] * d[:, 2]
+
+    def _project(self, rows, cols, wgt, k):
+        """(K, n^2) sum_j wgt Y(w_j) over each row's entries (rows sorted, cols ascending)."""
+        out = np.zeros((k, self.Y.shape[1]))
+        if len(rows):
+            starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
+            out[rows[starts]] = np.add.reduceat(wgt[:, None] * self.Y[cols], starts, axis=0)
+        return out
 
     def _hit_faces_bary(self, prim, org, d, t):
         """Input face and barycentrics of hit points (the faces as given, not as prepared)."""
@@ -211,32 +230,30 @@ class _Tracer:
         return face, bary
 
     def cast(self, position, normal, offset_normal, visibility: bool, want_hits: bool):
-        """(T0 (K, n^2) without rho / pi, inside fraction (K,), hits or None): hits are
+        """(T0 (K, n^2) without rho / pi, inside fraction (K,), hits or None, rays cast): hits are
         (row, weight, face, barycentrics) of the rays that see a lit side of a surface."""
         k = len(position)
         out = np.zeros((k, self.Y.shape[1]))
         inside = np.zeros(k)
         hits = []
+        rays = 0
         for s in range(0, k, self.chunk):
             e = min(k, s + self.chunk)
-            cos = normal[s:e] @ self.dirs.T
+            cos = self._cos(normal[s:e])
             rows, cols = np.nonzero(cos > 0)
             wgt = self.weights[cols] * cos[rows, cols]
             if not visibility:
-                m = np.zeros(cos.shape)
-                m[rows, cols] = wgt
-                out[s:e] = m @ self.Y
+                out[s:e] = self._project(rows, cols, wgt, e - s)
                 continue
             org = (position[s:e] + self.offset * offset_normal[s:e])[rows]
             d = self.dirs[cols]
             prim, t, _, _ = self.scene.intersect(
                 org.astype(np.float32), self.dirs32[cols], 0.0, np.inf, self.threads, "stream"
             )
-            self.rays += len(rows)
+            rays += len(rows)
             hit = prim >= 0
-            m = np.zeros(cos.shape)
-            m[rows[~hit], cols[~hit]] = wgt[~hit]
-            out[s:e] = m @ self.Y
+            miss = ~hit
+            out[s:e] = self._project(rows[miss], cols[miss], wgt[miss], e - s)
             hp = prim[hit]
             back = (d[hit] * self.tri_normal[hp]).sum(1) > 0
             closed_back = back & ~self.two_sided[hp]
@@ -250,17 +267,17 @@ class _Tracer:
                 )
                 hits.append((rows[hit][lit] + s, wgt[hit][lit], face, bary))
         if not want_hits:
-            return out, inside, None
+            return out, inside, None, rays
         if hits:
             merged = tuple(np.concatenate([h[i] for h in hits]) for i in range(4))
         else:
             merged = (np.zeros(0, np.int64), np.zeros(0), np.zeros(0, np.int64), np.zeros((0, 3)))
-        return out, inside, merged
+        return out, inside, merged, rays
 
     def relocate(self, position, normal, footprint):
         """New sample points for texels inside geometry: the nearest point within about a texel,
         along 8 tangent directions and the normal, just past the first back face crossed; (new
-        positions, moved (K,) bool)."""
+        positions, moved (K,) bool, rays cast)."""
         k = len(position)
         helper = np.where(np.abs(normal[:, 2:3]) < 0.9, [[0.0, 0.0, 1.0]], [[1.0, 0.0, 0.0]])
         t1 = _unit(np.cross(normal, helper))
@@ -274,7 +291,6 @@ class _Tracer:
         prim, t, _, _ = self.scene.intersect(
             org.astype(np.float32), d.astype(np.float32), 0.0, np.inf, self.threads, "stream"
         )
-        self.rays += len(org)
         t = t.astype(np.float64)
         ok = prim >= 0
         ok[ok] &= (d[ok] * self.tri_normal[prim[ok]]).sum(1) > 0  # leaving through a back face
@@ -285,7 +301,72 @@ class _Tracer:
         moved = np.isfinite(tb)
         step = tb + 2 * self.offset + 0.05 * footprint
         new = position + np.where(moved, step, 0.0)[:, None] * dirs[np.arange(k), best]
-        return new, moved
+        return new, moved, len(org)
+
+    def direct(self, samples: TexelSamples, begin: int, end: int, visibility, want_hits):
+        """Pass 0 of texels [begin, end) of ``samples``, texels inside geometry moved and cast
+        again: (T0 (K, n^2) without rho / pi, inside (K,) bool, moved (K,) bool, hits or None,
+        rays cast); hits are (row from begin, weight, UV of the hit point) sorted by row."""
+        sl = slice(begin, end)
+        position, normal, off = (
+            samples.position[sl].copy(),
+            samples.normal[sl],
+            samples.offset_normal[sl],
+        )
+        t0, inside_frac, hits, rays = self.cast(position, normal, off, visibility, want_hits)
+        moved = np.zeros(len(position), dtype=bool)
+        inside = inside_frac > INSIDE_FRACTION
+        if inside.any():
+            idx = np.flatnonzero(inside)
+            new, ok, n = self.relocate(position[idx], normal[idx], samples.footprint[sl][idx])
+            rays += n
+            idx = idx[ok]
+            if len(idx):
+                position[idx] = new[ok]
+                t_new, frac_new, hits_new, n = self.cast(
+                    position[idx], normal[idx], off[idx], visibility, want_hits
+                )
+                rays += n
+                t0[idx] = t_new
+                inside_frac[idx] = frac_new
+                moved[idx] = True
+                if want_hits:
+                    keep = ~moved[hits[0]]
+                    rows = np.concatenate([hits[0][keep], idx[hits_new[0]]])
+                    order = np.argsort(rows, kind="stable")
+                    hits = tuple(
+                        np.concatenate([a[keep], b])[order] for a, b in zip(hits[1:], hits_new[1:])
+                    )
+                    hits = (rows[order],) + hits
+            inside = inside_frac > INSIDE_FRACTION
+        if want_hits:
+            rows, wgt, face, bary = hits
+            corner = self.uvs[face]  # (H, 3, 2): the hit's UV, elementwise as above
+            uv = (
+                bary[:, 0:1] * corner[:, 0]
+                + bary[:, 1:2] * corner[:, 1]
+                + bary[:, 2:3] * corner[:, 2]
+            )
+            hits = (rows, wgt, uv)
+        return t0, inside, moved, hits, rays
+
+
+def bounce_rows(texture: np.ndarray, hits, count: int) -> np.ndarray:
+    """(count, n^2): the sum over each texel's hits of weight x the texture (H, W, n^2) read
+    bilinearly at the hit's UV, without rho / pi; hits as _Tracer.direct returns them."""
+    rows, wgt, uv = hits
+    out = np.zeros((count, texture.shape[-1]))
+    if len(rows):
+        starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
+        gathered = sample_bilinear(texture, uv) * wgt[:, None]
+        out[rows[starts]] = np.add.reduceat(gathered, starts, axis=0)
+    return out
+
+
+def sample_set(samples: int, *, bands: int, seed: int):
+    """(directions (S, 3), weights (S,), Y (S, n^2)): the one sample set of every texel."""
+    dirs, weights = sphere_samples(samples, "montecarlo", seed)
+    return dirs, weights, sh_eval(dirs, bands)
 
 
 def sample_bilinear(texture: np.ndarray, uv) -> np.ndarray:
@@ -346,13 +427,22 @@ def bake_texels(
     ray_offset: float | None = None,
     repair: bool = True,
     chunk_rays: int = 1 << 20,
+    scheduler=None,
+    chunk_size: int | None = None,
 ) -> TexelTransfer:
     """Bakes per-texel transfer (the module docstring has the definition). vertices: (V, 3) or a
     cgaprt.Mesh (then omit faces). atlas: a cgaprt.io.uv_atlas.UVAtlas (the mesh's own UVs,
     choose_atlas), or None for an xatlas atlas of ``atlas_size`` / ``texel_density`` with
     ``padding``. bands, mode ("unshadowed", "shadowed", "interreflected"), samples, bounces, seed,
-    threads and ray_offset as cgaprt.bake; albedo: a number or a (V,) array (interpolated)."""
+    threads and ray_offset as cgaprt.bake; albedo: a number or a (V,) array (interpolated).
+    scheduler: None bakes here; "local[:N]", "tcp://HOST:PORT" or a distributed.Client bake ranges
+    of ``chunk_size`` texels (default automatic) as Dask tasks, bit-identical to the local bake
+    (cgaprt.prt.texels_cluster)."""
     t_start = time.perf_counter()
+    if chunk_size is not None and scheduler is None:
+        raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
+    if isinstance(scheduler, str):
+        check_scheduler(scheduler)
     mesh_up = vertices.up if isinstance(vertices, Mesh) else "z"
     v, f, n = as_mesh_arrays(vertices, faces, normals)
     if mode not in MODES:
@@ -394,63 +484,61 @@ def bake_texels(
     offset = 1e-4 * float(prepared.bbox_diagonal) if ray_offset is None else float(ray_offset)
     s = texel_samples(v, f, prepared.normals, prepared.offset_normals, atlas, skip_faces=~used)
     rho = np.einsum("kc,kc->k", s.bary, rho_v[f[s.face]])
-    tracer = _Tracer(prepared, v, f, bands, samples, seed, offset, threads, chunk_rays)
     shadowed = mode != "unshadowed"
     want_hits = mode == "interreflected" and bounces > 0
-    position = s.position.copy()
-    t0, inside_frac, hits = tracer.cast(position, s.normal, s.offset_normal, shadowed, want_hits)
-    moved = np.zeros(len(position), dtype=bool)
-    inside = inside_frac > INSIDE_FRACTION
-    if inside.any():
-        idx = np.flatnonzero(inside)
-        new, ok = tracer.relocate(position[idx], s.normal[idx], s.footprint[idx])
-        idx = idx[ok]
-        if len(idx):
-            position[idx] = new[ok]
-            t_new, frac_new, hits_new = tracer.cast(
-                position[idx], s.normal[idx], s.offset_normal[idx], shadowed, want_hits
-            )
-            t0[idx] = t_new
-            inside_frac[idx] = frac_new
-            moved[idx] = True
-            if want_hits:
-                keep = ~moved[hits[0]]
-                rows = np.concatenate([hits[0][keep], idx[hits_new[0]]])
-                order = np.argsort(rows, kind="stable")
-                hits = tuple(
-                    np.concatenate([a[keep], b])[order] for a, b in zip(hits[1:], hits_new[1:])
-                )
-                hits = (rows[order],) + hits
-        inside = inside_frac > INSIDE_FRACTION
-    valid = ~inside
-    t0 *= (rho / np.pi)[:, None]
     rings = atlas.padding + 2
-    filled = np.zeros(h * w, dtype=bool)
-    filled[s.texel[valid]] = True
+    k = len(s.texel)
 
-    def texture(values):
+    def texture(values, valid):
         flat = np.zeros((h * w, values.shape[1]), dtype=np.float32)
         flat[s.texel[valid]] = values[valid]
+        filled = np.zeros(h * w, dtype=bool)
+        filled[s.texel[valid]] = True
         return _fill(flat, filled, (h, w), rings)
 
-    coeffs = t0
-    if want_hits:
-        rows, wgt, face, bary = hits
-        uv = np.einsum("kc,kcd->kd", bary, atlas.uvs[face].astype(np.float64))
-        starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]]) if len(rows) else rows
-        for _ in range(bounces):
-            tex, _ = texture(coeffs)
-            gathered = sample_bilinear(tex, uv) * wgt[:, None]
-            bounce = np.zeros_like(t0)
-            if len(rows):
-                bounce[rows[starts]] = np.add.reduceat(gathered, starts, axis=0)
-            coeffs = t0 + (rho / np.pi)[:, None] * bounce
+    def assemble(t0, inside, bounce):
+        """The transfer (K, n^2) from pass 0 and ``bounce`` (texture -> (K, n^2) rows without
+        rho / pi, the previous pass read at every texel's hits) for each bounce."""
+        valid = ~inside
+        t0 = t0 * (rho / np.pi)[:, None]
+        coeffs = t0
+        for _ in range(bounces if want_hits else 0):
+            coeffs = t0 + (rho / np.pi)[:, None] * bounce(texture(coeffs, valid)[0])
+        return coeffs
+
+    tracer_args = dict(
+        prepared=prepared,
+        vertices=v,
+        faces=f,
+        uvs=atlas.uvs,
+        sample_set=sample_set(samples, bands=bands, seed=seed),
+        offset=offset,
+        threads=threads,
+        chunk=chunk_rays,
+    )
+    cluster = None
+    if scheduler is None:
+        tracer = _Tracer(**tracer_args)
+        t0, inside, moved, hits, rays = tracer.direct(s, 0, k, shadowed, want_hits)
+        coeffs = assemble(t0, inside, lambda tex: bounce_rows(tex, hits, k))
+    else:
+        from .texels_cluster import bake_texels_on_cluster
+
+        coeffs, inside, moved, rays, cluster = bake_texels_on_cluster(
+            scheduler,
+            chunk_size,
+            tracer_args,
+            s,
+            (shadowed, want_hits),
+            assemble,
+        )
     if not np.isfinite(coeffs).all():
         raise ValueError(
             "bake_texels: the transfer is not finite (an albedo above 1 makes interreflection "
             "diverge); nothing written"
         )
-    tex, mask = texture(coeffs)
+    valid = ~inside
+    tex, mask = texture(coeffs, valid)
     coverage = np.zeros(h * w, dtype=np.uint8)
     coverage[mask.reshape(-1)] = COVERAGE["gutter"]
     coverage[s.texel[valid]] = COVERAGE["baked"]
@@ -483,9 +571,11 @@ def bake_texels(
         "texels_inside": int((~valid).sum()),
         "texels_gutter": int((coverage == COVERAGE["gutter"]).sum()),
         "ray_offset": offset,
-        "rays": int(tracer.rays),
+        "rays": int(rays),
         "seconds": seconds,
     }
+    if cluster is not None:
+        info["cluster"] = cluster
     return TexelTransfer(coeffs=tex, coverage=coverage.reshape(h, w), atlas=atlas, info=info)
 
 
