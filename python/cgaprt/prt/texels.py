@@ -54,7 +54,6 @@ from ..io import atomic
 from ..io.mesh import Mesh, as_mesh_arrays, mesh_hash
 from ..io.mesh_checks import prepare
 from ..io.uv_atlas import UVAtlas, dilate, generate_atlas, rasterise
-from .cluster import check_scheduler
 
 __all__ = [
     "TexelTransfer",
@@ -441,8 +440,10 @@ def bake_texels(
     t_start = time.perf_counter()
     if chunk_size is not None and scheduler is None:
         raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
-    if isinstance(scheduler, str):
-        check_scheduler(scheduler)
+    if scheduler is not None:
+        from .texels_cluster import check_arguments
+
+        check_arguments(scheduler, chunk_size)
     mesh_up = vertices.up if isinstance(vertices, Mesh) else "z"
     v, f, n = as_mesh_arrays(vertices, faces, normals)
     if mode not in MODES:

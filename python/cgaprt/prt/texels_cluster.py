@@ -25,10 +25,26 @@ import uuid
 
 import numpy as np
 
-from .cluster import _import_distributed, auto_chunk_size, connect
+from .cluster import _import_distributed, auto_chunk_size, check_scheduler, connect
 from .texels import _Tracer, bounce_rows
 
-__all__ = ["bake_texels_on_cluster"]
+__all__ = ["bake_texels_on_cluster", "check_arguments"]
+
+
+def check_arguments(scheduler, chunk_size) -> None:
+    """ValueError naming ``scheduler`` or ``chunk_size`` unless scheduler is a string
+    check_scheduler accepts or a distributed.Client, and chunk_size None or a positive integer."""
+    if isinstance(scheduler, str):
+        check_scheduler(scheduler)
+    elif not isinstance(scheduler, _import_distributed().Client):
+        raise ValueError(
+            "scheduler: expected None, 'local', 'local:N', 'tcp://HOST:PORT' or a "
+            f"distributed.Client, got {type(scheduler).__name__}"
+        )
+    if chunk_size is not None and (int(chunk_size) != chunk_size or chunk_size < 1):
+        raise ValueError(
+            f"chunk_size: must be a positive integer or None (automatic), got {chunk_size!r}"
+        )
 
 
 class _TexelScene:
@@ -94,11 +110,8 @@ def _bounce_task(texture: np.ndarray, part):
 def bake_texels_on_cluster(scheduler, chunk_size, tracer_args, samples, flags, assemble):
     """(transfer (K, n^2) from ``assemble``, inside (K,), moved (K,), rays, cluster info) of the
     texel sample points ``samples`` baked on ``scheduler`` (cgaprt.prt.cluster.connect); flags:
-    (visibility, want_hits); assemble(t0, inside, bounce) as in bake_texels."""
-    if chunk_size is not None and (int(chunk_size) != chunk_size or chunk_size < 1):
-        raise ValueError(
-            f"chunk_size: must be a positive integer or None (automatic), got {chunk_size!r}"
-        )
+    (visibility, want_hits); assemble(t0, inside, bounce) as in bake_texels; the arguments
+    already checked (check_arguments)."""
     distributed = _import_distributed()
     k = len(samples.texel)
     n2 = tracer_args["sample_set"][2].shape[1]
