@@ -1,7 +1,8 @@
 """The texel bake on a Dask cluster (cgaprt.prt.texels_cluster): bit-identical to the local texel
 bake for shadowed and interreflected modes and two chunk sizes (ranges that cut through charts and
 through the texels moved out of the box), from Python and from the command line; bad schedulers
-and --chunk-size without --scheduler are one-line errors. One LocalCluster of 2 worker processes
+and --chunk-size without --scheduler are one-line errors; bounce_rows gives the same bits when it
+works in blocks. One LocalCluster of 2 worker processes
 (1 task slot each) serves the whole module."""
 
 import numpy as np
@@ -115,3 +116,16 @@ def test_python_refuses_a_bad_scheduler_or_chunk_size_before_baking():
     ]:
         with pytest.raises(ValueError, match=message):
             texels.bake_texels(V, F, N, **KW, **kwargs)
+
+
+def test_bounce_rows_in_blocks_give_the_same_bits(monkeypatch):
+    rng = np.random.default_rng(5)
+    texture = rng.random((16, 16, 9)).astype(np.float32)
+    rows = np.sort(rng.integers(0, 600, 2000))  # about 3 hits a texel, some none
+    hits = (rows, rng.random(len(rows)), rng.random((len(rows), 2)))
+    whole = texels.bounce_rows(texture, hits, 700)
+    reference = np.zeros((700, 9))
+    np.add.at(reference, rows, texels.sample_bilinear(texture, hits[2]) * hits[1][:, None])
+    assert np.allclose(whole, reference, rtol=1e-12, atol=0)
+    monkeypatch.setattr(texels, "_PROJECT_VALUES", 9 * 7)  # blocks of about 7 hits
+    assert np.array_equal(texels.bounce_rows(texture, hits, 700), whole)

@@ -355,10 +355,18 @@ def bounce_rows(texture: np.ndarray, hits, count: int) -> np.ndarray:
     bilinearly at the hit's UV, without rho / pi; hits as _Tracer.direct returns them."""
     rows, wgt, uv = hits
     out = np.zeros((count, texture.shape[-1]))
-    if len(rows):
-        starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-        gathered = sample_bilinear(texture, uv) * wgt[:, None]
-        out[rows[starts]] = np.add.reduceat(gathered, starts, axis=0)
+    if not len(rows):
+        return out
+    starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
+    # blocks of whole texels of about `step` hits: each texel's sum is the same, the lookup's
+    # temporaries stay bounded
+    step = max(1, _PROJECT_VALUES // texture.shape[-1])
+    marks = np.arange(0, len(rows), step)
+    blocks = np.unique(starts[np.searchsorted(starts, marks, side="right") - 1])
+    for a, b in zip(blocks, np.r_[blocks[1:], len(rows)]):
+        seg = starts[(starts >= a) & (starts < b)]
+        gathered = sample_bilinear(texture, uv[a:b]) * wgt[a:b, None]
+        out[rows[seg]] = np.add.reduceat(gathered, seg - a, axis=0)
     return out
 
 
