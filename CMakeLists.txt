@@ -32,6 +32,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# The optimisation level of the libraries and the extension: -O3 for use. CI's build at another band
+# count checks values, not speed, at -O0: the generated kernels then compile about 5x faster.
+set(CGAPRT_OPTIMIZE "-O3" CACHE STRING "Optimisation flag of the libraries and the Python extension")
+
 # Sanitisers for every target (CI's job: -DCGAPRT_SANITIZE=address,undefined); errors are fatal.
 set(CGAPRT_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
 if(CGAPRT_SANITIZE)

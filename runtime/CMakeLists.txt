@@ -12,7 +12,7 @@ find_package(Threads REQUIRED)
 if(CGAPRT_SANITIZE)
   set(_cgaprt_level -O0)
 else()
-  set(_cgaprt_level -O3)
+  set(_cgaprt_level ${CGAPRT_OPTIMIZE})
 endif()
 # -fno-trapping-math: the rotor part's selects (gimbal lock, dominant term) compute both arms; gcc
 # if-converts them only when floating-point operations may be speculated, otherwise the per-set

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Build cgaprt for another band count end to end and check it: CGAPRT_BANDS=N pip install (kernels
-# regenerated for 1..N at configure time, runtime, Python; one instruction-set level, baseline, to
-# keep the build short) into DIR/site, then, with that package first on the path, at N bands:
+# regenerated for 1..N at configure time, runtime, Python; one instruction-set level, baseline, at
+# -O0 to keep the build short: these checks are of values, not speed) into DIR/site, then, with
+# that package first on the path, at N bands:
 # cgaprt project of an analytic light and of an image, sh_eval against scipy, the projection of known
 # coefficients (re-projection) and of an image (its 8-band prefix), and the exact rotation (double)
 # against re-projection of the rotated function and against the Ivanic-Ruedenberg recurrence.
@@ -14,7 +15,7 @@ rm -rf "$dir/site"
 mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)  # absolute: the checks run with it on PYTHONPATH
 CGAPRT_BANDS=$n CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
-  .venv/bin/python -m pip install -q --no-deps --target "$dir/site" -C cmake.define.CGAPRT_ISA_LEVELS=baseline .
+  .venv/bin/python -m pip install -q --no-deps --target "$dir/site" -C cmake.define.CGAPRT_ISA_LEVELS=baseline -C cmake.define.CGAPRT_OPTIMIZE=-O0 .
 PYTHONPATH="$dir/site" .venv/bin/python -m cgaprt.cli project builtin:paper --bands "$n" -o "$dir/paper.json"
 PYTHONPATH="$dir/site" .venv/bin/python -c "
 import numpy as np, sys
