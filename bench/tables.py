@@ -75,18 +75,6 @@ def rotation(r: dict) -> str:
     return "\n".join(out)
 
 
-# Reference per-call times (ns, float, one channel / one direction) of DirectXMath's XMSHRotate (the
-# matrix from the quaternion included) and XMSHEvalDirection, measured side by side with cgaprt in
-# one
-# harness on this machine type (g++-12 -O3 -march=native, minimum ns); DirectXMath is not part of
-# this
-# repository. The per-call targets are two thirds of the rotation and 2.5 / 4 / 6 / 9 ns for
-# evaluation.
-DIRECTXMATH_ROTATE = {3: 17.8, 4: 27.5, 5: 39.8, 6: 62.1}
-DIRECTXMATH_EVAL = {3: 2.7, 4: 4.2, 5: 6.9, 6: 9.9}
-TARGET_EVAL = {3: 2.5, 4: 4.0, 5: 6.0, 6: 9.0}
-
-
 def _cell(v, digits=1) -> str:
     return "–" if v is None else f"{v:.{digits}f}"
 
@@ -101,20 +89,17 @@ def rotation_per_call(r: dict) -> str:
         "",
         "| n | exact float, 1 ch | exact float, 3 ch | 3 ch / 1 ch | exact double, 1 ch | exact "
         "double, 3 ch | "
-        "paper float, 1 ch | paper float, 3 ch | paper double, 1 ch | paper double, 3 ch | "
-        "DirectXMath float, 1 ch (build + apply) | target (2/3 of it) |",
-        "|---" * 12 + "|",
+        "paper float, 1 ch | paper float, 3 ch | paper double, 1 ch | paper double, 3 ch |",
+        "|---" * 10 + "|",
     ]
     for n in range(3, 9):
         e = {(t, c): ns.get(("exact_single", t, c, n)) for t in ("float", "double") for c in (1, 3)}
         p = {(t, c): ns.get(("paper_single", t, c, n)) for t in ("float", "double") for c in (1, 3)}
         ratio = e[("float", 3)] / e[("float", 1)] if e[("float", 1)] and e[("float", 3)] else None
-        dx = DIRECTXMATH_ROTATE.get(n)
         out.append(
             f"| {n} | {_cell(e[('float', 1)])} | {_cell(e[('float', 3)])} | {_cell(ratio, 2)} | "
             f"{_cell(e[('double', 1)])} | {_cell(e[('double', 3)])} | {_cell(p[('float', 1)])} | "
-            f"{_cell(p[('float', 3)])} | {_cell(p[('double', 1)])} | {_cell(p[('double', 3)])} | "
-            f"{_cell(dx)} | {_cell(dx and 2 * dx / 3)} |"
+            f"{_cell(p[('float', 3)])} | {_cell(p[('double', 1)])} | {_cell(p[('double', 3)])} |"
         )
     return "\n".join(out)
 
@@ -123,9 +108,9 @@ def sh_eval(r: dict) -> str:
     out = [
         "| n | C++ float | C++ double | C++ float, one direction per call | C++ double, one "
         "direction per call | "
-        "DirectXMath float, one direction | target | cgaprt Python f32 | sphericart Python f32 | "
+        "cgaprt Python f32 | sphericart Python f32 | "
         "ratio f32 | cgaprt Python f64 | sphericart Python f64 | ratio f64 |",
-        "|---" * 13 + "|",
+        "|---" * 11 + "|",
     ]
     cpp = {row["bands"]: row for row in r.get("cpp", [])}
     for row in r["python"]:
@@ -136,8 +121,7 @@ def sh_eval(r: dict) -> str:
         out.append(
             f"| {n} | {_cell(c.get('float_ns'))} | {_cell(c.get('double_ns'))} | "
             f"{_cell(c.get('single_float_ns'))} | "
-            f"{_cell(c.get('single_double_ns'))} | {_cell(DIRECTXMATH_EVAL.get(n))} | "
-            f"{_cell(TARGET_EVAL.get(n))} | "
+            f"{_cell(c.get('single_double_ns'))} | "
             f"{f32:.1f} | {s32:.1f} | {s32 / f32:.2f} | {f64:.1f} | {s64:.1f} | {s64 / f64:.2f} |"
         )
     return "\n".join(out)
