@@ -9,7 +9,6 @@
 // reads) into a float target, with the same vertex transform.
 //
 // window.cgaprtScene:
-//   ready                                   resolves when the module has loaded
 //   setup({ probes, light, size, camera, albedo, floor, spheres })
 //                                           probes: URL of a cgaprt three.js probe file; light: 27
 //                                           floats (SphericalHarmonics3.toArray()); camera:
@@ -18,8 +17,9 @@
 //   render()                                { width, height, color (RGBA8), position, normal
 //                                           (RGBA float32) }, each base64, rows bottom first
 //   setLight(light)                         relights the grid from M for a new light (27 floats)
-//   setRotor(w, x, y, z)                    relights the grid from M for the light turned by a
-//                                           cgaprt rotor (z-up, web/sh_rotate.mjs), on the CPU
+//   setRotor(w, x, y, z)                    relights the grid from M for the light of setup or
+//                                           setLight turned by a cgaprt rotor (z-up,
+//                                           web/sh_rotate.mjs), on the CPU
 //   floorIrradiance({ rect, size })         three's shader on a white floor seen from above:
 //                                           { irradiance (RGBA float32, pi * pixel), position }
 //   bake({ vertices, normals, albedo, light, options })
@@ -27,6 +27,7 @@
 //                                           (web/probe_bake.mjs) of the given triangles
 import {
 	Color,
+	FloatType,
 	LinearSRGBColorSpace,
 	Mesh,
 	MeshLambertMaterial,
@@ -40,7 +41,6 @@ import {
 	SphericalHarmonics3,
 	WebGLRenderer,
 	WebGLRenderTarget,
-	FloatType,
 } from 'three';
 import { createLightProbeGrid, loadCgaprtProbes, relightProbeGrid } from './cgaprt_probes.mjs';
 import { bakeThreeGrid } from './probe_bake.mjs';
@@ -182,14 +182,12 @@ function floorIrradiance({ rect, size }) {
 }
 
 function bake({ vertices, normals, albedo, light, options }) {
-	const t0 = performance.now();
 	const home = state.grid.parent;
 	state.grid = bakeThreeGrid(renderer, state.probes, { vertices, normals, albedo, light, options });
 	if (home) {
 		home.children.filter((c) => c.isLightProbeGrid).forEach((c) => home.remove(c));
 		home.add(state.grid);
 	}
-	return { seconds: (performance.now() - t0) / 1000 };
 }
 
-window.cgaprtScene = { ready: Promise.resolve(true), setup, render, setLight, setRotor, floorIrradiance, bake };
+window.cgaprtScene = { setup, render, setLight, setRotor, floorIrradiance, bake };

@@ -185,3 +185,96 @@ def test_three_scene_lit_by_our_probes_matches_cgaprt(page, tmp_path):
     assert mean <= 2 and p99 <= 8, (mean, p99)
     assert change > 10  # the check above sees the rotation
     assert not messages, messages
+
+
+SKY = np.zeros((9, 3))  # test_probes.py's sky: radiance 1 + 0.6 z + 0.3 x
+SKY[0] = np.sqrt(4 * np.pi)
+SKY[2] = 0.6 / K1
+SKY[3] = 0.3 / K1
+
+
+@requires_browser
+def test_leak_of_three_shader_and_three_bake(page):
+    """The two rooms of test_no_leak_through_a_thin_wall (the same bake): irradiance on the closed
+    room's floor within one cell of the wall, as a fraction of the lit room's mean floor
+    irradiance, at the pixels of a floor seen from above (each rule's own lit mean): three's
+    shader on our grid, three's own GPU bake, and cgaprt's sampler and plain trilinear."""
+    pg, data, messages = page
+    nx = 8
+    cell = 2.0 / (nx - 0.1)
+    wall = 0.1 * cell
+    v, f, n = rooms([(0.0, 1.0), (1.0 + wall, 2.0 + wall)], 0, h=0.125)
+    grid = bake_probes(
+        v, f, n, bounds=([0, 0, 0], [2 + wall, 1, 1]), resolution=(nx, 4, 4), samples=512,
+        surface_samples=512, bounces=1, albedo=ALBEDO,
+    )  # fmt: skip
+    save_three_probes(data / "rooms.bin", grid)
+    cfg = {
+        "probes": "/data/rooms.bin",
+        "light": to_y_up(SKY).reshape(-1).tolist(),
+        "size": [64, 64],
+        "camera": {"position": [1, 2, 0.5], "target": [1, 0, -0.5], "fov": 50},
+        "albedo": ALBEDO,
+        "floor": [0, -1, 2 + wall, 0],
+        "spheres": [],
+    }
+    pg.evaluate("cfg => window.cgaprtScene.setup(cfg)", cfg)
+    measure = {"rect": [0, -1, 2 + wall, 0], "size": [324, 160]}
+
+    def floor():
+        out = pg.evaluate("m => window.cgaprtScene.floorIrradiance(m)", measure)
+        h, w = out["height"], out["width"]
+        e = _array(out["irradiance"], np.float32, (h, w, 4)).reshape(-1, 4)
+        pos = _array(out["position"], np.float32, (h, w, 4)).reshape(-1, 4)
+        hit = pos[:, 3] == 1
+        return e[hit, 0].astype(np.float64), pos[hit, :3] @ Y_UP_MATRIX
+
+    e_ours, pos = floor()
+    x, y = pos[:, 0], pos[:, 1]
+    lit = (x >= 0.05) & (x <= 0.95) & (y >= 0.05) & (y <= 0.95)
+    dark = (x >= 1 + wall + 0.005) & (x <= 1 + wall + cell) & (y >= 0.05) & (y <= 0.95)
+    assert lit.sum() > 1000 and dark.sum() > 200
+
+    def ratio(e):
+        return e[dark].max() / e[lit].mean()
+
+    up = np.tile([0, 0, 1.0], (len(pos), 1))
+    rad = relight(grid, SKY)
+    weighted = probe_irradiance(grid, pos, up, radiance=rad)[:, 0]
+    plain = probe_irradiance(grid, pos, up, radiance=rad, rule="trilinear")[:, 0]
+    # three's rule in Python: the offset is spacing_z / 2 = min(spacing) / 2 for these normals
+    three_rule = probe_irradiance(grid, pos, up, radiance=rad, rule="trilinear", normal_bias=0.5)
+    scale = e_ours[lit].mean()
+    np.testing.assert_allclose(e_ours, three_rule[:, 0], rtol=0, atol=2e-3 * scale)
+
+    vertices = v[f].reshape(-1, 3) @ Y_UP_MATRIX.T
+    normals = n[f].reshape(-1, 3) @ Y_UP_MATRIX.T
+    rows = {
+        "cgaprt weighted sampler": weighted,
+        "cgaprt plain trilinear": plain,
+        "three's shader on our grid": e_ours,
+    }
+    vertices = v[f].reshape(-1, 3) @ Y_UP_MATRIX.T
+    normals = n[f].reshape(-1, 3) @ Y_UP_MATRIX.T
+    for size in (8, 32):  # three's default cube map size, and finer
+        bake = {
+            "vertices": vertices.ravel().tolist(),
+            "normals": normals.ravel().tolist(),
+            "albedo": ALBEDO,
+            "light": to_y_up(SKY).reshape(-1).tolist(),
+            "options": {"cubemapSize": size, "near": 0.005, "far": 100, "bounces": 2},
+        }
+        pg.evaluate("b => window.cgaprtScene.bake(b)", bake)
+        rows[f"three's GPU bake, {size}^2 cube faces"], pos_three = floor()
+        np.testing.assert_array_equal(pos_three, pos)
+    for name, e in rows.items():
+        mean = e[dark].mean() / e[lit].mean()
+        print(f"{name}: leak {ratio(e):.4f} (mean {mean:.4f}), lit mean {e[lit].mean():.4f}")
+    print(f"{lit.sum()} lit, {dark.sum()} dark pixels")
+    baked = [e for name, e in rows.items() if "bake" in name]
+    assert ratio(weighted) <= 0.02
+    # three's bake sees the same light through the opening: the lit floors agree
+    for e in baked:
+        np.testing.assert_allclose(e[lit].mean(), e_ours[lit].mean(), rtol=0.1)
+    assert min(ratio(e) for e in [e_ours, *baked]) > 0.1  # three's shader reads through the wall
+    assert not messages, messages
