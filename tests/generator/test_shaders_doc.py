@@ -12,6 +12,7 @@ import cgaprt
 import numpy as np
 import pytest
 from cgaprt.generator import PACKAGE
+from chromium import CHROMIUM, WEBGPU_FLAGS, sync_playwright
 from conftest import REPO
 from node_tools import WEB, requires_node
 from sh_reference import random_directions
@@ -123,31 +124,19 @@ def test_hlsl_include_equals_cpp(device, tmp_path):
     np.testing.assert_allclose(got, want, atol=1e-5, rtol=0)
 
 
-CHROMIUM_FLAGS = [
-    "--no-sandbox",
-    "--enable-unsafe-webgpu",
-    "--enable-unsafe-swiftshader",
-    "--use-angle=swiftshader",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
-
-
 def test_webgpu_js_dispatch_in_chromium(tmp_path):
     """The JavaScript block in headless Chromium's WebGPU (SwiftShader) == cgaprt.sh_eval."""
-    chromium = shutil.which("chromium")
-    if chromium is None:
+    if CHROMIUM is None:
         pytest.skip("Debian's chromium is not installed (apt-packages.txt)")
-    sync_playwright = pytest.importorskip("playwright.sync_api").sync_playwright
+    if sync_playwright is None:
+        pytest.skip("the playwright package is not installed (scripts/install-debian.sh)")
     (js,) = [b for b in blocks("js") if "async function cgaprtShEval3" in b]
     text = (PACKAGE / "wgsl" / "sh_eval.wgsl").read_text()
     d = random_directions(1_000, seed=9).astype(np.float32)
     page_file = tmp_path / "page.html"  # a file: page is a secure context (navigator.gpu)
     page_file.write_text("<!doctype html><title>cgaprt</title>")
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_FLAGS, headless=True)
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=WEBGPU_FLAGS, headless=True)
         try:
             page = browser.new_page()
             page.goto(page_file.as_uri())

@@ -5,7 +5,6 @@ llvmpipe) for the same camera, light, rotors and display transform."""
 import base64
 import io
 import json
-import shutil
 
 import cgaprt
 import numpy as np
@@ -13,33 +12,10 @@ import pytest
 from cgaprt.core.rotor import Rotor
 from cgaprt.render import renderer as render
 from cgaprt.render.viewer import ViewerServer
+from chromium import CHROMIUM, FLAGS, requires_browser, sync_playwright
 from conftest import cli_process
 
-CHROMIUM = shutil.which("chromium")
-FLAGS = [
-    "--no-sandbox",
-    "--use-angle=swiftshader",
-    "--enable-unsafe-swiftshader",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
 SIZE = (320, 240)
-
-
-def _playwright():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        return None
-    return sync_playwright
-
-
-requires_browser = pytest.mark.skipif(
-    CHROMIUM is None or _playwright() is None,
-    reason="needs Debian's chromium and the playwright package (scripts/install-debian.sh)",
-)
 
 
 @pytest.fixture(scope="module")
@@ -108,7 +84,6 @@ class Page:
 
 @pytest.fixture(scope="module")
 def viewer(scene):
-    sync_playwright = _playwright()
     server = ViewerServer(scene, port=0, size=SIZE, background="flat").start()
     messages = []
     with sync_playwright() as p:

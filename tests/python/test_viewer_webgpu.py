@@ -9,39 +9,16 @@ the llvmpipe OpenGL contexts of later tests are not affected (tests/conftest.py)
 import base64
 import io
 import json
-import shutil
 
 import numpy as np
 import pytest
 from cgaprt.core.rotor import Rotor
 from cgaprt.render.viewer import ViewerApp, ViewerServer
+from chromium import CHROMIUM, WEBGPU_FLAGS, sync_playwright
 from conftest import cli_process
 
-CHROMIUM = shutil.which("chromium")
-# tests/generator/test_shaders_doc.py's WebGPU flags, plus Vulkan on SwiftShader: without the last
-# two, the first getCurrentTexture() of a WebGPU canvas loses the device (compute alone works).
-FLAGS = [
-    "--no-sandbox",
-    "--enable-unsafe-webgpu",
-    "--enable-unsafe-swiftshader",
-    "--use-angle=swiftshader",
-    "--enable-features=Vulkan",
-    "--use-vulkan=swiftshader",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
 SIZE = (320, 240)
 FLAT = np.round(255 * np.array([0.18, 0.18, 0.2]) ** (1 / 2.4) * 1.055 - 0.055 * 255)
-
-
-def _playwright():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        return None
-    return sync_playwright
 
 
 def _rotor(axis, degrees):
@@ -96,13 +73,12 @@ class Page:
 
 @pytest.fixture(scope="module")
 def browser():
-    sync_playwright = _playwright()
     if CHROMIUM is None or sync_playwright is None:
         pytest.skip(
             "needs Debian's chromium and the playwright package (scripts/install-debian.sh)"
         )
     with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
+        b = p.chromium.launch(executable_path=CHROMIUM, args=WEBGPU_FLAGS, headless=True)
         yield b
         b.close()
 
