@@ -8,7 +8,6 @@ our grid and three's own GPU bake leak through the wall (the numbers of docs/pro
 import base64
 import functools
 import http.server
-import shutil
 import threading
 
 import cgaprt
@@ -19,37 +18,19 @@ from cgaprt.io.engine_formats import to_y_up
 from cgaprt.prt.probes import bake_probes, relight
 from cgaprt.render.probe_sampler import probe_irradiance
 from cgaprt.render.probe_web import save_three_probes
+from chromium import CHROMIUM, FLAGS, requires_browser, sync_playwright
 from node_tools import WEB
 from probe_scenes import rooms
 
 pytest.importorskip("embreex")
 
-CHROMIUM = shutil.which("chromium")
-FLAGS = [
-    "--no-sandbox",
-    "--use-angle=swiftshader",
-    "--enable-unsafe-swiftshader",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
 K1 = np.sqrt(3 / (4 * np.pi))
 ALBEDO = 0.5
 ROTOR = cgaprt.Rotor.from_axis_angle((1.0, 0.5, 0.3), 70, degrees=True)
 
 
-def _playwright():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        return None
-    return sync_playwright
-
-
-requires_browser = pytest.mark.skipif(
-    CHROMIUM is None or _playwright() is None or not (WEB / "node_modules" / "three").is_dir(),
-    reason="needs Debian's chromium, the playwright package and `npm ci` in web/",
+requires_web = pytest.mark.skipif(
+    not (WEB / "node_modules" / "three").is_dir(), reason="needs `npm ci` in web/ (three.js)"
 )
 
 
@@ -81,7 +62,7 @@ def page(tmp_path_factory):
     httpd.data = data
     threading.Thread(target=httpd.serve_forever, daemon=True).start()
     messages = []
-    with _playwright()() as p:
+    with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
         pg = browser.new_page()
         pg.on(
@@ -137,6 +118,7 @@ def _close(got, want):
 
 
 @requires_browser
+@requires_web
 def test_three_scene_lit_by_our_probes_matches_cgaprt(page, tmp_path):
     pg, data, messages = page
     v, f, n = rooms([(0.0, 1.0)], 0, h=0.25, objects=[([0.5, 0.25, 0], [0.75, 0.5, 0.25])])
@@ -194,6 +176,7 @@ SKY[3] = 0.3 / K1
 
 
 @requires_browser
+@requires_web
 def test_leak_of_three_shader_and_three_bake(page):
     """The two rooms of test_no_leak_through_a_thin_wall (the same bake): irradiance on the closed
     room's floor within one cell of the wall, as a fraction of the lit room's mean floor
