@@ -11,6 +11,11 @@
 // (default cgaprt_sh3, the function of that band count), CGAPRT_PROBE_BINDING (first of three
 // storage-buffer bindings, default 2).
 //
+// GLSL ES 3.00 (WebGL2, no storage buffers): define CGAPRT_PROBE_TEXTURES and the same three
+// arrays are float textures instead, element i at texel (i % W, i / W), W =
+// CGAPRT_PROBE_TEXTURE_WIDTH (default 1024): u_probe_radiance_tex (RGB per probe and coefficient, p * n^2 + k),
+// u_probe_info_tex (RGBA per probe), u_probe_depth_tex (RG per probe and depth texel).
+//
 // Buffers, probe p = (ix * ny + iy) * nz + iz (the .npz's C order):
 //   radiance: the relit radiance SH, cgaprt.prt.probes.relight(grid, R L) as float32, index
 //             (p * n^2 + k) * 3 + channel;
@@ -32,6 +37,24 @@
 #endif
 #define CGAPRT_PROBE_COEFFS (CGAPRT_PROBE_BANDS * CGAPRT_PROBE_BANDS)
 
+#ifdef CGAPRT_PROBE_TEXTURES
+#ifndef CGAPRT_PROBE_TEXTURE_WIDTH
+#define CGAPRT_PROBE_TEXTURE_WIDTH 1024
+#endif
+uniform highp sampler2D u_probe_radiance_tex;
+uniform highp sampler2D u_probe_info_tex;
+uniform highp sampler2D u_probe_depth_tex;
+ivec2 cgaprt_probe_texel(int i) {
+    return ivec2(i % CGAPRT_PROBE_TEXTURE_WIDTH, i / CGAPRT_PROBE_TEXTURE_WIDTH);
+}
+vec3 cgaprt_probe_radiance_of(int i) {  // i = p * n^2 + k
+    return texelFetch(u_probe_radiance_tex, cgaprt_probe_texel(i), 0).rgb;
+}
+vec4 cgaprt_probe_info_of(int p) { return texelFetch(u_probe_info_tex, cgaprt_probe_texel(p), 0); }
+vec2 cgaprt_probe_depth_of(int i) {
+    return texelFetch(u_probe_depth_tex, cgaprt_probe_texel(i), 0).rg;
+}
+#else
 layout(std430, binding = CGAPRT_PROBE_BINDING) readonly buffer CgaprtProbeRadiance {
     float cgaprt_probe_radiance[];
 };
@@ -41,6 +64,13 @@ layout(std430, binding = CGAPRT_PROBE_BINDING + 1) readonly buffer CgaprtProbeIn
 layout(std430, binding = CGAPRT_PROBE_BINDING + 2) readonly buffer CgaprtProbeDepth {
     vec2 cgaprt_probe_depth[];
 };
+vec3 cgaprt_probe_radiance_of(int i) {  // i = p * n^2 + k
+    return vec3(cgaprt_probe_radiance[3 * i], cgaprt_probe_radiance[3 * i + 1],
+                cgaprt_probe_radiance[3 * i + 2]);
+}
+vec4 cgaprt_probe_info_of(int p) { return cgaprt_probe_info[p]; }
+vec2 cgaprt_probe_depth_of(int i) { return cgaprt_probe_depth[i]; }
+#endif
 
 uniform vec3 u_probe_origin;
 uniform vec3 u_probe_spacing;
@@ -86,14 +116,11 @@ vec3 cgaprt_probe_irradiance(vec3 x, vec3 n, bool weighted) {
         float tri = t3.x * t3.y * t3.z;
         int p = (idx.x * res.y + idx.y) * res.z + idx.z;
         vec3 e = vec3(0.0);
-        for (int k = 0; k < CGAPRT_PROBE_COEFFS; ++k) {
-            int b = (p * CGAPRT_PROBE_COEFFS + k) * 3;
-            e += sh[k] * vec3(cgaprt_probe_radiance[b], cgaprt_probe_radiance[b + 1],
-                              cgaprt_probe_radiance[b + 2]);
-        }
+        for (int k = 0; k < CGAPRT_PROBE_COEFFS; ++k)
+            e += sh[k] * cgaprt_probe_radiance_of(p * CGAPRT_PROBE_COEFFS + k);
         sum_tri += tri * e;
         if (!weighted) continue;
-        vec4 info = cgaprt_probe_info[p];
+        vec4 info = cgaprt_probe_info_of(p);
         vec3 probe = u_probe_origin + (vec3(idx) + 0.5) * u_probe_spacing + info.xyz;
         vec3 to_probe = probe - xb;
         float r = length(to_probe);
@@ -101,7 +128,7 @@ vec3 cgaprt_probe_irradiance(vec3 x, vec3 n, bool weighted) {
         float side = max(0.0, dot(dir, n)) + u_probe_side_floor;
         side *= side;
         int texel = cgaprt_probe_octahedral_texel(r > 1e-12 ? -dir : vec3(0.0, 0.0, 1.0), dres);
-        vec2 moments = cgaprt_probe_depth[p * dres * dres + texel];
+        vec2 moments = cgaprt_probe_depth_of(p * dres * dres + texel);
         float var = max(moments.y, 1e-8);
         float d = max(r - moments.x, 0.0);
         float cheb = var / (var + d * d);
