@@ -1,12 +1,15 @@
 """Transfer vectors and their file format.
 
-A :class:`Transfer` is the result of a bake: ``coeffs`` (V, n^2) float32 in the SH convention of
-``info["cs_phase"]`` plus the metadata dict ``info``. Shading is ``rgb_v = sum_i T_v[i] L[i]`` (see
+A :class:`Transfer` is the result of a bake: ``coeffs`` (V, n^2) float32, or (V, n^2, 3) for a
+coloured albedo (cgaprt.prt.colour), in the SH convention of ``info["cs_phase"]`` plus the metadata
+dict ``info``. Shading is ``rgb_v = sum_i T_v[i] L[i]`` (see
 cgaprt.prt.shading); the albedo and the Lambert 1/pi are inside T.
 
 File format (``.npz``, format_version 1; a plain numpy archive, ``np.load(path)`` reads it):
 
-- ``transfer``: (V, n^2) float32, row v = vertex v of the mesh, column i = SH index l(l+1)+m.
+- ``transfer``: (V, n^2) float32, row v = vertex v of the mesh, column i = SH index l(l+1)+m; or
+  (V, n^2, 3) when metadata ``channels`` is 3: ``[v, i, c]`` is channel c (R, G, B), the order
+  also written as metadata ``layout``. ``channels`` absent means 1.
 - ``metadata``: 0-d unicode array holding a JSON object with at least
   ``format`` ("cgaprt-transfer"), ``format_version`` (1), ``bands``, ``cs_phase`` (false: no
   Condon-Shortley phase), ``mesh_hash`` and ``vertex_count`` (what loading and shading need);
@@ -19,7 +22,8 @@ File format (``.npz``, format_version 1; a plain numpy archive, ``np.load(path)`
   baked mesh's file was y-up and was turned into the z-up light frame first (``cgaprt bake --up
   y`` or ``load_mesh(path, up="y")``; absent means "z"). ``mesh_hash`` is cgaprt.mesh_hash of the
   mesh as baked (z-up).
-- ``albedo``: (V,) float32, only when the bake used a per-vertex albedo.
+- ``albedo``: (V,) float32, or (V, 3) for an RGB transfer, only when the bake used a per-vertex
+  albedo.
 
 Files are written atomically: a temporary file in the same directory, fsynced, then renamed over
 the target, so a crash or a cancelled bake never leaves a partial file.
@@ -48,6 +52,7 @@ FORMAT_VERSION = 1
 # What loading and shading need: the SH layout and sign convention, and which mesh the rows belong
 # to. The bake's provenance (mode, samples, seed, bounces, albedo, ...) is written by bake, not
 # required.
+RGB_LAYOUT = "(V, n^2, 3): vertex, SH index l(l+1)+m, channel R G B"
 _REQUIRED = ("format", "format_version", "bands", "cs_phase", "mesh_hash", "vertex_count")
 
 
@@ -55,13 +60,18 @@ _REQUIRED = ("format", "format_version", "bands", "cs_phase", "mesh_hash", "vert
 class Transfer:
     """Per-vertex transfer vectors with their metadata (see the module docstring for ``info``)."""
 
-    coeffs: np.ndarray  # (V, n^2) float32
+    coeffs: np.ndarray  # (V, n^2) float32, or (V, n^2, 3) RGB
     info: dict = field(default_factory=dict)
-    albedo: np.ndarray | None = None  # (V,) when baked with a per-vertex albedo
+    albedo: np.ndarray | None = None  # (V,) or RGB (V, 3) when baked with a per-vertex albedo
 
     @property
     def bands(self) -> int:
         return bands_from_count(self.coeffs.shape[1], "transfer")
+
+    @property
+    def channels(self) -> int:
+        """1, or 3 for an RGB transfer (coeffs (V, n^2, 3))."""
+        return 3 if self.coeffs.ndim == 3 else 1
 
     @property
     def cs_phase(self) -> bool:
@@ -108,8 +118,15 @@ def save_transfer(path, transfer, info: dict | None = None, mesh=None) -> Path:
         if isinstance(mesh, Mesh):
             meta.setdefault("mesh_up", mesh.up)
     coeffs = np.ascontiguousarray(coeffs, dtype=np.float32)
-    if coeffs.ndim != 2:
-        raise ValueError(f"transfer: expected shape (V, n^2), got {coeffs.shape}")
+    if not (coeffs.ndim == 2 or (coeffs.ndim == 3 and coeffs.shape[2] == 3)):
+        raise ValueError(f"transfer: expected shape (V, n^2) or (V, n^2, 3), got {coeffs.shape}")
+    channels = 3 if coeffs.ndim == 3 else 1
+    if meta.setdefault("channels", channels) != channels:
+        raise ValueError(
+            f"info: says channels={meta['channels']} but the transfer is {coeffs.shape}"
+        )
+    if channels == 3:
+        meta.setdefault("layout", RGB_LAYOUT)
     bands = bands_from_count(coeffs.shape[1], "transfer")
     meta.setdefault("format", FORMAT)
     meta.setdefault("format_version", FORMAT_VERSION)
@@ -252,10 +269,20 @@ def load_transfer(path, mesh=None) -> Transfer:
             raise ValueError(
                 f"{path}: metadata {key} must be a non-negative integer, got {meta[key]!r}"
             )
-    if coeffs.ndim != 2 or coeffs.shape != (meta["vertex_count"], meta["bands"] ** 2):
+    channels = meta.get("channels", 1)
+    if channels not in (1, 3) or isinstance(channels, bool):
+        raise ValueError(f"{path}: metadata channels must be 1 or 3, got {channels!r}")
+    shape = (meta["vertex_count"], meta["bands"] ** 2) + ((3,) if channels == 3 else ())
+    if coeffs.shape != shape:
         raise ValueError(
             f"{path}: transfer array {coeffs.shape} does not match its metadata "
-            f"(vertex_count={meta['vertex_count']}, bands={meta['bands']})"
+            f"(vertex_count={meta['vertex_count']}, bands={meta['bands']}, channels={channels})"
+        )
+    if channels == 3 and meta.get("layout", RGB_LAYOUT) != RGB_LAYOUT:
+        raise ValueError(f"{path}: metadata layout {meta.get('layout')!r} is not {RGB_LAYOUT!r}")
+    if albedo is not None and albedo.shape != shape[:1] + shape[2:]:
+        raise ValueError(
+            f"{path}: albedo array {albedo.shape} does not match the transfer {coeffs.shape}"
         )
     if mesh is not None:
         if isinstance(mesh, Mesh):

@@ -46,6 +46,7 @@ from ..core.conventions import SH_BASIS
 from ..io.mesh import Mesh, as_mesh_arrays, mesh_hash
 from ..io.mesh_checks import prepare
 from ..io.transfer import FORMAT, FORMAT_VERSION, Transfer, save_transfer
+from . import colour
 from .cluster import bake_on_cluster
 from .progress import progress_bar
 
@@ -126,7 +127,9 @@ def bake(
     bands: SH bands (n^2 coefficients). mode: "unshadowed" | "shadowed" (default, as the CLI) |
     "interreflected".
     samples: stratified sphere samples (rays per vertex ~ samples / 2). bounces: interreflected
-    only (0 = shadowed). albedo: a number or a (V,) array (>= 0; < 1 for convergence of bounces).
+    only (0 = shadowed). albedo: a number or a (V,) array (>= 0; < 1 for convergence of bounces),
+    or an RGB (3,) or (V, 3) array: unless grey (cgaprt.prt.colour) the transfer is then
+    (V, n^2, 3), one transfer per channel.
     seed: the sample set's seed. progress: True for a tqdm bar (on a terminal only), False/None, or
     a callable
     ``f(done, total)`` whose False return cancels (raises BakeCancelled); Ctrl-C cancels too
@@ -150,8 +153,9 @@ def bake(
     ray
     origins, winding fixed, zero or flipped normals recomputed), False the mesh as given.
 
-    Returns the (V, n^2) float32 array, or with ``return_info=True`` a cgaprt.Transfer whose
-    ``info`` dict holds the metadata written to transfer files (cgaprt.io.transfer).
+    Returns the (V, n^2) (or RGB (V, n^2, 3)) float32 array, or with ``return_info=True`` a
+    cgaprt.Transfer whose ``info`` dict holds the metadata written to transfer files
+    (cgaprt.io.transfer).
     """
     parts = vertices.parts if isinstance(vertices, Mesh) else ()
     mesh_up = vertices.up if isinstance(vertices, Mesh) else "z"
@@ -167,24 +171,19 @@ def bake(
     threads = validate.threads(threads)
     cs_phase = validate.flag("cs_phase", cs_phase)
     repair = validate.flag("repair", repair)
+    albedo_arg, albedo_array, rgb = colour.albedo_argument(albedo, v.shape[0])
     buffers = 3 if mode == "interreflected" else 1  # the result, and two passes while bouncing
+    buffers *= 1 if rgb is None else 3
     validate.memory(
         "bake",
         v.shape[0] * bands * bands * 4 * buffers + samples * (bands * bands + 4) * 4,
         f"the transfer of {v.shape[0]} vertices at {bands} bands with {samples} samples",
     )
-    if np.ndim(albedo) == 0:
-        albedo_arg = float(albedo)
-        albedo_array = None
-        if not np.isfinite(albedo_arg) or albedo_arg < 0:
-            raise ValueError(f"albedo: must be finite and >= 0, got {albedo}")
-    else:
-        albedo_array = np.ascontiguousarray(albedo, dtype=np.float32)
-        if albedo_array.shape != (v.shape[0],):
-            raise ValueError(
-                f"albedo: expected a number or shape ({v.shape[0]},), got {albedo_array.shape}"
-            )
-        albedo_arg = albedo_array
+    if rgb is not None and scheduler is not None:
+        raise ValueError(
+            "albedo: a coloured (RGB) albedo bakes locally only; give scheduler=None or a grey "
+            "albedo"
+        )
     offset = -1.0 if ray_offset is None else float(ray_offset)
     if ray_offset is not None and not (np.isfinite(offset) and offset >= 0):
         raise ValueError(f"ray_offset: must be finite and >= 0, got {ray_offset}")
@@ -210,6 +209,27 @@ def bake(
             chunk_size=chunk_size,
             progress=progress,
         )
+    elif rgb is not None:
+        callback, bar = _progress_callback(progress, mode)
+        try:
+            coeffs, stats = colour.bake_rgb(
+                prepared,
+                rgb,
+                bands=bands,
+                cs_phase=bool(cs_phase),
+                mode=mode,
+                samples=samples,
+                seed=seed,
+                bounces=bounces,
+                ray_offset=offset,
+                threads=int(threads),
+                ray_query=ray_query,
+                progress=callback,
+                progress_interval=int(progress_interval),
+            )
+        finally:
+            if bar is not None:
+                bar.close()
     else:
         callback, bar = _progress_callback(progress, mode)
         try:
@@ -232,7 +252,7 @@ def bake(
             if bar is not None:
                 bar.close()
     if not np.all(np.isfinite(coeffs)):  # e.g. an albedo so large that the bounces overflow float32
-        bad = int(np.count_nonzero(~np.isfinite(coeffs).all(axis=1)))
+        bad = int(np.count_nonzero(~np.isfinite(coeffs.reshape(len(coeffs), -1)).all(axis=1)))
         raise ValueError(
             f"bake: the transfer of {bad} vertices is not finite (NaN or infinite; "
             f"albedo={albedo_arg if albedo_array is None else 'per-vertex'}, "
@@ -256,6 +276,7 @@ def bake(
         "seed": seed,
         "bounces": bounces if mode == "interreflected" else 0,
         "albedo": "per-vertex" if albedo_array is not None else albedo_arg,
+        "channels": 1 if rgb is None else 3,
         "mesh_hash": mesh_hash(v, f),
         "vertex_count": int(v.shape[0]),
         "face_count": int(f.shape[0]),
@@ -280,6 +301,8 @@ def bake(
         "scene_build_seconds": float(stats["scene_build_seconds"]),
         "threads": int(stats["threads"]),
     }
+    if rgb is not None:
+        info["layout"] = colour.RGB_LAYOUT
     if "cluster" in stats:  # where it was baked: scheduler, workers, chunking (cgaprt.prt.cluster)
         info["cluster"] = stats["cluster"]
     info["mesh_up"] = (
