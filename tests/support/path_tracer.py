@@ -2,7 +2,8 @@
 trimesh's
 Embree ray caster (embreex), sharing no code with cgaprt's bake.
 
-Model (the one cgaprt's transfer describes): Lambertian surfaces of albedo rho, lit by a distant
+Model (the one cgaprt's transfer describes): Lambertian surfaces of albedo rho (grey, or RGB per
+face: each channel is its own path weight over the same paths), lit by a distant
 light
 of radiance L(w); the exit radiance at a point x with shading normal n is
     L_o(x) = (rho / pi) * integral over n's hemisphere of L_in(x, w) (n . w) dw,
@@ -41,14 +42,17 @@ def trace(
     points,
     point_normals,
     light,
-    albedo: float,
+    albedo,
     bounces: int,
     paths: int,
     seed: int = 0,
     offset: float = 1e-5,
+    point_albedo=None,
 ):
     """Exit radiance at `points` (P, 3) with unit normals (P, 3) under light(w) -> (N,) radiance.
 
+    albedo: a number, or RGB per face (F, 3) (each hit takes its face's); then point_albedo (P, 3)
+    is the albedo at the points and every result gains a last axis of the 3 channels.
     Returns (terms, stderr, back_hits): terms (P, bounces + 1), term k the k-bounce radiance; stderr
     (P, bounces + 1) the standard error of the cumulative sums terms[:, :k + 1].sum(1) over the
     paths."""
@@ -62,8 +66,12 @@ def trace(
     x = np.repeat(np.asarray(points, np.float64), paths, 0)  # every path's current point
     n = np.repeat(np.asarray(point_normals, np.float64), paths, 0)  # its shading normal
     g = n.copy()  # the side its next ray leaves from
-    contrib = np.zeros((count * paths, bounces + 1))
-    weight = np.full(len(x), float(albedo))
+    rgb = np.ndim(albedo) == 2
+    face_albedo = np.asarray(albedo, np.float64) if rgb else np.full((len(faces), 1), albedo)
+    start = np.asarray(point_albedo, np.float64) if rgb else np.full((count, 1), albedo)
+    channels = face_albedo.shape[1]
+    contrib = np.zeros((count * paths, bounces + 1, channels))
+    weight = np.repeat(start, paths, 0)
     active = np.arange(len(x))
     back_hits = 0
     for k in range(bounces + 1):
@@ -73,7 +81,7 @@ def trace(
         )
         escaped = np.ones(len(active), bool)
         escaped[ray] = False
-        contrib[active[escaped], k] = weight[active[escaped]] * light(w[escaped])
+        contrib[active[escaped], k] = weight[active[escaped]] * light(w[escaped])[:, None]
         front = np.einsum("ij,ij->i", face_n[tri], w[ray]) < 0
         back_hits += int((~front).sum())
         ray, tri, loc = ray[front], tri[front], loc[front]
@@ -81,9 +89,12 @@ def trace(
         bary = trimesh.triangles.points_to_barycentric(mesh.triangles[tri], loc)
         ns = np.einsum("ij,ijk->ik", bary, vn[faces[tri]])
         x[nxt], n[nxt], g[nxt] = loc, ns / np.linalg.norm(ns, axis=1, keepdims=True), face_n[tri]
-        weight[nxt] *= albedo
+        weight[nxt] *= face_albedo[tri]
         active = nxt
-    per_path = contrib.reshape(count, paths, bounces + 1)
+    per_path = contrib.reshape(count, paths, bounces + 1, channels)
     cumulative = np.cumsum(per_path, axis=2)
     stderr = cumulative.std(axis=1, ddof=1) / np.sqrt(paths)
-    return per_path.mean(axis=1), stderr, back_hits
+    terms = per_path.mean(axis=1)
+    if not rgb:
+        terms, stderr = terms[..., 0], stderr[..., 0]
+    return terms, stderr, back_hits
