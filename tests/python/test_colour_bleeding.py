@@ -98,3 +98,66 @@ def test_rgb_transfer_file_round_trip(tmp_path):
     back = cgaprt.load_transfer(path, (v, f))
     assert back.channels == 3 and np.array_equal(back.coeffs, t.coeffs)
     assert np.array_equal(back.albedo, albedo) and back.info["layout"].startswith("(V, n^2, 3)")
+
+
+def write_gltf(path, colours=None, factor=None, component=5126):
+    """One triangle; COLOR_0 (float, or normalized UNSIGNED_BYTE with component 5121) and a
+    material baseColorFactor when given."""
+    import base64
+    import json
+
+    pos = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], np.float32).tobytes()
+    attrs, accessors, data = {"POSITION": 0}, [
+        {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+         "min": [0, 0, 0], "max": [1, 1, 0]}
+    ], pos  # fmt: skip
+    views = [{"buffer": 0, "byteOffset": 0, "byteLength": len(pos)}]
+    if colours is not None:
+        c = np.asarray(colours, np.uint8 if component == 5121 else np.float32)
+        raw = c.tobytes() + b"\0" * (-len(c.tobytes()) % 4)
+        views.append({"buffer": 0, "byteOffset": len(data), "byteLength": len(c.tobytes())})
+        acc = {"bufferView": 1, "componentType": component, "count": 3, "type": "VEC3"}
+        if component != 5126:
+            acc["normalized"] = True
+        accessors.append(acc)
+        attrs["COLOR_0"] = 1
+        data += raw
+    prim = {"attributes": attrs}
+    doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+           "nodes": [{"mesh": 0}], "meshes": [{"primitives": [prim]}], "accessors": accessors,
+           "bufferViews": views}  # fmt: skip
+    if factor is not None:
+        prim["material"] = 0
+        doc["materials"] = [{"pbrMetallicRoughness": {"baseColorFactor": factor}}]
+    uri = "data:application/octet-stream;base64," + base64.b64encode(data).decode()
+    doc["buffers"] = [{"byteLength": len(data), "uri": uri}]
+    path.write_text(json.dumps(doc))
+    return path
+
+
+def test_gltf_colours_are_colour_0_times_base_colour_factor(tmp_path):
+    m = cgaprt.load_mesh(
+        write_gltf(
+            tmp_path / "c.gltf", [[255, 0, 0], [0, 255, 0], [0, 0, 51]], [1, 0.5, 1, 1], 5121
+        )
+    )
+    np.testing.assert_allclose(m.colours, [[1, 0, 0], [0, 0.5, 0], [0, 0, 0.2]], atol=1e-6)
+    grey = cgaprt.load_mesh(write_gltf(tmp_path / "g.gltf", factor=[0.4, 0.4, 0.4, 1]))
+    t = cgaprt.bake(grey.vertices, grey.faces, albedo=grey.colours, samples=16, progress=False)
+    assert t.shape == (3, 9)  # a grey file keeps one channel
+    assert cgaprt.load_mesh(write_gltf(tmp_path / "n.gltf")).colours is None
+
+
+@pytest.mark.parametrize(
+    "kw, message",
+    [
+        (dict(colours=[[0, 0, 0], [1.5, 0, 0], [0, 0, 0]]), r"attributes\.COLOR_0: colour 1 of"),
+        (dict(factor=[1, 2, 1, 1]), r"materials\[0\]\.pbrMetallicRoughness\.baseColorFactor: "),
+        (dict(factor=[1, 1, 1]), r"baseColorFactor: expected 4 finite numbers"),
+    ],
+)
+def test_bad_gltf_colours_are_refused_in_one_line(tmp_path, kw, message):
+    path = write_gltf(tmp_path / "bad.gltf", **kw)
+    with pytest.raises(ValueError, match=message) as err:
+        cgaprt.load_mesh(path)
+    assert str(path) in str(err.value) and "\n" not in str(err.value)

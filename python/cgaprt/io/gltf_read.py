@@ -123,6 +123,9 @@ class Instance:
     positions: np.ndarray  # (V, 3) float64
     faces: np.ndarray  # (F, 3) int64
     normals: np.ndarray | None  # (V, 3) float64
+    # (V, 3) float64 linear RGB albedo in [0, 1]: COLOR_0 (alpha dropped) times the material's
+    # baseColorFactor; None when the primitive has neither (baseColorTexture is not read here)
+    colours: np.ndarray | None = None
 
 
 def _memory_limit() -> int:
@@ -796,7 +799,17 @@ def _primitive_plan(d: Document, m: int, k: int, prim: dict):
     if n < 3:
         raise d.error(where, f"{n} vertex references, fewer than one triangle")
     faces = n // 3 if mode == _TRIANGLES else n - 2
-    return mode, attrs["POSITION"], attrs.get("NORMAL"), idx, vcount, faces
+    material = d.ref(prim, "material", where, "materials", required=False)
+    return (
+        mode,
+        attrs["POSITION"],
+        attrs.get("NORMAL"),
+        idx,
+        vcount,
+        faces,
+        attrs.get("COLOR_0"),
+        material,
+    )
 
 
 def _faces(mode: int, flat: np.ndarray) -> np.ndarray:
@@ -807,6 +820,48 @@ def _faces(mode: int, flat: np.ndarray) -> np.ndarray:
         tri[1::2] = tri[1::2, ::-1].copy()
         return tri
     return np.stack([flat[1:-1], flat[2:], np.full(len(flat) - 2, flat[0])], axis=1)  # fan
+
+
+_NORMALIZED_MAX = {_UBYTE: 255.0, _USHORT: 65535.0}
+
+
+def _base_colour(d: Document, material: int) -> np.ndarray:
+    """materials[material].pbrMetallicRoughness.baseColorFactor's RGB (default 1, 1, 1)."""
+    where = f"materials[{material}]"
+    pbr = d.doc["materials"][material].get("pbrMetallicRoughness", {})
+    if not isinstance(pbr, dict):
+        raise d.error(f"{where}.pbrMetallicRoughness", f"expected an object, got {_kind(pbr)}")
+    factor = d.numbers(pbr, "baseColorFactor", f"{where}.pbrMetallicRoughness", 4)
+    if factor is None:
+        return np.ones(3)
+    if not np.all((factor >= 0) & (factor <= 1)):
+        raise d.error(
+            f"{where}.pbrMetallicRoughness.baseColorFactor",
+            f"{factor.tolist()} is outside [0, 1]",
+        )
+    return factor[:3]
+
+
+def _colours(d: Document, where: str, col, material, vcount: int) -> np.ndarray | None:
+    """The primitive's (V, 3) linear albedo (Instance.colours), checked: finite, in [0, 1]."""
+    if col is None and material is None:
+        return None
+    factor = np.ones(3) if material is None else _base_colour(d, material)
+    if col is None:
+        return np.tile(factor, (vcount, 1))
+    acc = d.doc["accessors"][col]
+    c = d.accessor(col)
+    if acc["componentType"] in _NORMALIZED_MAX:  # normalized integers (checked in the plan)
+        c = c.astype(np.float64) / _NORMALIZED_MAX[acc["componentType"]]
+    c = c[:, :3].astype(np.float64)
+    bad = ~(np.isfinite(c) & (c >= 0) & (c <= 1)).all(axis=1)
+    if bad.any():
+        k = int(np.flatnonzero(bad)[0])
+        raise d.error(
+            f"{where}.attributes.COLOR_0",
+            f"colour {k} of accessors[{col}] is {c[k].tolist()}, not finite in [0, 1]",
+        )
+    return c * factor
 
 
 def read_scene(data: bytes, path) -> list[Instance]:
@@ -873,8 +928,8 @@ def read_scene(data: bytes, path) -> list[Instance]:
     data_bytes = 0
     views, acc_list = set(), d.doc.get("accessors", [])
     for m, k in used:
-        _, pos, nor, idx, vcount, _ = plans[m][k]
-        for a in (pos, nor, idx):
+        _, pos, nor, idx, vcount, _, col, _ = plans[m][k]
+        for a in (pos, nor, idx, col):
             if a is None:
                 continue
             acc = acc_list[a]
@@ -907,7 +962,7 @@ def read_scene(data: bytes, path) -> list[Instance]:
     # the data: each used primitive read once, shared by its instances
     geometry = {}
     for m, k in sorted(used):
-        mode, pos, nor, idx, vcount, _ = plans[m][k]
+        mode, pos, nor, idx, vcount, _, col, material = plans[m][k]
         where = f"meshes[{m}].primitives[{k}]"
         v = d.accessor(pos).astype(np.float64)
         if not np.isfinite(v).all():
@@ -936,7 +991,7 @@ def read_scene(data: bytes, path) -> list[Instance]:
                 )
         else:
             flat = np.arange(vcount, dtype=np.int64)
-        geometry[m, k] = (v, _faces(mode, flat), n)
+        geometry[m, k] = (v, _faces(mode, flat), n, _colours(d, where, col, material, vcount))
 
     if dropped:
         listed = ", ".join(f"nodes[{i}] ({names[i]!r})" for i in dropped[:3])

@@ -16,6 +16,11 @@ Vertex normals from the file are kept when trimesh reports them (OBJ ``vn``, PLY
 the glTF file has them (``NORMAL``); otherwise ``normals`` is None and the bake computes
 area-weighted normals.
 
+Colours (``Mesh.colours``, (V, 3) float32 linear RGB in [0, 1], the albedo ``cgaprt bake --albedo
+file`` bakes): glTF ``COLOR_0`` (linear by the specification; alpha dropped) times the primitive's
+material ``baseColorFactor`` (gltf_read); OBJ and PLY 8-bit vertex colours as trimesh reads them,
+sRGB-decoded. A part without colours in a file with some is white; a file with none gives None.
+
 glTF and GLB files are read by cgaprt's own strict and bounded reader (gltf_read: every accessor,
 buffer and node checked, external buffers only from regular files beside the file, sparse
 accessors applied, a memory budget before allocating); trimesh reads OBJ, PLY, STL and OFF.
@@ -107,6 +112,8 @@ class Mesh:
     up: str = (
         "z"  # the file's up axis; "y": vertices and normals were turned z-up (load_mesh(up="y"))
     )
+    # (V, 3) float32 linear RGB albedo in [0, 1] from the file (module docstring), or None
+    colours: np.ndarray | None = None
 
     @property
     def vertex_count(self) -> int:
@@ -271,7 +278,7 @@ def _parts(loaded, merge: bool = False):
         # Normals from the file live in trimesh's cache; a computed fallback would not be the
         # file's.
         n = geom._cache["vertex_normals"] if "vertex_normals" in geom._cache else None
-        return geom.vertices, geom.faces, n, transform, name
+        return geom.vertices, geom.faces, n, transform, name, _vertex_colours(geom)
 
     if isinstance(loaded, trimesh.Trimesh):
         yield arrays(loaded, np.eye(4), None)
@@ -283,6 +290,15 @@ def _parts(loaded, merge: bool = False):
             if isinstance(geom, trimesh.Trimesh):
                 yield arrays(geom, np.asarray(transform, dtype=np.float64), str(node))
         return
+
+
+def _vertex_colours(geom) -> np.ndarray | None:
+    """trimesh's 8-bit vertex colours (OBJ, PLY) as linear RGB: they are display values, so the
+    sRGB transfer function is undone (IEC 61966-2-1)."""
+    if getattr(geom.visual, "kind", None) != "vertex":
+        return None
+    c = np.asarray(geom.visual.vertex_colors, dtype=np.float64)[:, :3] / 255.0
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
 
 
 def _trimesh_parts(path: Path, fh: io.BytesIO, file_type: str) -> list:
@@ -299,7 +315,7 @@ def _trimesh_parts(path: Path, fh: io.BytesIO, file_type: str) -> list:
 
 def _gltf_parts(path: Path, fh: io.BytesIO) -> list:
     return [
-        (g.positions, g.faces, g.normals, g.matrix, g.name)
+        (g.positions, g.faces, g.normals, g.matrix, g.name, g.colours)
         for g in gltf_read.read_scene(fh.getvalue(), path)
     ]
 
@@ -369,9 +385,9 @@ def load_mesh(path, up: str | None = None) -> Mesh:
         parts_in = _gltf_parts(path, fh)
     else:
         parts_in = _trimesh_parts(path, fh, file_type)
-    vs, fs, ns, parts = [], [], [], []
+    vs, fs, ns, cs, parts = [], [], [], [], []
     offset = face_offset = 0
-    for geom_v, geom_f, geom_n, transform, name in parts_in:
+    for geom_v, geom_f, geom_n, transform, name, geom_c in parts_in:
         v = np.asarray(geom_v, dtype=np.float64)
         f = np.asarray(geom_f)
         _check_geometry(path, v, f)
@@ -387,6 +403,7 @@ def load_mesh(path, up: str | None = None) -> Mesh:
             n = np.asarray(geom_n, dtype=np.float64)
             n = n @ np.linalg.inv(transform[:3, :3])  # normals transform by the inverse transpose
         vs.append(v)
+        cs.append(geom_c)
         fs.append(np.asarray(f, dtype=np.int64) + offset)
         ns.append(n)
         if name is not None:
@@ -409,6 +426,10 @@ def load_mesh(path, up: str | None = None) -> Mesh:
     normals = None
     if all(n is not None and len(n) == len(v) for n, v in zip(ns, vs)):
         normals = np.ascontiguousarray(np.concatenate(ns), dtype=np.float32)
+    colours = None
+    if any(c is not None for c in cs):  # a part without colours is white (glTF's default)
+        colours = np.concatenate([np.ones((len(v), 3)) if c is None else c for c, v in zip(cs, vs)])
+        colours = np.ascontiguousarray(colours, dtype=np.float32)
     vertices = np.ascontiguousarray(np.concatenate(vs), dtype=np.float32)
     if up == "y":
         vertices = np.ascontiguousarray(z_up_from_y_up(vertices))
@@ -420,4 +441,5 @@ def load_mesh(path, up: str | None = None) -> Mesh:
         source=str(path),
         parts=tuple(parts),
         up=up,
+        colours=colours,
     )
