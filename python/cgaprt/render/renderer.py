@@ -265,11 +265,20 @@ def render_prt(
     """Render PRT exit radiance c_v = sum_i transfer[v, i] * light[i] (RGB) per vertex,
     interpolated.
 
-    vertices (V, 3), faces (F, 3), transfer (V, n^2), light (n^2, 3) or (n^2,) (same cs_phase as
-    the transfer). Returns linear RGBA float32 (H, W, 4), alpha = coverage."""
+    vertices (V, 3), faces (F, 3), transfer (V, n^2) or RGB (V, n^2, 3), light (n^2, 3) or
+    (n^2,) (same cs_phase as the transfer). Returns linear RGBA float32 (H, W, 4), alpha =
+    coverage."""
     v, f = _gl_buffers(vertices, faces)
     size = _check_size(size)
     t = np.asarray(transfer, dtype=np.float32)
+    if t.ndim == 3 and t.shape[0] == v.shape[0] and t.shape[2] == 3:
+        # RGB transfer (V, n^2, 3): shaded per channel on the CPU (cgaprt.shade), then drawn
+        from ..prt.shading import shade
+
+        lt = np.asarray(light, dtype=np.float64)
+        if lt.shape not in ((t.shape[1], 3), (t.shape[1],)):
+            raise ValueError(f"light must have shape ({t.shape[1]}, 3), got {lt.shape}")
+        return render_colors(vertices, faces, shade(t, lt), size, camera, **frame_kw)
     if t.ndim != 2 or t.shape[0] != v.shape[0]:
         raise ValueError(f"transfer must have shape (V={v.shape[0]}, n^2), got {t.shape}")
     lt = np.asarray(light, dtype=np.float64)
