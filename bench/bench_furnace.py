@@ -9,11 +9,14 @@ For each mesh: shading statistics over the vertices faces use (mean, minimum, 0.
 percentiles, counts below 0.95 and 0.9, vertices with an all-zero transfer), for the repaired bake
 (the default) and with repair=False, the direct (shadowed) term's minimum, the bake's mesh checks,
 and for albedo rho the bake's and the path tracer's mean over `--pt-vertices` random vertices with
-the path tracer's standard error. Meshes of at most `--bounces16-limit` vertices are also baked with
-16 bounces (what 8 bounces leave in deep creases). Meshes above `--full-limit` vertices (the
-full-resolution dragon) get the default bake's statistics only.
+the path tracer's standard error. The same bake's running sums after each of `--bounces` (16 and
+512 by default) give those bounce counts' statistics: deep creases need 16, the dragon's two nearly
+closed pockets (about 0.1% of directions leave them) hundreds; later bounces gather from the first's
+kept hits, so they cost little. Meshes above `--full-limit` vertices (the full-resolution dragon)
+get these statistics only, with `--full-samples` samples.
 
 Usage: python bench/bench_furnace.py [--meshes spot bunny dragon_res4 ...] [--albedo 0.5]
+       [--bounces 16 512] [--full-samples 256]
        [--json out.json [--update]] [--markdown out.md]
 Prints JSON on stdout (or into --json; --update keeps that file's other meshes). --markdown writes
 the table docs/benchmarks.md shows (bench/tables.py block "furnace"). Meshes are read from the data
@@ -33,7 +36,7 @@ import cgaprt
 import numpy as np
 from cgaprt import _core
 from cgaprt.apps.reproduce import default_data_dir
-from cgaprt.io.mesh_checks import surface_checks
+from cgaprt.io.mesh_checks import prepare, surface_checks
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "support"))
 from path_tracer import trace  # noqa: E402
@@ -63,24 +66,51 @@ def stats(shaded: np.ndarray, coeffs: np.ndarray) -> dict:
     }
 
 
+def bounce_series(mesh, samples: int, counts: list[int]) -> dict:
+    """{count: (seconds, transfer after `count` bounces)} from one albedo-1 bake: its passes run
+    one by one (cgaprt.cluster's BakeContext) and summed in float32 in bake_transfer's order."""
+    _, pm = prepare(mesh.vertices, mesh.faces, mesh.normals)
+    ctx = _core.BakeContext(
+        pm, bands=BAKE["bands"], cs_phase=False, mode="interreflected", samples=samples, seed=0,
+        bounces=max(counts), albedo=1.0, ray_offset=-1.0, threads=0, ray_query="stream",
+    )  # fmt: skip
+    t0 = time.perf_counter()
+    prev, _ = ctx.direct(0, ctx.vertex_count)
+    total, out = prev.copy(), {}
+    for b in range(1, max(counts) + 1):
+        prev, _ = ctx.bounce(0, ctx.vertex_count, prev)
+        total += prev
+        if b in counts:
+            out[b] = (time.perf_counter() - t0, total.copy())
+    return out
+
+
 def furnace(
-    mesh, albedo: float, pt_vertices: int, pt_paths: int, bounces16: bool = True, full: bool = True
+    mesh, albedo: float, pt_vertices: int, pt_paths: int, bounces: list[int], full: bool, samples
 ) -> dict:
     used = np.zeros(mesh.vertex_count, bool)
     used[mesh.faces.ravel()] = True
     out = {"vertices": mesh.vertex_count, "face_used_vertices": int(used.sum())}
+    bake = {**BAKE, "samples": samples}
     t0 = time.perf_counter()
-    tr = cgaprt.bake(mesh, albedo=1.0, return_info=True, **BAKE)
+    tr = cgaprt.bake(mesh, albedo=1.0, return_info=True, **bake)
     out["bake_seconds"] = time.perf_counter() - t0
+    out["samples"] = samples
     out["mesh_checks"] = {
         k: tr.info[k] for k in ("normals", "degenerate_faces", "vertices_without_normal")
     }
     out["mesh_checks"].update(tr.info["mesh_checks"])
     out["rays"] = tr.info["occlusion_rays"] + tr.info["intersection_rays"]
     out["albedo_1"] = stats(cgaprt.shade(tr.coeffs, FURNACE)[used, 0], tr.coeffs[used])
-    if bounces16:
-        t16 = cgaprt.bake(mesh, albedo=1.0, **{**BAKE, "bounces": 16})
-        out["albedo_1_16_bounces"] = stats(cgaprt.shade(t16, FURNACE)[used, 0], t16[used])
+    series = bounce_series(mesh, samples, sorted({BAKE["bounces"], *bounces}))
+    # the series' 8-bounce sum is the bake's, bit for bit (same passes, same float32 order)
+    out["series_equals_bake"] = bool(np.array_equal(series[BAKE["bounces"]][1], tr.coeffs))
+    for b in bounces:
+        seconds, t = series[b]
+        out[f"albedo_1_{b}_bounces"] = {
+            **stats(cgaprt.shade(t, FURNACE)[used, 0], t[used]),
+            "seconds": seconds,
+        }
     if not full:
         return out
     raw = cgaprt.bake(mesh, albedo=1.0, repair=False, **BAKE)
@@ -130,18 +160,19 @@ def markdown(results: dict) -> str:
         "below 0.9 | zero transfer |",
         "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
-    bakes = [
-        ("albedo_1", "8 bounces"),
-        ("albedo_1_16_bounces", "16 bounces"),
-        ("albedo_1_no_repair", "8 bounces, repair=False"),
-    ]
     for name, r in results["meshes"].items():
+        counts = sorted(int(k.split("_")[2]) for k in r if k.endswith("_bounces"))
+        bakes = [("albedo_1", "8 bounces")]
+        bakes += [(f"albedo_1_{b}_bounces", f"{b} bounces") for b in counts]
+        bakes += [("albedo_1_no_repair", "8 bounces, repair=False")]
+        samples = r.get("samples", BAKE["samples"])
+        note = "" if samples == BAKE["samples"] else f", {samples} samples"
         for key, label in bakes:
             if key not in r:
                 continue
             s = r[key]
             rows.append(
-                f"| {name} | {r['vertices']:,} ({r['face_used_vertices']:,}) | {label} | "
+                f"| {name} | {r['vertices']:,} ({r['face_used_vertices']:,}) | {label}{note} | "
                 f"{s['mean']:.4f} | {s['min']:.3f} | {s['p0.1']:.3f} | {s['p1']:.3f} | "
                 f"{s['below_0.95']:,} | {s['below_0.9']:,} | {s.get('zero_transfer', '–')} |"
             )
@@ -154,8 +185,9 @@ def main(argv=None) -> int:
     ap.add_argument("--albedo", type=float, default=0.5)
     ap.add_argument("--pt-vertices", type=int, default=256)
     ap.add_argument("--pt-paths", type=int, default=4096)
-    ap.add_argument("--bounces16-limit", type=int, default=50_000)
+    ap.add_argument("--bounces", type=int, nargs="+", default=[16, 512])
     ap.add_argument("--full-limit", type=int, default=200_000)
+    ap.add_argument("--full-samples", type=int, default=BAKE["samples"])
     ap.add_argument("--json", type=Path)
     ap.add_argument("--update", action="store_true", help="keep --json's other meshes")
     ap.add_argument("--markdown", type=Path)
@@ -188,13 +220,15 @@ def main(argv=None) -> int:
             print(f"bench_furnace: {path} not found, skipping {name}", file=sys.stderr)
             continue
         mesh = cgaprt.load_mesh(path, up="y")
+        full = mesh.vertex_count <= args.full_limit
         results["meshes"][name] = furnace(
             mesh,
             args.albedo,
             args.pt_vertices,
             args.pt_paths,
-            bounces16=mesh.vertex_count <= args.bounces16_limit,
-            full=mesh.vertex_count <= args.full_limit,
+            bounces=args.bounces,
+            full=full,
+            samples=BAKE["samples"] if full else args.full_samples,
         )
         write(final=False)
     write(final=True)
