@@ -2,12 +2,30 @@
 
 from __future__ import annotations
 
+import argparse
+import math
+
 from ..core import validate
 from ..io.mesh_checks import report_lines
 from ..prt.bake import DEFAULT_BANDS, DEFAULT_BOUNCES, DEFAULT_MODE, DEFAULT_SAMPLES, MODES
 from . import bake_many
 from .args import EPILOG, UP_CHOICES, add_scheduler, bands_arg, check_output, positive_int
-from .inputs import bake_mesh_file
+from .inputs import ALBEDO_FROM_FILE, bake_mesh_file
+
+
+def albedo_arg(text: str):
+    """--albedo: a number, R,G,B (three numbers) or 'file'; each number finite and >= 0."""
+    if text == ALBEDO_FROM_FILE:
+        return text
+    try:
+        values = [float(x) for x in text.split(",")]
+    except ValueError:
+        values = []
+    if len(values) not in (1, 3) or not all(math.isfinite(v) and v >= 0 for v in values):
+        raise argparse.ArgumentTypeError(
+            f"expected a number, R,G,B (each finite and >= 0) or {ALBEDO_FROM_FILE}, got {text!r}"
+        )
+    return values[0] if len(values) == 1 else tuple(values)
 
 
 def cmd_bake(args) -> None:
@@ -30,6 +48,7 @@ def cmd_bake(args) -> None:
         repair=not args.no_repair,
     )
     scene = f", {len(parts)} meshes baked as one scene" if len(parts) > 1 else ""
+    rgb = ", RGB (V, n^2, 3)" if t.coeffs.ndim == 3 else ""
     where = (
         f", on {t.info['cluster']['workers']} workers of {args.scheduler}"
         if "cluster" in t.info
@@ -37,7 +56,7 @@ def cmd_bake(args) -> None:
     )
     print(
         f"wrote {out} ({len(mesh.vertices)} vertices, {args.bands} bands, {args.mode}, up "
-        f"{t.info['mesh_up']}{scene}{where})"
+        f"{t.info['mesh_up']}{rgb}{scene}{where})"
     )
     for line in report_lines(t.info):
         print("  " + line)
@@ -61,7 +80,8 @@ def add_bake(sub) -> None:
         "bake",
         help="bake per-vertex PRT transfer of a mesh (NPZ)",
         epilog=EPILOG,
-        description="Precompute the diffuse transfer matrix (V, n^2) of a mesh (OBJ, PLY, PLY.gz, "
+        description="Precompute the diffuse transfer matrix (V, n^2), or (V, n^2, 3) for a "
+        "coloured albedo, of a mesh (OBJ, PLY, PLY.gz, "
         "STL, OFF, or builtin:demo) or of a glTF scene (.glb/.gltf: every mesh and node transform "
         "baked as one scene, so meshes shadow each other; the transfer records which rows belong "
         "to which mesh).",
@@ -100,7 +120,15 @@ def add_bake(sub) -> None:
         default=DEFAULT_BOUNCES,
         help="interreflection bounces (interreflected mode)",
     )
-    p.add_argument("--albedo", type=float, default=1.0, help="diffuse albedo (default 1)")
+    p.add_argument(
+        "--albedo",
+        type=albedo_arg,
+        default=1.0,
+        metavar="ALBEDO",
+        help="diffuse albedo: a number (default 1), R,G,B, or 'file' for the mesh file's vertex "
+        "colours (glTF COLOR_0 times the material's baseColorFactor; OBJ/PLY vertex colours); "
+        "a colour that is not grey bakes an RGB transfer (V, n^2, 3) (docs/bake.md, Colour)",
+    )
     p.add_argument(
         "--seed",
         type=int,

@@ -9,6 +9,7 @@ R = w - x e23 - y e31 - z e12, rotating the function: g(s) = f(R^-1 s).
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from typing import Sequence
 
@@ -28,6 +29,7 @@ from ..io.transfer import load_transfer as _load_transfer
 from ..prt.bake import bake
 
 BUILTIN_MESHES = {"demo": assets.demo_scene, "sphere": assets.unit_sphere}
+ALBEDO_FROM_FILE = "file"  # `cgaprt bake --albedo file`: the mesh file's vertex colours
 
 
 def project_light(
@@ -66,15 +68,19 @@ def project_envmap(
 
 def load_mesh(path: str | os.PathLike, with_parts: bool = False):
     """Read a mesh file (OBJ, PLY, PLY.gz, glTF, ...) as stored (the commands turn it z-up
-    themselves,
-    cgaprt.io.mesh.to_z_up) and check every value (cgaprt.io.mesh.checked_mesh); with ``with_parts``
-    also
-    return the scene's cgaprt.MeshPart tuple (empty for a single mesh)."""
+    themselves, cgaprt.io.mesh.to_z_up) and check every value (cgaprt.io.mesh.checked_mesh; the
+    file's colours, when it has some, are kept as Mesh.colours); with ``with_parts`` also return
+    the scene's cgaprt.MeshPart tuple (empty for a single mesh)."""
     p = os.fspath(path)
     if not os.path.isfile(p):
         raise FileNotFoundError(f"mesh file {p!r} does not exist")
     m = _load_mesh(p, up="z")
     mesh = checked_mesh(m.vertices, m.faces, m.normals, f"mesh {p!r}")
+    if m.colours is not None:
+        c = np.asarray(m.colours, dtype=np.float32)
+        if c.shape != m.vertices.shape or not np.all((c >= 0) & (c <= 1)):
+            raise ValueError(f"mesh {p!r}: colours must be (V, 3), finite, in [0, 1]")
+        mesh = dataclasses.replace(mesh, colours=c)
     return (mesh, m.parts) if with_parts else mesh
 
 
@@ -93,16 +99,15 @@ def load_mesh_spec(spec: str, with_parts: bool = False):
 
 
 def load_transfer(path: str | os.PathLike, mesh: Mesh | None = None) -> Transfer:
-    """Read a transfer file (cgaprt.load_transfer) and check it: a (V, n^2) finite matrix; with
-    `mesh`,
-    baked for it (vertex count and mesh hash)."""
+    """Read a transfer file (cgaprt.load_transfer) and check it: finite, (V, n^2) or RGB
+    (V, n^2, 3); with `mesh`, baked for it (vertex count and mesh hash)."""
     p = os.fspath(path)
     if not os.path.isfile(p):
         raise FileNotFoundError(f"transfer file {p!r} does not exist")
     t = _load_transfer(p, mesh=None if mesh is None else (mesh.vertices, mesh.faces))
-    if t.coeffs.ndim != 2:
+    if not (t.coeffs.ndim == 2 or (t.coeffs.ndim == 3 and t.coeffs.shape[2] == 3)):
         raise ValueError(
-            f"transfer file {p!r}: expected a (V, n^2) matrix, got shape {t.coeffs.shape}"
+            f"transfer file {p!r}: expected shape (V, n^2) or RGB (V, n^2, 3), got {t.coeffs.shape}"
         )
     bands_from_count(t.coeffs.shape[1], f"transfer file {p!r}")
     if not np.all(np.isfinite(t.coeffs)):
@@ -122,7 +127,7 @@ def bake_mesh_file(
     mode: str,
     samples: int,
     bounces: int = 1,
-    albedo: float = 1.0,
+    albedo: float | Sequence[float] | str = 1.0,
     seed: int = 0,
     up: str | None = None,
     progress: bool = True,
@@ -131,12 +136,25 @@ def bake_mesh_file(
     repair: bool = True,
 ):
     """`cgaprt bake` (and each bake-many entry): load the mesh or glTF scene `spec`, bring it from
-    its
-    up axis (default y for glTF, z otherwise) into the z-up light frame, bake and save the transfer
-    atomically at `output`. Returns (cgaprt.Transfer, the z-up mesh, its parts)."""
+    its up axis (default y for glTF, z otherwise) into the z-up light frame, bake and save the
+    transfer atomically at `output`. albedo: a number, an (R, G, B) triple, or ALBEDO_FROM_FILE
+    for the file's vertex colours (Mesh.colours); a colour that is not grey gives the RGB
+    transfer (V, n^2, 3) (cgaprt.prt.colour). Returns (cgaprt.Transfer, the z-up mesh, its
+    parts)."""
     up = up or default_up(spec)  # the same default as cgaprt.load_mesh: y for glTF, else z
     file_mesh, parts = load_mesh_spec(spec, with_parts=True)
     mesh = to_z_up(file_mesh, up)
+    if isinstance(albedo, str):
+        if albedo != ALBEDO_FROM_FILE:
+            raise ValueError(
+                f"albedo: expected a number, R,G,B or {ALBEDO_FROM_FILE!r}, got {albedo!r}"
+            )
+        if mesh.colours is None:
+            raise ValueError(
+                f"--albedo {ALBEDO_FROM_FILE}: mesh {spec!r} has no vertex colours (glTF "
+                "COLOR_0 or a material baseColorFactor, OBJ/PLY vertex colours)"
+            )
+        albedo = mesh.colours
     t = bake(
         mesh.vertices,
         mesh.faces,
@@ -153,10 +171,9 @@ def bake_mesh_file(
         chunk_size=chunk_size,
         repair=repair,
     )
-    if t.coeffs.shape != (len(mesh.vertices), bands * bands):
-        raise RuntimeError(
-            f"bake returned shape {t.coeffs.shape}, expected {(len(mesh.vertices), bands * bands)}"
-        )
+    expected = (len(mesh.vertices), bands * bands) + ((3,) if t.coeffs.ndim == 3 else ())
+    if t.coeffs.shape != expected:
+        raise RuntimeError(f"bake returned shape {t.coeffs.shape}, expected {expected}")
     t.info["mesh_up"] = up  # render and export re-apply it (the mesh hash is of the rotated mesh)
     if parts:
         t.info["parts"] = [p.to_dict() for p in parts]
