@@ -75,6 +75,7 @@ FORMAT_VERSION = 1
 VALID, OFFSET, DILATED, EMPTY = 0, 1, 2, 3  # ProbeGrid.state
 MAX_PROBES = 1 << 24  # 256^3; the grid's memory is checked against the machine's as well
 _CHUNK_RAYS = 1 << 17  # rays per tracing chunk (bounds the gather's temporary arrays)
+_PROJECT_VALUES = 1 << 20  # float64 sums of one projection block (8 MB)
 
 
 @dataclass
@@ -221,6 +222,26 @@ class ProbeTracer:
         front = hit & (facing < 0)
         return prim, t, u, v, front, hit & ~front
 
+    def _project(self, rows: np.ndarray, s: int) -> np.ndarray:
+        """(c, n^2, n^2) float32 sum_k w_k Y(d_k) c_k^T of the rays' rows (c * s, n^2), summed in
+        float64 over k in sample order, elementwise: no BLAS, whose bits depend on its thread
+        count and the CPU's kernels (a Dask worker runs one BLAS thread), so a probe gets the same
+        bits wherever and with whichever probes it is baked."""
+        nn = rows.shape[1]
+        wy = (self.basis * self.weights[:, None]).astype(np.float64)[:, :, None]  # (S, n^2, 1)
+        count = len(rows) // s
+        per_probe = rows.reshape(count, s, nn)
+        out = np.empty((count, nn, nn), np.float32)
+        step = max(1, _PROJECT_VALUES // (nn * nn))
+        for a in range(0, count, step):
+            b = min(count, a + step)
+            block = per_probe[a:b].astype(np.float64)
+            acc = np.zeros((b - a, nn, nn))
+            for k in range(s):
+                acc += wy[k] * block[:, k, None, :]
+            out[a:b] = acc
+        return out
+
     def _chunks(self, count: int, per_probe: int):
         step = max(1, _CHUNK_RAYS // per_probe)
         for start in range(0, count, step):
@@ -254,11 +275,10 @@ class ProbeTracer:
                 + uf * self.transfer[tri[:, 1]]
                 + vf * self.transfer[tri[:, 2]]
             )
-            rows = rows.reshape(c, s, nn)
             if lit is None:
-                out[a:b] = np.matmul(wy, rows)
-            else:
-                out[a:b] = np.matmul(wy, rows @ lit)  # each ray's radiance first, then projected
+                out[a:b] = self._project(rows, s)
+            else:  # each ray's radiance first, then projected
+                out[a:b] = np.matmul(wy, rows.reshape(c, s, nn) @ lit)
             back = back.reshape(c, s)
             backface[a:b] = back.mean(axis=1)
             tb = np.where(back, t.reshape(c, s), np.inf)
