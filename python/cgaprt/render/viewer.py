@@ -6,10 +6,12 @@ the installed package and the given file (no CDN; works offline): the page (web/
 web/viewer.js and web/webgpu.js beside this module), ``scene.glb``, ``config.json`` (band count,
 camera, light, exposure, default GPU API) and the generated shader snippets exactly as the
 package ships them (``glsl/sh_rotate.glsl``, ``sh_rotate_paper.glsl``, ``sh_eval.glsl`` and the
-same three under ``wgsl/`` with ``.wgsl``). The camera is cgaprt
-render's (renderer.frame_mesh on the glTF world positions, y up), the display transform its too
-(exposure, clamp or Reinhard, sRGB, flat background), so a frame of the page and `render_prt` of the
-same scene, light and rotors agree.
+same three under ``wgsl/`` with ``.wgsl``), and the probe sampler ``glsl/probe_sampler.glsl``
+(render/probe_sampler.glsl). A .glb with a CGAPRT_probe_volume extension gets moving objects lit by
+its probes (config.json's ``probes``: viewer_probes.py; drawn by web/probes.js). The camera is
+cgaprt render's (renderer.frame_mesh on the glTF world positions, y up), the display transform
+its too (exposure, clamp or Reinhard, sRGB, flat background), so a frame of the page and
+`render_prt` of the same scene, light and rotors agree.
 
 What the server takes from the network (docs/bad-input.md, "The viewer's server"): only requests
 whose Host header names the address it serves (``127.0.0.1:PORT`` or ``localhost:PORT``; anything
@@ -39,6 +41,7 @@ from ..io.engine_formats import to_y_up
 from ..io.gltf import read_gltf
 from ..prt import shading
 from . import renderer
+from .viewer_probes import probe_config
 
 __all__ = [
     "ViewerApp",
@@ -65,6 +68,7 @@ _PAGE = {
     "/index.html": ("index.html", "text/html; charset=utf-8"),
     "/viewer.js": ("viewer.js", "text/javascript; charset=utf-8"),
     "/webgpu.js": ("webgpu.js", "text/javascript; charset=utf-8"),
+    "/probes.js": ("probes.js", "text/javascript; charset=utf-8"),
 }
 _DISCONNECTS = (ConnectionError, TimeoutError, socket.timeout)
 
@@ -205,6 +209,7 @@ class ViewerApp:
         self._glb = path.read_bytes()
         rgb = _light_of(scene, light, path, bands)
         self.config = view_config(scene, rgb, size, view, exposure, tonemap, background, gpu)
+        self.config["probes"] = probe_config(path, bands)
         try:
             self._config_json = json.dumps(self.config, allow_nan=False).encode()
         except ValueError:
@@ -222,6 +227,8 @@ class ViewerApp:
             for lang in _LANGS
             for n in _SNIPPETS
         }
+        sampler = resources.files(__package__).joinpath("probe_sampler.glsl").read_bytes()
+        self._snippets["/glsl/probe_sampler.glsl"] = sampler
 
     def route(self, path: str) -> tuple[int, str, bytes]:
         """(status, content type, body) of a GET for ``path`` (a request target)."""

@@ -1,7 +1,8 @@
 // cgaprt viewer: PRT-lit meshes of a cgaprt glTF export, drawn with WebGL2 and the generated GLSL ES
 // 3.00 snippets, or (?gpu=webgpu, webgpu.js) with WebGPU and the generated WGSL; both are served
 // from the installed package, not retyped here. This file holds what the two share (the scene, the
-// rotors, the UI, the test hooks) and the WebGL2 renderer.
+// rotors, the UI, the test hooks) and the WebGL2 renderer; probes.js adds the probe volume's moving
+// objects to the WebGL2 renderer.
 //
 // Frames: everything is in the glTF world frame (y-up): the transfer attributes, the light and
 // every rotor. Rotors are (w, x, y, z) quaternions; rotating the light by q rotates the function,
@@ -42,14 +43,14 @@ function parseGlb(buf) {
   }
   if (!json || !bin) throw new Error('GLB without JSON or BIN chunk');
   const width = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4 };
-  const types = { 5126: Float32Array, 5125: Uint32Array, 5123: Uint16Array };
+  const types = { 5126: Float32Array, 5125: Uint32Array, 5123: Uint16Array, 5121: Uint8Array };
   const accessor = (i) => {
     const a = json.accessors[i], v = json.bufferViews[a.bufferView];
     const T = types[a.componentType];
     return { size: width[a.type], data: new T(bin, (v.byteOffset || 0) + (a.byteOffset || 0), a.count * width[a.type]) };
   };
   const scene = json.scenes[json.scene || 0];
-  return scene.nodes.map((n) => {
+  const objects = scene.nodes.map((n) => {
     const node = json.nodes[n], mesh = json.meshes[node.mesh], prim = mesh.primitives[0];
     const info = mesh.extras && mesh.extras.cgaprt;
     if (!info) throw new Error(`mesh ${mesh.name}: no cgaprt transfer (export it with cgaprt export)`);
@@ -57,6 +58,15 @@ function parseGlb(buf) {
              position: accessor(prim.attributes.POSITION), indices: accessor(prim.indices),
              transfer: info.attributes.map((name) => accessor(prim.attributes[name])) };
   });
+  return { objects, accessor };
+}
+
+// The CGAPRT_probe_volume arrays the page draws with (config.probes.accessors, checked by the server).
+function probeVolume(config, accessor) {
+  if (!config.probes) return null;
+  const a = config.probes.accessors;
+  return { transfer: accessor(a.transfer).data, state: accessor(a.state).data, offset: accessor(a.offset).data,
+           depth: accessor(a.depth).data };
 }
 
 // --- shaders ---------------------------------------------------------------------------------------
@@ -192,7 +202,7 @@ function compile(gl, vs, fs) {
 
 
 // The WebGL2 renderer: draw(frame) renders one frame (see start() for the frame's fields).
-function createWebGL2(canvas, config, objects, snippets) {
+function createWebGL2(canvas, config, objects, snippets, volume) {
   const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true, alpha: false });
   if (!gl) throw new Error('WebGL2 is not available in this browser');
   if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('float render targets (EXT_color_buffer_float) are not available');
@@ -201,7 +211,8 @@ function createWebGL2(canvas, config, objects, snippets) {
 
   const groups = objects[0].transfer.map((a) => a.size);
   const prt = compile(gl, prtVertexShader(snippets, config.bands, groups), PRT_FRAG);
-  const rot = compile(gl, QUAD_VERT, rotationFragmentShader(snippets, config.bands, objects.length));
+  const rotors = objects.length + (volume ? 1 : 0);  // the probes' light has the last rotor
+  const rot = compile(gl, QUAD_VERT, rotationFragmentShader(snippets, config.bands, rotors));
   const disp = compile(gl, QUAD_VERT, displayFragmentShader(snippets, config.bands));
   const meshes = objects.map((o) => {
     const vao = gl.createVertexArray();
@@ -243,7 +254,7 @@ function createWebGL2(canvas, config, objects, snippets) {
   gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
   const rotTex = gl.createTexture();  // n^2 x 3*objects rotated light coefficients
   gl.bindTexture(gl.TEXTURE_2D, rotTex);
-  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, n2, 3 * objects.length);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, n2, 3 * rotors);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
   const rotFbo = gl.createFramebuffer();
@@ -255,6 +266,8 @@ function createWebGL2(canvas, config, objects, snippets) {
   // GPU time of the rotation pass, where the browser has timer queries
   const timer = gl.getExtension('EXT_disjoint_timer_query_webgl2');
   let query = null, rotationMs = null;
+  const probes = volume ? createProbePasses(gl, config, volume, snippets, compile, QUAD_VERT) : null;
+  let relitFor = null;  // the light rotor and method the probe radiance was relit for
 
   function draw(f) {
     if (timer && query && gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE)) {
@@ -265,7 +278,7 @@ function createWebGL2(canvas, config, objects, snippets) {
     const timing = timer && !query;
     if (timing) { query = gl.createQuery(); gl.beginQuery(timer.TIME_ELAPSED_EXT, query); }
     gl.bindFramebuffer(gl.FRAMEBUFFER, rotFbo);
-    gl.viewport(0, 0, n2, 3 * objects.length);
+    gl.viewport(0, 0, n2, 3 * rotors);
     gl.disable(gl.DEPTH_TEST);
     gl.useProgram(rot.prog);
     gl.bindVertexArray(null);
@@ -274,6 +287,8 @@ function createWebGL2(canvas, config, objects, snippets) {
     gl.uniform3fv(rot.uniforms.u_light, lightFlat);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
     if (timing) gl.endQuery(timer.TIME_ELAPSED_EXT);
+    const key = `${f.method} ${Array.from(f.lightRotors.subarray(4 * objects.length)).join(' ')}`;
+    if (probes && key !== relitFor) { probes.relight(rotTex, 3 * objects.length); relitFor = key; }
     gl.bindFramebuffer(gl.FRAMEBUFFER, msFbo);
     gl.viewport(0, 0, w, h);
     gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, 0]);
@@ -290,6 +305,7 @@ function createWebGL2(canvas, config, objects, snippets) {
       gl.bindVertexArray(m.vao);
       gl.drawElements(gl.TRIANGLES, m.count, m.indexType, 0);
     });
+    if (probes) probes.draw(viewProj, f.movers, f.showProbes);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, msFbo);
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, resolveFbo);
     gl.blitFramebuffer(0, 0, w, h, 0, 0, w, h, gl.COLOR_BUFFER_BIT, gl.NEAREST);
@@ -310,7 +326,16 @@ function createWebGL2(canvas, config, objects, snippets) {
     gl.uniform3fv(u.u_light, lightFlat);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
   }
-  return { name: 'webgl2', draw, rotationMs: () => rotationMs, untimed: timer ? 'measuring' : 'n/a (no GPU timer queries in this browser)' };
+  // ms per relight pass, the mean of `runs` passes timed to a pixel read back (a measuring hook)
+  function timeRelight(runs) {
+    const px = new Float32Array(4), t0 = performance.now();
+    for (let r = 0; r < runs; ++r) probes.relight(rotTex, 3 * objects.length);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, px);
+    relitFor = null;
+    return (performance.now() - t0) / runs;
+  }
+  return { name: 'webgl2', draw, rotationMs: () => rotationMs, untimed: timer ? 'measuring' : 'n/a (no GPU timer queries in this browser)',
+           probes: !!probes, timeRelight };
 }
 
 // --- the viewer -----------------------------------------------------------------------------------
@@ -325,7 +350,8 @@ async function start() {
     fetch('config.json').then((r) => r.json()),
     fetch('scene.glb').then((r) => r.arrayBuffer()),
   ]);
-  const objects = parseGlb(glb);
+  const { objects, accessor } = parseGlb(glb);
+  const volume = probeVolume(config, accessor);
   const bands = config.bands;
   const canvas = document.getElementById('view');
   canvas.width = config.size[0];
@@ -355,10 +381,18 @@ async function start() {
       if (!renderer) document.getElementById('note').textContent = 'WebGPU gave no adapter in this browser: drawing with WebGL2';
     }
   }
-  if (!renderer) renderer = createWebGL2(canvas, config, objects, await snippets('glsl'));
+  if (renderer && volume) document.getElementById('note').textContent = 'This scene has a probe volume: its moving objects and probes are drawn with WebGL2 only (?gpu=webgl2)';
+  if (!renderer) {
+    const glsl = await snippets('glsl');
+    if (volume) glsl.probe_sampler = await text('glsl/probe_sampler.glsl');
+    renderer = createWebGL2(canvas, config, objects, glsl, volume);
+  }
 
   const state = { rotor: [1, 0, 0, 0], method: 0, exposure: config.exposure, tonemap: config.tonemap === 'reinhard' ? 1 : 0,
-                  background: config.background === 'env' ? 1 : 0, spin: false, spinSpeed: 0.5 };
+                  background: config.background === 'env' ? 1 : 0, spin: false, spinSpeed: 0.5,
+                  // the probe volume's moving objects: animated along their path, or placed (test hook)
+                  animate: true, time: 0, showProbes: new URLSearchParams(location.search).get('probes') === '1' };
+  let movers = config.probes ? probeMovers(config.probes, 0) : [];
   const stats = { frames: 0, fps: 0, rotationMs: null };
   let waiters = [];
 
@@ -376,8 +410,12 @@ async function start() {
   }
 
   function draw() {
+    const lightRotors = objects.map((o) => q.mul(q.inv(o.rotor), state.rotor));  // per object
+    if (renderer.probes) lightRotors.push(q.mul(config.probes.sh_rotor, state.rotor));  // the light in the bake's frame
     renderer.draw({
-      lightRotors: new Float32Array(objects.flatMap((o) => q.mul(q.inv(o.rotor), state.rotor))),  // per object
+      lightRotors: new Float32Array(lightRotors.flat()),
+      movers,
+      showProbes: state.showProbes,
       models: objects.map(modelMatrix),
       method: state.method,
       exposure: state.exposure,
@@ -418,12 +456,20 @@ async function start() {
   ui('tonemap').addEventListener('change', (e) => { state.tonemap = e.target.value === 'reinhard' ? 1 : 0; });
   ui('background').value = state.background ? 'env' : 'flat';
   ui('background').addEventListener('change', (e) => { state.background = e.target.value === 'env' ? 1 : 0; });
+  if (renderer.probes) {
+    ui('probe-controls').hidden = false;
+    ui('animate').checked = state.animate;
+    ui('animate').addEventListener('change', (e) => { state.animate = e.target.checked; });
+    ui('show-probes').checked = state.showProbes;
+    ui('show-probes').addEventListener('change', (e) => { state.showProbes = e.target.checked; });
+  }
 
   const api = renderer.name === 'webgpu' ? 'WebGPU' : 'WebGL2';
   let lastT = performance.now(), fpsT = lastT, fpsFrames = 0;
   function frame(now) {
     const dt = (now - lastT) / 1000;
     lastT = now;
+    if (renderer.probes && state.animate) { state.time += dt; movers = probeMovers(config.probes, state.time); }
     if (state.spin) objects.forEach((o, i) => { o.rotor = q.norm(q.mul(q.axisAngle([0, 1, 0], state.spinSpeed * dt * (i % 2 ? -1 : 1)), o.rotor)); });
     draw();
     if (++fpsFrames >= 10) { stats.fps = (1000 * fpsFrames) / (now - fpsT); fpsT = now; fpsFrames = 0; }
@@ -451,6 +497,16 @@ async function start() {
     setExposure: (e) => { state.exposure = Number(e); },
     setBackground: (b) => { state.background = b === 'env' ? 1 : 0; ui('background').value = b; },
     nextFrame: () => new Promise((resolve) => waiters.push(resolve)),
+    probes: renderer.probes,
+    placeObject: (i, x, y, z) => {
+      if (!movers[i]) throw new Error(`no moving object ${i}`);
+      state.animate = false; ui('animate').checked = false;
+      movers[i] = [x, y, z].map(Number);
+    },
+    getMovers: () => movers.map((m) => m.slice()),
+    setAnimate: (on) => { state.animate = !!on; ui('animate').checked = !!on; },
+    setShowProbes: (on) => { state.showProbes = !!on; ui('show-probes').checked = !!on; },
+    timeRelight: (runs) => renderer.timeRelight(Number(runs) || 1),
   });
 }
 
