@@ -7,9 +7,11 @@ What an exported file holds (``.glb``, or ``.gltf`` with a ``.bin`` beside it):
 - the transfer T (V, n^2) as custom attributes ``_PRT_T0``, ``_PRT_T1``, ...: coefficient
   i = l(l+1)+m is component i % 4 of ``_PRT_T{i // 4}``; every attribute is VEC4 FLOAT except the
   last, which has the remaining 1-4 components (SCALAR, VEC2, VEC3 or VEC4): 3 bands = VEC4, VEC4,
-  SCALAR. Transfers are one channel (the albedo is a scalar or per-vertex grey inside T); a
-  3-channel transfer would be packed the same way per channel, suffixed ``_R``, ``_G``, ``_B``;
-  WebGL's 16 attribute slots hold up to 6 bands (9 attributes) beside POSITION and NORMAL;
+  SCALAR. An RGB transfer (V, n^2, 3) (a coloured albedo, cgaprt.prt.colour) is packed the
+  same way per channel, suffixed ``_R``, ``_G``, ``_B``: coefficient i of channel c is component
+  i % 4 of ``_PRT_T{i // 4}_{c}``, and extras ``channels`` is 3 (else 1) and ``attributes`` lists
+  the R attributes, then the G, then the B ones. WebGL's 16 attribute slots hold up to 6 bands (9
+  attributes) of a one-channel transfer beside POSITION and NORMAL, up to 4 bands of an RGB one;
 - ``meshes[0].extras.cgaprt``: the conventions (bands, cs_phase, basis and index order, frame,
   what is folded into T: the albedo and the Lambert 1/pi, so radiance = T . L) and the bake's
   record (mode, samples, bounces, the baked mesh's hash, the up axis it was baked with);
@@ -55,6 +57,7 @@ from .transfer import Transfer
 __all__ = ["export_gltf", "read_gltf", "PRT_ATTRIBUTE_PREFIX"]
 
 PRT_ATTRIBUTE_PREFIX = "_PRT_T"
+RGB_SUFFIXES = ("R", "G", "B")  # of an RGB transfer's attributes, in channel order
 EXTRAS_FORMAT = "cgaprt-prt-gltf"
 EXTRAS_VERSION = 1
 
@@ -128,8 +131,26 @@ class _Builder:
 
 
 def _transfer_groups(t: np.ndarray) -> list[np.ndarray]:
-    """(V, n^2) -> the column groups of the _PRT_T attributes (4 wide, the last 1-4)."""
+    """(V, n^2) -> the column groups of the _PRT_T attributes (4 wide, the last 1-4); (V, n^2, 3)
+    -> those of channel R, then G, then B."""
+    if t.ndim == 3:
+        return [g for c in range(3) for g in _transfer_groups(t[:, :, c])]
     return [t[:, i : i + 4] if t.shape[1] - i > 1 else t[:, i] for i in range(0, t.shape[1], 4)]
+
+
+def _attribute_names(coefficients: int, channels: int) -> list[str]:
+    """The _PRT_T attribute names in _transfer_groups' order."""
+    names = [f"{PRT_ATTRIBUTE_PREFIX}{k}" for k in range((coefficients + 3) // 4)]
+    if channels == 1:
+        return names
+    return [f"{name}_{c}" for c in RGB_SUFFIXES for name in names]
+
+
+def _packing(channels: int) -> str:
+    one = f"coefficient i = l(l+1)+m is component i % 4 of {PRT_ATTRIBUTE_PREFIX}{{i // 4}}"
+    if channels == 1:
+        return one
+    return one + "_{c}, c = R, G, B the channel (radiance channel c = dot(T_c, L[:, c]))"
 
 
 def _light_doc(light: Coefficients) -> dict:
@@ -220,11 +241,9 @@ def export_gltf(
         "version": EXTRAS_VERSION,
         "bands": bands,
         "coefficients": bands * bands,
-        "channels": 1,
-        "attributes": [f"{PRT_ATTRIBUTE_PREFIX}{k}" for k in range((bands * bands + 3) // 4)],
-        "packing": (
-            f"coefficient i = l(l+1)+m is component i % 4 of {PRT_ATTRIBUTE_PREFIX}{{i // 4}}"
-        ),
+        "channels": transfer.channels,
+        "attributes": _attribute_names(bands * bands, transfer.channels),
+        "packing": _packing(transfer.channels),
         "cs_phase": bool(transfer.cs_phase),
         "sh_basis": (
             "real orthonormal spherical harmonics (integral of Y_i Y_j = delta_ij), index l(l+1)+m"
@@ -458,10 +477,33 @@ def _accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
     return a.reshape(acc["count"], width) if width > 1 else a
 
 
+def _read_transfer(doc: dict, blob: bytes, attrs: dict, info: dict) -> np.ndarray:
+    """A primitive's transfer from its _PRT_T attributes as extras.cgaprt names them (float64)."""
+    channels = info.get("channels", 1)
+    if channels not in (1, 3):
+        raise ValueError(f"extras.cgaprt.channels is {channels!r}, expected 1 or 3")
+    names = info["attributes"]
+    if len(names) % channels:
+        raise ValueError(f"{len(names)} transfer attributes do not split into {channels} channels")
+    groups = [_accessor(doc, blob, attrs[n]) for n in names]
+    per = len(groups) // channels
+    stacked = [
+        np.column_stack([g.reshape(g.shape[0], -1) for g in groups[c * per : (c + 1) * per]])
+        for c in range(channels)
+    ]
+    if stacked[0].shape[1] != info.get("coefficients"):
+        raise ValueError(
+            f"{stacked[0].shape[1]} transfer columns, the extras say {info.get('coefficients')}"
+        )
+    t = stacked[0] if channels == 1 else np.stack(stacked, axis=2)
+    return t.astype(np.float64)
+
+
 def read_gltf(path) -> dict:
     """Read back a file written by export_gltf. Returns ``meshes``, one dict per node (``name``,
     ``matrix`` (4x4 world, row-major), local ``positions`` and ``normals``, ``faces``, ``transfer``
-    (V, n^2, glTF world frame), ``info`` (its extras)), and the scene concatenated in the node
+    ((V, n^2), or (V, n^2, 3) when extras ``channels`` is 3; glTF world frame), ``info`` (its
+    extras)), and the scene concatenated in the node
     order:
     world ``positions`` (V, 3), ``faces`` (F, 3), ``transfer``, ``info`` (the first mesh's) and
     ``light`` (the scene's cgaprt_light or None). ValueError naming the file when it is not such a
@@ -477,15 +519,7 @@ def read_gltf(path) -> dict:
             m = doc["meshes"][nd["mesh"]]
             prim, info = m["primitives"][0], m["extras"]["cgaprt"]
             attrs = prim["attributes"]
-            groups = [_accessor(doc, blob, attrs[n]) for n in info["attributes"]]
-            transfer = np.column_stack([g.reshape(g.shape[0], -1) for g in groups]).astype(
-                np.float64
-            )
-            if transfer.shape[1] != info.get("coefficients"):
-                raise ValueError(
-                    f"{transfer.shape[1]} transfer columns, the extras say "
-                    f"{info.get('coefficients')}"
-                )
+            transfer = _read_transfer(doc, blob, attrs, info)
             matrix = (
                 np.array(nd.get("matrix", np.eye(4).reshape(-1)), dtype=np.float64).reshape(4, 4).T
             )
