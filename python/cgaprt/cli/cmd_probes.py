@@ -10,7 +10,15 @@ from ..io.mesh import default_up, to_z_up
 from ..prt.bake import DEFAULT_BANDS, DEFAULT_SAMPLES
 from ..prt.probes import bake_probes, save_probes
 from ..render.probe_web import save_three_probes
-from .args import EPILOG, UP_CHOICES, bands_arg, check_output, numbers, positive_int
+from .args import (
+    EPILOG,
+    UP_CHOICES,
+    add_scheduler,
+    bands_arg,
+    check_output,
+    numbers,
+    positive_int,
+)
 from .inputs import load_mesh_spec, load_transfer
 
 MAX_AXIS = 4096
@@ -79,6 +87,8 @@ def bounces_arg(text: str) -> int:
 
 def cmd_bake_probes(args) -> None:
     out = check_output(args.output, [".npz"])
+    if args.chunk_size is not None and args.scheduler is None:
+        raise ValueError("--chunk-size is for a bake on a cluster; give --scheduler too")
     three = None if args.three is None else check_output(args.three, [".bin"])
     if three is not None and args.bands < 3:
         raise ValueError(
@@ -115,6 +125,8 @@ def cmd_bake_probes(args) -> None:
         depth_resolution=args.depth_resolution,
         repair=not args.no_repair,
         progress=not args.no_progress,
+        scheduler=args.scheduler,
+        chunk_size=args.chunk_size,
     )
     grid.info["mesh_up"] = up
     save_probes(out, grid)
@@ -122,11 +134,13 @@ def cmd_bake_probes(args) -> None:
         save_three_probes(three, grid)
     s = grid.info["states"]
     nx, ny, nz = grid.resolution
+    c = grid.info.get("cluster")
+    where = "" if c is None else f", on {c['workers']} workers of {args.scheduler}"
     print(
         f"wrote {out} ({nx}x{ny}x{nz} probes, {args.bands} bands, spacing "
         f"{', '.join(f'{x:.4g}' for x in grid.spacing)}; {s['valid']} valid, {s['offset']} "
         f"offset, {s['dilated']} dilated, {s['empty']} empty; "
-        f"{grid.info['probe_rays']} probe rays in {grid.info['seconds']:.1f} s)"
+        f"{grid.info['probe_rays']} probe rays in {grid.info['seconds']:.1f} s{where})"
     )
 
 
@@ -238,6 +252,14 @@ def add_bake_probes(sub) -> None:
         default=None,
         metavar="PROBES.bin",
         help="also write the grid for three.js (web/cgaprt_probes.mjs makes a LightProbeGridWebGL)",
+    )
+    add_scheduler(p)
+    p.add_argument(
+        "--chunk-size",
+        type=positive_int("--chunk-size", 2**40),
+        default=None,
+        metavar="PROBES",
+        help="probes per cluster task (default: automatic, about 4 tasks per worker thread)",
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-repair", action="store_true", help="bake the mesh as given (as bake)")

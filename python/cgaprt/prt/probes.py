@@ -36,6 +36,7 @@ from __future__ import annotations
 import json
 import os
 import time
+from contextlib import ExitStack
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -306,6 +307,58 @@ class ProbeTracer:
         return out.reshape(len(pos), resolution, resolution, 2)
 
 
+@dataclass(frozen=True)
+class _PassOptions:
+    """What the two passes of a probe bake need besides the tracer (picklable for Dask)."""
+
+    max_backface: float
+    nudge: float  # how far past its nearest back-face hit an invalid probe moves
+    limit: float  # the longest move
+    depth_resolution: int
+    depth_rays: int
+    max_distance: float
+    seed: int
+
+
+def _depth(tracer: ProbeTracer, positions: np.ndarray, opts: _PassOptions) -> np.ndarray:
+    d = opts.depth_resolution
+    if len(positions) == 0:
+        return np.zeros((0, d, d, 2), np.float32)
+    return tracer.depth_moments(positions, d, opts.depth_rays, opts.max_distance, opts.seed)
+
+
+def first_pass(tracer: ProbeTracer, positions, opts: _PassOptions):
+    """Probes at their grid positions (P, 3): (M, back-face fraction, nearest back-face hit
+    distance and direction, depth moments (zero for the invalid probes: they may move), rays)."""
+    rays = tracer.rays
+    m, backface, near_t, near_d = tracer.gather(positions)
+    valid = backface <= opts.max_backface
+    depth = np.zeros((len(m), opts.depth_resolution, opts.depth_resolution, 2), np.float32)
+    depth[valid] = _depth(tracer, positions[valid], opts)
+    return m, backface, near_t, near_d, depth, tracer.rays - rays
+
+
+def second_pass(tracer: ProbeTracer, positions, near_t, near_d, opts: _PassOptions):
+    """Invalid probes (grid positions (P, 3) and their nearest back-face hits): the virtual offset,
+    just past that hit into the free space in front of it, baked again and kept if valid there.
+    Returns (kept (P,) bool, M and back-face fraction of the kept ones, baked positions (P, 3),
+    depth moments there, rays)."""
+    rays = tracer.rays
+    movable = np.flatnonzero(np.isfinite(near_t) & (near_t + opts.nudge <= opts.limit))
+    moved = positions[movable] + near_d[movable] * (near_t[movable] + opts.nudge)[:, None]
+    nn = tracer.basis.shape[1]
+    m, backface = np.zeros((0, nn, nn), np.float32), np.zeros(0, np.float32)
+    if len(movable):
+        m, backface, _, _ = tracer.gather(moved)
+    ok = backface <= opts.max_backface
+    kept = np.zeros(len(positions), bool)
+    kept[movable[ok]] = True
+    baked = np.array(positions, np.float64)
+    baked[movable[ok]] = moved[ok]
+    depth = _depth(tracer, baked, opts)
+    return kept, m[ok], backface[ok], baked, depth, tracer.rays - rays
+
+
 def _dilate(transfer: np.ndarray, state: np.ndarray, passes: int) -> None:
     """Fills the EMPTY probes (in place) with the mean of their filled 26-neighbours, pass by pass
     (a probe filled in pass k counts as a neighbour from pass k + 1); still EMPTY after
@@ -354,6 +407,8 @@ def bake_probes(
     max_distance: float | None = None,
     repair: bool = True,
     progress=False,
+    scheduler=None,
+    chunk_size: int | None = None,
 ) -> ProbeGrid:
     """Bakes a probe volume of a scene (module docstring) and returns its ProbeGrid.
 
@@ -364,8 +419,17 @@ def bake_probes(
     ``surface_transfer`` (V, n^2) of the same mesh and repair setting is given. max_backface: the
     validity threshold; max_offset: the longest virtual offset in cells (of the smallest spacing);
     dilate_passes: dilation passes; depth_resolution, depth_rays: the octahedral depth map;
-    max_distance: the depth clamp (default 2 cell diagonals).
+    max_distance: the depth clamp (default 2 cell diagonals). scheduler: None bakes here;
+    "local[:N]", "tcp://HOST:PORT" or a distributed.Client bake the surface on that cluster
+    (cgaprt.bake) and ranges of ``chunk_size`` probes (default automatic) as Dask tasks,
+    bit-identical to the local bake (cgaprt.prt.probes_cluster).
     """
+    if chunk_size is not None and scheduler is None:
+        raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
+    if scheduler is not None:
+        from .texels_cluster import check_arguments
+
+        check_arguments(scheduler, chunk_size)
     v, f, n = as_mesh_arrays(vertices, faces, normals)
     bands = validate.bands(bands)
     samples = validate.integer("samples", samples, 1, validate.MAX_SAMPLES)
@@ -401,60 +465,83 @@ def bake_probes(
     max_distance = validate.number("max_distance", max_distance, 0.0)
 
     start = time.perf_counter()
-    if surface_transfer is None:
-        surface = bake(
-            v, f, n, bands=bands, mode="interreflected", samples=surface_samples,
-            bounces=bounces, albedo=albedo, seed=seed, threads=threads, progress=progress,
-            repair=repair,
-        )  # fmt: skip
-    else:
-        surface = np.asarray(surface_transfer, np.float32)
-        if surface.shape != (len(v), nn):
-            raise ValueError(
-                f"surface_transfer: expected shape {(len(v), nn)}, got {surface.shape}"
-            )
-    surface_seconds = time.perf_counter() - start
-    _, prepared = prepare(v, f, n, repair=repair)
-    tracer = ProbeTracer(prepared, surface, samples=samples, seed=seed, threads=threads)
+    surface_cluster = None
+    with ExitStack() as stack:
+        client = None
+        if scheduler is not None:
+            from .probes_cluster import ProbeRunner, open_client
 
-    grid = ProbeGrid(
-        origin=origin,
-        spacing=step,
-        transfer=np.zeros(res + (nn, nn), np.float32),
-        backface=np.zeros(res, np.float32),
-        state=np.zeros(res, np.uint8),
-        offset=np.zeros(res + (3,), np.float32),
-        depth=np.zeros(res + (depth_resolution, depth_resolution, 2), np.float16),
-        info={},
-    )
-    gpos = grid.grid_positions().reshape(-1, 3)
-    m, backface, near_t, near_d = tracer.gather(gpos)
-    transfer = grid.transfer.reshape(count, nn, nn)
-    transfer[:] = m
-    bake_pos = gpos.copy()
-    state = np.full(count, VALID, np.uint8)
-    bad = np.flatnonzero(backface > max_backface)
-    # virtual offset: just past the nearest back-face hit (into the free space in front of it)
-    nudge = 0.05 * float(step.min())
-    limit = max_offset * float(step.min())
-    movable = bad[np.isfinite(near_t[bad]) & (near_t[bad] + nudge <= limit)]
-    state[bad] = EMPTY
-    if len(movable):
-        moved = gpos[movable] + near_d[movable] * (near_t[movable] + nudge)[:, None]
-        m2, backface2, _, _ = tracer.gather(moved)
-        ok = backface2 <= max_backface
-        keep = movable[ok]
-        transfer[keep] = m2[ok]
-        bake_pos[keep] = moved[ok]
-        backface[keep] = backface2[ok]
-        state[keep] = OFFSET
-    state3 = state.reshape(res)
-    _dilate(grid.transfer, state3, dilate_passes)
-    depth = tracer.depth_moments(bake_pos, depth_resolution, depth_rays, max_distance, seed)
-    grid.depth[:] = depth.reshape(grid.depth.shape).astype(np.float16)
-    grid.backface[:] = backface.reshape(res)
-    grid.state[:] = state3
-    grid.offset[:] = (bake_pos - gpos).reshape(res + (3,))
+            client, threads = stack.enter_context(open_client(scheduler, threads))
+        if surface_transfer is None:
+            surface = bake(
+                v, f, n, bands=bands, mode="interreflected", samples=surface_samples,
+                bounces=bounces, albedo=albedo, seed=seed, threads=threads, progress=progress,
+                repair=repair, scheduler=client, return_info=client is not None,
+            )  # fmt: skip
+            if client is not None:
+                surface_cluster, surface = surface.info["cluster"], surface.coeffs
+        else:
+            surface = np.asarray(surface_transfer, np.float32)
+            if surface.shape != (len(v), nn):
+                raise ValueError(
+                    f"surface_transfer: expected shape {(len(v), nn)}, got {surface.shape}"
+                )
+        surface_seconds = time.perf_counter() - start
+        _, prepared = prepare(v, f, n, repair=repair)
+        opts = _PassOptions(
+            max_backface=max_backface,
+            nudge=0.05 * float(step.min()),
+            limit=max_offset * float(step.min()),
+            depth_resolution=depth_resolution,
+            depth_rays=depth_rays,
+            max_distance=max_distance,
+            seed=seed,
+        )
+        tracer_args = dict(prepared=prepared, transfer=surface, samples=samples, seed=seed)
+        if client is None:
+            tracer = ProbeTracer(**tracer_args, threads=threads)
+            passes = (
+                lambda pos: first_pass(tracer, pos, opts),
+                lambda pos, t, d: second_pass(tracer, pos, t, d, opts),
+            )
+        else:
+            runner = ProbeRunner(client, tracer_args, threads, opts, chunk_size, scheduler)
+            stack.enter_context(runner)
+            passes = (runner.first_pass, runner.second_pass)
+
+        grid = ProbeGrid(
+            origin=origin,
+            spacing=step,
+            transfer=np.zeros(res + (nn, nn), np.float32),
+            backface=np.zeros(res, np.float32),
+            state=np.zeros(res, np.uint8),
+            offset=np.zeros(res + (3,), np.float32),
+            depth=np.zeros(res + (depth_resolution, depth_resolution, 2), np.float16),
+            info={},
+        )
+        gpos = grid.grid_positions().reshape(-1, 3)
+        transfer = grid.transfer.reshape(count, nn, nn)
+        transfer[:], backface, near_t, near_d, depth, rays = passes[0](gpos)
+        state = np.full(count, VALID, np.uint8)
+        bad = np.flatnonzero(backface > max_backface)
+        state[bad] = EMPTY
+        bake_pos = gpos.copy()
+        if len(bad):
+            kept, m2, backface2, baked, depth[bad], rays2 = passes[1](
+                gpos[bad], near_t[bad], near_d[bad]
+            )
+            rays += rays2
+            keep = bad[kept]
+            transfer[keep] = m2
+            backface[keep] = backface2
+            bake_pos[bad] = baked
+            state[keep] = OFFSET
+        state3 = state.reshape(res)
+        _dilate(grid.transfer, state3, dilate_passes)
+        grid.depth[:] = depth.reshape(grid.depth.shape).astype(np.float16)
+        grid.backface[:] = backface.reshape(res)
+        grid.state[:] = state3
+        grid.offset[:] = (bake_pos - gpos).reshape(res + (3,))
     grid.info = {
         "format": FORMAT,
         "format_version": FORMAT_VERSION,
@@ -477,7 +564,7 @@ def bake_probes(
         "max_distance": max_distance,
         "mesh_hash": mesh_hash(v, f),
         "mesh_up": vertices.up if isinstance(vertices, Mesh) else "z",
-        "probe_rays": int(tracer.rays),
+        "probe_rays": int(rays),
         "surface_seconds": surface_seconds,
         "seconds": time.perf_counter() - start,
         "states": {
@@ -490,6 +577,8 @@ def bake_probes(
             )
         },  # fmt: skip
     }
+    if scheduler is not None:
+        grid.info["cluster"] = runner.info(surface_cluster)
     return grid
 
 
