@@ -214,7 +214,9 @@ def add_view(sub) -> None:
         description="Serve a viewer page on 127.0.0.1 for a .glb written by cgaprt export (or "
         "cgaprt demo's scene.glb): "
         "drag to rotate the light, turntable, exact vs paper rotation, exposure and tone map as "
-        "cgaprt render. The server binds the loopback address only (there is no --host) and "
+        "cgaprt render; a .glb with a CGAPRT_probe_volume (export --probes) adds objects moving "
+        "through it, lit by the probes (WebGL2), and a toggle that draws the probes. The server "
+        "binds the loopback address only (there is no --host) and "
         "answers only requests addressed to 127.0.0.1:PORT or localhost:PORT (403 otherwise).",
     )
     p.add_argument("scene", metavar="SCENE.glb")
