@@ -236,10 +236,11 @@ class ProbeTracer:
         step = max(1, _PROJECT_VALUES // (nn * nn))
         for a in range(0, count, step):
             b = min(count, a + step)
-            block = per_probe[a:b].astype(np.float64)
+            block = per_probe[a:b].transpose(1, 0, 2).astype(np.float64)  # (S, c, n^2)
             acc = np.zeros((b - a, nn, nn))
+            term = np.empty_like(acc)  # reused: no allocation per sample (Dask's malloc settings)
             for k in range(s):
-                acc += wy[k] * block[:, k, None, :]
+                acc += np.multiply(wy[k], block[k, :, None, :], out=term)
             out[a:b] = acc
         return out
 
