@@ -7,7 +7,7 @@ import numpy as np
 from ..core.conventions import bands_from_count
 from ..io import gltf, gltf_extensions
 from ..io.coefficients import Coefficients, read_coefficients
-from ..io.mesh import Mesh, to_z_up
+from ..io.mesh import Mesh, mesh_hash, to_z_up
 from ..io.transfer import load_transfer
 from ..render import renderer
 from ..render.viewer import GPU_APIS, ViewerServer
@@ -29,20 +29,48 @@ from .inputs import (
 from .inputs import load_transfer as load_checked_transfer
 
 
-def cmd_render(args) -> None:
-    out = check_output(args.output, [".png"])
-    info = load_checked_transfer(args.transfer).info
-    baked_up = info.get("mesh_up", "z")
+def _render_source(args):
+    """(n^2, cs_phase, draw(light) -> linear image) of the --transfer or --texels file."""
+    if args.texels is not None:
+        tex = gltf_extensions.load_texel_textures(args.texels)
+        baked_up, what = tex.info.get("mesh_up", "z"), f"texel file {args.texels!r}"
+    else:
+        baked_up = load_checked_transfer(args.transfer).info.get("mesh_up", "z")
+        what = f"transfer file {args.transfer!r}"
     if args.up is not None and args.up != baked_up:
         raise ValueError(
-            f"transfer file {args.transfer!r} was baked with --up {baked_up}; render it with the "
-            "same "
-            f"(or without --up), not --up {args.up}"
+            f"{what} was baked with --up {baked_up}; render it with the same (or without --up), "
+            f"not --up {args.up}"
         )
     mesh = to_z_up(load_mesh_spec(args.mesh), baked_up)
+    az, el = args.view
+    frame = dict(size=args.size, azimuth_deg=az, elevation_deg=el, up="z")
+    if args.texels is not None:
+        gltf_extensions.check_same_bake(
+            tex, tex.bands, mesh_hash(mesh.vertices, mesh.faces), len(mesh.faces)
+        )
+        values = tex.stored.astype(np.float32)
+        if tex.scale is not None:  # value = q * scale + bias (docs/texels.md, "The file")
+            values = (tex.stored * tex.scale.astype(np.float64) + tex.bias).astype(np.float32)
+
+        def draw(light):
+            return renderer.render_texels(
+                mesh.vertices, mesh.faces, tex.uvs, values, light, **frame
+            )
+
+        return values.shape[2], False, draw
     transfer = load_checked_transfer(args.transfer, mesh)
-    t, cs_phase = transfer.coeffs, transfer.cs_phase
-    bands = bands_from_count(t.shape[1])
+
+    def draw(light):
+        return renderer.render_prt(mesh.vertices, mesh.faces, transfer.coeffs, light, **frame)
+
+    return transfer.coeffs.shape[1], transfer.cs_phase, draw
+
+
+def cmd_render(args) -> None:
+    out = check_output(args.output, [".png"])
+    n2, cs_phase, draw = _render_source(args)
+    bands = bands_from_count(n2)
     # The light is brought into the transfer's convention: shading is sum_i T_i L_i, which only
     # means anything when both carry (or both lack) the Condon-Shortley phase.
     if args.coeffs:
@@ -58,17 +86,7 @@ def cmd_render(args) -> None:
     q = rotor_of(args)
     if q is not None:
         light = rotate_light(light, q, method=args.method, cs_phase=cs_phase)
-    az, el = args.view
-    img = renderer.render_prt(
-        mesh.vertices,
-        mesh.faces,
-        t,
-        light,
-        size=args.size,
-        azimuth_deg=az,
-        elevation_deg=el,
-        up="z",
-    )
+    img = draw(light)
     renderer.save_png(out, renderer.to_display(img, exposure=args.exposure, tonemap=args.tonemap))
     print(f"wrote {out} ({args.size[0]}x{args.size[1]})")
 
@@ -122,11 +140,17 @@ def add_render(sub) -> None:
         "render",
         help="render a baked mesh under a light (PNG)",
         epilog=EPILOG,
-        description="Render PRT exit radiance (per vertex: transfer . light) offscreen with OpenGL "
-        "4.5 (EGL). Display = sRGB(tonemap(exposure * radiance)).",
+        description="Render PRT exit radiance offscreen with OpenGL 4.5 (EGL): per vertex "
+        "(--transfer: transfer . light, interpolated) or per pixel (--texels: the bilinear lookup "
+        "of the texel transfer at the pixel's lightmap UV, . light). "
+        "Display = sRGB(tonemap(exposure * radiance)).",
     )
     p.add_argument("mesh", metavar="MESH")
-    p.add_argument("--transfer", required=True, metavar="TRANSFER.npz")
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--transfer", metavar="TRANSFER.npz", help="per-vertex transfer (cgaprt bake)")
+    src.add_argument(
+        "--texels", metavar="TEXELS.npz", help="per-texel transfer (cgaprt bake-texels)"
+    )
     g = p.add_mutually_exclusive_group(required=True)
     g.add_argument(
         "--env",

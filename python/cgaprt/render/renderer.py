@@ -25,7 +25,7 @@ import numpy as np
 
 from ..core import validate
 from ..io import atomic
-from . import shaders
+from . import shaders, texel_program
 
 
 class GLUnavailableError(RuntimeError):
@@ -213,8 +213,13 @@ def _draw(
     storage: dict,
     attribs: dict,
     uniforms: dict,
+    texture_arrays: dict | None = None,
 ):
-    """Draw once and return the linear RGBA float32 image (H, W, 4), row 0 at the top."""
+    """Draw once and return the linear RGBA float32 image (H, W, 4), row 0 at the top.
+    texture_arrays: sampler name -> (layers, H, W, 4) float32, uploaded as an RGBA32F
+    TEXTURE_2D_ARRAY with linear filtering and clamp-to-edge (texel_transfer.glsl's sampler)."""
+    import moderngl
+
     ctx = gl_context()
     w, h = _check_size(size)
     vert, frag = program_src
@@ -228,6 +233,16 @@ def _draw(
                 prog[name].write(np.ascontiguousarray(value, dtype=np.float32).tobytes())
             else:
                 prog[name].value = value
+        for unit, (name, layers) in enumerate((texture_arrays or {}).items()):
+            arr = np.ascontiguousarray(layers, dtype=np.float32)
+            size3 = (arr.shape[2], arr.shape[1], arr.shape[0])  # width, height, layers
+            tex = ctx.texture_array(size3, 4, arr.tobytes(), dtype="f4")
+            resources.append(tex)
+            tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
+            tex.repeat_x = tex.repeat_y = False
+            tex.use(location=unit)
+            if name in prog:
+                prog[name].value = unit
         for binding, data in storage.items():
             buf = ctx.buffer(np.ascontiguousarray(data, dtype=np.float32).tobytes())
             buf.bind_to_storage_buffer(binding)
@@ -301,6 +316,57 @@ def render_prt(
         storage={0: t.reshape(-1), 1: lt.astype(np.float32).reshape(-1)},
         attribs={"in_position": v},
         uniforms={"u_mvp": cam.mvp().T},
+    )
+
+
+def render_texels(
+    vertices,
+    faces,
+    uvs,
+    texture,
+    light,
+    size=(640, 480),
+    camera: Camera | None = None,
+    **frame_kw,
+) -> np.ndarray:
+    """Render per-texel PRT exit radiance sum_i T(uv)[i] * light[i] (RGB) per pixel: T the
+    bilinear lookup of ``texture`` (H, W, n^2) at the pixel's interpolated lightmap UV (per-corner
+    ``uvs`` (F, 3, 2)), as cgaprt.prt.texels.shade_texels. light (n^2, 3) or (n^2,). Returns
+    linear RGBA float32 (H, W, 4), alpha = coverage."""
+    v, f = _gl_buffers(vertices, faces)
+    size = _check_size(size)
+    t = np.asarray(texture, dtype=np.float32)
+    uv = np.asarray(uvs, dtype=np.float32)
+    if uv.shape != (f.shape[0], 3, 2):
+        raise ValueError(f"uvs must have shape (F={f.shape[0]}, 3, 2), got {uv.shape}")
+    if t.ndim != 3:
+        raise ValueError(f"texture must have shape (H, W, n^2), got {t.shape}")
+    n2 = t.shape[2]
+    lt = np.asarray(light, dtype=np.float64)
+    if lt.ndim == 1:
+        lt = np.repeat(lt[:, None], 3, axis=1)
+    if lt.shape != (n2, 3):
+        raise ValueError(
+            f"light must have shape ({n2}, 3) to match the texture's {n2} coefficients, "
+            f"got {lt.shape}"
+        )
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(lt)) and np.all(np.isfinite(uv))):
+        raise ValueError("texture, uvs or light contains NaN or infinite values")
+    cam = camera or frame_mesh(v, size, **frame_kw)
+    layers = texel_program.layers(t)
+    light_slots = np.zeros((layers.shape[0] * 4, 3), dtype=np.float32)
+    light_slots[:n2] = lt
+    corners = v[f.reshape(-1)]  # one vertex per corner: a UV seam splits vertices
+    return _draw(
+        texel_program.program(n2),
+        corners,
+        np.arange(len(corners), dtype=np.uint32).reshape(-1, 3),
+        size,
+        cam,
+        storage={},
+        attribs={"in_position": corners, "in_uv": uv.reshape(-1, 2)},
+        uniforms={"u_mvp": cam.mvp().T, "u_texel_light": light_slots},
+        texture_arrays={"u_texel_transfer": layers},
     )
 
 

@@ -1,0 +1,50 @@
+"""The OpenGL 4.5 program of render_texels: per-pixel texel transfer through texel_transfer.glsl
+(the same lookup the viewer's WebGL2 page compiles), and the texture's layer packing."""
+
+from __future__ import annotations
+
+from importlib import resources
+
+import numpy as np
+
+__all__ = ["glsl_source", "layers", "program"]
+
+_VERT = """#version 450 core
+uniform mat4 u_mvp;
+in vec3 in_position;
+in vec2 in_uv;
+out vec2 v_uv;
+void main() {
+    v_uv = in_uv;
+    gl_Position = u_mvp * vec4(in_position, 1.0);
+}
+"""
+
+_FRAG_MAIN = """
+in vec2 v_uv;
+out vec4 f_color;
+void main() { f_color = vec4(cgaprt_texel_radiance(v_uv), 1.0); }
+"""
+
+
+def glsl_source() -> str:
+    """Text of texel_transfer.glsl as installed beside this module."""
+    here = resources.files(__package__)
+    return here.joinpath("texel_transfer.glsl").read_text(encoding="utf-8")
+
+
+def layers(texture: np.ndarray) -> np.ndarray:
+    """(H, W, n^2) -> (ceil(n^2 / 4), H, W, 4): layer k holds coefficients 4k .. 4k + 3, zero past
+    n^2, rows in file order (row 0 = v 0)."""
+    t = np.asarray(texture)
+    h, w, n2 = t.shape
+    count = (n2 + 3) // 4
+    padded = np.zeros((h, w, count * 4), dtype=t.dtype)
+    padded[..., :n2] = t
+    return np.ascontiguousarray(padded.reshape(h, w, count, 4).transpose(2, 0, 1, 3))
+
+
+def program(n2: int) -> tuple[str, str]:
+    """(vertex, fragment) source for n2 coefficients per texel."""
+    frag = f"#version 450 core\n#define CGAPRT_TEXEL_COEFFS {n2}\n" + glsl_source() + _FRAG_MAIN
+    return _VERT, frag
