@@ -21,9 +21,10 @@ void main() {
 """
 
 _FRAG_MAIN = """
+uniform vec3 u_texel_light[CGAPRT_TEXEL_LAYERS * 4];  // coefficient i's RGB; zero past n^2
 in vec2 v_uv;
 out vec4 f_color;
-void main() { f_color = vec4(cgaprt_texel_radiance(v_uv), 1.0); }
+void main() { f_color = vec4(cgaprt_texel_radiance(v_uv, u_texel_light), 1.0); }
 """
 
 

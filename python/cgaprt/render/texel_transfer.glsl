@@ -10,7 +10,9 @@
 // the dequantised values (q * scale + bias) or apply scale and bias here.
 //
 // Light: the n^2 SH coefficients of the light per colour channel (z-up, no Condon-Shortley
-// phase: the convention of the bake), rotated into the mesh's frame by the caller.
+// phase: the convention of the bake), rotated into the mesh's frame by the caller and passed in
+// (zero past n^2): a uniform in cgaprt render (render/texel_program.py), fetched from the rotation
+// pass's texture in the viewer (render/web/texels.js).
 
 #ifndef CGAPRT_TEXEL_COEFFS
 #define CGAPRT_TEXEL_COEFFS 9
@@ -18,14 +20,13 @@
 #define CGAPRT_TEXEL_LAYERS ((CGAPRT_TEXEL_COEFFS + 3) / 4)
 
 uniform sampler2DArray u_texel_transfer;
-uniform vec3 u_texel_light[CGAPRT_TEXEL_LAYERS * 4];  // coefficient i's RGB; zero past n^2
 
-vec3 cgaprt_texel_radiance(vec2 uv) {
+vec3 cgaprt_texel_radiance(vec2 uv, vec3 light[CGAPRT_TEXEL_LAYERS * 4]) {
     vec3 rgb = vec3(0.0);
     for (int k = 0; k < CGAPRT_TEXEL_LAYERS; ++k) {
         vec4 t = texture(u_texel_transfer, vec3(uv, float(k)));
-        rgb += t.x * u_texel_light[4 * k + 0] + t.y * u_texel_light[4 * k + 1]
-             + t.z * u_texel_light[4 * k + 2] + t.w * u_texel_light[4 * k + 3];
+        rgb += t.x * light[4 * k + 0] + t.y * light[4 * k + 1] + t.z * light[4 * k + 2]
+             + t.w * light[4 * k + 3];
     }
     return rgb;
 }

@@ -8,7 +8,10 @@ camera, light, exposure, default GPU API) and the generated shader snippets exac
 package ships them (``glsl/sh_rotate.glsl``, ``sh_rotate_paper.glsl``, ``sh_eval.glsl`` and the
 same three under ``wgsl/`` with ``.wgsl``), and the probe sampler ``glsl/probe_sampler.glsl``
 (render/probe_sampler.glsl). A .glb with a CGAPRT_probe_volume extension gets moving objects lit by
-its probes (config.json's ``probes``: viewer_probes.py; drawn by web/probes.js). The camera is
+its probes (config.json's ``probes``: viewer_probes.py; drawn by web/probes.js); objects whose
+primitive carries CGAPRT_texel_transfer are shaded per pixel from its texture with
+``glsl/texel_transfer.glsl`` (render/texel_transfer.glsl; config.json's ``texels``:
+viewer_texels.py; drawn by web/texels.js, WebGL2 only: WebGPU shades them per vertex). The camera is
 cgaprt render's (renderer.frame_mesh on the glTF world positions, y up), the display transform
 its too (exposure, clamp or Reinhard, sRGB, flat background), so a frame of the page and
 `render_prt` of the same scene, light and rotors agree.
@@ -42,6 +45,7 @@ from ..io.gltf import read_gltf
 from ..prt import shading
 from . import renderer
 from .viewer_probes import probe_config
+from .viewer_texels import texel_config
 
 __all__ = [
     "ViewerApp",
@@ -69,6 +73,7 @@ _PAGE = {
     "/viewer.js": ("viewer.js", "text/javascript; charset=utf-8"),
     "/webgpu.js": ("webgpu.js", "text/javascript; charset=utf-8"),
     "/probes.js": ("probes.js", "text/javascript; charset=utf-8"),
+    "/texels.js": ("texels.js", "text/javascript; charset=utf-8"),
 }
 _DISCONNECTS = (ConnectionError, TimeoutError, socket.timeout)
 
@@ -210,6 +215,7 @@ class ViewerApp:
         rgb = _light_of(scene, light, path, bands)
         self.config = view_config(scene, rgb, size, view, exposure, tonemap, background, gpu)
         self.config["probes"] = probe_config(path, bands)
+        self.config["texels"] = texel_config(path, bands)
         try:
             self._config_json = json.dumps(self.config, allow_nan=False).encode()
         except ValueError:
@@ -229,6 +235,8 @@ class ViewerApp:
         }
         sampler = resources.files(__package__).joinpath("probe_sampler.glsl").read_bytes()
         self._snippets["/glsl/probe_sampler.glsl"] = sampler
+        texel = resources.files(__package__).joinpath("texel_transfer.glsl").read_bytes()
+        self._snippets["/glsl/texel_transfer.glsl"] = texel
 
     def route(self, path: str) -> tuple[int, str, bytes]:
         """(status, content type, body) of a GET for ``path`` (a request target)."""

@@ -2,7 +2,7 @@
 // 3.00 snippets, or (?gpu=webgpu, webgpu.js) with WebGPU and the generated WGSL; both are served
 // from the installed package, not retyped here. This file holds what the two share (the scene, the
 // rotors, the UI, the test hooks) and the WebGL2 renderer; probes.js adds the probe volume's moving
-// objects to the WebGL2 renderer.
+// objects to the WebGL2 renderer, texels.js per-pixel shading of objects with texel transfer.
 //
 // Frames: everything is in the glTF world frame (y-up): the transfer attributes, the light and
 // every rotor. Rotors are (w, x, y, z) quaternions; rotating the light by q rotates the function,
@@ -55,7 +55,7 @@ function parseGlb(buf) {
     const info = mesh.extras && mesh.extras.cgaprt;
     if (!info) throw new Error(`mesh ${mesh.name}: no cgaprt transfer (export it with cgaprt export)`);
     return { name: mesh.name, info, matrix: node.matrix || [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
-             position: accessor(prim.attributes.POSITION), indices: accessor(prim.indices),
+             attributes: prim.attributes, position: accessor(prim.attributes.POSITION), indices: accessor(prim.indices),
              transfer: info.attributes.map((name) => accessor(prim.attributes[name])) };
   });
   return { objects, accessor };
@@ -202,7 +202,7 @@ function compile(gl, vs, fs) {
 
 
 // The WebGL2 renderer: draw(frame) renders one frame (see start() for the frame's fields).
-function createWebGL2(canvas, config, objects, snippets, volume) {
+function createWebGL2(canvas, config, objects, snippets, volume, accessor) {
   const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true, alpha: false });
   if (!gl) throw new Error('WebGL2 is not available in this browser');
   if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('float render targets (EXT_color_buffer_float) are not available');
@@ -267,6 +267,7 @@ function createWebGL2(canvas, config, objects, snippets, volume) {
   const timer = gl.getExtension('EXT_disjoint_timer_query_webgl2');
   let query = null, rotationMs = null;
   const probes = volume ? createProbePasses(gl, config, volume, snippets, compile, QUAD_VERT) : null;
+  const texels = config.texels ? createTexelPass(gl, config, objects, accessor, snippets.texel_transfer, compile) : null;
   let relitFor = null;  // the light rotor and method the probe radiance was relit for
 
   function draw(f) {
@@ -300,11 +301,13 @@ function createWebGL2(canvas, config, objects, snippets, volume) {
     gl.bindTexture(gl.TEXTURE_2D, rotTex);
     gl.uniform1i(prt.uniforms.u_rotated, 1);
     meshes.forEach((m, i) => {
+      if (texels && texels.drawn(i)) return;
       gl.uniformMatrix4fv(prt.uniforms.u_model, false, f.models[i]);
       gl.uniform1i(prt.uniforms.u_object, i);
       gl.bindVertexArray(m.vao);
       gl.drawElements(gl.TRIANGLES, m.count, m.indexType, 0);
     });
+    if (texels) texels.draw(viewProj, f.models, rotTex);
     if (probes) probes.draw(viewProj, f.movers, f.showProbes);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, msFbo);
     gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, resolveFbo);
@@ -335,7 +338,7 @@ function createWebGL2(canvas, config, objects, snippets, volume) {
     return (performance.now() - t0) / runs;
   }
   return { name: 'webgl2', draw, rotationMs: () => rotationMs, untimed: timer ? 'measuring' : 'n/a (no GPU timer queries in this browser)',
-           probes: !!probes, timeRelight };
+           probes: !!probes, texels: !!texels, timeRelight };
 }
 
 // --- the viewer -----------------------------------------------------------------------------------
@@ -382,10 +385,12 @@ async function start() {
     }
   }
   if (renderer && volume) document.getElementById('note').textContent = 'This scene has a probe volume: its moving objects and probes are drawn with WebGL2 only (?gpu=webgl2)';
+  if (renderer && config.texels) document.getElementById('note').textContent = 'This scene has texel transfer: WebGPU shades it per vertex, per pixel with WebGL2 only (?gpu=webgl2)';
   if (!renderer) {
     const glsl = await snippets('glsl');
     if (volume) glsl.probe_sampler = await text('glsl/probe_sampler.glsl');
-    renderer = createWebGL2(canvas, config, objects, glsl, volume);
+    if (config.texels) glsl.texel_transfer = await text('glsl/texel_transfer.glsl');
+    renderer = createWebGL2(canvas, config, objects, glsl, volume, accessor);
   }
 
   const state = { rotor: [1, 0, 0, 0], method: 0, exposure: config.exposure, tonemap: config.tonemap === 'reinhard' ? 1 : 0,
@@ -410,7 +415,11 @@ async function start() {
   }
 
   function draw() {
-    const lightRotors = objects.map((o) => q.mul(q.inv(o.rotor), state.rotor));  // per object
+    // per object; a texel object's coefficients are in the bake's z-up frame: its light goes there
+    const lightRotors = objects.map((o, i) => {
+      const r = q.mul(q.inv(o.rotor), state.rotor);
+      return renderer.texels && config.texels.objects[i] ? q.mul(config.texels.sh_rotor, r) : r;
+    });
     if (renderer.probes) lightRotors.push(q.mul(config.probes.sh_rotor, state.rotor));  // the light in the bake's frame
     renderer.draw({
       lightRotors: new Float32Array(lightRotors.flat()),
@@ -498,6 +507,7 @@ async function start() {
     setBackground: (b) => { state.background = b === 'env' ? 1 : 0; ui('background').value = b; },
     nextFrame: () => new Promise((resolve) => waiters.push(resolve)),
     probes: renderer.probes,
+    texels: !!renderer.texels,
     placeObject: (i, x, y, z) => {
       if (!movers[i]) throw new Error(`no moving object ${i}`);
       state.animate = false; ui('animate').checked = false;
