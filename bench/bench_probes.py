@@ -1,8 +1,11 @@
-"""Benchmark of probe volumes (cgaprt.prt.probes): probe-bake rays/s on the demo scene, and the
-relight (M @ L for every probe, float32, RGB sharing M) in ms per frame for 16^3 and 32^3 probes at
-3 bands on ONE core (BLAS and OpenMP threads pinned to 1 before numpy loads), three ways: numpy's
-matmul into a preallocated output (what cgaprt.prt.probes.relight does), einsum, and the rotation
-included (cgaprt.rotate of the light, then the matmul).
+"""Benchmark of probe volumes (cgaprt.prt.probes): probe-bake rays/s on the demo scene (in this
+process with 1 and all threads, and on a LocalCluster of 2 worker processes of 1 task slot and 1
+thread each, started before the clock; the cluster grid checked bit-identical to the local one),
+and the relight (M @ L for every probe, float32, RGB sharing M) in ms per frame for 16^3 and 32^3
+probes at 3 bands on ONE core (BLAS and OpenMP threads pinned to 1 before numpy loads), three
+ways: numpy's matmul into a preallocated output (what cgaprt.prt.probes.relight does), einsum, and
+the rotation included (cgaprt.rotate of the light, then the matmul). The load average before and
+after the run is recorded (the machine may be shared).
 
 Usage: python bench/bench_probes.py [--json bench/results/probes.json] [--repeat 200]
 """
@@ -55,16 +58,23 @@ def bench_relight(n: int, bands: int, repeat: int) -> dict:
     }
 
 
-def bench_bake(resolution: int, samples: int, threads: int) -> dict:
+def bench_bake(resolution: int, samples: int, threads: int, client=None) -> tuple[dict, object]:
     mesh = demo_scene()
     t0 = time.perf_counter()
     grid = bake_probes(
         mesh, resolution=(resolution,) * 3, samples=samples, surface_samples=256, bounces=1,
-        albedo=0.8, threads=threads,
+        albedo=0.8, threads=threads, scheduler=client,
     )  # fmt: skip
     seconds = time.perf_counter() - t0
     probe_seconds = grid.info["seconds"] - grid.info["surface_seconds"]
+    where = {"where": "this process"}
+    if client is not None:
+        c = grid.info["cluster"]
+        where = {"where": "LocalCluster", "workers": c["workers"], "tasks": c["tasks"]}
+        where["task_seconds"] = c["task_seconds"]
+        where["chunk_size"] = c["chunk_size"]
     return {
+        **where,
         "resolution": resolution,
         "samples": samples,
         "threads": threads,
@@ -75,7 +85,34 @@ def bench_bake(resolution: int, samples: int, threads: int) -> dict:
         "probe_rays_per_second": grid.info["probe_rays"] / probe_seconds,
         "states": grid.info["states"],
         "vertices": int(len(mesh.vertices)),
-    }
+    }, grid
+
+
+def bench_bakes(resolution: int, samples: int) -> list[dict]:
+    """The local bakes (1 thread, all threads), then the same bake on 2 local worker processes,
+    started as Dask starts them (MALLOC_TRIM_THRESHOLD_=65536) and without that variable."""
+    import dask
+    import distributed
+
+    rows, grids = zip(*(bench_bake(resolution, samples, t) for t in (1, 0)))
+    rows = list(rows)
+    for trim in ("dask default", None):
+        key = "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_"
+        with (
+            dask.config.set({key: dask.config.get(key) if trim else None}),
+            distributed.LocalCluster(
+                n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+            ) as lc,
+            distributed.Client(lc) as client,
+        ):
+            row, grid = bench_bake(resolution, samples, 1, client)
+        row["worker_MALLOC_TRIM_THRESHOLD_"] = dask.config.get(key) if trim else None
+        row["bit_identical_to_local"] = all(
+            np.array_equal(getattr(grid, k), getattr(grids[0], k))
+            for k in ("transfer", "backface", "state", "offset", "depth")
+        )
+        rows.append(row)
+    return rows
 
 
 def main() -> None:
@@ -85,11 +122,13 @@ def main() -> None:
     ap.add_argument("--resolution", type=int, default=12)
     ap.add_argument("--samples", type=int, default=256)
     args = ap.parse_args()
+    load_before = os.getloadavg()
     result = {
         "machine": {"platform": platform.platform(), "cpus": os.cpu_count()},
         "relight": [bench_relight(n, 3, args.repeat) for n in (16, 32)],
-        "bake": [bench_bake(args.resolution, args.samples, t) for t in (1, 0)],
+        "bake": bench_bakes(args.resolution, args.samples),
     }
+    result["machine"]["load_average_1_5_15"] = {"before": load_before, "after": os.getloadavg()}
     text = json.dumps(result, indent=2)
     print(text)
     if args.json:

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 import threading
+import time
 import uuid
 from contextlib import contextmanager
 
@@ -103,11 +104,15 @@ class _ProbeScene:
 
 
 def _first_task(scene: _ProbeScene, positions):
-    return first_pass(scene.tracer(), positions, scene.opts)
+    t0 = time.perf_counter()
+    tracer = scene.tracer()
+    return first_pass(tracer, positions, scene.opts), time.perf_counter() - t0
 
 
 def _second_task(scene: _ProbeScene, positions, near_t, near_d):
-    return second_pass(scene.tracer(), positions, near_t, near_d, scene.opts)
+    t0 = time.perf_counter()
+    tracer = scene.tracer()
+    return second_pass(tracer, positions, near_t, near_d, scene.opts), time.perf_counter() - t0
 
 
 class ProbeRunner:
@@ -123,6 +128,7 @@ class ProbeRunner:
         self.chunk_size = None if chunk_size is None else int(chunk_size)
         self.chunks: list[int] = []
         self.tasks = 0
+        self.task_seconds = 0.0  # the tasks' own time on the workers, the tracer's build included
         self.bake_id = uuid.uuid4().hex[:12]
         self.pending: dict = {}  # key -> future the bake holds on the cluster
         scene = _ProbeScene(tracer_args, threads, opts)
@@ -162,8 +168,9 @@ class ProbeRunner:
         self.tasks += len(futures)
         parts: list = [None] * len(futures)
         distributed = _import_distributed()
-        for fut, result in distributed.as_completed(futures, with_results=True):
+        for fut, (result, seconds) in distributed.as_completed(futures, with_results=True):
             parts[futures[fut]] = result
+            self.task_seconds += seconds
             self.pending.pop(fut.key).release()
         *items, rays = zip(*parts)
         return (*(np.concatenate(x) for x in items), sum(rays))
@@ -176,14 +183,15 @@ class ProbeRunner:
 
     def info(self, surface) -> dict:
         """Where the probes were baked: scheduler, workers, task slots, probes per task (per
-        round), probe tasks, bytes scattered per worker, and the surface bake's own cluster info
-        (None when a surface transfer was given)."""
+        round), probe tasks, their seconds on the workers, bytes scattered per worker, and the
+        surface bake's own cluster info (None when a surface transfer was given)."""
         return {
             "scheduler": self.address,
             "workers": self.workers,
             "task_slots": self.slots,
             "chunk_size": self.chunks,
             "tasks": self.tasks,
+            "task_seconds": self.task_seconds,
             "bytes_scattered_per_worker": self.scattered,
             "surface": surface,
         }
