@@ -12,7 +12,7 @@ from conftest import cli_process
             ["bake", "builtin:sphere", "--samples", str(2**64)],
             "--samples must be between 1 and 1048576, got 18446744073709551616",
         ),
-        (["bake", "builtin:sphere", "--bounces", "100000"], "--bounces must be between 1 and 64"),
+        (["bake", "builtin:sphere", "--bounces", "100000"], "--bounces must be between 1 and 1024"),
     ],
 )
 def test_out_of_range_counts_are_refused_by_name(tmp_path, args, message):

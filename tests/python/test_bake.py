@@ -439,7 +439,7 @@ def test_bad_meshes_give_clear_errors(vertices, faces, message):
         (dict(bands=0), "bands must be in [1, "),
         (dict(bands=99), "bands must be in [1, "),
         (dict(samples=0), "samples must be in [1, 1048576], got 0"),
-        (dict(bounces=-1), "bounces must be in [0, 64], got -1"),
+        (dict(bounces=-1), "bounces must be in [0, 1024], got -1"),
         (dict(albedo=-0.5), "albedo: must be finite"),
         (dict(albedo=float("nan")), "albedo: must be finite"),
         (dict(albedo=np.ones(2)), "albedo: expected a number or shape (3,)"),

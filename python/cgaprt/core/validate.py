@@ -19,7 +19,9 @@ MAX_THREADS = 1024
 # Bake sphere samples: past a million the shared sample table (n^2 + 4 floats per sample) alone is
 # gigabytes, and the estimate has long converged.
 MAX_SAMPLES = 1 << 20
-MAX_BOUNCES = 64  # each bounce is a full pass; interreflection has converged long before
+# Bounces after the first reuse its kept hits (about 1 s each for the 100k-vertex dragon): a scan's
+# nearly closed pockets need about 256 to reach the white-furnace value (docs/bake.md).
+MAX_BOUNCES = 1024
 
 
 def integer(name: str, value, lo: int, hi: int | None = None, why: str = "") -> int:
