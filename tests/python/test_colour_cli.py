@@ -180,3 +180,16 @@ def test_render_refuses_a_transfer_of_two_channels(rgb_bake, tmp_path):
     )
     assert r.returncode == 1 and r.stderr.count("\n") == 1 and str(bad) in r.stderr, r.stderr
     assert not (tmp_path / "o.png").exists()
+
+
+def test_view_refuses_an_rgb_export_in_one_line(rgb_bake, tmp_path):
+    """The viewer's shaders read one channel: an RGB export is refused before serving, naming the
+    file and the mesh."""
+    _, scene, out, _ = rgb_bake
+    glb = tmp_path / "s.glb"
+    r = cli_process("export", scene, "--transfer", out, "--env", "builtin:paper", "-o", glb)
+    assert r.returncode == 0, r.stderr
+    r = cli_process("view", glb, "--no-browser", "--port", "0")
+    lines = r.stderr.strip().splitlines()
+    assert r.returncode != 0 and len(lines) == 1 and "Traceback" not in r.stderr, r.stderr
+    assert str(glb) in lines[0] and "meshes[0]" in lines[0] and "RGB transfer" in lines[0]

@@ -95,6 +95,11 @@ def _check_scene(scene: dict, path: Path) -> int:
         info = m["info"]
         bands = info.get("bands") if isinstance(info, dict) else None
         where = f"{path}: meshes[{k}].extras.cgaprt.bands"
+        if m["transfer"].ndim != 2:  # (V, n^2, 3): the page's shaders read one channel
+            raise ValueError(
+                f"{path}: meshes[{k}]: an RGB transfer (3 channels); the viewer shows one-channel "
+                "transfer only (shade this one with cgaprt render)"
+            )
         if not isinstance(bands, int) or isinstance(bands, bool):
             raise ValueError(f"{where}: expected an integer, got {bands!r}")
         if not 1 <= bands <= MAX_BANDS:
