@@ -27,6 +27,8 @@ import numpy as np  # noqa: E402
 from cgaprt.apps.assets import demo_scene  # noqa: E402
 from cgaprt.prt.probes import bake_probes, relight  # noqa: E402
 
+REPEATS = 3  # bakes per configuration
+
 
 def best_ms(fn, repeat: int) -> float:
     fn()
@@ -59,14 +61,18 @@ def bench_relight(n: int, bands: int, repeat: int) -> dict:
 
 
 def bench_bake(resolution: int, samples: int, threads: int, client=None) -> tuple[dict, object]:
+    """The fastest of REPEATS bakes (by probe seconds; the machine may be shared)."""
     mesh = demo_scene()
-    t0 = time.perf_counter()
-    grid = bake_probes(
-        mesh, resolution=(resolution,) * 3, samples=samples, surface_samples=256, bounces=1,
-        albedo=0.8, threads=threads, scheduler=client,
-    )  # fmt: skip
-    seconds = time.perf_counter() - t0
-    probe_seconds = grid.info["seconds"] - grid.info["surface_seconds"]
+    runs = []
+    for _ in range(REPEATS):
+        t0 = time.perf_counter()
+        grid = bake_probes(
+            mesh, resolution=(resolution,) * 3, samples=samples, surface_samples=256,
+            bounces=1, albedo=0.8, threads=threads, scheduler=client,
+        )  # fmt: skip
+        seconds = time.perf_counter() - t0
+        runs.append((grid.info["seconds"] - grid.info["surface_seconds"], seconds, grid))
+    probe_seconds, seconds, grid = min(runs, key=lambda r: r[0])
     where = {"where": "this process"}
     if client is not None:
         c = grid.info["cluster"]
@@ -80,6 +86,7 @@ def bench_bake(resolution: int, samples: int, threads: int, client=None) -> tupl
         "threads": threads,
         "probe_rays": grid.info["probe_rays"],
         "probe_seconds": probe_seconds,
+        "probe_seconds_of_each_run": [r[0] for r in runs],
         "surface_seconds": grid.info["surface_seconds"],
         "total_seconds": seconds,
         "probe_rays_per_second": grid.info["probe_rays"] / probe_seconds,
