@@ -126,3 +126,14 @@ def test_a_probe_gathers_the_same_bits_alone_or_with_others():
     expected = (tracer.basis.astype(np.float64) * tracer.weights[:, None]).sum(axis=0)
     np.testing.assert_allclose(m[:, 0], expected, rtol=1e-6, atol=1e-7)
     assert np.all(m[:, 1:] == 0)
+
+
+def test_a_given_surface_transfer_is_not_baked_again_on_the_cluster(client):
+    import cgaprt
+
+    surface = cgaprt.bake(V, F, N, mode="interreflected", samples=32, bounces=1, progress=False)
+    kw = {k: v for k, v in KW.items() if k not in ("surface_samples", "bounces", "albedo")}
+    local = bake_probes(V, F, N, surface_transfer=surface, **kw)
+    remote = bake_probes(V, F, N, surface_transfer=surface, scheduler=client, chunk_size=40, **kw)
+    same_grid(local, remote)
+    assert remote.info["cluster"]["surface"] is None
