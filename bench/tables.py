@@ -239,13 +239,17 @@ def probes(r: dict) -> str:
         )
     out += [
         "",
-        "| grid | samples | threads | probe rays/s | probe s | surface bake s |",
-        "|---" * 6 + "|",
+        "| where | grid | samples | threads | probe rays/s | probe s | surface bake s |",
+        "|---" * 7 + "|",
     ]
     for row in r["bake"]:
         threads = row["threads"] or "all"
+        where = row.get("where", "this process")
+        if "workers" in row:  # a Dask cluster; the worker's MALLOC_TRIM_THRESHOLD_ as Dask sets it
+            trim = row.get("worker_MALLOC_TRIM_THRESHOLD_")
+            where += f", {row['workers']} workers" + ("" if trim else ", no malloc trim threshold")
         out.append(
-            f"| {row['resolution']}³ | {row['samples']} | {threads} | "
+            f"| {where} | {row['resolution']}³ | {row['samples']} | {threads} | "
             f"{row['probe_rays_per_second'] / 1e6:.2f} M | {row['probe_seconds']:.2f} | "
             f"{row['surface_seconds']:.2f} |"
         )
