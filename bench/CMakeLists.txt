@@ -7,12 +7,22 @@
 set(_bench_flags -O3 -fno-math-errno ${CGAPRT_FP_FLAGS} ${CGAPRT_PRIMARY_FLAGS})
 file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 list(REMOVE_ITEM _bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/bench_consumer.cpp)
+# bench_sh_eval times header-only kernels, which an engine compiles in its own translation units:
+# with the level's flags and the compiler's default contraction (gcc fuses at the FMA levels), not the
+# library's -ffp-contract=off, which exists only to keep the bake bit-identical across levels; tuned
+# as the Python module's entry points are (CGAPRT_ENTRY_TUNE_<level>, runtime/CMakeLists.txt).
+list(GET CGAPRT_ISA_LEVELS 0 _bench_level)
+set(_eval_flags -O3 -fno-math-errno ${CGAPRT_PRIMARY_FLAGS} ${CGAPRT_ENTRY_TUNE_${_bench_level}})
 foreach(_src ${_bench_sources})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
   target_link_libraries(${_name} PRIVATE cgaprt::runtime)
   target_compile_definitions(${_name} PRIVATE CGAPRT_EXTERN_KERNELS)
-  target_compile_options(${_name} PRIVATE ${_bench_flags})
+  if(_name STREQUAL "bench_sh_eval")
+    target_compile_options(${_name} PRIVATE ${_eval_flags})
+  else()
+    target_compile_options(${_name} PRIVATE ${_bench_flags})
+  endif()
 endforeach()
 
 # bench_consumer: its frame is built as an engine builds (-O3, -march=native, none of the library's

@@ -38,6 +38,13 @@ elseif(NOT DEFINED CGAPRT_ISA_LEVELS)
   set(CGAPRT_ISA_LEVELS baseline avx2 avx512)
 endif()
 set(CGAPRT_ISA_LEVELS ${CGAPRT_ISA_LEVELS} PARENT_SCOPE)
+# The Python module's own translation units (the entry points of evaluation, projection and
+# shading) at avx2 are tuned for Haswell, the oldest CPU of the level: gcc's generic cost model
+# left the 3-band batched evaluation's block loads scalar, 1.7x the -march=native time on a Zen 3
+# (1.03x tuned). The rotation library keeps generic tuning, where it measured faster (rotation rows
+# 9% at the median, up to 1.75x; bench/bench_dispatch.py). Values do not change: gcc 12 fuses the
+# same multiply-adds for both tunings (--param avoid-fma-max-bits is 0 for both).
+set(CGAPRT_ENTRY_TUNE_avx2 -mtune=haswell PARENT_SCOPE)
 foreach(_level ${CGAPRT_ISA_LEVELS})
   if(NOT DEFINED CGAPRT_ISA_FLAGS_${_level})
     message(FATAL_ERROR "cgaprt: CGAPRT_ISA_LEVELS: unknown level '${_level}' (baseline, avx2, avx512)")

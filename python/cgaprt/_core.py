@@ -1,8 +1,9 @@
 """The native extension, the build for the best instruction-set level this CPU runs.
 
 cgaprt's C++ is compiled once per level (python/CMakeLists.txt): baseline x86-64 (SSE2), avx2
-(x86-64-v3: AVX2, FMA, BMI2) and avx512 (x86-64-v4), all with -ffp-contract=off, so every level
-computes bit-identical results (docs/portability.md); a CGAPRT_NATIVE=ON build has one, `native`.
+(x86-64-v3: AVX2, FMA, BMI2) and avx512 (x86-64-v4), with -ffp-contract=off but for rotation at
+the FMA levels: every output but rotation is bit-identical across levels, and rotation within a
+tested bound (the rule: docs/portability.md); a CGAPRT_NATIVE=ON build has one level, `native`.
 This module is replaced in sys.modules by the chosen extension, so `from . import _core` gives it.
 The environment variable CGAPRT_ISA (baseline, avx2, avx512), read once here, forces a level.
 """
