@@ -108,6 +108,22 @@ def check_scheduler(scheduler: str, name: str = "scheduler") -> str:
     return scheduler
 
 
+def check_cluster_arguments(scheduler, chunk_size) -> None:
+    """ValueError naming ``scheduler`` or ``chunk_size`` unless scheduler is a string
+    check_scheduler accepts or a distributed.Client, and chunk_size None or a positive integer."""
+    if isinstance(scheduler, str):
+        check_scheduler(scheduler)
+    elif not isinstance(scheduler, _import_distributed().Client):
+        raise ValueError(
+            "scheduler: expected None, 'local', 'local:N', 'tcp://HOST:PORT' or a "
+            f"distributed.Client, got {type(scheduler).__name__}"
+        )
+    if chunk_size is not None and (int(chunk_size) != chunk_size or chunk_size < 1):
+        raise ValueError(
+            f"chunk_size: must be a positive integer or None (automatic), got {chunk_size!r}"
+        )
+
+
 def _import_distributed():
     try:
         import distributed

@@ -53,6 +53,8 @@ from ..io import atomic
 from ..io.mesh import Mesh, as_mesh_arrays, mesh_hash
 from ..io.mesh_checks import prepare
 from .bake import bake
+from .cluster import check_cluster_arguments
+from .probes_cluster import ProbeRunner, open_client
 
 __all__ = [
     "ProbeGrid",
@@ -428,9 +430,7 @@ def bake_probes(
     if chunk_size is not None and scheduler is None:
         raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
     if scheduler is not None:
-        from .texels_cluster import check_arguments
-
-        check_arguments(scheduler, chunk_size)
+        check_cluster_arguments(scheduler, chunk_size)
     v, f, n = as_mesh_arrays(vertices, faces, normals)
     bands = validate.bands(bands)
     samples = validate.integer("samples", samples, 1, validate.MAX_SAMPLES)
@@ -470,8 +470,6 @@ def bake_probes(
     with ExitStack() as stack:
         client = None
         if scheduler is not None:
-            from .probes_cluster import ProbeRunner, open_client
-
             client, threads = stack.enter_context(open_client(scheduler, threads))
         if surface_transfer is None:
             surface = bake(
@@ -506,7 +504,10 @@ def bake_probes(
                 lambda pos, t, d: second_pass(tracer, pos, t, d, opts),
             )
         else:
-            runner = ProbeRunner(client, tracer_args, threads, opts, chunk_size, scheduler)
+            runner = ProbeRunner(
+                client, tracer_args, threads, opts, chunk_size, scheduler,
+                (ProbeTracer, first_pass, second_pass),
+            )  # fmt: skip
             stack.enter_context(runner)
             passes = (runner.first_pass, runner.second_pass)
 

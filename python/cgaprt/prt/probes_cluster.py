@@ -30,7 +30,6 @@ from contextlib import contextmanager
 import numpy as np
 
 from .cluster import _import_distributed, connect
-from .probes import ProbeTracer, first_pass, second_pass
 
 __all__ = ["ProbeRunner", "open_client", "auto_chunk_size"]
 _MIN_CHUNK, _MAX_CHUNK, _TASKS_PER_SLOT = 16, 4096, 4
@@ -65,11 +64,13 @@ def auto_chunk_size(probe_count: int, task_slots: int) -> int:
 
 
 class _ProbeScene:
-    """What every worker holds once: the ProbeTracer's arguments and the pass options. The tracer
-    (Embree scene, sample set) is built on first use in each worker process; it is never pickled."""
+    """What every worker holds once: the local bake's code ``work`` = (probes.ProbeTracer,
+    probes.first_pass, probes.second_pass; passed in: this module does not import probes, which
+    imports it), the tracer's arguments and the pass options. The tracer (Embree scene, sample
+    set) is built on first use in each worker process; it is never pickled."""
 
-    def __init__(self, tracer_args: dict, threads: int, opts):
-        self.tracer_args, self.threads, self.opts = tracer_args, threads, opts
+    def __init__(self, work, tracer_args: dict, threads: int, opts):
+        self.work, self.tracer_args, self.threads, self.opts = work, tracer_args, threads, opts
         self._init_cache()
 
     def _init_cache(self):
@@ -77,13 +78,18 @@ class _ProbeScene:
         self._tracer = None
 
     def __getstate__(self):
-        return {"tracer_args": self.tracer_args, "threads": self.threads, "opts": self.opts}
+        return {
+            "work": self.work,
+            "tracer_args": self.tracer_args,
+            "threads": self.threads,
+            "opts": self.opts,
+        }
 
     def __setstate__(self, state):
         self.__dict__.update(state)
         self._init_cache()
 
-    def tracer(self) -> ProbeTracer:
+    def tracer(self):
         with self._lock:
             if self._tracer is None:
                 threads = self.threads
@@ -92,7 +98,7 @@ class _ProbeScene:
                     from distributed import get_worker
 
                     threads = max(1, CPU_COUNT // max(1, get_worker().state.nthreads))
-                self._tracer = ProbeTracer(**self.tracer_args, threads=threads)
+                self._tracer = self.work[0](**self.tracer_args, threads=threads)
             return self._tracer
 
     def nbytes(self) -> int:
@@ -106,13 +112,13 @@ class _ProbeScene:
 def _first_task(scene: _ProbeScene, positions):
     t0 = time.perf_counter()
     tracer = scene.tracer()
-    return first_pass(tracer, positions, scene.opts), time.perf_counter() - t0
+    return scene.work[1](tracer, positions, scene.opts), time.perf_counter() - t0
 
 
 def _second_task(scene: _ProbeScene, positions, near_t, near_d):
     t0 = time.perf_counter()
     tracer = scene.tracer()
-    return second_pass(tracer, positions, near_t, near_d, scene.opts), time.perf_counter() - t0
+    return scene.work[2](tracer, positions, near_t, near_d, scene.opts), time.perf_counter() - t0
 
 
 class ProbeRunner:
@@ -121,7 +127,7 @@ class ProbeRunner:
     manager: on exit the cluster forgets the scene and any task still held (also after an error
     or Ctrl-C)."""
 
-    def __init__(self, client, tracer_args: dict, threads: int, opts, chunk_size, scheduler):
+    def __init__(self, client, tracer_args: dict, threads: int, opts, chunk_size, scheduler, work):
         self.client = client
         self.address = "local" if _is_local(scheduler) else str(client.scheduler.address)
         self.workers, self.slots = _slots(client)
@@ -131,7 +137,7 @@ class ProbeRunner:
         self.task_seconds = 0.0  # the tasks' own time on the workers, the tracer's build included
         self.bake_id = uuid.uuid4().hex[:12]
         self.pending: dict = {}  # key -> future the bake holds on the cluster
-        scene = _ProbeScene(tracer_args, threads, opts)
+        scene = _ProbeScene(work, tracer_args, threads, opts)
         self.scattered = scene.nbytes()
         self.scene = self._hold(client.scatter(scene, broadcast=True, hash=False))
 

@@ -54,6 +54,8 @@ from ..io import atomic
 from ..io.mesh import Mesh, as_mesh_arrays, mesh_hash
 from ..io.mesh_checks import prepare
 from ..io.uv_atlas import UVAtlas, dilate, generate_atlas, rasterise
+from .cluster import check_cluster_arguments
+from .texels_cluster import bake_texels_on_cluster
 
 __all__ = [
     "TexelTransfer",
@@ -449,9 +451,7 @@ def bake_texels(
     if chunk_size is not None and scheduler is None:
         raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
     if scheduler is not None:
-        from .texels_cluster import check_arguments
-
-        check_arguments(scheduler, chunk_size)
+        check_cluster_arguments(scheduler, chunk_size)
     mesh_up = vertices.up if isinstance(vertices, Mesh) else "z"
     v, f, n = as_mesh_arrays(vertices, faces, normals)
     if mode not in MODES:
@@ -531,8 +531,6 @@ def bake_texels(
         t0, inside, moved, hits, rays = tracer.direct(s, 0, k, shadowed, want_hits)
         coeffs = assemble(t0, inside, lambda tex: bounce_rows(tex, hits, k))
     else:
-        from .texels_cluster import bake_texels_on_cluster
-
         coeffs, inside, moved, rays, cluster = bake_texels_on_cluster(
             scheduler,
             chunk_size,
@@ -540,6 +538,8 @@ def bake_texels(
             s,
             (shadowed, want_hits),
             assemble,
+            _Tracer,
+            bounce_rows,
         )
     if not np.isfinite(coeffs).all():
         raise ValueError(

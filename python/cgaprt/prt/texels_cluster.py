@@ -25,33 +25,18 @@ import uuid
 
 import numpy as np
 
-from .cluster import _import_distributed, auto_chunk_size, check_scheduler, connect
-from .texels import _Tracer, bounce_rows
+from .cluster import _import_distributed, auto_chunk_size, connect
 
-__all__ = ["bake_texels_on_cluster", "check_arguments"]
-
-
-def check_arguments(scheduler, chunk_size) -> None:
-    """ValueError naming ``scheduler`` or ``chunk_size`` unless scheduler is a string
-    check_scheduler accepts or a distributed.Client, and chunk_size None or a positive integer."""
-    if isinstance(scheduler, str):
-        check_scheduler(scheduler)
-    elif not isinstance(scheduler, _import_distributed().Client):
-        raise ValueError(
-            "scheduler: expected None, 'local', 'local:N', 'tcp://HOST:PORT' or a "
-            f"distributed.Client, got {type(scheduler).__name__}"
-        )
-    if chunk_size is not None and (int(chunk_size) != chunk_size or chunk_size < 1):
-        raise ValueError(
-            f"chunk_size: must be a positive integer or None (automatic), got {chunk_size!r}"
-        )
+__all__ = ["bake_texels_on_cluster"]
 
 
 class _TexelScene:
-    """What every worker holds once: the _Tracer's arguments and the texel sample points. The
-    tracer (Embree scene) is built on first use in each worker process; it is never pickled."""
+    """What every worker holds once: the tracer's class (texels._Tracer, passed in: this module does
+    not import texels, which imports it) and arguments, and the texel sample points. The tracer
+    (Embree scene) is built on first use in each worker process; it is never pickled."""
 
-    def __init__(self, tracer_args: dict, samples, flags):
+    def __init__(self, tracer_class, tracer_args: dict, samples, flags):
+        self.tracer_class = tracer_class
         self.tracer_args, self.samples, self.flags = tracer_args, samples, flags
         self._init_cache()
 
@@ -60,13 +45,18 @@ class _TexelScene:
         self._tracer = None
 
     def __getstate__(self):
-        return {"tracer_args": self.tracer_args, "samples": self.samples, "flags": self.flags}
+        return {
+            "tracer_class": self.tracer_class,
+            "tracer_args": self.tracer_args,
+            "samples": self.samples,
+            "flags": self.flags,
+        }
 
     def __setstate__(self, state):
         self.__dict__.update(state)
         self._init_cache()
 
-    def tracer(self) -> _Tracer:
+    def tracer(self):
         with self._lock:
             if self._tracer is None:
                 args = dict(self.tracer_args)
@@ -75,7 +65,7 @@ class _TexelScene:
                     from distributed import get_worker
 
                     args["threads"] = max(1, CPU_COUNT // max(1, get_worker().state.nthreads))
-                self._tracer = _Tracer(**args)
+                self._tracer = self.tracer_class(**args)
             return self._tracer
 
     def nbytes(self) -> int:
@@ -103,15 +93,18 @@ def _rows_of(part):
     return t0, inside, moved, rays
 
 
-def _bounce_task(texture: np.ndarray, part):
+def _bounce_task(bounce_rows, texture: np.ndarray, part):
     return bounce_rows(texture, part[3], len(part[0]))
 
 
-def bake_texels_on_cluster(scheduler, chunk_size, tracer_args, samples, flags, assemble):
+def bake_texels_on_cluster(
+    scheduler, chunk_size, tracer_args, samples, flags, assemble, tracer_class, bounce_rows
+):
     """(transfer (K, n^2) from ``assemble``, inside (K,), moved (K,), rays, cluster info) of the
     texel sample points ``samples`` baked on ``scheduler`` (cgaprt.prt.cluster.connect); flags:
-    (visibility, want_hits); assemble(t0, inside, bounce) as in bake_texels; the arguments
-    already checked (check_arguments)."""
+    (visibility, want_hits); assemble(t0, inside, bounce) as in bake_texels; tracer_class and
+    bounce_rows: texels._Tracer and texels.bounce_rows (the local bake's own code); the arguments
+    already checked (cluster.check_cluster_arguments)."""
     distributed = _import_distributed()
     k = len(samples.texel)
     n2 = tracer_args["sample_set"][2].shape[1]
@@ -127,7 +120,7 @@ def bake_texels_on_cluster(scheduler, chunk_size, tracer_args, samples, flags, a
             args["threads"] = max(1, CPU_COUNT // max(1, slots))
         chunk = int(chunk_size) if chunk_size is not None else auto_chunk_size(k, slots)
         ranges = [(b, min(k, b + chunk)) for b in range(0, k, chunk)]
-        scene = _TexelScene(args, samples, flags)
+        scene = _TexelScene(tracer_class, args, samples, flags)
         bake_id = uuid.uuid4().hex[:12]
         pending: dict = {}  # key -> future the bake holds on the cluster
         rounds = 0
@@ -172,7 +165,11 @@ def bake_texels_on_cluster(scheduler, chunk_size, tracer_args, samples, flags, a
                 futures = {
                     hold(
                         client.submit(
-                            _bounce_task, tex_f, p, key=f"cgaprt-texels-b{rounds}-{bake_id}-{b}"
+                            _bounce_task,
+                            bounce_rows,
+                            tex_f,
+                            p,
+                            key=f"cgaprt-texels-b{rounds}-{bake_id}-{b}",
                         )
                     ): (b, e)
                     for p, (b, e) in zip(parts, ranges)

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..core import validate
 from ..io import atomic
+from ..prt.shading import shade
 from . import shaders, texel_program
 
 
@@ -288,8 +289,6 @@ def render_prt(
     t = np.asarray(transfer, dtype=np.float32)
     if t.ndim == 3 and t.shape[0] == v.shape[0] and t.shape[2] == 3:
         # RGB transfer (V, n^2, 3): shaded per channel on the CPU (cgaprt.shade), then drawn
-        from ..prt.shading import shade
-
         lt = np.asarray(light, dtype=np.float64)
         if lt.shape not in ((t.shape[1], 3), (t.shape[1],)):
             raise ValueError(f"light must have shape ({t.shape[1]}, 3), got {lt.shape}")
