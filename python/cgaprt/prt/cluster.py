@@ -191,37 +191,54 @@ def connect(scheduler) -> Iterator[Any]:
         yield client
 
 
-class _Scene:
-    """What every worker holds once: the prepared mesh, the albedo and the bake options. Its
-    BakeContext (Embree scene and sample set) is built on first use in each worker process and lives
-    as long as the scattered object; it is never pickled."""
+class WorkerScene:
+    """What a bake scatters to every worker once: the arguments of something expensive to build
+    (an Embree scene, a sample set), which is built on first use in each worker process by the
+    subclass's build(threads), lives as long as the scattered object and is never pickled.
+    threads 0: the worker's cores shared among its task slots."""
 
-    def __init__(self, mesh, albedo, options: dict):
-        self.mesh, self.albedo, self.options = mesh, albedo, options
+    def __init__(self, threads: int):
+        self.threads = threads
         self._init_cache()
 
     def _init_cache(self):
         self._lock = threading.Lock()
-        self._context = None
+        self._built = None
 
     def __getstate__(self):
-        return {"mesh": self.mesh, "albedo": self.albedo, "options": self.options}
+        return {k: v for k, v in self.__dict__.items() if k not in ("_lock", "_built")}
 
     def __setstate__(self, state):
         self.__dict__.update(state)
         self._init_cache()
 
-    def context(self):
+    def build(self, threads: int):
+        raise NotImplementedError
+
+    def built(self):
         with self._lock:
-            if self._context is None:
-                opts = dict(self.options)
-                if opts["threads"] == 0:  # the worker's cores shared among its task slots
+            if self._built is None:
+                threads = self.threads
+                if threads == 0:
                     from dask.system import CPU_COUNT
                     from distributed import get_worker
 
-                    opts["threads"] = max(1, CPU_COUNT // max(1, get_worker().state.nthreads))
-                self._context = _core.BakeContext(self.mesh, albedo=self.albedo, **opts)
-            return self._context
+                    threads = max(1, CPU_COUNT // max(1, get_worker().state.nthreads))
+                self._built = self.build(threads)
+            return self._built
+
+
+class _Scene(WorkerScene):
+    """The vertex bake's: the prepared mesh, the albedo and the bake options; builds the
+    BakeContext."""
+
+    def __init__(self, mesh, albedo, options: dict):
+        self.mesh, self.albedo, self.options = mesh, albedo, options
+        super().__init__(options["threads"])
+
+    def build(self, threads: int):
+        opts = dict(self.options, threads=threads)
+        return _core.BakeContext(self.mesh, albedo=self.albedo, **opts)
 
 
 def _task_info(ctx, rays: int, seconds: float) -> dict:
@@ -235,14 +252,14 @@ def _task_info(ctx, rays: int, seconds: float) -> dict:
 
 
 def _direct_task(scene: _Scene, begin: int, end: int):
-    ctx = scene.context()
+    ctx = scene.built()
     t0 = time.perf_counter()
     rows, rays = ctx.direct(begin, end)
     return rows, _task_info(ctx, rays, time.perf_counter() - t0)
 
 
 def _bounce_task(scene: _Scene, previous: np.ndarray, begin: int, end: int):
-    ctx = scene.context()
+    ctx = scene.built()
     t0 = time.perf_counter()
     rows, rays = ctx.bounce(begin, end, previous)
     return rows, _task_info(ctx, rays, time.perf_counter() - t0)

@@ -22,14 +22,13 @@ How the work is split:
 from __future__ import annotations
 
 import math
-import threading
 import time
 import uuid
 from contextlib import contextmanager
 
 import numpy as np
 
-from .cluster import _import_distributed, connect
+from .cluster import WorkerScene, _import_distributed, connect
 
 __all__ = ["ProbeRunner", "open_client", "auto_chunk_size"]
 _MIN_CHUNK, _MAX_CHUNK, _TASKS_PER_SLOT = 16, 4096, 4
@@ -63,43 +62,17 @@ def auto_chunk_size(probe_count: int, task_slots: int) -> int:
     return int(min(max(chunk, _MIN_CHUNK), _MAX_CHUNK))
 
 
-class _ProbeScene:
-    """What every worker holds once: the local bake's code ``work`` = (probes.ProbeTracer,
-    probes.first_pass, probes.second_pass; passed in: this module does not import probes, which
-    imports it), the tracer's arguments and the pass options. The tracer (Embree scene, sample
-    set) is built on first use in each worker process; it is never pickled."""
+class _ProbeScene(WorkerScene):
+    """The probe bake's: the local bake's code ``work`` = (probes.ProbeTracer, probes.first_pass,
+    probes.second_pass; passed in: this module does not import probes, which imports it), the
+    tracer's arguments and the pass options; builds the tracer (Embree scene, sample set)."""
 
     def __init__(self, work, tracer_args: dict, threads: int, opts):
-        self.work, self.tracer_args, self.threads, self.opts = work, tracer_args, threads, opts
-        self._init_cache()
+        self.work, self.tracer_args, self.opts = work, tracer_args, opts
+        super().__init__(threads)
 
-    def _init_cache(self):
-        self._lock = threading.Lock()
-        self._tracer = None
-
-    def __getstate__(self):
-        return {
-            "work": self.work,
-            "tracer_args": self.tracer_args,
-            "threads": self.threads,
-            "opts": self.opts,
-        }
-
-    def __setstate__(self, state):
-        self.__dict__.update(state)
-        self._init_cache()
-
-    def tracer(self):
-        with self._lock:
-            if self._tracer is None:
-                threads = self.threads
-                if threads == 0:  # the worker's cores shared among its task slots
-                    from dask.system import CPU_COUNT
-                    from distributed import get_worker
-
-                    threads = max(1, CPU_COUNT // max(1, get_worker().state.nthreads))
-                self._tracer = self.work[0](**self.tracer_args, threads=threads)
-            return self._tracer
+    def build(self, threads: int):
+        return self.work[0](**self.tracer_args, threads=threads)
 
     def nbytes(self) -> int:
         """Bytes of the arrays every worker receives (pickling adds a little)."""
@@ -111,13 +84,13 @@ class _ProbeScene:
 
 def _first_task(scene: _ProbeScene, positions):
     t0 = time.perf_counter()
-    tracer = scene.tracer()
+    tracer = scene.built()
     return scene.work[1](tracer, positions, scene.opts), time.perf_counter() - t0
 
 
 def _second_task(scene: _ProbeScene, positions, near_t, near_d):
     t0 = time.perf_counter()
-    tracer = scene.tracer()
+    tracer = scene.built()
     return scene.work[2](tracer, positions, near_t, near_d, scene.opts), time.perf_counter() - t0
 
 

@@ -20,53 +20,27 @@ How the work is split:
 
 from __future__ import annotations
 
-import threading
 import uuid
 
 import numpy as np
 
-from .cluster import _import_distributed, auto_chunk_size, connect
+from .cluster import WorkerScene, _import_distributed, auto_chunk_size, connect
 
 __all__ = ["bake_texels_on_cluster"]
 
 
-class _TexelScene:
-    """What every worker holds once: the tracer's class (texels._Tracer, passed in: this module does
-    not import texels, which imports it) and arguments, and the texel sample points. The tracer
-    (Embree scene) is built on first use in each worker process; it is never pickled."""
+class _TexelScene(WorkerScene):
+    """The texel bake's: the tracer's class (texels._Tracer, passed in: this module does not
+    import texels, which imports it) and arguments, and the texel sample points; builds the
+    tracer (Embree scene)."""
 
     def __init__(self, tracer_class, tracer_args: dict, samples, flags):
         self.tracer_class = tracer_class
         self.tracer_args, self.samples, self.flags = tracer_args, samples, flags
-        self._init_cache()
+        super().__init__(tracer_args["threads"])
 
-    def _init_cache(self):
-        self._lock = threading.Lock()
-        self._tracer = None
-
-    def __getstate__(self):
-        return {
-            "tracer_class": self.tracer_class,
-            "tracer_args": self.tracer_args,
-            "samples": self.samples,
-            "flags": self.flags,
-        }
-
-    def __setstate__(self, state):
-        self.__dict__.update(state)
-        self._init_cache()
-
-    def tracer(self):
-        with self._lock:
-            if self._tracer is None:
-                args = dict(self.tracer_args)
-                if args["threads"] == 0:  # the worker's cores shared among its task slots
-                    from dask.system import CPU_COUNT
-                    from distributed import get_worker
-
-                    args["threads"] = max(1, CPU_COUNT // max(1, get_worker().state.nthreads))
-                self._tracer = self.tracer_class(**args)
-            return self._tracer
+    def build(self, threads: int):
+        return self.tracer_class(**dict(self.tracer_args, threads=threads))
 
     def nbytes(self) -> int:
         """Bytes of the arrays every worker receives (pickling adds a little)."""
@@ -84,7 +58,7 @@ class _TexelScene:
 
 
 def _direct_task(scene: _TexelScene, begin: int, end: int):
-    return scene.tracer().direct(scene.samples, begin, end, *scene.flags)
+    return scene.built().direct(scene.samples, begin, end, *scene.flags)
 
 
 def _rows_of(part):
