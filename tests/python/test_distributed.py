@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 import trimesh
 from conftest import cli_process
+from dask_cluster import two_worker_client
 
 distributed = pytest.importorskip("distributed")
 psutil = pytest.importorskip("psutil")
@@ -43,12 +44,7 @@ KW = dict(bands=3, samples=128, seed=7, albedo=0.8, progress=False)
 
 @pytest.fixture(scope="module")
 def client():
-    with (
-        distributed.LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
-        ) as lc,
-        distributed.Client(lc) as c,
-    ):
+    with two_worker_client() as c:
         pids = set(c.run(os.getpid).values())
         yield c
         pids |= set(c.run(os.getpid).values())  # workers restarted by the kill test

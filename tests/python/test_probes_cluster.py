@@ -11,6 +11,7 @@ import trimesh
 from cgaprt.io.mesh_checks import prepare
 from cgaprt.prt.probes import ProbeTracer, bake_probes, load_probes
 from conftest import cli_process
+from dask_cluster import two_worker_client
 from probe_scenes import rooms
 
 distributed = pytest.importorskip("distributed")
@@ -27,12 +28,7 @@ TIMINGS = ("seconds", "surface_seconds")
 
 @pytest.fixture(scope="module")
 def client():
-    with (
-        distributed.LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
-        ) as lc,
-        distributed.Client(lc) as c,
-    ):
+    with two_worker_client() as c:
         yield c
 
 

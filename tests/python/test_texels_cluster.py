@@ -10,6 +10,7 @@ import pytest
 from cgaprt.apps import assets
 from cgaprt.prt import texels
 from conftest import cli_process
+from dask_cluster import two_worker_client
 
 distributed = pytest.importorskip("distributed")
 
@@ -34,12 +35,7 @@ V, F, N = box_and_sphere_on_ground()
 
 @pytest.fixture(scope="module")
 def client():
-    with (
-        distributed.LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
-        ) as lc,
-        distributed.Client(lc) as c,
-    ):
+    with two_worker_client() as c:
         yield c
 
 
