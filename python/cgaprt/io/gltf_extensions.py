@@ -323,9 +323,10 @@ def probe_volume_extension(builder, vol: ProbeVolume) -> dict:
     }
 
 
-def _layers(stored: np.ndarray) -> np.ndarray:
+def texel_layers(stored: np.ndarray) -> np.ndarray:
     """(H, W, n^2) -> (ceil(n^2 / 4), H, W, 4): layer k holds coefficients 4k .. 4k + 3, 0 past
-    n^2 (the texture array texel_transfer.glsl samples, uploadable as it is)."""
+    n^2, rows in file order (row 0 = v 0): the texture array texel_transfer.glsl samples,
+    uploadable as it is (the export's accessor and cgaprt render's texture)."""
     h, w, nn = stored.shape
     layers = (nn + 3) // 4
     padded = np.zeros((h, w, 4 * layers), stored.dtype)
@@ -336,7 +337,7 @@ def _layers(stored: np.ndarray) -> np.ndarray:
 def texel_transfer_extension(builder, tex: TexelTextures) -> dict:
     """Adds the texture accessor to ``builder`` and returns the primitives' extension object."""
     h, w, nn = tex.stored.shape
-    layers = _layers(tex.stored)
+    layers = texel_layers(tex.stored)
     ext = {
         "format": "cgaprt-texel-transfer-gltf",
         "version": EXTENSION_VERSION,

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..core import validate
 from ..io import atomic
+from ..io.gltf_extensions import texel_layers
 from ..prt.shading import shade
 from . import shaders, texel_program
 
@@ -352,7 +353,7 @@ def render_texels(
     if not (np.all(np.isfinite(t)) and np.all(np.isfinite(lt)) and np.all(np.isfinite(uv))):
         raise ValueError("texture, uvs or light contains NaN or infinite values")
     cam = camera or frame_mesh(v, size, **frame_kw)
-    layers = texel_program.layers(t)
+    layers = texel_layers(t)
     light_slots = np.zeros((layers.shape[0] * 4, 3), dtype=np.float32)
     light_slots[:n2] = lt
     corners = v[f.reshape(-1)]  # one vertex per corner: a UV seam splits vertices

@@ -1,13 +1,12 @@
 """The OpenGL 4.5 program of render_texels: per-pixel texel transfer through texel_transfer.glsl
-(the same lookup the viewer's WebGL2 page compiles), and the texture's layer packing."""
+(the same lookup the viewer's WebGL2 page compiles); the texture's layers are
+cgaprt.io.gltf_extensions.texel_layers."""
 
 from __future__ import annotations
 
 from importlib import resources
 
-import numpy as np
-
-__all__ = ["glsl_source", "layers", "program"]
+__all__ = ["glsl_source", "program"]
 
 _VERT = """#version 450 core
 uniform mat4 u_mvp;
@@ -32,17 +31,6 @@ def glsl_source() -> str:
     """Text of texel_transfer.glsl as installed beside this module."""
     here = resources.files(__package__)
     return here.joinpath("texel_transfer.glsl").read_text(encoding="utf-8")
-
-
-def layers(texture: np.ndarray) -> np.ndarray:
-    """(H, W, n^2) -> (ceil(n^2 / 4), H, W, 4): layer k holds coefficients 4k .. 4k + 3, zero past
-    n^2, rows in file order (row 0 = v 0)."""
-    t = np.asarray(texture)
-    h, w, n2 = t.shape
-    count = (n2 + 3) // 4
-    padded = np.zeros((h, w, count * 4), dtype=t.dtype)
-    padded[..., :n2] = t
-    return np.ascontiguousarray(padded.reshape(h, w, count, 4).transpose(2, 0, 1, 3))
 
 
 def program(n2: int) -> tuple[str, str]:
