@@ -7,12 +7,14 @@ import argparse
 import math
 
 from ..core import validate
+from ..io.base_colour import read_base_colour
 from ..io.mesh import default_up, to_z_up
 from ..io.uv_atlas import MAX_ATLAS_SIZE, MAX_PADDING, choose_atlas
 from ..prt.bake import DEFAULT_BANDS
 from ..prt.texels import MODES, bake_texels, save_texels
 from .args import EPILOG, UP_CHOICES, add_scheduler, bands_arg, check_output, positive_int
-from .inputs import load_mesh_spec
+from .cmd_bake import albedo_arg
+from .inputs import ALBEDO_FROM_FILE, load_mesh_spec
 
 
 def _atlas_size(text: str) -> int:
@@ -47,6 +49,17 @@ def cmd_bake_texels(args) -> None:
         raise ValueError("--chunk-size is for a bake on a cluster; give --scheduler too")
     up = args.up or (default_up(args.mesh) if not args.mesh.startswith("builtin:") else "z")
     mesh = to_z_up(load_mesh_spec(args.mesh), up)
+    albedo, base_colour = args.albedo, None
+    if albedo == ALBEDO_FROM_FILE:
+        # the material: vertex colours x baseColorFactor (Mesh.colours) x baseColorTexture
+        if not args.mesh.startswith("builtin:"):
+            base_colour = read_base_colour(args.mesh, mesh.vertices, mesh.faces)
+        if mesh.colours is None and base_colour is None:
+            raise ValueError(
+                f"--albedo {ALBEDO_FROM_FILE}: mesh {args.mesh!r} has no colours (glTF COLOR_0, "
+                "a material baseColorFactor or baseColorTexture, OBJ/PLY vertex colours)"
+            )
+        albedo = 1.0 if mesh.colours is None else mesh.colours
     atlas = choose_atlas(
         mesh.vertices,
         mesh.faces,
@@ -64,7 +77,8 @@ def cmd_bake_texels(args) -> None:
         mode=args.mode,
         samples=args.samples,
         bounces=args.bounces,
-        albedo=args.albedo,
+        albedo=albedo,
+        base_colour=base_colour,
         seed=args.seed,
         scheduler=args.scheduler,
         chunk_size=args.chunk_size,
@@ -75,9 +89,10 @@ def cmd_bake_texels(args) -> None:
     )
     i = t.info
     where = f", on {i['cluster']['workers']} workers of {args.scheduler}" if "cluster" in i else ""
+    rgb = ", RGB (H, W, n^2, 3)" if t.channels == 3 else ""
     print(
         f"wrote {out} ({atlas.width}x{atlas.height} texels from {atlas.source}, "
-        f"{i['texels_baked']} baked, {args.bands} bands, {args.mode}, up {up}{where})"
+        f"{i['texels_baked']} baked, {args.bands} bands, {args.mode}, up {up}{rgb}{where})"
     )
     print(
         f"  {i['texels_moved']} texels moved out of geometry, {i['texels_inside']} inside "
@@ -146,7 +161,14 @@ def add_bake_texels(sub) -> None:
         default=1,
         help="interreflection bounces (interreflected mode)",
     )
-    p.add_argument("--albedo", type=float, default=1.0, help="diffuse albedo (default 1)")
+    p.add_argument(
+        "--albedo",
+        type=albedo_arg,
+        default=1.0,
+        help="diffuse albedo: a number (default 1), R,G,B, or 'file' for the mesh file's material "
+        "(vertex colours x glTF baseColorFactor x baseColorTexture per texel); a colour that is "
+        "not grey gives the RGB transfer",
+    )
     p.add_argument("--seed", type=int, default=0, help="seed of the direction set (default 0)")
     p.add_argument("--up", choices=UP_CHOICES, default=None, help="the file's up axis")
     p.add_argument("--float32", action="store_true", help="store float32 (default float16)")

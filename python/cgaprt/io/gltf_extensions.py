@@ -6,7 +6,8 @@
 - ``CGAPRT_texel_transfer`` on every primitive: the texel transfer of the same mesh (``cgaprt
   bake-texels``): the lightmap UVs as the primitive's TEXCOORD_0 and the coefficient texture as one
   accessor of ceil(n^2 / 4) RGBA layers in the .npz's own encoding (float16, float32, or uint8 /
-  uint16 with per-coefficient scale and bias).
+  uint16 with per-coefficient scale and bias); an RGB transfer has one such accessor per channel,
+  ``texture_R``, ``texture_G``, ``texture_B`` (the suffixes of the per-vertex RGB attributes).
 
 Both go in extensionsUsed, not extensionsRequired (a viewer without them still shows the mesh).
 Their data lives in buffer 0 (the GLB's binary chunk, or the .bin), in bufferViews without a target:
@@ -97,8 +98,9 @@ class ProbeVolume:
 
 @dataclass(frozen=True, eq=False)
 class TexelTextures:
-    """A texel .npz as stored (docs/texels.md): ``stored`` (H, W, n^2) in its encoding, ``scale``
-    and ``bias`` (n^2,) float32 for uint8 / uint16 (value = q * scale + bias), else None."""
+    """A texel .npz as stored (docs/texels.md): ``stored`` (H, W, n^2), or (H, W, n^2, 3) RGB, in
+    its encoding, ``scale`` and ``bias`` (n^2,) or (n^2, 3) float32 for uint8 / uint16 (value =
+    q * scale + bias), else None."""
 
     stored: np.ndarray
     scale: np.ndarray | None
@@ -109,11 +111,21 @@ class TexelTextures:
 
     @property
     def bands(self) -> int:
-        return math.isqrt(self.stored.shape[-1])
+        return math.isqrt(self.stored.shape[2])
+
+    @property
+    def channels(self) -> int:
+        return 1 if self.stored.ndim == 3 else 3
 
     @property
     def where(self) -> str:
         return f"texel file {self.source}"
+
+    def values(self) -> np.ndarray:
+        """The coefficients as float32 (dequantised: q * scale + bias)."""
+        if self.scale is None:
+            return self.stored.astype(np.float32)
+        return (self.stored * self.scale.astype(np.float64) + self.bias).astype(np.float32)
 
     @property
     def encoding(self) -> str:
@@ -222,13 +234,20 @@ def load_texel_textures(path) -> TexelTextures:
     h, w = atlas.get("height"), atlas.get("width")
     if not all(isinstance(x, int) and not isinstance(x, bool) and x > 0 for x in (h, w)):
         raise ValueError(f"{where}: metadata atlas size {w!r} x {h!r}, expected two integers")
-    stored = _array(arrays, "transfer", list(TEXEL_ENCODINGS), (h, w, None), where)
+    rgb = "transfer" in arrays and arrays["transfer"].ndim == 4
+    if rgb != (meta.get("channels", 1) == 3):
+        raise ValueError(
+            f"{where}: metadata channels {meta.get('channels')!r} and the array disagree"
+        )
+    stored = _array(
+        arrays, "transfer", list(TEXEL_ENCODINGS), (h, w, None) + ((3,) if rgb else ()), where
+    )
     nn = stored.shape[2]
     _bands(nn, meta, where)
     scale = bias = None
     if stored.dtype.kind == "u":
-        scale = _array(arrays, "scale", ["float32"], (nn,), where)
-        bias = _array(arrays, "bias", ["float32"], (nn,), where)
+        scale = _array(arrays, "scale", ["float32"], stored.shape[2:], where)
+        bias = _array(arrays, "bias", ["float32"], stored.shape[2:], where)
     encoding = (meta.get("storage") or {}).get("encoding")
     if encoding != stored.dtype.name:
         raise ValueError(
@@ -325,8 +344,11 @@ def probe_volume_extension(builder, vol: ProbeVolume) -> dict:
 
 def texel_layers(stored: np.ndarray) -> np.ndarray:
     """(H, W, n^2) -> (ceil(n^2 / 4), H, W, 4): layer k holds coefficients 4k .. 4k + 3, 0 past
-    n^2, rows in file order (row 0 = v 0): the texture array texel_transfer.glsl samples,
-    uploadable as it is (the export's accessor and cgaprt render's texture)."""
+    n^2, rows in file order (row 0 = v 0): the texture array the generated texel_transfer.glsl
+    samples, uploadable as it is (the export's accessor and cgaprt render's texture). An RGB
+    (H, W, n^2, 3) gives the R layers, then the G, then the B (3 ceil(n^2 / 4))."""
+    if stored.ndim == 4:
+        return np.concatenate([texel_layers(stored[..., c]) for c in range(stored.shape[3])])
     h, w, nn = stored.shape
     layers = (nn + 3) // 4
     padded = np.zeros((h, w, 4 * layers), stored.dtype)
@@ -336,8 +358,17 @@ def texel_layers(stored: np.ndarray) -> np.ndarray:
 
 def texel_transfer_extension(builder, tex: TexelTextures) -> dict:
     """Adds the texture accessor to ``builder`` and returns the primitives' extension object."""
-    h, w, nn = tex.stored.shape
+    h, w, nn = tex.stored.shape[:3]
     layers = texel_layers(tex.stored)
+    per_channel = (nn + 3) // 4
+    if tex.channels == 3:
+        accessors = {
+            f"texture_{c}": builder.add_data(layers[i * per_channel : (i + 1) * per_channel]
+                                             .reshape(-1, 4), 4)
+            for i, c in enumerate("RGB")
+        }  # fmt: skip
+    else:
+        accessors = {"texture": builder.add_data(layers.reshape(-1, 4), 4)}
     ext = {
         "format": "cgaprt-texel-transfer-gltf",
         "version": EXTENSION_VERSION,
@@ -347,8 +378,9 @@ def texel_transfer_extension(builder, tex: TexelTextures) -> dict:
         "tex_coord": TEX_COORD,
         "width": int(w),
         "height": int(h),
-        "layers": int(layers.shape[0]),
-        "accessors": {"texture": builder.add_data(layers.reshape(-1, 4), 4)},
+        "layers": per_channel,
+        "channels": tex.channels,
+        "accessors": accessors,
         "encoding": tex.encoding,
         "layout": "VEC4 per texel, layer-major: texel (column i, row j) of layer k at "
         "(k * height + j) * width + i, its components coefficients 4k .. 4k + 3 (0 past n^2)",
@@ -356,7 +388,8 @@ def texel_transfer_extension(builder, tex: TexelTextures) -> dict:
         "(j + 1) / height); row 0 is v = 0 (not glTF's image convention: no flip), filter "
         "bilinear with clamp to edge, no mipmaps",
         "shading": "outgoing radiance (per RGB channel) = sum_i T(uv)[i] L[i], L the light's "
-        "radiance SH (sh_frame)",
+        "radiance SH (sh_frame); with channels 3, channel c reads texture_c: sum_i T_c(uv)[i] "
+        "L[i][c]",
         "albedo_in_transfer": True,
         "inv_pi_in_transfer": True,
     }
@@ -366,8 +399,10 @@ def texel_transfer_extension(builder, tex: TexelTextures) -> dict:
         ext["value"] = "the FLOAT values"
     else:
         ext["value"] = "coefficient i = q * scale[i] + bias[i], q the stored unsigned integer"
-        ext["scale"] = [float(v) for v in tex.scale]
-        ext["bias"] = [float(v) for v in tex.bias]
+        if tex.channels == 3:
+            ext["value"] += " (channel c's coefficient i: scale[c * n^2 + i], bias[c * n^2 + i])"
+        ext["scale"] = [float(v) for v in tex.scale.T.reshape(-1)]
+        ext["bias"] = [float(v) for v in tex.bias.T.reshape(-1)]
     info = tex.info
     atlas = info["atlas"]
     ext.update(

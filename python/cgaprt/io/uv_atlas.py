@@ -39,6 +39,7 @@ __all__ = [
     "atlas_from_uvs",
     "choose_atlas",
     "read_mesh_uvs",
+    "instance_primitives",
     "overlapping_texels",
     "rasterise",
     "dilate",
@@ -229,19 +230,14 @@ def atlas_from_uvs(
 # --- the mesh's own UVs ---------------------------------------------------------------------------
 
 
-def _gltf_uvs(path: Path, vertex_count: int) -> dict[str, np.ndarray]:
-    """TEXCOORD_0 / TEXCOORD_1 of a glTF file, in the vertex order cgaprt.io.mesh.load_mesh gives
-    (its instances in gltf_read.read_scene's order); a set is returned only when every instance
-    has it."""
-    data = path.read_bytes()
-    instances = gltf_read.read_scene(data, path)
-    doc = gltf_read.parse_document(data, path)
+def instance_primitives(doc, instances):
+    """(mesh index, primitive index), instance, primitive of each of gltf_read.read_scene's
+    instances, in its order (the vertex order of cgaprt.io.mesh.load_mesh)."""
     nodes, meshes = doc.doc.get("nodes", []), doc.doc.get("meshes", [])
-    out: dict[str, list] = {"TEXCOORD_0": [], "TEXCOORD_1": []}
     k_of_node: dict[int, int] = {}
-    total = 0
     for inst in instances:
-        prims = meshes[nodes[inst.node]["mesh"]]["primitives"]
+        m = nodes[inst.node]["mesh"]
+        prims = meshes[m]["primitives"]
         k = k_of_node.get(inst.node, -1) + 1
         # the node's triangle primitives, in order (read_scene skips points and lines)
         while k < len(prims) and not (
@@ -249,7 +245,20 @@ def _gltf_uvs(path: Path, vertex_count: int) -> dict[str, np.ndarray]:
         ):
             k += 1
         k_of_node[inst.node] = k
-        attrs = prims[k]["attributes"]
+        yield (m, k), inst, prims[k]
+
+
+def _gltf_uvs(path: Path, vertex_count: int) -> dict[str, np.ndarray]:
+    """TEXCOORD_0 / TEXCOORD_1 of a glTF file, in the vertex order cgaprt.io.mesh.load_mesh gives
+    (its instances in gltf_read.read_scene's order); a set is returned only when every instance
+    has it."""
+    data = path.read_bytes()
+    instances = gltf_read.read_scene(data, path)
+    doc = gltf_read.parse_document(data, path)
+    out: dict[str, list] = {"TEXCOORD_0": [], "TEXCOORD_1": []}
+    total = 0
+    for _, inst, prim in instance_primitives(doc, instances):
+        attrs = prim["attributes"]
         total += len(inst.positions)
         for name in out:
             if name not in attrs or out[name] is None:

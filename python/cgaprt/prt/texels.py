@@ -26,8 +26,16 @@ bilinear lookup of T at a surface point's UV times the light: ``shade_texels``.
 - Gutters: the empty texels around every chart are filled from their neighbours (padding + 2
   rings, cgaprt.io.uv_atlas.dilate), so bilinear filtering never reads an empty texel.
 
-Storage (``save_texels``, an .npz): ``transfer`` (H, W, n^2) float16 (default) or float32, or
-uint8 / uint16 with per-coefficient ``scale`` and ``bias`` (value = q * scale + bias; the error is
+Colour: the albedo rho_t is interpolated from a number, an RGB triple, or per-vertex values (V,)
+or (V, 3), times a base colour texture sampled at the texel's point (``base_colour``,
+cgaprt.io.base_colour). When its three channels are equal everywhere (float32 values compared
+exactly) the transfer has one channel; otherwise it is (H, W, n^2, 3): channel c is the bake with
+albedo rho[:, c] (T is linear in the receiving texel's albedo, so the rays are cast once and every
+channel scales the same rows; a bounce reads the three channels' textures at once).
+
+Storage (``save_texels``, an .npz): ``transfer`` (H, W, n^2) or (H, W, n^2, 3) float16 (default)
+or float32, or uint8 / uint16 with per-coefficient ``scale`` and ``bias`` ((n^2,) or (n^2, 3);
+value = q * scale + bias; the error is
 measured and recorded in the metadata); ``coverage`` (H, W) uint8 (COVERAGE names the values);
 ``uvs`` (F, 3, 2) float32 per-corner atlas UVs; ``metadata`` a JSON object (format
 "cgaprt-texel-transfer"). docs/texels.md has the details.
@@ -97,8 +105,8 @@ class TexelSamples:
 
 @dataclass(frozen=True, eq=False)
 class TexelTransfer:
-    """A texel bake: ``coeffs`` (H, W, n^2) float32 (gutters filled), ``coverage`` (H, W) uint8
-    (COVERAGE), the atlas and the metadata."""
+    """A texel bake: ``coeffs`` (H, W, n^2) float32, or (H, W, n^2, 3) for an RGB albedo (gutters
+    filled), ``coverage`` (H, W) uint8 (COVERAGE), the atlas and the metadata."""
 
     coeffs: np.ndarray
     coverage: np.ndarray
@@ -107,7 +115,11 @@ class TexelTransfer:
 
     @property
     def bands(self) -> int:
-        return int(math.isqrt(self.coeffs.shape[-1]))
+        return int(math.isqrt(self.coeffs.shape[2]))
+
+    @property
+    def channels(self) -> int:
+        return 1 if self.coeffs.ndim == 3 else int(self.coeffs.shape[3])
 
     def uv_at(self, faces_of_points, bary) -> np.ndarray:
         """UVs (K, 2) of surface points given by face index (K,) and barycentrics (K, 3)."""
@@ -379,10 +391,14 @@ def sample_set(samples: int, *, bands: int, seed: int):
 
 
 def sample_bilinear(texture: np.ndarray, uv) -> np.ndarray:
-    """Bilinear lookup of texture (H, W, C) at uv (K, 2), as a GL sampler with clamp-to-edge: texel
-    centres at ((i + 0.5) / W, (j + 0.5) / H), row j at v (cgaprt.io.uv_atlas)."""
+    """Bilinear lookup of texture (H, W, ...) at uv (K, 2) -> (K, ...), as a GL sampler with
+    clamp-to-edge: texel centres at ((i + 0.5) / W, (j + 0.5) / H), row j at v
+    (cgaprt.io.uv_atlas)."""
     tex = np.asarray(texture)
     h, w = tex.shape[:2]
+    if tex.ndim != 3:
+        flat = sample_bilinear(tex.reshape(h, w, -1), uv)
+        return flat.reshape((len(flat),) + tex.shape[2:])
     uv = np.asarray(uv, dtype=np.float64)
     x = uv[:, 0] * w - 0.5
     y = uv[:, 1] * h - 0.5
@@ -402,13 +418,65 @@ def sample_bilinear(texture: np.ndarray, uv) -> np.ndarray:
 
 def shade_texels(transfer: TexelTransfer, uv, light) -> np.ndarray:
     """The exit radiance at surface points of UV uv (K, 2): the bilinear lookup of the transfer
-    texture times the light's SH coefficients (n^2,) -> (K,), or (n^2, 3) -> (K, 3) RGB (the
-    Python reference of the GLSL lookup in cgaprt/render/texel_transfer.glsl)."""
+    texture times the light's SH coefficients (n^2,) -> (K,), or (n^2, 3) -> (K, 3) RGB; an RGB
+    transfer gives (K, 3) either way, channel c dotted with the light's channel c (the Python
+    reference of the generated GLSL lookup, generated/glsl/texel_transfer.glsl)."""
     light = np.asarray(light, dtype=np.float64)
-    n2 = transfer.coeffs.shape[-1]
+    n2 = transfer.coeffs.shape[2]
     if light.shape[0] != n2:
         raise ValueError(f"light: {light.shape[0]} coefficients, the texels have {n2}")
-    return sample_bilinear(transfer.coeffs, uv) @ light
+    t = sample_bilinear(transfer.coeffs, uv)
+    if t.ndim == 2:
+        return t @ light
+    if light.ndim == 1:
+        return np.einsum("kic,i->kc", t, light)
+    return np.einsum("kic,ic->kc", t, light)
+
+
+def _vertex_albedo(albedo, vertex_count: int):
+    """((V,) or (V, 3) float64 albedo, its metadata entry) of bake_texels's albedo argument: an
+    RGB albedo whose channels are equal (exactly) becomes one channel, so it bakes what the number
+    or the (V,) array bakes."""
+    a = np.asarray(albedo)
+    if a.dtype.kind not in "biuf":
+        raise ValueError(f"albedo: expected numbers, got {a.dtype} {a.shape}")
+    a = a.astype(np.float64)
+    shapes = ((), (vertex_count,), (3,), (vertex_count, 3))
+    if a.shape not in shapes:
+        raise ValueError(
+            f"albedo: expected a number or shape ({vertex_count},), (3,) or ({vertex_count}, 3), "
+            f"got {a.shape}"
+        )
+    if not (np.isfinite(a).all() and (a >= 0).all()):
+        raise ValueError("albedo: must be finite and >= 0")
+    if a.ndim == 0:
+        return np.full(vertex_count, float(a)), float(a)
+    if a.shape == (vertex_count,):  # per-vertex grey (also for a 3-vertex mesh)
+        return a, "per-vertex"
+    rgb = np.ascontiguousarray(np.broadcast_to(a, (vertex_count, 3)))
+    grey = np.array_equal(rgb[:, 0], rgb[:, 1]) and np.array_equal(rgb[:, 0], rgb[:, 2])
+    if a.shape == (3,):
+        return (rgb[:, 0].copy(), float(a[0])) if grey else (rgb, [float(x) for x in a])
+    return (rgb[:, 0].copy(), "per-vertex") if grey else (rgb, "per-vertex RGB")
+
+
+def _texel_albedo(rho_v: np.ndarray, faces: np.ndarray, s: TexelSamples, base_colour):
+    """The albedo at every texel's sample point: (K,) or (K, 3) (the latter only where some texel's
+    channels differ), the vertex albedo interpolated times the base colour texture there."""
+    corners = faces[s.face]
+    if rho_v.ndim == 1:
+        rho = np.einsum("kc,kc->k", s.bary, rho_v[corners])
+    else:
+        rho = np.einsum("kc,kcd->kd", s.bary, rho_v[corners])
+    if base_colour is not None:
+        rho = (rho[:, None] if rho.ndim == 1 else rho) * base_colour.at(s.face, s.bary)
+    if (
+        rho.ndim == 2
+        and np.array_equal(rho[:, 0], rho[:, 1])
+        and np.array_equal(rho[:, 0], rho[:, 2])
+    ):
+        rho = rho[:, 0].copy()
+    return rho
 
 
 def _fill(tex_flat, filled_flat, shape, rings):
@@ -431,6 +499,7 @@ def bake_texels(
     samples: int = 256,
     bounces: int = 1,
     albedo=1.0,
+    base_colour=None,
     seed: int = 0,
     threads: int = 0,
     ray_offset: float | None = None,
@@ -443,10 +512,12 @@ def bake_texels(
     cgaprt.Mesh (then omit faces). atlas: a cgaprt.io.uv_atlas.UVAtlas (the mesh's own UVs,
     choose_atlas), or None for an xatlas atlas of ``atlas_size`` / ``texel_density`` with
     ``padding``. bands, mode ("unshadowed", "shadowed", "interreflected"), samples, bounces, seed,
-    threads and ray_offset as cgaprt.bake; albedo: a number or a (V,) array (interpolated).
-    scheduler: None bakes here; "local[:N]", "tcp://HOST:PORT" or a distributed.Client bake ranges
-    of ``chunk_size`` texels (default automatic) as Dask tasks, bit-identical to the local bake
-    (cgaprt.prt.texels_cluster)."""
+    threads and ray_offset as cgaprt.bake; albedo: a number, an RGB triple, or a (V,) or (V, 3)
+    array (interpolated); base_colour: None or a cgaprt.io.base_colour.BaseColour (textures
+    sampled per texel, multiplying the albedo). A colour that is not grey gives the RGB transfer
+    (H, W, n^2, 3) (module docstring). scheduler: None bakes here; "local[:N]",
+    "tcp://HOST:PORT" or a distributed.Client bake ranges of ``chunk_size`` texels (default
+    automatic) as Dask tasks, bit-identical to the local bake (cgaprt.prt.texels_cluster)."""
     t_start = time.perf_counter()
     if chunk_size is not None and scheduler is None:
         raise ValueError("chunk_size: only for a bake on a cluster (give scheduler=...)")
@@ -461,16 +532,7 @@ def bake_texels(
     bounces = validate.integer("bounces", bounces, 0, validate.MAX_BOUNCES)
     seed = validate.integer("seed", seed, 0, 2**64 - 1)
     threads = validate.threads(threads)
-    if np.ndim(albedo) == 0:
-        rho_v = np.full(len(v), float(albedo))
-        albedo_info = float(albedo)
-    else:
-        rho_v = np.asarray(albedo, dtype=np.float64)
-        if rho_v.shape != (len(v),):
-            raise ValueError(f"albedo: expected a number or shape ({len(v)},), got {rho_v.shape}")
-        albedo_info = "per-vertex"
-    if not (np.isfinite(rho_v).all() and (rho_v >= 0).all()):
-        raise ValueError("albedo: must be finite and >= 0")
+    rho_v, albedo_info = _vertex_albedo(albedo, len(v))
     if ray_offset is not None and not (np.isfinite(ray_offset) and ray_offset >= 0):
         raise ValueError(f"ray_offset: must be finite and >= 0, got {ray_offset}")
     if atlas is None:
@@ -492,7 +554,12 @@ def bake_texels(
     used[np.asarray(prepared.face_ids, dtype=np.int64)] = True
     offset = 1e-4 * float(prepared.bbox_diagonal) if ray_offset is None else float(ray_offset)
     s = texel_samples(v, f, prepared.normals, prepared.offset_normals, atlas, skip_faces=~used)
-    rho = np.einsum("kc,kc->k", s.bary, rho_v[f[s.face]])
+    rho = _texel_albedo(rho_v, f, s, base_colour)
+    if base_colour is not None:
+        albedo_info = f"{albedo_info} x base colour texture"
+    rgb = rho.ndim == 2
+    # (K, 1) or (K, 3): the receiving texel's albedo / pi, per channel
+    rho_pi = (rho if rgb else rho[:, None]) / np.pi
     shadowed = mode != "unshadowed"
     want_hits = mode == "interreflected" and bounces > 0
     rings = atlas.padding + 2
@@ -506,13 +573,16 @@ def bake_texels(
         return _fill(flat, filled, (h, w), rings)
 
     def assemble(t0, inside, bounce):
-        """The transfer (K, n^2) from pass 0 and ``bounce`` (texture -> (K, n^2) rows without
-        rho / pi, the previous pass read at every texel's hits) for each bounce."""
+        """The transfer (K, n^2 x channels), coefficient-major, from pass 0 and ``bounce``
+        (texture -> rows without rho / pi, the previous pass read at every texel's hits, all
+        channels at once) for each bounce."""
         valid = ~inside
-        t0 = t0 * (rho / np.pi)[:, None]
+        scale = rho_pi.reshape(k, 1, -1)
+        t0 = (t0[:, :, None] * scale).reshape(k, -1)
         coeffs = t0
         for _ in range(bounces if want_hits else 0):
-            coeffs = t0 + (rho / np.pi)[:, None] * bounce(texture(coeffs, valid)[0])
+            rows = bounce(texture(coeffs, valid)[0]).reshape(scale.shape[0], -1, scale.shape[2])
+            coeffs = t0 + (rows * scale).reshape(k, -1)
         return coeffs
 
     tracer_args = dict(
@@ -548,6 +618,8 @@ def bake_texels(
         )
     valid = ~inside
     tex, mask = texture(coeffs, valid)
+    if rgb:
+        tex = tex.reshape(h, w, bands * bands, 3)
     coverage = np.zeros(h * w, dtype=np.uint8)
     coverage[mask.reshape(-1)] = COVERAGE["gutter"]
     coverage[s.texel[valid]] = COVERAGE["baked"]
@@ -568,6 +640,10 @@ def bake_texels(
         "seed": seed,
         "bounces": bounces if mode == "interreflected" else 0,
         "albedo": albedo_info,
+        "channels": 3 if rgb else 1,
+        "layout": "(H, W, n^2, 3): T[j, i, k, c], channel c (R, G, B) of coefficient k"
+        if rgb
+        else "(H, W, n^2): T[j, i, k]",
         "mesh_hash": mesh_hash(v, f),
         "mesh_up": mesh_up,
         "vertex_count": int(len(v)),
@@ -592,15 +668,15 @@ def bake_texels(
 
 
 def quantize(coeffs: np.ndarray, bits: int, mask: np.ndarray | None = None):
-    """Per-coefficient linear quantisation of (H, W, C) values to ``bits`` (8 or 16) bits:
-    (q, scale (C,), bias (C,), error dict) with value ~ q * scale + bias; the error (max and RMS of
+    """Per-coefficient linear quantisation of (H, W, ...) values to ``bits`` (8 or 16) bits:
+    (q, scale (...), bias (...), error dict) with value ~ q * scale + bias; the error (max and RMS of
     the absolute difference, and the max relative to the largest |value|) over ``mask`` texels."""
     if bits not in (8, 16):
         raise ValueError(f"quantize: bits must be 8 or 16, got {bits!r}")
     x = np.asarray(coeffs, dtype=np.float64)
-    sel = x.reshape(-1, x.shape[-1]) if mask is None else x[np.asarray(mask, dtype=bool)]
+    sel = x.reshape((-1,) + x.shape[2:]) if mask is None else x[np.asarray(mask, dtype=bool)]
     if len(sel) == 0:
-        sel = x.reshape(-1, x.shape[-1])
+        sel = x.reshape((-1,) + x.shape[2:])
     lo, hi = sel.min(axis=0), sel.max(axis=0)
     levels = (1 << bits) - 1
     scale = np.where(hi > lo, (hi - lo) / levels, 1.0)

@@ -148,7 +148,7 @@ def bake_texels_on_cluster(
                     ): (b, e)
                     for p, (b, e) in zip(parts, ranges)
                 }
-                out = np.empty((k, n2))
+                out = np.empty((k, texture.shape[-1]))  # n^2, or 3 n^2 for RGB
                 for fut, block in distributed.as_completed(futures, with_results=True):
                     b, e = futures[fut]
                     out[b:e] = block

@@ -330,7 +330,8 @@ def render_texels(
     **frame_kw,
 ) -> np.ndarray:
     """Render per-texel PRT exit radiance sum_i T(uv)[i] * light[i] (RGB) per pixel: T the
-    bilinear lookup of ``texture`` (H, W, n^2) at the pixel's interpolated lightmap UV (per-corner
+    bilinear lookup of ``texture`` (H, W, n^2), or RGB (H, W, n^2, 3) with channel c dotted with
+    light channel c, at the pixel's interpolated lightmap UV (per-corner
     ``uvs`` (F, 3, 2)), as cgaprt.prt.texels.shade_texels. light (n^2, 3) or (n^2,). Returns
     linear RGBA float32 (H, W, 4), alpha = coverage."""
     v, f = _gl_buffers(vertices, faces)
@@ -339,8 +340,8 @@ def render_texels(
     uv = np.asarray(uvs, dtype=np.float32)
     if uv.shape != (f.shape[0], 3, 2):
         raise ValueError(f"uvs must have shape (F={f.shape[0]}, 3, 2), got {uv.shape}")
-    if t.ndim != 3:
-        raise ValueError(f"texture must have shape (H, W, n^2), got {t.shape}")
+    if not (t.ndim == 3 or (t.ndim == 4 and t.shape[3] == 3)):
+        raise ValueError(f"texture must have shape (H, W, n^2) or (H, W, n^2, 3), got {t.shape}")
     n2 = t.shape[2]
     lt = np.asarray(light, dtype=np.float64)
     if lt.ndim == 1:
@@ -354,11 +355,11 @@ def render_texels(
         raise ValueError("texture, uvs or light contains NaN or infinite values")
     cam = camera or frame_mesh(v, size, **frame_kw)
     layers = texel_layers(t)
-    light_slots = np.zeros((layers.shape[0] * 4, 3), dtype=np.float32)
+    light_slots = np.zeros(((n2 + 3) // 4 * 4, 3), dtype=np.float32)
     light_slots[:n2] = lt
     corners = v[f.reshape(-1)]  # one vertex per corner: a UV seam splits vertices
     return _draw(
-        texel_program.program(n2),
+        texel_program.program(n2, 1 if t.ndim == 3 else 3),
         corners,
         np.arange(len(corners), dtype=np.uint32).reshape(-1, 3),
         size,

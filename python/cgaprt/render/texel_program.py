@@ -33,7 +33,8 @@ def glsl_source() -> str:
     return here.joinpath("texel_transfer.glsl").read_text(encoding="utf-8")
 
 
-def program(n2: int) -> tuple[str, str]:
-    """(vertex, fragment) source for n2 coefficients per texel."""
-    frag = f"#version 450 core\n#define CGAPRT_TEXEL_COEFFS {n2}\n" + glsl_source() + _FRAG_MAIN
+def program(n2: int, channels: int = 1) -> tuple[str, str]:
+    """(vertex, fragment) source for n2 coefficients per texel and 1 or 3 channels."""
+    head = f"#version 450 core\n#define CGAPRT_TEXEL_COEFFS {n2}\n"
+    frag = head + f"#define CGAPRT_TEXEL_CHANNELS {channels}\n" + glsl_source() + _FRAG_MAIN
     return _VERT, frag

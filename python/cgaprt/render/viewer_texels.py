@@ -2,7 +2,8 @@
 .glb's primitives (gltf_extensions.py writes it), checked, so a bad extension is a one-line error
 at start rather than a broken page.
 
-The page reads the texture (ceil(n^2 / 4) RGBA layers, one accessor) and every primitive's
+The page reads the texture (ceil(n^2 / 4) RGBA layers, one accessor; an RGB transfer has three,
+texture_R, texture_G, texture_B, uploaded one after the other) and every primitive's
 lightmap UVs (TEXCOORD_<tex_coord>) from the .glb itself and shades those objects per pixel with
 texel_transfer.glsl (web/texels.js). The coefficients are in the bake's z-up frame: the page turns
 the light there with ``sh_rotor`` (the rotor of sh_from_gltf), as for the probes.
@@ -21,7 +22,17 @@ __all__ = ["texel_config"]
 
 # componentType of the texture accessor for each encoding (float16: the binary16 words)
 _COMPONENT = {"float16": 5123, "float32": 5126, "uint8": 5121, "uint16": 5123}
-_SAME = ("encoding", "width", "height", "layers", "coefficients", "tex_coord", "scale", "bias")
+_SAME = (
+    "encoding",
+    "width",
+    "height",
+    "layers",
+    "channels",
+    "coefficients",
+    "tex_coord",
+    "scale",
+    "bias",
+)
 
 
 def _check(doc: dict, ext, where: str, bands: int) -> dict:
@@ -49,48 +60,54 @@ def _check(doc: dict, ext, where: str, bands: int) -> dict:
     encoding = ext.get("encoding")
     if encoding not in _COMPONENT:
         raise ValueError(f"{where}.encoding: {encoding!r} is not one of {sorted(_COMPONENT)}")
+    channels = ext.get("channels", 1)
+    if channels not in (1, 3) or isinstance(channels, bool):
+        raise ValueError(f"{where}.channels: {channels!r}, expected 1 or 3")
     out = {k: ext.get(k) for k in _SAME}
+    out["channels"] = channels
     if encoding.startswith("uint"):
+        count = channels * bands * bands
         for key in ("scale", "bias"):
             try:
                 a = np.array(ext.get(key), dtype=np.float64)
             except (TypeError, ValueError, OverflowError):
                 a = None
-            if a is None or a.shape != (bands * bands,) or not np.all(np.isfinite(a)):
-                raise ValueError(f"{where}.{key}: expected {bands * bands} finite numbers")
+            if a is None or a.shape != (count,) or not np.all(np.isfinite(a)):
+                raise ValueError(f"{where}.{key}: expected {count} finite numbers")
             out[key] = [float(v) for v in a]
     else:
         out["scale"] = out["bias"] = None
-    i = (
-        (ext.get("accessors") or {}).get("texture")
-        if isinstance(ext.get("accessors"), dict)
-        else None
-    )
+    names = ["texture"] if channels == 1 else ["texture_R", "texture_G", "texture_B"]
+    accessors = ext.get("accessors") if isinstance(ext.get("accessors"), dict) else {}
     want = ext["layers"] * ext["height"] * ext["width"]
-    try:
-        acc = doc["accessors"][i]
-        ok = (acc["componentType"], acc["type"], acc["count"]) == (
-            _COMPONENT[encoding],
-            "VEC4",
-            want,
-        )
-    except (KeyError, IndexError, TypeError):
-        ok = False
-    if not ok or isinstance(i, bool):
-        raise ValueError(
-            f"{where}.accessors.texture: expected an accessor of {want} VEC4 elements "
-            f"(componentType {_COMPONENT[encoding]})"
-        )
-    out["texture"] = i
+    out["textures"] = []
+    for name in names:
+        i = accessors.get(name)
+        try:
+            acc = doc["accessors"][i]
+            ok = (acc["componentType"], acc["type"], acc["count"]) == (
+                _COMPONENT[encoding],
+                "VEC4",
+                want,
+            )
+        except (KeyError, IndexError, TypeError):
+            ok = False
+        if not ok or isinstance(i, bool):
+            raise ValueError(
+                f"{where}.accessors.{name}: expected an accessor of {want} VEC4 elements "
+                f"(componentType {_COMPONENT[encoding]})"
+            )
+        out["textures"].append(i)
     return out
 
 
 def texel_config(path, bands: int) -> dict | None:
     """The config.json "texels" entry of the .glb at ``path`` (None when no primitive carries the
-    extension): the texture's accessor, size, layers, encoding (scale and bias of a quantised
-    one), the UV set, ``sh_rotor`` and ``objects`` (per scene node: whether it is drawn per
-    texel). Every primitive that carries it must share one texture. ValueError naming the file
-    and the field."""
+    extension): the texture's accessors (``textures``: one, or R, G, B), size, layers per
+    channel, ``channels``, encoding (scale and bias of a quantised one), the UV set,
+    ``sh_rotor`` and ``objects`` (per scene node: whether it is drawn per texel). Every
+    primitive that carries it must share one texture. ValueError naming the file and the
+    field."""
     doc = load_document(path).doc
     try:
         nodes = doc["scenes"][doc.get("scene", 0)]["nodes"]
@@ -109,7 +126,7 @@ def texel_config(path, bands: int) -> dict | None:
         uv = prim.get("attributes", {}).get(f"TEXCOORD_{entry['tex_coord']}")
         if not isinstance(uv, int) or isinstance(uv, bool):
             raise ValueError(f"{where}: the primitive has no TEXCOORD_{entry['tex_coord']}")
-        if found is not None and any(found[k] != entry[k] for k in (*_SAME, "texture")):
+        if found is not None and any(found[k] != entry[k] for k in (*_SAME, "textures")):
             raise ValueError(f"{where}: another texture than the first primitive's")
         found = entry
     if found is None:

@@ -3,14 +3,15 @@
 // bilinear lookup of the coefficient texture at the interpolated lightmap UV dotted with the
 // light (texel_transfer.glsl, served from the package), as `cgaprt render --texels`.
 //
-// The texture is the .glb's one accessor of ceil(n^2/4) RGBA layers, uploaded as an RGBA16F
+// The texture is the .glb's one accessor of ceil(n^2/4) RGBA layers (an RGB transfer: one per
+// channel, config.texels.textures R, G, B, uploaded one after the other), as an RGBA16F
 // TEXTURE_2D_ARRAY (float16 words as they are; float32 and the quantised codes as float values,
 // the latter dequantised here: value = q * scale + bias), linear, clamp to edge, no mipmaps.
 // The coefficients are in the bake's z-up frame: each texel object's light rotor gets sh_rotor
 // in front (viewer.js), and the fragment shader reads the rotated light from the rotation pass.
 'use strict';
 
-function texelShaders(bands, glsl) {
+function texelShaders(bands, channels, glsl) {
   const n2 = bands * bands;
   const vs = `#version 300 es
 precision highp float;
@@ -28,6 +29,7 @@ precision highp float;
 precision highp int;
 precision highp sampler2DArray;
 #define CGAPRT_TEXEL_COEFFS ${n2}
+#define CGAPRT_TEXEL_CHANNELS ${channels}
 ${glsl}
 uniform highp sampler2D u_rotated;  // the rotation pass's output: row 3 o + channel, column i
 uniform int u_object;
@@ -44,14 +46,15 @@ void main() {
   return [vs, fs];
 }
 
-// The texture's values for texSubImage3D: [data, type].
-function texelValues(gl, t, raw, n2) {
+// Channel c's texture values for texSubImage3D: [data, type] (scale and bias of channel c at
+// c * n2 + i).
+function texelValues(gl, t, raw, n2, c) {
   if (t.encoding === 'float16') return [raw, gl.HALF_FLOAT];
   if (t.encoding === 'float32') return [raw, gl.FLOAT];
   const out = new Float32Array(raw.length), perLayer = 4 * t.width * t.height;
   for (let e = 0; e < raw.length; ++e) {
     const i = 4 * Math.floor(e / perLayer) + (e % 4);
-    out[e] = i < n2 ? raw[e] * t.scale[i] + t.bias[i] : 0;
+    out[e] = i < n2 ? raw[e] * t.scale[c * n2 + i] + t.bias[c * n2 + i] : 0;
   }
   return [out, gl.FLOAT];
 }
@@ -59,12 +62,14 @@ function texelValues(gl, t, raw, n2) {
 // The pass: draw(viewProj, models, rotTex) draws every texel object into the bound target.
 function createTexelPass(gl, config, objects, accessor, glsl, compile) {
   const t = config.texels, n2 = config.bands * config.bands;
-  const prog = compile(gl, ...texelShaders(config.bands, glsl));
+  const prog = compile(gl, ...texelShaders(config.bands, t.channels, glsl));
   const tex = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D_ARRAY, tex);
-  gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA16F, t.width, t.height, t.layers);
-  const [data, type] = texelValues(gl, t, accessor(t.texture).data, n2);
-  gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, 0, t.width, t.height, t.layers, gl.RGBA, type, data);
+  gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA16F, t.width, t.height, t.layers * t.channels);
+  t.textures.forEach((index, c) => {
+    const [data, type] = texelValues(gl, t, accessor(index).data, n2, c);
+    gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, c * t.layers, t.width, t.height, t.layers, gl.RGBA, type, data);
+  });
   gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
   gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
   gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);

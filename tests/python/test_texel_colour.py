@@ -1,0 +1,205 @@
+"""Texel transfer in colour (cgaprt.prt.texels): an RGB albedo makes interreflected texel transfer
+three-channel (H, W, n^2, 3). A white box beside a red wall at 1 bounce (the scene of
+test_colour_bleeding): the box's side facing the wall turns red, and the texel bake matches the
+independent path tracer (tests/support/path_tracer.py) channel by channel."""
+
+import numpy as np
+import pytest
+from cgaprt.cli import main
+from cgaprt.prt import texels
+from path_tracer import trace
+from test_colour_bleeding import WHITE, box_beside_a_red_wall
+from test_interreflection import LIGHT_SH, bound, light
+
+pytest.importorskip("embreex")
+
+PATHS = 40_000
+
+
+def locate(v, f, points):
+    """(face (P,), barycentrics (P, 3)) of surface points: the first face that contains each."""
+    tri = v[f]
+    a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
+    g = np.cross(b - a, c - a)
+    g2 = (g * g).sum(1)
+    faces, barys = [], []
+    for q in np.asarray(points, np.float64):
+        dist = np.abs(((q - a) * g).sum(1)) / np.sqrt(g2)
+        l0 = (np.cross(c - b, q - b) * g).sum(1) / g2
+        l1 = (np.cross(a - c, q - c) * g).sum(1) / g2
+        inside = (dist < 1e-9) & (l0 > -1e-9) & (l1 > -1e-9) & (1 - l0 - l1 > -1e-9)
+        i = int(np.flatnonzero(inside)[0])
+        faces.append(i)
+        barys.append([l0[i], l1[i], 1 - l0[i] - l1[i]])
+    return np.array(faces), np.array(barys)
+
+
+@pytest.fixture(scope="module")
+def bleeding():
+    v, f, n, albedo = box_beside_a_red_wall(n=2)
+    t = texels.bake_texels(
+        v, f, n, atlas_size=128, mode="interreflected", bounces=1, albedo=albedo, samples=1024
+    )
+    return v, f, n, albedo, t
+
+
+def test_the_side_facing_a_red_wall_is_red_and_matches_the_path_tracer(bleeding):
+    v, f, n, albedo, t = bleeding
+    assert t.coeffs.shape == (128, 128, 9, 3) and t.channels == 3 and t.info["channels"] == 3
+    facing = np.array([[0.3, 0.0, 0.25], [0.3, 0.125, 0.125], [0.3, -0.125, 0.375]])
+    points = np.vstack([facing, [[0.8, 0.0, 0.25]]])  # the last faces away from the wall
+    normals = np.array([[-1.0, 0, 0]] * 3 + [[1.0, 0, 0]])
+    face, bary = locate(v, f, points)
+    assert np.allclose(n[f[face]], normals[:, None])  # the faces the normals say
+    shaded = t.shade(t.uv_at(face, bary), LIGHT_SH)
+    r, g, b = shaded.T
+    assert np.all(g == b) and np.all(r[:3] > 1.5 * g[:3]), shaded
+    ref, stderr, back_hits = trace(
+        v, f, n, points, normals, light, albedo[f[:, 0]], bounces=1, paths=PATHS, seed=3,
+        point_albedo=np.tile(WHITE, (len(points), 1)),
+    )  # fmt: skip
+    assert back_hits == 0
+    expected = ref.sum(axis=1)
+    assert np.all(np.abs(shaded - expected) <= bound(stderr[:, 1])), (shaded, expected)
+    assert abs(shaded[3, 0] - shaded[3, 1]) < 0.02 * shaded[3, 1], shaded[3]
+
+
+def test_each_channel_is_the_grey_bake_with_that_channels_albedo(bleeding):
+    v, f, n, albedo, _ = bleeding
+    kw = dict(atlas_size=64, mode="interreflected", bounces=2, samples=128)
+    rgb = texels.bake_texels(v, f, n, albedo=albedo, **kw)
+    for c in range(3):
+        grey = texels.bake_texels(v, f, n, albedo=np.ascontiguousarray(albedo[:, c]), **kw)
+        assert grey.channels == 1
+        np.testing.assert_allclose(
+            rgb.coeffs[..., c], grey.coeffs, rtol=0, atol=1e-6 * np.abs(grey.coeffs).max()
+        )
+
+
+def test_a_grey_albedo_keeps_one_channel_bit_for_bit(bleeding):
+    v, f, n, _, _ = bleeding
+    kw = dict(atlas_size=64, mode="interreflected", bounces=1, samples=64)
+    one = texels.bake_texels(v, f, n, albedo=0.5, **kw)
+    for grey in [(0.5, 0.5, 0.5), np.full((len(v), 3), 0.5, np.float32)]:
+        t = texels.bake_texels(v, f, n, albedo=grey, **kw)
+        assert t.info["channels"] == 1 and np.array_equal(t.coeffs, one.coeffs)
+
+
+@pytest.mark.parametrize("bits", [None, 8])
+def test_rgb_texel_file_round_trip(bleeding, tmp_path, bits):
+    t = bleeding[4]
+    path = tmp_path / "t.npz"
+    storage = texels.save_texels(path, t, bits=bits)
+    back = texels.load_texels(path)
+    assert back.coeffs.shape == t.coeffs.shape and back.info["channels"] == 3
+    mask = t.coverage > 0
+    err = np.abs(back.coeffs[mask] - t.coeffs[mask]).max()
+    assert err <= storage["max_abs"] * (1 + 1e-6) + 1e-7
+    assert err <= (1e-3 if bits is None else 4e-3) * np.abs(t.coeffs).max()
+
+
+def test_bad_rgb_albedo_is_refused(bleeding):
+    v, f, n, _, _ = bleeding
+    for albedo, message in [((0.5, np.nan, 0.5), "finite"), ((0.5, 0.5), r"\(3,\) or")]:
+        with pytest.raises(ValueError, match=f"albedo: .*{message}"):
+            texels.bake_texels(v, f, n, atlas_size=32, albedo=albedo, samples=16)
+
+
+def test_shade_rgb_transfer_with_one_light_channel(bleeding):
+    t = bleeding[4]
+    uv = np.array([[0.3, 0.4], [0.61, 0.52]])
+    grey_light = LIGHT_SH[:, 0]
+    np.testing.assert_allclose(t.shade(uv, grey_light), t.shade(uv, LIGHT_SH), rtol=1e-12)
+
+
+# --- the base colour texture, sampled per texel ---------------------------------------------
+
+
+def write_textured_quad(path, left=(255, 0, 0), right=(128, 128, 128), wrap=33071):
+    """A unit quad in z = 0 (facing +z), TEXCOORD_0 = (x, y), whose material's baseColorTexture is
+    a 4 x 4 PNG: the left two columns ``left``, the right two ``right`` (8-bit sRGB)."""
+    import base64
+    import io
+    import json
+
+    from PIL import Image
+
+    img = np.zeros((4, 4, 3), np.uint8)
+    img[:, :2], img[:, 2:] = left, right
+    png = io.BytesIO()
+    Image.fromarray(img).save(png, format="PNG")
+    pos = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], np.float32)
+    uv = pos[:, :2].copy()
+    idx = np.array([0, 1, 2, 0, 2, 3], np.uint16)
+    blobs = [pos.tobytes(), uv.tobytes(), idx.tobytes(), png.getvalue()]
+    views, data = [], b""
+    for b in blobs:
+        views.append({"buffer": 0, "byteOffset": len(data), "byteLength": len(b)})
+        data += b + b"\0" * (-len(b) % 4)
+    doc = {
+        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2,
+                                    "material": 0}]}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+             "min": [0, 0, 0], "max": [1, 1, 0]},
+            {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
+            {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"},
+        ],
+        "bufferViews": views,
+        "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+        "textures": [{"source": 0, "sampler": 0}],
+        "samplers": [{"wrapS": wrap, "wrapT": wrap}],
+        "images": [{"bufferView": 3, "mimeType": "image/png"}],
+        "buffers": [{"byteLength": len(data),
+                     "uri": "data:;base64," + base64.b64encode(data).decode()}],
+    }  # fmt: skip
+    path.write_text(json.dumps(doc))
+    return path
+
+
+def test_base_colour_texture_is_each_texels_albedo(tmp_path):
+    """Unshadowed, so T is the albedo times the same rays' sum: the RGB bake over the albedo-1
+    bake gives each texel's albedo, which must be the texture's linear colour at its UV (red left,
+    sRGB grey 128 = 0.2158605 linear right; the texture's bilinear blend only within half an
+    image pixel, 1/8, of u = 0.5)."""
+    quad = write_textured_quad(tmp_path / "quad.gltf")
+    kw = ["--mode", "unshadowed", "--samples", "64", "--up", "z", "--atlas-size", "32"]
+    assert (
+        main(["bake-texels", str(quad), "-o", str(tmp_path / "c.npz"), "--albedo", "file", *kw])
+        == 0
+    )
+    assert main(["bake-texels", str(quad), "-o", str(tmp_path / "w.npz"), "--float32", *kw]) == 0
+    rgb, white = texels.load_texels(tmp_path / "c.npz"), texels.load_texels(tmp_path / "w.npz")
+    assert rgb.atlas.source == "TEXCOORD_0" and rgb.channels == 3
+    baked = rgb.coverage >= texels.COVERAGE["baked"]
+    albedo = rgb.coeffs[..., 0, :] / white.coeffs[..., 0, None]  # coefficient 0 > 0 facing up
+    u = (np.arange(32) + 0.5) / 32
+    left = baked & (u < 0.5 - 1 / 8)[None, :]
+    right = baked & (u > 0.5 + 1 / 8)[None, :]
+    assert left.sum() > 100 and right.sum() > 100
+    grey = ((128 / 255 + 0.055) / 1.055) ** 2.4
+    np.testing.assert_allclose(albedo[left], np.tile([1.0, 0, 0], (left.sum(), 1)), atol=2e-3)
+    np.testing.assert_allclose(albedo[right], np.full((right.sum(), 3), grey), rtol=2e-3)
+    mid = baked & (np.abs(u - 0.5) < 1 / 16)[None, :]  # between: a blend of the two
+    assert np.all((albedo[mid, 1] > 0.01) & (albedo[mid, 1] < grey - 0.01))
+
+
+def test_base_colour_sampling_wraps_as_the_sampler_says():
+    from cgaprt.io.base_colour import sample_image
+
+    img = np.zeros((1, 4, 1))
+    img[0, 0] = 1.0  # column 0 lit
+    uv = np.array([[0.0, 0.5]])  # halfway between column 3 (wrapped) and column 0
+    assert sample_image(img, uv, ("repeat", "repeat"))[0, 0] == pytest.approx(0.5)
+    assert sample_image(img, uv, ("clamp", "clamp"))[0, 0] == pytest.approx(1.0)
+    assert sample_image(img, np.array([[-0.125, 0.5]]), ("mirror", "mirror"))[0, 0] == 1.0
+
+
+def test_bad_base_colour_texture_is_one_line(tmp_path, capsys):
+    quad = write_textured_quad(tmp_path / "quad.gltf", wrap=12345)
+    out = tmp_path / "c.npz"
+    assert main(["bake-texels", str(quad), "-o", str(out), "--albedo", "file", "--up", "z"]) != 0
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and str(quad) in err and not out.exists()
+    assert err.endswith("samplers[0].wrapS: 12345 is not a glTF wrap mode"), err
