@@ -6,10 +6,13 @@ independent path tracer (tests/support/path_tracer.py) channel by channel."""
 import numpy as np
 import pytest
 from cgaprt.cli import main
+from cgaprt.io.coefficients import Coefficients, write_coefficients
 from cgaprt.prt import texels
+from chromium import CHROMIUM, FLAGS, requires_browser, sync_playwright
 from path_tracer import trace
 from test_colour_bleeding import WHITE, box_beside_a_red_wall
 from test_interreflection import LIGHT_SH, bound, light
+from test_texel_shading import _light
 
 pytest.importorskip("embreex")
 
@@ -203,3 +206,101 @@ def test_bad_base_colour_texture_is_one_line(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and str(quad) in err and not out.exists()
     assert err.endswith("samplers[0].wrapS: 12345 is not a glTF wrap mode"), err
+
+
+# --- RGB texel transfer through the export, cgaprt render and the viewer -----------------------
+
+
+def test_rgb_render_is_each_channel_rendered_alone(bleeding):
+    """The GLSL's three-channel path (channel c's layers after channel c - 1's) against its
+    one-channel path fed channel c's texture and light."""
+    from cgaprt.render import renderer
+
+    v, f, _, _, t = bleeding
+    light = LIGHT_SH * [1.0, 0.7, 0.4]
+    kw = dict(size=(160, 120), azimuth_deg=-120, elevation_deg=20, up="z")
+    rgb = renderer.render_texels(v, f, t.atlas.uvs, t.coeffs, light, **kw)
+    for c in range(3):
+        one = renderer.render_texels(v, f, t.atlas.uvs, t.coeffs[..., c], light[:, c], **kw)
+        np.testing.assert_allclose(rgb[..., c], one[..., c], rtol=1e-5, atol=1e-6)
+    assert (rgb[..., 3] > 0.5).sum() > 1000
+
+
+@pytest.fixture(scope="module")
+def rgb_export(bleeding, tmp_path_factory):
+    import trimesh
+
+    v, f = bleeding[:2]
+    d = tmp_path_factory.mktemp("texel_rgb")
+    trimesh.Trimesh(v, f, process=False).export(d / "wall.obj")
+    mesh = str(d / "wall.obj")
+    write_coefficients(d / "light.json", Coefficients(_light(), cs_phase=False, source="test"))
+    jobs = [
+        ["bake", mesh, "-o", d / "t.npz", "--samples", "64", "--no-progress"],
+        ["bake-texels", mesh, "-o", d / "x.npz", "--samples", "256", "--atlas-size", "128",
+         "--mode", "interreflected", "--albedo", "0.8,0.35,0.2"],
+        ["export", mesh, "--transfer", d / "t.npz", "--texels", d / "x.npz",
+         "--coeffs", d / "light.json", "-o", d / "scene.glb"],
+    ]  # fmt: skip
+    for job in jobs:
+        assert main([str(a) for a in job]) == 0, job
+    return d
+
+
+def test_rgb_export_has_one_texture_per_channel(rgb_export):
+    from cgaprt.io import gltf_extensions as ext
+    from cgaprt.io.gltf_read import load_document
+    from cgaprt.render.viewer_texels import texel_config
+
+    stored = texels.load_texels(rgb_export / "x.npz").coeffs.astype(np.float16)
+    d = load_document(rgb_export / "scene.glb")
+    e = d.doc["meshes"][0]["primitives"][0]["extensions"][ext.TEXEL_EXTENSION]
+    assert e["channels"] == 3 and e["layers"] == 3 and "texture" not in e["accessors"]
+    for c, name in enumerate(("texture_R", "texture_G", "texture_B")):
+        words = d.accessor(e["accessors"][name]).view(np.float16)
+        assert np.array_equal(words.reshape(-1), ext.texel_layers(stored[..., c]).reshape(-1))
+    config = texel_config(rgb_export / "scene.glb", 3)
+    assert config["channels"] == 3 and len(config["textures"]) == 3
+
+
+@requires_browser
+def test_viewer_shows_rgb_texels_as_cgaprt_render(rgb_export):
+    """The page's frame of the RGB export against render_texels with the page's camera and light
+    (mean <= 2/255, p99 <= 8/255 over covered pixels, as for one channel)."""
+    import cgaprt
+    from cgaprt.render import renderer
+    from cgaprt.render.viewer import ViewerServer
+    from test_texel_shading import EXPOSURE, SIZE, _grab
+
+    g = cgaprt.read_gltf(rgb_export / "scene.glb")
+    tex = texels.load_texels(rgb_export / "x.npz")
+    light = _light()  # z-up, as the export's --coeffs (the page turns it by the identity)
+    cam = renderer.frame_mesh(g["positions"], SIZE, azimuth_deg=-60, elevation_deg=25, up="y")
+    img = renderer.render_texels(
+        g["positions"], g["faces"], tex.atlas.uvs, tex.coeffs, light, SIZE, camera=cam
+    )
+    want = renderer.to_display(img, exposure=EXPOSURE)
+    server = ViewerServer(
+        rgb_export / "scene.glb", port=0, size=SIZE, exposure=EXPOSURE, background="flat"
+    ).start()
+    errors = []
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
+            page = browser.new_page(viewport={"width": SIZE[0] + 40, "height": SIZE[1] + 200})
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+            page.goto(server.url)
+            page.evaluate("window.cgaprt.ready")
+            assert page.evaluate("window.cgaprt.texels") is True
+            got = _grab(page)
+            browser.close()
+    finally:
+        server.stop()
+    assert not errors, errors
+    d = np.abs(got.astype(np.float64) - want)[img[..., 3] > 0.5]
+    mean, p99 = d.mean(), np.percentile(d, 99)
+    print(f"viewer vs render --texels (RGB): mean {mean:.3f}/255, p99 {p99:.1f}/255")
+    assert mean <= 2 and p99 <= 8, (mean, p99)
+    red = want[..., 0].astype(float) - want[..., 2]
+    assert np.percentile(red[img[..., 3] > 0.5], 50) > 10  # the albedo's colour shows
