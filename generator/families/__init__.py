@@ -4,10 +4,12 @@
 from __future__ import annotations
 
 from . import plain
+from .probe_irradiance import build as build_probe_irradiance
 from .rotation import exact, paper
 from .sh_eval import family as sh_eval
 
 FAMILIES = {
+    "probe_irradiance": build_probe_irradiance,
     "sh_eval": sh_eval.build,
     "sh_rotate": exact.build,
     "sh_rotate_paper": paper.build,

@@ -14,7 +14,7 @@ from cgaprt.prt.probes import (
     relight,
     save_probes,
 )
-from cgaprt.render.probe_sampler import probe_irradiance
+from cgaprt.render.probe_sampler import probe_irradiance, probe_irradiance_cpp
 from path_tracer import trace
 from probe_scenes import rooms
 
@@ -124,7 +124,8 @@ def test_save_and_load(room, tmp_path):
 def test_no_leak_through_a_thin_wall():
     """Two rooms sharing a wall a tenth of a cell thick; the lit one has a ceiling hole, the other
     is closed (exactly dark). On the dark room's floor within one cell of the wall, the weighted
-    sampler gives at most 2% of the lit room's mean floor irradiance (plain trilinear beside)."""
+    sampler gives at most 2% of the lit room's mean floor irradiance (plain trilinear beside), in
+    Python and through the generated C++ sampler (float32)."""
     nx = 8
     cell = 2.0 / (nx - 0.1)
     wall = 0.1 * cell
@@ -147,9 +148,11 @@ def test_no_leak_through_a_thin_wall():
     weighted = probe_irradiance(grid, dark, up, radiance=rad)[:, 0]
     plain = probe_irradiance(grid, dark, up, radiance=rad, rule="trilinear")[:, 0]
     ratio, plain_ratio = weighted.max() / mean_lit, plain.max() / mean_lit
-    print(f"leak: weighted {ratio:.4f}, plain trilinear {plain_ratio:.4f} of the lit mean")
+    cpp_ratio = probe_irradiance_cpp(grid, dark, up, radiance=rad)[:, 0].max() / mean_lit
+    print(f"leak: weighted {ratio:.4f} (C++ {cpp_ratio:.4f}), plain trilinear {plain_ratio:.4f}")
     assert mean_lit > 0.3
     assert ratio <= 0.02, (ratio, plain_ratio)
+    assert cpp_ratio <= 0.02, cpp_ratio
     assert plain_ratio > 0.1  # the test would not see a leak otherwise
 
 

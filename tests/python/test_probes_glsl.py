@@ -1,10 +1,10 @@
-"""The probe sampler's GLSL (cgaprt/render/probe_sampler.glsl), run on Mesa llvmpipe, equals the
-Python reference cgaprt.render.probe_sampler.probe_irradiance (float32 against float64), weighted
-and plain trilinear, at points all over a room with a box (one probe offset out of the box)."""
+"""The generated probe sampler's GLSL (glsl/probe_irradiance.glsl, its storage-buffer path), run on
+Mesa llvmpipe, equals the Python reference cgaprt.render.probe_sampler.probe_irradiance (float32
+against float64), weighted and plain trilinear, at points all over a room with a box (one probe
+offset out of the box)."""
 
 import numpy as np
 import pytest
-from cgaprt.generator import PACKAGE
 from cgaprt.prt.probes import bake_probes, relight
 from cgaprt.render.probe_sampler import glsl_buffers, probe_irradiance, probe_sampler_glsl
 from gl_compute import gl_context
@@ -20,7 +20,6 @@ def run(ctx, buffers, points, normals):
 layout(local_size_x = 64) in;
 layout(std430, binding = 0) readonly buffer In {{ float inp[]; }};
 layout(std430, binding = 1) writeonly buffer Out {{ float outp[]; }};
-{(PACKAGE / "glsl" / "sh_eval.glsl").read_text()}
 {probe_sampler_glsl()}
 void main() {{
   uint i = gl_GlobalInvocationID.x;
@@ -35,7 +34,6 @@ void main() {{
     for name in ("u_probe_origin", "u_probe_spacing", "u_probe_resolution"):
         shader[name].value = tuple(buffers[name].tolist())
     shader["u_probe_depth_resolution"].value = int(buffers["u_probe_depth_resolution"])
-    shader["u_probe_lobe"].value = tuple(buffers["u_probe_lobe"].tolist())
     shader["u_probe_normal_bias"].value = 0.25
     shader["u_probe_side_floor"].value = 0.2
     data = np.concatenate([points, normals], axis=1).astype(np.float32)

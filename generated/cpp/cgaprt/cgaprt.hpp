@@ -1,15 +1,17 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:80c543c4bb75240b
+// inputs-hash: sha256:a8f23972f12fafea
 // regenerate: cgaprt-gen SPEC... --out generated
 // Every generated kernel family (all band counts, run-time dispatch) and every GLSL snippet as a
 // C++ string. For one family or one band count include its own header instead (README: "Which
 // header").
 #pragma once
 
+#include "cgaprt/glsl/probe_irradiance_glsl.hpp"
 #include "cgaprt/glsl/sh_band1_glsl.hpp"
 #include "cgaprt/glsl/sh_eval_glsl.hpp"
 #include "cgaprt/glsl/sh_rotate_glsl.hpp"
 #include "cgaprt/glsl/sh_rotate_paper_glsl.hpp"
+#include "cgaprt/kernels/probe_irradiance.hpp"
 #include "cgaprt/kernels/sh_band1.hpp"
 #include "cgaprt/kernels/sh_eval.hpp"
 #include "cgaprt/kernels/sh_rotate.hpp"

@@ -6,9 +6,9 @@ the installed package and the given file (no CDN; works offline): the page (web/
 web/viewer.js and web/webgpu.js beside this module), ``scene.glb``, ``config.json`` (band count,
 camera, light, exposure, default GPU API) and the generated shader snippets exactly as the
 package ships them (``glsl/sh_rotate.glsl``, ``sh_rotate_paper.glsl``, ``sh_eval.glsl`` and the
-same three under ``wgsl/`` with ``.wgsl``), and the probe sampler ``glsl/probe_sampler.glsl``
-(render/probe_sampler.glsl). A .glb with a CGAPRT_probe_volume extension gets moving objects lit by
-its probes (config.json's ``probes``: viewer_probes.py; drawn by web/probes.js); objects whose
+same three under ``wgsl/`` with ``.wgsl``), and the generated probe sampler
+``glsl/probe_irradiance.glsl``. A .glb with a CGAPRT_probe_volume extension gets moving objects lit
+by its probes (config.json's ``probes``: viewer_probes.py; drawn by web/probes.js); objects whose
 primitive carries CGAPRT_texel_transfer are shaded per pixel from its texture with
 ``glsl/texel_transfer.glsl`` (render/texel_transfer.glsl; config.json's ``texels``:
 viewer_texels.py; drawn by web/texels.js, WebGL2 only: WebGPU shades them per vertex). The camera is
@@ -238,8 +238,8 @@ class ViewerApp:
             for lang in _LANGS
             for n in _SNIPPETS
         }
-        sampler = resources.files(__package__).joinpath("probe_sampler.glsl").read_bytes()
-        self._snippets["/glsl/probe_sampler.glsl"] = sampler
+        sampler = package.joinpath("glsl", "probe_irradiance.glsl").read_bytes()
+        self._snippets["/glsl/probe_irradiance.glsl"] = sampler
         texel = resources.files(__package__).joinpath("texel_transfer.glsl").read_bytes()
         self._snippets["/glsl/texel_transfer.glsl"] = texel
 

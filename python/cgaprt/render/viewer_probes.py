@@ -14,7 +14,6 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.conventions import Z_UP_FROM_Y_UP
-from ..core.irradiance import cosine_lobe
 from ..io.engine_formats import Y_UP_ROTOR
 from ..io.gltf_extensions import PROBE_EXTENSION
 from ..io.gltf_read import load_document
@@ -116,7 +115,6 @@ def probe_config(path, bands: int) -> dict | None:
         "spacing": [float(v) for v in spacing],
         "sh_from_gltf": [[float(v) for v in row] for row in f],
         "sh_rotor": [float(v) for v in Y_UP_ROTOR * np.array([1.0, -1.0, -1.0, -1.0])],
-        "lobe": [float(v) for v in cosine_lobe(bands)],
         "normal_bias": NORMAL_BIAS,
         "side_floor": SIDE_FLOOR,
         "albedo": ALBEDO,

@@ -1,5 +1,5 @@
 // cgaprt viewer, probe volumes (WebGL2): objects moving through a CGAPRT_probe_volume, lit per pixel
-// by render/probe_sampler.glsl (served as glsl/probe_sampler.glsl, its CGAPRT_PROBE_TEXTURES path),
+// by the generated glsl/probe_irradiance.glsl (its CGAPRT_PROBE_TEXTURES path),
 // and the probes themselves drawn as small spheres shaded by their own irradiance.
 //
 // Frames: the scene and the objects are in glTF world (y-up); the probes' SH and depth maps are in
@@ -57,9 +57,7 @@ precision highp int;
 #define CGAPRT_PROBE_TEXTURES 1
 #define CGAPRT_PROBE_TEXTURE_WIDTH ${PROBE_TEX_WIDTH}
 #define CGAPRT_PROBE_BANDS ${bands}
-#define CGAPRT_PROBE_SH cgaprt_sh${bands}
-${snippets.sh_eval}
-${snippets.probe_sampler}
+${snippets.probe_irradiance}
 uniform mat3 u_sh_from_gltf;  // F: glTF world -> the bake's frame (GLSL mat3 is column-major)
 uniform float u_albedo;
 `;
@@ -119,12 +117,9 @@ in vec3 v_normal;
 flat in int v_probe;
 out vec4 f_color;
 void main() {
-  float sh[CGAPRT_PROBE_COEFFS];
-  CGAPRT_PROBE_SH(normalize(u_sh_from_gltf * v_normal), sh);
-  vec3 e = vec3(0.0);
-  for (int l = 0; l < CGAPRT_PROBE_BANDS; ++l)
-    for (int m = -l; m <= l; ++m)
-      e += u_probe_lobe[l] * sh[l * (l + 1) + m] * cgaprt_probe_radiance_of(v_probe * CGAPRT_PROBE_COEFFS + l * (l + 1) + m);
+  float basis[CGAPRT_PROBE_COEFFS];
+  CGAPRT_PROBE_BASIS(normalize(u_sh_from_gltf * v_normal), basis);
+  vec3 e = cgaprt_probe_irradiance_of(v_probe, basis);
   f_color = vec4(u_albedo / 3.14159265358979 * e, 1.0);
 }`;
 }
@@ -219,7 +214,6 @@ function createProbePasses(gl, config, volume, snippets, compile, quadVert) {
     gl.uniform3fv(u.u_probe_spacing, pc.spacing);
     gl.uniform3iv(u.u_probe_resolution, pc.resolution);
     gl.uniform1i(u.u_probe_depth_resolution, d);
-    gl.uniform1fv(u.u_probe_lobe, pc.lobe);
     gl.uniform1f(u.u_probe_normal_bias, pc.normal_bias);
     gl.uniform1f(u.u_probe_side_floor, pc.side_floor);
     gl.uniformMatrix3fv(u.u_sh_from_gltf, false, fT);

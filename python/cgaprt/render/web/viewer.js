@@ -388,7 +388,7 @@ async function start() {
   if (renderer && config.texels) document.getElementById('note').textContent = 'This scene has texel transfer: WebGPU shades it per vertex, per pixel with WebGL2 only (?gpu=webgl2)';
   if (!renderer) {
     const glsl = await snippets('glsl');
-    if (volume) glsl.probe_sampler = await text('glsl/probe_sampler.glsl');
+    if (volume) glsl.probe_irradiance = await text('glsl/probe_irradiance.glsl');
     if (config.texels) glsl.texel_transfer = await text('glsl/texel_transfer.glsl');
     renderer = createWebGL2(canvas, config, objects, glsl, volume, accessor);
   }
