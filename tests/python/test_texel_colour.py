@@ -304,3 +304,31 @@ def test_viewer_shows_rgb_texels_as_cgaprt_render(rgb_export):
     assert mean <= 2 and p99 <= 8, (mean, p99)
     red = want[..., 0].astype(float) - want[..., 2]
     assert np.percentile(red[img[..., 3] > 0.5], 50) > 10  # the albedo's colour shows
+
+
+@pytest.mark.parametrize("bands", [1, 2, 3, 5, 8])
+@pytest.mark.parametrize("channels", [1, 3])
+def test_generated_lookup_sums_every_coefficient(bands, channels):
+    """The generated GLSL (glsl/texel_transfer.glsl) through render_texels on a texture whose
+    texels are all the same random coefficients: every covered pixel is shade_texels's value, so
+    each coefficient reaches its own light coefficient through the layer packing, at band counts
+    that fill the last RGBA layer by 1, 4 and 1 (1, 2/8, 3/5 bands)."""
+    from cgaprt.render import renderer
+
+    rng = np.random.default_rng(bands * 10 + channels)
+    n2 = bands * bands
+    shape = (4, 4, n2) + ((3,) if channels == 3 else ())
+    texel = rng.uniform(-1, 1, shape[2:]).astype(np.float32)
+    coeffs = np.broadcast_to(texel, shape).copy()
+    light = rng.uniform(-1, 1, (n2, 3))
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], np.float64)
+    f = np.array([[0, 1, 2], [0, 2, 3]])
+    uvs = v[f][..., :2]
+    img = renderer.render_texels(v, f, uvs, coeffs, light, size=(64, 64), elevation_deg=60)
+    covered = img[..., 3] == 1  # whole pixels (the edge's are blended with the background)
+    want = texels.shade_texels(
+        texels.TexelTransfer(coeffs, np.full((4, 4), 2, np.uint8), None), [[0.5, 0.5]], light
+    )[0]
+    assert covered.sum() > 500
+    np.testing.assert_allclose(img[covered][:, :3], np.broadcast_to(want, (covered.sum(), 3)),
+                               rtol=1e-5, atol=1e-5 * np.abs(light).sum())  # fmt: skip

@@ -219,7 +219,8 @@ def _draw(
 ):
     """Draw once and return the linear RGBA float32 image (H, W, 4), row 0 at the top.
     texture_arrays: sampler name -> (layers, H, W, 4) float32, uploaded as an RGBA32F
-    TEXTURE_2D_ARRAY with linear filtering and clamp-to-edge (texel_transfer.glsl's sampler)."""
+    TEXTURE_2D_ARRAY with linear filtering and clamp-to-edge (the sampler of the generated
+    texel_transfer.glsl)."""
     import moderngl
 
     ctx = gl_context()
@@ -355,7 +356,7 @@ def render_texels(
         raise ValueError("texture, uvs or light contains NaN or infinite values")
     cam = camera or frame_mesh(v, size, **frame_kw)
     layers = texel_layers(t)
-    light_slots = np.zeros(((n2 + 3) // 4 * 4, 3), dtype=np.float32)
+    light_slots = np.zeros(((n2 + 3) // 4 * 4, 3), dtype=np.float32)  # zero past n^2
     light_slots[:n2] = lt
     corners = v[f.reshape(-1)]  # one vertex per corner: a UV seam splits vertices
     return _draw(

@@ -1,12 +1,14 @@
-"""The OpenGL 4.5 program of render_texels: per-pixel texel transfer through texel_transfer.glsl
-(the same lookup the viewer's WebGL2 page compiles); the texture's layers are
-cgaprt.io.gltf_extensions.texel_layers."""
+"""The OpenGL 4.5 program of render_texels: per-pixel texel transfer through the generated lookup
+(glsl/texel_transfer.glsl, from specs/texel_transfer.cga; the viewer's WebGL2 page compiles the
+same functions); the texture's layers are cgaprt.io.gltf_extensions.texel_layers."""
 
 from __future__ import annotations
 
-from importlib import resources
+import math
 
-__all__ = ["glsl_source", "program"]
+from .shaders import generated_snippet
+
+__all__ = ["program"]
 
 _VERT = """#version 450 core
 uniform mat4 u_mvp;
@@ -20,21 +22,21 @@ void main() {
 """
 
 _FRAG_MAIN = """
+uniform highp sampler2DArray u_texel_transfer;
 uniform vec3 u_texel_light[CGAPRT_TEXEL_LAYERS * 4];  // coefficient i's RGB; zero past n^2
 in vec2 v_uv;
 out vec4 f_color;
-void main() { f_color = vec4(cgaprt_texel_radiance(v_uv, u_texel_light), 1.0); }
+void main() {{
+    f_color = vec4({function}(u_texel_transfer, v_uv, u_texel_light), 1.0);
+}}
 """
 
 
-def glsl_source() -> str:
-    """Text of texel_transfer.glsl as installed beside this module."""
-    here = resources.files(__package__)
-    return here.joinpath("texel_transfer.glsl").read_text(encoding="utf-8")
-
-
 def program(n2: int, channels: int = 1) -> tuple[str, str]:
-    """(vertex, fragment) source for n2 coefficients per texel and 1 or 3 channels."""
-    head = f"#version 450 core\n#define CGAPRT_TEXEL_COEFFS {n2}\n"
-    frag = head + f"#define CGAPRT_TEXEL_CHANNELS {channels}\n" + glsl_source() + _FRAG_MAIN
-    return _VERT, frag
+    """(vertex, fragment) source for n2 coefficients per texel and 1 or 3 channels (the light
+    uniform holds ceil(n2 / 4) * 4 RGB entries, zero past n2)."""
+    head = f"#version 450 core\n#define CGAPRT_TEXEL_BANDS {math.isqrt(n2)}\n"
+    function = "cgaprt_texel_radiance_rgb" if channels == 3 else "cgaprt_texel_radiance"
+    return _VERT, head + generated_snippet("texel_transfer.glsl") + _FRAG_MAIN.format(
+        function=function
+    )

@@ -10,7 +10,7 @@ same three under ``wgsl/`` with ``.wgsl``), and the generated probe sampler
 ``glsl/probe_irradiance.glsl``. A .glb with a CGAPRT_probe_volume extension gets moving objects lit
 by its probes (config.json's ``probes``: viewer_probes.py; drawn by web/probes.js); objects whose
 primitive carries CGAPRT_texel_transfer are shaded per pixel from its texture with
-``glsl/texel_transfer.glsl`` (render/texel_transfer.glsl; config.json's ``texels``:
+``glsl/texel_transfer.glsl`` (generated from specs/texel_transfer.cga; config.json's ``texels``:
 viewer_texels.py; drawn by web/texels.js, WebGL2 only: WebGPU shades them per vertex). The camera is
 cgaprt render's (renderer.frame_mesh on the glTF world positions, y up), the display transform
 its too (exposure, clamp or Reinhard, sRGB, flat background), so a frame of the page and
@@ -240,7 +240,7 @@ class ViewerApp:
         }
         sampler = package.joinpath("glsl", "probe_irradiance.glsl").read_bytes()
         self._snippets["/glsl/probe_irradiance.glsl"] = sampler
-        texel = resources.files(__package__).joinpath("texel_transfer.glsl").read_bytes()
+        texel = package.joinpath("glsl", "texel_transfer.glsl").read_bytes()
         self._snippets["/glsl/texel_transfer.glsl"] = texel
 
     def route(self, path: str) -> tuple[int, str, bytes]:

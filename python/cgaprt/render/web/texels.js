@@ -1,7 +1,8 @@
 // Texel transfer in the WebGL2 viewer: the objects whose primitive carries CGAPRT_texel_transfer
 // (config.texels, checked by the server: render/viewer_texels.py) are shaded per pixel, the
 // bilinear lookup of the coefficient texture at the interpolated lightmap UV dotted with the
-// light (texel_transfer.glsl, served from the package), as `cgaprt render --texels`.
+// light (the generated glsl/texel_transfer.glsl, served from the package), as `cgaprt render
+// --texels`.
 //
 // The texture is the .glb's one accessor of ceil(n^2/4) RGBA layers (an RGB transfer: one per
 // channel, config.texels.textures R, G, B, uploaded one after the other), as an RGBA16F
@@ -28,20 +29,20 @@ void main() {
 precision highp float;
 precision highp int;
 precision highp sampler2DArray;
-#define CGAPRT_TEXEL_COEFFS ${n2}
-#define CGAPRT_TEXEL_CHANNELS ${channels}
+#define CGAPRT_TEXEL_BANDS ${bands}
 ${glsl}
+uniform highp sampler2DArray u_texel_transfer;
 uniform highp sampler2D u_rotated;  // the rotation pass's output: row 3 o + channel, column i
 uniform int u_object;
 in vec2 v_uv;
 out vec4 f_color;
 void main() {
   vec3 light[CGAPRT_TEXEL_LAYERS * 4];
-  for (int i = 0; i < CGAPRT_TEXEL_LAYERS * 4; ++i) light[i] = vec3(0.0);
+  for (int i = ${n2}; i < CGAPRT_TEXEL_LAYERS * 4; ++i) light[i] = vec3(0.0);
   for (int i = 0; i < ${n2}; ++i)
     light[i] = vec3(texelFetch(u_rotated, ivec2(i, 3 * u_object), 0).r, texelFetch(u_rotated, ivec2(i, 3 * u_object + 1), 0).r,
                     texelFetch(u_rotated, ivec2(i, 3 * u_object + 2), 0).r);
-  f_color = vec4(cgaprt_texel_radiance(v_uv, light), 1.0);
+  f_color = vec4(cgaprt_texel_radiance${channels === 3 ? '_rgb' : ''}(u_texel_transfer, v_uv, light), 1.0);
 }`;
   return [vs, fs];
 }
