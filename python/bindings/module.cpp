@@ -14,5 +14,6 @@ PYBIND11_MODULE(CGAPRT_MODULE_NAME, m) {
   cgaprt::python::bind_envmap(m);
   cgaprt::python::bind_rotate(m);
   cgaprt::python::bind_prt(m);
+  cgaprt::python::bind_probes(m);
   cgaprt::python::bind_probe_sampler(m);
 }

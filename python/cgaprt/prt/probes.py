@@ -584,17 +584,38 @@ def bake_probes(
     return grid
 
 
-def relight(grid: ProbeGrid | np.ndarray, light, out: np.ndarray | None = None) -> np.ndarray:
-    """Radiance SH of every probe under the light L (n^2,) or RGB (n^2, 3): M @ L batched over
-    the probes in float32, the three channels sharing M. Returns (nx, ny, nz, n^2, C) float32
-    (C = 1 for a scalar light). Rotating the light first (cgaprt.rotate) gives M (R L)."""
+def relight(
+    grid: ProbeGrid | np.ndarray, light, out: np.ndarray | None = None, threads: int = 0
+) -> np.ndarray:
+    """Radiance SH of every probe under the light L (n^2,) or RGB (n^2, 3): M @ L for each probe in
+    float32, the three channels sharing M, by the generated kernel (specs/probe_relight.cga;
+    ``threads`` 0: all cores). Returns (nx, ny, nz, n^2, C) float32 (C = 1 for a scalar light), or
+    writes ``out`` (float32, C-contiguous, that shape). Rotating the light first (cgaprt.rotate)
+    gives M (R L)."""
     m = grid.transfer if isinstance(grid, ProbeGrid) else np.asarray(grid)
+    if m.ndim < 2 or m.shape[-1] != m.shape[-2]:
+        raise ValueError(f"transfer: expected shape (..., n^2, n^2), got {m.shape}")
     nn = m.shape[-1]
-    lit = np.asarray(light, np.float32).reshape(nn, -1)
-    flat = m.reshape(-1, nn)
+    lit = np.asarray(light, np.float32)
+    if lit.shape not in ((nn,), (nn, 1), (nn, 3)):
+        raise ValueError(f"light: expected shape ({nn},) or ({nn}, 3), got {lit.shape}")
+    channels = 3 if lit.shape == (nn, 3) else 1
+    shape = m.shape[:-1] + (channels,)
+    if out is not None and (out.shape != shape or out.dtype != np.float32):
+        raise ValueError(
+            f"out: expected a float32 array of shape {shape}, got {out.dtype} {out.shape}"
+        )
+    rgb = np.ascontiguousarray(np.broadcast_to(lit.reshape(nn, -1), (nn, 3)))
+    m32 = np.ascontiguousarray(m, np.float32)
+    threads = validate.threads(threads)
+    if channels == 3 and out is not None and out.flags.c_contiguous:
+        _core.probe_relight(m32, rgb, out, threads)
+        return out
+    res = np.empty(m.shape[:-1] + (3,), np.float32)
+    _core.probe_relight(m32, rgb, res, threads)
     if out is None:
-        return (flat @ lit).reshape(m.shape[:-1] + (lit.shape[1],))
-    np.matmul(flat, lit, out=out.reshape(-1, lit.shape[1]))
+        return res if channels == 3 else res[..., :1].copy()
+    out[...] = res[..., :channels]
     return out
 
 
