@@ -5,12 +5,14 @@ from __future__ import annotations
 
 from . import plain
 from .probe_irradiance import build as build_probe_irradiance
+from .probe_relight import build as build_probe_relight
 from .rotation import exact, paper
 from .sh_eval import family as sh_eval
 from .texel_transfer import build as build_texel_transfer
 
 FAMILIES = {
     "probe_irradiance": build_probe_irradiance,
+    "probe_relight": build_probe_relight,
     "sh_eval": sh_eval.build,
     "sh_rotate": exact.build,
     "sh_rotate_paper": paper.build,
