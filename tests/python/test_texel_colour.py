@@ -9,6 +9,7 @@ from cgaprt.cli import main
 from cgaprt.io.coefficients import Coefficients, write_coefficients
 from cgaprt.prt import texels
 from chromium import CHROMIUM, FLAGS, requires_browser, sync_playwright
+from node_tools import requires_node, validate
 from path_tracer import trace
 from test_colour_bleeding import WHITE, box_beside_a_red_wall
 from test_interreflection import LIGHT_SH, bound, light
@@ -332,3 +333,31 @@ def test_generated_lookup_sums_every_coefficient(bands, channels):
     assert covered.sum() > 500
     np.testing.assert_allclose(img[covered][:, :3], np.broadcast_to(want, (covered.sum(), 3)),
                                rtol=1e-5, atol=1e-5 * np.abs(light).sum())  # fmt: skip
+
+
+@requires_node
+def test_khronos_validator_accepts_rgb_texel_exports(rgb_export, tmp_path):
+    """float16 (the fixture's) and uint8 RGB exports: 0 errors and 0 warnings; the uint8 one's
+    scale and bias are channel-major (channel c's coefficient i at c n^2 + i) and dequantise the
+    accessors' codes to the .npz's values."""
+    from cgaprt.io import gltf_extensions as ext
+    from cgaprt.io.gltf_read import load_document
+
+    mesh = str(rgb_export / "wall.obj")
+    job = ["bake-texels", mesh, "-o", tmp_path / "x8.npz", "--samples", "64", "--atlas-size", "64",
+           "--mode", "interreflected", "--albedo", "0.8,0.35,0.2", "--quantize", "8"]  # fmt: skip
+    assert main([str(a) for a in job]) == 0
+    out = tmp_path / "x8.gltf"
+    assert main(["export", mesh, "--transfer", str(rgb_export / "t.npz"), "--texels",
+                 str(tmp_path / "x8.npz"), "-o", str(out)]) == 0  # fmt: skip
+    for report in validate(rgb_export / "scene.glb", out):
+        assert (report["errors"], report["warnings"]) == (0, 0), report["messages"]
+    d = load_document(out)
+    e = d.doc["meshes"][0]["primitives"][0]["extensions"][ext.TEXEL_EXTENSION]
+    want = texels.load_texels(tmp_path / "x8.npz").coeffs  # dequantised (H, W, 9, 3)
+    scale, bias = np.reshape(e["scale"], (3, 9)), np.reshape(e["bias"], (3, 9))
+    for c, name in enumerate(("texture_R", "texture_G", "texture_B")):
+        codes = d.accessor(e["accessors"][name]).reshape(e["layers"], 64, 64, 4)
+        q = codes.transpose(1, 2, 0, 3).reshape(64, 64, -1)[..., :9]
+        got = q * scale[c].astype(np.float32).astype(np.float64) + bias[c].astype(np.float32)
+        np.testing.assert_allclose(got, want[..., c], rtol=0, atol=1e-6 * np.abs(want).max())
