@@ -70,6 +70,17 @@ def test_cluster_texel_bake_is_bit_identical_to_the_local_one(
     assert "cluster" not in local.info
 
 
+def test_rgb_texel_bake_on_the_cluster_is_bit_identical(client):
+    """A colour albedo (red ground, the rest white): the bounces scatter all three channels'
+    texture at once."""
+    rgb = np.ones((len(V), 3))
+    rgb[np.abs(V[:, 2]) < 1e-9] = (0.8, 0.2, 0.1)
+    kw = dict(KW, albedo=rgb, mode="interreflected", bounces=2)
+    local = texels.bake_texels(V, F, N, **kw)
+    remote = texels.bake_texels(V, F, N, scheduler=client, chunk_size=500, **kw)
+    assert local.channels == 3 and np.array_equal(remote.coeffs, local.coeffs)
+
+
 def test_cli_on_the_cluster_matches_local(client, tmp_path):
     args = ["bake-texels", "builtin:sphere", "--atlas-size", "64", "--samples", "32"]
     args += ["--mode", "interreflected", "--float32"]
