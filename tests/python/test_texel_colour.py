@@ -361,3 +361,17 @@ def test_khronos_validator_accepts_rgb_texel_exports(rgb_export, tmp_path):
         q = codes.transpose(1, 2, 0, 3).reshape(64, 64, -1)[..., :9]
         got = q * scale[c].astype(np.float32).astype(np.float64) + bias[c].astype(np.float32)
         np.testing.assert_allclose(got, want[..., c], rtol=0, atol=1e-6 * np.abs(want).max())
+
+
+def test_cgaprt_render_draws_an_rgb_texel_file(rgb_export, tmp_path):
+    """`cgaprt render --texels` on the RGB bake (albedo 0.8, 0.35, 0.2): the lit surfaces come out
+    in the albedo's order of channels."""
+    from PIL import Image
+
+    out = tmp_path / "x.png"
+    args = ["render", str(rgb_export / "wall.obj"), "--texels", str(rgb_export / "x.npz")]
+    assert main([*args, "--env", "builtin:paper", "--size", "160x120", "-o", str(out)]) == 0
+    img = np.asarray(Image.open(out).convert("RGB")).astype(np.float64)
+    lit = img.sum(axis=2) > 60
+    r, g, b = img[lit].mean(axis=0)
+    assert lit.sum() > 1000 and r > g > b, (r, g, b)
