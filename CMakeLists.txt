@@ -38,9 +38,13 @@ set(CGAPRT_OPTIMIZE "-O3" CACHE STRING "Optimisation flag of the libraries and t
 
 # Sanitisers for every target (CI's job: -DCGAPRT_SANITIZE=address,undefined); errors are fatal.
 set(CGAPRT_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
+# A sanitised build compiles at -O0, the extension too: the checks are the point, and optimising the
+# instrumented code takes several times longer (the pybind11 bindings 4-5x; the straight-line kernels:
+# docs/generator-experiments.md, "Smaller choices").
 if(CGAPRT_SANITIZE)
   add_compile_options(-fsanitize=${CGAPRT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${CGAPRT_SANITIZE})
+  set(CGAPRT_OPTIMIZE -O0)
 endif()
 
 add_subdirectory(generated)

@@ -6,14 +6,6 @@
 #   cgaprt::runtime   projection, image input, irradiance, the Embree PRT bake (links cgaprt::rotation).
 find_package(Threads REQUIRED)
 # -fno-math-errno: sqrt with errno blocks loop vectorisation (without it the batched kernels do not vectorise).
-# A sanitised build (CGAPRT_SANITIZE) compiles at -O0: the checks are the point, and optimising the
-# instrumented straight-line kernels takes several times longer (docs/generator-experiments.md,
-# "Smaller choices").
-if(CGAPRT_SANITIZE)
-  set(_cgaprt_level -O0)
-else()
-  set(_cgaprt_level ${CGAPRT_OPTIMIZE})
-endif()
 # -fno-trapping-math: the rotor part's selects (gimbal lock, dominant term) compute both arms; gcc
 # if-converts them only when floating-point operations may be speculated, otherwise the per-set
 # loop of _many keeps its control flow and stays scalar for n >= 4 (gcc -fopt-info-vec: "control
@@ -21,7 +13,7 @@ endif()
 # -ffp-contract=off: no fused multiply-adds unless written, so every instruction-set level below
 # rounds alike (rotation excepted: cgaprt_rotation_fp_flags). CGAPRT_NATIVE=ON (opt-in) builds
 # for this machine's CPU only, with contraction allowed: fastest here, results may differ elsewhere.
-set(_cgaprt_opt ${_cgaprt_level} -fno-math-errno -fno-trapping-math)
+set(_cgaprt_opt ${CGAPRT_OPTIMIZE} -fno-math-errno -fno-trapping-math)
 # Instruction-set levels (x86-64 psABI levels; docs/portability.md): the C++ libraries cgaprt::rotation
 # and cgaprt::runtime are built for CGAPRT_ISA_FLAGS_<primary level>; the Python extension is built once
 # per level of CGAPRT_ISA_LEVELS and picks one at import (cgaprt/_core.py).

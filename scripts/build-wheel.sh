@@ -3,6 +3,9 @@
 # with apt-packages.txt installed. Prints each step and its elapsed time.
 #   PYTHON    interpreter the wheel is for (default python3; the wheel is tagged for its version)
 #   WHEEL_PLAT  auditwheel policy to force (default: the highest one `auditwheel show` allows)
+#   WHEEL_BUILD_PYTHON  the environment the build runs in (default: the script's own venv, given the
+#             build requirements of pyproject.toml); CI gives .venv's python with its pip build
+#             tree (CGAPRT_PIP_BUILD_DIR): same compiler commands, so nothing is compiled twice
 set -eu
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
@@ -14,6 +17,9 @@ done_step() { echo "   done in $(( $(date +%s) - ts )) s (total $(( $(date +%s) 
 step "venv: $VENV with pip, auditwheel and patchelf (throw-away: the tools never touch .venv)"
 [ -x $VENV/bin/python ] || "$PY" -m venv $VENV
 $VENV/bin/python -m pip install -q --upgrade pip auditwheel patchelf
+BUILD_PY=${WHEEL_BUILD_PYTHON:-$VENV/bin/python}
+$BUILD_PY -m pip install -q $($BUILD_PY -c \
+  'import tomllib; print(*tomllib.load(open("pyproject.toml", "rb"))["build-system"]["requires"])')
 # auditwheel runs `patchelf` from PATH; the PyPI one lives in the venv's bin/.
 PATH="$PWD/$VENV/bin:$PATH"; export PATH
 done_step
@@ -24,7 +30,7 @@ rm -rf $RAW
 # CGAPRT_NATIVE=OFF (the default, explicit here): a wheel must run on any x86-64; it carries one
 # extension per instruction-set level and picks one at import. The persistent build dir makes a rerun
 # incremental; CGAPRT_PIP_BUILD_DIR (CI) shares the tree of the source install.
-$VENV/bin/python -m pip wheel . --no-deps -w $RAW \
+$BUILD_PY -m pip wheel . --no-deps --no-build-isolation -w $RAW \
   -C cmake.define.CGAPRT_NATIVE=OFF -C build-dir="${CGAPRT_PIP_BUILD_DIR:-build/wheel-cmake}"
 raw=$(ls $RAW/cgaprt-*.whl)
 done_step

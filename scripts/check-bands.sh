@@ -15,7 +15,7 @@ rm -rf "$dir/site"
 mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)  # absolute: the checks run with it on PYTHONPATH
 CGAPRT_BANDS=$n CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
-  .venv/bin/python -m pip install -q --no-deps --target "$dir/site" -C cmake.define.CGAPRT_ISA_LEVELS=baseline -C cmake.define.CGAPRT_OPTIMIZE=-O0 .
+  .venv/bin/python -m pip install -q --no-deps --no-build-isolation --target "$dir/site" -C cmake.define.CGAPRT_ISA_LEVELS=baseline -C cmake.define.CGAPRT_OPTIMIZE=-O0 .
 PYTHONPATH="$dir/site" .venv/bin/python -m cgaprt.cli project builtin:paper --bands "$n" -o "$dir/paper.json"
 PYTHONPATH="$dir/site" .venv/bin/python -c "
 import numpy as np, sys

@@ -14,7 +14,6 @@ dir=${1:-build/sanitize}
 phase=${2:-all}
 case "$phase" in all|build|test) ;; *) echo "check-sanitizers.sh: phase must be all, build or test (got '$phase')" >&2; exit 2;; esac
 if [ "$phase" != test ]; then
-  .venv/bin/python -m pip install -q "pybind11>=2.12"
   cmake -S . -B "$dir" -G Ninja -DCGAPRT_SANITIZE=address,undefined -DCGAPRT_REGENERATE=OFF \
     -DCGAPRT_BUILD_BENCH=OFF -DCGAPRT_BUILD_TESTS=ON -DCGAPRT_BUILD_PYTHON=ON -DCMAKE_BUILD_TYPE=None -DCGAPRT_ISA_LEVELS=baseline \
     -DPython3_EXECUTABLE="$PWD/.venv/bin/python" -Dpybind11_DIR="$(.venv/bin/python -m pybind11 --cmakedir)" >/dev/null

@@ -23,10 +23,15 @@ step "venv: .venv with an up-to-date pip"
 done_step
 
 step "pip: build and install cgaprt with its test extras (C++ build on $(nproc) cores)"
+# The build requirements (pyproject.toml) go into .venv and the build runs there, not in a throw-away
+# environment: its pybind11 headers then sit at one path, so a rebuild, or the wheel built from the
+# same tree (scripts/build-wheel.sh), finds its objects up to date instead of recompiling them.
+.venv/bin/python -m pip install -q $(.venv/bin/python -c \
+  'import tomllib; print(*tomllib.load(open("pyproject.toml", "rb"))["build-system"]["requires"])')
 # CGAPRT_PIP_BUILD_DIR (optional, CI sets it): a persistent CMake build tree for pip, so a rerun is
 # incremental and a compiler cache (CI's ccache) sees the same relative paths as a CMake build beside it.
 CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
-  .venv/bin/python -m pip install ${CGAPRT_PIP_BUILD_DIR:+-C build-dir=$CGAPRT_PIP_BUILD_DIR} ".[test]"
+  .venv/bin/python -m pip install --no-build-isolation ${CGAPRT_PIP_BUILD_DIR:+-C build-dir=$CGAPRT_PIP_BUILD_DIR} ".[test]"
 done_step
 
 step "npm: the pinned JavaScript tools in web/ (three.js, glTF-Validator; package-lock.json)"
