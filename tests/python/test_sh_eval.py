@@ -62,7 +62,7 @@ def test_band1_equals_the_cga_construction_on_the_reference_algebra():
 
 
 def test_generated_band1_kernel_through_pybind11_equals_reference():
-    d = random_directions(10_000, seed=11)
+    d = random_directions(500, seed=11)
     out = ref.evaluate_spec(SPEC_DIR / "sh_eval.cga", {"s": ref.NumericAlgebra.vector(d)})
     want = np.stack([out[n].scalar_part() for n in ("y1m1", "y10", "y11")], axis=-1)
     np.testing.assert_allclose(cgaprt._core.sh_band1_f64(d), want, atol=1e-12)

@@ -5,7 +5,7 @@ natively or
 under qemu-x86_64 -cpu ...): prints one JSON object {"level": ..., output name: sha256 of its
 bytes};
 with SAVE.npz, also writes the rotation outputs there (they may differ between levels within a
-bound: ``FUSED`` below). Inputs are fixed and small: seconds natively, a minute or two under qemu.
+bound: ``FUSED`` below). Inputs are fixed and small: a second natively, about 15 s of CPU under qemu.
 """
 
 import hashlib
@@ -58,12 +58,13 @@ def digests(saved=None) -> dict:
     image = rng.random((32, 64, 3)).astype(np.float32)
     light = cgaprt.project_envmap(image, 3, layout="latlong")
     out["project_envmap"] = _digest(light)
-    mesh = assets.demo_scene()
+    # A small scene (a sphere on a plane, 753 vertices): the demo scene's 15,313 took most of a
+    # two-minute run under qemu.
+    v, f = assets._merge([assets.plane(1.5, 21), assets.uv_sphere((0, 0, 0.6), 0.5, 24, 13)])
     for mode, bounces in (("unshadowed", 1), ("shadowed", 1), ("interreflected", 1)):
         t = cgaprt.bake(
-            mesh.vertices,
-            mesh.faces,
-            mesh.normals,
+            v,
+            f,
             bands=3,
             mode=mode,
             samples=64,

@@ -201,7 +201,12 @@ def table3(quick: bool, progress: bool) -> tuple[list[str], dict]:
         *rows,
         "",
     ]
-    bench = _find_bench(Path(__file__).resolve().parents[3]) or _find_bench(Path.cwd())
+    # --quick leaves out the C++ benchmark: a full bench_rotate run takes minutes.
+    bench = (
+        None
+        if quick
+        else _find_bench(Path(__file__).resolve().parents[3]) or _find_bench(Path.cwd())
+    )
     if bench is not None:
         try:
             proc = subprocess.run([str(bench)], capture_output=True, text=True, timeout=120)

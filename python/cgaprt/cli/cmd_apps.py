@@ -108,7 +108,9 @@ def add_reproduce(sub) -> None:
         help="use the three built-in lights even where light probes exist",
     )
     p.add_argument(
-        "--quick", action="store_true", help="coarser angle steps and fewer timing repetitions"
+        "--quick",
+        action="store_true",
+        help="coarser angle steps, fewer timing repetitions, no C++ benchmark run",
     )
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=cmd_reproduce)
