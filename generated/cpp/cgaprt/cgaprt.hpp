@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a8f23972f12fafea
+// inputs-hash: sha256:a8c9b15d3b1bacb6
 // regenerate: cgaprt-gen SPEC... --out generated
 // Every generated kernel family (all band counts, run-time dispatch) and every GLSL snippet as a
 // C++ string. For one family or one band count include its own header instead (README: "Which
@@ -12,6 +12,7 @@
 #include "cgaprt/glsl/sh_rotate_glsl.hpp"
 #include "cgaprt/glsl/sh_rotate_paper_glsl.hpp"
 #include "cgaprt/kernels/probe_irradiance.hpp"
+#include "cgaprt/kernels/probe_relight.hpp"
 #include "cgaprt/kernels/sh_band1.hpp"
 #include "cgaprt/kernels/sh_eval.hpp"
 #include "cgaprt/kernels/sh_rotate.hpp"
