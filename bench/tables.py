@@ -229,13 +229,16 @@ def rotation_python(r: dict) -> str:
 
 def probes(r: dict) -> str:
     out = [
-        "| probes | bands | relight: rotate L + one float32 GEMM, ms | M, MB |",
-        "|---|---|---|---|",
+        "| probes | bands | relight: rotate L + generated C++ kernel (one core), ms"
+        " | rotate L + numpy float32 GEMM (one core), ms | generated GLSL pass (llvmpipe), ms"
+        " | M, MB |",
+        "|---|---|---|---|---|---|",
     ]
     for row in r["relight"]:
         out.append(
             f"| {row['probes']} ({round(row['probes'] ** (1 / 3))}³) | {row['bands']} | "
-            f"{row['rotate_and_matmul_ms']:.2f} | {row['bytes_of_M'] / 1e6:.1f} |"
+            f"{row['rotate_and_cpp_ms']:.2f} | {row['rotate_and_matmul_ms']:.2f} | "
+            f"{row['gl_llvmpipe_ms']:.1f} | {row['bytes_of_M'] / 1e6:.1f} |"
         )
     out += [
         "",
