@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a8c9b15d3b1bacb6
+// inputs-hash: sha256:7432705d25df4a0b
 // regenerate: cgaprt-gen SPEC... --out generated
 // Every generated kernel family (all band counts, run-time dispatch) and every GLSL snippet as a
 // C++ string. For one family or one band count include its own header instead (README: "Which

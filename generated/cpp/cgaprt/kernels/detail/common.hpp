@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a8c9b15d3b1bacb6
+// inputs-hash: sha256:7432705d25df4a0b
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -211,7 +211,7 @@ struct GivenRoot {
 
 // v[j] = sqrt(v[j]) for a block, correctly rounded as std::sqrt, without errno (above).
 template <std::size_t B>
-CGAPRT_KERNEL_INLINE void roots_of(float (&v)[B]) {
+CGAPRT_KERNEL_INLINE void sqrt_each(float (&v)[B]) {
 #if CGAPRT_VECTOR_ROOTS && defined(__AVX__)
   if (B % 8 == 0) {
     for (std::size_t j = 0; j < B; j += 8) _mm256_storeu_ps(v + j, _mm256_sqrt_ps(_mm256_loadu_ps(v + j)));
@@ -227,7 +227,7 @@ CGAPRT_KERNEL_INLINE void roots_of(float (&v)[B]) {
   for (std::size_t j = 0; j < B; ++j) v[j] = std::sqrt(v[j]);
 }
 template <std::size_t B>
-CGAPRT_KERNEL_INLINE void roots_of(double (&v)[B]) {
+CGAPRT_KERNEL_INLINE void sqrt_each(double (&v)[B]) {
 #if CGAPRT_VECTOR_ROOTS && defined(__AVX__)
   if (B % 4 == 0) {
     for (std::size_t j = 0; j < B; j += 4) _mm256_storeu_pd(v + j, _mm256_sqrt_pd(_mm256_loadu_pd(v + j)));
@@ -241,6 +241,19 @@ CGAPRT_KERNEL_INLINE void roots_of(double (&v)[B]) {
   }
 #endif
   for (std::size_t j = 0; j < B; ++j) v[j] = std::sqrt(v[j]);
+}
+
+// The block's roots, for the loop that reads them as roots[j] (GivenRoot). clang would forward the
+// first root from sqrt_each's vector store into that loop and load the others in its latch: a phi
+// its loop vectoriser rejects ("value that could not be identified as reduction is used outside
+// the loop"), which kept clang's batched rotation scalar from 4 bands. An empty asm that may rewrite
+// the block (no instruction) leaves every root to that loop's own load. gcc needs no such barrier.
+template <class T, std::size_t B>
+CGAPRT_KERNEL_INLINE void roots_of(T (&v)[B]) {
+  sqrt_each(v);
+#if defined(__clang__)
+  __asm__("" : "+m"(v));
+#endif
 }
 
 // out[i][ch] = in[i][ch] * d[i], a set of NC coefficients of `channels` channels (in may equal out):
