@@ -19,7 +19,12 @@
 //   setLight(light)                         relights the grid from M for a new light (27 floats)
 //   setRotor(w, x, y, z)                    relights the grid from M for the light of setup or
 //                                           setLight turned by a cgaprt rotor (z-up,
-//                                           web/sh_rotate.mjs), on the CPU
+//                                           web/sh_rotate.mjs), on the CPU or, after useGPU, the GPU
+//   useGPU(glsl)                            setLight and setRotor relight by ProbeRelightGPU from
+//                                           now on (until setup or bake); glsl: the URL of the
+//                                           generated probe_relight.glsl
+//   atlas()                                 the grid's atlas (RGBA float32, base64) as three
+//                                           samples it: the CPU texture's data, or read back
 //   floorIrradiance({ rect, size })         three's shader on a white floor seen from above:
 //                                           { irradiance (RGBA float32, pi * pixel), position }
 //   bake({ vertices, normals, albedo, light, options })
@@ -42,7 +47,13 @@ import {
 	WebGLRenderer,
 	WebGLRenderTarget,
 } from 'three';
-import { createLightProbeGrid, loadCgaprtProbes, relightProbeGrid } from './cgaprt_probes.mjs';
+import {
+	createLightProbeGrid,
+	loadCgaprtProbes,
+	loadProbeRelightGLSL,
+	ProbeRelightGPU,
+	relightProbeGrid,
+} from './cgaprt_probes.mjs';
 import { bakeThreeGrid } from './probe_bake.mjs';
 import { rotateSH } from './sh_rotate.mjs';
 
@@ -73,7 +84,7 @@ const geometryMaterial = new ShaderMaterial({
 		}`,
 });
 
-const state = { scene: null, camera: null, grid: null, probes: null, light: null, size: null };
+const state = { scene: null, camera: null, grid: null, probes: null, light: null, size: null, gpu: null };
 
 function base64(typed) {
 	const bytes = new Uint8Array(typed.buffer, typed.byteOffset, typed.byteLength);
@@ -113,7 +124,13 @@ function geometryPasses(scene, camera, [w, h]) {
 	return out;
 }
 
+function dropGPU() {
+	state.gpu?.dispose();
+	state.gpu = null;
+}
+
 async function setup({ probes, light, size, camera, albedo, floor, spheres }) {
+	dropGPU();
 	state.probes = await loadCgaprtProbes(probes);
 	state.light = new SphericalHarmonics3().fromArray(light);
 	state.grid = createLightProbeGrid(state.probes, state.light);
@@ -145,13 +162,27 @@ function render() {
 	return { width: w, height: h, color: base64(color), ...geometryPasses(state.scene, state.camera, state.size) };
 }
 
+function relightGrid(light) {
+	if (state.gpu) state.gpu.relight(light);
+	else relightProbeGrid(state.grid, state.probes, light);
+}
+
 function setLight(light) {
 	state.light = new SphericalHarmonics3().fromArray(light);
-	relightProbeGrid(state.grid, state.probes, state.light);
+	relightGrid(state.light);
 }
 
 function setRotor(w, x, y, z) {
-	relightProbeGrid(state.grid, state.probes, rotateSH(state.light, w, x, y, z));
+	relightGrid(rotateSH(state.light, w, x, y, z));
+}
+
+async function useGPU(glsl) {
+	dropGPU();
+	state.gpu = new ProbeRelightGPU(renderer, state.grid, state.probes, await loadProbeRelightGLSL(glsl));
+}
+
+function atlas() {
+	return base64(state.gpu ? state.gpu.readAtlas() : state.grid.texture.image.data);
 }
 
 /** three's shader (the current grid) on a white floor over rect [x0, z0, x1, z1] (y = 0), seen
@@ -182,6 +213,7 @@ function floorIrradiance({ rect, size }) {
 }
 
 function bake({ vertices, normals, albedo, light, options }) {
+	dropGPU();
 	const home = state.grid.parent;
 	state.grid = bakeThreeGrid(renderer, state.probes, { vertices, normals, albedo, light, options });
 	if (home) {
@@ -190,4 +222,4 @@ function bake({ vertices, normals, albedo, light, options }) {
 	}
 }
 
-window.cgaprtScene = { setup, render, setLight, setRotor, floorIrradiance, bake };
+window.cgaprtScene = { setup, render, setLight, setRotor, useGPU, atlas, floorIrradiance, bake };

@@ -9,6 +9,7 @@ import base64
 import functools
 import http.server
 import threading
+from importlib import resources
 
 import cgaprt
 import numpy as np
@@ -17,7 +18,7 @@ from cgaprt.core.conventions import Y_UP_MATRIX
 from cgaprt.io.engine_formats import to_y_up
 from cgaprt.prt.probes import bake_probes, relight
 from cgaprt.render.probe_sampler import probe_irradiance
-from cgaprt.render.probe_web import save_three_probes
+from cgaprt.render.probe_web import save_three_probes, three_atlas
 from chromium import CHROMIUM, FLAGS, requires_browser, sync_playwright
 from node_tools import WEB
 from probe_scenes import rooms
@@ -34,8 +35,12 @@ requires_web = pytest.mark.skipif(
 )
 
 
+GLSL = resources.files("cgaprt").joinpath("glsl")  # the generated snippets the package ships
+
+
 class _Handler(http.server.SimpleHTTPRequestHandler):
-    """web/ at /, the test's files at /data/."""
+    """web/ at /, the package's generated GLSL at /glsl/ (as `cgaprt view` serves it), the test's
+    files at /data/."""
 
     extensions_map = {
         **http.server.SimpleHTTPRequestHandler.extensions_map,
@@ -47,6 +52,8 @@ class _Handler(http.server.SimpleHTTPRequestHandler):
         path = path.split("?", 1)[0]
         if path.startswith("/data/"):
             return str(self.server.data / path.removeprefix("/data/"))
+        if path.startswith("/glsl/"):
+            return str(GLSL.joinpath(path.removeprefix("/glsl/")))
         return super().translate_path(path)
 
     def log_message(self, *args):
@@ -112,6 +119,18 @@ def _three_rule(grid, rad, pos, nrm):
     return np.maximum(e, 0) * ALBEDO / np.pi
 
 
+def _atlas(pg, grid):
+    """The page's current atlas, (7 * (nz + 2), ny, nx, 4) in three's resolution."""
+    shape = three_atlas(grid, np.zeros((9, 3))).shape
+    return _array(pg.evaluate("window.cgaprtScene.atlas()"), np.float32, shape)
+
+
+def _same_atlas(got, want):
+    """Equal to float rounding: the GPU sums 9 float32 products, packAtlas in float64."""
+    np.testing.assert_allclose(got, want, rtol=1e-5, atol=1e-5 * np.abs(want).max())
+    print(f"GPU atlas: max |difference| {np.abs(got - want).max() / np.abs(want).max():.2e} of max")
+
+
 def _close(got, want):
     d = np.abs(got - np.clip(want, 0, 1)) * 255
     return d.mean(), np.percentile(d, 99)
@@ -166,6 +185,24 @@ def test_three_scene_lit_by_our_probes_matches_cgaprt(page, tmp_path):
     )
     assert mean <= 2 and p99 <= 8, (mean, p99)
     assert change > 10  # the check above sees the rotation
+    cpu_turned = _atlas(pg, grid)
+
+    # The GPU relight (ProbeRelightGPU, the generated GLSL). First the unturned light: the CPU
+    # texture still holds the turned one, so the frame shows which texture three samples.
+    pg.evaluate("g => window.cgaprtScene.useGPU(g)", "/glsl/probe_relight.glsl")
+    pg.evaluate("l => window.cgaprtScene.setLight(l)", to_y_up(light).reshape(-1).tolist())
+    _same_atlas(_atlas(pg, grid), three_atlas(grid, to_y_up(light)))
+    gpu, p3, _ = _frame(pg.evaluate("window.cgaprtScene.render()"))
+    np.testing.assert_array_equal(p3, p)
+    assert np.abs(gpu - got).max() * 255 <= 1.01, np.abs(gpu - got).max() * 255
+    pg.evaluate("q => window.cgaprtScene.setRotor(...q)", ROTOR.as_array().tolist())
+    _same_atlas(_atlas(pg, grid), cpu_turned)
+    gpu, p3, _ = _frame(pg.evaluate("window.cgaprtScene.render()"))
+    np.testing.assert_array_equal(p3, p)
+    mean, p99 = _close(gpu, want)
+    print(f"rotated on the GPU: mean {mean:.3f}/255, p99 {p99:.2f}/255")
+    assert mean <= 2 and p99 <= 8, (mean, p99)
+    assert np.abs(gpu - turned).max() * 255 <= 1.01, np.abs(gpu - turned).max() * 255
     assert not messages, messages
 
 
