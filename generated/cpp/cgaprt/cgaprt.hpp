@@ -1,9 +1,9 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:7432705d25df4a0b
+// inputs-hash: sha256:4bed594f249c884e
 // regenerate: cgaprt-gen SPEC... --out generated
-// Every generated kernel family (all band counts, run-time dispatch) and every GLSL snippet as a
-// C++ string. For one family or one band count include its own header instead (README: "Which
-// header").
+// Every generated kernel family (all band counts, run-time dispatch) and the GLSL snippets as C++
+// strings (all but probe_relight.glsl and texel_transfer.glsl, which are read as files). For one
+// family or one band count include its own header instead (README: "Which header").
 #pragma once
 
 #include "cgaprt/glsl/probe_irradiance_glsl.hpp"
