@@ -5,7 +5,8 @@ natively or
 under qemu-x86_64 -cpu ...): prints one JSON object {"level": ..., output name: sha256 of its
 bytes};
 with SAVE.npz, also writes the rotation outputs there (they may differ between levels within a
-bound: ``FUSED`` below). Inputs are fixed and small: a second natively, about 15 s of CPU under qemu.
+bound: ``FUSED`` below). Inputs are fixed and small: a second natively, about 15 s of CPU under
+qemu.
 """
 
 import hashlib

@@ -669,8 +669,9 @@ def bake_texels(
 
 def quantize(coeffs: np.ndarray, bits: int, mask: np.ndarray | None = None):
     """Per-coefficient linear quantisation of (H, W, ...) values to ``bits`` (8 or 16) bits:
-    (q, scale (...), bias (...), error dict) with value ~ q * scale + bias; the error (max and RMS of
-    the absolute difference, and the max relative to the largest |value|) over ``mask`` texels."""
+    (q, scale (...), bias (...), error dict) with value ~ q * scale + bias; the error (max and RMS
+    of the absolute difference, and the max relative to the largest |value|) over ``mask`` texels.
+    """
     if bits not in (8, 16):
         raise ValueError(f"quantize: bits must be 8 or 16, got {bits!r}")
     x = np.asarray(coeffs, dtype=np.float64)
