@@ -3,17 +3,19 @@ three-channel (H, W, n^2, 3). A white box beside a red wall at 1 bounce (the sce
 test_colour_bleeding): the box's side facing the wall turns red, and the texel bake matches the
 independent path tracer (tests/support/path_tracer.py) channel by channel."""
 
+import cgaprt
 import numpy as np
 import pytest
 from cgaprt.cli import main
 from cgaprt.io.coefficients import Coefficients, write_coefficients
 from cgaprt.prt import texels
-from chromium import CHROMIUM, FLAGS, requires_browser, sync_playwright
+from cgaprt.render import renderer
+from chromium import requires_browser
 from node_tools import requires_node, validate
 from path_tracer import trace
 from test_colour_bleeding import WHITE, box_beside_a_red_wall
 from test_interreflection import LIGHT_SH, bound, light
-from test_texel_shading import _light
+from test_texel_shading import EXPOSURE, SIZE, _light, viewer_texel_frame
 
 pytest.importorskip("embreex")
 
@@ -215,7 +217,6 @@ def test_bad_base_colour_texture_is_one_line(tmp_path, capsys):
 def test_rgb_render_is_each_channel_rendered_alone(bleeding):
     """The GLSL's three-channel path (channel c's layers after channel c - 1's) against its
     one-channel path fed channel c's texture and light."""
-    from cgaprt.render import renderer
 
     v, f, _, _, t = bleeding
     light = LIGHT_SH * [1.0, 0.7, 0.4]
@@ -268,11 +269,6 @@ def test_rgb_export_has_one_texture_per_channel(rgb_export):
 def test_viewer_shows_rgb_texels_as_cgaprt_render(rgb_export):
     """The page's frame of the RGB export against render_texels with the page's camera and light
     (mean <= 2/255, p99 <= 8/255 over covered pixels, as for one channel)."""
-    import cgaprt
-    from cgaprt.render import renderer
-    from cgaprt.render.viewer import ViewerServer
-    from test_texel_shading import EXPOSURE, SIZE, _grab
-
     g = cgaprt.read_gltf(rgb_export / "scene.glb")
     tex = texels.load_texels(rgb_export / "x.npz")
     light = _light()  # z-up, as the export's --coeffs (the page turns it by the identity)
@@ -281,24 +277,7 @@ def test_viewer_shows_rgb_texels_as_cgaprt_render(rgb_export):
         g["positions"], g["faces"], tex.atlas.uvs, tex.coeffs, light, SIZE, camera=cam
     )
     want = renderer.to_display(img, exposure=EXPOSURE)
-    server = ViewerServer(
-        rgb_export / "scene.glb", port=0, size=SIZE, exposure=EXPOSURE, background="flat"
-    ).start()
-    errors = []
-    try:
-        with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
-            page = browser.new_page(viewport={"width": SIZE[0] + 40, "height": SIZE[1] + 200})
-            page.on("pageerror", lambda e: errors.append(str(e)))
-            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-            page.goto(server.url)
-            page.evaluate("window.cgaprt.ready")
-            assert page.evaluate("window.cgaprt.texels") is True
-            got = _grab(page)
-            browser.close()
-    finally:
-        server.stop()
-    assert not errors, errors
+    got = viewer_texel_frame(rgb_export / "scene.glb")
     d = np.abs(got.astype(np.float64) - want)[img[..., 3] > 0.5]
     mean, p99 = d.mean(), np.percentile(d, 99)
     print(f"viewer vs render --texels (RGB): mean {mean:.3f}/255, p99 {p99:.1f}/255")
@@ -314,7 +293,6 @@ def test_generated_lookup_sums_every_coefficient(bands, channels):
     texels are all the same random coefficients: every covered pixel is shade_texels's value, so
     each coefficient reaches its own light coefficient through the layer packing, at band counts
     that fill the last RGBA layer by 1, 4 and 1 (1, 2/8, 3/5 bands)."""
-    from cgaprt.render import renderer
 
     rng = np.random.default_rng(bands * 10 + channels)
     n2 = bands * bands

@@ -65,6 +65,30 @@ def _grab(page):
     return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB"))
 
 
+def viewer_texel_frame(glb, rotor=None):
+    """The viewer page's frame of a texel export (uint8 RGB), the light turned by ``rotor`` when
+    given; fails on any page or console error."""
+    server = ViewerServer(glb, port=0, size=SIZE, exposure=EXPOSURE, background="flat").start()
+    errors = []
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
+            page = browser.new_page(viewport={"width": SIZE[0] + 40, "height": SIZE[1] + 200})
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+            page.goto(server.url)
+            page.evaluate("window.cgaprt.ready")
+            assert page.evaluate("window.cgaprt.texels") is True
+            if rotor is not None:
+                page.evaluate(f"window.cgaprt.setRotor({', '.join(str(float(c)) for c in rotor)})")
+            got = _grab(page)
+            browser.close()
+    finally:
+        server.stop()
+    assert not errors, errors
+    return got
+
+
 @requires_browser
 @pytest.mark.parametrize("axis, degrees", [((0, 1, 0), 0.0), ((1, 0.3, 0.2), 70.0)])
 def test_viewer_matches_cgaprt_render(scene, axis, degrees):
@@ -79,25 +103,7 @@ def test_viewer_matches_cgaprt_render(scene, axis, degrees):
     img = render.render_texels(g["positions"], g["faces"], tex.atlas.uvs, tex.coeffs, light,
                                SIZE, camera=cam)  # fmt: skip
     want = render.to_display(img, exposure=EXPOSURE)
-    server = ViewerServer(
-        scene / "scene.glb", port=0, size=SIZE, exposure=EXPOSURE, background="flat"
-    ).start()
-    errors = []
-    try:
-        with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
-            page = browser.new_page(viewport={"width": SIZE[0] + 40, "height": SIZE[1] + 200})
-            page.on("pageerror", lambda e: errors.append(str(e)))
-            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-            page.goto(server.url)
-            page.evaluate("window.cgaprt.ready")
-            assert page.evaluate("window.cgaprt.texels") is True
-            page.evaluate(f"window.cgaprt.setRotor({', '.join(str(float(c)) for c in q)})")
-            got = _grab(page)
-            browser.close()
-    finally:
-        server.stop()
-    assert not errors, errors
+    got = viewer_texel_frame(scene / "scene.glb", q)
     covered = img[..., 3] > 0.5
     d = np.abs(got.astype(np.float64) - want)[covered]
     mean, p99 = d.mean(), np.percentile(d, 99)
