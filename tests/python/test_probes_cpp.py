@@ -8,12 +8,10 @@ import numpy as np
 import pytest
 from cgaprt import _core, sh_eval
 from cgaprt.core.irradiance import cosine_lobe
-from cgaprt.prt.probes import bake_probes, relight
+from cgaprt.prt.probes import relight
 from cgaprt.render.probe_sampler import probe_irradiance, probe_irradiance_cpp
-from probe_scenes import rooms
+from probe_scenes import room_with_a_box
 from sh_reference import random_directions
-
-K1 = np.sqrt(3 / (4 * np.pi))
 
 
 @pytest.mark.parametrize("bands", range(1, 9))
@@ -33,16 +31,7 @@ def test_bad_band_count_is_refused():
 
 @pytest.fixture(scope="module")
 def room():
-    v, f, n = rooms([(0.0, 1.0)], 0, h=0.25, objects=[([0.5, 0.25, 0], [0.75, 0.5, 0.25])])
-    grid = bake_probes(
-        v, f, n, bounds=([0, 0, 0], [1, 1, 1]), resolution=(4, 3, 3), samples=256,
-        surface_samples=256, bounces=1, albedo=0.5,
-    )  # fmt: skip
-    assert grid.info["states"]["offset"] >= 1
-    light = np.zeros((9, 3))
-    light[0] = np.sqrt(4 * np.pi) * np.array([1.0, 0.8, 0.6])
-    light[2] = 0.6 / K1
-    light[3] = [0.3 / K1, 0.1 / K1, -0.2 / K1]
+    grid, light = room_with_a_box()
     rng = np.random.default_rng(11)
     points = rng.uniform(-0.1, 1.1, (3000, 3))  # outside the grid too: the clamped cells
     points[:500, 2] = 0.0  # on the floor, looking up

@@ -5,14 +5,12 @@ offset out of the box)."""
 
 import numpy as np
 import pytest
-from cgaprt.prt.probes import bake_probes, relight
+from cgaprt.prt.probes import relight
 from cgaprt.render.probe_sampler import glsl_buffers, probe_irradiance, probe_sampler_glsl
 from gl_compute import gl_context
-from probe_scenes import rooms
+from probe_scenes import room_with_a_box
 
 pytestmark = pytest.mark.gl
-
-K1 = np.sqrt(3 / (4 * np.pi))
 
 
 def run(ctx, buffers, points, normals):
@@ -51,16 +49,7 @@ void main() {{
 
 def test_glsl_sampler_equals_the_python_reference():
     ctx = gl_context()
-    v, f, n = rooms([(0.0, 1.0)], 0, h=0.25, objects=[([0.5, 0.25, 0], [0.75, 0.5, 0.25])])
-    grid = bake_probes(
-        v, f, n, bounds=([0, 0, 0], [1, 1, 1]), resolution=(4, 3, 3), samples=256,
-        surface_samples=256, bounces=1, albedo=0.5,
-    )  # fmt: skip
-    assert grid.info["states"]["offset"] >= 1
-    light = np.zeros((9, 3))
-    light[0] = np.sqrt(4 * np.pi) * np.array([1.0, 0.8, 0.6])
-    light[2] = 0.6 / K1
-    light[3] = [0.3 / K1, 0.1 / K1, -0.2 / K1]
+    grid, light = room_with_a_box()
     rad = relight(grid, light)
     rng = np.random.default_rng(5)
     points = rng.uniform(0.02, 0.98, (2000, 3))

@@ -3,6 +3,9 @@ slab walls made as the boundary of occupied cells of a rectilinear grid, so ever
 and consistently wound (the mesh checks repair nothing, the back of a wall is its unlit inside)."""
 
 import numpy as np
+from cgaprt.prt.probes import bake_probes
+
+K1 = np.sqrt(3 / (4 * np.pi))  # Y_1m = K1 * coordinate
 
 
 def voxel_mesh(xs, ys, zs, occ):
@@ -70,3 +73,20 @@ def rooms(xs_rooms, hole_room, h=0.1, t=0.1, objects=()):
             (cx > lo[0]) & (cx < hi[0]) & (cy > lo[1]) & (cy < hi[1]) & (cz > lo[2]) & (cz < hi[2])
         )
     return voxel_mesh(xs, ys, zs, occ)
+
+
+def room_with_a_box():
+    """(grid, light): a closed room with a box on its floor baked at 4 x 3 x 3 probes (256 samples,
+    one bounce, albedo 0.5; at least one probe is offset out of the box), and an RGB light with a
+    linear part. The scene on which the C++ and GLSL samplers are checked against the Python one."""
+    v, f, n = rooms([(0.0, 1.0)], 0, h=0.25, objects=[([0.5, 0.25, 0], [0.75, 0.5, 0.25])])
+    grid = bake_probes(
+        v, f, n, bounds=([0, 0, 0], [1, 1, 1]), resolution=(4, 3, 3), samples=256,
+        surface_samples=256, bounces=1, albedo=0.5,
+    )  # fmt: skip
+    assert grid.info["states"]["offset"] >= 1
+    light = np.zeros((9, 3))
+    light[0] = np.sqrt(4 * np.pi) * np.array([1.0, 0.8, 0.6])
+    light[2] = 0.6 / K1
+    light[3] = [0.3 / K1, 0.1 / K1, -0.2 / K1]
+    return grid, light
