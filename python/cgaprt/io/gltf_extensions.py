@@ -43,6 +43,7 @@ __all__ = [
     "load_probe_volume",
     "load_texel_textures",
     "check_same_bake",
+    "extension_accessor",
     "split_by_uv",
     "probe_volume_extension",
     "texel_transfer_extension",
@@ -268,6 +269,22 @@ def check_same_bake(data: ProbeVolume | TexelTextures, bands: int, mesh_hash: st
         )
     if isinstance(data, TexelTextures) and len(data.uvs) != faces:
         raise ValueError(f"{data.where}: uvs for {len(data.uvs)} faces, the mesh has {faces}")
+
+
+def extension_accessor(doc: dict, index, component: int, kind: str, count: int, where: str) -> int:
+    """``index`` (an extension's accessor reference) if it names an accessor of ``count`` ``kind``
+    elements of componentType ``component`` in the glTF JSON ``doc``; else a ValueError naming
+    ``where`` (the reference's JSON path)."""
+    try:
+        acc = doc["accessors"][index]
+        ok = (acc["componentType"], acc["type"], acc["count"]) == (component, kind, count)
+    except (KeyError, IndexError, TypeError):
+        ok = False
+    if not ok or isinstance(index, bool):
+        raise ValueError(
+            f"{where}: expected an accessor of {count} {kind} elements (componentType {component})"
+        )
+    return index
 
 
 def split_by_uv(faces: np.ndarray, uvs: np.ndarray):

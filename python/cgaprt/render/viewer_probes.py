@@ -15,7 +15,7 @@ import numpy as np
 
 from ..core.conventions import Z_UP_FROM_Y_UP
 from ..io.engine_formats import Y_UP_ROTOR
-from ..io.gltf_extensions import PROBE_EXTENSION
+from ..io.gltf_extensions import PROBE_EXTENSION, extension_accessor
 from ..io.gltf_read import load_document
 
 __all__ = ["probe_config", "ALBEDO", "NORMAL_BIAS", "SIDE_FLOOR"]
@@ -88,19 +88,10 @@ def probe_config(path, bands: int) -> dict | None:
         raise ValueError(f"{where}.accessors: expected an object")
     found = {}
     for name, (component, kind, per_probe) in _ACCESSORS.items():
-        i = accessors.get(name)
         want = count * per_probe(bands * bands, d * d)
-        try:
-            acc = doc["accessors"][i]
-            ok = (acc["componentType"], acc["type"], acc["count"]) == (component, kind, want)
-        except (KeyError, IndexError, TypeError):
-            ok = False
-        if not ok or isinstance(i, bool):
-            raise ValueError(
-                f"{where}.accessors.{name}: expected an accessor of {want} {kind} elements "
-                f"(componentType {component})"
-            )
-        found[name] = i
+        found[name] = extension_accessor(
+            doc, accessors.get(name), component, kind, want, f"{where}.accessors.{name}"
+        )
     bounds = ext.get("bounds") if isinstance(ext.get("bounds"), dict) else {}
     lo = _numbers(bounds.get("min"), (3,), f"{where}.bounds.min")
     hi = _numbers(bounds.get("max"), (3,), f"{where}.bounds.max")

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..core.conventions import Z_UP_FROM_Y_UP
 from ..io.engine_formats import Y_UP_ROTOR
-from ..io.gltf_extensions import TEXEL_EXTENSION
+from ..io.gltf_extensions import TEXEL_EXTENSION, extension_accessor
 from ..io.gltf_read import load_document
 
 __all__ = ["texel_config"]
@@ -82,22 +82,16 @@ def _check(doc: dict, ext, where: str, bands: int) -> dict:
     want = ext["layers"] * ext["height"] * ext["width"]
     out["textures"] = []
     for name in names:
-        i = accessors.get(name)
-        try:
-            acc = doc["accessors"][i]
-            ok = (acc["componentType"], acc["type"], acc["count"]) == (
+        out["textures"].append(
+            extension_accessor(
+                doc,
+                accessors.get(name),
                 _COMPONENT[encoding],
                 "VEC4",
                 want,
-            )
-        except (KeyError, IndexError, TypeError):
-            ok = False
-        if not ok or isinstance(i, bool):
-            raise ValueError(
-                f"{where}.accessors.{name}: expected an accessor of {want} VEC4 elements "
-                f"(componentType {_COMPONENT[encoding]})"
-            )
-        out["textures"].append(i)
+                f"{where}.accessors.{name}",
+            )  # fmt: skip
+        )
     return out
 
 
