@@ -11,11 +11,10 @@ and (0, 0, 0, 0) past the last probe. The light (K, 3) is a uniform array; rotat
 
 from __future__ import annotations
 
-from importlib import resources
-
 import numpy as np
 
 from ..core import validate
+from .shaders import generated_snippet
 
 _VERT = """#version 330 core
 void main() {
@@ -41,7 +40,7 @@ void main() {{
 
 def relight_fragment_shader(bands: int) -> str:
     """The pass's fragment shader at `bands` bands (the installed generated snippet inside)."""
-    snippet = resources.files("cgaprt").joinpath("glsl", "probe_relight.glsl").read_text("utf-8")
+    snippet = generated_snippet("probe_relight.glsl")
     return _FRAG.format(snippet=snippet, bands=bands, k=bands * bands)
 
 

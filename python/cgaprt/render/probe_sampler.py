@@ -28,12 +28,11 @@ tests/python/test_probes_cpp.py.
 
 from __future__ import annotations
 
-from importlib import resources
-
 import numpy as np
 
 from .. import _core
 from ..prt.probes import ProbeGrid, octahedral_texel, radiance_irradiance, relight
+from .shaders import generated_snippet
 
 __all__ = [
     "probe_irradiance",
@@ -145,8 +144,7 @@ def probe_irradiance_cpp(
 def probe_sampler_glsl() -> str:
     """The GLSL of the same rule: the generated glsl/probe_irradiance.glsl of the package (its
     header says how to bind the buffers that glsl_buffers makes)."""
-    path = resources.files("cgaprt").joinpath("glsl", "probe_irradiance.glsl")
-    return path.read_text(encoding="utf-8")
+    return generated_snippet("probe_irradiance.glsl")
 
 
 def glsl_buffers(grid: ProbeGrid, radiance, dtype=np.float32) -> dict[str, np.ndarray]:
