@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "cgaprt/rotation/ivanic.hpp"
@@ -70,21 +71,37 @@ void apply_lanes(int bands, const T* packed, int c, T (*tin)[8], T (*tout)[8]) {
   for (int l = 1; l < bands; ++l) {
     const int size = 2 * l + 1, base = l * l;
     const T* block = packed + sh_rotation_block_offset(l);
-    for (int i = 0; i < size; ++i) {
-      if constexpr (C > 0) {  // accumulators in registers
-        vec acc[C] = {};
+    if constexpr (C > 0) {  // accumulators in registers
+      // R output rows at once: one multiply-add chain per output is latency-bound, R independent
+      // chains share each row load. Every output keeps its own summation order, so values do not
+      // depend on R.
+      auto rows = [&](auto r_count, int i) {
+        constexpr int R = decltype(r_count)::value;
+        vec acc[R][C] = {};
         for (int j = 0; j < size; ++j) {
-          const T d = block[i * size + j];
-          for (int k = 0; k < C; ++k) acc[k] += d * row((base + j) * C + k);
+          vec x[C];
+          for (int k = 0; k < C; ++k) x[k] = row((base + j) * C + k);
+          for (int r = 0; r < R; ++r) {
+            const T d = block[(i + r) * size + j];
+            for (int k = 0; k < C; ++k) acc[r][k] += d * x[k];
+          }
         }
-        for (int k = 0; k < C; ++k) std::memcpy(tout[(base + i) * C + k] + Off, &acc[k], sizeof acc[k]);
-      } else {
+        for (int r = 0; r < R; ++r)
+          for (int k = 0; k < C; ++k) std::memcpy(tout[(base + i + r) * C + k] + Off, &acc[r][k], sizeof acc[r][k]);
+      };
+      // C = 1: 4 rows (4 accumulators); C = 3: 2 rows (6), within AVX2's 16 vector registers.
+      constexpr int kGroup = C == 1 ? 4 : 2;
+      int i = 0;
+      for (; i + kGroup <= size; i += kGroup) rows(std::integral_constant<int, kGroup>{}, i);
+      if (kGroup == 4 && i + 2 <= size) rows(std::integral_constant<int, 2>{}, i), i += 2;
+      for (; i < size; ++i) rows(std::integral_constant<int, 1>{}, i);
+    } else {
+      for (int i = 0; i < size; ++i)
         for (int k = 0; k < c; ++k) {
           vec acc{};
           for (int j = 0; j < size; ++j) acc += block[i * size + j] * row((base + j) * c + k);
           std::memcpy(tout[(base + i) * c + k] + Off, &acc, sizeof acc);
         }
-      }
     }
   }
 }
