@@ -31,12 +31,14 @@ elseif(NOT DEFINED CGAPRT_ISA_LEVELS)
 endif()
 set(CGAPRT_ISA_LEVELS ${CGAPRT_ISA_LEVELS} PARENT_SCOPE)
 # The Python module's own translation units (the entry points of evaluation, projection and
-# shading) at avx2 are tuned for Haswell, the oldest CPU of the level: gcc's generic cost model
-# left the 3-band batched evaluation's block loads scalar, 1.7x the -march=native time on a Zen 3
-# (1.03x tuned). The rotation library keeps generic tuning, where it measured faster (rotation rows
-# 9% at the median, up to 1.75x; bench/bench_dispatch.py). Values do not change: gcc 12 fuses the
+# shading) are tuned for Haswell at avx2 and avx512. gcc's generic cost model left the 3-band batched
+# evaluation's block loads scalar: 1.7x the -march=native time on a Zen 3 at avx2 (1.03x tuned), 1.95x
+# on a Zen 4 at avx512 (0.99x tuned; gcc 12's -mtune=skylake-avx512 and icelake-server were 1.2-1.5x
+# at 5-8 bands, double). The rotation library keeps generic tuning, where it measured faster (rotation
+# rows 9% at the median, up to 1.75x; bench/bench_dispatch.py). Values do not change: gcc 12 fuses the
 # same multiply-adds for both tunings (--param avoid-fma-max-bits is 0 for both).
 set(CGAPRT_ENTRY_TUNE_avx2 -mtune=haswell PARENT_SCOPE)
+set(CGAPRT_ENTRY_TUNE_avx512 -mtune=haswell PARENT_SCOPE)
 foreach(_level ${CGAPRT_ISA_LEVELS})
   if(NOT DEFINED CGAPRT_ISA_FLAGS_${_level})
     message(FATAL_ERROR "cgaprt: CGAPRT_ISA_LEVELS: unknown level '${_level}' (baseline, avx2, avx512)")
@@ -67,6 +69,13 @@ foreach(_family sh_rotate sh_rotate_paper)
     endforeach()
   endforeach()
 endforeach()
+
+# gcc's RTL combiner, trying every combination of up to 4 instructions, took a third of the compile
+# time of the straight-line kernels; combinations of 2 change a few addressing choices, and the
+# rotation rows stay the same at the median (docs/generator-experiments.md, "Compile time").
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${_instances} PROPERTIES COMPILE_OPTIONS "--param=max-combine-insns=2")
+endif()
 
 find_package(embree 3 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
