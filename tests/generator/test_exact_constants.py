@@ -1,6 +1,7 @@
 """Issue N: the generator's constants are exact and correctly rounded, and generation is a pure
 function of its inputs (no CPU, BLAS, thread count or hash seed in the bytes)."""
 
+import functools
 import os
 import re
 import subprocess
@@ -66,7 +67,7 @@ def test_every_rounded_constant_is_within_half_an_ulp(generated_with_ledger):
     assert len(ledger) > 10_000
     mpmath.mp.dps = exact.DIGITS
     worst = 0
-    for value, bits, rounded in ledger:
+    for value, bits, rounded in set(ledger):  # about 1,100 distinct of 17,000
         reference = mpmath.mpf(sp.N(sp.sympify(value), exact.DIGITS))
         if rounded == 0:
             assert reference == 0, value
@@ -131,30 +132,41 @@ def test_point_sets_are_the_best_candidates():
         assert points.best_candidate(bands) == index
 
 
+LOBE_BANDS = 9
+
+
+def _meridian_direction(t, phi: float) -> np.ndarray:
+    t = np.atleast_1d(t)
+    return np.stack([np.sin(t) * np.cos(phi), np.sin(t) * np.sin(phi), np.cos(t)], axis=1)
+
+
+@functools.lru_cache(maxsize=None)
+def _meridian_grid(phi: float):
+    """scipy's SH of LOBE_BANDS bands on a dense grid along the meridian at longitude phi (shared by
+    every (l, m) whose lobe lies there)."""
+    grid = np.linspace(0.0, np.pi, 20001)
+    return grid, real_sh_scipy(_meridian_direction(grid, phi), LOBE_BANDS)
+
+
 def _numeric_lobe(l: int, m: int) -> np.ndarray:
     """Independent of the exact search: a dense grid of scipy's SH along the meridian, then
     golden-section refinement (the one nearest +z on ties)."""
     phi = 0.0 if m > 0 else np.pi / (2 * abs(m))
     i = l * (l + 1) + m
-
-    def direction(t):
-        t = np.atleast_1d(t)
-        return np.stack([np.sin(t) * np.cos(phi), np.sin(t) * np.sin(phi), np.cos(t)], axis=1)
-
-    grid = np.linspace(0.0, np.pi, 20001)
-    v = real_sh_scipy(direction(grid), l + 1)[:, i]
+    grid, values = _meridian_grid(phi)
+    v = values[:, i]
     k = int(np.argmax(v > v.max() - 1e-9 * abs(v.max())))
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
     g = (np.sqrt(5) - 1) / 2
     for _ in range(80):
         a, b = hi - g * (hi - lo), lo + g * (hi - lo)
-        va, vb = real_sh_scipy(direction(np.array([a, b])), l + 1)[:, i]
+        va, vb = real_sh_scipy(_meridian_direction(np.array([a, b]), phi), l + 1)[:, i]
         hi, lo = (b, lo) if va >= vb else (hi, a)
-    return direction(0.5 * (lo + hi))[0]
+    return _meridian_direction(0.5 * (lo + hi), phi)[0]
 
 
 def test_paper_lobes_match_a_numeric_search():
-    bands = 9
+    bands = LOBE_BANDS
     directions, values = paper.lobe_directions(bands)
     for l in range(1, bands):
         for m in range(-l, l + 1):
@@ -170,10 +182,11 @@ def test_paper_lobes_match_a_numeric_search():
 
 def test_generation_is_the_same_under_other_blas_kernels_and_hash_seeds():
     """cgaprt-gen --check under OpenBLAS kernels for other CPUs (the ones this CPU can run), one
-    BLAS
-    thread and different hash seeds: the committed bytes do not depend on them."""
+    BLAS thread and different hash seeds: the committed bytes do not depend on them."""
+    # Four kernels (issue N's minimum; each run is a full regeneration, about 30 CPU-seconds):
+    # SkylakeX where the CPU runs it, Nehalem otherwise.
     flags = Path("/proc/cpuinfo").read_text()
-    cores = ["Prescott", "Nehalem", "Haswell", "Zen"] + (["SkylakeX"] if "avx512f" in flags else [])
+    cores = ["Prescott", "SkylakeX" if "avx512f" in flags else "Nehalem", "Haswell", "Zen"]
     runs = []
     for seed, core in enumerate(cores):
         env = dict(

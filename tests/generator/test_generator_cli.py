@@ -195,12 +195,21 @@ def test_committed_generated_code_is_fresh():
     assert r.returncode == 0, r.stderr
 
 
-def test_check_reports_stale_files(tmp_path, monkeypatch):
+def test_check_reports_stale_files(tmp_path, monkeypatch, capsys):
+    """--check on a copy with one spec (the full set is test_committed_generated_code_is_fresh):
+    fresh after --regenerate, then a hand edit and a deleted file are each named."""
     import shutil
 
-    shutil.copytree(REPO / "specs", tmp_path / "specs")
-    shutil.copytree(REPO / "generated", tmp_path / "generated")
+    (tmp_path / "specs").mkdir()
+    shutil.copy(REPO / "specs" / "sh_eval.cga", tmp_path / "specs")
+    monkeypatch.chdir(tmp_path)
+    assert main(["--regenerate"]) == 0
+    assert main(["--check"]) == 0
     victim = tmp_path / "generated" / "glsl" / "sh_eval.glsl"
     victim.write_text(victim.read_text() + "// hand edit\n")
-    monkeypatch.chdir(tmp_path)
+    (tmp_path / "generated" / "cpp" / "cgaprt" / "kernels" / "sh_eval2.hpp").unlink()
+    capsys.readouterr()
     assert main(["--check"]) == 1
+    err = capsys.readouterr().err
+    assert "generated/glsl/sh_eval.glsl differs" in err
+    assert "generated/cpp/cgaprt/kernels/sh_eval2.hpp missing" in err

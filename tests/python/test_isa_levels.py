@@ -121,9 +121,12 @@ QEMU = shutil.which("qemu-x86_64")
 @pytest.mark.parametrize("cpu,level", [("Nehalem", "baseline"), ("Haswell", "avx2")])
 def test_older_cpus_load_their_level_and_match(cpu, level, native_digests):
     """Under qemu-user as an older CPU: the import picks that CPU's level (no SIGILL) and every
-    output
-    has this machine's bits, under the rule."""
-    emulated = _digests({}, native_digests.arrays.parent, prefix=(QEMU, "-cpu", cpu))
+    output has this machine's bits, under the rule. OPENBLAS_CORETYPE names the emulated CPU to
+    numpy's OpenBLAS: on a Zen 4 host its own detection under qemu-user picked an AVX kernel and
+    numpy's import-time check died with SIGILL as a Nehalem (numpy 2.3 and 2.4 alike)."""
+    emulated = _digests(
+        {"OPENBLAS_CORETYPE": cpu}, native_digests.arrays.parent, prefix=(QEMU, "-cpu", cpu)
+    )
     assert emulated["level"] == level
     assert _differing(emulated, native_digests) == {}
 
