@@ -20,6 +20,11 @@ foreach(_src ${_bench_sources})
   target_compile_definitions(${_name} PRIVATE CGAPRT_EXTERN_KERNELS)
   if(_name STREQUAL "bench_sh_eval")
     target_compile_options(${_name} PRIVATE ${_eval_flags})
+  elseif(_name STREQUAL "bench_rotate")
+    # The single-set kernels are inlined here, not linked: compiled with the rotation library's
+    # contraction (fused at the FMA levels), as its instances are. With the library's
+    # -ffp-contract=off the 3-band exact single set took 1.12-1.18x the -march=native time at avx512.
+    target_compile_options(${_name} PRIVATE ${_bench_flags} ${CGAPRT_PRIMARY_ROTATION_FP_FLAGS})
   else()
     target_compile_options(${_name} PRIVATE ${_bench_flags})
   endif()

@@ -115,6 +115,8 @@ function(cgaprt_rotation_fp_flags level out)
 endfunction()
 
 cgaprt_rotation_fp_flags(${_primary} CGAPRT_ROTATION_FP_FLAGS)
+# For code that inlines the rotation kernels and should round as cgaprt::rotation does (bench_rotate).
+set(CGAPRT_PRIMARY_ROTATION_FP_FLAGS ${CGAPRT_ROTATION_FP_FLAGS} PARENT_SCOPE)
 cgaprt_add_libraries("" ${CGAPRT_ISA_FLAGS_${_primary}})
 add_library(cgaprt::rotation ALIAS cgaprt_rotation)
 add_library(cgaprt::runtime ALIAS cgaprt_runtime)
