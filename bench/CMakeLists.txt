@@ -23,7 +23,7 @@ foreach(_src ${_bench_sources})
   elseif(_name STREQUAL "bench_rotate")
     # The single-set kernels are inlined here, not linked: compiled with the rotation library's
     # contraction (fused at the FMA levels), as its instances are. With the library's
-    # -ffp-contract=off the 3-band exact single set took 1.12-1.18x the -march=native time at avx512.
+    # -ffp-contract=off the 3-band exact single set took 1.10-1.18x the -march=native time at avx512.
     target_compile_options(${_name} PRIVATE ${_bench_flags} ${CGAPRT_PRIMARY_ROTATION_FP_FLAGS})
   else()
     target_compile_options(${_name} PRIVATE ${_bench_flags})

@@ -90,7 +90,7 @@ def _check(doc: dict, ext, where: str, bands: int) -> dict:
                 "VEC4",
                 want,
                 f"{where}.accessors.{name}",
-            )  # fmt: skip
+            )
         )
     return out
 
