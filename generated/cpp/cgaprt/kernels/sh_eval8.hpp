@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:41215732cdc2181b
+// inputs-hash: sha256:72b174c980214f0f
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 8 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -88,7 +88,7 @@ struct sh_eval_8_lanes<float, CsPhase> {
 namespace detail {
 // The scalar code, forced inline: the batched loop below must inline it to vectorise across
 // directions, and at 5+ bands sh_eval_8 is past gcc's inlining limits (a call per direction,
-// the batch 1.5-3.8x slower than one direction per call: docs/generator-experiments.md, "Batched evaluation").
+// the batch 1.5-3.8x slower than one direction per call: docs/generator-experiments.md, "Batched SH evaluation").
 template <class T, bool CsPhase, std::size_t Stride>
 CGAPRT_KERNEL_INLINE void sh_eval_8_scalar(T x, T y, T z, T* out) {
   (void)x; (void)y; (void)z;
@@ -221,22 +221,35 @@ CGAPRT_KERNEL_NOINLINE void sh_eval_8_call(T x, T y, T z, T* out) {
 }
 }  // namespace detail
 
-// Batched over directions read through load(i, x, y, z); out is row-major [n][64]. Blocks of
-// 8 directions are evaluated into a [coefficient][direction] stage so the loop vectorises across
-// directions, then written out as rows by the staging transposes (detail/staging.hpp: AVX shuffles
-// where compiled with AVX), not by a coefficient-outer loop: its stores 64 values apart made
-// the batch slower than one direction per call (docs/generator-experiments.md, "Batched evaluation").
+// One block of 8 directions: evaluated into a [coefficient][direction] stage, so the loop
+// vectorises across directions, then written out as rows by the staging transposes
+// (detail/staging.hpp: AVX shuffles where compiled with AVX), not by a coefficient-outer loop: its
+// stores 64 values apart made the batch slower than one direction per call
+// (docs/generator-experiments.md, "Batched SH evaluation"). load(i0, nb, scratch) returns the block's
+// x, y, z rows; a short block (nb < 8) repeats its last direction.
+template <class T, bool CsPhase, bool Full, class Load>
+CGAPRT_KERNEL_INLINE void sh_eval_block_8(Load load, std::size_t i0, std::size_t nb, T* __restrict out) {
+  constexpr std::size_t B = 8, NC = 64;
+  T scratch[3][B], stage[NC][B];
+  const detail::DirectionRows<T> rows = load(i0, Full ? B : nb, scratch);
+  const T* __restrict x = rows.x;
+  const T* __restrict y = rows.y;
+  const T* __restrict z = rows.z;
+  CGAPRT_IVDEP CGAPRT_KEEP_LOOP
+  for (std::size_t j = 0; j < B; ++j) detail::sh_eval_8_scalar<T, CsPhase, B>(x[j], y[j], z[j], &stage[0][j]);
+  staging::store_rows(stage, int(NC), out + i0 * NC, NC, Full ? B : nb);
+}
+
+// Batched over directions read through load(); out is row-major [n][64]. Full blocks
+// and the short last one are compiled apart: with the block size a constant, the full blocks
+// read the caller's arrays directly and store without row tests (one loop for both took 1.3-1.7x
+// the time at 3 bands, double).
 template <class T, bool CsPhase, class Load>
 inline void sh_eval_blocks_8(std::size_t n, Load load, T* __restrict out) {
-  constexpr std::size_t B = 8, NC = 64;
-  for (std::size_t i0 = 0; i0 < n; i0 += B) {
-    const std::size_t nb = std::min(B, n - i0);
-    T xs[B], ys[B], zs[B], stage[NC][B];
-    load(i0, nb, xs, ys, zs);
-    CGAPRT_IVDEP
-    for (std::size_t j = 0; j < B; ++j) detail::sh_eval_8_scalar<T, CsPhase, B>(xs[j], ys[j], zs[j], &stage[0][j]);
-    staging::store_rows_plain(stage, int(NC), out + i0 * NC, NC, nb);  // the AVX transposes measured 2-3x slower here from 6 bands (float)
-  }
+  constexpr std::size_t B = 8;
+  const std::size_t full = n / B * B;
+  for (std::size_t i0 = 0; i0 < full; i0 += B) sh_eval_block_8<T, CsPhase, true>(load, i0, B, out);
+  if (full < n) sh_eval_block_8<T, CsPhase, false>(load, full, n - full, out);
 }
 
 // Batched over structure-of-arrays directions x[i], y[i], z[i]; out row-major [n][64].
@@ -245,15 +258,13 @@ inline void sh_eval_batch_8(std::size_t n, const T* __restrict x, const T* __res
                                   const T* __restrict z, T* __restrict out) {
   sh_eval_blocks_8<T, CsPhase>(
       n,
-      [=](std::size_t i0, std::size_t nb, T* a, T* b, T* c) {  // a short block repeats its last direction
-        if (nb == 8) {  // contiguous copies (a clamped index made gcc emit gathers)
-          for (std::size_t j = 0; j < 8; ++j) a[j] = x[i0 + j], b[j] = y[i0 + j], c[j] = z[i0 + j];
-          return;
-        }
-        for (std::size_t j = 0; j < 8; ++j) {
+      [=](std::size_t i0, std::size_t nb, T (*scratch)[8]) {
+        if (nb == 8) return detail::DirectionRows<T>{x + i0, y + i0, z + i0};  // in place
+        for (std::size_t j = 0; j < 8; ++j) {  // a copy whose index repeats the last direction
           const std::size_t i = i0 + std::min(j, nb - 1);
-          a[j] = x[i], b[j] = y[i], c[j] = z[i];
+          scratch[0][j] = x[i], scratch[1][j] = y[i], scratch[2][j] = z[i];
         }
+        return detail::DirectionRows<T>{scratch[0], scratch[1], scratch[2]};
       },
       out);
 }
@@ -263,10 +274,10 @@ template <class T, bool CsPhase = false>
 inline void sh_eval_batch_aos_8(std::size_t n, const T* __restrict xyz, T* __restrict out) {
   sh_eval_blocks_8<T, CsPhase>(
       n,
-      [=](std::size_t i0, std::size_t nb, T* a, T* b, T* c) {
-        T rows[3][8];
-        staging::load_rows(xyz + 3 * i0, 3, nb, 3, rows);  // a short block repeats its last direction
-        for (std::size_t j = 0; j < 8; ++j) a[j] = rows[0][j], b[j] = rows[1][j], c[j] = rows[2][j];
+      [=](std::size_t i0, std::size_t nb, T (*scratch)[8]) {
+        if (nb == 8) staging::load_xyz_rows(xyz + 3 * i0, scratch);  // unmasked: the masked loads took 2x the time
+        else staging::load_rows(xyz + 3 * i0, 3, nb, 3, scratch);  // a short block repeats its last direction
+        return detail::DirectionRows<T>{scratch[0], scratch[1], scratch[2]};
       },
       out);
 }

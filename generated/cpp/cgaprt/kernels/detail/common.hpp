@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:4bed594f249c884e
+// inputs-hash: sha256:06701b6da78357ba
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -41,6 +41,15 @@
 #define CGAPRT_IVDEP
 #endif
 
+// A loop over one block's lanes that must reach the vectoriser whole: gcc fully unrolls a short
+// constant-count loop before vectorising, and with AVX-512 then vectorised the unrolled 3-band
+// evaluation only in part (scalar products; the batch 2x slower than at AVX2).
+#if defined(__GNUC__) && !defined(__clang__)
+#define CGAPRT_KEEP_LOOP _Pragma("GCC unroll 1")
+#else
+#define CGAPRT_KEEP_LOOP
+#endif
+
 // The per-band bodies are written once and inlined into every shape (single set, batched, one
 // rotor, structure-of-arrays), where the compiler vectorises them across sets; they are too large
 // for the inliner's own heuristics, so inlining is forced.
@@ -75,6 +84,14 @@ namespace detail {
 constexpr std::size_t kBlock = 8;  // sets per structure-of-arrays block (generator/backends/cpp.py)
 
 // Element k of one channel in a flat array: p[k * Stride] (Stride = 0: the stride is a run-time value s).
+// The x, y, z rows of one block of directions of the batched evaluation (sh_eval_batch_N).
+template <class T>
+struct DirectionRows {
+  const T* x;
+  const T* y;
+  const T* z;
+};
+
 template <class V, std::size_t Stride = 0>
 struct Strided {
   V* p;
