@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:72b174c980214f0f
+// inputs-hash: sha256:487ae18bf883b12f
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 7 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -176,12 +176,9 @@ inline void sh_eval_7(T x, T y, T z, T* out) {
   detail::sh_eval_7_scalar<T, CsPhase, Stride>(x, y, z, out);
 }
 
-// One block of 8 directions: evaluated into a [coefficient][direction] stage, so the loop
-// vectorises across directions, then written out as rows by the staging transposes
-// (detail/staging.hpp: AVX shuffles where compiled with AVX), not by a coefficient-outer loop: its
-// stores 49 values apart made the batch slower than one direction per call
-// (docs/generator-experiments.md, "Batched SH evaluation"). load(i0, nb, scratch) returns the block's
-// x, y, z rows; a short block (nb < 8) repeats its last direction.
+// One block of 8 directions, evaluated into a [coefficient][direction] stage (the loop
+// vectorises across directions) and written out as rows by the staging transposes; load(i0, nb,
+// scratch) returns its x, y, z rows, a short block repeating its last direction.
 template <class T, bool CsPhase, bool Full, class Load>
 CGAPRT_KERNEL_INLINE void sh_eval_block_7(Load load, std::size_t i0, std::size_t nb, T* __restrict out) {
   constexpr std::size_t B = 8, NC = 49;
@@ -195,10 +192,9 @@ CGAPRT_KERNEL_INLINE void sh_eval_block_7(Load load, std::size_t i0, std::size_t
   staging::store_rows(stage, int(NC), out + i0 * NC, NC, Full ? B : nb);
 }
 
-// Batched over directions read through load(); out is row-major [n][49]. Full blocks
-// and the short last one are compiled apart: with the block size a constant, the full blocks
-// read the caller's arrays directly and store without row tests (one loop for both took 1.3-1.7x
-// the time at 3 bands, double).
+// Batched over directions read through load(); out row-major [n][49]. Full blocks and
+// the short last one are compiled apart, so that full blocks read in place and store without row
+// tests (docs/generator-experiments.md, "Batched SH evaluation").
 template <class T, bool CsPhase, class Load>
 inline void sh_eval_blocks_7(std::size_t n, Load load, T* __restrict out) {
   constexpr std::size_t B = 8;

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:87246c8d73419e59
+// inputs-hash: sha256:c22fb2ae54148759
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -75,8 +75,9 @@ void sh_rotate_1_many(std::size_t n, const T* q, const T* in, T* out, int channe
     const std::size_t nb = std::min(B, n - r0);
     if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
       T stage_in[1 * 3][B], stage_out[1 * 3][B];
-      const int count = 1 * channels;
-      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      // The counts as constants in each call, so that the inlined transposes unroll.
+      if (channels == 1) staging::load_rows(in + r0 * 1, 1, nb, 1, stage_in);
+      else staging::load_rows(in + r0 * 3, 3, nb, 3, stage_in);
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
@@ -90,7 +91,8 @@ void sh_rotate_1_many(std::size_t n, const T* q, const T* in, T* out, int channe
           sh_rotate_1_apply<T>(Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
-      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      if (channels == 1) staging::store_rows(stage_out, 1, out + r0 * 1, 1, nb);
+      else staging::store_rows(stage_out, 3, out + r0 * 3, 3, nb);
       continue;
     }
     T stage_in[1 * kMaxStagedChannels][B], stage_out[1 * kMaxStagedChannels][B];

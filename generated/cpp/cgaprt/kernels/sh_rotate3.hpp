@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:87246c8d73419e59
+// inputs-hash: sha256:c22fb2ae54148759
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 3 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -171,8 +171,9 @@ void sh_rotate_3_many(std::size_t n, const T* q, const T* in, T* out, int channe
     staging::load_rows(q + 4 * r0, 4, nb, 4, stage_q);
     if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
       T stage_in[9 * 3][B], stage_out[9 * 3][B];
-      const int count = 9 * channels;
-      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      // The counts as constants in each call, so that the inlined transposes unroll.
+      if (channels == 1) staging::load_rows(in + r0 * 9, 9, nb, 9, stage_in);
+      else staging::load_rows(in + r0 * 27, 27, nb, 27, stage_in);
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
@@ -190,7 +191,8 @@ void sh_rotate_3_many(std::size_t n, const T* q, const T* in, T* out, int channe
           sh_rotate_3_apply<T>(e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
-      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      if (channels == 1) staging::store_rows(stage_out, 9, out + r0 * 9, 9, nb);
+      else staging::store_rows(stage_out, 27, out + r0 * 27, 27, nb);
       continue;
     }
     T stage_rotor[9][B];

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:87246c8d73419e59
+// inputs-hash: sha256:c22fb2ae54148759
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -1431,8 +1431,9 @@ void sh_rotate_8_many(std::size_t n, const T* q, const T* in, T* out, int channe
     staging::load_rows(q + 4 * r0, 4, nb, 4, stage_q);
     if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
       T stage_in[64 * 3][B], stage_out[64 * 3][B];
-      const int count = 64 * channels;
-      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      // The counts as constants in each call, so that the inlined transposes unroll.
+      if (channels == 1) staging::load_rows(in + r0 * 64, 64, nb, 64, stage_in);
+      else staging::load_rows(in + r0 * 192, 192, nb, 192, stage_in);
       T roots[B];
       CGAPRT_IVDEP
       for (std::size_t j = 0; j < B; ++j) {
@@ -1457,7 +1458,8 @@ void sh_rotate_8_many(std::size_t n, const T* q, const T* in, T* out, int channe
           sh_rotate_8_apply<T>(e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22, e_cb, e_sb, e_sa, e_cg, e_sg, e_bc2, e_bs2, e_bc3, e_bs3, e_bc4, e_bs4, e_bc5, e_bs5, e_bc6, e_bs6, e_bc7, e_bs7, e_gc2, e_gs2, e_gc3, e_gs3, e_gc4, e_gs4, e_gc5, e_gs5, e_gc6, e_gs6, e_gc7, e_gs7, e_d1_00, e_ca, e_ac2, e_as2, e_ac3, e_as3, e_ac4, e_as4, e_ac5, e_as5, e_ac6, e_as6, e_ac7, e_as7, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
-      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      if (channels == 1) staging::store_rows(stage_out, 64, out + r0 * 64, 64, nb);
+      else staging::store_rows(stage_out, 192, out + r0 * 192, 192, nb);
       continue;
     }
     T stage_rotor[51][B];

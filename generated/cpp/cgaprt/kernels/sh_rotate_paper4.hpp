@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:418fd28d3c3ea39d
+// inputs-hash: sha256:583c8c52f38f9329
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -298,8 +298,9 @@ void sh_rotate_paper_4_many(std::size_t n, const T* q, const T* in, T* out, int 
     staging::load_rows(q + 4 * r0, 4, nb, 4, stage_q);
     if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
       T stage_in[16 * 3][B], stage_out[16 * 3][B];
-      const int count = 16 * channels;
-      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      // The counts as constants in each call, so that the inlined transposes unroll.
+      if (channels == 1) staging::load_rows(in + r0 * 16, 16, nb, 16, stage_in);
+      else staging::load_rows(in + r0 * 48, 48, nb, 48, stage_in);
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
@@ -317,7 +318,8 @@ void sh_rotate_paper_4_many(std::size_t n, const T* q, const T* in, T* out, int 
           sh_rotate_paper_4_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
-      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      if (channels == 1) staging::store_rows(stage_out, 16, out + r0 * 16, 16, nb);
+      else staging::store_rows(stage_out, 48, out + r0 * 48, 48, nb);
       continue;
     }
     T stage_rotor[15][B];

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:418fd28d3c3ea39d
+// inputs-hash: sha256:583c8c52f38f9329
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -1131,8 +1131,9 @@ void sh_rotate_paper_8_many(std::size_t n, const T* q, const T* in, T* out, int 
     staging::load_rows(q + 4 * r0, 4, nb, 4, stage_q);
     if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
       T stage_in[64 * 3][B], stage_out[64 * 3][B];
-      const int count = 64 * channels;
-      staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
+      // The counts as constants in each call, so that the inlined transposes unroll.
+      if (channels == 1) staging::load_rows(in + r0 * 64, 64, nb, 64, stage_in);
+      else staging::load_rows(in + r0 * 192, 192, nb, 192, stage_in);
       if (channels == 1) {
         CGAPRT_IVDEP
         for (std::size_t j = 0; j < B; ++j) {
@@ -1150,7 +1151,8 @@ void sh_rotate_paper_8_many(std::size_t n, const T* q, const T* in, T* out, int 
           sh_rotate_paper_8_apply<T>(e_d1, e_d2, e_d3, e_d4, e_d5, e_d6, e_d7, e_d8, e_d9, e_d10, e_d11, e_d12, e_d13, e_d14, e_d15, e_d16, e_d17, e_d18, e_d19, e_d20, e_d21, e_d22, e_d23, e_d24, e_d25, e_d26, e_d27, e_d28, e_d29, e_d30, e_d31, e_d32, e_d33, e_d34, e_d35, e_d36, e_d37, e_d38, e_d39, e_d40, e_d41, e_d42, e_d43, e_d44, e_d45, e_d46, e_d47, e_d48, e_d49, e_d50, e_d51, e_d52, e_d53, e_d54, e_d55, e_d56, e_d57, e_d58, e_d59, e_d60, e_d61, e_d62, e_d63, Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
         }
       }
-      staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
+      if (channels == 1) staging::store_rows(stage_out, 64, out + r0 * 64, 64, nb);
+      else staging::store_rows(stage_out, 192, out + r0 * 192, 192, nb);
       continue;
     }
     T stage_rotor[63][B];

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:06701b6da78357ba
+// inputs-hash: sha256:a7c8032d2dbebc12
 // regenerate: cgaprt-gen SPEC... --out generated
 // Staging transposes of the batched kernels (templates/cpp_staging.hpp.j2): 8 rows of a row-major
 // array (one coefficient set or direction per row) to and from [column][row] blocks the compiler
@@ -159,7 +159,7 @@ CGAPRT_KERNEL_INLINE void store_columns_wide(const double (*src)[kRows], int k, 
 
 template <class T, class R>
 CGAPRT_KERNEL_INLINE void load_rows_avx(const R& row, int count, T (*dst)[kRows]) {
-  constexpr int W = 16 / sizeof(T);  // columns per 128-bit piece
+  constexpr int W = 16 / sizeof(T);  // columns per 128-bit piece (256-bit pieces measured no faster here)
   int k = 0;
   for (; k + W <= count; k += W) load_columns<false>(row, k, W, dst);
   if (k < count) load_columns<true>(row, k, count - k, dst);
