@@ -280,7 +280,10 @@ BLOCKS = {
     "rotation_per_call": ("rotate.json", rotation_per_call),
     "consumer": ("consumer.json", consumer),
     "consumer_clang": ("consumer_clang.json", consumer),
-    "sh_eval_levels": (("sh_eval_cpp_baseline.json", "sh_eval_cpp_avx2.json"), sh_eval_levels),
+    "sh_eval_levels": (
+        ("sh_eval_cpp_baseline.json", "sh_eval_cpp_avx2.json", "sh_eval_cpp_avx512.json"),
+        sh_eval_levels,
+    ),
     "rotation_python": ("rotate_python.json", rotation_python),
     "sh_eval": ("sh_eval.json", sh_eval),
     "projection": ("projection.json", projection),

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a7c8032d2dbebc12
+// inputs-hash: sha256:433d58298f2f3100
 // regenerate: cgaprt-gen SPEC... --out generated
 // Staging transposes of the batched kernels (templates/cpp_staging.hpp.j2): 8 rows of a row-major
 // array (one coefficient set or direction per row) to and from [column][row] blocks the compiler
@@ -237,9 +237,16 @@ CGAPRT_KERNEL_INLINE void load_xyz_rows(const float* src, float (*dst)[kRows]) {
 }
 #endif
 
+// clang would forward values of the inlined transposes' stores into the vectorised loop that reads
+// the block, which then stayed scalar (the 2-band batched rotation, header-only, 4.6x the library's
+// time; detail/common.hpp, roots_of, the same case). An empty asm that may rewrite the block (no
+// instruction) leaves every value to that loop's own loads. gcc needs no such barrier.
 template <class T>
 CGAPRT_KERNEL_INLINE void load_rows(const T* src, std::size_t stride, std::size_t rows, int count, T (*dst)[kRows]) {
   load_rows_tagged(src, stride, rows, count, dst, has_avx_rows<T>{});
+#if defined(__clang__)
+  __asm__("" : : "r"(dst) : "memory");
+#endif
 }
 template <class T>
 CGAPRT_KERNEL_INLINE void store_rows(const T (*src)[kRows], int count, T* dst, std::size_t stride, std::size_t rows) {
