@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:487ae18bf883b12f
+// inputs-hash: sha256:ecf3e1bdba8ab1a6
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 4 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -110,7 +110,7 @@ CGAPRT_KERNEL_INLINE void sh_eval_block_4(Load load, std::size_t i0, std::size_t
   const T* __restrict x = rows.x;
   const T* __restrict y = rows.y;
   const T* __restrict z = rows.z;
-  CGAPRT_IVDEP CGAPRT_KEEP_LOOP
+  CGAPRT_LANE_LOOP
   for (std::size_t j = 0; j < B; ++j) detail::sh_eval_4_scalar<T, CsPhase, B>(x[j], y[j], z[j], &stage[0][j]);
   staging::store_rows(stage, int(NC), out + i0 * NC, NC, Full ? B : nb);
 }

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:433d58298f2f3100
+// inputs-hash: sha256:0a2f7acba29f29c6
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -41,13 +41,18 @@
 #define CGAPRT_IVDEP
 #endif
 
-// A loop over one block's lanes that must reach the vectoriser whole: gcc fully unrolls a short
-// constant-count loop before vectorising, and with AVX-512 then vectorised the unrolled 3-band
-// evaluation only in part (scalar products; the batch 2x slower than at AVX2).
-#if defined(__GNUC__) && !defined(__clang__)
-#define CGAPRT_KEEP_LOOP _Pragma("GCC unroll 1")
+// The loop over one block's lanes in the batched evaluation: its lanes are independent, and it must
+// reach the vectoriser whole. gcc fully unrolls a short constant-count loop before vectorising, and
+// with AVX-512 then vectorised the unrolled 3-band evaluation only in part (the batch 2x slower than
+// at AVX2). clang, not told the lanes are independent, wanted run-time alias checks between the
+// caller's x, y, z and the stage, and kept the loop scalar from 4 bands (1.5-2.4x the loop of
+// one-direction calls); the loop always vectorises, so assume_safety cannot warn here.
+#if defined(__clang__)
+#define CGAPRT_LANE_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define CGAPRT_LANE_LOOP _Pragma("GCC ivdep") _Pragma("GCC unroll 1")
 #else
-#define CGAPRT_KEEP_LOOP
+#define CGAPRT_LANE_LOOP CGAPRT_IVDEP
 #endif
 
 // The per-band bodies are written once and inlined into every shape (single set, batched, one

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:433d58298f2f3100
+// inputs-hash: sha256:0a2f7acba29f29c6
 // regenerate: cgaprt-gen SPEC... --out generated
 // Staging transposes of the batched kernels (templates/cpp_staging.hpp.j2): 8 rows of a row-major
 // array (one coefficient set or direction per row) to and from [column][row] blocks the compiler
@@ -219,13 +219,13 @@ CGAPRT_KERNEL_INLINE void store_rows_tagged(const T (*src)[kRows], int count, T*
 
 // dst[c][j] = src[3 j + c] for c < 3, j < 8: a full block of interleaved (x, y, z) directions.
 template <class T>
-CGAPRT_KERNEL_INLINE void load_xyz_rows(const T* src, T (*dst)[kRows]) {
+CGAPRT_KERNEL_INLINE void deinterleave_xyz(const T* src, T (*dst)[kRows]) {
   for (std::size_t j = 0; j < kRows; ++j) dst[0][j] = src[3 * j], dst[1][j] = src[3 * j + 1], dst[2][j] = src[3 * j + 2];
 }
 #if defined(__AVX2__)
 // Float with AVX2: three loads, two blends and a lane permute per row. gcc's own deinterleave of
 // the loop above took about half the batched evaluation's time at 3 bands.
-CGAPRT_KERNEL_INLINE void load_xyz_rows(const float* src, float (*dst)[kRows]) {
+CGAPRT_KERNEL_INLINE void deinterleave_xyz(const float* src, float (*dst)[kRows]) {
   const __m256 m0 = _mm256_loadu_ps(src), m1 = _mm256_loadu_ps(src + 8), m2 = _mm256_loadu_ps(src + 16);
   // x: element 3j sits in m0 (j = 0..2), m1 (j = 3..5), m2 (j = 6, 7) at lanes 0 3 6 | 1 4 7 | 2 5
   const __m256 x = _mm256_blend_ps(_mm256_blend_ps(m0, m1, 0x92), m2, 0x24);  // 0 9 18 3 12 21 6 15
@@ -236,6 +236,13 @@ CGAPRT_KERNEL_INLINE void load_xyz_rows(const float* src, float (*dst)[kRows]) {
   _mm256_storeu_ps(dst[2], _mm256_permutevar8x32_ps(z, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7)));
 }
 #endif
+template <class T>
+CGAPRT_KERNEL_INLINE void load_xyz_rows(const T* src, T (*dst)[kRows]) {
+  deinterleave_xyz(src, dst);
+#if defined(__clang__)
+  __asm__("" : : "r"(dst) : "memory");  // as in load_rows below
+#endif
+}
 
 // clang would forward values of the inlined transposes' stores into the vectorised loop that reads
 // the block, which then stayed scalar (the 2-band batched rotation, header-only, 4.6x the library's
