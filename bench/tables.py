@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""The tables of docs/benchmarks.md, from bench/results/ (written by bench/run_all.sh and the
-bench_*.py scripts).
+"""The tables of docs/benchmarks.md and the README's speed summary, from bench/results/ (written by
+bench/run_all.sh, bench/peers/run.sh and the bench_*.py scripts).
 
-    python bench/tables.py            # rewrite the tables in docs/benchmarks.md
-    python bench/tables.py --check    # exit 1 if docs/benchmarks.md is not what the results give
+    python bench/tables.py            # rewrite the tables in docs/benchmarks.md and README.md
+    python bench/tables.py --check    # exit 1 if either is not what the results give
 
 Each table sits between `<!-- tables.py: NAME -->` and `<!-- /tables.py -->`; the prose around
 them is written by hand.
@@ -21,6 +21,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 DOC = ROOT / "docs" / "benchmarks.md"
+README = ROOT / "README.md"
 
 
 def _load(d: Path, name: str):
@@ -274,6 +275,37 @@ def texels(r: dict) -> str:
     return "\n".join(out)
 
 
+def readme_speed(r: dict) -> str:
+    """The README's summary, ratios of one run each: cgaprt against DirectXMath (peers.json), and
+    the batched evaluation against the one-direction loop per level (sh_eval_cpp_*.json)."""
+    peers = r.pop("peers")
+    lines = [
+        f"| DirectXMath's time / cgaprt's, float, {peers['cpu']} ({peers['isa']}) | "
+        + " | ".join(f"n = {n}" for n in range(3, 7))
+        + " |",
+        "|---|---|---|---|---|",
+    ]
+    rows: dict[str, dict[int, float]] = {}
+    for x in peers["ratios"]:
+        if x["peer"] == "directxmath" and x["target"]:
+            rows.setdefault(x["what"].split(":")[0], {})[x["bands"]] = x["ratio"]
+    for what, by_n in rows.items():
+        lines.append(f"| {what} | " + " | ".join(f"{by_n[n]:.2f}" for n in range(3, 7)) + " |")
+    worst = []
+    for level, res in r.items():
+        w = [
+            max(max(row[f"{t}_batch_ratio"], row[f"{t}_aos_ratio"]) for row in res["results"])
+            for t in ("float", "double")
+        ]
+        worst.append(f"{level} {w[0]:.2f} / {w[1]:.2f}")
+    lines += [
+        "",
+        "`sh_eval_batch`'s time over a loop of one-direction calls, the worst of n = 1..8, SoA and "
+        "AoS (float / double; below 1: the batch faster): " + ", ".join(worst) + ".",
+    ]
+    return "\n".join(lines)
+
+
 # name: (results file, the function that renders it; None: the file is Markdown already)
 BLOCKS = {
     "rotation": ("rotate.json", rotation),
@@ -293,35 +325,46 @@ BLOCKS = {
     "probes": ("probes.json", probes),
     "texels": ("texels.json", texels),
 }
+# The README's blocks, rendered the same way (a dict of files: {isa or "peers": results}).
+README_BLOCKS = {
+    "readme_speed": (
+        (
+            "peers.json",
+            "sh_eval_cpp_baseline.json",
+            "sh_eval_cpp_avx2.json",
+            "sh_eval_cpp_avx512.json",
+        ),
+        readme_speed,
+    ),
+}
 _BLOCK = re.compile(r"(<!-- tables\.py: (\w+) -->\n)(.*?)(\n<!-- /tables\.py -->)", re.S)
 
 
-def render(results: Path, name: str) -> str:
-    file, fn = BLOCKS[name]
+def render(results: Path, file, fn) -> str:
     if fn is None:
         return (results / file).read_text().strip()
-    if isinstance(file, tuple):  # one table from several files: {level: results}
+    if isinstance(file, tuple):  # one table from several files: {level (or "peers"): results}
         data = {}
         for f in file:
             r = json.loads((results / f).read_text())
-            data[r.get("isa", f)] = r
+            data["peers" if r.get("benchmark") == "peers" else r.get("isa", f)] = r
         return fn(data).strip()
     return fn(json.loads((results / file).read_text())).strip()
 
 
-def updated(doc: str, results: Path) -> str:
+def updated(doc: str, results: Path, blocks: dict = BLOCKS, path: Path = DOC) -> str:
     """`doc` with every table block re-rendered from `results`."""
     found = set()
 
     def block(m):
-        if m.group(2) not in BLOCKS:
-            sys.exit(f"{DOC}: unknown table block {m.group(2)!r} (known: {', '.join(BLOCKS)})")
+        if m.group(2) not in blocks:
+            sys.exit(f"{path}: unknown table block {m.group(2)!r} (known: {', '.join(blocks)})")
         found.add(m.group(2))
-        return m.group(1) + render(results, m.group(2)) + m.group(4)
+        return m.group(1) + render(results, *blocks[m.group(2)]) + m.group(4)
 
     out = _BLOCK.sub(block, doc)
-    if found != set(BLOCKS):
-        sys.exit(f"{DOC}: no block for {', '.join(sorted(set(BLOCKS) - found))}")
+    if found != set(blocks):
+        sys.exit(f"{path}: no block for {', '.join(sorted(set(blocks) - found))}")
     return out
 
 
@@ -332,18 +375,20 @@ def main(argv=None) -> int:
     ap.add_argument("--results", type=Path, default=ROOT / "bench" / "results")
     ap.add_argument("--check", action="store_true", help="compare, do not write")
     args = ap.parse_args(argv)
-    doc = DOC.read_text()
-    new = updated(doc, args.results)
-    if args.check:
-        if new != doc:
-            print(f"{DOC} is stale: run `python bench/tables.py` and commit", file=sys.stderr)
-            return 1
-        return 0
-    fd, tmp = tempfile.mkstemp(dir=DOC.parent, prefix=".benchmarks-", suffix=".md")
-    with os.fdopen(fd, "w") as f:
-        f.write(new)
-    os.replace(tmp, DOC)
-    return 0
+    stale = 0
+    for path, blocks in ((DOC, BLOCKS), (README, README_BLOCKS)):
+        doc = path.read_text()
+        new = updated(doc, args.results, blocks, path)
+        if args.check:
+            if new != doc:
+                print(f"{path} is stale: run `python bench/tables.py` and commit", file=sys.stderr)
+                stale = 1
+            continue
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tables-", suffix=".md")
+        with os.fdopen(fd, "w") as f:
+            f.write(new)
+        os.replace(tmp, path)
+    return stale
 
 
 if __name__ == "__main__":
