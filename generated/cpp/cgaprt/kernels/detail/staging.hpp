@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:0a2f7acba29f29c6
+// inputs-hash: sha256:ae7feeb6c16f57df
 // regenerate: cgaprt-gen SPEC... --out generated
 // Staging transposes of the batched kernels (templates/cpp_staging.hpp.j2): 8 rows of a row-major
 // array (one coefficient set or direction per row) to and from [column][row] blocks the compiler
@@ -217,6 +217,20 @@ CGAPRT_KERNEL_INLINE void store_rows_tagged(const T (*src)[kRows], int count, T*
   store_rows_plain(src, count, dst, stride, rows);
 }
 
+// After a block is loaded: clang would forward values of the inlined transposes' stores into the
+// vectorised loop that reads the block, which then stayed scalar (the 2-band batched rotation,
+// header-only, 4.6x the library's time; detail/common.hpp, roots_of, the same case). An empty asm
+// that may rewrite the block (no instruction) leaves every value to that loop's own loads. gcc
+// needs no such barrier.
+template <class T>
+CGAPRT_KERNEL_INLINE void loaded(T (*block)[kRows]) {
+#if defined(__clang__)
+  __asm__("" : : "r"(block) : "memory");
+#else
+  (void)block;
+#endif
+}
+
 // dst[c][j] = src[3 j + c] for c < 3, j < 8: a full block of interleaved (x, y, z) directions.
 template <class T>
 CGAPRT_KERNEL_INLINE void deinterleave_xyz(const T* src, T (*dst)[kRows]) {
@@ -239,21 +253,13 @@ CGAPRT_KERNEL_INLINE void deinterleave_xyz(const float* src, float (*dst)[kRows]
 template <class T>
 CGAPRT_KERNEL_INLINE void load_xyz_rows(const T* src, T (*dst)[kRows]) {
   deinterleave_xyz(src, dst);
-#if defined(__clang__)
-  __asm__("" : : "r"(dst) : "memory");  // as in load_rows below
-#endif
+  loaded(dst);
 }
 
-// clang would forward values of the inlined transposes' stores into the vectorised loop that reads
-// the block, which then stayed scalar (the 2-band batched rotation, header-only, 4.6x the library's
-// time; detail/common.hpp, roots_of, the same case). An empty asm that may rewrite the block (no
-// instruction) leaves every value to that loop's own loads. gcc needs no such barrier.
 template <class T>
 CGAPRT_KERNEL_INLINE void load_rows(const T* src, std::size_t stride, std::size_t rows, int count, T (*dst)[kRows]) {
   load_rows_tagged(src, stride, rows, count, dst, has_avx_rows<T>{});
-#if defined(__clang__)
-  __asm__("" : : "r"(dst) : "memory");
-#endif
+  loaded(dst);
 }
 template <class T>
 CGAPRT_KERNEL_INLINE void store_rows(const T (*src)[kRows], int count, T* dst, std::size_t stride, std::size_t rows) {
