@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:ae7feeb6c16f57df
+// inputs-hash: sha256:031ba834062d1a7b
 // regenerate: cgaprt-gen SPEC... --out generated
 // Staging transposes of the batched kernels (templates/cpp_staging.hpp.j2): 8 rows of a row-major
 // array (one coefficient set or direction per row) to and from [column][row] blocks the compiler
@@ -217,11 +217,9 @@ CGAPRT_KERNEL_INLINE void store_rows_tagged(const T (*src)[kRows], int count, T*
   store_rows_plain(src, count, dst, stride, rows);
 }
 
-// After a block is loaded: clang would forward values of the inlined transposes' stores into the
-// vectorised loop that reads the block, which then stayed scalar (the 2-band batched rotation,
-// header-only, 4.6x the library's time; detail/common.hpp, roots_of, the same case). An empty asm
-// that may rewrite the block (no instruction) leaves every value to that loop's own loads. gcc
-// needs no such barrier.
+// After a block is loaded: clang would forward the transposes' stores into the loop that reads the
+// block and keep it scalar (2-band batched rotation, header-only: 4.6x; as in roots_of). An empty
+// asm that may rewrite the block (no instruction) leaves each value to that loop's loads.
 template <class T>
 CGAPRT_KERNEL_INLINE void loaded(T (*block)[kRows]) {
 #if defined(__clang__)
