@@ -37,24 +37,35 @@ struct Directions {
 
 enum Way { one_per_call, batch_soa, batch_aos, kWays };
 
-// ns per direction of one pass over the directions, the minimum of `passes`.
+// One pass over the directions, `way` at `bands`.
 template <class T>
-double time_way(Directions<T>& d, int bands, Way way, int passes) {
+void pass(Directions<T>& d, int bands, Way way) {
   namespace k = cgaprt::kernels;
   const std::size_t nc = std::size_t(bands) * std::size_t(bands), n = kDirections;
-  double best = 1e300;
-  for (int p = 0; p < passes; ++p) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (way == one_per_call) {
-      for (std::size_t i = 0; i < n; ++i) k::sh_eval<T>(bands, false, d.x[i], d.y[i], d.z[i], &d.out[i * nc]);
-    } else if (way == batch_soa) {
-      k::sh_eval_batch<T>(bands, false, n, d.x.data(), d.y.data(), d.z.data(), d.out.data());
-    } else {
-      k::sh_eval_batch_aos<T>(bands, false, n, d.xyz.data(), d.out.data());
-    }
-    const auto t1 = std::chrono::steady_clock::now();
-    best = std::min(best, std::chrono::duration<double, std::nano>(t1 - t0).count() / double(n));
+  if (way == one_per_call) {
+    for (std::size_t i = 0; i < n; ++i) k::sh_eval<T>(bands, false, d.x[i], d.y[i], d.z[i], &d.out[i * nc]);
+  } else if (way == batch_soa) {
+    k::sh_eval_batch<T>(bands, false, n, d.x.data(), d.y.data(), d.z.data(), d.out.data());
+  } else {
+    k::sh_eval_batch_aos<T>(bands, false, n, d.xyz.data(), d.out.data());
   }
+}
+
+// ns per direction, the minimum of `samples` timings, each of as many passes as last >= 2 us: the
+// clock ticks in 10-20 ns steps here, and a 1-band batched pass takes 60-100 ns (timed one pass at a
+// time, its rows moved by whole ticks, 15%).
+template <class T>
+double time_way(Directions<T>& d, int bands, Way way, int samples) {
+  using clock = std::chrono::steady_clock;
+  auto timed = [&](int passes) {
+    const auto t0 = clock::now();
+    for (int p = 0; p < passes; ++p) pass(d, bands, way);
+    return std::chrono::duration<double, std::nano>(clock::now() - t0).count();
+  };
+  int passes = 1;
+  while (passes < 4096 && timed(passes) < 2000) passes *= 2;
+  double best = 1e300;
+  for (int s = 0; s < samples; ++s) best = std::min(best, timed(passes) / (double(passes) * double(kDirections)));
   return best;
 }
 

@@ -3,7 +3,10 @@
 // bands: rotation of one set per call (the peer's matrix from the quaternion plus its apply, and the
 // apply alone on a prebuilt matrix; 1 and 3 channels), cgaprt's batched rotation, and one-direction
 // evaluation. Every case runs once per round, the rounds alternating the cases (forwards, then
-// backwards) so the shared host's slow phases hit all alike; each case keeps its minimum. Before
+// backwards) so the shared host's slow phases hit all alike; each case keeps its minimum. A case's
+// timed pass follows an untimed one, so that it is timed with its own data and code in cache, as in
+// a loop over frames (docs/benchmarks.md: timed cold, right after other cases, the batched rows
+// were 1.2-1.35x slower at 4..6 bands, the fastest kernels paying most for the refill). Before
 // timing, every case's output on every set is checked against cgaprt in double (same convention:
 // cs_phase = true, the peers' basis). JSON on stdout, with the CPU, ISA level, clock and load.
 // Usage: bench_peers [--rounds N]   (built by bench/peers/run.sh, which names the peer sources)
@@ -162,6 +165,7 @@ double check(const Inputs& in, const Case& c) {
 }
 
 double pass_ns(const Case& c) {
+  c.pass();  // warm: the case's data and code back in cache after the other cases
   const auto t0 = std::chrono::steady_clock::now();
   c.pass();
   const auto t1 = std::chrono::steady_clock::now();

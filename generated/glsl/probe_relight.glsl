@@ -1,5 +1,5 @@
 // generated from specs/probe_relight.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:d236b5409c4d7d6a
+// inputs-hash: sha256:261bf1836ac8e974
 // regenerate: cgaprt-gen specs/probe_relight.cga --out generated
 // Probe-volume relight, radiance = M L (specs/probe_relight.cga, docs/probes.md).
 // cgaprt_probe_relightN(m, width, i, light), K = N*N: sum_j M[p][k][j] light[j] for i = (p K + k) K,

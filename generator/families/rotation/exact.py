@@ -40,6 +40,8 @@ from ...simplify import simplify_outputs
 from ...spec_eval import INPUT_COMPONENTS, Expanded, InputDecl
 from ...spec_parser import Pos
 from ..shaders import rotation_context, shader_files
+from .band2 import band2_form, band2_outputs
+from .columns import column_program
 from .lanes import lane_program
 from .points import point_program
 from .rgb_lanes import rgb_lane_program
@@ -79,6 +81,8 @@ class RotationIR:
     lanes: dict | None = None
     # The single set, one channel, by re-evaluation at fixed points (points.py); None: not used.
     points: dict | None = None
+    # The 3-band single set, one channel, as 3x3 matrix products in lane vectors (columns.py).
+    columns: dict | None = None
     # The single set's RGB in lane vectors (rotation/rgb_lanes.py); None: the per-channel part on
     # Rgb.
     rgb_lanes: dict | None = None
@@ -341,14 +345,11 @@ def rotation_ir(bands: int, expanded) -> RotationIR:
 
 
 def _band2_quadratic(B: _Builder, v: list, D1: list) -> list:
-    """Band 2 rotated as a symmetric traceless form: f(s) = s^T S s with (no CS phase, scaled by
-    2/k, k = sqrt(15/pi)/2) S_xy = c_-2, S_yz = c_-1, S_xz = c_1, S_xx = c_2 - u, S_yy = -c_2 - u,
-    S_zz = 2u, u = c_0/sqrt(3); g(s) = f(M^T s) = s^T (M S M^T) s. D1 is the band-1 matrix in SH
-    order (y, z, x); M is it in Cartesian order."""
+    """Band 2 rotated as g(s) = f(M^T s) = s^T (M S M^T) s (band2_form). D1 is the band-1 matrix in
+    SH order (y, z, x); M is it in Cartesian order."""
     cart = (2, 0, 1)  # x, y, z -> SH band-1 index
     M = [[D1[cart[r]][cart[c]] for c in range(3)] for r in range(3)]
-    u = B.b(real(1 / sp.sqrt(3)) * v[2])
-    S = [[B.b(v[4] - u), v[0], v[3]], [v[0], B.b(-v[4] - u), v[1]], [v[3], v[1], B.b(2 * u)]]
+    S = band2_form(v, B.b)
     T = [
         [B.b(sp.Add(*[S[i][k] * M[j][k] for k in range(3)])) for j in range(3)] for i in range(3)
     ]  # S M^T
@@ -357,8 +358,7 @@ def _band2_quadratic(B: _Builder, v: list, D1: list) -> list:
         return B.b(sp.Add(*[M[i][k] * T[k][j] for k in range(3)]))
 
     xx, yy, xy, yz, xz = rotated(0, 0), rotated(1, 1), rotated(0, 1), rotated(1, 2), rotated(0, 2)
-    # traceless: S'_zz = -(S'_xx + S'_yy); c_0 = S'_zz sqrt(3)/2, c_2 = (S'_xx - S'_yy)/2
-    return [xy, yz, B.b(real(-sp.sqrt(3) / 2) * (xx + yy)), xz, B.b(sp.Float("0.5") * (xx - yy))]
+    return band2_outputs(xx, yy, xy, yz, xz, B.b)
 
 
 def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
@@ -472,6 +472,7 @@ def _rotation_ir_with(bands: int, expanded, band2: str) -> RotationIR:
         soa_blocks=bands >= 4,
         setup_once=setup_once,
         points=_points(bands, expanded) if bands in POINT_BANDS else None,
+        columns=_columns(expanded) if bands == 3 and band2 == "quadratic" else None,
     )
 
 
@@ -486,6 +487,12 @@ def _points(bands: int, expanded) -> dict:
         [[cpp.PRINTER(M[r][c]) for c in range(3)] for r in range(3)],
         cpp.PRINTER(w * w + x * x + y * y + z * z),
     )
+
+
+def _columns(expanded) -> dict:
+    """The column form (columns.py) with the spec's band-1 matrix, unnormalised."""
+    w, x, y, z = expanded.inputs[0].symbols
+    return column_program([w, x, y, z], {x, y}, band1_matrix(expanded))
 
 
 MAX_STAGED_CHANNELS = 4  # batched shapes stage RGB(A) sets whole; more channels go set by set
@@ -519,6 +526,7 @@ def contexts(irs) -> tuple[list, list]:
             "setup_once_flops": ir.setup_once_flops(),
             "scale_lanes": ir.scale_lanes,
             "points": ir.points,
+            "columns": ir.columns,
             "rgb_lanes": ir.rgb_lanes,
         }
 

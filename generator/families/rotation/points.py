@@ -179,10 +179,11 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
         ops["vector"] += 9
         top = bands - 1
         C, S_ = {1: f"qx{v}"}, {1: f"qy{v}"}
-        for m in range(2, top + 1):
+        for m in range(2, top + 1):  # e^{imt} = e^{iat} e^{ibt}, a = m // 2: a chain of log2(m)
+            a, b = m // 2, m - m // 2
             lines.append(
-                f"const V c{m}_{v} = {C[m - 1]} * qx{v} - {S_[m - 1]} * qy{v}, "
-                f"s{m}_{v} = {C[m - 1]} * qy{v} + {S_[m - 1]} * qx{v};"
+                f"const V c{m}_{v} = {C[a]} * {C[b]} - {S_[a]} * {S_[b]}, "
+                f"s{m}_{v} = {S_[a]} * {C[b]} + {C[a]} * {S_[b]};"
             )
             C[m], S_[m] = f"c{m}_{v}", f"s{m}_{v}"
             ops["vector"] += 4

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:c22fb2ae54148759
+// inputs-hash: sha256:1470b5c424826d89
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 3 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -108,6 +108,64 @@ CGAPRT_KERNEL_INLINE void sh_rotate_3_apply(T d1_00, T d1_01, T d1_02, T d1_10, 
 // The Condon-Shortley variant C D(R) C, C = diag((-1)^m), is itself a rotation: C = D(Z) for Z the
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
+// The float single set, one channel, as 3x3 matrix products in 4-lane vectors holding columns (generator/
+// families/rotation/columns.py): 44 scalar and 38 vector operations, 14 broadcasts, 3 stores.
+// rotate() returns false where there is no such form (double, or no vector extension): the scalar path runs.
+template <class T>
+struct sh_rotate_3_columns {
+  static constexpr bool available = false;
+  static CGAPRT_KERNEL_INLINE bool rotate(const T*, bool, const T*, T*) { return false; }
+};
+#if CGAPRT_LANE_VECTORS
+template <>
+struct sh_rotate_3_columns<float> {
+  static constexpr bool available = true;
+  typedef float T;
+  typedef LaneVector<T, 4>::type V;
+  // q = (w, x, y, z), cs negating x and y; in may equal out: every read comes before the stores.
+  static CGAPRT_KERNEL_INLINE bool rotate(const T* q, bool cs, const T* in, T* out) {
+    const T R_w = q[0], R_x = cs ? -q[1] : q[1], R_y = cs ? -q[2] : q[2], R_z = q[3];
+    const T k0 = R_y * R_y;
+    const T k1 = R_z * R_z;
+    const T k2 = R_w * R_w;
+    const T k3 = R_x * R_x;
+    const T k4 = k2 + k3;
+    const T k5 = -k0;
+    const T k6 = -k1;
+    const T k7 = T(2.0) * R_w;
+    const T k8 = R_z * k7;
+    const T k9 = T(2.0) * R_x;
+    const T k10 = R_y * k7;
+    const T k11 = k2 - k3;
+    const T k12 = R_x * k7;
+    const T n2 = k0 + k1 + k4, inv = T(1) / n2;
+    const V m0 = V{k4 + k5 + k6, k8 + R_y * k9, -k10 + T(2.0) * R_x * R_z, T(0)}, m1 = V{-k8 + T(2.0) * R_x * R_y, k0 + k11 + k6, k12 + T(2.0) * R_y * R_z, T(0)}, m2 = V{k10 + R_z * k9, -k12 + T(2.0) * R_y * R_z, k1 + k11 + k5, T(0)};
+    const V vinv = inv - V{}, vinv2 = vinv * vinv;
+    const V r = (m0 * (in[3] - V{}) + m1 * (in[1] - V{}) + m2 * (in[2] - V{})) * vinv;
+    const V c4 = (in[4] - V{}), c5 = (in[5] - V{}), c6 = (in[6] - V{}), c7 = (in[7] - V{}), c8 = (in[8] - V{});
+    const V s0 = T(0.5773502691896257) * c6;
+    const V s1 = c8 - s0;
+    const V s2 = -c8 - s0;
+    const V s3 = T(2.0) * s0;
+    const V p0 = m0 * s1 + m1 * c4 + m2 * c7;
+    const V p1 = m0 * c4 + m1 * s2 + m2 * c5;
+    const V p2 = m0 * c7 + m1 * c5 + m2 * s3;
+    const V u0 = (p0 * __builtin_shufflevector(m0, m0, 0, 0, 0, 0) + p1 * __builtin_shufflevector(m1, m1, 0, 0, 0, 0) + p2 * __builtin_shufflevector(m2, m2, 0, 0, 0, 0)) * vinv2;
+    const V u1 = (p0 * __builtin_shufflevector(m0, m0, 1, 1, 1, 1) + p1 * __builtin_shufflevector(m1, m1, 1, 1, 1, 1) + p2 * __builtin_shufflevector(m2, m2, 1, 1, 1, 1)) * vinv2;
+    const T xx = u0[0], yy = u1[1];
+    const T o0 = -(T(0.8660254037844386) * xx) - T(0.8660254037844386) * yy;
+    const T o1 = T(0.5) * xx - T(0.5) * yy;
+    const V lo = __builtin_shufflevector((in[0] - V{}), r, 0, 5, 6, 4);
+    V hi = __builtin_shufflevector(u0, u1, 1, 6, 0, 2);  // xy, yz, -, xz
+    hi[2] = o0;
+    lanes_store(out, lo);
+    lanes_store(out + 4, hi);
+    out[8] = o1;
+    return true;
+  }
+};
+#endif
+
 // The single set's RGB: the per-channel part once, the three channels in the lanes of one vector
 // per coefficient (detail/common.hpp, Rgb), float, from 3 bands (at 2, three scalar passes were
 // faster: docs/generator.md). rotate() returns false where there is no such form (double, fewer
@@ -131,6 +189,7 @@ struct sh_rotate_3_rgb<float> {
 template <class T>
 CGAPRT_KERNEL_INLINE void sh_rotate_3_single(const T* q, const T* in, T* out, int channels, bool cs) {
 
+  if (channels == 1 && sh_rotate_3_columns<T>::rotate(q, cs, in, out)) return;
   T e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22;
   sh_rotate_3_setup<T>(q[0], cs ? -q[1] : q[1], cs ? -q[2] : q[2], q[3], e_d1_00, e_d1_01, e_d1_02, e_d1_10, e_d1_11, e_d1_12, e_d1_20, e_d1_21, e_d1_22);
   // The exact rotation: one channel and RGB with their strides as constants, so the compiler

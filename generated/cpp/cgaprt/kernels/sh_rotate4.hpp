@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:c22fb2ae54148759
+// inputs-hash: sha256:1470b5c424826d89
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -309,8 +309,8 @@ struct sh_rotate_4_points<float> {
     const V inv3 = inv2 * inv;
     const V ex0 = V{T(-0.9809812f), T(-0.17301494f), T(0.10473052f), T(0.83815414f), T(0.6207436f), T(-0.91308993f), T(0.32342815f), T(0.5984183f)}, ey0 = V{T(-0.18183807f), T(-0.33019227f), T(0.91970235f), T(0.02913486f), T(-0.4003571f), T(-0.39045393f), T(-0.43757156f), T(-0.019936923f)}, ez0 = V{T(-0.067903414f), T(-0.92792183f), T(-0.3783902f), T(-0.5446548f), T(0.67408574f), T(0.11752638f), T(-0.8390026f), T(0.80093575f)};
     const V qx0 = ex0 * m00 + ey0 * m10 + ez0 * m20, qy0 = ex0 * m01 + ey0 * m11 + ez0 * m21, qz0 = ex0 * m02 + ey0 * m12 + ez0 * m22;
-    const V c2_0 = qx0 * qx0 - qy0 * qy0, s2_0 = qx0 * qy0 + qy0 * qx0;
-    const V c3_0 = c2_0 * qx0 - s2_0 * qy0, s3_0 = c2_0 * qy0 + s2_0 * qx0;
+    const V c2_0 = qx0 * qx0 - qy0 * qy0, s2_0 = qy0 * qx0 + qx0 * qy0;
+    const V c3_0 = qx0 * c2_0 - qy0 * s2_0, s3_0 = qy0 * c2_0 + qx0 * s2_0;
     const V qzz0 = qz0 * qz0;
     const V g1_0 = inv * ((T(0.48860252f) * qy0 * (in[1] - V{}) + T(0.48860252f) * qz0 * (in[2] - V{})) + T(0.48860252f) * qx0 * (in[3] - V{}));
     const V g2_0 = inv2 * (((T(0.54627424f) * s2_0 * (in[4] - V{}) + T(1.0925485f) * qz0 * qy0 * (in[5] - V{})) + (T(0.9461747f) * qzz0 + T(-0.31539157f) * r2) * (in[6] - V{})) + (T(1.0925485f) * qz0 * qx0 * (in[7] - V{}) + T(0.54627424f) * c2_0 * (in[8] - V{})));

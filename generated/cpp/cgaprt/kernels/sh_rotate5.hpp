@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:c22fb2ae54148759
+// inputs-hash: sha256:1470b5c424826d89
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -395,9 +395,9 @@ struct sh_rotate_5_points<float> {
     const V inv4 = inv3 * inv;
     const V ex0 = V{T(-0.7611922f), T(0.20381616f), T(0.9168736f), T(-0.4898262f), T(0.53747284f), T(0.16076021f), T(-0.73465526f), T(-0.9981787f)}, ey0 = V{T(-0.6480062f), T(-0.97651196f), T(-0.046122026f), T(-0.20856927f), T(-0.35954365f), T(0.759386f), T(0.57669204f), T(0.0510809f)}, ez0 = V{T(0.025969021f), T(-0.069881454f), T(-0.39650422f), T(-0.8465041f), T(0.7627918f), T(0.6304673f), T(0.3573625f), T(0.032093473f)};
     const V qx0 = ex0 * m00 + ey0 * m10 + ez0 * m20, qy0 = ex0 * m01 + ey0 * m11 + ez0 * m21, qz0 = ex0 * m02 + ey0 * m12 + ez0 * m22;
-    const V c2_0 = qx0 * qx0 - qy0 * qy0, s2_0 = qx0 * qy0 + qy0 * qx0;
-    const V c3_0 = c2_0 * qx0 - s2_0 * qy0, s3_0 = c2_0 * qy0 + s2_0 * qx0;
-    const V c4_0 = c3_0 * qx0 - s3_0 * qy0, s4_0 = c3_0 * qy0 + s3_0 * qx0;
+    const V c2_0 = qx0 * qx0 - qy0 * qy0, s2_0 = qy0 * qx0 + qx0 * qy0;
+    const V c3_0 = qx0 * c2_0 - qy0 * s2_0, s3_0 = qy0 * c2_0 + qx0 * s2_0;
+    const V c4_0 = c2_0 * c2_0 - s2_0 * s2_0, s4_0 = s2_0 * c2_0 + c2_0 * s2_0;
     const V qzz0 = qz0 * qz0;
     const V g1_0 = inv * ((T(0.48860252f) * qy0 * (in[1] - V{}) + T(0.48860252f) * qz0 * (in[2] - V{})) + T(0.48860252f) * qx0 * (in[3] - V{}));
     const V g2_0 = inv2 * (((T(0.54627424f) * s2_0 * (in[4] - V{}) + T(1.0925485f) * qz0 * qy0 * (in[5] - V{})) + (T(0.9461747f) * qzz0 + T(-0.31539157f) * r2) * (in[6] - V{})) + (T(1.0925485f) * qz0 * qx0 * (in[7] - V{}) + T(0.54627424f) * c2_0 * (in[8] - V{})));
@@ -405,9 +405,9 @@ struct sh_rotate_5_points<float> {
     const V g4_0 = inv4 * ((((T(0.6258357f) * s4_0 * (in[16] - V{}) + T(1.7701308f) * qz0 * s3_0 * (in[17] - V{})) + (T(3.3116114f) * qzz0 + T(-0.47308734f) * r2) * s2_0 * (in[18] - V{})) + ((T(4.683326f) * qzz0 + T(-2.0071397f) * r2) * qz0 * qy0 * (in[19] - V{}) + ((T(3.7024941f) * qzz0 + T(-3.1735663f) * r2) * qzz0 + T(0.31735665f) * r4) * (in[20] - V{}))) + (((T(4.683326f) * qzz0 + T(-2.0071397f) * r2) * qz0 * qx0 * (in[21] - V{}) + (T(3.3116114f) * qzz0 + T(-0.47308734f) * r2) * c2_0 * (in[22] - V{})) + (T(1.7701308f) * qz0 * c3_0 * (in[23] - V{}) + T(0.6258357f) * c4_0 * (in[24] - V{}))));
     const V ex1 = V{T(-0.87218994f), T(0.5186108f), T(-0.43192253f), T(-0.12846607f), T(0.72829527f), T(0.20200433f), T(0.045313872f), T(-0.8856048f)}, ey1 = V{T(0.48147106f), T(-0.8530404f), T(0.7450505f), T(-0.99089015f), T(-0.38644227f), T(0.6817103f), T(-0.44190726f), T(0.39050996f)}, ez1 = V{T(0.08643088f), T(0.058008164f), T(-0.5082742f), T(0.040412925f), T(-0.5659049f), T(0.7031823f), T(0.8959155f), T(-0.25140828f)};
     const V qx1 = ex1 * m00 + ey1 * m10 + ez1 * m20, qy1 = ex1 * m01 + ey1 * m11 + ez1 * m21, qz1 = ex1 * m02 + ey1 * m12 + ez1 * m22;
-    const V c2_1 = qx1 * qx1 - qy1 * qy1, s2_1 = qx1 * qy1 + qy1 * qx1;
-    const V c3_1 = c2_1 * qx1 - s2_1 * qy1, s3_1 = c2_1 * qy1 + s2_1 * qx1;
-    const V c4_1 = c3_1 * qx1 - s3_1 * qy1, s4_1 = c3_1 * qy1 + s3_1 * qx1;
+    const V c2_1 = qx1 * qx1 - qy1 * qy1, s2_1 = qy1 * qx1 + qx1 * qy1;
+    const V c3_1 = qx1 * c2_1 - qy1 * s2_1, s3_1 = qy1 * c2_1 + qx1 * s2_1;
+    const V c4_1 = c2_1 * c2_1 - s2_1 * s2_1, s4_1 = s2_1 * c2_1 + c2_1 * s2_1;
     const V qzz1 = qz1 * qz1;
     const V g4_1 = inv4 * ((((T(0.6258357f) * s4_1 * (in[16] - V{}) + T(1.7701308f) * qz1 * s3_1 * (in[17] - V{})) + (T(3.3116114f) * qzz1 + T(-0.47308734f) * r2) * s2_1 * (in[18] - V{})) + ((T(4.683326f) * qzz1 + T(-2.0071397f) * r2) * qz1 * qy1 * (in[19] - V{}) + ((T(3.7024941f) * qzz1 + T(-3.1735663f) * r2) * qzz1 + T(0.31735665f) * r4) * (in[20] - V{}))) + (((T(4.683326f) * qzz1 + T(-2.0071397f) * r2) * qz1 * qx1 * (in[21] - V{}) + (T(3.3116114f) * qzz1 + T(-0.47308734f) * r2) * c2_1 * (in[22] - V{})) + (T(1.7701308f) * qz1 * c3_1 * (in[23] - V{}) + T(0.6258357f) * c4_1 * (in[24] - V{}))));
     const V g1_0lo = __builtin_shufflevector(g1_0, g1_0, 0, 1, 2, 3, 0, 1, 2, 3);
