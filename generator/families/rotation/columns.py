@@ -50,14 +50,17 @@ def column_program(rotor: list, flipped: set, matrix: list) -> dict:
     lines.append(f"const T n2 = {PRINTER(n2_e)}, inv = T(1) / n2;")
     ops = {"scalar": len(temps) + 2, "vector": 0, "broadcast": 0, "store": 3}
     cols = [
-        "V{" + ", ".join(PRINTER(entries[3 * c + r]) for r in range(3)) + ", T(0)}" for c in range(3)
+        "V{" + ", ".join(PRINTER(entries[3 * c + r]) for r in range(3)) + ", T(0)}"
+        for c in range(3)
     ]
     ops["scalar"] += sum(sp.count_ops(e) for e in entries)
     lines.append("const V " + ", ".join(f"m{c} = {v}" for c, v in enumerate(cols)) + ";")
     lines.append("const V vinv = inv - V{}, vinv2 = vinv * vinv;")
     # band 1: r = M c / |R|^2, Cartesian
     lines.append(
-        "const V r = (" + " + ".join(f"m{c} * {splat(f'in[{CART[c]}]')}" for c in range(3)) + ") * vinv;"
+        "const V r = ("
+        + " + ".join(f"m{c} * {splat(f'in[{CART[c]}]')}" for c in range(3))
+        + ") * vinv;"
     )
     ops["vector"] += 6
     ops["broadcast"] += 3
@@ -83,7 +86,9 @@ def column_program(rotor: list, flipped: set, matrix: list) -> dict:
     for j in range(2):
         lines.append(
             f"const V u{j} = ("
-            + " + ".join(f"p{k} * __builtin_shufflevector(m{k}, m{k}, {j}, {j}, {j}, {j})" for k in range(3))
+            + " + ".join(
+                f"p{k} * __builtin_shufflevector(m{k}, m{k}, {j}, {j}, {j}, {j})" for k in range(3)
+            )
             + ") * vinv2;"
         )
         ops["vector"] += 6
