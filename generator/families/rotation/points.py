@@ -14,7 +14,8 @@ so per set:
   unnormalised (|q_j| = |R|^2): no division before the points;
 - f_l(q) = sum_m c_lm Y_lm(q) lane-wise, Y_lm = F_l^|m|(q_z) T_m(q_x, q_y) as in one direction of
   sh_eval (sh_eval.lanes.factor_polynomials), made homogeneous (each z^k of F times |q|^(l-|m|-k),
-  scalars), then scaled by |R|^-2l, so non-unit rotors need no normalised points;
+  scalars), then scaled by |R|^-2l, so non-unit rotors need no normalised points; m and -m share
+  their factor F, so F multiplies c_lm T_m + c_l,-m T_-m once (the multiplying ports bound this form);
 - c'_l = E_l^-1 g_l: lane j of g_l broadcast, times the columns of E_l^-1 placed in the output
   windows (sh_eval.lanes.windows), summed in balanced trees.
 Band l uses the first 2l + 1 points. They are candidate set POINT_SET[bands] of a fixed stream of
@@ -193,13 +194,13 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
             if 2 * l + 1 <= W * v:
                 continue  # band l uses points 0..2l
             terms = []
-            for m in range(-l, l + 1):
-                poly = polys[(l, abs(m))]  # F = q_z^p P(q_z^2), p = (l - |m|) mod 2
-                p = (l - abs(m)) % 2
+            for m in range(l + 1):  # m and -m share F_l^m: F (c_lm T_m + c_l,-m T_-m)
+                poly = polys[(l, m)]  # F = q_z^p P(q_z^2), p = (l - m) mod 2
+                p = (l - m) % 2
                 top_j = (max(poly) - p) // 2
 
-                def coefficient(j):  # of q_z^(2j + p), times |q|^(l - |m| - 2j - p): homogeneous
-                    e = l - abs(m) - 2 * j - p
+                def coefficient(j):  # of q_z^(2j + p), times |q|^(l - m - 2j - p): homogeneous
+                    e = l - m - 2 * j - p
                     if e:
                         used_r.add(e)
                     return literal(poly[2 * j + p]) + (f" * r{e}" if e else "")
@@ -209,14 +210,15 @@ def point_program(bands: int, rotor: list, flipped: set, matrix: list, norm2: st
                     h = f"{h if j == top_j - 1 else f'({h})'} * qzz{v} + {coefficient(j)}"
                     ops["vector"] += 1
                     need_zz = True
-                factors = ([f"qz{v}"] if p else []) + ([C[m] if m > 0 else S_[-m]] if m else [])
-                terms.append(
-                    " * ".join(
-                        [f"({h})" if top_j else h] + factors + [splat(f"in[{l * (l + 1) + m}]")]
-                    )
-                )
-                ops["vector"] += len(factors) + (1 if top_j else 0)
-                ops["broadcast"] += 1
+                k = l * (l + 1)
+                if m:
+                    pair = f"({C[m]} * {splat(f'in[{k + m}]')} + {S_[m]} * {splat(f'in[{k - m}]')})"
+                else:
+                    pair = splat(f"in[{k}]")
+                factors = ([f"qz{v}"] if p else []) + [pair]
+                terms.append(" * ".join([f"({h})" if top_j else h] + factors))
+                ops["vector"] += len(factors) + (1 if top_j else 0) + (2 if m else 0) - 1
+                ops["broadcast"] += 2 if m else 1
             lines.append(f"const V g{l}_{v} = {inv_powers[l]} * {_tree(terms)};")
             ops["vector"] += 1
         if need_zz:

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:1470b5c424826d89
+// inputs-hash: sha256:387de56da5b52bbc
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 4 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -284,7 +284,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_4_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
 // The float single set, one channel, re-evaluated at 8 fixed points (generator/families/
-// rotation/points.py): 67 vector operations, 35 broadcasts, 2 stores. rotate() returns false
+// rotation/points.py): 63 vector operations, 35 broadcasts, 2 stores. rotate() returns false
 // where there is no such form (double, or no vector extension): the zyz path runs.
 template <class T>
 struct sh_rotate_4_points {
@@ -312,9 +312,9 @@ struct sh_rotate_4_points<float> {
     const V c2_0 = qx0 * qx0 - qy0 * qy0, s2_0 = qy0 * qx0 + qx0 * qy0;
     const V c3_0 = qx0 * c2_0 - qy0 * s2_0, s3_0 = qy0 * c2_0 + qx0 * s2_0;
     const V qzz0 = qz0 * qz0;
-    const V g1_0 = inv * ((T(0.48860252f) * qy0 * (in[1] - V{}) + T(0.48860252f) * qz0 * (in[2] - V{})) + T(0.48860252f) * qx0 * (in[3] - V{}));
-    const V g2_0 = inv2 * (((T(0.54627424f) * s2_0 * (in[4] - V{}) + T(1.0925485f) * qz0 * qy0 * (in[5] - V{})) + (T(0.9461747f) * qzz0 + T(-0.31539157f) * r2) * (in[6] - V{})) + (T(1.0925485f) * qz0 * qx0 * (in[7] - V{}) + T(0.54627424f) * c2_0 * (in[8] - V{})));
-    const V g3_0 = inv3 * (((T(0.5900436f) * s3_0 * (in[9] - V{}) + T(1.4453057f) * qz0 * s2_0 * (in[10] - V{})) + ((T(2.285229f) * qzz0 + T(-0.4570458f) * r2) * qy0 * (in[11] - V{}) + (T(1.8658817f) * qzz0 + T(-1.119529f) * r2) * qz0 * (in[12] - V{}))) + (((T(2.285229f) * qzz0 + T(-0.4570458f) * r2) * qx0 * (in[13] - V{}) + T(1.4453057f) * qz0 * c2_0 * (in[14] - V{})) + T(0.5900436f) * c3_0 * (in[15] - V{})));
+    const V g1_0 = inv * (T(0.48860252f) * qz0 * (in[2] - V{}) + T(0.48860252f) * (qx0 * (in[3] - V{}) + qy0 * (in[1] - V{})));
+    const V g2_0 = inv2 * (((T(0.9461747f) * qzz0 + T(-0.31539157f) * r2) * (in[6] - V{}) + T(1.0925485f) * qz0 * (qx0 * (in[7] - V{}) + qy0 * (in[5] - V{}))) + T(0.54627424f) * (c2_0 * (in[8] - V{}) + s2_0 * (in[4] - V{})));
+    const V g3_0 = inv3 * (((T(1.8658817f) * qzz0 + T(-1.119529f) * r2) * qz0 * (in[12] - V{}) + (T(2.285229f) * qzz0 + T(-0.4570458f) * r2) * (qx0 * (in[13] - V{}) + qy0 * (in[11] - V{}))) + (T(1.4453057f) * qz0 * (c2_0 * (in[14] - V{}) + s2_0 * (in[10] - V{})) + T(0.5900436f) * (c3_0 * (in[15] - V{}) + s3_0 * (in[9] - V{}))));
     const V g1_0lo = __builtin_shufflevector(g1_0, g1_0, 0, 1, 2, 3, 0, 1, 2, 3);
     const V b1_0 = __builtin_shufflevector(g1_0lo, g1_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
     const V b1_1 = __builtin_shufflevector(g1_0lo, g1_0lo, 1, 1, 1, 1, 5, 5, 5, 5);

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:1470b5c424826d89
+// inputs-hash: sha256:387de56da5b52bbc
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 5 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -368,7 +368,7 @@ CGAPRT_KERNEL_INLINE void sh_rotate_5_apply(T d1_01, T d1_02, T d1_10, T d1_11, 
 // half turn about z, so C D(R) C = D(Z R Z), the rotor (w, -x, -y, z). One body serves both
 // conventions; cs only negates two rotor components (a sign flip, no multiply in the latency chain).
 // The float single set, one channel, re-evaluated at 16 fixed points (generator/families/
-// rotation/points.py): 154 vector operations, 65 broadcasts, 4 stores. rotate() returns false
+// rotation/points.py): 138 vector operations, 65 broadcasts, 4 stores. rotate() returns false
 // where there is no such form (double, or no vector extension): the zyz path runs.
 template <class T>
 struct sh_rotate_5_points {
@@ -399,17 +399,17 @@ struct sh_rotate_5_points<float> {
     const V c3_0 = qx0 * c2_0 - qy0 * s2_0, s3_0 = qy0 * c2_0 + qx0 * s2_0;
     const V c4_0 = c2_0 * c2_0 - s2_0 * s2_0, s4_0 = s2_0 * c2_0 + c2_0 * s2_0;
     const V qzz0 = qz0 * qz0;
-    const V g1_0 = inv * ((T(0.48860252f) * qy0 * (in[1] - V{}) + T(0.48860252f) * qz0 * (in[2] - V{})) + T(0.48860252f) * qx0 * (in[3] - V{}));
-    const V g2_0 = inv2 * (((T(0.54627424f) * s2_0 * (in[4] - V{}) + T(1.0925485f) * qz0 * qy0 * (in[5] - V{})) + (T(0.9461747f) * qzz0 + T(-0.31539157f) * r2) * (in[6] - V{})) + (T(1.0925485f) * qz0 * qx0 * (in[7] - V{}) + T(0.54627424f) * c2_0 * (in[8] - V{})));
-    const V g3_0 = inv3 * (((T(0.5900436f) * s3_0 * (in[9] - V{}) + T(1.4453057f) * qz0 * s2_0 * (in[10] - V{})) + ((T(2.285229f) * qzz0 + T(-0.4570458f) * r2) * qy0 * (in[11] - V{}) + (T(1.8658817f) * qzz0 + T(-1.119529f) * r2) * qz0 * (in[12] - V{}))) + (((T(2.285229f) * qzz0 + T(-0.4570458f) * r2) * qx0 * (in[13] - V{}) + T(1.4453057f) * qz0 * c2_0 * (in[14] - V{})) + T(0.5900436f) * c3_0 * (in[15] - V{})));
-    const V g4_0 = inv4 * ((((T(0.6258357f) * s4_0 * (in[16] - V{}) + T(1.7701308f) * qz0 * s3_0 * (in[17] - V{})) + (T(3.3116114f) * qzz0 + T(-0.47308734f) * r2) * s2_0 * (in[18] - V{})) + ((T(4.683326f) * qzz0 + T(-2.0071397f) * r2) * qz0 * qy0 * (in[19] - V{}) + ((T(3.7024941f) * qzz0 + T(-3.1735663f) * r2) * qzz0 + T(0.31735665f) * r4) * (in[20] - V{}))) + (((T(4.683326f) * qzz0 + T(-2.0071397f) * r2) * qz0 * qx0 * (in[21] - V{}) + (T(3.3116114f) * qzz0 + T(-0.47308734f) * r2) * c2_0 * (in[22] - V{})) + (T(1.7701308f) * qz0 * c3_0 * (in[23] - V{}) + T(0.6258357f) * c4_0 * (in[24] - V{}))));
+    const V g1_0 = inv * (T(0.48860252f) * qz0 * (in[2] - V{}) + T(0.48860252f) * (qx0 * (in[3] - V{}) + qy0 * (in[1] - V{})));
+    const V g2_0 = inv2 * (((T(0.9461747f) * qzz0 + T(-0.31539157f) * r2) * (in[6] - V{}) + T(1.0925485f) * qz0 * (qx0 * (in[7] - V{}) + qy0 * (in[5] - V{}))) + T(0.54627424f) * (c2_0 * (in[8] - V{}) + s2_0 * (in[4] - V{})));
+    const V g3_0 = inv3 * (((T(1.8658817f) * qzz0 + T(-1.119529f) * r2) * qz0 * (in[12] - V{}) + (T(2.285229f) * qzz0 + T(-0.4570458f) * r2) * (qx0 * (in[13] - V{}) + qy0 * (in[11] - V{}))) + (T(1.4453057f) * qz0 * (c2_0 * (in[14] - V{}) + s2_0 * (in[10] - V{})) + T(0.5900436f) * (c3_0 * (in[15] - V{}) + s3_0 * (in[9] - V{}))));
+    const V g4_0 = inv4 * (((((T(3.7024941f) * qzz0 + T(-3.1735663f) * r2) * qzz0 + T(0.31735665f) * r4) * (in[20] - V{}) + (T(4.683326f) * qzz0 + T(-2.0071397f) * r2) * qz0 * (qx0 * (in[21] - V{}) + qy0 * (in[19] - V{}))) + (T(3.3116114f) * qzz0 + T(-0.47308734f) * r2) * (c2_0 * (in[22] - V{}) + s2_0 * (in[18] - V{}))) + (T(1.7701308f) * qz0 * (c3_0 * (in[23] - V{}) + s3_0 * (in[17] - V{})) + T(0.6258357f) * (c4_0 * (in[24] - V{}) + s4_0 * (in[16] - V{}))));
     const V ex1 = V{T(-0.87218994f), T(0.5186108f), T(-0.43192253f), T(-0.12846607f), T(0.72829527f), T(0.20200433f), T(0.045313872f), T(-0.8856048f)}, ey1 = V{T(0.48147106f), T(-0.8530404f), T(0.7450505f), T(-0.99089015f), T(-0.38644227f), T(0.6817103f), T(-0.44190726f), T(0.39050996f)}, ez1 = V{T(0.08643088f), T(0.058008164f), T(-0.5082742f), T(0.040412925f), T(-0.5659049f), T(0.7031823f), T(0.8959155f), T(-0.25140828f)};
     const V qx1 = ex1 * m00 + ey1 * m10 + ez1 * m20, qy1 = ex1 * m01 + ey1 * m11 + ez1 * m21, qz1 = ex1 * m02 + ey1 * m12 + ez1 * m22;
     const V c2_1 = qx1 * qx1 - qy1 * qy1, s2_1 = qy1 * qx1 + qx1 * qy1;
     const V c3_1 = qx1 * c2_1 - qy1 * s2_1, s3_1 = qy1 * c2_1 + qx1 * s2_1;
     const V c4_1 = c2_1 * c2_1 - s2_1 * s2_1, s4_1 = s2_1 * c2_1 + c2_1 * s2_1;
     const V qzz1 = qz1 * qz1;
-    const V g4_1 = inv4 * ((((T(0.6258357f) * s4_1 * (in[16] - V{}) + T(1.7701308f) * qz1 * s3_1 * (in[17] - V{})) + (T(3.3116114f) * qzz1 + T(-0.47308734f) * r2) * s2_1 * (in[18] - V{})) + ((T(4.683326f) * qzz1 + T(-2.0071397f) * r2) * qz1 * qy1 * (in[19] - V{}) + ((T(3.7024941f) * qzz1 + T(-3.1735663f) * r2) * qzz1 + T(0.31735665f) * r4) * (in[20] - V{}))) + (((T(4.683326f) * qzz1 + T(-2.0071397f) * r2) * qz1 * qx1 * (in[21] - V{}) + (T(3.3116114f) * qzz1 + T(-0.47308734f) * r2) * c2_1 * (in[22] - V{})) + (T(1.7701308f) * qz1 * c3_1 * (in[23] - V{}) + T(0.6258357f) * c4_1 * (in[24] - V{}))));
+    const V g4_1 = inv4 * (((((T(3.7024941f) * qzz1 + T(-3.1735663f) * r2) * qzz1 + T(0.31735665f) * r4) * (in[20] - V{}) + (T(4.683326f) * qzz1 + T(-2.0071397f) * r2) * qz1 * (qx1 * (in[21] - V{}) + qy1 * (in[19] - V{}))) + (T(3.3116114f) * qzz1 + T(-0.47308734f) * r2) * (c2_1 * (in[22] - V{}) + s2_1 * (in[18] - V{}))) + (T(1.7701308f) * qz1 * (c3_1 * (in[23] - V{}) + s3_1 * (in[17] - V{})) + T(0.6258357f) * (c4_1 * (in[24] - V{}) + s4_1 * (in[16] - V{}))));
     const V g1_0lo = __builtin_shufflevector(g1_0, g1_0, 0, 1, 2, 3, 0, 1, 2, 3);
     const V b1_0 = __builtin_shufflevector(g1_0lo, g1_0lo, 0, 0, 0, 0, 4, 4, 4, 4);
     const V b1_1 = __builtin_shufflevector(g1_0lo, g1_0lo, 1, 1, 1, 1, 5, 5, 5, 5);
