@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:387de56da5b52bbc
+// inputs-hash: sha256:62e82cfad3d4afa4
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 1 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -63,50 +63,8 @@ CGAPRT_KERNEL_INLINE void sh_rotate_1_single(const T* q, const T* in, T* out, in
 // part once per block, staged, then each channel; more: set by set.
 template <class T>
 void sh_rotate_1_many(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
-  (void)cs;
-  constexpr std::size_t B = kBlock;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
-  const std::size_t stride = std::size_t(1) * std::size_t(channels);
-  if (channels > kMaxStagedChannels) {
-    for (std::size_t s = 0; s < n; ++s) sh_rotate_1_single<T>(q + 4 * s, in + s * stride, out + s * stride, channels, cs);
-    return;
-  }
-  for (std::size_t r0 = 0; r0 < n; r0 += B) {
-    const std::size_t nb = std::min(B, n - r0);
-    if (channels == 1 || channels == 3) {  // one channel or RGB: rotor and coefficient work in one loop
-      T stage_in[1 * 3][B], stage_out[1 * 3][B];
-      // The counts as constants in each call, so that the inlined transposes unroll.
-      if (channels == 1) staging::load_rows(in + r0 * 1, 1, nb, 1, stage_in);
-      else staging::load_rows(in + r0 * 3, 3, nb, 3, stage_in);
-      if (channels == 1) {
-        CGAPRT_IVDEP
-        for (std::size_t j = 0; j < B; ++j) {
-          sh_rotate_1_apply<T>(Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
-        }
-      } else {
-        CGAPRT_IVDEP
-        for (std::size_t j = 0; j < B; ++j) {
-          sh_rotate_1_apply<T>(Staged<const T, 3>{stage_in + 0, j}, Staged<T, 3>{stage_out + 0, j});
-          sh_rotate_1_apply<T>(Staged<const T, 3>{stage_in + 1, j}, Staged<T, 3>{stage_out + 1, j});
-          sh_rotate_1_apply<T>(Staged<const T, 3>{stage_in + 2, j}, Staged<T, 3>{stage_out + 2, j});
-        }
-      }
-      if (channels == 1) staging::store_rows(stage_out, 1, out + r0 * 1, 1, nb);
-      else staging::store_rows(stage_out, 3, out + r0 * 3, 3, nb);
-      continue;
-    }
-    T stage_in[1 * kMaxStagedChannels][B], stage_out[1 * kMaxStagedChannels][B];
-    const int count = 1 * channels;  // whole sets in, whole sets out; column K * channels + ch
-    const std::size_t c = std::size_t(channels);
-    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
-    for (std::size_t ch = 0; ch < c; ++ch) {
-      CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j) {
-        sh_rotate_1_apply<T>(Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
-      }
-    }
-    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
-  }
+  (void)q, (void)cs;
+  copy_sets(n * std::size_t(channels), in, out);
 }
 
 // Many sets, ONE rotor for all (path (b): a scene's probes, SH-coloured splats; q is [4], in/out
@@ -114,39 +72,8 @@ void sh_rotate_1_many(std::size_t n, const T* q, const T* in, T* out, int channe
 // blocks of 8 sets (staged as in _many).
 template <class T>
 void sh_rotate_1_one_rotor(std::size_t n, const T* q, const T* in, T* out, int channels, bool cs) {
-  constexpr std::size_t B = kBlock;
-  constexpr int kMaxStagedChannels = 4;  // RGB(A) sets are staged whole; more go set by set
-  const std::size_t stride = std::size_t(1) * std::size_t(channels);
-  if (channels > kMaxStagedChannels) {
-    for (std::size_t s = 0; s < n; ++s) sh_rotate_1_single<T>(q, in + s * stride, out + s * stride, channels, cs);
-    return;
-  }
-  (void)cs;
-  const std::size_t c = std::size_t(channels);
-  for (std::size_t r0 = 0; r0 < n; r0 += B) {
-    const std::size_t nb = std::min(B, n - r0);
-    T stage_in[1 * kMaxStagedChannels][B], stage_out[1 * kMaxStagedChannels][B];
-    const int count = 1 * channels;  // column K * channels + ch; the rotor part is loop-invariant
-    staging::load_rows(in + r0 * stride, stride, nb, count, stage_in);
-    if (channels == 1) {
-      CGAPRT_IVDEP
-      for (std::size_t j = 0; j < B; ++j)
-        sh_rotate_1_apply<T>(Staged<const T, 1>{stage_in, j}, Staged<T, 1>{stage_out, j});
-    } else if (channels == 3) {
-      for (std::size_t ch = 0; ch < 3; ++ch) {
-        CGAPRT_IVDEP
-        for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_1_apply<T>(Staged<const T, 3>{stage_in + ch, j}, Staged<T, 3>{stage_out + ch, j});
-      }
-    } else {
-      for (std::size_t ch = 0; ch < c; ++ch) {
-        CGAPRT_IVDEP
-        for (std::size_t j = 0; j < B; ++j)
-          sh_rotate_1_apply<T>(Staged<const T>{stage_in + ch, j, c}, Staged<T>{stage_out + ch, j, c});
-      }
-    }
-    staging::store_rows(stage_out, count, out + r0 * stride, stride, nb);
-  }
+  (void)q, (void)cs;
+  copy_sets(n * std::size_t(channels), in, out);
 }
 
 // Many sets stored structure-of-arrays (what probe grids and GPU buffers hold): element (set j,
@@ -155,37 +82,8 @@ void sh_rotate_1_one_rotor(std::size_t n, const T* q, const T* in, T* out, int c
 // (e.g. n + 16) when ld * sizeof(T) would be a multiple of 4096: rows 4 KB apart alias in L1 (2x slower).
 template <class T>
 void sh_rotate_1_soa(std::size_t n, std::size_t ld, const T* q, const T* in, T* out, int channels, bool cs) {
-  (void)cs;
-  (void)q;
-  const std::size_t c = std::size_t(channels), cld = c * ld;
-  if (channels == 1) {
-    CGAPRT_IVDEP
-    for (std::size_t j = 0; j < n; ++j) {
-      sh_rotate_1_apply<T>(Strided<const T>{in + j, ld}, Strided<T>{out + j, ld});
-    }
-    return;
-  }
-  if (channels == 3) {  // RGB: the rotor part once, then the three channels, in one loop
-    CGAPRT_IVDEP
-    for (std::size_t j = 0; j < n; ++j) {
-      sh_rotate_1_apply<T>(Strided<const T>{in + 0 * ld + j, cld}, Strided<T>{out + 0 * ld + j, cld});
-      sh_rotate_1_apply<T>(Strided<const T>{in + 1 * ld + j, cld}, Strided<T>{out + 1 * ld + j, cld});
-      sh_rotate_1_apply<T>(Strided<const T>{in + 2 * ld + j, cld}, Strided<T>{out + 2 * ld + j, cld});
-    }
-    return;
-  }
-  constexpr std::size_t B = kBlock;
-  for (std::size_t r0 = 0; r0 < n; r0 += B) {
-    const std::size_t nb = std::min(B, n - r0);
-    for (std::size_t ch = 0; ch < c; ++ch) {
-      const T* ci = in + ch * ld + r0;
-      T* co = out + ch * ld + r0;
-      CGAPRT_IVDEP
-      for (std::size_t j = 0; j < nb; ++j) {
-        sh_rotate_1_apply<T>(Strided<const T>{ci + j, cld}, Strided<T>{co + j, cld});
-      }
-    }
-  }
+  (void)q, (void)cs;
+  for (std::size_t r = 0; r < std::size_t(channels); ++r) copy_sets(n, in + r * ld, out + r * ld);
 }
 
 }  // namespace detail

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:3afbb488fd3098c2
+// inputs-hash: sha256:2f8ff988c8c87d6e
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -108,6 +108,13 @@ struct Strided<V, 0> {
   std::size_t s;
   V& operator[](std::size_t k) const { return p[k * s]; }
 };
+
+// Band 0 alone rotates by the identity, so the 1-band batched shapes copy `count` values (in may
+// equal out). Their staged loop took 3x the copy's time with clang, header-only (bench_consumer).
+template <class T>
+CGAPRT_KERNEL_INLINE void copy_sets(std::size_t count, const T* in, T* out) {
+  if (in != out) std::memmove(out, in, count * sizeof(T));
+}
 
 // Element k of set j in a staged block [column][set]: rows[k * Channels][j] (Channels = 0: run-time c).
 template <class V, std::size_t Channels = 0>
