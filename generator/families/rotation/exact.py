@@ -17,8 +17,9 @@ lock (|A|^2 |B|^2 <= 1e-30 |R|^4; docs/generator.md, pitfall 3) a branch-free se
 e^{i alpha} = (A^2 + B^2)/|R|^2 (A^2/|A|^2 or B^2/|B|^2, whichever of A, B is not ~0) and e^{i
 gamma} = 1,
 which is exact there because only alpha + gamma (beta = 0) or alpha - gamma (beta = pi) matter.
-The single set, one channel, float, runs at 4 and 5 bands by re-evaluation at fixed points
-(points.py) and from 6 bands in lane vectors (lanes.py), there with the same
+The single set, one channel, float, runs at 3 bands as 3x3 matrix products on columns (columns.py),
+at 4 and 5 bands by re-evaluation at fixed points (points.py) and from 6 bands in lane vectors
+(lanes.py), there with the same
 factors written Z(alpha - 90) Y90^T Z(beta) Y90 Z(gamma + 90), Y90 the quarter turn about y.
 Measured alternatives: docs/generator.md ("Exact rotation: three strategies measured").
 CS phase: D_cs = C D C with C = diag((-1)^m) = D(Z), Z the half turn about z, so D_cs(R) = D(Z R Z):

@@ -15,7 +15,8 @@ so per set:
 - f_l(q) = sum_m c_lm Y_lm(q) lane-wise, Y_lm = F_l^|m|(q_z) T_m(q_x, q_y) as in one direction of
   sh_eval (sh_eval.lanes.factor_polynomials), made homogeneous (each z^k of F times |q|^(l-|m|-k),
   scalars), then scaled by |R|^-2l, so non-unit rotors need no normalised points; m and -m share
-  their factor F, so F multiplies c_lm T_m + c_l,-m T_-m once (the multiplying ports bound this form);
+  their factor F, which multiplies c_lm T_m + c_l,-m T_-m once (the multiplying ports bound this
+  form);
 - c'_l = E_l^-1 g_l: lane j of g_l broadcast, times the columns of E_l^-1 placed in the output
   windows (sh_eval.lanes.windows), summed in balanced trees.
 Band l uses the first 2l + 1 points. They are candidate set POINT_SET[bands] of a fixed stream of
