@@ -52,7 +52,7 @@ void pass(Directions<T>& d, int bands, Way way) {
 }
 
 // ns per direction, the minimum of `samples` timings, each of as many passes as last >= 2 us: the
-// clock ticks in 10-20 ns steps here, and a 1-band batched pass takes 60-100 ns (timed one pass at a
+// clock ticks in 10-20 ns steps here, and a 1-band batched pass takes 40-100 ns (timed one pass at a
 // time, its rows moved by whole ticks, 15%).
 template <class T>
 double time_way(Directions<T>& d, int bands, Way way, int samples) {

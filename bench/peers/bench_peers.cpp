@@ -6,7 +6,7 @@
 // backwards) so the shared host's slow phases hit all alike; each case keeps its minimum. A case's
 // timed pass follows an untimed one, so that it is timed with its own data and code in cache, as in
 // a loop over frames (docs/benchmarks.md: timed cold, right after other cases, the batched rows
-// were 1.2-1.35x slower at 4..6 bands, the fastest kernels paying most for the refill). Before
+// were 1.2-1.3x slower at 4..6 bands, the fastest kernels paying most for the refill). Before
 // timing, every case's output on every set is checked against cgaprt in double (same convention:
 // cs_phase = true, the peers' basis). JSON on stdout, with the CPU, ISA level, clock and load.
 // Usage: bench_peers [--rounds N]   (built by bench/peers/run.sh, which names the peer sources)

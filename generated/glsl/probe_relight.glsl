@@ -1,5 +1,5 @@
 // generated from specs/probe_relight.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:b3f4e95e5b9277d1
+// inputs-hash: sha256:573e1d011ce7f65c
 // regenerate: cgaprt-gen specs/probe_relight.cga --out generated
 // Probe-volume relight, radiance = M L (specs/probe_relight.cga, docs/probes.md).
 // cgaprt_probe_relightN(m, width, i, light), K = N*N: sum_j M[p][k][j] light[j] for i = (p K + k) K,

@@ -11,12 +11,14 @@ one column of a 3x3 matrix (lanes x, y, z; lane 3 unused):
   coefficients broadcast from memory (no arithmetic port); then columns x and y of S' = P M^T, M's
   entries broadcast from lanes. Those two columns hold every entry of S' the outputs need;
 - the outputs in two 4-lane stores and one scalar; every read comes before them (in may equal out).
-The scalar form of the same products took 1.35-1.6x this time (docs/generator-experiments.md, "The
-3-band single set in columns"); at 2 bands the scalar form, inlined into a caller's loop over sets,
-is vectorised across the sets and stays faster, so only 3 bands take this form.
+The scalar form of the same products took about 1.5x this time (docs/generator-experiments.md, "3
+bands"); at 2 bands the scalar form, inlined into a caller's loop over sets, is vectorised across
+the sets and stays faster, so only 3 bands take this form.
 """
 
 from __future__ import annotations
+
+import itertools
 
 import sympy as sp
 
@@ -69,7 +71,7 @@ def column_program(rotor: list, flipped: set, matrix: list) -> dict:
     ops["broadcast"] += 5
 
     def let(kind, stem):
-        count = iter(range(100))
+        count = itertools.count()
 
         def named(e):
             name = f"{stem}{next(count)}"

@@ -1,5 +1,5 @@
 // generated from specs/probe_relight.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:b3f4e95e5b9277d1
+// inputs-hash: sha256:573e1d011ce7f65c
 // regenerate: cgaprt-gen specs/probe_relight.cga --out generated
 // Probe-volume relight, radiance = M L (specs/probe_relight.cga, docs/probes.md).
 // radiance[p][k][c] = sum_j m[p][k][j] light[j][c] for probes p < count, K = bands^2: m [count][K][K],
