@@ -238,6 +238,7 @@ def _compile_spec(spec_path: Path, display: str, options: Options) -> CompiledSp
 SUPPORT = {  # shared by every generated C++ header, written whenever C++ is
     "cpp/cgaprt/kernels/detail/common.hpp": "cpp_common.hpp.j2",
     "cpp/cgaprt/kernels/detail/staging.hpp": "cpp_staging.hpp.j2",
+    "cpp/cgaprt/kernels/detail/direct_rows.hpp": "cpp_direct_rows.hpp.j2",
 }
 
 

@@ -1,5 +1,5 @@
 // generated from specs/probe_relight.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:573e1d011ce7f65c
+// inputs-hash: sha256:15b8a8853b2528b9
 // regenerate: cgaprt-gen specs/probe_relight.cga --out generated
 // Probe-volume relight, radiance = M L (specs/probe_relight.cga, docs/probes.md).
 // cgaprt_probe_relightN(m, width, i, light), K = N*N: sum_j M[p][k][j] light[j] for i = (p K + k) K,

@@ -1,5 +1,5 @@
 // generated from specs/texel_transfer.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:998c0a109d1cccfc
+// inputs-hash: sha256:fbaa57bc4270dd34
 // regenerate: cgaprt-gen specs/texel_transfer.cga --out generated
 // Per-texel PRT lookup (specs/texel_transfer.cga, generator/families/texel_transfer.py; the Python reference: cgaprt.prt.texels.shade_texels).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:394e2afd5d13f815
+// inputs-hash: sha256:2ebe41c9741038c0
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // HLSL (Shader Model 5 and 6: DXC, FXC, glslang -D; Unity and Unreal include it). Concatenate freely

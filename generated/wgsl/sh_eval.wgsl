@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a53c5b360a3ae8c4
+// inputs-hash: sha256:a29bf9f70b49e138
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga).
 // WGSL (WebGPU, naga, Tint). WGSL has no preprocessor: include each file once; the files concatenate

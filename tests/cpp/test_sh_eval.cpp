@@ -81,6 +81,45 @@ TEST(ShEvalOneDirection, AgreesWithTheBatchedKernel) {
   }
 }
 
+// Both batched layouts against one direction per call, at counts that leave every tail of the
+// direct batch (2 and 4 directions per vector, cpp_direct_rows.hpp.j2) and the staged one (8),
+// both conventions. Double is the same scalar kernel (equal without FP contraction, which the
+// library's flags turn off; a caller's -march with FMA may fuse the two paths differently), float
+// within the lane form's rounding. Nothing is written past the n rows.
+template <class T>
+void check_batch_layouts(T tolerance) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g;
+  for (std::size_t n : {0, 1, 2, 3, 4, 5, 6, 7, 9, 11, 37}) {
+    std::vector<T> x(n), y(n), z(n), xyz(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = g(rng), b = g(rng), c = g(rng), r = std::sqrt(a * a + b * b + c * c);
+      x[i] = xyz[3 * i] = T(a / r), y[i] = xyz[3 * i + 1] = T(b / r), z[i] = xyz[3 * i + 2] = T(c / r);
+    }
+    for (int bands = 1; bands <= cgaprt::kernels::max_bands; ++bands)
+      for (bool cs : {false, true}) {
+        const std::size_t nc = std::size_t(bands) * std::size_t(bands);
+        std::vector<T> soa(n * nc + 5, T(12345)), aos(n * nc + 5, T(12345)), one(nc);
+        cgaprt::kernels::sh_eval_batch<T>(bands, cs, n, x.data(), y.data(), z.data(), soa.data());
+        cgaprt::kernels::sh_eval_batch_aos<T>(bands, cs, n, xyz.data(), aos.data());
+        for (std::size_t i = 0; i < n; ++i) {
+          cgaprt::kernels::sh_eval<T>(bands, cs, x[i], y[i], z[i], one.data());
+          for (std::size_t k = 0; k < nc; ++k) {
+            ASSERT_NEAR(one[k], soa[i * nc + k], tolerance) << "SoA bands " << bands << " cs " << cs << " n " << n << " direction " << i;
+            ASSERT_NEAR(one[k], aos[i * nc + k], tolerance) << "AoS bands " << bands << " cs " << cs << " n " << n << " direction " << i;
+          }
+        }
+        for (std::size_t k = n * nc; k < soa.size(); ++k) {
+          ASSERT_EQ(soa[k], T(12345)) << "SoA wrote past n = " << n << " at bands " << bands;
+          ASSERT_EQ(aos[k], T(12345)) << "AoS wrote past n = " << n << " at bands " << bands;
+        }
+      }
+  }
+}
+
+TEST(ShEvalBatch, DoubleLayoutsEqualOneDirectionExactly) { check_batch_layouts<double>(1e-15); }
+TEST(ShEvalBatch, FloatLayoutsAgreeWithOneDirection) { check_batch_layouts<float>(4e-6f); }
+
 // A band count outside the generated range throws, naming it (the check is inline, the message not).
 TEST(ShEvalOneDirection, BandsOutsideTheGeneratedRangeThrow) {
   float out[128] = {};

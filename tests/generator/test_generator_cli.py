@@ -174,11 +174,12 @@ def test_glsl_literals_are_the_same_floats():
 def test_generated_sizes_stay_lean():
     """Engines include these headers in every build: the committed set stays small, one band
     count's header a few tens of kilobytes (issue H's budget: 1.2 MB for the SH families; the
-    probe sampler, probe relight and texel lookup families added 50 KB, 1..8 bands each)."""
+    probe sampler, probe relight and texel lookup families added 50 KB, 1..8 bands each; the
+    batched evaluation's direct form 16 KB)."""
     files = [
         p for p in (REPO / "generated").rglob("*") if p.is_file() and p.suffix in (".hpp", ".glsl")
     ]
-    assert sum(p.stat().st_size for p in files) <= 1_260_000
+    assert sum(p.stat().st_size for p in files) <= 1_275_000
     assert max(p.stat().st_size for p in files) <= 300_000
     assert (
         REPO / "generated" / "cpp" / "cgaprt" / "kernels" / "sh_rotate3.hpp"

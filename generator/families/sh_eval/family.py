@@ -27,6 +27,7 @@ from ...ir import Artifact, IRInput, IRKernel
 from ...spec_parser import Pos
 from ..plain import kernel_files, plain_kernel
 from ..shaders import shader_files
+from .direct import DIRECT_BANDS, statement_order
 from .lanes import lane_program
 from .legendre import legendre_factor
 
@@ -122,6 +123,8 @@ def build(expanded, stem: str, options):
             bands=n,
             odd=odd[n - 1],
             lanes=lane_program(n) if n in LANE_BANDS else None,
+            order=statement_order(k),
+            direct=n in DIRECT_BANDS,
         )
         for n, k in enumerate(kernels, start=1)
     ]

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a53c5b360a3ae8c4
+// inputs-hash: sha256:a29bf9f70b49e138
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The GLSL snippet sh_band1.glsl as C++ strings, for engines that compile shaders at run time. The
 // text is split at line ends into 1 piece(s) of at most 16000 characters (compilers need
@@ -15,7 +15,7 @@ namespace glsl {
 
 constexpr const char* sh_band1_pieces[] = {
     R"cgaprt_glsl(// generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a53c5b360a3ae8c4
+// inputs-hash: sha256:a29bf9f70b49e138
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // The paper's band-1 CGA-SH values (specs/sh_eval.cga).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.

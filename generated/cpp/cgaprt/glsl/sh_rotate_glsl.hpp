@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:0ad374dd7cc2a2fa
+// inputs-hash: sha256:bc19a37e0bd069de
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // The GLSL snippet sh_rotate.glsl as C++ strings, for engines that compile shaders at run time. The
 // text is split at line ends into 4 piece(s) of at most 16000 characters (compilers need
@@ -15,7 +15,7 @@ namespace glsl {
 
 constexpr const char* sh_rotate_pieces[] = {
     R"cgaprt_glsl(// generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:0ad374dd7cc2a2fa
+// inputs-hash: sha256:bc19a37e0bd069de
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:394e2afd5d13f815
+// inputs-hash: sha256:2ebe41c9741038c0
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The GLSL snippet sh_rotate_paper.glsl as C++ strings, for engines that compile shaders at run time. The
 // text is split at line ends into 6 piece(s) of at most 16000 characters (compilers need
@@ -15,7 +15,7 @@ namespace glsl {
 
 constexpr const char* sh_rotate_paper_pieces[] = {
     R"cgaprt_glsl(// generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:394e2afd5d13f815
+// inputs-hash: sha256:2ebe41c9741038c0
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // Valid as GLSL 330 core, 450 and 300 es; concatenate freely (guarded). Symbols are prefixed cgaprt_.

@@ -1,5 +1,5 @@
 // generated from specs/probe_irradiance.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:410cb54aa54e6395
+// inputs-hash: sha256:516e341339736d9f
 // regenerate: cgaprt-gen specs/probe_irradiance.cga --out generated
 // The probe-volume sampler (specs/probe_irradiance.cga, generator/families/probe_irradiance.py; the rule: cgaprt.render.probe_sampler).
 // probe_irradiance_shN(x, y, z, out): the irradiance basis of N = 1..8 bands at the unit normal,

@@ -1,5 +1,5 @@
 // generated from specs/probe_relight.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:573e1d011ce7f65c
+// inputs-hash: sha256:15b8a8853b2528b9
 // regenerate: cgaprt-gen specs/probe_relight.cga --out generated
 // Probe-volume relight, radiance = M L (specs/probe_relight.cga, docs/probes.md).
 // radiance[p][k][c] = sum_j m[p][k][j] light[j][c] for probes p < count, K = bands^2: m [count][K][K],

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a53c5b360a3ae8c4
+// inputs-hash: sha256:a29bf9f70b49e138
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 1 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -10,6 +10,7 @@
 #include <cstddef>
 
 #include "cgaprt/kernels/detail/common.hpp"
+#include "cgaprt/kernels/detail/direct_rows.hpp"
 #include "cgaprt/kernels/detail/staging.hpp"
 
 namespace cgaprt {
@@ -19,13 +20,26 @@ namespace detail {
 // The scalar code, forced inline: the batched loop below must inline it to vectorise across
 // directions, and at 5+ bands sh_eval_1 is past gcc's inlining limits (a call per direction,
 // the batch 1.5-3.8x slower than one direction per call: docs/generator-experiments.md, "Batched SH evaluation").
-template <class T, bool CsPhase, std::size_t Stride>
-CGAPRT_KERNEL_INLINE void sh_eval_1_scalar(T x, T y, T z, T* out) {
+// T is float, double or detail::Lanes (W directions); Out is T* or detail::DirectRows. Coefficients
+// are written in index order (generator/families/sh_eval/direct.py).
+template <class T, bool CsPhase, std::size_t Stride, class Out = T*>
+CGAPRT_KERNEL_INLINE void sh_eval_1_scalar(T x, T y, T z, Out out) {
   (void)x; (void)y; (void)z;
-  constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
+  const T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
   (void)odd;
   out[0 * Stride] = T(0.28209479177387814);
 }
+
+// What detail::DirectBatch runs: one direction, or W in Lanes written to W rows.
+template <bool CsPhase>
+struct sh_eval_1_rows {
+  static constexpr std::size_t NC = 1;
+  static constexpr bool direct = false;  // generator/families/sh_eval/direct.py
+  template <class T, class Out>
+  static CGAPRT_KERNEL_INLINE void eval(T x, T y, T z, Out out) {
+    sh_eval_1_scalar<T, CsPhase, 1, Out>(x, y, z, out);
+  }
+};
 }  // namespace detail
 
 // Real orthonormal SH of 1 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 1 values.
@@ -67,6 +81,7 @@ inline void sh_eval_blocks_1(std::size_t n, Load load, T* __restrict out) {
 template <class T, bool CsPhase = false>
 inline void sh_eval_batch_1(std::size_t n, const T* __restrict x, const T* __restrict y,
                                   const T* __restrict z, T* __restrict out) {
+  if (detail::DirectBatch<T>::soa(detail::sh_eval_1_rows<CsPhase>{}, n, x, y, z, out)) return;
   sh_eval_blocks_1<T, CsPhase>(
       n,
       [=](std::size_t i0, std::size_t nb, T (*scratch)[8]) {
@@ -83,6 +98,7 @@ inline void sh_eval_batch_1(std::size_t n, const T* __restrict x, const T* __res
 // Batched over interleaved directions xyz[3 i + 0..2] (numpy (n, 3)); out row-major [n][1].
 template <class T, bool CsPhase = false>
 inline void sh_eval_batch_aos_1(std::size_t n, const T* __restrict xyz, T* __restrict out) {
+  if (detail::DirectBatch<T>::aos(detail::sh_eval_1_rows<CsPhase>{}, n, xyz, out)) return;
   sh_eval_blocks_1<T, CsPhase>(
       n,
       [=](std::size_t i0, std::size_t nb, T (*scratch)[8]) {

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a53c5b360a3ae8c4
+// inputs-hash: sha256:a29bf9f70b49e138
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 4 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -10,6 +10,7 @@
 #include <cstddef>
 
 #include "cgaprt/kernels/detail/common.hpp"
+#include "cgaprt/kernels/detail/direct_rows.hpp"
 #include "cgaprt/kernels/detail/staging.hpp"
 
 namespace cgaprt {
@@ -19,12 +20,12 @@ namespace detail {
 // One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval/lanes.py):
 // 7 vector operations, 0 blends, 2 vectors gathered from scalars, 10 scalar operations
 // and 2 stores, against 36 scalar operations and 16 stores. eval() returns false where
-// there is no lane form (double, or no vector extension): the scalar code runs.
+// there is no lane form (double, no vector extension, or x86 without AVX): the scalar code runs.
 template <class T, bool CsPhase>
 struct sh_eval_4_lanes {
   static CGAPRT_KERNEL_INLINE bool eval(T, T, T, T*) { return false; }
 };
-#if CGAPRT_LANE_VECTORS
+#if CGAPRT_WIDE_LANES
 template <bool CsPhase>
 struct sh_eval_4_lanes<float, CsPhase> {
   typedef float T;
@@ -55,38 +56,51 @@ namespace detail {
 // The scalar code, forced inline: the batched loop below must inline it to vectorise across
 // directions, and at 5+ bands sh_eval_4 is past gcc's inlining limits (a call per direction,
 // the batch 1.5-3.8x slower than one direction per call: docs/generator-experiments.md, "Batched SH evaluation").
-template <class T, bool CsPhase, std::size_t Stride>
-CGAPRT_KERNEL_INLINE void sh_eval_4_scalar(T x, T y, T z, T* out) {
+// T is float, double or detail::Lanes (W directions); Out is T* or detail::DirectRows. Coefficients
+// are written in index order (generator/families/sh_eval/direct.py).
+template <class T, bool CsPhase, std::size_t Stride, class Out = T*>
+CGAPRT_KERNEL_INLINE void sh_eval_4_scalar(T x, T y, T z, Out out) {
   (void)x; (void)y; (void)z;
-  constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
+  const T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
   (void)odd;
-  const T c2 = x * x - y * y;
-  const T s2 = T(2.0) * x * y;
-  const T c3 = c2 * x - s2 * y;
-  const T s3 = c2 * y + s2 * x;
-  const T p1_0 = T(0.4886025119029199) * z;
-  const T p2_0 = T(1.9364916731037085) * p1_0 * z - T(0.31539156525252);
-  const T p3_0 = -(T(1.0183501544346312) * p1_0) + T(1.9720265943665387) * p2_0 * z;
-  const T p2_1 = T(1.0925484305920792) * z;
-  const T p3_1 = T(2.091650066335189) * p2_1 * z - T(0.4570457994644657);
-  const T p3_2 = T(1.4453057213202771) * z;
   out[0 * Stride] = T(0.28209479177387814);
   out[1 * Stride] = odd * (T(0.4886025119029199) * y);
+  const T p1_0 = T(0.4886025119029199) * z;
   out[2 * Stride] = p1_0;
   out[3 * Stride] = odd * (T(0.4886025119029199) * x);
+  const T s2 = T(2.0) * x * y;
   out[4 * Stride] = T(0.5462742152960396) * s2;
+  const T p2_1 = T(1.0925484305920792) * z;
   out[5 * Stride] = odd * (p2_1 * y);
+  const T p2_0 = T(1.9364916731037085) * p1_0 * z - T(0.31539156525252);
   out[6 * Stride] = p2_0;
   out[7 * Stride] = odd * (p2_1 * x);
+  const T c2 = x * x - y * y;
   out[8 * Stride] = T(0.5462742152960396) * c2;
+  const T s3 = c2 * y + s2 * x;
   out[9 * Stride] = odd * (T(0.5900435899266435) * s3);
+  const T p3_2 = T(1.4453057213202771) * z;
   out[10 * Stride] = p3_2 * s2;
+  const T p3_1 = T(2.091650066335189) * p2_1 * z - T(0.4570457994644657);
   out[11 * Stride] = odd * (p3_1 * y);
+  const T p3_0 = -(T(1.0183501544346312) * p1_0) + T(1.9720265943665387) * p2_0 * z;
   out[12 * Stride] = p3_0;
   out[13 * Stride] = odd * (p3_1 * x);
   out[14 * Stride] = c2 * p3_2;
+  const T c3 = c2 * x - s2 * y;
   out[15 * Stride] = odd * (T(0.5900435899266435) * c3);
 }
+
+// What detail::DirectBatch runs: one direction, or W in Lanes written to W rows.
+template <bool CsPhase>
+struct sh_eval_4_rows {
+  static constexpr std::size_t NC = 16;
+  static constexpr bool direct = true;  // generator/families/sh_eval/direct.py
+  template <class T, class Out>
+  static CGAPRT_KERNEL_INLINE void eval(T x, T y, T z, Out out) {
+    sh_eval_4_scalar<T, CsPhase, 1, Out>(x, y, z, out);
+  }
+};
 }  // namespace detail
 
 // Real orthonormal SH of 4 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 16 values.
@@ -130,6 +144,7 @@ inline void sh_eval_blocks_4(std::size_t n, Load load, T* __restrict out) {
 template <class T, bool CsPhase = false>
 inline void sh_eval_batch_4(std::size_t n, const T* __restrict x, const T* __restrict y,
                                   const T* __restrict z, T* __restrict out) {
+  if (detail::DirectBatch<T>::soa(detail::sh_eval_4_rows<CsPhase>{}, n, x, y, z, out)) return;
   sh_eval_blocks_4<T, CsPhase>(
       n,
       [=](std::size_t i0, std::size_t nb, T (*scratch)[8]) {
@@ -146,6 +161,7 @@ inline void sh_eval_batch_4(std::size_t n, const T* __restrict x, const T* __res
 // Batched over interleaved directions xyz[3 i + 0..2] (numpy (n, 3)); out row-major [n][16].
 template <class T, bool CsPhase = false>
 inline void sh_eval_batch_aos_4(std::size_t n, const T* __restrict xyz, T* __restrict out) {
+  if (detail::DirectBatch<T>::aos(detail::sh_eval_4_rows<CsPhase>{}, n, xyz, out)) return;
   sh_eval_blocks_4<T, CsPhase>(
       n,
       [=](std::size_t i0, std::size_t nb, T (*scratch)[8]) {

@@ -1,5 +1,5 @@
 // generated from specs/sh_eval.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:a53c5b360a3ae8c4
+// inputs-hash: sha256:a29bf9f70b49e138
 // regenerate: cgaprt-gen specs/sh_eval.cga --out generated
 // Real spherical harmonics (specs/sh_eval.cga, generator/families/sh_eval/family.py).
 // 8 band(s). Convention: real orthonormal SH, flat index l(l+1)+m, z-up (theta from +z), (x, y, z) a
@@ -10,6 +10,7 @@
 #include <cstddef>
 
 #include "cgaprt/kernels/detail/common.hpp"
+#include "cgaprt/kernels/detail/direct_rows.hpp"
 #include "cgaprt/kernels/detail/staging.hpp"
 
 namespace cgaprt {
@@ -19,12 +20,12 @@ namespace detail {
 // One float direction in lane vectors: SIMD within the direction (generator/families/sh_eval/lanes.py):
 // 32 vector operations, 8 blends, 8 vectors gathered from scalars, 31 scalar operations
 // and 8 stores, against 176 scalar operations and 64 stores. eval() returns false where
-// there is no lane form (double, or no vector extension): the scalar code runs.
+// there is no lane form (double, no vector extension, or x86 without AVX): the scalar code runs.
 template <class T, bool CsPhase>
 struct sh_eval_8_lanes {
   static CGAPRT_KERNEL_INLINE bool eval(T, T, T, T*) { return false; }
 };
-#if CGAPRT_LANE_VECTORS
+#if CGAPRT_WIDE_LANES
 template <bool CsPhase>
 struct sh_eval_8_lanes<float, CsPhase> {
   typedef float T;
@@ -89,107 +90,108 @@ namespace detail {
 // The scalar code, forced inline: the batched loop below must inline it to vectorise across
 // directions, and at 5+ bands sh_eval_8 is past gcc's inlining limits (a call per direction,
 // the batch 1.5-3.8x slower than one direction per call: docs/generator-experiments.md, "Batched SH evaluation").
-template <class T, bool CsPhase, std::size_t Stride>
-CGAPRT_KERNEL_INLINE void sh_eval_8_scalar(T x, T y, T z, T* out) {
+// T is float, double or detail::Lanes (W directions); Out is T* or detail::DirectRows. Coefficients
+// are written in index order (generator/families/sh_eval/direct.py).
+template <class T, bool CsPhase, std::size_t Stride, class Out = T*>
+CGAPRT_KERNEL_INLINE void sh_eval_8_scalar(T x, T y, T z, Out out) {
   (void)x; (void)y; (void)z;
-  constexpr T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
+  const T odd = CsPhase ? T(-1) : T(1);  // sign of odd-m coefficients
   (void)odd;
-  const T c2 = x * x - y * y;
-  const T s2 = T(2.0) * x * y;
-  const T c3 = c2 * x - s2 * y;
-  const T s3 = c2 * y + s2 * x;
-  const T c4 = c3 * x - s3 * y;
-  const T s4 = c3 * y + s3 * x;
-  const T c5 = c4 * x - s4 * y;
-  const T s5 = c4 * y + s4 * x;
-  const T c6 = c5 * x - s5 * y;
-  const T s6 = c5 * y + s5 * x;
-  const T c7 = c6 * x - s6 * y;
-  const T s7 = c6 * y + s6 * x;
-  const T p1_0 = T(0.4886025119029199) * z;
-  const T p2_0 = T(1.9364916731037085) * p1_0 * z - T(0.31539156525252);
-  const T p3_0 = -(T(1.0183501544346312) * p1_0) + T(1.9720265943665387) * p2_0 * z;
-  const T p4_0 = -(T(1.0062305898749053) * p2_0) + T(1.984313483298443) * p3_0 * z;
-  const T p5_0 = -(T(1.002853072844814) * p3_0) + T(1.98997487421324) * p4_0 * z;
-  const T p6_0 = -(T(1.0015420209622192) * p4_0) + T(1.9930434571835662) * p5_0 * z;
-  const T p7_0 = -(T(1.000927213921958) * p5_0) + T(1.9948914348241344) * p6_0 * z;
-  const T p2_1 = T(1.0925484305920792) * z;
-  const T p3_1 = T(2.091650066335189) * p2_1 * z - T(0.4570457994644657);
-  const T p4_1 = -(T(0.9797958971132712) * p2_1) + T(2.04939015319192) * p3_1 * z;
-  const T p5_1 = -(T(0.9910312089651149) * p3_1) + T(2.03100960115899) * p4_1 * z;
-  const T p6_1 = -(T(0.9952267030562386) * p4_1) + T(2.0213149892370277) * p5_1 * z;
-  const T p7_1 = -(T(0.9971550440218321) * p5_1) + T(2.0155644370746373) * p6_1 * z;
-  const T p3_2 = T(1.4453057213202771) * z;
-  const T p4_2 = T(2.29128784747792) * p3_2 * z - T(0.47308734787878);
-  const T p5_2 = -(T(0.9476070829586857) * p3_2) + T(2.1712405933672376) * p4_2 * z;
-  const T p6_2 = -(T(0.9736101204623269) * p4_2) + T(2.1139418156609704) * p5_2 * z;
-  const T p7_2 = -(T(0.9847319278346619) * p5_2) + T(2.0816659994661326) * p6_2 * z;
-  const T p4_3 = T(1.7701307697799304) * z;
-  const T p5_3 = T(2.48746859276655) * p4_3 * z - T(0.4892382994352504);
-  const T p6_3 = -(T(0.9251848886516145) * p4_3) + T(2.3013683530231086) * p5_3 * z;
-  const T p7_3 = -(T(0.959403223600247) * p5_3) + T(2.207940216581962) * p6_3 * z;
-  const T p5_4 = T(2.075662314881041) * z;
-  const T p6_4 = T(2.6739483914241875) * p5_4 * z - T(0.5045649007287242);
-  const T p7_4 = -(T(0.9090909090909091) * p5_4) + T(2.4308621740219887) * p6_4 * z;
-  const T p6_5 = T(2.366619162231752) * z;
-  const T p7_5 = T(2.850438562747845) * p6_5 * z - T(0.5189155787202603);
-  const T p7_6 = T(2.6459606618019) * z;
   out[0 * Stride] = T(0.28209479177387814);
   out[1 * Stride] = odd * (T(0.4886025119029199) * y);
+  const T p1_0 = T(0.4886025119029199) * z;
   out[2 * Stride] = p1_0;
   out[3 * Stride] = odd * (T(0.4886025119029199) * x);
+  const T s2 = T(2.0) * x * y;
   out[4 * Stride] = T(0.5462742152960396) * s2;
+  const T p2_1 = T(1.0925484305920792) * z;
   out[5 * Stride] = odd * (p2_1 * y);
+  const T p2_0 = T(1.9364916731037085) * p1_0 * z - T(0.31539156525252);
   out[6 * Stride] = p2_0;
   out[7 * Stride] = odd * (p2_1 * x);
+  const T c2 = x * x - y * y;
   out[8 * Stride] = T(0.5462742152960396) * c2;
+  const T s3 = c2 * y + s2 * x;
   out[9 * Stride] = odd * (T(0.5900435899266435) * s3);
+  const T p3_2 = T(1.4453057213202771) * z;
   out[10 * Stride] = p3_2 * s2;
+  const T p3_1 = T(2.091650066335189) * p2_1 * z - T(0.4570457994644657);
   out[11 * Stride] = odd * (p3_1 * y);
+  const T p3_0 = -(T(1.0183501544346312) * p1_0) + T(1.9720265943665387) * p2_0 * z;
   out[12 * Stride] = p3_0;
   out[13 * Stride] = odd * (p3_1 * x);
   out[14 * Stride] = c2 * p3_2;
+  const T c3 = c2 * x - s2 * y;
   out[15 * Stride] = odd * (T(0.5900435899266435) * c3);
+  const T s4 = c3 * y + s3 * x;
   out[16 * Stride] = T(0.6258357354491761) * s4;
+  const T p4_3 = T(1.7701307697799304) * z;
   out[17 * Stride] = odd * (p4_3 * s3);
+  const T p4_2 = T(2.29128784747792) * p3_2 * z - T(0.47308734787878);
   out[18 * Stride] = p4_2 * s2;
+  const T p4_1 = -(T(0.9797958971132712) * p2_1) + T(2.04939015319192) * p3_1 * z;
   out[19 * Stride] = odd * (p4_1 * y);
+  const T p4_0 = -(T(1.0062305898749053) * p2_0) + T(1.984313483298443) * p3_0 * z;
   out[20 * Stride] = p4_0;
   out[21 * Stride] = odd * (p4_1 * x);
   out[22 * Stride] = c2 * p4_2;
   out[23 * Stride] = odd * (c3 * p4_3);
+  const T c4 = c3 * x - s3 * y;
   out[24 * Stride] = T(0.6258357354491761) * c4;
+  const T s5 = c4 * y + s4 * x;
   out[25 * Stride] = odd * (T(0.6563820568401701) * s5);
+  const T p5_4 = T(2.075662314881041) * z;
   out[26 * Stride] = p5_4 * s4;
+  const T p5_3 = T(2.48746859276655) * p4_3 * z - T(0.4892382994352504);
   out[27 * Stride] = odd * (p5_3 * s3);
+  const T p5_2 = -(T(0.9476070829586857) * p3_2) + T(2.1712405933672376) * p4_2 * z;
   out[28 * Stride] = p5_2 * s2;
+  const T p5_1 = -(T(0.9910312089651149) * p3_1) + T(2.03100960115899) * p4_1 * z;
   out[29 * Stride] = odd * (p5_1 * y);
+  const T p5_0 = -(T(1.002853072844814) * p3_0) + T(1.98997487421324) * p4_0 * z;
   out[30 * Stride] = p5_0;
   out[31 * Stride] = odd * (p5_1 * x);
   out[32 * Stride] = c2 * p5_2;
   out[33 * Stride] = odd * (c3 * p5_3);
   out[34 * Stride] = c4 * p5_4;
+  const T c5 = c4 * x - s4 * y;
   out[35 * Stride] = odd * (T(0.6563820568401701) * c5);
+  const T s6 = c5 * y + s5 * x;
   out[36 * Stride] = T(0.6831841051919143) * s6;
+  const T p6_5 = T(2.366619162231752) * z;
   out[37 * Stride] = odd * (p6_5 * s5);
+  const T p6_4 = T(2.6739483914241875) * p5_4 * z - T(0.5045649007287242);
   out[38 * Stride] = p6_4 * s4;
+  const T p6_3 = -(T(0.9251848886516145) * p4_3) + T(2.3013683530231086) * p5_3 * z;
   out[39 * Stride] = odd * (p6_3 * s3);
+  const T p6_2 = -(T(0.9736101204623269) * p4_2) + T(2.1139418156609704) * p5_2 * z;
   out[40 * Stride] = p6_2 * s2;
+  const T p6_1 = -(T(0.9952267030562386) * p4_1) + T(2.0213149892370277) * p5_1 * z;
   out[41 * Stride] = odd * (p6_1 * y);
+  const T p6_0 = -(T(1.0015420209622192) * p4_0) + T(1.9930434571835662) * p5_0 * z;
   out[42 * Stride] = p6_0;
   out[43 * Stride] = odd * (p6_1 * x);
   out[44 * Stride] = c2 * p6_2;
   out[45 * Stride] = odd * (c3 * p6_3);
   out[46 * Stride] = c4 * p6_4;
   out[47 * Stride] = odd * (c5 * p6_5);
+  const T c6 = c5 * x - s5 * y;
   out[48 * Stride] = T(0.6831841051919143) * c6;
+  const T s7 = c6 * y + s6 * x;
   out[49 * Stride] = odd * (T(0.7071627325245962) * s7);
+  const T p7_6 = T(2.6459606618019) * z;
   out[50 * Stride] = p7_6 * s6;
+  const T p7_5 = T(2.850438562747845) * p6_5 * z - T(0.5189155787202603);
   out[51 * Stride] = odd * (p7_5 * s5);
+  const T p7_4 = -(T(0.9090909090909091) * p5_4) + T(2.4308621740219887) * p6_4 * z;
   out[52 * Stride] = p7_4 * s4;
+  const T p7_3 = -(T(0.959403223600247) * p5_3) + T(2.207940216581962) * p6_3 * z;
   out[53 * Stride] = odd * (p7_3 * s3);
+  const T p7_2 = -(T(0.9847319278346619) * p5_2) + T(2.0816659994661326) * p6_2 * z;
   out[54 * Stride] = p7_2 * s2;
+  const T p7_1 = -(T(0.9971550440218321) * p5_1) + T(2.0155644370746373) * p6_1 * z;
   out[55 * Stride] = odd * (p7_1 * y);
+  const T p7_0 = -(T(1.000927213921958) * p5_0) + T(1.9948914348241344) * p6_0 * z;
   out[56 * Stride] = p7_0;
   out[57 * Stride] = odd * (p7_1 * x);
   out[58 * Stride] = c2 * p7_2;
@@ -197,8 +199,20 @@ CGAPRT_KERNEL_INLINE void sh_eval_8_scalar(T x, T y, T z, T* out) {
   out[60 * Stride] = c4 * p7_4;
   out[61 * Stride] = odd * (c5 * p7_5);
   out[62 * Stride] = c6 * p7_6;
+  const T c7 = c6 * x - s6 * y;
   out[63 * Stride] = odd * (T(0.7071627325245962) * c7);
 }
+
+// What detail::DirectBatch runs: one direction, or W in Lanes written to W rows.
+template <bool CsPhase>
+struct sh_eval_8_rows {
+  static constexpr std::size_t NC = 64;
+  static constexpr bool direct = true;  // generator/families/sh_eval/direct.py
+  template <class T, class Out>
+  static CGAPRT_KERNEL_INLINE void eval(T x, T y, T z, Out out) {
+    sh_eval_8_scalar<T, CsPhase, 1, Out>(x, y, z, out);
+  }
+};
 }  // namespace detail
 
 // Real orthonormal SH of 8 band(s) at the unit direction (x, y, z): out[l(l+1)+m], 64 values.
@@ -252,6 +266,7 @@ inline void sh_eval_blocks_8(std::size_t n, Load load, T* __restrict out) {
 template <class T, bool CsPhase = false>
 inline void sh_eval_batch_8(std::size_t n, const T* __restrict x, const T* __restrict y,
                                   const T* __restrict z, T* __restrict out) {
+  if (detail::DirectBatch<T>::soa(detail::sh_eval_8_rows<CsPhase>{}, n, x, y, z, out)) return;
   sh_eval_blocks_8<T, CsPhase>(
       n,
       [=](std::size_t i0, std::size_t nb, T (*scratch)[8]) {
@@ -268,6 +283,7 @@ inline void sh_eval_batch_8(std::size_t n, const T* __restrict x, const T* __res
 // Batched over interleaved directions xyz[3 i + 0..2] (numpy (n, 3)); out row-major [n][64].
 template <class T, bool CsPhase = false>
 inline void sh_eval_batch_aos_8(std::size_t n, const T* __restrict xyz, T* __restrict out) {
+  if (detail::DirectBatch<T>::aos(detail::sh_eval_8_rows<CsPhase>{}, n, xyz, out)) return;
   sh_eval_blocks_8<T, CsPhase>(
       n,
       [=](std::size_t i0, std::size_t nb, T (*scratch)[8]) {

@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:0ad374dd7cc2a2fa
+// inputs-hash: sha256:bc19a37e0bd069de
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 7 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -589,7 +589,7 @@ struct sh_rotate_7_lanes {
   static constexpr bool available = false;
   static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, const T*, T*) { return false; }
 };
-#if CGAPRT_LANE_VECTORS
+#if CGAPRT_WIDE_LANES
 template <>
 struct sh_rotate_7_lanes<float> {
   static constexpr bool available = true;

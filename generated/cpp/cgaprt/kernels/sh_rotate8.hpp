@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:0ad374dd7cc2a2fa
+// inputs-hash: sha256:bc19a37e0bd069de
 // regenerate: cgaprt-gen specs/sh_rotate.cga --out generated
 // Exact SH rotation from a rotor (specs/sh_rotate.cga, generator/families/rotation/exact.py).
 // 8 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -715,7 +715,7 @@ struct sh_rotate_8_lanes {
   static constexpr bool available = false;
   static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, const T*, T*) { return false; }
 };
-#if CGAPRT_LANE_VECTORS
+#if CGAPRT_WIDE_LANES
 template <>
 struct sh_rotate_8_lanes<float> {
   static constexpr bool available = true;
@@ -899,7 +899,7 @@ template <class T>
 struct sh_rotate_8_rgb {
   static CGAPRT_KERNEL_INLINE bool rotate(T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, T, const T*, T*) { return false; }
 };
-#if CGAPRT_LANE_VECTORS
+#if CGAPRT_WIDE_LANES
 template <>
 struct sh_rotate_8_rgb<float> {
   static CGAPRT_KERNEL_INLINE bool rotate(float e_d1_01, float e_d1_02, float e_d1_10, float e_d1_11, float e_d1_12, float e_d1_20, float e_d1_21, float e_d1_22, float e_cb, float e_sb, float e_sa, float e_cg, float e_sg, float e_bc2, float e_bs2, float e_bc3, float e_bs3, float e_bc4, float e_bs4, float e_bc5, float e_bs5, float e_bc6, float e_bs6, float e_bc7, float e_bs7, float e_gc2, float e_gs2, float e_gc3, float e_gs3, float e_gc4, float e_gs4, float e_gc5, float e_gs5, float e_gc6, float e_gs6, float e_gc7, float e_gs7, float e_d1_00, float e_ca, float e_ac2, float e_as2, float e_ac3, float e_as3, float e_ac4, float e_as4, float e_ac5, float e_as5, float e_ac6, float e_as6, float e_ac7, float e_as7, const float* in, float* out) {

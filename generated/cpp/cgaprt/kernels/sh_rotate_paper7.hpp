@@ -1,5 +1,5 @@
 // generated from specs/sh_rotate_paper.cga by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:394e2afd5d13f815
+// inputs-hash: sha256:2ebe41c9741038c0
 // regenerate: cgaprt-gen specs/sh_rotate_paper.cga --out generated
 // The paper's per-coefficient scaling 'rotation' (specs/sh_rotate_paper.cga) — not a rotation.
 // 7 band(s), every shape. Convention: real orthonormal SH, index l(l+1)+m, z-up. The rotor
@@ -602,7 +602,7 @@ struct sh_rotate_paper_7_lanes {
   static constexpr bool available = false;
   static CGAPRT_KERNEL_INLINE bool scales(T, T, T, T, T*) { return false; }
 };
-#if CGAPRT_LANE_VECTORS
+#if CGAPRT_WIDE_LANES
 template <>
 struct sh_rotate_paper_7_lanes<float> {
   static constexpr bool available = true;

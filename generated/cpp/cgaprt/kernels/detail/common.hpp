@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:fbf7a62f14d2cb66
+// inputs-hash: sha256:9556c094c53076d6
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -141,6 +141,16 @@ struct Staged<V, 0> {
 #endif
 #ifndef CGAPRT_LANE_VECTORS
 #define CGAPRT_LANE_VECTORS 0
+#endif
+// The 8-lane float forms (32-byte vectors) on x86 need AVX. Without it gcc builds their broadcasts,
+// vectors of scalars and shuffles in memory, as scalar stores and reloads whose store forwarding
+// fails: at the baseline level the 3-band float sh_eval took 21 ns a call against 3 ns for the
+// scalar code, and the 4-band single-set float rotation 177 ns against 51 ns in double
+// (docs/generator-experiments.md, "Lane forms without AVX"). There the scalar forms run.
+#if CGAPRT_LANE_VECTORS && (defined(__AVX__) || !(defined(__x86_64__) || defined(__i386__)))
+#define CGAPRT_WIDE_LANES 1
+#else
+#define CGAPRT_WIDE_LANES 0
 #endif
 
 #if CGAPRT_LANE_VECTORS
