@@ -105,8 +105,10 @@ void check_batch_layouts(T tolerance) {
         for (std::size_t i = 0; i < n; ++i) {
           cgaprt::kernels::sh_eval<T>(bands, cs, x[i], y[i], z[i], one.data());
           for (std::size_t k = 0; k < nc; ++k) {
-            ASSERT_NEAR(one[k], soa[i * nc + k], tolerance) << "SoA bands " << bands << " cs " << cs << " n " << n << " direction " << i;
-            ASSERT_NEAR(one[k], aos[i * nc + k], tolerance) << "AoS bands " << bands << " cs " << cs << " n " << n << " direction " << i;
+            ASSERT_NEAR(one[k], soa[i * nc + k], tolerance)
+                << "SoA bands " << bands << " cs " << cs << " n " << n << " direction " << i;
+            ASSERT_NEAR(one[k], aos[i * nc + k], tolerance)
+                << "AoS bands " << bands << " cs " << cs << " n " << n << " direction " << i;
           }
         }
         for (std::size_t k = n * nc; k < soa.size(); ++k) {
