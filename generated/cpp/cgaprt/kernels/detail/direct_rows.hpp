@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:9556c094c53076d6
+// inputs-hash: sha256:9293ccb053ae8495
 // regenerate: cgaprt-gen SPEC... --out generated
 // The direct batch of the evaluation (templates/cpp_direct_rows.hpp.j2): W directions per W-lane
 // vector run a band's scalar kernel, and each group of W adjacent coefficients is transposed in
@@ -71,32 +71,22 @@ CGAPRT_KERNEL_INLINE void store_transposed(std::integral_constant<int, 4>, T* o,
   lanes_store(o + 3 * NC, __builtin_shufflevector(t1, t3, 2, 3, 6, 7));
 }
 
-// xyz[3 d + axis] of W directions to c[axis][d]. Gathered from scalars: the 4 doubles of AVX,
-// whose shuffles across 128-bit halves took 1.2-1.7x as long at 2 and 3 bands.
+// xyz[3 d + axis] of W double directions to c[axis][d] (float goes through a block, below).
+// Gathered from scalars: the 4 doubles of AVX, whose shuffles across 128-bit halves took 1.2-1.7x
+// as long at 2 and 3 bands.
 template <class V>
 CGAPRT_KERNEL_INLINE void deinterleave(std::integral_constant<int, 4>, const double* p, V* c) {
   for (int axis = 0; axis < 3; ++axis)
     for (int d = 0; d < 4; ++d) c[axis][d] = p[3 * d + axis];
 }
-// Three whole vector loads and shuffles: SSE2 float (gathered from scalars, it took 1.05x the loop
-// of one-direction calls at 2 bands), and SSE2 double.
-template <class T, class V>
-CGAPRT_KERNEL_INLINE void deinterleave(std::integral_constant<int, 2>, const T* p, V* c) {
+// Three whole vector loads and shuffles: the 2 doubles of SSE2.
+template <class V>
+CGAPRT_KERNEL_INLINE void deinterleave(std::integral_constant<int, 2>, const double* p, V* c) {
   V a, b, e;  // x0 y0 | z0 x1 | y1 z1
   lanes_load(a, p), lanes_load(b, p + 2), lanes_load(e, p + 4);
   c[0] = __builtin_shufflevector(a, b, 0, 3);
   c[1] = __builtin_shufflevector(a, e, 1, 2);
   c[2] = __builtin_shufflevector(b, e, 0, 3);
-}
-template <class V>
-CGAPRT_KERNEL_INLINE void deinterleave(std::integral_constant<int, 4>, const float* p, V* c) {
-  V a, b, e;  // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
-  lanes_load(a, p), lanes_load(b, p + 4), lanes_load(e, p + 8);
-  const V xy = __builtin_shufflevector(a, b, 0, 3, 6, 7);  // x0 x1 x2 y2
-  const V yz = __builtin_shufflevector(a, b, 1, 4, 2, 5);  // y0 y1 z0 z1
-  c[0] = __builtin_shufflevector(xy, e, 0, 1, 2, 5);
-  c[1] = __builtin_shufflevector(yz, __builtin_shufflevector(xy, e, 3, 6, 3, 6), 0, 1, 4, 5);
-  c[2] = __builtin_shufflevector(yz, e, 2, 3, 4, 7);
 }
 
 // The W output rows o[d * NC ..] as the scalar kernel's out[k]: coefficients arrive in index order,
@@ -170,6 +160,26 @@ struct DirectBatch {
   }
   template <class K>
   static CGAPRT_KERNEL_INLINE bool aos_(std::true_type, K, std::size_t n, const T* xyz, T* out) {
+    aos_in(std::is_same<T, float>{}, K{}, n, xyz, out);
+    return true;
+  }
+  // Float: blocks of directions copied to structure-of-arrays first. Deinterleaved in registers
+  // (seven shufps per 4 directions), the kernel took 0.78x the one-direction loop at 4 bands,
+  // against 0.59x from SoA; through the block 0.70x. For double the block was slower (0.77-0.80x
+  // at 2-4 bands against 0.62-0.71x).
+  template <class K>
+  static CGAPRT_KERNEL_INLINE void aos_in(std::true_type, K, std::size_t n, const T* xyz, T* out) {
+    constexpr std::size_t B = 64;
+    T x[B], y[B], z[B];
+    for (std::size_t i0 = 0; i0 < n; i0 += B) {
+      const std::size_t m = n - i0 < B ? n - i0 : B;
+      for (std::size_t j = 0; j < m; ++j)
+        x[j] = xyz[3 * (i0 + j)], y[j] = xyz[3 * (i0 + j) + 1], z[j] = xyz[3 * (i0 + j) + 2];
+      soa_(std::true_type{}, K{}, m, x, y, z, out + i0 * K::NC);
+    }
+  }
+  template <class K>
+  static CGAPRT_KERNEL_INLINE void aos_in(std::false_type, K, std::size_t n, const T* xyz, T* out) {
     typedef typename Lanes<T, W>::V V;
     std::size_t i = 0;
     for (; i + W <= n; i += W) {
@@ -179,7 +189,6 @@ struct DirectBatch {
     }
     for (std::size_t t = 0; t + 1 < W && i < n; ++t, ++i)
       K::eval(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], out + i * K::NC);
-    return true;
   }
 #endif
 };
