@@ -1,11 +1,12 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:9293ccb053ae8495
+// inputs-hash: sha256:af99a0ef66ce68ce
 // regenerate: cgaprt-gen SPEC... --out generated
 // The direct batch of the evaluation (templates/cpp_direct_rows.hpp.j2): W directions per W-lane
 // vector run a band's scalar kernel, and each group of W adjacent coefficients is transposed in
 // registers into W output rows as soon as it is known, with no stage. For double at SSE2 (W = 2)
-// and AVX2 (W = 4) the staged batch, which writes every value twice, took 0.8-1.3x the time of
-// one direction per call (docs/generator-experiments.md, "Batched SH evaluation"). The
+// and AVX2 (W = 4), and float at SSE2 (W = 4), the staged batch, which writes every value twice,
+// took 0.75-1.3x the time of one direction per call (docs/generator-experiments.md, "Batched SH
+// evaluation"). The
 // kernels write their coefficients in index order for this (generator/families/sh_eval/direct.py).
 // Values are those of the scalar kernel: the same operations, lane by lane. Valid C++14.
 #pragma once
