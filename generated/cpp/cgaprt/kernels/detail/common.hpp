@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:af99a0ef66ce68ce
+// inputs-hash: sha256:41ae1a2e3ca1fc87
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.
@@ -168,20 +168,24 @@ CGAPRT_KERNEL_INLINE void lanes_store(T* p, const V& v) {
   std::memcpy(p, &v, sizeof v);
 }
 
+// W values in the lanes of one vector, with lane-wise arithmetic; a scalar (a literal T(c), a rotor
+// value) converts by broadcasting, so scalar kernel code instantiated on it reads unchanged.
+template <class T, int W>
+struct Lanes {
+  typedef typename LaneVector<T, W>::type V;
+  V v;
+  CGAPRT_KERNEL_INLINE Lanes(T s) : v(s - V{}) {}  // s - 0 is s: a plain broadcast (x + 0 is not, for -0)
+  explicit CGAPRT_KERNEL_INLINE Lanes(V x) : v(x) {}
+  friend CGAPRT_KERNEL_INLINE Lanes operator+(Lanes a, Lanes b) { return Lanes(a.v + b.v); }
+  friend CGAPRT_KERNEL_INLINE Lanes operator-(Lanes a, Lanes b) { return Lanes(a.v - b.v); }
+  friend CGAPRT_KERNEL_INLINE Lanes operator*(Lanes a, Lanes b) { return Lanes(a.v * b.v); }
+  friend CGAPRT_KERNEL_INLINE Lanes operator-(Lanes a) { return Lanes(-a.v); }
+};
+
 // RGB in lanes: the three channels of one coefficient in lanes 0..2 of a 4-lane float vector, so a
 // per-channel part (_apply) instantiated with T = Rgb runs once for all three channels of a single
 // set instead of three times (16 bytes: the baseline ABI of x86-64 and AArch64, no -Wpsabi).
-// Arithmetic is lane-wise; a scalar (a literal T(c), a rotor value) converts by broadcasting.
-struct Rgb {
-  typedef LaneVector<float, 4>::type V;
-  V v;
-  CGAPRT_KERNEL_INLINE Rgb(float s) : v(s - V{}) {}  // s - 0 is s: a plain broadcast (x + 0 is not, for -0)
-  explicit CGAPRT_KERNEL_INLINE Rgb(V x) : v(x) {}
-  friend CGAPRT_KERNEL_INLINE Rgb operator+(Rgb a, Rgb b) { return Rgb(a.v + b.v); }
-  friend CGAPRT_KERNEL_INLINE Rgb operator-(Rgb a, Rgb b) { return Rgb(a.v - b.v); }
-  friend CGAPRT_KERNEL_INLINE Rgb operator*(Rgb a, Rgb b) { return Rgb(a.v * b.v); }
-  friend CGAPRT_KERNEL_INLINE Rgb operator-(Rgb a) { return Rgb(-a.v); }
-};
+typedef Lanes<float, 4> Rgb;
 // Coefficient k of an interleaved RGB set ([NC][3] floats) as one Rgb. Every load but the last reads
 // 4 floats (lane 3 is the next coefficient's red, unused); every store but the last writes 4, so
 // stores must come in increasing k (as _apply's do: each overwrites the lane its predecessor spilled

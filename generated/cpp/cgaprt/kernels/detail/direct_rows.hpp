@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:af99a0ef66ce68ce
+// inputs-hash: sha256:41ae1a2e3ca1fc87
 // regenerate: cgaprt-gen SPEC... --out generated
 // The direct batch of the evaluation (templates/cpp_direct_rows.hpp.j2): W directions per W-lane
 // vector run a band's scalar kernel, and each group of W adjacent coefficients is transposed in
@@ -39,19 +39,7 @@ template <>
 struct DirectWidth<float> : std::integral_constant<int, 4> {};
 #endif
 
-// W directions, one per lane. A scalar converts by broadcasting, so the scalar kernel's literals
-// T(c) and its arithmetic read unchanged.
-template <class T, int W>
-struct Lanes {
-  typedef typename LaneVector<T, W>::type V;
-  V v;
-  CGAPRT_KERNEL_INLINE Lanes(T s) : v(s - V{}) {}  // s - 0 is s: a plain broadcast (x + 0 is not, for -0)
-  explicit CGAPRT_KERNEL_INLINE Lanes(V x) : v(x) {}
-  friend CGAPRT_KERNEL_INLINE Lanes operator+(Lanes a, Lanes b) { return Lanes(a.v + b.v); }
-  friend CGAPRT_KERNEL_INLINE Lanes operator-(Lanes a, Lanes b) { return Lanes(a.v - b.v); }
-  friend CGAPRT_KERNEL_INLINE Lanes operator*(Lanes a, Lanes b) { return Lanes(a.v * b.v); }
-  friend CGAPRT_KERNEL_INLINE Lanes operator-(Lanes a) { return Lanes(-a.v); }
-};
+// Lanes<T, W> (detail/common.hpp) holds W directions, one per lane.
 
 // held[0..W-2] and last: coefficients k0..k0+W-1 of W directions (lane d: direction d). Stored as
 // row pieces o[d * NC + k0 ..], one vector store per direction.
