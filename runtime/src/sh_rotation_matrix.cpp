@@ -9,6 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "cgaprt/rotation/ivanic.hpp"
@@ -106,6 +107,21 @@ void apply_lanes(int bands, const T* packed, int c, T (*tin)[8], T (*tout)[8]) {
   }
 }
 
+// The staged rows of 8 sets as pieces of kLaneBytes: 32 with AVX (8 floats, 4 doubles: a row of 8
+// doubles as one 512-bit vector spilled its accumulators in the AVX2 build, docs/portability.md),
+// 16 without. There gcc builds a 32-byte vector's broadcasts in memory: at the baseline level the
+// float 8-band RGB apply took 1.8-2.0 us a set as 8-lane vectors, 0.27-0.40 as 4-lane pieces.
+// Each lane computes the same operations whatever the width, so the values do not depend on it.
+#if defined(__AVX__)
+constexpr int kLaneBytes = 32;
+#else
+constexpr int kLaneBytes = 16;
+#endif
+template <class T, int C, int W, int... Piece>
+void apply_pieces(std::integer_sequence<int, Piece...>, int bands, const T* packed, int c, T (*tin)[8], T (*tout)[8]) {
+  (apply_lanes<T, C, W, Piece * W>(bands, packed, c, tin, tout), ...);
+}
+
 template <class T, int C>
 void apply_rows(int bands, const T* packed, std::size_t rows, const T* in, T* out, int channels, T (*tin)[8],
                 T (*tout)[8]) {
@@ -113,13 +129,8 @@ void apply_rows(int bands, const T* packed, std::size_t rows, const T* in, T* ou
   static_assert(kRows == 8, "tin/tout rows are 8 sets wide");
   const int c = C > 0 ? C : channels, count = bands * bands * c;
   kernels::staging::load_rows(in, std::size_t(count), rows, count, tin);
-  if constexpr (sizeof(T) == 4) {
-    apply_lanes<T, C, 8, 0>(bands, packed, c, tin, tout);
-  } else {  // two halves: a row of 8 doubles as one 512-bit vector spilled its accumulators in the
-            // AVX2 build (docs/portability.md)
-    apply_lanes<T, C, 4, 0>(bands, packed, c, tin, tout);
-    apply_lanes<T, C, 4, 4>(bands, packed, c, tin, tout);
-  }
+  constexpr int W = kLaneBytes / int(sizeof(T));
+  apply_pieces<T, C, W>(std::make_integer_sequence<int, 8 / W>{}, bands, packed, c, tin, tout);
   kernels::staging::store_rows(tout, count, out, std::size_t(count), rows);
 }
 
