@@ -275,6 +275,65 @@ def texels(r: dict) -> str:
     return "\n".join(out)
 
 
+# (library, case, type, label) in the order the peers table lists them.
+PEER_ROWS = [
+    ("cgaprt", "exact_single", "float", "cgaprt exact, one set per call (rotor in)"),
+    ("cgaprt", "exact_single_no_cs", "float", "cgaprt exact, one set, cs_phase = false"),
+    ("cgaprt", "exact_batch_a", "float", "cgaprt exact (a) batched, 1024 sets, per set"),
+    ("cgaprt", "matrix_apply", "float", "cgaprt packed matrix (prebuilt) applied to one set"),
+    ("directxmath", "build_apply", "float", "DirectXMath XMMatrixRotationQuaternion + XMSHRotate"),
+    ("directxmath", "apply", "float", "DirectXMath XMSHRotate (prebuilt 3×3 matrix)"),
+    ("google", "create_apply", "float", "google Rotation::Create + Apply"),
+    ("google", "apply", "float", "google Apply (prebuilt Rotation)"),
+    ("cgaprt", "sh_eval", "float", "cgaprt sh_eval, one direction, float"),
+    ("directxmath", "eval", "float", "DirectXMath XMSHEvalDirection, float"),
+    ("cgaprt", "sh_eval", "double", "cgaprt sh_eval, one direction, double"),
+    ("google", "eval", "double", "google EvalSH for every (l, m), double"),
+]
+PEER_BANDS = (3, 4, 5, 6)
+
+
+def peers(d: dict) -> str:
+    """bench_peers' times, then the peers' time over cgaprt's with the issue's targets."""
+    res = {(r["library"], r["case"], r["type"], r["bands"], r["channels"]): r for r in d["results"]}
+    head = " | ".join(f"n = {n}" for n in PEER_BANDS)
+    out = [
+        f"{d['cpu']} ({d['isa']}, {d['ghz']:.2f} GHz from dependent adds), gcc {d['compiler']} "
+        f"`{d['flags']}`, load average {d['loadavg_start'][0]:.1f} at the start and "
+        f"{d['loadavg_end'][0]:.1f} at the end; minimum of {d['rounds']} alternating rounds over "
+        f"{d['sets']} sets. ns per set of n² × channels coefficients (per direction for "
+        "evaluation), cycles in parentheses:",
+        "",
+        f"| what | channels | {head} |",
+        "|---|---|" + "---|" * len(PEER_BANDS),
+    ]
+    for lib, case, typ, label in PEER_ROWS:
+        for ch in (1, 3):
+            cells = [res.get((lib, case, typ, n, ch)) for n in PEER_BANDS]
+            if any(cells):
+                text = [f"{c['ns']:.1f} ({c['cycles']:.0f})" if c else "–" for c in cells]
+                out.append(f"| {label} | {ch} | " + " | ".join(text) + " |")
+    out += [
+        "",
+        "Ratios, the peer's time over cgaprt's (above 1: cgaprt faster):",
+        "",
+        f"| peer / cgaprt | target | {head} |",
+        "|---|---|" + "---|" * len(PEER_BANDS),
+    ]
+    rows: dict[tuple[str, float], dict[int, dict]] = {}
+    for r in d["ratios"]:
+        rows.setdefault((r["what"], r["target"]), {})[r["bands"]] = r
+    for (what, target), by_n in rows.items():
+        cells = []
+        for n in PEER_BANDS:
+            r = by_n.get(n)
+            mark = "" if r is None or r["met"] is None else (" met" if r["met"] else " **missed**")
+            cells.append(f"{r['ratio']:.2f}{mark}" if r else "–")
+        goal = f"≥ {target:g}" if target else "–"
+        out.append(f"| {what} | {goal} | " + " | ".join(cells) + " |")
+    return "\n".join(out)
+
+
 def readme_speed(r: dict) -> str:
     """The README's summary, ratios of one run each: cgaprt against DirectXMath (peers.json), and
     the batched evaluation against the one-direction loop per level (sh_eval_cpp_*.json)."""
@@ -324,6 +383,7 @@ BLOCKS = {
     "furnace": ("furnace.md", None),
     "probes": ("probes.json", probes),
     "texels": ("texels.json", texels),
+    "peers": ("peers.json", peers),
 }
 # The README's blocks, rendered the same way (a dict of files: {isa or "peers": results}).
 README_BLOCKS = {
