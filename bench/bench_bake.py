@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -27,6 +25,7 @@ import cgaprt
 import numpy as np
 from cgaprt import _core
 from cgaprt.apps.reproduce import default_data_dir
+from machine import machine
 
 DATA = Path(default_data_dir()) / "mesh"
 MESHES = {"bunny": "glmark2-bunny.obj", "dragon": "dragon_vrip_res2.ply.gz"}
@@ -227,11 +226,7 @@ def main(argv=None):
         "benchmark": "bench_bake",
         "cgaprt_version": cgaprt.__version__,
         "samples": args.samples,
-        "machine": {
-            "cpu_count": os.cpu_count(),
-            "platform": platform.platform(),
-            "load_average": os.getloadavg(),
-        },
+        "machine": machine(),
         "results": results,
     }
     text = json.dumps(out, indent=2)

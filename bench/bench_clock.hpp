@@ -47,27 +47,37 @@ struct Clock {
   void sample() { ghz = std::max(ghz, cycles_per_ns(3)); }
 };
 
-inline std::string cpu_model() {
+// The first value of a /proc/cpuinfo field ("" when absent), quotes and backslashes blanked.
+inline std::string cpuinfo_field(const char* name) {
   std::FILE* f = std::fopen("/proc/cpuinfo", "r");
-  std::string model = "unknown";
-  if (!f) return model;
+  std::string value;
+  if (!f) return value;
+  const std::size_t len = std::strlen(name);
   char line[512];
   while (std::fgets(line, sizeof line, f)) {
-    if (std::strncmp(line, "model name", 10) == 0) {
-      const char* colon = std::strchr(line, ':');
-      if (colon) {
-        model = colon + 1;
-        model.erase(0, model.find_first_not_of(" \t"));
-        model.erase(model.find_last_not_of(" \t\r\n") + 1);
-        for (char& c : model)
-          if (c == '"' || c == '\\') c = ' ';
-      }
-      break;
-    }
+    const char* colon = std::strchr(line, ':');
+    if (!colon || std::strncmp(line, name, len) != 0) continue;
+    const char* rest = line + len;  // between the name and the colon: blanks only
+    while (rest < colon && (*rest == ' ' || *rest == '\t')) ++rest;
+    if (rest != colon) continue;
+    value = colon + 1;
+    value.erase(0, value.find_first_not_of(" \t"));
+    value.erase(value.find_last_not_of(" \t\r\n") + 1);
+    for (char& c : value)
+      if (c == '"' || c == '\\') c = ' ';
+    break;
   }
   std::fclose(f);
-  return model;
+  return value;
 }
+
+// The model name, e.g. "AMD EPYC". Cloud hosts often hide the generation there, so the family and
+// model numbers come too ("25 1" is Zen 3, "25 17" Zen 4).
+inline std::string cpu_model() {
+  const std::string name = cpuinfo_field("model name");
+  return name.empty() ? "unknown" : name;
+}
+inline std::string cpu_family_model() { return cpuinfo_field("cpu family") + " " + cpuinfo_field("model"); }
 
 // The level this translation unit was compiled for (the kernels it inlines run at it).
 inline const char* isa_level() {
@@ -82,10 +92,10 @@ inline const char* isa_level() {
 #endif
 }
 
-// The JSON fields every bench's header carries: "cpu", "isa", "ghz".
+// The JSON fields every bench's header carries: "cpu", "cpu_family_model", "isa", "ghz".
 inline void print_machine(const Clock& clock) {
-  std::printf("  \"cpu\": \"%s\",\n  \"isa\": \"%s\",\n  \"ghz\": %.3f,\n", cpu_model().c_str(), isa_level(),
-              clock.ghz);
+  std::printf("  \"cpu\": \"%s\",\n  \"cpu_family_model\": \"%s\",\n  \"isa\": \"%s\",\n  \"ghz\": %.3f,\n",
+              cpu_model().c_str(), cpu_family_model().c_str(), isa_level(), clock.ghz);
 }
 
 }  // namespace bench

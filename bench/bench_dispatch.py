@@ -31,6 +31,8 @@ import sys
 import time
 from pathlib import Path
 
+from machine import host
+
 ROOT = Path(__file__).resolve().parent.parent
 BUILDS = ("native", "dispatched")
 
@@ -162,7 +164,7 @@ def main(argv=None):
             "isa_level": levels.get("native"),
         },
         "dispatched": {"tree": str(args.dispatch_tree), "isa_level": levels.get("dispatched")},
-        "machine": {"cpu_count": os.cpu_count(), "load_average_end": os.getloadavg()},
+        "machine": host(),  # at the end; each tree's level is above
         "seconds": time.time() - t_start,
         "threshold": args.threshold,
         "rows_over_threshold": over,

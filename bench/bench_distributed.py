@@ -29,8 +29,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -39,6 +37,7 @@ import cgaprt
 import numpy as np
 from cgaprt.apps.reproduce import default_data_dir
 from cgaprt.prt.cluster import auto_chunk_size
+from machine import machine
 
 DATA = Path(default_data_dir()) / "mesh"
 MESHES = {"bunny": "glmark2-bunny.obj", "dragon": "dragon_vrip_res2.ply.gz"}
@@ -315,11 +314,7 @@ def main(argv=None):
         "cgaprt_version": cgaprt.__version__,
         "distributed_version": distributed.__version__,
         "samples": args.samples,
-        "machine": {
-            "cpu_count": os.cpu_count(),
-            "platform": platform.platform(),
-            "load_average": os.getloadavg(),
-        },
+        "machine": machine(),
         "results": list(results.values()),
         "task_overhead": overhead,
         "model": predicted,

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import sys
 import time
 from pathlib import Path
@@ -37,6 +36,7 @@ import numpy as np
 from cgaprt import _core
 from cgaprt.apps.reproduce import default_data_dir
 from cgaprt.io.mesh_checks import prepare, surface_checks
+from machine import machine
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "support"))
 from path_tracer import trace  # noqa: E402
@@ -194,7 +194,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     results = {
         "cgaprt_version": cgaprt.__version__,
-        "machine": platform.machine(),
+        "machine": machine(),
         "bake": BAKE,
         "meshes": {},
     }

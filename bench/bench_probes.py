@@ -23,7 +23,6 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import argparse  # noqa: E402
 import json  # noqa: E402
-import platform  # noqa: E402
 import time  # noqa: E402
 
 import cgaprt  # noqa: E402
@@ -32,6 +31,7 @@ from cgaprt.apps.assets import demo_scene  # noqa: E402
 from cgaprt.prt.probes import bake_probes, relight  # noqa: E402
 from cgaprt.render.probe_relight_gl import ProbeRelightPass  # noqa: E402
 from cgaprt.render.renderer import gl_context  # noqa: E402
+from machine import machine  # noqa: E402
 
 REPEATS = 3  # bakes per configuration
 
@@ -165,8 +165,7 @@ def main() -> None:
     load_before = os.getloadavg()
     result = {
         "machine": {
-            "platform": platform.platform(),
-            "cpus": os.cpu_count(),
+            **machine(),
             "gl_renderer": gl_context().info["GL_RENDERER"],
             "LP_NUM_THREADS": os.environ.get("LP_NUM_THREADS"),
         },

@@ -15,7 +15,6 @@ import argparse
 import glob
 import json
 import os
-import platform
 import statistics
 import sys
 import tempfile
@@ -24,6 +23,7 @@ import time
 import cgaprt
 import numpy as np
 from cgaprt.apps.reproduce import default_data_dir
+from machine import machine
 
 
 def blender_maps() -> list[str]:
@@ -103,11 +103,7 @@ def main() -> None:
         json.dumps(
             {
                 "benchmark": "project_envmap_latlong_1024x512",
-                "machine": {
-                    "cpus": os.cpu_count(),
-                    "python": sys.version.split()[0],
-                    "platform": platform.platform(),
-                },
+                "machine": {**machine(), "python": sys.version.split()[0]},
                 "note": (
                     "median wall time (…_cpu: process CPU time) in ms; the "
                     "result does not depend on the thread count"

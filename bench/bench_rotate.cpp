@@ -4,7 +4,8 @@
 // for many sets, by the one-rotor kernel and through the packed matrix; *_soa: path (a) on sets
 // stored structure-of-arrays), the
 // paper's method (single, batched, structure-of-arrays), and the Ivanic-Ruedenberg baseline.
-// Prints JSON on stdout. Usage: bench_rotate [--quick]
+// Prints JSON on stdout, with cycles per row from the clock of bench_clock.hpp, the CPU and the ISA level.
+// Usage: bench_rotate [--quick]
 //        bench_rotate --sets N [--quick]: only exact batched (a) and (b), float, 1 channel, n = 3..6, N sets
 //        (what bench/bench_rotate_python.py sets beside the Python call on the same N)
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "cgaprt/rotation/ivanic.hpp"
 #include "cgaprt/kernels/sh_rotate.hpp"
 #include "cgaprt/kernels/sh_rotate_paper.hpp"
@@ -27,7 +29,8 @@
 
 namespace {
 
-double g_sink = 0;  // keeps results observable
+double g_sink = 0;     // keeps results observable
+bench::Clock g_clock;  // sampled between band counts; rows are minima, so the highest clock
 
 // Minimum over `repeats` runs (the machine is shared; the minimum is the least disturbed run) of the time per item of
 // fn(), each run at least `min_seconds` long.
@@ -270,9 +273,13 @@ int main(int argc, char** argv) {
   for (int p = 0; p < passes; ++p) {
     std::vector<Row> pass;
     if (sets) {
-      for (int bands = 3; bands <= 6; ++bands) run_sets(sets, bands, quick, pass);
+      for (int bands = 3; bands <= 6; ++bands) {
+        g_clock.sample();
+        run_sets(sets, bands, quick, pass);
+      }
     } else {
       for (int bands = 3; bands <= 8; ++bands) {
+        g_clock.sample();
         run<float>("float", bands, quick, pass);
         run<double>("double", bands, quick, pass);
       }
@@ -280,7 +287,9 @@ int main(int argc, char** argv) {
     if (rows.empty()) rows = pass;
     for (std::size_t i = 0; i < rows.size(); ++i) rows[i].ns = std::fmin(rows[i].ns, pass[i].ns);
   }
+  g_clock.sample();
   std::printf("{\n  \"benchmark\": \"sh_rotate\",\n  \"sets\": %zu,\n", sets ? sets : std::size_t{1024});
+  bench::print_machine(g_clock);
   std::printf(
       "  \"unit\": \"ns per rotation (one coefficient set of bands^2 x channels values), single thread, minimum of %d runs in each of %d passes\",\n",
       quick ? 3 : 9, passes);
@@ -293,15 +302,16 @@ int main(int argc, char** argv) {
   std::printf("  \"results\": [\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
-    char ns[32] = "null", per[32] = "null";
+    char ns[32] = "null", per[32] = "null", cycles[32] = "null";
     if (std::isfinite(r.ns)) {
       std::snprintf(ns, sizeof ns, "%.3f", r.ns);
       std::snprintf(per, sizeof per, "%.3f", r.ns / r.channels);
+      std::snprintf(cycles, sizeof cycles, "%.1f", r.ns * g_clock.ghz);
     }
     std::printf(
         "    {\"method\": \"%s\", \"type\": \"%s\", \"bands\": %d, \"channels\": %d, \"ns_per_rotation\": %s, "
-        "\"ns_per_rotation_per_channel\": %s}%s\n",
-        r.method.c_str(), r.type.c_str(), r.bands, r.channels, ns, per, i + 1 < rows.size() ? "," : "");
+        "\"ns_per_rotation_per_channel\": %s, \"cycles_per_rotation\": %s}%s\n",
+        r.method.c_str(), r.type.c_str(), r.bands, r.channels, ns, per, cycles, i + 1 < rows.size() ? "," : "");
   }
   std::printf("  ],\n  \"checksum\": %.6g\n}\n", g_sink);
   return 0;

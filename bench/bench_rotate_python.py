@@ -30,6 +30,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import cgaprt  # noqa: E402
 import numpy as np  # noqa: E402
+from machine import machine  # noqa: E402
 
 SETS = 1 << 18
 BANDS = range(3, 7)
@@ -118,6 +119,7 @@ def main():
         )
     result = {
         "benchmark": "rotate_python",
+        "machine": machine(),
         "sets": SETS,
         "dtype": "float32",
         "channels": 1,

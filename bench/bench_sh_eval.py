@@ -17,6 +17,7 @@ import time
 
 import cgaprt
 import numpy as np
+from machine import machine
 
 
 def best_ns(fn, reps, n):
@@ -62,7 +63,13 @@ def main():
             row[f"sphericart_python_{key}_ns"] = best_ns(lambda: ours.compute(x), args.reps, n)
         rows.append(row)
         print(json.dumps(row), file=sys.stderr)
-    result = {"benchmark": "sh_eval", "directions": n, "repetitions": args.reps, "python": rows}
+    result = {
+        "benchmark": "sh_eval",
+        "machine": machine(),
+        "directions": n,
+        "repetitions": args.reps,
+        "python": rows,
+    }
     if args.cpp_bench:
         result["cpp"] = json.loads(
             subprocess.run(

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import json
 import os
-import platform
 import sys
 import time
 import tracemalloc
@@ -23,6 +22,7 @@ import cgaprt
 import numpy as np
 from cgaprt.apps import assets
 from cgaprt.prt import texels
+from machine import machine
 
 SAMPLES, BANDS = 256, 3
 WORKERS = 2
@@ -100,8 +100,7 @@ def main() -> int:
         "scene": f"low-poly ground, sphere and box ({len(f)} triangles, {len(v)} vertices)",
         "samples": SAMPLES,
         "bands": BANDS,
-        "cpus": os.cpu_count(),
-        "machine": platform.machine(),
+        "machine": machine(),
         "python": sys.version.split()[0],
         "cgaprt": cgaprt.__version__,
         "load_average_1_5_15": [round(x, 2) for x in os.getloadavg()],

@@ -12,12 +12,13 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
+
+from machine import machine
 
 REPO = Path(__file__).resolve().parent.parent
 DATA = Path(os.environ.get("CGAPRT_DATA") or REPO.parent / "shared" / "data")
@@ -135,8 +136,7 @@ def main() -> None:
             {
                 "benchmark": "viewer_fps",
                 "renderer": "chromium headless, SwiftShader WebGL2 (CPU)",
-                "cpu_count": os.cpu_count(),
-                "machine": platform.machine(),
+                "machine": machine(),
                 "results": rows,
             },
             indent=2,

@@ -12,7 +12,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import shutil
 import sys
 import tempfile
@@ -24,6 +23,7 @@ import trimesh
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "tests" / "support"))
 from chromium import FLAGS  # noqa: E402
+from machine import machine  # noqa: E402
 from probe_scenes import voxel_mesh  # noqa: E402
 
 # M (n^2 x n^2) times the light (n^2 x 3) for every probe, as a CPU relight would do it
@@ -98,8 +98,7 @@ def main() -> None:
             {
                 "benchmark": "viewer probe relight, 16^3 probes, 3 bands, RGB",
                 "browser": f"chromium {version}, headless, SwiftShader WebGL2",
-                "cpu_count": os.cpu_count(),
-                "machine": platform.machine(),
+                "machine": machine(),
                 "runs": args.runs,
                 "gpu_pass_ms": round(gpu_ms, 3),
                 "javascript_ms": round(js_ms, 3),

@@ -384,6 +384,7 @@ BLOCKS = {
     "probes": ("probes.json", probes),
     "texels": ("texels.json", texels),
     "peers": ("peers.json", peers),
+    "peers_avx2": ("peers_avx2.json", peers),
 }
 # The README's blocks, rendered the same way (a dict of files: {isa or "peers": results}).
 README_BLOCKS = {
