@@ -46,7 +46,7 @@ def rotation(r: dict) -> str:
         ("paper_batch_a_soa", "paper SoA"),
         ("ivanic_single", "Ivanic"),
     ]
-    out = []
+    out = _host(r)
     for channels in (1, 3):
         out += [
             f"float, {channels} channel{'s' if channels > 1 else ''} (ns per rotation per "
@@ -76,6 +76,17 @@ def rotation(r: dict) -> str:
     return "\n".join(out)
 
 
+def _host(r: dict) -> list[str]:
+    """A line naming the host a result came from, when its JSON records it (C++ benches at the top
+    level, Python benches under "machine"); nothing for results from before they did."""
+    m = r.get("machine") if isinstance(r.get("machine"), dict) else r
+    if "cpu" not in m:
+        return []
+    clock = f", {r['ghz']:.2f} GHz from dependent adds" if r.get("ghz") else ""
+    ids = f" (family and model {m['cpu_family_model']})" if m.get("cpu_family_model") else ""
+    return [f"{m['cpu']}{ids}, {m['isa']} level{clock}.", ""]
+
+
 def _cell(v, digits=1) -> str:
     return "–" if v is None else f"{v:.{digits}f}"
 
@@ -85,7 +96,7 @@ def rotation_per_call(r: dict) -> str:
         (row["method"], row["type"], row["channels"], row["bands"]): row["ns_per_rotation"]
         for row in r["results"]
     }
-    out = [
+    out = _host(r) + [
         "ns per call, one set of n² × channels coefficients (not per channel):",
         "",
         "| n | exact float, 1 ch | exact float, 3 ch | 3 ch / 1 ch | exact double, 1 ch | exact "
@@ -106,7 +117,7 @@ def rotation_per_call(r: dict) -> str:
 
 
 def sh_eval(r: dict) -> str:
-    out = [
+    out = _host(r) + [
         "| n | C++ float | C++ double | C++ float, one direction per call | C++ double, one "
         "direction per call | "
         "cgaprt Python f32 | sphericart Python f32 | "
@@ -205,7 +216,7 @@ def projection(r: dict) -> str:
 
 
 def rotation_python(r: dict) -> str:
-    out = [
+    out = _host(r) + [
         f"float32, 1 channel, N = 2^{r['sets'].bit_length() - 1} sets, one thread (ns per set, "
         "minimum of "
         f"{r['rounds']} rounds, C++ and Python side by side; `out=`: the result array allocated "
@@ -335,21 +346,24 @@ def peers(d: dict) -> str:
 
 
 def readme_speed(r: dict) -> str:
-    """The README's summary, ratios of one run each: cgaprt against DirectXMath (peers.json), and
-    the batched evaluation against the one-direction loop per level (sh_eval_cpp_*.json)."""
-    peers = r.pop("peers")
+    """The README's summary, ratios of one run each: cgaprt against DirectXMath on each host
+    (peers*.json), and the batched evaluation against the one-direction loop per level
+    (sh_eval_cpp_*.json)."""
+    hosts = [r.pop(k) for k in sorted(k for k in r if k.startswith("peers_"))]
+    names = [f"{peers['cpu']} ({peers['isa']})" for peers in hosts]
     lines = [
-        f"| DirectXMath's time / cgaprt's, float, {peers['cpu']} ({peers['isa']}) | "
-        + " | ".join(f"n = {n}" for n in range(3, 7))
-        + " |",
-        "|---|---|---|---|---|",
+        "| DirectXMath's time / cgaprt's, float, n = 3 / 4 / 5 / 6 | " + " | ".join(names) + " |",
+        "|---" * (1 + len(hosts)) + "|",
     ]
-    rows: dict[str, dict[int, float]] = {}
-    for x in peers["ratios"]:
-        if x["peer"] == "directxmath" and x["target"]:
-            rows.setdefault(x["what"].split(":")[0], {})[x["bands"]] = x["ratio"]
-    for what, by_n in rows.items():
-        lines.append(f"| {what} | " + " | ".join(f"{by_n[n]:.2f}" for n in range(3, 7)) + " |")
+    rows: dict[str, list[dict[int, float]]] = {}
+    for i, peers in enumerate(hosts):
+        for x in peers["ratios"]:
+            if x["peer"] == "directxmath" and x["target"]:
+                what = x["what"].split(":")[0]
+                rows.setdefault(what, [{} for _ in hosts])[i][x["bands"]] = x["ratio"]
+    for what, by_host in rows.items():
+        cells = [" / ".join(f"{by_n[n]:.2f}" for n in range(3, 7)) for by_n in by_host]
+        lines.append(f"| {what} | " + " | ".join(cells) + " |")
     worst = []
     for level, res in r.items():
         w = [
@@ -386,11 +400,12 @@ BLOCKS = {
     "peers": ("peers.json", peers),
     "peers_avx2": ("peers_avx2.json", peers),
 }
-# The README's blocks, rendered the same way (a dict of files: {isa or "peers": results}).
+# The README's blocks, rendered the same way (a dict of files: {isa or "peers_<isa>": results}).
 README_BLOCKS = {
     "readme_speed": (
         (
             "peers.json",
+            "peers_avx2.json",
             "sh_eval_cpp_baseline.json",
             "sh_eval_cpp_avx2.json",
             "sh_eval_cpp_avx512.json",
@@ -404,11 +419,11 @@ _BLOCK = re.compile(r"(<!-- tables\.py: (\w+) -->\n)(.*?)(\n<!-- /tables\.py -->
 def render(results: Path, file, fn) -> str:
     if fn is None:
         return (results / file).read_text().strip()
-    if isinstance(file, tuple):  # one table from several files: {level (or "peers"): results}
+    if isinstance(file, tuple):  # one table from several files: {level (or "peers_<isa>"): results}
         data = {}
         for f in file:
             r = json.loads((results / f).read_text())
-            data["peers" if r.get("benchmark") == "peers" else r.get("isa", f)] = r
+            data[f"peers_{r['isa']}" if r.get("benchmark") == "peers" else r.get("isa", f)] = r
         return fn(data).strip()
     return fn(json.loads((results / file).read_text())).strip()
 
