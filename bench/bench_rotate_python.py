@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """Python `cgaprt.rotate` beside the C++ batched kernels it calls, one run, side by side.
 
-    python bench/bench_rotate_python.py --cpp-bench build/bench/bench/bench_rotate [--rounds 5]
+    python bench/bench_rotate_python.py --cpp-bench build/bench-avx2/bench/bench_rotate [--rounds 7]
     [--json out.json]
+
+The C++ binary must be built for the level the imported cgaprt runs (cgaprt.ISA_LEVEL; checked):
+e.g. `cmake -S . -B build/bench-avx2 -G Ninja -DCGAPRT_ISA_LEVELS=avx2 -DCGAPRT_BUILD_TESTS=OFF`.
 
 float32, one channel, N = 2^18 coefficient sets, n = 3..6 bands, one thread on both sides:
 - python_per_set: cgaprt.rotate(c, q) with q (N, 4), one rotor per set (the rotor and coefficient
@@ -59,11 +62,20 @@ def python_round(data):
 
 
 def cpp_round(binary):
-    rows = json.loads(
+    result = json.loads(
         subprocess.run(
             [binary, "--sets", str(SETS)], check=True, capture_output=True, text=True
         ).stdout
-    )["results"]
+    )
+    # Both sides must run one instruction-set level, or the ratio compares two builds: the
+    # Python module runs the level its dispatch picked, bench_rotate the one its tree was built for.
+    if result.get("isa") != cgaprt.ISA_LEVEL:
+        sys.exit(
+            f"bench_rotate_python: {binary} runs the {result.get('isa')!r} level, the imported "
+            f"cgaprt the {cgaprt.ISA_LEVEL!r} level; configure a bench tree with "
+            f"-DCGAPRT_ISA_LEVELS={cgaprt.ISA_LEVEL} (or set CGAPRT_ISA to the tree's level)"
+        )
+    rows = result["results"]
     out = {}
     for r in rows:
         key = {"exact_batch_a": "cpp_batch_a", "exact_batch_b": "cpp_batch_b"}[r["method"]]
@@ -78,7 +90,7 @@ def main():
     ap.add_argument(
         "--cpp-bench", required=True, help="the bench_rotate binary (CMake, CGAPRT_BUILD_BENCH)"
     )
-    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--rounds", type=int, default=7)
     ap.add_argument("--json", help="write the results here as well as to stdout")
     args = ap.parse_args()
 

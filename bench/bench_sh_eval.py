@@ -3,10 +3,11 @@
 
     python bench/bench_sh_eval.py [--cpp-bench build/bench/bench/bench_sh_eval] [--json out.json]
 
-ns per direction over 2^20 random unit directions, n = 2..8 bands, best of 7 repetitions. The
-C++ numbers come from the bench_sh_eval binary (SoA batch, no Python); the Python numbers include
-the binding (normalisation + AoS input). Both libraries' outputs are checked to agree first
-(sphericart is orthonormal real SH without the Condon-Shortley phase, cgaprt's default).
+Python: ns per direction over 2^20 random unit directions, n = 2..8 bands, best of 7 repetitions,
+the binding included (normalisation + AoS input). C++: the bench_sh_eval binary's rows (1024
+directions, in L1; the batch in SoA and AoS form and the one-direction loop, no Python). Both
+libraries' outputs are checked to agree first (sphericart is orthonormal real SH without the
+Condon-Shortley phase, cgaprt's default).
 """
 
 import argparse

@@ -8,7 +8,10 @@ build=${1:-build/bench}
 out=bench/results
 py=.venv/bin/python
 mkdir -p "$out"
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCGAPRT_REGENERATE=OFF -DCGAPRT_BUILD_TESTS=OFF >/dev/null
+# -march=native, as docs/benchmarks.md's tables: its level (what bench_clock.hpp reports) is the one
+# the Python module dispatches to on this CPU, which bench_rotate_python.py checks.
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCGAPRT_REGENERATE=OFF -DCGAPRT_BUILD_TESTS=OFF \
+  -DCGAPRT_NATIVE=ON >/dev/null
 cmake --build "$build" -j2 --target bench_rotate bench_sh_eval bench_consumer >/dev/null
 echo "== rotation (C++)";            "$build/bench/bench_rotate" > "$out/rotate.json.tmp" && mv "$out/rotate.json.tmp" "$out/rotate.json"
 echo "== the kernels called from a consumer's frame, beside alone"
