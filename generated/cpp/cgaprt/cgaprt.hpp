@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:41ae1a2e3ca1fc87
+// inputs-hash: sha256:cd52ed6646b0f46f
 // regenerate: cgaprt-gen SPEC... --out generated
 // Every generated kernel family (all band counts, run-time dispatch) and the GLSL snippets as C++
 // strings (all but probe_relight.glsl and texel_transfer.glsl, which are read as files). For one

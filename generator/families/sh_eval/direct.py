@@ -1,8 +1,8 @@
 """The order of the C++ scalar sh_eval's statements: coefficients in index order, each temporary
 just before the first coefficient that needs it.
 
-The order is what lets the scalar code run on W double directions per vector with no stage
-(detail::DirectBatch, templates/cpp_direct_rows.hpp.j2, the batched evaluation at SSE2 and AVX2):
+The order is what lets the scalar code run on W directions per vector with no stage
+(detail::DirectBatch, templates/cpp_direct_rows.hpp.j2: double at SSE2 and AVX2, float at SSE2):
 each group of W adjacent coefficients is transposed into W output rows as soon as it is known.
 Computed all first, the n^2 vectors were live at once and spilled from 6 bands (a prototype).
 Values do not depend on the order (each expression and its association is unchanged), so every
@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from ...ir import IRKernel
 
-# The band counts whose double batch runs direct where the level has it: 1 band is one constant per
+# The band counts whose batch runs direct where the level has it: 1 band is one constant per
 # direction, which the staged batch stores whole.
 DIRECT_BANDS = range(2, 65)
 

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:41ae1a2e3ca1fc87
+// inputs-hash: sha256:cd52ed6646b0f46f
 // regenerate: cgaprt-gen SPEC... --out generated
 // What every generated kernel header shares: per-compiler loop and inlining hints, and the
 // accessors through which one kernel body reads and writes coefficients in every memory layout.

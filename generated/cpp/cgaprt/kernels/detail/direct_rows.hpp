@@ -1,13 +1,13 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:41ae1a2e3ca1fc87
+// inputs-hash: sha256:cd52ed6646b0f46f
 // regenerate: cgaprt-gen SPEC... --out generated
 // The direct batch of the evaluation (templates/cpp_direct_rows.hpp.j2): W directions per W-lane
 // vector run a band's scalar kernel, and each group of W adjacent coefficients is transposed in
 // registers into W output rows as soon as it is known, with no stage. For double at SSE2 (W = 2)
 // and AVX2 (W = 4), and float at SSE2 (W = 4), the staged batch, which writes every value twice,
 // took 0.75-1.3x the time of one direction per call (docs/generator-experiments.md, "Batched SH
-// evaluation"). The
-// kernels write their coefficients in index order for this (generator/families/sh_eval/direct.py).
+// evaluation"). The kernels write their coefficients in index order for this
+// (generator/families/sh_eval/direct.py).
 // Values are those of the scalar kernel: the same operations, lane by lane. Valid C++14.
 #pragma once
 #include <cstddef>

@@ -1,5 +1,5 @@
 // generated from the cgaprt-gen templates by cgaprt-gen 0.1.0 — do not edit
-// inputs-hash: sha256:41ae1a2e3ca1fc87
+// inputs-hash: sha256:cd52ed6646b0f46f
 // regenerate: cgaprt-gen SPEC... --out generated
 // Staging transposes of the batched kernels (templates/cpp_staging.hpp.j2): 8 rows of a row-major
 // array (one coefficient set or direction per row) to and from [column][row] blocks the compiler
